@@ -7,9 +7,11 @@
 
 use std::fmt;
 
-use crate::grid::{euclid, is_diagonal, turn_units, Grid};
-use crate::metrics::{length_of_counts, path_metrics, PathMetrics};
-use crate::params::{DeadEnd, ParamError, Params, SeedMode};
+use crate::field::distance_field;
+use crate::grid::{euclid, is_diagonal, step_cost, turn_units, Grid};
+use crate::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
+use crate::fewest_turns::fewest_turn_path;
+use crate::params::{DeadEnd, ParamError, Params, SeedMode, MOVE_BUDGET_FACTOR};
 use crate::power::pow;
 use crate::rng::Rng;
 use crate::search::{SearchResult, Searcher};
@@ -98,6 +100,8 @@ pub struct Colony {
     masks: Vec<u8>,
     offsets: [i64; 8],
     jps: SearchResult,
+    /// The fewest-turn optimal path, when seeding uses it (else JPS's path is seeded).
+    seed_path: Option<Vec<u32>>,
     seed_cells: Vec<u32>,
     /// Pheromone after the last update: what the ants of the next iteration see.
     tau: Vec<f64>,
@@ -109,6 +113,8 @@ pub struct Colony {
     tau_alpha: Vec<f64>,
     eta_beta: Vec<f64>,
     eta_stride: usize,
+    /// Distance from each cell to the goal (field heuristic only; else empty).
+    field: Vec<f64>,
     rng: Rng,
     iteration: u32,
     best_path: Vec<u32>,
@@ -155,9 +161,15 @@ impl Colony {
         let offsets = std::array::from_fn(|d| grid.offset(d as u8));
         let mut colony = Colony {
             masks: grid.move_masks(params.rule),
-            max_steps: params.max_steps.unwrap_or(w * h),
-            max_backtracks: params.max_backtracks.unwrap_or(w + h),
+            max_steps: params.max_steps.unwrap_or_else(|| {
+                let steps = jps.metrics.straight_steps + jps.metrics.diagonal_steps;
+                steps.saturating_mul(MOVE_BUDGET_FACTOR).max(w + h)
+            }),
+            max_backtracks: params.max_backtracks.unwrap_or(u32::MAX),
             offsets,
+            seed_path: (params.jps_seed && params.seed_fewest_turns)
+                .then(|| fewest_turn_path(&grid, start, goal, params.rule))
+                .flatten(),
             seed_cells: Vec::new(),
             tau: vec![0.0; n],
             tau_view: vec![0.0; n],
@@ -169,6 +181,7 @@ impl Colony {
             },
             eta_beta: Vec::new(),
             eta_stride: 1,
+            field: Vec::new(),
             rng: Rng::new(params.seed),
             iteration: 0,
             best_path: Vec::new(),
@@ -195,6 +208,15 @@ impl Colony {
     /// `eta^beta` for every cell (and, with the turn-aware heuristic, every turn class).
     fn build_heuristic(&mut self) {
         let p = &self.params;
+        if p.field_heuristic {
+            self.field = distance_field(&self.grid, self.goal, p.rule)
+                .iter()
+                .map(|c| c.length())
+                .collect();
+            self.eta_beta = Vec::new();
+            self.eta_stride = 0;
+            return;
+        }
         let stride = if p.turn_heuristic { TURN_CLASSES } else { 1 };
         let (gx, gy) = self.grid.coords(self.goal);
         let goal_value = pow(p.eta_goal, p.beta);
@@ -240,9 +262,10 @@ impl Colony {
             };
         }
         self.seed_cells = if p.jps_seed {
+            let path = self.seed_path.as_deref().unwrap_or(&self.jps.path);
             match p.seed_mode {
-                SeedMode::JumpPoints => self.jps.jump_points.clone(),
-                SeedMode::Path => self.jps.path.clone(),
+                SeedMode::JumpPoints => turning_points(&self.grid, path),
+                SeedMode::Path => path.to_vec(),
             }
         } else {
             Vec::new()
@@ -293,6 +316,9 @@ impl Colony {
         let turn_aware = self.params.turn_heuristic;
         let backtrack = self.params.dead_end == DeadEnd::Backtrack;
         let stride = self.eta_stride;
+        let field = self.params.field_heuristic;
+        let turn_weight = if turn_aware { self.params.turn_weight } else { 0.0 };
+        let beta = self.params.beta;
         let tau_alpha: &[f64] = if self.params.alpha == 1.0 {
             &self.tau
         } else {
@@ -311,7 +337,7 @@ impl Colony {
             if cur == self.goal {
                 break;
             }
-            if steps >= self.max_steps {
+            if steps + back_steps >= self.max_steps {
                 return None;
             }
             let mask = self.masks[cur as usize];
@@ -330,7 +356,16 @@ impl Colony {
                     (true, Some(l)) => turn_units(l, d) as usize,
                     _ => 0,
                 };
-                let w = tau_alpha[j as usize] * self.eta_beta[j as usize * stride + t];
+                let eta_beta = if field {
+                    // The distance this step gives away against the best step from `cur`
+                    // (0 on an optimal move), plus the turn term, plus one.
+                    let regret =
+                        (step_cost(d) + self.field[j as usize] - self.field[cur as usize]).max(0.0);
+                    pow(1.0 / (1.0 + regret + turn_weight * t as f64), beta)
+                } else {
+                    self.eta_beta[j as usize * stride + t]
+                };
+                let w = tau_alpha[j as usize] * eta_beta;
                 cells[n] = j;
                 dirs[n] = d;
                 weights[n] = w;
@@ -376,7 +411,12 @@ impl Colony {
             let len = self.ant_lengths[a];
             arrived += 1;
             sum += len;
-            if best_ant.is_none_or(|b| len < self.ant_lengths[b]) {
+            if best_ant.is_none_or(|b| {
+                len < self.ant_lengths[b]
+                    || (p.turn_tie_break
+                        && len == self.ant_lengths[b]
+                        && self.ant_turns(a) < self.ant_turns(b))
+            }) {
                 best_ant = Some(a);
             }
             if worst_ant.is_none_or(|w| len > self.ant_lengths[w]) {
@@ -395,12 +435,16 @@ impl Colony {
         let mut improved = false;
         if let Some(b) = best_ant {
             let len = self.ant_lengths[b];
-            let better = self
-                .best_metrics
-                .is_none_or(|m| len < m.length - IMPROVEMENT_EPS);
+            let metrics = path_metrics(&self.grid, self.ant_path(b));
+            let better = self.best_metrics.is_none_or(|m| {
+                len < m.length - IMPROVEMENT_EPS
+                    || (p.turn_tie_break
+                        && len <= m.length + IMPROVEMENT_EPS
+                        && metrics.turns < m.turns)
+            });
             if better {
                 let path = self.ant_path(b).to_vec();
-                self.best_metrics = Some(path_metrics(&self.grid, &path));
+                self.best_metrics = Some(metrics);
                 self.best_path = path;
                 self.stabilized_at = Some(k);
                 improved = true;
@@ -509,6 +553,11 @@ impl Colony {
         (lo, hi)
     }
 
+    /// Turns of ant `a`'s path (only asked for on ties, so not kept per ant).
+    fn ant_turns(&self, a: usize) -> u32 {
+        path_metrics(&self.grid, self.ant_path(a)).turns
+    }
+
     fn ant_path(&self, a: usize) -> &[u32] {
         &self.ant_cells[self.ant_offsets[a] as usize..self.ant_offsets[a + 1] as usize]
     }
@@ -532,9 +581,13 @@ impl Colony {
     pub fn finished(&self) -> bool {
         self.iteration >= self.params.iterations
     }
-    /// The JPS result this colony was seeded from; its length is the optimum.
+    /// The JPS result (the optimum, and the seeded path unless `seed_fewest_turns`).
     pub fn jps(&self) -> &SearchResult {
         &self.jps
+    }
+    /// The fewest-turn optimal path, when the colony seeds from it.
+    pub fn seed_path(&self) -> Option<&[u32]> {
+        self.seed_path.as_deref()
     }
     pub fn seed_cells(&self) -> &[u32] {
         &self.seed_cells

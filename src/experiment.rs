@@ -6,7 +6,9 @@ use std::time::Instant;
 use crate::colony::{Colony, ColonyError};
 use crate::grid::{Grid, Rule};
 use crate::mapfmt::Scenario;
-use crate::params::Params;
+use crate::fewest_turns::fewest_turn_path;
+use crate::metrics::path_metrics;
+use crate::params::{Params, SeedMode, PAPER_TURN_WEIGHT};
 use crate::search::Searcher;
 
 /// The exact searches a scenario run can use.
@@ -92,15 +94,44 @@ pub struct Variant {
     pub params: Params,
 }
 
-/// The rows of the paper's Table 2: classic ACO, JPIACO, and each improvement alone
-/// (on top of the classic colony), all from `base`'s shared settings.
+/// The rows of the comparison, all from `base`'s shared settings (ants, iterations,
+/// rule, dead-end policy, move budget):
+/// - `aco`: the classic colony (every switch off);
+/// - `jpiaco`: every switch on, the defaults;
+/// - the paper's four improvements and the field heuristic, each alone on the classic colony;
+/// - `jpiaco_paper`: the paper's form (its four improvements, jump-point seeding of the
+///   JPS path, the Euclidean heuristic with the turn weight of the paper's tuning);
+/// - `jpiaco_no_*`: JPIACO with one change beyond the paper switched off (its ablation).
 pub fn table2_variants(base: &Params) -> Vec<Variant> {
     let classic = Params {
         jps_seed: false,
         turn_heuristic: false,
         reward_punish: false,
         max_min: false,
+        field_heuristic: false,
+        seed_fewest_turns: false,
+        turn_tie_break: false,
         ..base.clone()
+    };
+    let jpiaco = Params {
+        jps_seed: true,
+        turn_heuristic: true,
+        reward_punish: true,
+        max_min: true,
+        field_heuristic: true,
+        seed_fewest_turns: true,
+        turn_tie_break: true,
+        ..base.clone()
+    };
+    let alone = |name, f: fn(&mut Params)| {
+        let mut p = classic.clone();
+        f(&mut p);
+        Variant { name, params: p }
+    };
+    let without = |name, f: fn(&mut Params)| {
+        let mut p = jpiaco.clone();
+        f(&mut p);
+        Variant { name, params: p }
     };
     vec![
         Variant {
@@ -109,42 +140,27 @@ pub fn table2_variants(base: &Params) -> Vec<Variant> {
         },
         Variant {
             name: "jpiaco",
-            params: Params {
-                jps_seed: true,
-                turn_heuristic: true,
-                reward_punish: true,
-                max_min: true,
-                ..base.clone()
-            },
+            params: jpiaco.clone(),
         },
+        alone("jps_seed", |p| p.jps_seed = true),
+        alone("turn_heuristic", |p| p.turn_heuristic = true),
+        alone("reward_punish", |p| p.reward_punish = true),
+        alone("max_min", |p| p.max_min = true),
+        alone("field_heuristic", |p| p.field_heuristic = true),
         Variant {
-            name: "jps_seed",
+            name: "jpiaco_paper",
             params: Params {
-                jps_seed: true,
-                ..classic.clone()
+                field_heuristic: false,
+                seed_fewest_turns: false,
+                turn_tie_break: false,
+                seed_mode: SeedMode::JumpPoints,
+                turn_weight: PAPER_TURN_WEIGHT,
+                ..jpiaco.clone()
             },
         },
-        Variant {
-            name: "turn_heuristic",
-            params: Params {
-                turn_heuristic: true,
-                ..classic.clone()
-            },
-        },
-        Variant {
-            name: "reward_punish",
-            params: Params {
-                reward_punish: true,
-                ..classic.clone()
-            },
-        },
-        Variant {
-            name: "max_min",
-            params: Params {
-                max_min: true,
-                ..classic
-            },
-        },
+        without("jpiaco_no_field", |p| p.field_heuristic = false),
+        without("jpiaco_no_fewest_seed", |p| p.seed_fewest_turns = false),
+        without("jpiaco_no_tie_break", |p| p.turn_tie_break = false),
     ]
 }
 
@@ -167,6 +183,8 @@ pub struct CompareRow {
     pub mean_stabilized: Option<f64>,
     /// Fraction of all ants over all iterations and runs that arrived.
     pub arrival_rate: f64,
+    /// Fraction of the ants of the last iteration that arrived, mean over runs.
+    pub final_arrival_rate: f64,
     pub ms_per_iter: f64,
     /// Mean over runs of the best length so far after each iteration (None before any run found one).
     pub curve: Vec<Option<f64>>,
@@ -176,13 +194,82 @@ pub struct CompareRow {
 #[derive(Clone, Debug, PartialEq)]
 pub struct CompareReport {
     pub optimal: f64,
+    /// The fewest turns of any optimal path (exact, `fewest_turns`).
     pub optimal_turns: u32,
     pub seeds: u32,
     pub iterations: u32,
     pub rows: Vec<CompareRow>,
 }
 
-/// Runs every variant for seeds `1..=seeds`, `iterations` each.
+/// What one run (one variant, one seed) leaves for its row.
+struct RunResult {
+    best: Option<crate::metrics::PathMetrics>,
+    stabilized: u32,
+    arrived: u64,
+    final_arrival: f64,
+    seconds: f64,
+    curve: Vec<Option<f64>>,
+}
+
+fn run_one(grid: &Grid, start: u32, goal: u32, params: Params) -> Result<RunResult, ColonyError> {
+    let k = params.iterations;
+    let ants = params.ants;
+    let mut colony = Colony::new(grid.clone(), start, goal, params)?;
+    let mut arrived = 0u64;
+    let mut final_arrival = 0.0;
+    let mut curve = Vec::with_capacity(k as usize);
+    let t0 = Instant::now();
+    for _ in 0..k {
+        let st = colony.step();
+        arrived += st.arrived as u64;
+        final_arrival = st.arrived as f64 / ants as f64;
+        curve.push(st.best.map(|b| b.length));
+    }
+    Ok(RunResult {
+        best: colony.best_metrics(),
+        stabilized: colony.stabilized_at().unwrap_or(0),
+        arrived,
+        final_arrival,
+        seconds: t0.elapsed().as_secs_f64(),
+        curve,
+    })
+}
+
+/// Runs `jobs` on up to `threads` scoped threads, results in job order (so the output
+/// does not depend on the thread count: every run is deterministic for its seed).
+pub fn run_parallel<T: Send, R: Send>(
+    jobs: Vec<T>,
+    threads: usize,
+    f: impl Fn(T) -> R + Sync,
+) -> Vec<R> {
+    let threads = threads.max(1).min(jobs.len().max(1));
+    let queue = std::sync::Mutex::new(jobs.into_iter().enumerate().collect::<Vec<_>>());
+    let results = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|s| {
+        for _ in 0..threads {
+            s.spawn(|| loop {
+                let job = queue.lock().unwrap().pop();
+                let Some((i, job)) = job else { break };
+                let r = f(job);
+                results.lock().unwrap().push((i, r));
+            });
+        }
+    });
+    let mut results = results.into_inner().unwrap();
+    results.sort_by_key(|(i, _)| *i);
+    results.into_iter().map(|(_, r)| r).collect()
+}
+
+/// Threads for experiments: the machine's cores (override with `JPIACO_THREADS`).
+pub fn default_threads() -> usize {
+    std::env::var("JPIACO_THREADS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
+/// Runs every variant for seeds `1..=seeds`, `iterations` each, runs spread over
+/// `default_threads()` threads (timings per iteration are then per core).
 pub fn compare(
     grid: &Grid,
     start: u32,
@@ -190,11 +277,45 @@ pub fn compare(
     variants: &[Variant],
     seeds: u32,
 ) -> Result<CompareReport, ColonyError> {
+    compare_with_threads(grid, start, goal, variants, seeds, default_threads())
+}
+
+pub fn compare_with_threads(
+    grid: &Grid,
+    start: u32,
+    goal: u32,
+    variants: &[Variant],
+    seeds: u32,
+    threads: usize,
+) -> Result<CompareReport, ColonyError> {
+    let Some(first) = variants.first() else {
+        return Err(ColonyError::Endpoint("no variant to run".into()));
+    };
+    // Validates everything (and finds the optimum) once, before any run.
+    let probe = Colony::new(grid.clone(), start, goal, first.params.clone())?;
+    let optimal = probe.jps().length;
+    let optimal_turns = fewest_turn_path(grid, start, goal, first.params.rule)
+        .map_or(probe.jps().metrics.turns, |p| path_metrics(grid, &p).turns);
+    drop(probe);
+    let jobs: Vec<(usize, Params)> = variants
+        .iter()
+        .enumerate()
+        .flat_map(|(v, var)| {
+            (1..=seeds).map(move |s| {
+                (
+                    v,
+                    Params {
+                        seed: s as u64,
+                        ..var.params.clone()
+                    },
+                )
+            })
+        })
+        .collect();
+    let results = run_parallel(jobs, threads, |(v, p)| (v, run_one(grid, start, goal, p)));
     let mut rows = Vec::new();
-    let mut optimal = 0.0;
-    let mut optimal_turns = 0;
     let mut iterations = 0;
-    for v in variants {
+    for (vi, v) in variants.iter().enumerate() {
         let k = v.params.iterations;
         iterations = k;
         let mut bests = Vec::new();
@@ -205,31 +326,25 @@ pub fn compare(
         let mut curve_sum = vec![0.0; k as usize];
         let mut curve_n = vec![0u32; k as usize];
         let mut arrived = 0u64;
+        let mut final_arrival = 0.0;
         let mut seconds = 0.0;
-        for s in 1..=seeds {
-            let params = Params {
-                seed: s as u64,
-                ..v.params.clone()
-            };
-            let mut colony = Colony::new(grid.clone(), start, goal, params)?;
-            optimal = colony.jps().length;
-            optimal_turns = colony.jps().metrics.turns;
-            let t0 = Instant::now();
-            for it in 0..k as usize {
-                let st = colony.step();
-                arrived += st.arrived as u64;
-                if let Some(b) = st.best {
-                    curve_sum[it] += b.length;
+        for (_, r) in results.iter().filter(|(i, _)| *i == vi) {
+            let r = r.as_ref().map_err(|e| e.clone())?;
+            arrived += r.arrived;
+            final_arrival += r.final_arrival;
+            seconds += r.seconds;
+            for (it, b) in r.curve.iter().enumerate() {
+                if let Some(b) = b {
+                    curve_sum[it] += b;
                     curve_n[it] += 1;
                 }
             }
-            seconds += t0.elapsed().as_secs_f64();
-            if let Some(m) = colony.best_metrics() {
+            if let Some(m) = r.best {
                 bests.push(m.length);
                 turns.push(m.turns as f64);
                 max_turn.push(m.max_turn_deg as f64);
                 total_turn.push(m.total_turn_deg as f64);
-                stabilized.push(colony.stabilized_at().unwrap_or(0) as f64);
+                stabilized.push(r.stabilized as f64);
             }
         }
         let mean_best = mean(&bests);
@@ -245,6 +360,7 @@ pub fn compare(
             mean_total_turn_deg: mean(&total_turn),
             mean_stabilized: mean(&stabilized),
             arrival_rate: arrived as f64 / (seeds as f64 * k as f64 * v.params.ants as f64),
+            final_arrival_rate: final_arrival / seeds as f64,
             ms_per_iter: seconds * 1e3 / (seeds as f64 * k as f64).max(1.0),
             curve: curve_sum
                 .iter()

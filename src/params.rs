@@ -8,9 +8,12 @@ use crate::grid::Rule;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum DeadEnd {
     /// The classic ant dies and deposits nothing.
-    #[default]
     Die,
-    /// The ant steps back, keeps the dead cell taboo, and gives up after `max_backtracks`.
+    /// The ant steps back, keeps the dead cell taboo, and gives up after `max_backtracks`
+    /// back-steps or `max_steps` moves. The default for both colonies: on maps past toy
+    /// size almost every dying ant dies (no ant of the classic colony arrives on a 100x100
+    /// random map), so the colony never learns.
+    #[default]
     Backtrack,
 }
 
@@ -78,9 +81,11 @@ pub struct Params {
     pub eta_goal: f64,
     pub rule: Rule,
     pub dead_end: DeadEnd,
-    /// Forward moves before an ant gives up; `None` means `W * H`.
+    /// Moves (forward and back) before an ant gives up; `None` means
+    /// `max(MOVE_BUDGET_FACTOR * steps of the optimal path, W + H)`.
     pub max_steps: Option<u32>,
-    /// Back-steps before a backtracking ant gives up; `None` means `W + H`.
+    /// Back-steps before a backtracking ant gives up; `None` means no bound of its own
+    /// (the move budget still ends every walk).
     pub max_backtracks: Option<u32>,
     /// 64-bit seed of the run's random stream.
     pub seed: u64,
@@ -102,6 +107,15 @@ pub struct Params {
     pub pau_min: f64,
     /// Improvement 4: Max-Min pheromone bounds.
     pub max_min: bool,
+    /// Beyond the paper: the heuristic reads the exact distance-to-goal field (one
+    /// Dijkstra from the goal) and scores a step by the distance it gives away.
+    pub field_heuristic: bool,
+    /// Beyond the paper: seed the optimal path with the fewest turns (an exact search)
+    /// instead of the path JPS happens to return.
+    pub seed_fewest_turns: bool,
+    /// Beyond the paper: a path as short as the best so far (to the last bit) but with
+    /// fewer turns replaces it, and the iteration's best ant is chosen the same way.
+    pub turn_tie_break: bool,
 }
 
 impl Params {
@@ -112,13 +126,22 @@ impl Params {
             turn_heuristic: false,
             reward_punish: false,
             max_min: false,
+            field_heuristic: false,
+            seed_fewest_turns: false,
+            turn_tie_break: false,
             ..Params::default()
         }
     }
 
     /// Whether all four improvements are off (the run is then the classic ACO).
     pub fn is_classic(&self) -> bool {
-        !(self.jps_seed || self.turn_heuristic || self.reward_punish || self.max_min)
+        !(self.jps_seed
+            || self.turn_heuristic
+            || self.reward_punish
+            || self.max_min
+            || self.field_heuristic
+            || self.seed_fewest_turns
+            || self.turn_tie_break)
     }
 
     /// Checks every field; the error names the field and the allowed range.
@@ -172,7 +195,7 @@ impl Default for Params {
             tau0: 1.0,
             eta_goal: 100.0,
             rule: Rule::Strict,
-            dead_end: DeadEnd::Die,
+            dead_end: DeadEnd::Backtrack,
             max_steps: None,
             max_backtracks: None,
             seed: 1,
@@ -185,6 +208,9 @@ impl Default for Params {
             pau_max: DEFAULT_PAU_MAX,
             pau_min: DEFAULT_PAU_MIN,
             max_min: true,
+            field_heuristic: true,
+            seed_fewest_turns: true,
+            turn_tie_break: true,
         }
     }
 }
@@ -195,9 +221,16 @@ impl Default for Params {
 /// optimum to within 0.3%.
 pub const DEFAULT_SEED_MODE: SeedMode = SeedMode::Path;
 pub const DEFAULT_GAU: f64 = 10.0;
-pub const DEFAULT_TURN_WEIGHT: f64 = 1.0;
+pub const DEFAULT_TURN_WEIGHT: f64 = 0.3;
+/// The turn weight tuned for the paper's form (Euclidean heuristic) on classic20.
+pub const PAPER_TURN_WEIGHT: f64 = 1.0;
 pub const DEFAULT_PAU_MAX: f64 = 30.0;
 pub const DEFAULT_PAU_MIN: f64 = 1.0;
+
+/// The default move budget of an ant, in multiples of the optimal path's step count
+/// (see `max_steps`). Measured with `jpiaco suite`: the classic colony needs about 20 on
+/// 256x256 rooms maps to arrive at all, and an iteration's cost grows linearly with it.
+pub const MOVE_BUDGET_FACTOR: u32 = 20;
 
 /// Bounds that keep a run finite and its numbers representable.
 pub const MAX_ANTS: u32 = 10_000;
@@ -405,6 +438,9 @@ pub const FIELD_NAMES: &[&str] = &[
     "pauMax",
     "pauMin",
     "maxMin",
+    "fieldHeuristic",
+    "seedFewestTurns",
+    "turnTieBreak",
 ];
 
 /// Largest seed a JavaScript number holds exactly.
@@ -490,6 +526,9 @@ impl Params {
             "pauMax" => self.pau_max = num()?,
             "pauMin" => self.pau_min = num()?,
             "maxMin" => self.max_min = boolean()?,
+            "fieldHeuristic" => self.field_heuristic = boolean()?,
+            "seedFewestTurns" => self.seed_fewest_turns = boolean()?,
+            "turnTieBreak" => self.turn_tie_break = boolean()?,
             _ => unreachable!("every name in FIELD_NAMES is handled"),
         }
         Ok(())
@@ -535,6 +574,9 @@ impl Params {
             ("pauMax", n(self.pau_max)),
             ("pauMin", n(self.pau_min)),
             ("maxMin", Value::Bool(self.max_min)),
+            ("fieldHeuristic", Value::Bool(self.field_heuristic)),
+            ("seedFewestTurns", Value::Bool(self.seed_fewest_turns)),
+            ("turnTieBreak", Value::Bool(self.turn_tie_break)),
         ]
     }
 }

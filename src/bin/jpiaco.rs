@@ -558,7 +558,7 @@ fn compare_text(r: &CompareReport, rule: Rule, map: &str) -> String {
     let mut out = String::new();
     writeln!(
         out,
-        "{map}, rule {rule}: optimal length (JPS) {:.4} with {} turns; {} seeds x {} iterations",
+        "{map}, rule {rule}: optimal length L {:.4}, fewest turns T {}; {} seeds x {} iterations",
         r.optimal, r.optimal_turns, r.seeds, r.iterations
     )
     .unwrap();
@@ -604,7 +604,7 @@ fn compare_json(r: &CompareReport, rule: Rule) -> String {
         .iter()
         .map(|row| {
             format!(
-                "{{\"name\": \"{}\", \"mean_best\": {}, \"best\": {}, \"ratio\": {}, \"mean_turns\": {}, \"mean_max_turn_deg\": {}, \"mean_total_turn_deg\": {}, \"mean_stabilized\": {}, \"ms_per_iter\": {}, \"arrival_rate\": {}, \"runs_found\": {}, \"runs\": {}}}",
+                "{{\"name\": \"{}\", \"mean_best\": {}, \"best\": {}, \"ratio\": {}, \"mean_turns\": {}, \"mean_max_turn_deg\": {}, \"mean_total_turn_deg\": {}, \"mean_stabilized\": {}, \"ms_per_iter\": {}, \"arrival_rate\": {}, \"final_arrival_rate\": {}, \"runs_found\": {}, \"runs\": {}}}",
                 row.name,
                 opt(row.mean_best),
                 opt(row.best),
@@ -615,6 +615,7 @@ fn compare_json(r: &CompareReport, rule: Rule) -> String {
                 opt(row.mean_stabilized),
                 num(row.ms_per_iter),
                 num(row.arrival_rate),
+                num(row.final_arrival_rate),
                 row.runs_found,
                 row.runs
             )

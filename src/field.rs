@@ -1,0 +1,133 @@
+//! Exact distance fields: the shortest distance from one cell to every other, kept as
+//! step counts (straight, diagonal) so that lengths compare exactly.
+//!
+//! Why counts: `a + b sqrt(2)` with integers `a, b` is equal for two paths only when both
+//! counts are equal (`sqrt(2)` is irrational), so "this move lies on an optimal path" is an
+//! integer test, with no float tolerance to choose. The field is what the colony's
+//! distance-field heuristic reads (`Params::field_heuristic`) and what the fewest-turn
+//! optimal search walks.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+use crate::grid::{is_diagonal, Grid, Rule};
+use crate::metrics::length_of_counts;
+
+/// A distance in step counts. `UNREACHED` marks cells with no path to the source.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Counts {
+    pub straight: u32,
+    pub diagonal: u32,
+}
+
+impl Counts {
+    pub const ZERO: Counts = Counts {
+        straight: 0,
+        diagonal: 0,
+    };
+    pub const UNREACHED: Counts = Counts {
+        straight: u32::MAX,
+        diagonal: u32::MAX,
+    };
+
+    #[inline]
+    pub fn reached(self) -> bool {
+        self != Counts::UNREACHED
+    }
+
+    /// The length `straight + diagonal * sqrt(2)` (infinite when unreached).
+    #[inline]
+    pub fn length(self) -> f64 {
+        if self.reached() {
+            length_of_counts(self.straight, self.diagonal)
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// One more step in direction `d`.
+    #[inline]
+    pub fn plus_step(self, d: u8) -> Counts {
+        if is_diagonal(d) {
+            Counts {
+                straight: self.straight,
+                diagonal: self.diagonal + 1,
+            }
+        } else {
+            Counts {
+                straight: self.straight + 1,
+                diagonal: self.diagonal,
+            }
+        }
+    }
+
+    #[inline]
+    pub fn plus(self, o: Counts) -> Counts {
+        Counts {
+            straight: self.straight + o.straight,
+            diagonal: self.diagonal + o.diagonal,
+        }
+    }
+}
+
+/// Shortest distance from `source` to every cell under `rule` (Dijkstra). Moves are
+/// symmetric under both rules, so this is also the distance from every cell to `source`.
+pub fn distance_field(grid: &Grid, source: u32, rule: Rule) -> Vec<Counts> {
+    let n = grid.len();
+    let mut dist = vec![Counts::UNREACHED; n];
+    if source as usize >= n || !grid.free_index(source) {
+        return dist;
+    }
+    let masks = grid.move_masks(rule);
+    let offsets: [i64; 8] = std::array::from_fn(|d| grid.offset(d as u8));
+    // Lengths are non-negative, so their IEEE bits order like the numbers.
+    let mut open = BinaryHeap::new();
+    dist[source as usize] = Counts::ZERO;
+    open.push(Reverse((0u64, source)));
+    while let Some(Reverse((key, c))) = open.pop() {
+        let dc = dist[c as usize];
+        if key != dc.length().to_bits() {
+            continue; // a stale entry: c was reached more cheaply since
+        }
+        let mask = masks[c as usize];
+        for d in 0..8u8 {
+            if mask & (1 << d) == 0 {
+                continue;
+            }
+            let j = (c as i64 + offsets[d as usize]) as usize;
+            let nd = dc.plus_step(d);
+            let len = nd.length();
+            if len < dist[j].length() {
+                dist[j] = nd;
+                open.push(Reverse((len.to_bits(), j as u32)));
+            }
+        }
+    }
+    dist
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::astar::dijkstra;
+
+    #[test]
+    fn field_matches_dijkstra_lengths() {
+        let g = crate::generate::random_obstacles(30, 20, 0.3, 7).unwrap();
+        for rule in [Rule::Strict, Rule::Cut] {
+            let src = (0..g.len() as u32).find(|&i| g.free_index(i)).unwrap();
+            let f = distance_field(&g, src, rule);
+            for t in (0..g.len() as u32).step_by(7) {
+                if !g.free_index(t) {
+                    assert!(!f[t as usize].reached());
+                    continue;
+                }
+                let r = dijkstra(&g, src, t, rule);
+                assert_eq!(r.found, f[t as usize].reached());
+                if r.found {
+                    assert!((r.length - f[t as usize].length()).abs() < 1e-9);
+                }
+            }
+        }
+    }
+}
