@@ -6,6 +6,7 @@
 //! - [`grid`]: cells, the eight moves, the `strict` and `cut` diagonal rules;
 //! - [`mapfmt`]: MovingAI `.map` / `.scen` and matrix text;
 //! - [`jps`], [`astar`]: the exact searches (JPS and its A* / Dijkstra reference);
+//! - [`fewest_turns`]: the exact shortest path with the fewest turns;
 //! - [`colony`]: classic ACO and JPIACO behind one `step()`;
 //! - [`planner`]: an editing session (map, endpoints, parameters, colony), wrapped by the wasm API;
 //! - [`params`]: the validated parameter struct;
@@ -17,6 +18,8 @@
 pub mod astar;
 pub mod colony;
 pub mod experiment;
+pub mod fewest_turns;
+pub mod field;
 pub mod generate;
 pub mod grid;
 pub mod jps;
