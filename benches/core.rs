@@ -99,7 +99,7 @@ fn main() {
         .position(|a| a == "--out")
         .and_then(|i| args.get(i + 1).cloned());
     let quick = args.iter().any(|a| a == "--quick");
-    let shared = root().join("../shared/maps");
+    let shared = root().join("maps");
     let maps_dir = root().join("bench-out/maps");
     let mut sets = vec![load_queries(
         "arena",

@@ -20,7 +20,7 @@ maps=bench-out/maps
 [ -f $maps/random512.map ] || $bin gen random --size 512x512 --density 0.25 --seed 1 > $maps/random512.map
 [ -f $maps/rooms512.map ] || $bin gen rooms --size 512x512 --room 15 --seed 1 > $maps/rooms512.map
 [ -f $maps/maze512.map ] || $bin gen maze --size 512x512 --seed 1 > $maps/maze512.map
-[ -f $maps/losttemple.map ] || cp ../shared/maps/losttemple.map $maps/
+[ -f $maps/losttemple.map ] || cp maps/losttemple.map $maps/
 for m in random512 rooms512 maze512 losttemple; do
   [ -f $maps/$m.scen ] || (cd $maps && ../../$bin queries $m.map --n 100 --seed 1 > $m.scen)
 done

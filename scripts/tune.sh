@@ -5,7 +5,7 @@
 # turns and mean stabilized-at iteration. Usage: scripts/tune.sh [MAP]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-map="${1:-../shared/maps/classic20.txt}"
+map="${1:-maps/classic20.txt}"
 cargo build --release --quiet --bin jpiaco
 bin=target/release/jpiaco
 printf '%-7s %-10s %5s %5s %6s | %10s %8s %6s %6s\n' rule seedMode gau turnW pauMax meanBest ratio turns stab

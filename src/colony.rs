@@ -7,7 +7,7 @@
 
 use std::fmt;
 
-use crate::field::distance_field;
+use crate::field::{distance_field, turns_to_goal};
 use crate::grid::{euclid, is_diagonal, step_cost, turn_units, Grid};
 use crate::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
 use crate::fewest_turns::fewest_turn_path;
@@ -115,6 +115,9 @@ pub struct Colony {
     eta_stride: usize,
     /// Distance from each cell to the goal (field heuristic only; else empty).
     field: Vec<f64>,
+    /// Fewest turns to the goal per cell and arrival heading (`field::turns_to_goal`;
+    /// field and turn heuristics both on, else empty).
+    turn_field: Vec<u32>,
     rng: Rng,
     iteration: u32,
     best_path: Vec<u32>,
@@ -182,6 +185,7 @@ impl Colony {
             eta_beta: Vec::new(),
             eta_stride: 1,
             field: Vec::new(),
+            turn_field: Vec::new(),
             rng: Rng::new(params.seed),
             iteration: 0,
             best_path: Vec::new(),
@@ -209,10 +213,11 @@ impl Colony {
     fn build_heuristic(&mut self) {
         let p = &self.params;
         if p.field_heuristic {
-            self.field = distance_field(&self.grid, self.goal, p.rule)
-                .iter()
-                .map(|c| c.length())
-                .collect();
+            let dist = distance_field(&self.grid, self.goal, p.rule);
+            if p.turn_heuristic {
+                self.turn_field = turns_to_goal(&self.grid, &dist, self.goal, p.rule);
+            }
+            self.field = dist.iter().map(|c| c.length()).collect();
             self.eta_beta = Vec::new();
             self.eta_stride = 0;
             return;
@@ -344,6 +349,10 @@ impl Colony {
             let last = self.dirs.last().copied();
             let mut n = 0usize;
             let mut total = 0.0;
+            // Field heuristic: the turns each step leaves (its own turn plus the fewest
+            // after it), so the weights can score turns against the best candidate.
+            let mut turn_counts = [0u32; 8];
+            let mut fewest = u32::MAX;
             for d in 0..8u8 {
                 if mask & (1 << d) == 0 {
                     continue;
@@ -352,25 +361,36 @@ impl Colony {
                 if self.visited[j as usize] == stamp {
                     continue;
                 }
-                let t = match (turn_aware, last) {
-                    (true, Some(l)) => turn_units(l, d) as usize,
-                    _ => 0,
-                };
+                cells[n] = j;
+                dirs[n] = d;
+                if field && turn_aware {
+                    let own = last.is_some_and(|l| l != d) as u32;
+                    let tc = own.saturating_add(self.turn_field[j as usize * 8 + d as usize]);
+                    turn_counts[n] = tc;
+                    fewest = fewest.min(tc);
+                }
+                n += 1;
+            }
+            for c in 0..n {
+                let (j, d) = (cells[c], dirs[c]);
                 let eta_beta = if field {
                     // The distance this step gives away against the best step from `cur`
-                    // (0 on an optimal move), plus the turn term, plus one.
+                    // (0 on an optimal move), the turns it adds against the candidate
+                    // leaving the fewest, plus one.
                     let regret =
                         (step_cost(d) + self.field[j as usize] - self.field[cur as usize]).max(0.0);
-                    pow(1.0 / (1.0 + regret + turn_weight * t as f64), beta)
+                    let extra_turns = turn_counts[c].saturating_sub(fewest) as f64;
+                    pow(1.0 / (1.0 + regret + turn_weight * extra_turns), beta)
                 } else {
+                    let t = match (turn_aware, last) {
+                        (true, Some(l)) => turn_units(l, d) as usize,
+                        _ => 0,
+                    };
                     self.eta_beta[j as usize * stride + t]
                 };
                 let w = tau_alpha[j as usize] * eta_beta;
-                cells[n] = j;
-                dirs[n] = d;
-                weights[n] = w;
+                weights[c] = w;
                 total += w;
-                n += 1;
             }
             if n == 0 {
                 // Dead end. The dead cell stays marked visited: taboo for this ant.
@@ -422,6 +442,9 @@ impl Colony {
             if worst_ant.is_none_or(|w| len > self.ant_lengths[w]) {
                 worst_ant = Some(a);
             }
+            if p.elite_deposit {
+                continue;
+            }
             let deposit = p.q / len.max(MIN_DEPOSIT_LENGTH);
             let (lo, hi) = (
                 self.ant_offsets[a] as usize,
@@ -452,6 +475,24 @@ impl Colony {
         }
 
         let p = &self.params;
+        if let (true, Some(b)) = (p.elite_deposit, best_ant) {
+            // The Max-Min ant system's rule: only the iteration's best ant and the best
+            // path so far lay pheromone, so the field keeps a shape when every ant arrives.
+            let ib = p.q / self.ant_lengths[b].max(MIN_DEPOSIT_LENGTH);
+            let (lo, hi) = (
+                self.ant_offsets[b] as usize,
+                self.ant_offsets[b + 1] as usize,
+            );
+            for &c in &self.ant_cells[lo..hi] {
+                self.base[c as usize] += ib;
+            }
+            if let Some(m) = self.best_metrics {
+                let gb = p.q / m.length.max(MIN_DEPOSIT_LENGTH);
+                for &c in &self.best_path {
+                    self.base[c as usize] += gb;
+                }
+            }
+        }
         let pau = if p.reward_punish { p.pau(k) } else { 0.0 };
         if let (true, Some(b), Some(w)) = (p.reward_punish, best_ant, worst_ant) {
             let reward = pau * p.q / self.ant_lengths[b].max(MIN_DEPOSIT_LENGTH);

@@ -103,26 +103,8 @@ pub struct Variant {
 ///   JPS path, the Euclidean heuristic with the turn weight of the paper's tuning);
 /// - `jpiaco_no_*`: JPIACO with one change beyond the paper switched off (its ablation).
 pub fn table2_variants(base: &Params) -> Vec<Variant> {
-    let classic = Params {
-        jps_seed: false,
-        turn_heuristic: false,
-        reward_punish: false,
-        max_min: false,
-        field_heuristic: false,
-        seed_fewest_turns: false,
-        turn_tie_break: false,
-        ..base.clone()
-    };
-    let jpiaco = Params {
-        jps_seed: true,
-        turn_heuristic: true,
-        reward_punish: true,
-        max_min: true,
-        field_heuristic: true,
-        seed_fewest_turns: true,
-        turn_tie_break: true,
-        ..base.clone()
-    };
+    let classic = base.with_switches(false);
+    let jpiaco = base.with_switches(true);
     let alone = |name, f: fn(&mut Params)| {
         let mut p = classic.clone();
         f(&mut p);
@@ -153,6 +135,7 @@ pub fn table2_variants(base: &Params) -> Vec<Variant> {
                 field_heuristic: false,
                 seed_fewest_turns: false,
                 turn_tie_break: false,
+                elite_deposit: false,
                 seed_mode: SeedMode::JumpPoints,
                 turn_weight: PAPER_TURN_WEIGHT,
                 ..jpiaco.clone()
@@ -161,6 +144,7 @@ pub fn table2_variants(base: &Params) -> Vec<Variant> {
         without("jpiaco_no_field", |p| p.field_heuristic = false),
         without("jpiaco_no_fewest_seed", |p| p.seed_fewest_turns = false),
         without("jpiaco_no_tie_break", |p| p.turn_tie_break = false),
+        without("jpiaco_no_elite", |p| p.elite_deposit = false),
     ]
 }
 

@@ -131,3 +131,55 @@ mod tests {
         }
     }
 }
+
+/// A turn count no path reaches (cells with no path to the goal).
+pub const NO_TURNS: u32 = u32::MAX;
+
+/// For every cell `j` and heading `e` an ant arrived in: the fewest turns left to the goal
+/// along moves that stay on a shortest path to it (`dist` is `distance_field` from the
+/// goal). Index `j * 8 + e`. The turn-aware form of the field heuristic scores a step by
+/// the turns it adds against the best step from there, as the length form scores distance.
+///
+/// Every shortest move ends in a cell nearer the goal, so taking cells by increasing
+/// distance finds each cell's successors already done: one pass, 64 checks per cell.
+pub fn turns_to_goal(grid: &Grid, dist: &[Counts], goal: u32, rule: Rule) -> Vec<u32> {
+    let n = grid.len();
+    let mut turns = vec![NO_TURNS; n * 8];
+    let mut order: Vec<u32> = (0..n as u32).filter(|&i| dist[i as usize].reached()).collect();
+    order.sort_by(|&a, &b| {
+        dist[a as usize]
+            .length()
+            .total_cmp(&dist[b as usize].length())
+            .then(a.cmp(&b))
+    });
+    let masks = grid.move_masks(rule);
+    let offsets: [i64; 8] = std::array::from_fn(|d| grid.offset(d as u8));
+    for &j in &order {
+        let ju = j as usize;
+        if j == goal {
+            turns[ju * 8..ju * 8 + 8].fill(0);
+            continue;
+        }
+        // Shortest moves from j and the fewest turns after each.
+        let mut after = [NO_TURNS; 8];
+        for f in 0..8u8 {
+            if masks[ju] & (1 << f) == 0 {
+                continue;
+            }
+            let k = (j as i64 + offsets[f as usize]) as usize;
+            if dist[k].plus_step(f) == dist[ju] {
+                after[f as usize] = turns[k * 8 + f as usize];
+            }
+        }
+        for e in 0..8usize {
+            let mut best = NO_TURNS;
+            for (f, &a) in after.iter().enumerate() {
+                if a != NO_TURNS {
+                    best = best.min(a + (f != e) as u32);
+                }
+            }
+            turns[ju * 8 + e] = best;
+        }
+    }
+    turns
+}

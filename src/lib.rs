@@ -31,6 +31,8 @@ pub mod planner;
 pub mod power;
 pub mod rng;
 pub mod search;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod suite;
 
 pub use colony::{Colony, ColonyError, StepStats};
 pub use grid::{Grid, Rule};

@@ -116,32 +116,31 @@ pub struct Params {
     /// Beyond the paper: a path as short as the best so far (to the last bit) but with
     /// fewer turns replaces it, and the iteration's best ant is chosen the same way.
     pub turn_tie_break: bool,
+    /// Beyond the paper: only the iteration's best ant and the best path so far deposit
+    /// (the Max-Min ant system's rule) instead of every arrived ant.
+    pub elite_deposit: bool,
 }
 
 impl Params {
     /// The classic ACO: every improvement off, the common grid defaults.
     pub fn classic() -> Params {
-        Params {
-            jps_seed: false,
-            turn_heuristic: false,
-            reward_punish: false,
-            max_min: false,
-            field_heuristic: false,
-            seed_fewest_turns: false,
-            turn_tie_break: false,
-            ..Params::default()
-        }
+        Params::default().with_switches(false)
     }
 
-    /// Whether all four improvements are off (the run is then the classic ACO).
+    /// These settings with every JPIACO switch (`SWITCHES`) set to `on`: `false` gives the
+    /// classic colony with the same shared settings, `true` full JPIACO.
+    pub fn with_switches(&self, on: bool) -> Params {
+        let mut p = self.clone();
+        for name in SWITCHES {
+            p.set_field(name, &Value::Bool(on))
+                .expect("every switch is a boolean parameter");
+        }
+        p
+    }
+
+    /// Whether every switch is off (the run is then the classic ACO).
     pub fn is_classic(&self) -> bool {
-        !(self.jps_seed
-            || self.turn_heuristic
-            || self.reward_punish
-            || self.max_min
-            || self.field_heuristic
-            || self.seed_fewest_turns
-            || self.turn_tie_break)
+        *self == self.with_switches(false)
     }
 
     /// Checks every field; the error names the field and the allowed range.
@@ -211,6 +210,7 @@ impl Default for Params {
             field_heuristic: true,
             seed_fewest_turns: true,
             turn_tie_break: true,
+            elite_deposit: true,
         }
     }
 }
@@ -441,6 +441,21 @@ pub const FIELD_NAMES: &[&str] = &[
     "fieldHeuristic",
     "seedFewestTurns",
     "turnTieBreak",
+    "eliteDeposit",
+];
+
+/// The switches that make JPIACO of the classic colony: the paper's four improvements,
+/// then this project's changes beyond the paper. The classic board runs with all of them
+/// off, the JPIACO board with the user's choice (all on by default).
+pub const SWITCHES: &[&str] = &[
+    "jpsSeed",
+    "turnHeuristic",
+    "rewardPunish",
+    "maxMin",
+    "fieldHeuristic",
+    "seedFewestTurns",
+    "turnTieBreak",
+    "eliteDeposit",
 ];
 
 /// Largest seed a JavaScript number holds exactly.
@@ -529,6 +544,7 @@ impl Params {
             "fieldHeuristic" => self.field_heuristic = boolean()?,
             "seedFewestTurns" => self.seed_fewest_turns = boolean()?,
             "turnTieBreak" => self.turn_tie_break = boolean()?,
+            "eliteDeposit" => self.elite_deposit = boolean()?,
             _ => unreachable!("every name in FIELD_NAMES is handled"),
         }
         Ok(())
@@ -577,6 +593,7 @@ impl Params {
             ("fieldHeuristic", Value::Bool(self.field_heuristic)),
             ("seedFewestTurns", Value::Bool(self.seed_fewest_turns)),
             ("turnTieBreak", Value::Bool(self.turn_tie_break)),
+            ("eliteDeposit", Value::Bool(self.elite_deposit)),
         ]
     }
 }

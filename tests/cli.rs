@@ -120,6 +120,10 @@ fn path_reports_length_turns_and_cells() {
     }
 }
 
+fn f64_of(r: &Value, k: &str) -> f64 {
+    r[k].as_f64().unwrap_or_else(|| panic!("{k} missing in {r}"))
+}
+
 /// The compare claim of the planner-core issue, for both diagonal rules.
 #[test]
 fn compare_jpiaco_beats_classic_on_classic20() {
@@ -151,9 +155,23 @@ fn compare_jpiaco_beats_classic_on_classic20() {
                 "jps_seed",
                 "turn_heuristic",
                 "reward_punish",
-                "max_min"
+                "max_min",
+                "field_heuristic",
+                "jpiaco_paper",
+                "jpiaco_no_field",
+                "jpiaco_no_fewest_seed",
+                "jpiaco_no_tie_break"
             ]
         );
+        // The fewest turns of any optimal path (DESIGN 8: 7 under strict).
+        if rule == "strict" {
+            assert_eq!(v["optimal_turns"], 7, "{v}");
+        }
+        for r in rows {
+            let a = r["final_arrival_rate"].as_f64().unwrap();
+            assert!((0.0..=1.0).contains(&a), "{r}");
+        }
+        assert!(f64_of(&rows[1], "final_arrival_rate") >= 0.5, "{}", rows[1]);
         let (aco, jp) = (&rows[0], &rows[1]);
         let f = |r: &Value, k: &str| r[k].as_f64().unwrap();
         assert!(f(jp, "mean_best") <= optimal * 1.01, "{rule}: {jp}");

@@ -33,6 +33,14 @@ fn classic_reference(
         .map(|i| if grid.free_index(i) { p.tau0 } else { 0.0 })
         .collect();
     let (gx, gy) = grid.coords(goal);
+    // The move budget, from an independent optimal path (equal lengths have equal step
+    // counts, as sqrt(2) is irrational).
+    let opt = path_metrics(grid, &jpiaco::astar::dijkstra(grid, start, goal, p.rule).path);
+    let budget = p.max_steps.unwrap_or(
+        ((opt.straight_steps + opt.diagonal_steps) * jpiaco::params::MOVE_BUDGET_FACTOR)
+            .max(grid.width() + grid.height()),
+    );
+    let max_back = p.max_backtracks.unwrap_or(u32::MAX);
     let mut best: Option<(f64, Vec<u32>)> = None;
     let mut curve = Vec::new();
     for _ in 0..iterations {
@@ -43,8 +51,10 @@ fn classic_reference(
             visited[start as usize] = true;
             let mut cur = start;
             let mut ok = true;
+            let mut moves = 0u32;
+            let mut back = 0u32;
             while cur != goal {
-                if path.len() as u32 > grid.width() * grid.height() {
+                if moves >= budget {
                     ok = false;
                     break;
                 }
@@ -68,6 +78,14 @@ fn classic_reference(
                     cand.push((j, w));
                 }
                 if cand.is_empty() {
+                    // Dead end: step back (the dead cell stays visited) or die.
+                    if p.dead_end == DeadEnd::Backtrack && back < max_back && path.len() > 1 {
+                        path.pop();
+                        cur = *path.last().unwrap();
+                        back += 1;
+                        moves += 1;
+                        continue;
+                    }
                     ok = false;
                     break;
                 }
@@ -89,6 +107,7 @@ fn classic_reference(
                 cur = cand[pick].0;
                 visited[cur as usize] = true;
                 path.push(cur);
+                moves += 1;
             }
             if ok {
                 arrived.push((path_metrics(grid, &path).length, path));
@@ -122,17 +141,23 @@ fn run(colony: &mut Colony, k: u32) -> Vec<Option<f64>> {
 #[test]
 fn all_switches_off_is_exactly_the_classic_aco() {
     let (grid, s, g) = classic20();
-    for rule in [Rule::Strict, Rule::Cut] {
+    for (rule, dead_end) in [
+        (Rule::Strict, DeadEnd::Backtrack),
+        (Rule::Cut, DeadEnd::Backtrack),
+        (Rule::Strict, DeadEnd::Die),
+        (Rule::Cut, DeadEnd::Die),
+    ] {
         for seed in [1u64, 7, 123] {
             let p = Params {
                 rule,
                 seed,
+                dead_end,
                 ..Params::classic()
             };
             let mut colony = Colony::new(grid.clone(), s, g, p.clone()).unwrap();
             let curve = run(&mut colony, 30);
             let (ref_curve, ref_path, ref_tau) = classic_reference(&grid, s, g, &p, 30);
-            assert_eq!(curve, ref_curve, "rule {rule} seed {seed}");
+            assert_eq!(curve, ref_curve, "rule {rule} seed {seed} {dead_end:?}");
             assert_eq!(colony.best_path(), &ref_path[..]);
             assert_eq!(colony.pheromone_f64(), &ref_tau[..], "pheromone differs");
         }
@@ -292,6 +317,7 @@ fn backtracking_ants_arrive_more_often() {
     let (grid, s, g) = classic20();
     let die = Params {
         seed: 3,
+        dead_end: DeadEnd::Die,
         ..Params::classic()
     };
     let back = Params {
@@ -336,5 +362,5 @@ fn jpiaco_beats_classic_on_classic20() {
     assert!(jp.ratio.unwrap() <= 1.01, "jpiaco ratio {:?}", jp.ratio);
     assert!(jp.mean_turns.unwrap() < aco.mean_turns.unwrap());
     assert!(jp.mean_stabilized.unwrap() < aco.mean_stabilized.unwrap());
-    assert_eq!(r.rows.len(), 6);
+    assert_eq!(r.rows.len(), 11);
 }

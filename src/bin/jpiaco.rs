@@ -5,8 +5,9 @@
 use std::fmt::Write as _;
 use std::process::ExitCode;
 
-use jpiaco::experiment::{compare, run_scenarios, table2_variants, CompareReport, Exact};
+use jpiaco::experiment::{compare, run_scenarios, table2_variants, CompareReport, CompareRow, Exact};
 use jpiaco::generate;
+use jpiaco::suite;
 use jpiaco::grid::{paper_number, Grid, Rule};
 use jpiaco::mapfmt::{parse_map, parse_scen, write_map, MapFormat};
 use jpiaco::metrics::PathMetrics;
@@ -20,9 +21,13 @@ usage:
   jpiaco queries MAP [--n 100] [--seed N] [--rule R]   (a .scen of connected random pairs, Dijkstra lengths)
   jpiaco path MAP --from X,Y --to X,Y [--algo jps|astar|aco|jpiaco] [--rule R] [--seed N] [--json]
   jpiaco compare MAP --from X,Y --to X,Y [--seeds 20] [--iters K] [--ants M] [--rule R] [--json] [--curve FILE.csv]
-colony options (path, compare): --iters K --ants M --alpha A --beta B --rho R --q Q --tau0 T
+  jpiaco suite [--sides 20,50,100,256,512] [--seeds 10] [--rules strict,cut] [--maps NAME,..] [--no-movingai] [--json] [--check]
+              (both colonies on generated maps of every kind and size and the MovingAI maps)
+colony options (path, compare, suite): --iters K --ants M --alpha A --beta B --rho R --q Q --tau0 T
   --eta-goal E --gau G --seed-mode jumpPoints|path --turn-weight W --pau-max P --pau-min P
   --dead-end die|backtrack --max-steps N --max-backtracks N
+  switches (on|off; compare and suite set them per row): --jps-seed --turn-heuristic
+  --reward-punish --max-min --field-heuristic --seed-fewest-turns --turn-tie-break --elite-deposit
 MAP is a MovingAI .map or a matrix text file.";
 
 /// A failure and its exit code.
@@ -64,7 +69,7 @@ struct Args {
     flags: Vec<(String, Option<String>)>,
 }
 
-const SWITCHES: &[&str] = &["--json", "--help"];
+const SWITCHES: &[&str] = &["--json", "--help", "--no-movingai", "--check"];
 
 impl Args {
     fn parse(raw: &[String]) -> Result<Args, Fail> {
@@ -134,9 +139,10 @@ fn run(raw: &[String]) -> Result<String, Fail> {
         "compare" => cmd_compare(&args),
         "gen" => cmd_gen(&args),
         "queries" => cmd_queries(&args),
+        "suite" => cmd_suite(&args),
         "help" | "--help" | "-h" => Ok(format!("{USAGE}\n")),
         other => Err(Fail::BadInput(format!(
-            "unknown command {other:?}: expected scen, path, compare, gen or queries\n{USAGE}"
+            "unknown command {other:?}: expected scen, path, compare, suite, gen or queries\n{USAGE}"
         ))),
     }
 }
@@ -286,7 +292,17 @@ const COLONY_FLAGS: &[(&str, &str)] = &[
     ("--dead-end", "deadEnd"),
     ("--seed-mode", "seedMode"),
     ("--seed", "seed"),
+    ("--jps-seed", "jpsSeed"),
+    ("--turn-heuristic", "turnHeuristic"),
+    ("--reward-punish", "rewardPunish"),
+    ("--max-min", "maxMin"),
+    ("--field-heuristic", "fieldHeuristic"),
+    ("--seed-fewest-turns", "seedFewestTurns"),
+    ("--turn-tie-break", "turnTieBreak"),
+    ("--elite-deposit", "eliteDeposit"),
 ];
+
+use jpiaco::params::SWITCHES as SWITCH_FIELDS;
 
 /// Parameters whose values are words, not numbers.
 const WORD_FIELDS: &[&str] = &["deadEnd", "seedMode"];
@@ -304,8 +320,17 @@ fn colony_params(args: &Args, base: Params, rule: Rule) -> Result<Params, Fail> 
         let Some(text) = args.get(flag) else {
             continue;
         };
-        let value =
-            if WORD_FIELDS.contains(&field) {
+        let value = if SWITCH_FIELDS.contains(&field) {
+            match text {
+                "on" | "true" => Value::Bool(true),
+                "off" | "false" => Value::Bool(false),
+                _ => {
+                    return Err(Fail::BadInput(format!(
+                        "{flag} must be on or off, got {text:?}"
+                    )))
+                }
+            }
+        } else if WORD_FIELDS.contains(&field) {
                 Value::Str(text.to_string())
             } else {
                 Value::Num(text.parse::<f64>().map_err(|_| {
@@ -552,6 +577,157 @@ fn cmd_compare(args: &Args) -> Result<String, Fail> {
     } else {
         compare_text(&report, rule, &pos[0])
     })
+}
+
+fn cmd_suite(args: &Args) -> Result<String, Fail> {
+    args.only(&allowed(&[
+        "--sides", "--seeds", "--rules", "--no-movingai", "--json", "--check", "--maps",
+    ]))?;
+    one_positional(args, 0, "no positional argument")?;
+    let base = colony_params(args, Params::default(), Rule::Strict)?;
+    let list = |flag: &str, default: &str| -> Vec<String> {
+        args.get(flag)
+            .unwrap_or(default)
+            .split(',')
+            .map(|s| s.trim().to_string())
+            .collect()
+    };
+    let mut sides = Vec::new();
+    for s in list("--sides", "20,50,100,256,512") {
+        match s.parse::<u32>() {
+            Ok(v) if (4..=2048).contains(&v) => sides.push(v),
+            _ => {
+                return Err(Fail::BadInput(format!(
+                    "--sides must be a comma-separated list of integers in 4..=2048, got {s:?}"
+                )))
+            }
+        }
+    }
+    let mut rules = Vec::new();
+    for r in list("--rules", "strict,cut") {
+        rules.push(Rule::parse(&r).map_err(|e| Fail::BadInput(format!("--rules: {e}")))?);
+    }
+    let seeds = args
+        .num::<u32>("--seeds", "a positive integer")?
+        .unwrap_or(10);
+    if !(1..=1000).contains(&seeds) {
+        return Err(Fail::BadInput(format!(
+            "--seeds must be an integer in 1..=1000, got {seeds}"
+        )));
+    }
+    let mut maps = suite::maps(&sides, !args.has("--no-movingai"));
+    if let Some(only) = args.get("--maps") {
+        let names: Vec<&str> = only.split(',').map(str::trim).collect();
+        maps.retain(|m| names.contains(&m.name.as_str()));
+        if maps.is_empty() {
+            return Err(Fail::BadInput(format!(
+                "--maps {only:?} names no suite map; names are KIND_SIDE (noise10, noise20, noise30, rooms, blocks, maze; e.g. blocks_256) and arena, losttemple"
+            )));
+        }
+    }
+    let json = args.has("--json");
+    let threads = jpiaco::experiment::default_threads();
+    if !json {
+        eprintln!(
+            "suite: {} maps x {} rules x {seeds} seeds x 2 colonies, {} iterations, {threads} threads",
+            maps.len(),
+            rules.len(),
+            base.iterations
+        );
+    }
+    let rows = suite::run(&maps, &rules, &base, seeds, threads, |r| {
+        eprintln!(
+            "  {:<14} {:<6} aco {} jpiaco {}{}",
+            r.map,
+            r.rule.name(),
+            r.aco.ratio.map_or("-".into(), |x| format!("{x:.3}")),
+            r.jpiaco.ratio.map_or("-".into(), |x| format!("{x:.4}")),
+            if r.misses.is_empty() { String::new() } else { format!("  MISSES: {}", r.misses.join("; ")) }
+        )
+    })?;
+    let missed = rows.iter().filter(|r| !r.misses.is_empty()).count();
+    let out = if json { suite_json(&rows, seeds, base.iterations) } else { suite_text(&rows, seeds) };
+    if args.has("--check") && missed > 0 {
+        print!("{out}");
+        return Err(Fail::NoPath(format!("{missed} suite rows miss their targets")));
+    }
+    Ok(out)
+}
+
+fn suite_text(rows: &[suite::SuiteRow], seeds: u32) -> String {
+    let mut out = String::new();
+    let f = |v: Option<f64>, p: usize| v.map_or("-".to_string(), |x| format!("{x:.p$}"));
+    writeln!(out, "| map | rule | optimal L | fewest turns T | colony | mean best / L | mean turns | final arrival | found | stabilized at | ms / iter |").unwrap();
+    writeln!(out, "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |").unwrap();
+    for r in rows {
+        for (name, c) in [("aco", &r.aco), ("jpiaco", &r.jpiaco)] {
+            writeln!(
+                out,
+                "| {} | {} | {:.2} | {} | {name} | {} | {} | {:.0}% | {}/{} | {} | {:.3} |",
+                r.map,
+                r.rule.name(),
+                r.optimal,
+                r.optimal_turns,
+                f(c.ratio, 4),
+                f(c.mean_turns, 1),
+                c.final_arrival_rate * 100.0,
+                c.runs_found,
+                c.runs,
+                f(c.mean_stabilized, 1),
+                c.ms_per_iter
+            )
+            .unwrap();
+        }
+    }
+    let missed: Vec<_> = rows.iter().filter(|r| !r.misses.is_empty()).collect();
+    writeln!(out).unwrap();
+    if missed.is_empty() {
+        writeln!(out, "targets: all {} rows met ({seeds} seeds each)", rows.len()).unwrap();
+    } else {
+        for r in missed {
+            writeln!(out, "MISSED {} {}: {}", r.map, r.rule.name(), r.misses.join("; ")).unwrap();
+        }
+    }
+    out
+}
+
+fn suite_json(rows: &[suite::SuiteRow], seeds: u32, iterations: u32) -> String {
+    let colony = |c: &CompareRow| {
+        format!(
+            "{{\"ratio\": {}, \"mean_best\": {}, \"mean_turns\": {}, \"final_arrival_rate\": {}, \"arrival_rate\": {}, \"mean_stabilized\": {}, \"runs_found\": {}, \"runs\": {}, \"ms_per_iter\": {}}}",
+            opt(c.ratio),
+            opt(c.mean_best),
+            opt(c.mean_turns),
+            num(c.final_arrival_rate),
+            num(c.arrival_rate),
+            opt(c.mean_stabilized),
+            c.runs_found,
+            c.runs,
+            num(c.ms_per_iter)
+        )
+    };
+    let items: Vec<String> = rows
+        .iter()
+        .map(|r| {
+            let misses: Vec<String> = r.misses.iter().map(|m| jstr(m)).collect();
+            format!(
+                "{{\"map\": {}, \"side\": {}, \"rule\": \"{}\", \"optimal\": {}, \"optimal_turns\": {}, \"carved\": {}, \"aco\": {}, \"jpiaco\": {}, \"misses\": [{}]}}",
+                jstr(&r.map),
+                r.side,
+                r.rule.name(),
+                num(r.optimal),
+                r.optimal_turns,
+                r.carved,
+                colony(&r.aco),
+                colony(&r.jpiaco),
+                misses.join(", ")
+            )
+        })
+        .collect();
+    format!(
+        "{{\"seeds\": {seeds}, \"iterations\": {iterations}, \"rows\": [\n{}\n]}}\n",
+        items.join(",\n")
+    )
 }
 
 fn compare_text(r: &CompareReport, rule: Rule, map: &str) -> String {

@@ -18,7 +18,7 @@ pub struct Case {
     pub path: Option<String>,
 }
 
-pub const CLASSIC20: &str = include_str!("../../../shared/maps/classic20.txt");
+pub const CLASSIC20: &str = include_str!("../../maps/classic20.txt");
 
 pub fn parse(text: &str) -> Vec<Case> {
     text.lines()

@@ -6,10 +6,10 @@ use std::path::PathBuf;
 use jpiaco::grid::Grid;
 use jpiaco::mapfmt::parse_map;
 
-/// The shared test maps live beside the repository, in `../shared/maps`.
+/// The test maps live in the repository, in `maps/`.
 pub fn map_path(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/maps")
+        .join("maps")
         .join(name)
 }
 

@@ -1,0 +1,276 @@
+//! The quality suite: both colonies, default parameters, on maps of every kind the page
+//! offers and every size from 20 to 512 cells wide, plus the MovingAI maps in `maps/`.
+//!
+//! Why a suite: a default tuned on one map (classic20) is how the colonies once came to
+//! fail on every map bigger than a textbook figure. Colony quality is judged here, over
+//! all kinds and sizes at once, against targets written down in [`Targets`].
+
+use crate::colony::ColonyError;
+use crate::experiment::{compare_with_threads, CompareRow, Variant};
+use crate::field::distance_field;
+use crate::generate;
+use crate::grid::{Grid, Rule};
+use crate::mapfmt::parse_map;
+use crate::params::Params;
+
+/// The map kinds of the page's presets.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Scattered single-cell walls, each cell blocked with the given percentage.
+    Noise(u32),
+    Rooms,
+    Blocks,
+    Maze,
+}
+
+impl Kind {
+    pub fn name(self) -> String {
+        match self {
+            Kind::Noise(p) => format!("noise{p}"),
+            Kind::Rooms => "rooms".into(),
+            Kind::Blocks => "blocks".into(),
+            Kind::Maze => "maze".into(),
+        }
+    }
+}
+
+/// Every generated kind, in table order.
+pub const KINDS: [Kind; 6] = [
+    Kind::Noise(10),
+    Kind::Noise(20),
+    Kind::Noise(30),
+    Kind::Rooms,
+    Kind::Blocks,
+    Kind::Maze,
+];
+/// Map sides of the full suite.
+pub const SIDES: [u32; 5] = [20, 50, 100, 256, 512];
+/// Room side of the rooms kind and wall share of the blocks kind (the page's presets).
+pub const ROOM_SIDE: u32 = 15;
+pub const ROOM_EXTRA_DOORS: f64 = 0.3;
+pub const BLOCK_DENSITY: f64 = 0.25;
+/// Every map of the suite is generated from this seed (colony seeds are 1..=N).
+pub const MAP_SEED: u64 = 2026;
+
+/// One map of the suite with its query.
+#[derive(Clone, Debug)]
+pub struct SuiteMap {
+    pub name: String,
+    /// Map side (the larger of width and height).
+    pub side: u32,
+    pub grid: Grid,
+    pub start: u32,
+    pub goal: u32,
+    /// Walls the generator's map lost to connect start and goal.
+    pub carved: u32,
+}
+
+/// A generated map: start and goal on the free cells nearest the top-left and bottom-right
+/// corners, joined by carving the fewest walls if the map left them apart (as the page
+/// does for its presets).
+pub fn generated(kind: Kind, side: u32, seed: u64) -> Result<SuiteMap, String> {
+    let mut grid = match kind {
+        Kind::Noise(p) => generate::random_obstacles(side, side, p as f64 / 100.0, seed)?,
+        Kind::Rooms => generate::rooms(side, side, ROOM_SIDE, ROOM_EXTRA_DOORS, seed)?,
+        Kind::Blocks => generate::blocks(side, side, BLOCK_DENSITY, seed)?,
+        Kind::Maze => generate::maze(side, side, seed)?,
+    };
+    let s = grid.nearest_free(0, 0).unwrap_or((0, 0));
+    let g = grid.nearest_free(side - 1, side - 1).unwrap_or((side - 1, side - 1));
+    let carved = generate::carve_passage(&mut grid, s, g);
+    Ok(SuiteMap {
+        name: format!("{}_{side}", kind.name()),
+        side,
+        start: grid.index(s.0, s.1),
+        goal: grid.index(g.0, g.1),
+        grid,
+        carved,
+    })
+}
+
+/// A fixed map: start on the free cell nearest the top-left corner, goal the free cell
+/// farthest from it (the longest query the map has from there).
+pub fn fixed(name: &str, text: &str) -> Result<SuiteMap, String> {
+    let grid = parse_map(text).map_err(|e| format!("{name}: {e}"))?;
+    let (sx, sy) = grid
+        .nearest_free(0, 0)
+        .ok_or_else(|| format!("{name}: no free cell"))?;
+    let start = grid.index(sx, sy);
+    let field = distance_field(&grid, start, Rule::Strict);
+    let goal = (0..grid.len())
+        .filter(|&i| field[i].reached())
+        .max_by(|&a, &b| field[a].length().total_cmp(&field[b].length()).then(b.cmp(&a)))
+        .unwrap_or(start as usize) as u32;
+    Ok(SuiteMap {
+        name: name.to_string(),
+        side: grid.width().max(grid.height()),
+        grid,
+        start,
+        goal,
+        carved: 0,
+    })
+}
+
+/// The MovingAI maps the repository carries.
+pub fn movingai_maps() -> Vec<SuiteMap> {
+    [
+        ("arena", include_str!("../maps/arena.map")),
+        ("losttemple", include_str!("../maps/losttemple.map")),
+    ]
+    .iter()
+    .map(|(n, t)| fixed(n, t).expect("the repository's maps parse"))
+    .collect()
+}
+
+/// The suite's maps: every kind at every side in `sides`, then (when `movingai`) the
+/// MovingAI maps.
+pub fn maps(sides: &[u32], movingai: bool) -> Vec<SuiteMap> {
+    let mut out = Vec::new();
+    for &side in sides {
+        for kind in KINDS {
+            out.push(generated(kind, side, MAP_SEED).expect("suite sides are valid"));
+        }
+    }
+    if movingai {
+        out.extend(movingai_maps());
+    }
+    out
+}
+
+/// What the suite holds each colony to (issue "colonies at scale").
+#[derive(Clone, Copy, Debug)]
+pub struct Targets {
+    /// JPIACO's mean best / optimum, up to `large_side` and above it.
+    pub ratio: f64,
+    pub ratio_large: f64,
+    pub large_side: u32,
+    /// JPIACO's mean turns at most `turns_factor * T + turns_extra`.
+    pub turns_factor: f64,
+    pub turns_extra: f64,
+    /// Share of JPIACO's ants arriving in the last iteration, at least.
+    pub final_arrival: f64,
+}
+
+pub const TARGETS: Targets = Targets {
+    ratio: 1.01,
+    ratio_large: 1.02,
+    large_side: 256,
+    turns_factor: 1.1,
+    turns_extra: 1.0,
+    final_arrival: 0.5,
+};
+
+/// One map, one rule: the optimum and both colonies' rows.
+#[derive(Clone, Debug)]
+pub struct SuiteRow {
+    pub map: String,
+    pub side: u32,
+    pub rule: Rule,
+    pub optimal: f64,
+    pub optimal_turns: u32,
+    pub carved: u32,
+    pub aco: CompareRow,
+    pub jpiaco: CompareRow,
+    /// The targets this row misses, in words (empty when all hold).
+    pub misses: Vec<String>,
+}
+
+/// Checks one row against the targets.
+pub fn misses(t: &Targets, side: u32, optimal_turns: u32, aco: &CompareRow, jp: &CompareRow) -> Vec<String> {
+    let mut out = Vec::new();
+    let max_ratio = if side > t.large_side { t.ratio_large } else { t.ratio };
+    match jp.ratio {
+        Some(r) if r <= max_ratio && jp.runs_found == jp.runs => {}
+        r => out.push(format!(
+            "jpiaco mean best / optimum {} (found {}/{}), target <= {max_ratio}",
+            r.map_or("-".into(), |r| format!("{r:.4}")),
+            jp.runs_found,
+            jp.runs
+        )),
+    }
+    let max_turns = t.turns_factor * optimal_turns as f64 + t.turns_extra;
+    if jp.mean_turns.is_none_or(|m| m > max_turns) {
+        out.push(format!(
+            "jpiaco mean turns {:?}, target <= {max_turns:.1}",
+            jp.mean_turns
+        ));
+    }
+    if jp.final_arrival_rate < t.final_arrival {
+        out.push(format!(
+            "jpiaco final arrival {:.2}, target >= {}",
+            jp.final_arrival_rate, t.final_arrival
+        ));
+    }
+    if aco.runs_found < aco.runs {
+        out.push(format!(
+            "classic ACO found a path in {}/{} runs, target all",
+            aco.runs_found, aco.runs
+        ));
+    }
+    out
+}
+
+/// Runs both colonies (`aco`: `base` with every switch off; `jpiaco`: `base` as given,
+/// the defaults unless a flag changed them) for seeds `1..=seeds` on every map under
+/// every rule; `progress` hears of each row.
+pub fn run(
+    maps: &[SuiteMap],
+    rules: &[Rule],
+    base: &Params,
+    seeds: u32,
+    threads: usize,
+    mut progress: impl FnMut(&SuiteRow),
+) -> Result<Vec<SuiteRow>, ColonyError> {
+    let mut rows = Vec::new();
+    for m in maps {
+        for &rule in rules {
+            let p = Params {
+                rule,
+                ..base.clone()
+            };
+            let variants = [
+                Variant {
+                    name: "aco",
+                    params: p.with_switches(false),
+                },
+                Variant {
+                    name: "jpiaco",
+                    params: p,
+                },
+            ];
+            let r = compare_with_threads(&m.grid, m.start, m.goal, &variants, seeds, threads)?;
+            let mut it = r.rows.into_iter();
+            let (aco, jpiaco) = (it.next().unwrap(), it.next().unwrap());
+            let row = SuiteRow {
+                misses: misses(&TARGETS, m.side, r.optimal_turns, &aco, &jpiaco),
+                map: m.name.clone(),
+                side: m.side,
+                rule,
+                optimal: r.optimal,
+                optimal_turns: r.optimal_turns,
+                carved: m.carved,
+                aco,
+                jpiaco,
+            };
+            progress(&row);
+            rows.push(row);
+        }
+    }
+    Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_suite_map_is_connected() {
+        for m in maps(&[20, 50], true) {
+            for rule in [Rule::Strict, Rule::Cut] {
+                let f = distance_field(&m.grid, m.start, rule);
+                assert!(f[m.goal as usize].reached(), "{} {rule}", m.name);
+            }
+            assert_ne!(m.start, m.goal, "{}", m.name);
+        }
+    }
+}
