@@ -160,7 +160,8 @@ fn compare_jpiaco_beats_classic_on_classic20() {
                 "jpiaco_paper",
                 "jpiaco_no_field",
                 "jpiaco_no_fewest_seed",
-                "jpiaco_no_tie_break"
+                "jpiaco_no_tie_break",
+                "jpiaco_no_elite"
             ]
         );
         // The fewest turns of any optimal path (DESIGN 8: 7 under strict).

@@ -362,5 +362,5 @@ fn jpiaco_beats_classic_on_classic20() {
     assert!(jp.ratio.unwrap() <= 1.01, "jpiaco ratio {:?}", jp.ratio);
     assert!(jp.mean_turns.unwrap() < aco.mean_turns.unwrap());
     assert!(jp.mean_stabilized.unwrap() < aco.mean_stabilized.unwrap());
-    assert_eq!(r.rows.len(), 11);
+    assert_eq!(r.rows.len(), 12);
 }
