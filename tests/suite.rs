@@ -1,0 +1,42 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! Colony quality over the suite, as a test: every generated kind at 20, 50 and 100 cells
+//! wide and the 256x256 random preset of the page, both rules, default parameters. The
+//! full suite (to 512 and the MovingAI maps, 10 seeds) is `jpiaco suite`, in the README.
+
+use jpiaco::experiment::default_threads;
+use jpiaco::suite::{self, Kind};
+use jpiaco::{Params, Rule};
+
+fn check(maps: &[suite::SuiteMap], seeds: u32) {
+    let rows = suite::run(
+        maps,
+        &[Rule::Strict, Rule::Cut],
+        &Params::default(),
+        seeds,
+        default_threads(),
+        |_| {},
+    )
+    .unwrap();
+    let missed: Vec<String> = rows
+        .iter()
+        .filter(|r| !r.misses.is_empty())
+        .map(|r| format!("{} {}: {}", r.map, r.rule, r.misses.join("; ")))
+        .collect();
+    assert!(missed.is_empty(), "{missed:#?}");
+    for r in &rows {
+        // JPIACO is never worse than classic ACO, and classic ACO's best is a real path.
+        assert!(r.jpiaco.ratio.unwrap() <= r.aco.ratio.unwrap() + 1e-9, "{}", r.map);
+        assert!(r.aco.ratio.unwrap() >= 1.0 - 1e-9, "{}", r.map);
+    }
+}
+
+#[test]
+fn small_and_mid_suite_maps_meet_the_targets() {
+    check(&suite::maps(&[20, 50, 100], false), 4);
+}
+
+#[test]
+fn the_pages_random_preset_at_256_meets_the_targets() {
+    let m = suite::generated(Kind::Noise(25), 256, 1).unwrap();
+    check(&[m], 2);
+}
