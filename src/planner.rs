@@ -72,6 +72,15 @@ impl Planner {
         self.colony = None;
     }
 
+    /// Loads a generated map as [`Planner::load_grid`] does, then unblocks the fewest walls
+    /// that join start and goal ([`crate::generate::carve_passage`]), so the goal is
+    /// reachable under either diagonal rule. Returns the number of walls unblocked (0 when
+    /// the map already joined them).
+    pub fn load_connected(&mut self, grid: Grid) -> u32 {
+        self.load_grid(grid);
+        crate::generate::carve_passage(&mut self.grid, self.start, self.goal)
+    }
+
     /// Parses and loads map text; on error the current map stays.
     pub fn load_map_text(&mut self, text: &str) -> Result<(), MapError> {
         let grid = mapfmt::parse_map(text)?;
@@ -394,6 +403,43 @@ mod tests {
         let before = q.grid().clone();
         assert!(q.load_link(&link[..link.len() / 2]).is_err());
         assert_eq!(q.grid(), &before);
+    }
+
+    #[test]
+    fn generated_maps_load_connected() {
+        // Walled off: the goal corner is enclosed by a ring of walls.
+        let mut g = Grid::new(30, 20).unwrap();
+        for x in 25..30 {
+            g.set_blocked(x, 15, true);
+        }
+        for y in 15..20 {
+            g.set_blocked(25, y, true);
+        }
+        let mut p = Planner::new(30, 20).unwrap();
+        p.step().unwrap();
+        assert_eq!(p.load_connected(g.clone()), 1);
+        assert!(p.colony().is_none());
+        assert_eq!((p.start(), p.goal()), ((0, 0), (29, 19)));
+        for rule in [crate::Rule::Strict, crate::Rule::Cut] {
+            p.set_params(Params {
+                rule,
+                ..Params::default()
+            })
+            .unwrap();
+            assert!(p.jps().unwrap().found);
+        }
+        // Endpoints are kept where they are free, and the carve joins those.
+        p.set_goal(10, 10).unwrap();
+        assert_eq!(p.load_connected(g), 0);
+        assert_eq!(p.goal(), (10, 10));
+        // A random map at a density that often cuts the corners off: always joined.
+        for seed in 0..30 {
+            let g = crate::generate::random_obstacles(100, 100, 0.3, seed).unwrap();
+            let mut p = Planner::new(100, 100).unwrap();
+            p.load_connected(g);
+            assert!(p.jps().unwrap().found, "seed {seed}");
+            p.reset().unwrap();
+        }
     }
 
     #[test]

@@ -19,6 +19,9 @@ use crate::search::SearchResult;
 
 /// Most iterations one `stepMany` call runs, so a call always returns promptly.
 const MAX_STEP_MANY: u32 = 100_000;
+/// `loadRooms`: the room side and the share of extra doors `jpiaco gen rooms` uses.
+const ROOM_SIDE: u32 = 15;
+const ROOM_EXTRA_DOORS: f64 = 0.25;
 
 fn err(msg: impl std::fmt::Display) -> JsError {
     JsError::new(&msg.to_string())
@@ -74,6 +77,23 @@ fn str_arg(v: &JsValue, name: &str) -> Result<String, JsError> {
         .ok_or_else(|| err(format!("{name} must be a string, got {}", describe(v))))
 }
 
+/// The arguments of a generated map with a wall density: sides, density in [0, 1], seed.
+fn size_density_seed(
+    width: &JsValue,
+    height: &JsValue,
+    density: &JsValue,
+    seed: &JsValue,
+) -> Result<(u32, u32, f64, u64), JsError> {
+    let w = int_arg(width, "width", 1, MAX_SIDE)?;
+    let h = int_arg(height, "height", 1, MAX_SIDE)?;
+    let d = num_arg(density, "density")?;
+    if !(0.0..=1.0).contains(&d) {
+        return Err(err(format!("density must be in [0, 1], got {d}")));
+    }
+    let seed = int_arg(seed, "seed", 0, u32::MAX)?;
+    Ok((w, h, d, seed as u64))
+}
+
 fn set(obj: &Object, key: &str, v: impl Into<JsValue>) {
     // Setting a plain property on a fresh Object cannot fail.
     let _ = Reflect::set(obj, &JsValue::from_str(key), &v.into());
@@ -123,7 +143,9 @@ impl Planner {
         self.s.load_map_text(&text).map_err(err)
     }
 
-    /// Replaces the map with random obstacles (`density` in [0, 1]).
+    /// Replaces the map with random obstacles (`density` in [0, 1]). Start and goal stay
+    /// where they are free (else move to the nearest free cell), then the fewest walls
+    /// that join them are unblocked; returns how many (0 when they were joined already).
     #[wasm_bindgen(js_name = loadRandom)]
     pub fn load_random(
         &mut self,
@@ -131,17 +153,41 @@ impl Planner {
         height: JsValue,
         density: JsValue,
         seed: JsValue,
-    ) -> Result<(), JsError> {
+    ) -> Result<u32, JsError> {
+        let (w, h, d, seed) = size_density_seed(&width, &height, &density, &seed)?;
+        let g = generate::random_obstacles(w, h, d, seed).map_err(err)?;
+        Ok(self.s.load_connected(g))
+    }
+
+    /// Replaces the map with random rectangles of walls (sides 2 to a tenth of the map's
+    /// side) up to `density`, joined like `loadRandom`; returns the walls unblocked.
+    #[wasm_bindgen(js_name = loadBlocks)]
+    pub fn load_blocks(
+        &mut self,
+        width: JsValue,
+        height: JsValue,
+        density: JsValue,
+        seed: JsValue,
+    ) -> Result<u32, JsError> {
+        let (w, h, d, seed) = size_density_seed(&width, &height, &density, &seed)?;
+        let g = generate::blocks(w, h, d, seed).map_err(err)?;
+        Ok(self.s.load_connected(g))
+    }
+
+    /// Replaces the map with rooms of 15 x 15 cells joined by doors (as `jpiaco gen
+    /// rooms`), joined like `loadRandom` (every room is reachable, so this returns 0).
+    #[wasm_bindgen(js_name = loadRooms)]
+    pub fn load_rooms(
+        &mut self,
+        width: JsValue,
+        height: JsValue,
+        seed: JsValue,
+    ) -> Result<u32, JsError> {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
-        let d = num_arg(&density, "density")?;
-        if !(0.0..=1.0).contains(&d) {
-            return Err(err(format!("density must be in [0, 1], got {d}")));
-        }
         let seed = int_arg(&seed, "seed", 0, u32::MAX)?;
-        let g = generate::random_obstacles(w, h, d, seed as u64).map_err(err)?;
-        self.s.load_grid(g);
-        Ok(())
+        let g = generate::rooms(w, h, ROOM_SIDE, ROOM_EXTRA_DOORS, seed as u64).map_err(err)?;
+        Ok(self.s.load_connected(g))
     }
 
     /// Replaces the map with a generated maze.

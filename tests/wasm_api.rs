@@ -188,6 +188,52 @@ fn unreachable_goal_is_reported_not_hung() {
     assert!(p.step().is_ok());
 }
 
+/// Generated maps always join start and goal: `loadRandom` at 100x100 and 25% walls cuts
+/// a corner off for some seeds, and then carves the fewest walls and says how many.
+#[wasm_bindgen_test]
+fn generated_maps_always_reach_the_goal() {
+    let found = |p: &mut Planner| get(&p.jps().unwrap(), "found").as_bool();
+    let mut carved_any = false;
+    for seed in 0..12 {
+        let mut p = Planner::new(n(100.0), n(100.0)).unwrap();
+        let carved = p
+            .load_random(n(100.0), n(100.0), n(0.25), n(seed as f64))
+            .unwrap();
+        carved_any |= carved > 0;
+        // The generator's map, with exactly `carved` walls unblocked.
+        let raw = jpiaco::generate::random_obstacles(100, 100, 0.25, seed).unwrap();
+        let cells = copy_u8(|| p.cells());
+        let opened = raw.cells().iter().zip(&cells).filter(|(a, b)| a != b);
+        assert!(opened.clone().all(|(&a, &b)| (a, b) == (1, 0)));
+        assert_eq!(opened.count() as u32, carved, "seed {seed}");
+        assert_eq!(found(&mut p), Some(true), "random, seed {seed}");
+        // Under the cut rule as well: the passage is 4-connected.
+        p.set_params(obj(&[("rule", JsValue::from_str("cut"))]))
+            .unwrap();
+        assert_eq!(found(&mut p), Some(true), "random cut, seed {seed}");
+        // Start and goal on the corners (or the free cells nearest them).
+        let (s, g): (Array, Array) = (p.start(), p.goal());
+        assert!(s.get(0).as_f64().unwrap() + s.get(1).as_f64().unwrap() <= 4.0);
+        assert!(g.get(0).as_f64().unwrap() + g.get(1).as_f64().unwrap() >= 194.0);
+        p.load_blocks(n(100.0), n(100.0), n(0.4), n(seed as f64))
+            .unwrap();
+        assert_eq!(found(&mut p), Some(true), "blocks, seed {seed}");
+        assert_eq!(p.load_rooms(n(100.0), n(100.0), n(seed as f64)).unwrap(), 0);
+        assert_eq!(found(&mut p), Some(true), "rooms, seed {seed}");
+        p.step().unwrap();
+    }
+    assert!(
+        carved_any,
+        "no seed needed a passage: the test tests nothing"
+    );
+    // Deterministic for a seed.
+    let mut a = Planner::new(n(100.0), n(100.0)).unwrap();
+    let mut b = Planner::new(n(100.0), n(100.0)).unwrap();
+    a.load_blocks(n(100.0), n(100.0), n(0.45), n(7.0)).unwrap();
+    b.load_blocks(n(100.0), n(100.0), n(0.45), n(7.0)).unwrap();
+    assert_eq!(a.cells().to_vec(), b.cells().to_vec());
+}
+
 #[wasm_bindgen_test]
 fn map_text_and_links_round_trip() {
     let mut p = classic20();
@@ -214,14 +260,20 @@ fn same_seed_same_run_as_native() {
         let mut p = classic20();
         match parts[0] {
             "classic20" => {}
-            "random" => p
-                .load_random(
+            // The native half loads the generator's map as it is: joined already, so
+            // nothing may be carved here.
+            "random" => assert_eq!(
+                p.load_random(
                     n(parts[1].parse().unwrap()),
                     n(parts[2].parse().unwrap()),
                     n(parts[3].parse().unwrap()),
                     n(parts[4].parse().unwrap()),
                 )
                 .unwrap(),
+                0,
+                "{}",
+                case.map
+            ),
             "maze" => p
                 .load_maze(
                     n(parts[1].parse().unwrap()),
@@ -333,6 +385,26 @@ fn every_function_refuses_bad_arguments() {
             &mut p,
         );
         check(
+            message(p.load_rooms(ok(30.0), b(), ok(1.0))),
+            "loadRooms h",
+            &mut p,
+        );
+        check(
+            message(p.load_rooms(ok(30.0), ok(30.0), b())),
+            "loadRooms seed",
+            &mut p,
+        );
+        check(
+            message(p.load_blocks(b(), ok(10.0), ok(0.2), ok(1.0))),
+            "loadBlocks w",
+            &mut p,
+        );
+        check(
+            message(p.load_blocks(ok(10.0), ok(10.0), ok(0.2), b())),
+            "loadBlocks seed",
+            &mut p,
+        );
+        check(
             message(p.load_maze(ok(10.0), ok(10.0), b())),
             "loadMaze seed",
             &mut p,
@@ -365,6 +437,11 @@ fn every_function_refuses_bad_arguments() {
             check(
                 message(p.load_random(ok(10.0), ok(10.0), b(), ok(1.0))),
                 "loadRandom density",
+                &mut p,
+            );
+            check(
+                message(p.load_blocks(ok(10.0), ok(10.0), b(), ok(1.0))),
+                "loadBlocks density",
                 &mut p,
             );
         }

@@ -203,3 +203,60 @@ test('a shared link opens the same map; a broken link keeps the current one', as
   await broken.close();
   await page.close();
 });
+
+test('generated presets always join S and G; a carved passage is reported', async () => {
+  const page = await fresh();
+  // Random obstacles at 100x100 and the default density: an optimal length, never "unreachable".
+  assert.equal(await page.inputValue('#density'), '25');
+  await loadPreset(page, 'random', 100, 100);
+  for (let i = 0; i < 4; i++) {
+    if (i > 0) {
+      // Again, with another random seed.
+      await page.evaluate(() => { document.querySelector('[data-testid=status]').textContent = ''; });
+      await page.click('#apply-preset');
+      await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('Loaded preset'));
+    }
+    const status = await text(page, 'status');
+    assert.match(status, /^Loaded preset Random obstacles \(100x100\), optimal length \d+\.\d{4}/);
+    assert.doesNotMatch(status, /unreachable/i);
+    assert.ok((await num(page, 'optimal-length')) > 0);
+  }
+  // A seed whose map cut the goal off: the preset with that seed says what it carved.
+  const seed = await page.evaluate(() => {
+    for (let s = 0; s < 200; s++) if (jpiacoPage.loadRandom(100, 100, 0.25, s) > 0) return s;
+    return null;
+  });
+  assert.notEqual(seed, null, 'no seed in 0..200 needed a passage');
+  await page.evaluate((s) => { Math.random = () => s / 2 ** 31; }, seed);
+  await page.click('#apply-preset');
+  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('carved'));
+  assert.match(await text(page, 'status'), /optimal length \d+\.\d{4} — carved a passage through \d+ walls? to connect S and G\.$/);
+  const cells = await cellsOf(page, 'jp');
+  assert.deepEqual(await cellsOf(page, 'aco'), cells, 'both boards carved alike');
+  // S and G on (or next to) the corners, as for every preset.
+  const [s, g] = await page.evaluate(() => [jpiacoPage.world.start(), jpiacoPage.world.goal()]);
+  assert.ok(s[0] + s[1] <= 4 && g[0] + g[1] >= 194, `S ${s}, G ${g}`);
+  await page.screenshot({ path: join(shots, 'carved.png'), fullPage: true });
+
+  // Block obstacles follow the density slider; rooms have walls and a path.
+  await page.fill('#density', '40');
+  await loadPreset(page, 'blocks', 80, 60);
+  assert.match(await text(page, 'status'), /^Loaded preset Block obstacles \(80x60\), optimal length/);
+  const blocks = await cellsOf(page, 'jp');
+  const share = blocks.reduce((a, b) => a + b, 0) / blocks.length;
+  assert.ok(share > 0.3 && share < 0.45, `wall share ${share}`);
+  await loadPreset(page, 'rooms', 70, 50);
+  assert.match(await text(page, 'status'), /^Loaded preset Rooms \(70x50\), optimal length/);
+  const rooms = await cellsOf(page, 'jp');
+  assert.ok(rooms.reduce((a, b) => a + b, 0) > 100, 'rooms have walls');
+  await page.screenshot({ path: join(shots, 'rooms.png'), fullPage: true });
+
+  // The speed control: its largest value means "max".
+  const max = await page.getAttribute('[data-testid=speed]', 'max');
+  await page.fill('[data-testid=speed]', max);
+  assert.equal(await page.textContent('#speed-out'), 'max');
+  await page.fill('[data-testid=speed]', '5');
+  assert.equal(await page.textContent('#speed-out'), '5 it/s');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -290,7 +290,11 @@ async function main() {
   const size = () => [Number($('map-w').value), Number($('map-h').value)];
   $('density').addEventListener('input', () => { $('density-out').textContent = `${$('density').value}%`; });
 
+  /** The status line's note on a passage carved to join S and G ('' when none was). */
+  const carvedNote = (n) => (n > 0 ? ` — carved a passage through ${n} wall${n === 1 ? '' : 's'} to connect S and G` : '');
+
   async function loadPreset(name) {
+    let carved = 0;
     try {
       if (name === 'classic20' || name === 'arena') {
         const file = name === 'classic20' ? 'maps/classic20.txt' : 'maps/arena.map';
@@ -300,13 +304,16 @@ async function main() {
       } else {
         const [w, h] = size();
         const seed = Math.floor(Math.random() * 2 ** 31);
+        const density = Number($('density').value) / 100;
         if (name === 'empty') world.loadEmpty(w, h);
-        else if (name === 'random') world.loadRandom(w, h, Number($('density').value) / 100, seed);
+        else if (name === 'random') carved = world.loadRandom(w, h, density, seed);
+        else if (name === 'blocks') carved = world.loadBlocks(w, h, density, seed);
+        else if (name === 'rooms') carved = world.loadRooms(w, h, seed);
         else if (name === 'maze') world.loadMaze(w, h, seed);
       }
       mapChanged();
       const opt = world.optimal();
-      setStatus(`Loaded preset ${$('preset').selectedOptions[0].textContent} (${world.width()}x${world.height()})${opt == null ? ' — goal unreachable' : `, optimal length ${opt.toFixed(4)}`}.`, opt == null ? 'error' : 'ok');
+      setStatus(`Loaded preset ${$('preset').selectedOptions[0].textContent} (${world.width()}x${world.height()})${opt == null ? ' — goal unreachable' : `, optimal length ${opt.toFixed(4)}`}${carvedNote(carved)}.`, opt == null ? 'error' : 'ok');
     } catch (e) {
       setStatus(`Preset not loaded: ${e.message}. The current map is kept.`, 'error');
     }
@@ -402,8 +409,11 @@ async function main() {
     world, machine,
     fps: () => frameTimes.length,
     drawMs: () => drawMs,
-    /** Loads a generated random map (as the preset does, with a chosen seed). */
-    loadRandom: (w, h, density, seed) => { world.loadRandom(w, h, density, seed); mapChanged(); },
+    /** Loads a generated random map (as the preset does, with a chosen seed); returns the walls carved. */
+    loadRandom: (w, h, density, seed) => { const n = world.loadRandom(w, h, density, seed); mapChanged(); return n; },
+    /** The same for the block obstacles and rooms presets. */
+    loadBlocks: (w, h, density, seed) => { const n = world.loadBlocks(w, h, density, seed); mapChanged(); return n; },
+    loadRooms: (w, h, seed) => { const n = world.loadRooms(w, h, seed); mapChanged(); return n; },
     setSpeed: (v) => { $('speed').value = String(v); $('speed').dispatchEvent(new Event('input')); },
   };
   document.body.dataset.ready = 'true';

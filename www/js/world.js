@@ -48,8 +48,17 @@ export class World {
 
   loadText(text) { this.both((p) => { p.loadMapText(text); p.resetEndpoints(); }); }
   loadEmpty(w, h) { this.both((p) => { p.loadEmpty(w, h); p.resetEndpoints(); }); }
-  loadRandom(w, h, density, seed) { this.both((p) => { p.loadRandom(w, h, density, seed); p.resetEndpoints(); }); }
   loadMaze(w, h, seed) { this.both((p) => { p.loadMaze(w, h, seed); p.resetEndpoints(); }); }
+  /**
+   * A generated map that can cut S off from G: S and G go on the free cells nearest the
+   * top-left and bottom-right corners (an empty map of the new size with its corners as
+   * endpoints first, which the load keeps), then the planner carves the fewest walls that
+   * join them. Returns the number of walls carved (the same on both planners).
+   */
+  loadJoined(w, h, load) { return this.both((p) => { p.loadEmpty(w, h); p.resetEndpoints(); return load(p); }); }
+  loadRandom(w, h, density, seed) { return this.loadJoined(w, h, (p) => p.loadRandom(w, h, density, seed)); }
+  loadBlocks(w, h, density, seed) { return this.loadJoined(w, h, (p) => p.loadBlocks(w, h, density, seed)); }
+  loadRooms(w, h, seed) { return this.loadJoined(w, h, (p) => p.loadRooms(w, h, seed)); }
   paintLine(x0, y0, x1, y1, blocked) { return this.both((p) => p.paintLine(x0, y0, x1, y1, blocked)); }
   setStart(x, y) { this.both((p) => p.setStart(x, y)); }
   setGoal(x, y) { this.both((p) => p.setGoal(x, y)); }
