@@ -31,7 +31,6 @@ pub mod planner;
 pub mod power;
 pub mod rng;
 pub mod search;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod suite;
 
 pub use colony::{Colony, ColonyError, StepStats};

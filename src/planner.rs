@@ -260,6 +260,15 @@ impl Planner {
         Ok(self.searcher.astar(&self.grid, s, g, self.params.rule))
     }
 
+    /// The optimal path with the fewest turns (`fewest_turns`): the T of "optimal length L,
+    /// fewest turns T". Not found when the goal is unreachable.
+    pub fn fewest_turns(&self) -> Result<SearchResult, ColonyError> {
+        let (s, g) = self.endpoints()?;
+        let path =
+            crate::fewest_turns::fewest_turn_path(&self.grid, s, g, self.params.rule).unwrap_or_default();
+        Ok(SearchResult::finish(&self.grid, path, Vec::new(), 0))
+    }
+
     /// One exact query between any two cells (for batch use, e.g. benchmarks), leaving the
     /// planner's own start and goal alone.
     pub fn query(

@@ -25,7 +25,8 @@ pub struct SearchResult {
 }
 
 impl SearchResult {
-    pub(crate) fn finish(grid: &Grid, path: Vec<u32>, generated: Vec<u32>, expanded: u32) -> Self {
+    /// The result for `path` (empty when not found) with its metrics and turning points.
+    pub fn finish(grid: &Grid, path: Vec<u32>, generated: Vec<u32>, expanded: u32) -> Self {
         let found = !path.is_empty();
         let metrics = path_metrics(grid, &path);
         SearchResult {

@@ -369,6 +369,22 @@ impl Planner {
         Ok(search_object(&self.s.astar().map_err(err)?))
     }
 
+    /// The optimal path with the fewest turns among all optimal paths (exact), in the form
+    /// of `jps()`: its `turns` is the T the page shows beside the optimal length.
+    #[wasm_bindgen(js_name = fewestTurns)]
+    pub fn fewest_turns(&self) -> Result<Object, JsError> {
+        Ok(search_object(&self.s.fewest_turns().map_err(err)?))
+    }
+
+    /// The names of the switches that make JPIACO of the classic colony (`setParams`
+    /// names, in order): the classic board runs with all of them off.
+    pub fn switches() -> Array {
+        crate::params::SWITCHES
+            .iter()
+            .map(|s| JsValue::from_str(s))
+            .collect()
+    }
+
     /// One query between any two free cells, without moving start and goal:
     /// `{found, length, path}` (path as a `Uint32Array` of indices). `algo` is `"jps"`
     /// (default) or `"astar"`.

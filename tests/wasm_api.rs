@@ -285,16 +285,17 @@ fn same_seed_same_run_as_native() {
         }
         // classic20 loads with start (0,0) and goal (19,19), as natively.
         let on = case.variant != "aco";
-        p.set_params(obj(&[
-            ("rule", JsValue::from_str(&case.rule)),
-            ("seed", n(case.seed as f64)),
-            ("deadEnd", JsValue::from_str(&case.dead_end)),
-            ("jpsSeed", JsValue::from_bool(on)),
-            ("turnHeuristic", JsValue::from_bool(on)),
-            ("rewardPunish", JsValue::from_bool(on)),
-            ("maxMin", JsValue::from_bool(on)),
-        ]))
-        .unwrap();
+        let mut fields = vec![
+            ("rule".to_string(), JsValue::from_str(&case.rule)),
+            ("seed".to_string(), n(case.seed as f64)),
+            ("deadEnd".to_string(), JsValue::from_str(&case.dead_end)),
+        ];
+        for name in Planner::switches().iter() {
+            fields.push((name.as_string().unwrap(), JsValue::from_bool(on)));
+        }
+        let refs: Vec<(&str, JsValue)> =
+            fields.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
+        p.set_params(obj(&refs)).unwrap();
         let s = p.step_many(n(case.iters as f64)).unwrap();
         let ants = copy_u32(|| get(&p.ant_paths(), "cells").unchecked_into());
         let best = copy_u32(|| p.best_path());
@@ -478,9 +479,10 @@ fn every_function_refuses_bad_arguments() {
                     "pauMax",
                     "pauMin",
                 ];
-                let switch = ["jpsSeed", "turnHeuristic", "rewardPunish", "maxMin"];
+                let switches: Vec<String> =
+                    Planner::switches().iter().map(|s| s.as_string().unwrap()).collect();
                 let fine = (matches!(bad.as_f64(), Some(v) if v == 1.5) && real.contains(&name))
-                    || (bad.as_bool().is_some() && switch.contains(&name));
+                    || (bad.as_bool().is_some() && switches.iter().any(|s| s == name));
                 assert!(fine, "setParams({{{name}: {bad:?}}}) was accepted");
                 p.set_params(jpiaco_defaults()).unwrap();
                 continue;
@@ -628,4 +630,16 @@ fn long_run_memory_is_flat() {
         (length - best).abs() < 1e-6,
         "path length {length} vs reported {best}"
     );
+}
+
+#[wasm_bindgen_test]
+fn fewest_turns_is_t_and_switches_come_from_rust() {
+    let mut p = classic20();
+    let f = p.fewest_turns().unwrap();
+    assert_eq!(get(&f, "turns").as_f64(), Some(7.0));
+    let jps = p.jps().unwrap();
+    assert_eq!(get(&f, "length").as_f64(), get(&jps, "length").as_f64());
+    let names: Vec<String> = Planner::switches().iter().map(|s| s.as_string().unwrap()).collect();
+    assert_eq!(names.len(), 8);
+    assert!(names.iter().any(|n| n == "fieldHeuristic"));
 }

@@ -109,14 +109,15 @@ async function main() {
     const r = world.jps;
     if (!r) return;
     if (!r.found) setStatus('Goal unreachable: no path joins S and G. Erase a wall or move a marker.', 'error');
-    else setStatus(`JPS: optimal length ${r.length.toFixed(4)}, ${r.jumpPoints.length} jump points on the path, ${r.generated.length} generated, ${r.expanded} expanded.`);
+    else setStatus(`JPS: optimal length ${r.length.toFixed(4)}, fewest turns ${world.fewestTurns}; ${r.jumpPoints.length} jump points on the path, ${r.generated.length} generated, ${r.expanded} expanded.`);
   }
 
   function showStats() {
     const opt = world.optimal();
     $('optimal-length').textContent = opt == null ? '-' : opt.toFixed(4);
+    $('fewest-turns').textContent = opt == null || world.fewestTurns == null ? '-' : String(world.fewestTurns);
     const r = world.jps;
-    $('jps-info').textContent = r && r.found ? `(${r.turns} turns, ${r.expanded} nodes expanded)` : '';
+    $('jps-info').textContent = r && r.found ? `(the JPS path has ${r.turns} turns; ${r.expanded} nodes expanded)` : '';
     for (const [name, key] of [['aco', 'aco'], ['jpiaco', 'jp']]) {
       const s = world.last[key];
       $(`iteration-${name}`).textContent = String(s ? s.iteration : 0);

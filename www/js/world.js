@@ -1,8 +1,11 @@
 // Two planners in lockstep on one map: classic ACO and JPIACO. Every edit goes to both;
 // the shared parameters go to both; the four improvements only to JPIACO.
 
-export const SWITCHES = ['jpsSeed', 'turnHeuristic', 'rewardPunish', 'maxMin'];
-const CLASSIC = Object.fromEntries(SWITCHES.map((k) => [k, false]));
+/**
+ * The switches that make JPIACO of the classic colony, from Rust (`params::SWITCHES`),
+ * filled in when the first World is built: the classic board runs with all of them off.
+ */
+export let SWITCHES = [];
 /** Iterations averaged for "time per iteration". */
 const TIMING_WINDOW = 20;
 
@@ -11,7 +14,8 @@ export class World {
     this.wasm = wasm;
     this.jp = new wasm.Planner(20, 20);
     this.aco = new wasm.Planner(20, 20);
-    this.aco.setParams(CLASSIC);
+    SWITCHES = Array.from(wasm.Planner.switches());
+    this.aco.setParams(Object.fromEntries(SWITCHES.map((k) => [k, false])));
     this.clearRun();
   }
 
@@ -67,7 +71,8 @@ export class World {
   toLink() { return this.jp.toLink(); }
   loadLink(link) {
     this.both((p) => p.loadLink(link));
-    this.aco.setParams(CLASSIC);
+    SWITCHES = Array.from(wasm.Planner.switches());
+    this.aco.setParams(Object.fromEntries(SWITCHES.map((k) => [k, false])));
   }
 
   /** Sets parameters by name; the switches go to JPIACO only. Throws (changing nothing) on a bad value. */
@@ -84,6 +89,8 @@ export class World {
   /** JPS on the current map; also the reference line of the chart. */
   runJps() {
     this.jps = this.jp.jps();
+    // T of "optimal length L, fewest turns T": the exact fewest-turn optimal path.
+    this.fewestTurns = this.jps.found ? this.jp.fewestTurns().turns : null;
     return this.jps;
   }
 
