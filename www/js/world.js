@@ -6,6 +6,8 @@
  * filled in when the first World is built: the classic board runs with all of them off.
  */
 export let SWITCHES = [];
+/** Every switch off: the classic colony. */
+const classicSwitches = () => Object.fromEntries(SWITCHES.map((k) => [k, false]));
 /** Iterations averaged for "time per iteration". */
 const TIMING_WINDOW = 20;
 
@@ -15,7 +17,7 @@ export class World {
     this.jp = new wasm.Planner(20, 20);
     this.aco = new wasm.Planner(20, 20);
     SWITCHES = Array.from(wasm.Planner.switches());
-    this.aco.setParams(Object.fromEntries(SWITCHES.map((k) => [k, false])));
+    this.aco.setParams(classicSwitches());
     this.clearRun();
   }
 
@@ -71,8 +73,7 @@ export class World {
   toLink() { return this.jp.toLink(); }
   loadLink(link) {
     this.both((p) => p.loadLink(link));
-    SWITCHES = Array.from(wasm.Planner.switches());
-    this.aco.setParams(Object.fromEntries(SWITCHES.map((k) => [k, false])));
+    this.aco.setParams(classicSwitches());
   }
 
   /** Sets parameters by name; the switches go to JPIACO only. Throws (changing nothing) on a bad value. */
