@@ -260,3 +260,24 @@ test('generated presets always join S and G; a carved passage is reported', asyn
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('the random preset at 256 and 512: both colonies show a best length after 100 iterations', { timeout: 120000 }, async () => {
+  const page = await fresh();
+  for (const side of [256, 512]) {
+    await loadPreset(page, 'random', side, side);
+    assert.ok((await num(page, 'optimal-length')) > 0, `${side}: optimal length`);
+    assert.ok(Number(await text(page, 'fewest-turns')) > 0, `${side}: fewest turns`);
+    await page.evaluate(() => jpiacoPage.setSpeed(61));
+    await page.click('[data-testid=play]');
+    // The run stops by itself after its 100 iterations (the default K).
+    await page.waitForFunction(() => jpiacoPage.world.iteration() >= 100 && jpiacoPage.machine.state === 'finished', null, { timeout: 100000 });
+    for (const c of ['aco', 'jpiaco']) {
+      const best = Number(await text(page, `best-length-${c}`));
+      assert.ok(best >= (await num(page, 'optimal-length')) - 1e-6, `${side} ${c}: best length ${best}`);
+    }
+    // JPIACO within 1% (2% at 512) of the optimum, as the quality suite holds it.
+    const ratio = Number(await text(page, 'best-length-jpiaco')) / (await num(page, 'optimal-length'));
+    assert.ok(ratio <= (side > 256 ? 1.02 : 1.01), `${side}: jpiaco ratio ${ratio}`);
+  }
+  await page.close();
+});
