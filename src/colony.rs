@@ -7,10 +7,10 @@
 
 use std::fmt;
 
+use crate::fewest_turns::fewest_turn_path;
 use crate::field::{distance_field, turns_to_goal};
 use crate::grid::{euclid, is_diagonal, step_cost, turn_units, Grid};
 use crate::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
-use crate::fewest_turns::fewest_turn_path;
 use crate::params::{DeadEnd, ParamError, Params, SeedMode, MOVE_BUDGET_FACTOR};
 use crate::power::pow;
 use crate::rng::Rng;
@@ -322,7 +322,11 @@ impl Colony {
         let backtrack = self.params.dead_end == DeadEnd::Backtrack;
         let stride = self.eta_stride;
         let field = self.params.field_heuristic;
-        let turn_weight = if turn_aware { self.params.turn_weight } else { 0.0 };
+        let turn_weight = if turn_aware {
+            self.params.turn_weight
+        } else {
+            0.0
+        };
         let beta = self.params.beta;
         let tau_alpha: &[f64] = if self.params.alpha == 1.0 {
             &self.tau

@@ -4,9 +4,9 @@
 use std::time::Instant;
 
 use crate::colony::{Colony, ColonyError};
+use crate::fewest_turns::fewest_turn_path;
 use crate::grid::{Grid, Rule};
 use crate::mapfmt::Scenario;
-use crate::fewest_turns::fewest_turn_path;
 use crate::metrics::path_metrics;
 use crate::params::{Params, SeedMode, PAPER_TURN_WEIGHT};
 use crate::search::Searcher;

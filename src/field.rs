@@ -145,7 +145,9 @@ pub const NO_TURNS: u32 = u32::MAX;
 pub fn turns_to_goal(grid: &Grid, dist: &[Counts], goal: u32, rule: Rule) -> Vec<u32> {
     let n = grid.len();
     let mut turns = vec![NO_TURNS; n * 8];
-    let mut order: Vec<u32> = (0..n as u32).filter(|&i| dist[i as usize].reached()).collect();
+    let mut order: Vec<u32> = (0..n as u32)
+        .filter(|&i| dist[i as usize].reached())
+        .collect();
     order.sort_by(|&a, &b| {
         dist[a as usize]
             .length()

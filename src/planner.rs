@@ -264,8 +264,8 @@ impl Planner {
     /// fewest turns T". Not found when the goal is unreachable.
     pub fn fewest_turns(&self) -> Result<SearchResult, ColonyError> {
         let (s, g) = self.endpoints()?;
-        let path =
-            crate::fewest_turns::fewest_turn_path(&self.grid, s, g, self.params.rule).unwrap_or_default();
+        let path = crate::fewest_turns::fewest_turn_path(&self.grid, s, g, self.params.rule)
+            .unwrap_or_default();
         Ok(SearchResult::finish(&self.grid, path, Vec::new(), 0))
     }
 

@@ -76,7 +76,9 @@ pub fn generated(kind: Kind, side: u32, seed: u64) -> Result<SuiteMap, String> {
         Kind::Maze => generate::maze(side, side, seed)?,
     };
     let s = grid.nearest_free(0, 0).unwrap_or((0, 0));
-    let g = grid.nearest_free(side - 1, side - 1).unwrap_or((side - 1, side - 1));
+    let g = grid
+        .nearest_free(side - 1, side - 1)
+        .unwrap_or((side - 1, side - 1));
     let carved = generate::carve_passage(&mut grid, s, g);
     Ok(SuiteMap {
         name: format!("{}_{side}", kind.name()),
@@ -99,7 +101,12 @@ pub fn fixed(name: &str, text: &str) -> Result<SuiteMap, String> {
     let field = distance_field(&grid, start, Rule::Strict);
     let goal = (0..grid.len())
         .filter(|&i| field[i].reached())
-        .max_by(|&a, &b| field[a].length().total_cmp(&field[b].length()).then(b.cmp(&a)))
+        .max_by(|&a, &b| {
+            field[a]
+                .length()
+                .total_cmp(&field[b].length())
+                .then(b.cmp(&a))
+        })
         .unwrap_or(start as usize) as u32;
     Ok(SuiteMap {
         name: name.to_string(),
@@ -176,9 +183,19 @@ pub struct SuiteRow {
 }
 
 /// Checks one row against the targets.
-pub fn misses(t: &Targets, side: u32, optimal_turns: u32, aco: &CompareRow, jp: &CompareRow) -> Vec<String> {
+pub fn misses(
+    t: &Targets,
+    side: u32,
+    optimal_turns: u32,
+    aco: &CompareRow,
+    jp: &CompareRow,
+) -> Vec<String> {
     let mut out = Vec::new();
-    let max_ratio = if side > t.large_side { t.ratio_large } else { t.ratio };
+    let max_ratio = if side > t.large_side {
+        t.ratio_large
+    } else {
+        t.ratio
+    };
     match jp.ratio {
         Some(r) if r <= max_ratio && jp.runs_found == jp.runs => {}
         r => out.push(format!(

@@ -121,7 +121,8 @@ fn path_reports_length_turns_and_cells() {
 }
 
 fn f64_of(r: &Value, k: &str) -> f64 {
-    r[k].as_f64().unwrap_or_else(|| panic!("{k} missing in {r}"))
+    r[k].as_f64()
+        .unwrap_or_else(|| panic!("{k} missing in {r}"))
 }
 
 /// The compare claim of the planner-core issue, for both diagonal rules.

@@ -35,7 +35,10 @@ fn classic_reference(
     let (gx, gy) = grid.coords(goal);
     // The move budget, from an independent optimal path (equal lengths have equal step
     // counts, as sqrt(2) is irrational).
-    let opt = path_metrics(grid, &jpiaco::astar::dijkstra(grid, start, goal, p.rule).path);
+    let opt = path_metrics(
+        grid,
+        &jpiaco::astar::dijkstra(grid, start, goal, p.rule).path,
+    );
     let budget = p.max_steps.unwrap_or(
         ((opt.straight_steps + opt.diagonal_steps) * jpiaco::params::MOVE_BUDGET_FACTOR)
             .max(grid.width() + grid.height()),

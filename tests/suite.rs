@@ -25,7 +25,11 @@ fn check(maps: &[suite::SuiteMap], seeds: u32) {
     assert!(missed.is_empty(), "{missed:#?}");
     for r in &rows {
         // JPIACO is never worse than classic ACO, and classic ACO's best is a real path.
-        assert!(r.jpiaco.ratio.unwrap() <= r.aco.ratio.unwrap() + 1e-9, "{}", r.map);
+        assert!(
+            r.jpiaco.ratio.unwrap() <= r.aco.ratio.unwrap() + 1e-9,
+            "{}",
+            r.map
+        );
         assert!(r.aco.ratio.unwrap() >= 1.0 - 1e-9, "{}", r.map);
     }
 }

@@ -293,8 +293,10 @@ fn same_seed_same_run_as_native() {
         for name in Planner::switches().iter() {
             fields.push((name.as_string().unwrap(), JsValue::from_bool(on)));
         }
-        let refs: Vec<(&str, JsValue)> =
-            fields.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
+        let refs: Vec<(&str, JsValue)> = fields
+            .iter()
+            .map(|(k, v)| (k.as_str(), v.clone()))
+            .collect();
         p.set_params(obj(&refs)).unwrap();
         let s = p.step_many(n(case.iters as f64)).unwrap();
         let ants = copy_u32(|| get(&p.ant_paths(), "cells").unchecked_into());
@@ -479,8 +481,10 @@ fn every_function_refuses_bad_arguments() {
                     "pauMax",
                     "pauMin",
                 ];
-                let switches: Vec<String> =
-                    Planner::switches().iter().map(|s| s.as_string().unwrap()).collect();
+                let switches: Vec<String> = Planner::switches()
+                    .iter()
+                    .map(|s| s.as_string().unwrap())
+                    .collect();
                 let fine = (matches!(bad.as_f64(), Some(v) if v == 1.5) && real.contains(&name))
                     || (bad.as_bool().is_some() && switches.iter().any(|s| s == name));
                 assert!(fine, "setParams({{{name}: {bad:?}}}) was accepted");
@@ -639,7 +643,10 @@ fn fewest_turns_is_t_and_switches_come_from_rust() {
     assert_eq!(get(&f, "turns").as_f64(), Some(7.0));
     let jps = p.jps().unwrap();
     assert_eq!(get(&f, "length").as_f64(), get(&jps, "length").as_f64());
-    let names: Vec<String> = Planner::switches().iter().map(|s| s.as_string().unwrap()).collect();
+    let names: Vec<String> = Planner::switches()
+        .iter()
+        .map(|s| s.as_string().unwrap())
+        .collect();
     assert_eq!(names.len(), 8);
     assert!(names.iter().any(|n| n == "fieldHeuristic"));
 }

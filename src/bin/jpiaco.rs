@@ -5,13 +5,15 @@
 use std::fmt::Write as _;
 use std::process::ExitCode;
 
-use jpiaco::experiment::{compare, run_scenarios, table2_variants, CompareReport, CompareRow, Exact};
+use jpiaco::experiment::{
+    compare, run_scenarios, table2_variants, CompareReport, CompareRow, Exact,
+};
 use jpiaco::generate;
-use jpiaco::suite;
 use jpiaco::grid::{paper_number, Grid, Rule};
 use jpiaco::mapfmt::{parse_map, parse_scen, write_map, MapFormat};
 use jpiaco::metrics::PathMetrics;
 use jpiaco::params::Value;
+use jpiaco::suite;
 use jpiaco::{Colony, ColonyError, Params, SearchResult, Searcher};
 
 const USAGE: &str = "\
@@ -320,17 +322,18 @@ fn colony_params(args: &Args, base: Params, rule: Rule) -> Result<Params, Fail> 
         let Some(text) = args.get(flag) else {
             continue;
         };
-        let value = if SWITCH_FIELDS.contains(&field) {
-            match text {
-                "on" | "true" => Value::Bool(true),
-                "off" | "false" => Value::Bool(false),
-                _ => {
-                    return Err(Fail::BadInput(format!(
-                        "{flag} must be on or off, got {text:?}"
-                    )))
+        let value =
+            if SWITCH_FIELDS.contains(&field) {
+                match text {
+                    "on" | "true" => Value::Bool(true),
+                    "off" | "false" => Value::Bool(false),
+                    _ => {
+                        return Err(Fail::BadInput(format!(
+                            "{flag} must be on or off, got {text:?}"
+                        )))
+                    }
                 }
-            }
-        } else if WORD_FIELDS.contains(&field) {
+            } else if WORD_FIELDS.contains(&field) {
                 Value::Str(text.to_string())
             } else {
                 Value::Num(text.parse::<f64>().map_err(|_| {
@@ -581,7 +584,13 @@ fn cmd_compare(args: &Args) -> Result<String, Fail> {
 
 fn cmd_suite(args: &Args) -> Result<String, Fail> {
     args.only(&allowed(&[
-        "--sides", "--seeds", "--rules", "--no-movingai", "--json", "--check", "--maps",
+        "--sides",
+        "--seeds",
+        "--rules",
+        "--no-movingai",
+        "--json",
+        "--check",
+        "--maps",
     ]))?;
     one_positional(args, 0, "no positional argument")?;
     let base = colony_params(args, Params::default(), Rule::Strict)?;
@@ -642,14 +651,24 @@ fn cmd_suite(args: &Args) -> Result<String, Fail> {
             r.rule.name(),
             r.aco.ratio.map_or("-".into(), |x| format!("{x:.3}")),
             r.jpiaco.ratio.map_or("-".into(), |x| format!("{x:.4}")),
-            if r.misses.is_empty() { String::new() } else { format!("  MISSES: {}", r.misses.join("; ")) }
+            if r.misses.is_empty() {
+                String::new()
+            } else {
+                format!("  MISSES: {}", r.misses.join("; "))
+            }
         )
     })?;
     let missed = rows.iter().filter(|r| !r.misses.is_empty()).count();
-    let out = if json { suite_json(&rows, seeds, base.iterations) } else { suite_text(&rows, seeds) };
+    let out = if json {
+        suite_json(&rows, seeds, base.iterations)
+    } else {
+        suite_text(&rows, seeds)
+    };
     if args.has("--check") && missed > 0 {
         print!("{out}");
-        return Err(Fail::NoPath(format!("{missed} suite rows miss their targets")));
+        return Err(Fail::NoPath(format!(
+            "{missed} suite rows miss their targets"
+        )));
     }
     Ok(out)
 }
@@ -658,7 +677,11 @@ fn suite_text(rows: &[suite::SuiteRow], seeds: u32) -> String {
     let mut out = String::new();
     let f = |v: Option<f64>, p: usize| v.map_or("-".to_string(), |x| format!("{x:.p$}"));
     writeln!(out, "| map | rule | optimal L | fewest turns T | colony | mean best / L | mean turns | final arrival | found | stabilized at | ms / iter |").unwrap();
-    writeln!(out, "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |").unwrap();
+    writeln!(
+        out,
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+    )
+    .unwrap();
     for r in rows {
         for (name, c) in [("aco", &r.aco), ("jpiaco", &r.jpiaco)] {
             writeln!(
@@ -682,10 +705,22 @@ fn suite_text(rows: &[suite::SuiteRow], seeds: u32) -> String {
     let missed: Vec<_> = rows.iter().filter(|r| !r.misses.is_empty()).collect();
     writeln!(out).unwrap();
     if missed.is_empty() {
-        writeln!(out, "targets: all {} rows met ({seeds} seeds each)", rows.len()).unwrap();
+        writeln!(
+            out,
+            "targets: all {} rows met ({seeds} seeds each)",
+            rows.len()
+        )
+        .unwrap();
     } else {
         for r in missed {
-            writeln!(out, "MISSED {} {}: {}", r.map, r.rule.name(), r.misses.join("; ")).unwrap();
+            writeln!(
+                out,
+                "MISSED {} {}: {}",
+                r.map,
+                r.rule.name(),
+                r.misses.join("; ")
+            )
+            .unwrap();
         }
     }
     out
