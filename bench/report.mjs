@@ -42,9 +42,9 @@ if (page) {
   say();
   say('### The page (headless Chromium, both colonies with 50 ants, speed "max")');
   say();
-  say('| map | frames / s | iterations / s per colony | draw ms / frame |');
-  say('| --- | --- | --- | --- |');
-  for (const r of page.page) say(`| ${r.map} | ${f(r.fps)} | ${f(r.itPerS, 0)} | ${f(r.drawMs, 2)} |`);
+  say('| map | frames / s | iterations / s per colony | step ms / frame | draw ms / frame |');
+  say('| --- | --- | --- | --- | --- |');
+  for (const r of page.page) say(`| ${r.map} | ${f(r.fps)} | ${f(r.itPerS, 0)} | ${r.stepMs == null ? '-' : f(r.stepMs, 2)} | ${f(r.drawMs, 2)} |`);
   say();
   say(`Release wasm: ${page.wasm.bytes} bytes (${page.wasm.gzip_bytes} gzipped).`);
 }

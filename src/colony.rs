@@ -124,13 +124,11 @@ pub struct Colony {
     best_metrics: Option<PathMetrics>,
     stabilized_at: Option<u32>,
     // Buffers reused across ants and iterations.
-    visited: Vec<u32>,
-    visit_stamp: u32,
+    ant: AntScratch,
     ant_cells: Vec<u32>,
     ant_offsets: Vec<u32>,
     ant_lengths: Vec<f64>,
     ant_arrived: Vec<u8>,
-    dirs: Vec<u8>,
 }
 
 impl Colony {
@@ -191,13 +189,11 @@ impl Colony {
             best_path: Vec::new(),
             best_metrics: None,
             stabilized_at: None,
-            visited: vec![0; n],
-            visit_stamp: 0,
+            ant: AntScratch::new(n),
             ant_cells: Vec::new(),
             ant_offsets: vec![0],
             ant_lengths: Vec::new(),
             ant_arrived: Vec::new(),
-            dirs: Vec::new(),
             jps,
             grid,
             params,
@@ -309,115 +305,56 @@ impl Colony {
     }
 
     /// One ant from start: appends its cells to `ant_cells`, returns its length if it
-    /// reached the goal.
+    /// reached the goal. Picks the scoring rule once, so each rule gets its own loop.
     fn walk(&mut self) -> Option<f64> {
-        self.visit_stamp = self.visit_stamp.wrapping_add(1);
-        if self.visit_stamp == 0 {
-            self.visited.fill(0);
-            self.visit_stamp = 1;
-        }
-        let stamp = self.visit_stamp;
-        let first = self.ant_cells.len();
-        let turn_aware = self.params.turn_heuristic;
-        let backtrack = self.params.dead_end == DeadEnd::Backtrack;
-        let stride = self.eta_stride;
-        let field = self.params.field_heuristic;
-        let turn_weight = if turn_aware {
-            self.params.turn_weight
-        } else {
-            0.0
-        };
-        let beta = self.params.beta;
-        let tau_alpha: &[f64] = if self.params.alpha == 1.0 {
+        let p = &self.params;
+        let tau_alpha: &[f64] = if p.alpha == 1.0 {
             &self.tau
         } else {
             &self.tau_alpha
         };
-        let mut cur = self.start;
-        self.visited[cur as usize] = stamp;
-        self.ant_cells.push(cur);
-        self.dirs.clear();
-        let mut steps = 0u32;
-        let mut back_steps = 0u32;
-        let mut cells = [0u32; 8];
-        let mut dirs = [0u8; 8];
-        let mut weights = [0f64; 8];
-        loop {
-            if cur == self.goal {
-                break;
-            }
-            if steps + back_steps >= self.max_steps {
-                return None;
-            }
-            let mask = self.masks[cur as usize];
-            let last = self.dirs.last().copied();
-            let mut n = 0usize;
-            let mut total = 0.0;
-            // Field heuristic: the turns each step leaves (its own turn plus the fewest
-            // after it), so the weights can score turns against the best candidate.
-            let mut turn_counts = [0u32; 8];
-            let mut fewest = u32::MAX;
-            for d in 0..8u8 {
-                if mask & (1 << d) == 0 {
-                    continue;
+        let terrain = Terrain {
+            masks: &self.masks,
+            offsets: self.offsets,
+            start: self.start,
+            goal: self.goal,
+            max_steps: self.max_steps,
+            max_backtracks: self.max_backtracks,
+            backtrack: p.dead_end == DeadEnd::Backtrack,
+        };
+        let ant = &mut self.ant;
+        let path = &mut self.ant_cells;
+        let rng = &mut self.rng;
+        macro_rules! field {
+            ($turns:literal) => {
+                FieldScore::<$turns> {
+                    tau_alpha,
+                    field: &self.field,
+                    turn_field: &self.turn_field,
+                    turn_weight: p.turn_weight,
+                    beta: p.beta,
                 }
-                let j = (cur as i64 + self.offsets[d as usize]) as u32;
-                if self.visited[j as usize] == stamp {
-                    continue;
-                }
-                cells[n] = j;
-                dirs[n] = d;
-                if field && turn_aware {
-                    let own = last.is_some_and(|l| l != d) as u32;
-                    let tc = own.saturating_add(self.turn_field[j as usize * 8 + d as usize]);
-                    turn_counts[n] = tc;
-                    fewest = fewest.min(tc);
-                }
-                n += 1;
-            }
-            for c in 0..n {
-                let (j, d) = (cells[c], dirs[c]);
-                let eta_beta = if field {
-                    // The distance this step gives away against the best step from `cur`
-                    // (0 on an optimal move), the turns it adds against the candidate
-                    // leaving the fewest, plus one.
-                    let regret =
-                        (step_cost(d) + self.field[j as usize] - self.field[cur as usize]).max(0.0);
-                    let extra_turns = turn_counts[c].saturating_sub(fewest) as f64;
-                    pow(1.0 / (1.0 + regret + turn_weight * extra_turns), beta)
-                } else {
-                    let t = match (turn_aware, last) {
-                        (true, Some(l)) => turn_units(l, d) as usize,
-                        _ => 0,
-                    };
-                    self.eta_beta[j as usize * stride + t]
-                };
-                let w = tau_alpha[j as usize] * eta_beta;
-                weights[c] = w;
-                total += w;
-            }
-            if n == 0 {
-                // Dead end. The dead cell stays marked visited: taboo for this ant.
-                if backtrack && back_steps < self.max_backtracks && self.ant_cells.len() > first + 1
-                {
-                    self.ant_cells.pop();
-                    self.dirs.pop();
-                    cur = *self.ant_cells.last().unwrap();
-                    back_steps += 1;
-                    continue;
-                }
-                return None;
-            }
-            let pick = roulette(&weights[..n], total, self.rng.next_f64());
-            cur = cells[pick];
-            self.visited[cur as usize] = stamp;
-            self.ant_cells.push(cur);
-            self.dirs.push(dirs[pick]);
-            steps += 1;
+            };
         }
-        let diagonal = self.dirs.iter().filter(|&&d| is_diagonal(d)).count() as u32;
-        let straight = self.dirs.len() as u32 - diagonal;
-        Some(length_of_counts(straight, diagonal))
+        let eta_beta = &self.eta_beta;
+        match (p.field_heuristic, p.turn_heuristic) {
+            (true, true) => walk_ant(&terrain, &field!(true), ant, path, rng),
+            (true, false) => walk_ant(&terrain, &field!(false), ant, path, rng),
+            (false, true) => {
+                let score = TableScore::<TURN_CLASSES> {
+                    tau_alpha,
+                    eta_beta,
+                };
+                walk_ant(&terrain, &score, ant, path, rng)
+            }
+            (false, false) => {
+                let score = TableScore::<1> {
+                    tau_alpha,
+                    eta_beta,
+                };
+                walk_ant(&terrain, &score, ant, path, rng)
+            }
+        }
     }
 
     /// The global update, reward and punishment, Max-Min bounds, and the stats.
@@ -502,19 +439,14 @@ impl Colony {
             let reward = pau * p.q / self.ant_lengths[b].max(MIN_DEPOSIT_LENGTH);
             let punish = pau * p.q / self.ant_lengths[w].max(MIN_DEPOSIT_LENGTH);
             // Mark the best path with a fresh visit stamp to test "not on the best path".
-            self.visit_stamp = self.visit_stamp.wrapping_add(1);
-            if self.visit_stamp == 0 {
-                self.visited.fill(0);
-                self.visit_stamp = 1;
-            }
-            let mark = self.visit_stamp;
+            let mark = self.ant.fresh_stamp();
             let (lo, hi) = (
                 self.ant_offsets[b] as usize,
                 self.ant_offsets[b + 1] as usize,
             );
             for &c in &self.ant_cells[lo..hi] {
                 self.base[c as usize] += reward;
-                self.visited[c as usize] = mark;
+                self.ant.visited[c as usize] = mark;
             }
             if w != b {
                 let (lo, hi) = (
@@ -522,7 +454,7 @@ impl Colony {
                     self.ant_offsets[w + 1] as usize,
                 );
                 for &c in &self.ant_cells[lo..hi] {
-                    if self.visited[c as usize] != mark {
+                    if self.ant.visited[c as usize] != mark {
                         let t = &mut self.base[c as usize];
                         *t = (*t - punish).max(0.0);
                     }
@@ -667,6 +599,198 @@ impl Colony {
     }
 }
 
+/// What every ant of an iteration shares: the moves the map allows and the walk's limits.
+struct Terrain<'a> {
+    masks: &'a [u8],
+    offsets: [i64; 8],
+    start: u32,
+    goal: u32,
+    max_steps: u32,
+    max_backtracks: u32,
+    backtrack: bool,
+}
+
+/// An ant's scratch, reused by every ant: visit stamps (a cell is taboo while it holds
+/// the current stamp, so nothing is cleared between ants) and the headings walked so far.
+struct AntScratch {
+    visited: Vec<u32>,
+    stamp: u32,
+    dirs: Vec<u8>,
+}
+
+impl AntScratch {
+    fn new(cells: usize) -> AntScratch {
+        AntScratch {
+            visited: vec![0; cells],
+            stamp: 0,
+            dirs: Vec::new(),
+        }
+    }
+
+    /// A stamp no cell holds yet.
+    fn fresh_stamp(&mut self) -> u32 {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.visited.fill(0);
+            self.stamp = 1;
+        }
+        self.stamp
+    }
+}
+
+/// How an ant weighs the steps open to it: `tau^alpha * eta^beta` per candidate.
+trait Score {
+    /// Writes the weight of each candidate (cell `cells[c]`, reached by heading `dirs[c]`)
+    /// from `cur`, which the ant entered by heading `last`, and returns their sum.
+    fn weigh(
+        &self,
+        cur: u32,
+        last: Option<u8>,
+        cells: &[u32],
+        dirs: &[u8],
+        weights: &mut [f64],
+    ) -> f64;
+}
+
+/// The paper's heuristic from a table: `eta^beta` per cell, and per turn class when
+/// `STRIDE` is `TURN_CLASSES` (the turn-aware heuristic), else per cell only.
+struct TableScore<'a, const STRIDE: usize> {
+    tau_alpha: &'a [f64],
+    eta_beta: &'a [f64],
+}
+
+impl<const STRIDE: usize> Score for TableScore<'_, STRIDE> {
+    #[inline]
+    fn weigh(
+        &self,
+        _: u32,
+        last: Option<u8>,
+        cells: &[u32],
+        dirs: &[u8],
+        weights: &mut [f64],
+    ) -> f64 {
+        let mut total = 0.0;
+        for ((&j, &d), w) in cells.iter().zip(dirs).zip(weights.iter_mut()) {
+            let t = match last {
+                Some(l) if STRIDE > 1 => turn_units(l, d) as usize,
+                _ => 0,
+            };
+            *w = self.tau_alpha[j as usize] * self.eta_beta[j as usize * STRIDE + t];
+            total += *w;
+        }
+        total
+    }
+}
+
+/// The field heuristic: `eta = 1 / (1 + regret + turn_weight * extra_turns)`, where regret
+/// is the distance a step gives away against the best step from `cur` (0 on an optimal
+/// move) and, when `TURNS`, extra_turns the turns it leaves beyond the candidate leaving
+/// the fewest (its own turn plus the fewest after it, from the turn field).
+struct FieldScore<'a, const TURNS: bool> {
+    tau_alpha: &'a [f64],
+    field: &'a [f64],
+    turn_field: &'a [u32],
+    turn_weight: f64,
+    beta: f64,
+}
+
+impl<const TURNS: bool> Score for FieldScore<'_, TURNS> {
+    #[inline]
+    fn weigh(
+        &self,
+        cur: u32,
+        last: Option<u8>,
+        cells: &[u32],
+        dirs: &[u8],
+        weights: &mut [f64],
+    ) -> f64 {
+        let mut turns = [0u32; 8];
+        let mut fewest = u32::MAX;
+        if TURNS {
+            for ((&j, &d), t) in cells.iter().zip(dirs).zip(turns.iter_mut()) {
+                let own = last.is_some_and(|l| l != d) as u32;
+                *t = own.saturating_add(self.turn_field[j as usize * 8 + d as usize]);
+                fewest = fewest.min(*t);
+            }
+        }
+        let here = self.field[cur as usize];
+        let mut total = 0.0;
+        for (((&j, &d), w), &t) in cells.iter().zip(dirs).zip(weights.iter_mut()).zip(&turns) {
+            let regret = (step_cost(d) + self.field[j as usize] - here).max(0.0);
+            let mut cost = 1.0 + regret;
+            if TURNS {
+                cost += self.turn_weight * t.saturating_sub(fewest) as f64;
+            }
+            *w = self.tau_alpha[j as usize] * pow(1.0 / cost, self.beta);
+            total += *w;
+        }
+        total
+    }
+}
+
+/// One ant from `terrain.start`: appends its cells to `path`, returns its length if it
+/// reached the goal within the move budget.
+fn walk_ant<S: Score>(
+    terrain: &Terrain,
+    score: &S,
+    ant: &mut AntScratch,
+    path: &mut Vec<u32>,
+    rng: &mut Rng,
+) -> Option<f64> {
+    let stamp = ant.fresh_stamp();
+    let first = path.len();
+    let mut cur = terrain.start;
+    ant.visited[cur as usize] = stamp;
+    path.push(cur);
+    ant.dirs.clear();
+    let mut moves = 0u32;
+    let mut back_steps = 0u32;
+    let mut cells = [0u32; 8];
+    let mut dirs = [0u8; 8];
+    let mut weights = [0f64; 8];
+    while cur != terrain.goal {
+        if moves >= terrain.max_steps {
+            return None;
+        }
+        moves += 1;
+        let mask = terrain.masks[cur as usize];
+        // Branch-free: a direction the mask forbids points back at `cur`, which is
+        // always visited, so one test drops it along with visited cells.
+        let mut n = 0usize;
+        for d in 0..8u8 {
+            let j = if (mask >> d) & 1 != 0 {
+                (cur as i64 + terrain.offsets[d as usize]) as u32
+            } else {
+                cur
+            };
+            cells[n] = j;
+            dirs[n] = d;
+            n += (ant.visited[j as usize] != stamp) as usize;
+        }
+        if n == 0 {
+            // Dead end. The dead cell stays marked visited: taboo for this ant.
+            if terrain.backtrack && back_steps < terrain.max_backtracks && path.len() > first + 1 {
+                path.pop();
+                ant.dirs.pop();
+                cur = *path.last().unwrap();
+                back_steps += 1;
+                continue;
+            }
+            return None;
+        }
+        let last = ant.dirs.last().copied();
+        let total = score.weigh(cur, last, &cells[..n], &dirs[..n], &mut weights[..n]);
+        let pick = roulette(&weights[..n], total, rng.next_f64());
+        cur = cells[pick];
+        ant.visited[cur as usize] = stamp;
+        path.push(cur);
+        ant.dirs.push(dirs[pick]);
+    }
+    let diagonal = ant.dirs.iter().filter(|&&d| is_diagonal(d)).count() as u32;
+    let straight = ant.dirs.len() as u32 - diagonal;
+    Some(length_of_counts(straight, diagonal))
+}
+
 /// `tau_max = Q / (rho * L)` of the Max-Min bounds.
 fn tau_max_for(p: &Params, length: f64) -> f64 {
     p.q / (p.rho * length.max(MIN_DEPOSIT_LENGTH))
@@ -680,15 +804,16 @@ fn roulette(weights: &[f64], total: f64, r: f64) -> usize {
     if !(total > 0.0 && total.is_finite()) {
         return ((r * n as f64) as usize).min(n - 1);
     }
+    // The first index whose running sum passes the target is the number of running sums
+    // that do not (weights are never negative): counted without a data-dependent branch.
     let target = r * total;
     let mut acc = 0.0;
-    for (i, &w) in weights.iter().enumerate() {
+    let mut below = 0usize;
+    for &w in weights {
         acc += w;
-        if acc > target {
-            return i;
-        }
+        below += (acc <= target) as usize;
     }
-    n - 1
+    below.min(n - 1)
 }
 
 #[cfg(test)]

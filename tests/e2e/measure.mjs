@@ -45,12 +45,14 @@ for (const side of SIDES) {
     const it0 = jpiacoPage.world.iteration();
     let frames = 0;
     let draw = 0;
+    let step = 0;
     const t0 = performance.now();
     const tick = (now) => {
       frames++;
       draw += jpiacoPage.drawMs();
+      step += jpiacoPage.stepMs();
       if (now - t0 < ms) requestAnimationFrame(tick);
-      else resolve({ fps: (frames * 1000) / (now - t0), itPerS: ((jpiacoPage.world.iteration() - it0) * 1000) / (now - t0), drawMs: draw / frames, state: jpiacoPage.machine.state });
+      else resolve({ fps: (frames * 1000) / (now - t0), itPerS: ((jpiacoPage.world.iteration() - it0) * 1000) / (now - t0), drawMs: draw / frames, stepMs: step / frames, state: jpiacoPage.machine.state });
     };
     requestAnimationFrame(tick);
   }), MEASURE_MS);
@@ -64,7 +66,7 @@ const out = { wasm: { file: wasmFile, bytes: wasmBytes, gzip_bytes: wasmGzip }, 
 mkdirSync(join(root, 'bench-out'), { recursive: true });
 writeFileSync(join(root, 'bench-out', 'page.json'), JSON.stringify(out, null, 2));
 console.log(JSON.stringify(out, null, 2));
-console.log('\n| map | fps (both colonies, speed max) | iterations/s per colony | draw ms/frame |');
-console.log('| --- | --- | --- | --- |');
-for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.drawMs.toFixed(2)} |`);
+console.log('\n| map | fps (both colonies, speed max) | iterations/s per colony | step ms/frame | draw ms/frame |');
+console.log('| --- | --- | --- | --- | --- |');
+for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} |`);
 console.log(`\nwasm: ${wasmBytes} bytes (${wasmGzip} gzipped)`);

@@ -53,6 +53,7 @@ async function main() {
   let carry = 0;
   let lastFrame = performance.now();
   let drawMs = 0;
+  let stepMs = 0;
   let announcedRun = false;
   const frameTimes = [];
 
@@ -214,8 +215,8 @@ async function main() {
         setStatus('Both colonies are running from the same seed, one iteration each per step.');
       }
       const s = speed();
+      const t0 = performance.now();
       if (s === Infinity) {
-        const t0 = performance.now();
         do {
           if (!stepOnce()) break;
         } while (machine.state === 'running' && performance.now() - t0 < MAX_SPEED_BUDGET_MS);
@@ -225,6 +226,7 @@ async function main() {
         carry -= Math.floor(carry);
         while (n-- > 0 && machine.state === 'running') if (!stepOnce()) break;
       }
+      stepMs = performance.now() - t0;
       showStats();
       dirty = true;
     }
@@ -410,6 +412,8 @@ async function main() {
     world, machine,
     fps: () => frameTimes.length,
     drawMs: () => drawMs,
+    /** Time the last running frame spent stepping the colonies, in ms. */
+    stepMs: () => stepMs,
     /** Loads a generated random map (as the preset does, with a chosen seed); returns the walls carved. */
     loadRandom: (w, h, density, seed) => { const n = world.loadRandom(w, h, density, seed); mapChanged(); return n; },
     /** The same for the block obstacles and rooms presets. */

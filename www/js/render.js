@@ -3,6 +3,22 @@
 
 const WALL = [43, 47, 56];
 const FREE = [255, 255, 255];
+/** Ant trails: arrived ants green, lost ants grey, as [rgb, alpha]. */
+const ANT_ARRIVED = [[20, 120, 60], 0.35];
+const ANT_LOST = [[90, 90, 90], 0.25];
+/**
+ * Below this many CSS pixels per cell, ant trails go into the map image (one pixel per
+ * visited cell) instead of one canvas line per step: on a 256x256 map the classic colony's
+ * lost ants walk a hundred thousand cells per iteration, and stroking them cost more than
+ * the iteration itself.
+ */
+const ANT_LINE_MIN_CELL_PX = 6;
+
+/** Blends colour `rgb` at opacity `a` into pixel `i` of `data` (RGBA bytes). */
+function tint(data, i, rgb, a) {
+  const p = i * 4;
+  for (let c = 0; c < 3; c++) data[p + c] = data[p + c] * (1 - a) + rgb[c] * a;
+}
 
 /** 256-entry heat colour table: white, yellow, orange, red. */
 const HEAT = (() => {
@@ -86,12 +102,16 @@ export class Board {
     if (layers.jps) {
       // Seed cells and every generated jump point go into the image too: one pixel each,
       // not one canvas call each (a 512x512 map generates tens of thousands).
-      const tint = (i, rgb, a) => {
-        const p = i * 4;
-        for (let c = 0; c < 3; c++) data[p + c] = data[p + c] * (1 - a) + rgb[c] * a;
-      };
-      for (const i of planner.seedCells()) tint(i, [120, 60, 200], 0.45);
-      if (jps && jps.found) for (const i of jps.generated) tint(i, [150, 110, 230], 0.5);
+      for (const i of planner.seedCells()) tint(data, i, [120, 60, 200], 0.45);
+      if (jps && jps.found) for (const i of jps.generated) tint(data, i, [150, 110, 230], 0.5);
+    }
+    const antPixels = layers.ants && this.cell < ANT_LINE_MIN_CELL_PX;
+    if (antPixels) {
+      const { cells: ac, offsets, arrived } = planner.antPaths();
+      for (let a = 0; a + 1 < offsets.length; a++) {
+        const [rgb, alpha] = arrived[a] ? ANT_ARRIVED : ANT_LOST;
+        for (let k = offsets[a]; k < offsets[a + 1]; k++) tint(data, ac[k], rgb, alpha);
+      }
     }
     this.offCtx.putImageData(this.image, 0, 0);
     const ctx = this.ctx;
@@ -108,12 +128,12 @@ export class Board {
         for (const i of jps.jumpPoints) this.dot(i, 0.32);
       }
     }
-    if (layers.ants) {
-      const ants = planner.antPaths();
-      const { cells: ac, offsets, arrived } = ants;
+    if (layers.ants && !antPixels) {
+      const { cells: ac, offsets, arrived } = planner.antPaths();
       ctx.lineWidth = Math.max(0.5, this.cell * 0.08);
       for (let a = 0; a + 1 < offsets.length; a++) {
-        ctx.strokeStyle = arrived[a] ? 'rgba(20, 120, 60, 0.35)' : 'rgba(90, 90, 90, 0.25)';
+        const [[r, g, b], alpha] = arrived[a] ? ANT_ARRIVED : ANT_LOST;
+        ctx.strokeStyle = `rgba(${r}, ${g}, ${b}, ${alpha})`;
         this.strokeRange(ac, offsets[a], offsets[a + 1]);
       }
     }
