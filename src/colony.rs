@@ -11,7 +11,10 @@ use crate::fewest_turns::fewest_turn_path;
 use crate::field::{distance_field, turns_to_goal};
 use crate::grid::{euclid, is_diagonal, step_cost, turn_units, Grid};
 use crate::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
-use crate::params::{DeadEnd, ParamError, Params, SeedMode, MOVE_BUDGET_FACTOR};
+use crate::params::{
+    DeadEnd, ParamError, Params, SeedMode, MOVE_BUDGET_CAP_PER_CELL, MOVE_BUDGET_FACTOR,
+    MOVE_BUDGET_GROWTH,
+};
 use crate::power::pow;
 use crate::rng::Rng;
 use crate::search::{SearchResult, Searcher};
@@ -95,7 +98,11 @@ pub struct Colony {
     params: Params,
     start: u32,
     goal: u32,
+    /// The move budget the next iteration's ants get (see `Params::max_steps`).
     max_steps: u32,
+    /// The budget at iteration 0, and how far it may grow (equal when it is fixed).
+    initial_max_steps: u32,
+    max_steps_cap: u32,
     max_backtracks: u32,
     masks: Vec<u8>,
     offsets: [i64; 8],
@@ -157,15 +164,12 @@ impl Colony {
             return Err(ColonyError::Unreachable { start, goal });
         }
         let n = grid.len();
-        let w = grid.width();
-        let h = grid.height();
         let offsets = std::array::from_fn(|d| grid.offset(d as u8));
         let mut colony = Colony {
             masks: grid.move_masks(params.rule),
-            max_steps: params.max_steps.unwrap_or_else(|| {
-                let steps = jps.metrics.straight_steps + jps.metrics.diagonal_steps;
-                steps.saturating_mul(MOVE_BUDGET_FACTOR).max(w + h)
-            }),
+            max_steps: 0,
+            initial_max_steps: 0,
+            max_steps_cap: 0,
             max_backtracks: params.max_backtracks.unwrap_or(u32::MAX),
             offsets,
             seed_path: (params.jps_seed && params.seed_fewest_turns)
@@ -200,9 +204,31 @@ impl Colony {
             start,
             goal,
         };
+        colony.set_move_budget();
         colony.build_heuristic();
         colony.reset();
         Ok(colony)
+    }
+
+    /// The move budget from the optimal path and the map (`Params::max_steps`).
+    fn set_move_budget(&mut self) {
+        let (initial, cap) = match self.params.max_steps {
+            Some(fixed) => (fixed, fixed),
+            None => {
+                let m = &self.jps.metrics;
+                let steps = m.straight_steps + m.diagonal_steps;
+                let initial = steps
+                    .saturating_mul(MOVE_BUDGET_FACTOR)
+                    .max(self.grid.width() + self.grid.height());
+                let free = self.grid.cells().iter().filter(|&&c| c == 0).count() as u32;
+                (
+                    initial,
+                    initial.max(free.saturating_mul(MOVE_BUDGET_CAP_PER_CELL)),
+                )
+            }
+        };
+        self.initial_max_steps = initial;
+        self.max_steps_cap = cap;
     }
 
     /// `eta^beta` for every cell (and, with the turn-aware heuristic, every turn class).
@@ -242,6 +268,7 @@ impl Colony {
         let p = &self.params;
         self.rng = Rng::new(p.seed);
         self.iteration = 0;
+        self.max_steps = self.initial_max_steps;
         self.best_path.clear();
         self.best_metrics = None;
         self.stabilized_at = None;
@@ -364,6 +391,8 @@ impl Colony {
         let mut arrived = 0u32;
         let mut sum = 0.0;
         let mut best_ant: Option<usize> = None;
+        // Turns of `best_ant`, once a tie has asked for them.
+        let mut best_turns: Option<u32> = None;
         let mut worst_ant: Option<usize> = None;
         for a in 0..self.ant_lengths.len() {
             if self.ant_arrived[a] == 0 {
@@ -372,12 +401,21 @@ impl Colony {
             let len = self.ant_lengths[a];
             arrived += 1;
             sum += len;
-            if best_ant.is_none_or(|b| {
-                len < self.ant_lengths[b]
-                    || (p.turn_tie_break
-                        && len == self.ant_lengths[b]
-                        && self.ant_turns(a) < self.ant_turns(b))
-            }) {
+            let better = match best_ant {
+                None => true,
+                Some(b) if len < self.ant_lengths[b] => {
+                    best_turns = None;
+                    true
+                }
+                Some(b) if p.turn_tie_break && len == self.ant_lengths[b] => {
+                    let bt = *best_turns.get_or_insert_with(|| self.ant_turns(b));
+                    let at = self.ant_turns(a);
+                    best_turns = Some(at.min(bt));
+                    at < bt
+                }
+                Some(_) => false,
+            };
+            if better {
                 best_ant = Some(a);
             }
             if worst_ant.is_none_or(|w| len > self.ant_lengths[w]) {
@@ -472,6 +510,12 @@ impl Colony {
         };
         let (tau_min, tau_max) = self.settle(bounds);
 
+        if self.best_metrics.is_none() {
+            self.max_steps = self
+                .max_steps
+                .saturating_mul(MOVE_BUDGET_GROWTH)
+                .min(self.max_steps_cap);
+        }
         let lost = self.params.ants - arrived;
         StepStats {
             iteration: k,
@@ -553,6 +597,10 @@ impl Colony {
     }
     pub fn iteration(&self) -> u32 {
         self.iteration
+    }
+    /// The moves each ant of the next iteration may make (see `Params::max_steps`).
+    pub fn move_budget(&self) -> u32 {
+        self.max_steps
     }
     /// Whether the run has done its `K` iterations (it may still be stepped further).
     pub fn finished(&self) -> bool {

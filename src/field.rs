@@ -106,32 +106,6 @@ pub fn distance_field(grid: &Grid, source: u32, rule: Rule) -> Vec<Counts> {
     dist
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::astar::dijkstra;
-
-    #[test]
-    fn field_matches_dijkstra_lengths() {
-        let g = crate::generate::random_obstacles(30, 20, 0.3, 7).unwrap();
-        for rule in [Rule::Strict, Rule::Cut] {
-            let src = (0..g.len() as u32).find(|&i| g.free_index(i)).unwrap();
-            let f = distance_field(&g, src, rule);
-            for t in (0..g.len() as u32).step_by(7) {
-                if !g.free_index(t) {
-                    assert!(!f[t as usize].reached());
-                    continue;
-                }
-                let r = dijkstra(&g, src, t, rule);
-                assert_eq!(r.found, f[t as usize].reached());
-                if r.found {
-                    assert!((r.length - f[t as usize].length()).abs() < 1e-9);
-                }
-            }
-        }
-    }
-}
-
 /// A turn count no path reaches (cells with no path to the goal).
 pub const NO_TURNS: u32 = u32::MAX;
 
@@ -184,4 +158,30 @@ pub fn turns_to_goal(grid: &Grid, dist: &[Counts], goal: u32, rule: Rule) -> Vec
         }
     }
     turns
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::astar::dijkstra;
+
+    #[test]
+    fn field_matches_dijkstra_lengths() {
+        let g = crate::generate::random_obstacles(30, 20, 0.3, 7).unwrap();
+        for rule in [Rule::Strict, Rule::Cut] {
+            let src = (0..g.len() as u32).find(|&i| g.free_index(i)).unwrap();
+            let f = distance_field(&g, src, rule);
+            for t in (0..g.len() as u32).step_by(7) {
+                if !g.free_index(t) {
+                    assert!(!f[t as usize].reached());
+                    continue;
+                }
+                let r = dijkstra(&g, src, t, rule);
+                assert_eq!(r.found, f[t as usize].reached());
+                if r.found {
+                    assert!((r.length - f[t as usize].length()).abs() < 1e-9);
+                }
+            }
+        }
+    }
 }

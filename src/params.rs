@@ -82,7 +82,9 @@ pub struct Params {
     pub rule: Rule,
     pub dead_end: DeadEnd,
     /// Moves (forward and back) before an ant gives up; `None` means
-    /// `max(MOVE_BUDGET_FACTOR * steps of the optimal path, W + H)`.
+    /// `max(MOVE_BUDGET_FACTOR * steps of the optimal path, W + H)`, multiplied by
+    /// `MOVE_BUDGET_GROWTH` after each iteration until the first ant arrives, up to
+    /// `MOVE_BUDGET_CAP_PER_CELL` moves per free cell.
     pub max_steps: Option<u32>,
     /// Back-steps before a backtracking ant gives up; `None` means no bound of its own
     /// (the move budget still ends every walk).
@@ -231,6 +233,18 @@ pub const DEFAULT_PAU_MIN: f64 = 1.0;
 /// (see `max_steps`). Measured with `jpiaco suite`: the classic colony needs about 20 on
 /// 256x256 rooms maps to arrive at all, and an iteration's cost grows linearly with it.
 pub const MOVE_BUDGET_FACTOR: u32 = 20;
+
+/// With the default budget, each iteration that ends with no ant arrived yet multiplies the
+/// budget by this, up to `MOVE_BUDGET_CAP_PER_CELL` moves per free cell; once an ant has
+/// arrived the budget stays. Measured with `jpiaco suite`: on 512x512 rooms maps the
+/// classic colony needs about twice the 20x budget to arrive at all, and a fixed budget
+/// that large would double its cost on every map where ants already arrive.
+pub const MOVE_BUDGET_GROWTH: u32 = 2;
+
+/// The budget's ceiling, in moves per free cell. A backtracking ant is a depth-first
+/// search: it enters each cell at most once and leaves it back at most once, so within
+/// two moves per reachable cell it always arrives.
+pub const MOVE_BUDGET_CAP_PER_CELL: u32 = 2;
 
 /// Bounds that keep a run finite and its numbers representable.
 pub const MAX_ANTS: u32 = 10_000;

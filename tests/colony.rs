@@ -39,10 +39,17 @@ fn classic_reference(
         grid,
         &jpiaco::astar::dijkstra(grid, start, goal, p.rule).path,
     );
-    let budget = p.max_steps.unwrap_or(
+    let mut budget = p.max_steps.unwrap_or(
         ((opt.straight_steps + opt.diagonal_steps) * jpiaco::params::MOVE_BUDGET_FACTOR)
             .max(grid.width() + grid.height()),
     );
+    // The default budget grows after each iteration until the first ant arrives, up to
+    // two moves per free cell; a budget that was set stays.
+    let free = (0..n as u32).filter(|&i| grid.free_index(i)).count() as u32;
+    let cap = match p.max_steps {
+        Some(b) => b,
+        None => budget.max(free * jpiaco::params::MOVE_BUDGET_CAP_PER_CELL),
+    };
     let max_back = p.max_backtracks.unwrap_or(u32::MAX);
     let mut best: Option<(f64, Vec<u32>)> = None;
     let mut curve = Vec::new();
@@ -115,6 +122,9 @@ fn classic_reference(
             if ok {
                 arrived.push((path_metrics(grid, &path).length, path));
             }
+        }
+        if best.is_none() && arrived.is_empty() {
+            budget = (budget * jpiaco::params::MOVE_BUDGET_GROWTH).min(cap);
         }
         for t in tau.iter_mut() {
             *t *= 1.0 - p.rho;
@@ -366,4 +376,71 @@ fn jpiaco_beats_classic_on_classic20() {
     assert!(jp.mean_turns.unwrap() < aco.mean_turns.unwrap());
     assert!(jp.mean_stabilized.unwrap() < aco.mean_stabilized.unwrap());
     assert_eq!(r.rows.len(), 12);
+}
+
+/// A cup: the start sits inside a wall shaped like a "[" rotated to face away from the
+/// goal, so an ant pulled toward the goal fills the cup before it walks out of its mouth.
+fn cup() -> (Grid, u32, u32) {
+    let mut g = Grid::new(160, 160).unwrap();
+    for y in 10..=150 {
+        g.set_blocked(120, y, true);
+    }
+    for x in 10..=120 {
+        g.set_blocked(x, 10, true);
+        g.set_blocked(x, 150, true);
+    }
+    let (s, t) = (g.index(110, 80), g.index(150, 80));
+    (g, s, t)
+}
+
+#[test]
+fn the_default_budget_grows_until_an_ant_arrives_and_the_reference_agrees() {
+    let (grid, s, g) = cup();
+    let free = (0..grid.len() as u32)
+        .filter(|&i| grid.free_index(i))
+        .count() as u32;
+    // Few ants, so that a whole iteration can miss.
+    let p = Params {
+        seed: 5,
+        ants: 2,
+        ..Params::classic()
+    };
+    let mut colony = Colony::new(grid.clone(), s, g, p.clone()).unwrap();
+    let start_budget = colony.move_budget();
+    let mut budgets = vec![start_budget];
+    let mut first_arrival = None;
+    for k in 1..=12 {
+        let st = colony.step();
+        budgets.push(colony.move_budget());
+        if st.arrived > 0 && first_arrival.is_none() {
+            first_arrival = Some(k);
+        }
+    }
+    let first = first_arrival.expect("within the growing budget an ant arrives");
+    assert!(
+        first > 1,
+        "the pocket defeats the first budget {start_budget}: {budgets:?}"
+    );
+    for k in 1..budgets.len() {
+        let want = if k < first {
+            (budgets[k - 1] * jpiaco::params::MOVE_BUDGET_GROWTH).min(2 * free)
+        } else {
+            budgets[k - 1]
+        };
+        assert_eq!(budgets[k], want, "iteration {k}: {budgets:?}");
+    }
+    colony.reset();
+    assert_eq!(colony.move_budget(), start_budget);
+    let curve = run(&mut colony, 12);
+    let (ref_curve, ref_path, _) = classic_reference(&grid, s, g, &p, 12);
+    assert_eq!(curve, ref_curve);
+    assert_eq!(colony.best_path(), &ref_path[..]);
+    // A budget that was set does not grow.
+    let fixed = Params {
+        max_steps: Some(start_budget),
+        ..p
+    };
+    let mut c = Colony::new(grid, s, g, fixed).unwrap();
+    c.step_many(3);
+    assert_eq!(c.move_budget(), start_budget);
 }

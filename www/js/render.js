@@ -3,6 +3,10 @@
 
 const WALL = [43, 47, 56];
 const FREE = [255, 255, 255];
+/** A colour as one little-endian RGBA word. */
+const rgba32 = ([r, g, b]) => ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
+const WALL32 = rgba32(WALL);
+const FREE32 = rgba32(FREE);
 /** Ant trails: arrived ants green, lost ants grey, as [rgb, alpha]. */
 const ANT_ARRIVED = [[20, 120, 60], 0.35];
 const ANT_LOST = [[90, 90, 90], 0.25];
@@ -32,6 +36,7 @@ const HEAT = (() => {
   }
   return lut;
 })();
+const HEAT32 = Uint32Array.from({ length: 256 }, (_, i) => rgba32(HEAT.subarray(i * 3, i * 3 + 3)));
 
 export class Board {
   constructor(canvas) {
@@ -63,6 +68,7 @@ export class Board {
       this.off.width = w;
       this.off.height = h;
       this.image = this.offCtx.createImageData(w, h);
+      this.pixels = new Uint32Array(this.image.data.buffer);
     }
   }
 
@@ -88,16 +94,15 @@ export class Board {
     if (tau && tau.length === cells.length) {
       for (let i = 0; i < tau.length; i++) if (tau[i] > max) max = tau[i];
     }
-    const heat = max > 0;
-    for (let i = 0, p = 0; i < cells.length; i++, p += 4) {
-      let c = FREE;
-      if (cells[i]) c = WALL;
-      else if (heat) {
-        const k = Math.round(Math.sqrt(tau[i] / max) * 255) * 3;
-        data[p] = HEAT[k]; data[p + 1] = HEAT[k + 1]; data[p + 2] = HEAT[k + 2]; data[p + 3] = 255;
-        continue;
+    // One 32-bit write per cell (RGBA bytes in little-endian order, as every browser has).
+    const px = this.pixels;
+    if (max > 0) {
+      const inv = 1 / max;
+      for (let i = 0; i < cells.length; i++) {
+        px[i] = cells[i] ? WALL32 : HEAT32[Math.round(Math.sqrt(tau[i] * inv) * 255)];
       }
-      data[p] = c[0]; data[p + 1] = c[1]; data[p + 2] = c[2]; data[p + 3] = 255;
+    } else {
+      for (let i = 0; i < cells.length; i++) px[i] = cells[i] ? WALL32 : FREE32;
     }
     if (layers.jps) {
       // Seed cells and every generated jump point go into the image too: one pixel each,
