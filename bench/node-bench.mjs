@@ -158,7 +158,8 @@ function colonyMs(planner, reps) {
   }
   return median(t);
 }
-const CLASSIC = { jpsSeed: false, turnHeuristic: false, rewardPunish: false, maxMin: false };
+// The classic colony: every switch off, the switch list from Rust (params::SWITCHES).
+const CLASSIC = Object.fromEntries(Array.from(wasm.Planner.switches(), (k) => [k, false]));
 const colony = [];
 const reps = quick ? 1 : 7;
 {
