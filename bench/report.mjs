@@ -11,6 +11,7 @@ const load = (f) => JSON.parse(readFileSync(join(root, 'bench-out', f), 'utf8'))
 const native = load('native.json');
 const node = load('node.json');
 const page = existsSync(join(root, 'bench-out', 'page.json')) ? load('page.json') : null;
+const threads = existsSync(join(root, 'bench-out', 'threads.json')) ? load('threads.json') : null;
 const f = (v, d = 1) => (v == null ? '-' : Number(v).toFixed(d));
 const e = (v) => (v < 1e-12 ? '0' : v.toExponential(1));
 const pct = (v) => `${(v * 100).toFixed(2)}%`;
@@ -38,6 +39,12 @@ say();
 say('| run | side | ants | native ms | wasm ms | wasm / native |');
 say('| --- | --- | --- | --- | --- | --- |');
 for (const c of node.colony) say(`| ${c.run} | ${c.side} | ${c.ants} | ${f(c.native_ms_per_iter, 3)} | ${f(c.wasm_ms_per_iter, 3)} | ${f(c.wasm_over_native, 2)} |`);
+if (threads) {
+  say();
+  say('### Experiments over the cores (rayon)');
+  say();
+  say(`\`${threads.command}\`: ${f(threads.one_thread_s, 2)} s on one thread, ${f(threads.all_cores_s, 2)} s on ${threads.cores} cores: **${f(threads.speedup, 2)}x**.`);
+}
 if (page) {
   say();
   say('### The page (headless Chromium, both colonies with 50 ants, speed "max")');

@@ -2,6 +2,7 @@
 # The benchmark: every figure of the README's performance section, measured in one run.
 #   1. generated 512x512 maps (random, rooms, maze) and queries for them and losttemple
 #   2. native: cargo bench --bench core (JPS, A*, colony)     -> bench-out/native.json
+#   2b. compare on one thread and on every core (rayon)       -> bench-out/threads.json
 #   3. Node: wasm JPS and colony, PathFinding.js 0.4.18        -> bench-out/node.json
 #   4. the page in headless Chromium (100, 256, 512 a side)    -> bench-out/page.json
 #   5. tables in bench-out/report.md, plot docs/bench/colony-cost.svg
@@ -27,6 +28,8 @@ done
 
 echo "== native"
 cargo bench --bench core -- --out bench-out/native.json $quick
+echo "== compare on one thread and on every core"
+node bench/threads.mjs bench-out/threads.json
 echo "== wasm and PathFinding.js under Node"
 wasm-pack build --target nodejs --release --out-dir target/pkg-node --no-typescript --no-pack -- --no-default-features
 node bench/node-bench.mjs bench-out/node.json $quick

@@ -2,7 +2,7 @@
 # The colony quality suite: `jpiaco suite` (both colonies, default parameters, every map
 # kind at 20..512 cells wide and the MovingAI maps, both rules, 10 seeds), then the
 # README's suite table and the plot docs/suite/suite.svg from its JSON.
-# About 15 minutes on 2 cores. Extra arguments go to `jpiaco suite` (e.g. --sides 20,50).
+# About 9 minutes on 2 cores. Extra arguments go to `jpiaco suite` (e.g. --sides 20,50).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet --bin jpiaco
