@@ -219,37 +219,47 @@ fn run_one(grid: &Grid, start: u32, goal: u32, params: Params) -> Result<RunResu
     })
 }
 
-/// Runs `jobs` on up to `threads` scoped threads, results in job order (so the output
+/// Runs `jobs` on a rayon pool of `threads` threads, results in job order (so the output
 /// does not depend on the thread count: every run is deterministic for its seed).
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run_parallel<T: Send, R: Send>(
     jobs: Vec<T>,
     threads: usize,
-    f: impl Fn(T) -> R + Sync,
+    f: impl Fn(T) -> R + Sync + Send,
 ) -> Vec<R> {
-    let threads = threads.max(1).min(jobs.len().max(1));
-    let queue = std::sync::Mutex::new(jobs.into_iter().enumerate().collect::<Vec<_>>());
-    let results = std::sync::Mutex::new(Vec::new());
-    std::thread::scope(|s| {
-        for _ in 0..threads {
-            s.spawn(|| loop {
-                let job = queue.lock().unwrap().pop();
-                let Some((i, job)) = job else { break };
-                let r = f(job);
-                results.lock().unwrap().push((i, r));
-            });
-        }
-    });
-    let mut results = results.into_inner().unwrap();
-    results.sort_by_key(|(i, _)| *i);
-    results.into_iter().map(|(_, r)| r).collect()
+    use rayon::prelude::*;
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.max(1))
+        .build()
+    {
+        Ok(pool) => pool.install(|| jobs.into_par_iter().map(f).collect()),
+        // No threads to be had: the same runs, one after another.
+        Err(_) => jobs.into_iter().map(f).collect(),
+    }
 }
 
-/// Threads for experiments: the machine's cores (override with `JPIACO_THREADS`).
+/// In WebAssembly (no threads) the runs go one after another.
+#[cfg(target_arch = "wasm32")]
+pub fn run_parallel<T: Send, R: Send>(
+    jobs: Vec<T>,
+    _threads: usize,
+    f: impl Fn(T) -> R + Sync + Send,
+) -> Vec<R> {
+    jobs.into_iter().map(f).collect()
+}
+
+/// Threads for experiments: `JPIACO_THREADS` if set (the older name), else rayon's count,
+/// which is `RAYON_NUM_THREADS` if set, else the machine's cores.
 pub fn default_threads() -> usize {
-    std::env::var("JPIACO_THREADS")
+    let set = std::env::var("JPIACO_THREADS")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .filter(|&n: &usize| n > 0);
+    #[cfg(not(target_arch = "wasm32"))]
+    let cores = rayon::current_num_threads();
+    #[cfg(target_arch = "wasm32")]
+    let cores = 1;
+    set.unwrap_or(cores)
 }
 
 /// Runs every variant for seeds `1..=seeds`, `iterations` each, runs spread over

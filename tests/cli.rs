@@ -3,6 +3,8 @@
 
 mod common;
 
+use std::ffi::OsString;
+use std::os::unix::ffi::OsStringExt;
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
@@ -236,6 +238,13 @@ fn unreachable_goal_exits_1_quickly() {
         1,
         "unreachable",
     );
+    let out = jpiaco(&["path", &walled, "--from", "0,0", "--to", "4,4", "--json"]);
+    assert_eq!(out.status.code(), Some(1));
+    let v: Value = serde_json::from_slice(&out.stdout).expect("stdout is one JSON object");
+    assert_eq!(
+        v,
+        serde_json::json!({"found": false, "algo": "jps", "rule": "strict"})
+    );
     fails(
         &[
             "path", &walled, "--from", "0,0", "--to", "4,4", "--algo", "jpiaco",
@@ -323,13 +332,243 @@ fn bad_input_exits_2_with_a_message() {
         ),
         (
             vec!["path", &m, "--from", "0,0", "--to", "19,19", "--bogus", "1"],
-            "unknown option",
+            "unexpected argument '--bogus'",
         ),
-        (vec!["scen", &m], "MAP SCEN"),
-        (vec!["fly"], "unknown command"),
-        (vec![], "no command"),
+        (vec!["scen", &m], "<SCEN>"),
+        (vec!["fly"], "unrecognized subcommand 'fly'"),
+        (vec![], "requires a subcommand"),
     ];
     for (args, needle) in cases {
         fails(&args, 2, needle);
+    }
+}
+
+#[test]
+fn help_exits_0_for_every_subcommand() {
+    for args in [
+        vec!["--help"],
+        vec!["help"],
+        vec!["help", "compare"],
+        vec!["scen", "--help"],
+        vec!["gen", "--help"],
+        vec!["queries", "--help"],
+        vec!["path", "--help"],
+        vec!["compare", "--help"],
+        vec!["suite", "-h"],
+    ] {
+        let out = jpiaco(&args);
+        assert_eq!(out.status.code(), Some(0), "{args:?}");
+        let help = String::from_utf8_lossy(&out.stdout);
+        assert!(help.contains("Usage: jpiaco"), "{args:?}: {help}");
+    }
+}
+
+/// Every colony flag the CLI has always taken (the switches are `params::SWITCHES`).
+const COLONY_FLAGS: &[&str] = &[
+    "--iters",
+    "--ants",
+    "--alpha",
+    "--beta",
+    "--rho",
+    "--q",
+    "--tau0",
+    "--eta-goal",
+    "--gau",
+    "--turn-weight",
+    "--pau-max",
+    "--pau-min",
+    "--max-steps",
+    "--max-backtracks",
+    "--dead-end",
+    "--seed-mode",
+    "--seed",
+    "--jps-seed",
+    "--turn-heuristic",
+    "--reward-punish",
+    "--max-min",
+    "--field-heuristic",
+    "--seed-fewest-turns",
+    "--turn-tie-break",
+    "--elite-deposit",
+];
+
+/// The help text of `flag` in `help`: its line and, when clap wraps it, the next one.
+fn help_of<'a>(help: &'a str, flag: &str) -> String {
+    let lines: Vec<&'a str> = help.lines().collect();
+    let at = lines
+        .iter()
+        .position(|l| l.trim_start().starts_with(&format!("{flag} ")))
+        .unwrap_or_else(|| panic!("help lacks {flag}:\n{help}"));
+    lines[at..lines.len().min(at + 2)].join(" ")
+}
+
+#[test]
+fn compare_help_lists_every_colony_option_with_default_and_range() {
+    let out = jpiaco(&["compare", "--help"]);
+    assert_eq!(out.status.code(), Some(0));
+    let help = String::from_utf8_lossy(&out.stdout);
+    for flag in COLONY_FLAGS {
+        let text = help_of(&help, flag);
+        assert!(text.contains("[default: "), "{flag}: {text}");
+    }
+    for flag in ["--jps-seed", "--elite-deposit"] {
+        assert!(help_of(&help, flag).contains("<on|off>"), "{help}");
+    }
+    // The ranges are the validation's: a value below every range is refused with the
+    // range the help states.
+    let m = map("classic20.txt");
+    for flag in COLONY_FLAGS {
+        let text = help_of(&help, flag);
+        if text.contains("<on|off>") || text.contains("\" or \"") {
+            continue;
+        }
+        let out = jpiaco(&[
+            "compare", &m, "--from", "0,0", "--to", "19,19", flag, "-1e300",
+        ]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{flag}: {err}");
+        let range = err
+            .split_once("must be ")
+            .and_then(|(_, r)| r.split_once(", got"))
+            .map(|(r, _)| r)
+            .unwrap_or_else(|| panic!("{flag}: {err}"));
+        assert!(
+            text.contains(range),
+            "{flag}: help {text:?} lacks {range:?}"
+        );
+    }
+    assert!(help_of(&help, "--rho").contains("(0, 1)"));
+    assert!(help_of(&help, "--ants").contains("1..=10000"));
+    for own in [
+        "--from",
+        "--to",
+        "--rule",
+        "--seeds",
+        "--json",
+        "--curve",
+        "--no-timings",
+    ] {
+        help_of(&help, own);
+    }
+}
+
+#[test]
+fn non_utf8_argument_is_a_usage_error() {
+    let bad = || OsString::from_vec(vec![b'm', 0xff, 0xfe, b'.', b'm', b'a', b'p']);
+    let m = OsString::from(map("classic20.txt"));
+    let cases: Vec<Vec<OsString>> = vec![
+        vec![
+            "path".into(),
+            bad(),
+            "--from".into(),
+            "0,0".into(),
+            "--to".into(),
+            "1,1".into(),
+        ],
+        vec![
+            "path".into(),
+            m.clone(),
+            "--from".into(),
+            bad(),
+            "--to".into(),
+            "1,1".into(),
+        ],
+        vec![
+            "compare".into(),
+            m,
+            "--from".into(),
+            "0,0".into(),
+            "--to".into(),
+            "1,1".into(),
+            "--ants".into(),
+            bad(),
+        ],
+        vec![bad()],
+    ];
+    for args in cases {
+        let out = Command::new(env!("CARGO_BIN_EXE_jpiaco"))
+            .args(&args)
+            .output()
+            .expect("run jpiaco");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}
+
+#[test]
+fn unknown_flag_is_a_usage_error() {
+    let m = map("classic20.txt");
+    fails(
+        &["compare", &m, "--from", "0,0", "--to", "19,19", "--nope"],
+        2,
+        "unexpected argument '--nope'",
+    );
+    // A flag of another subcommand is unknown here too.
+    fails(
+        &["gen", "maze", "--json"],
+        2,
+        "unexpected argument '--json'",
+    );
+}
+
+/// `jpiaco compare` on the given thread count (`None`: rayon's default, the cores).
+fn compare_on_threads(threads: Option<&str>, extra: &[&str]) -> Output {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_jpiaco"));
+    cmd.args([
+        "compare",
+        &map("classic20.txt"),
+        "--from",
+        "0,0",
+        "--to",
+        "19,19",
+        "--seeds",
+        "20",
+        "--no-timings",
+    ])
+    .args(extra)
+    .env_remove("JPIACO_THREADS")
+    .env_remove("RAYON_NUM_THREADS");
+    if let Some(n) = threads {
+        cmd.env("RAYON_NUM_THREADS", n);
+    }
+    cmd.output().expect("run jpiaco")
+}
+
+#[test]
+fn compare_without_timings_does_not_depend_on_the_thread_count() {
+    let one = compare_on_threads(Some("1"), &["--json"]);
+    let all = compare_on_threads(None, &["--json"]);
+    let v = json(&one);
+    assert!(all.status.success());
+    assert_eq!(
+        String::from_utf8_lossy(&one.stdout),
+        String::from_utf8_lossy(&all.stdout)
+    );
+    for r in v["rows"].as_array().unwrap() {
+        assert!(r["ms_per_iter"].is_null(), "{r}");
+        assert!(r["mean_best"].as_f64().is_some(), "{r}");
+    }
+    let text = compare_on_threads(Some("1"), &["--iters", "5"]);
+    assert!(text.status.success());
+    let text = String::from_utf8_lossy(&text.stdout);
+    for row in text.lines().skip(2) {
+        assert!(row.ends_with(" -"), "{row:?}");
+    }
+}
+
+#[test]
+fn queries_make_a_scen_that_scen_solves() {
+    let m = map("classic20.txt");
+    let out = jpiaco(&["queries", &m, "--n", "25", "--seed", "3"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let rows = jpiaco::mapfmt::parse_scen(&text).unwrap();
+    assert_eq!(rows.len(), 25);
+    let scen = tmp_file("queries.scen", &text);
+    let v = json(&jpiaco(&["scen", &m, &scen, "--json"]));
+    for a in v["algorithms"].as_array().unwrap() {
+        assert_eq!(a["solved"], 25, "{a}");
+        assert!(a["max_rel_error"].as_f64().unwrap() <= 1e-8, "{a}");
     }
 }

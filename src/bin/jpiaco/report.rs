@@ -1,0 +1,475 @@
+//! What the subcommands print: the `--json` documents (serde types whose field names are
+//! the CLI's output format) and the text tables.
+
+use std::fmt::Write as _;
+
+use jpiaco::experiment::{CompareReport, CompareRow, ScenSummary};
+use jpiaco::grid::{paper_number, Grid, Rule};
+use jpiaco::metrics::PathMetrics;
+use jpiaco::suite::SuiteRow;
+use serde::Serialize;
+
+/// Whether wall-clock fields are printed; `Hidden` makes two runs comparable byte for byte.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Timings {
+    Shown,
+    Hidden,
+}
+
+impl Timings {
+    fn ms(self, v: f64) -> Option<f64> {
+        (self == Timings::Shown).then_some(v)
+    }
+}
+
+/// One JSON document and a newline. Non-finite numbers become `null`.
+pub fn json_line<T: Serialize>(doc: &T) -> String {
+    let mut out = serde_json::to_string(doc).expect("output documents have string keys");
+    out.push('\n');
+    out
+}
+
+/// The same, indented over many lines: for the suite, whose committed output
+/// (`docs/suite/suite.json`) is read in diffs.
+pub fn json_pretty<T: Serialize>(doc: &T) -> String {
+    let mut out = serde_json::to_string_pretty(doc).expect("output documents have string keys");
+    out.push('\n');
+    out
+}
+
+/// `v` with `p` decimals, or "-" when there is none.
+fn fixed(v: Option<f64>, p: usize) -> String {
+    v.map_or("-".to_string(), |x| format!("{x:.p$}"))
+}
+
+#[derive(Serialize)]
+pub struct ScenJson<'a> {
+    pub map: &'a str,
+    pub rule: &'static str,
+    pub rows: usize,
+    pub algorithms: Vec<ScenAlgoJson>,
+}
+
+#[derive(Serialize)]
+pub struct ScenAlgoJson {
+    name: &'static str,
+    rows: usize,
+    solved: usize,
+    max_rel_error: f64,
+    us_per_query: f64,
+    mean_expanded: f64,
+}
+
+impl From<&ScenSummary> for ScenAlgoJson {
+    fn from(s: &ScenSummary) -> Self {
+        ScenAlgoJson {
+            name: s.name,
+            rows: s.rows,
+            solved: s.solved,
+            max_rel_error: s.max_rel_error,
+            us_per_query: s.us_per_query,
+            mean_expanded: s.mean_expanded,
+        }
+    }
+}
+
+pub fn scen_text(map: &str, grid: &Grid, rows: usize, rule: Rule, sums: &[ScenSummary]) -> String {
+    let mut out = String::new();
+    writeln!(
+        out,
+        "{map} ({}x{}), {rows} scenarios, rule {rule}",
+        grid.width(),
+        grid.height(),
+    )
+    .unwrap();
+    writeln!(
+        out,
+        "{:<8} {:>8} {:>14} {:>12} {:>14}",
+        "algo", "solved", "max rel error", "us/query", "mean expanded"
+    )
+    .unwrap();
+    for s in sums {
+        writeln!(
+            out,
+            "{:<8} {:>8} {:>14.3e} {:>12.2} {:>14.1}",
+            s.name,
+            format!("{}/{}", s.solved, s.rows),
+            s.max_rel_error,
+            s.us_per_query,
+            s.mean_expanded
+        )
+        .unwrap();
+    }
+    out
+}
+
+/// `jpiaco path --json`: `found`, the algorithm and rule, then (when found) the metrics,
+/// the path and what the algorithm reports of its work.
+#[derive(Serialize)]
+pub struct PathJson {
+    pub found: bool,
+    pub algo: &'static str,
+    pub rule: &'static str,
+    #[serde(flatten)]
+    pub result: Option<FoundPath>,
+}
+
+#[derive(Serialize)]
+pub struct FoundPath {
+    #[serde(flatten)]
+    pub metrics: MetricsJson,
+    /// `[x, y]` of every cell.
+    pub path: Vec<[u32; 2]>,
+    /// The paper's 1-based cell numbers.
+    pub cells: Vec<u32>,
+    #[serde(flatten)]
+    pub work: Work,
+}
+
+impl FoundPath {
+    pub fn new(grid: &Grid, path: &[u32], metrics: &PathMetrics, work: Work) -> Self {
+        FoundPath {
+            metrics: MetricsJson::from(metrics),
+            path: xy(grid, path),
+            cells: path.iter().map(|&c| paper_number(c)).collect(),
+            work,
+        }
+    }
+}
+
+#[derive(Serialize)]
+pub struct MetricsJson {
+    length: f64,
+    turns: u32,
+    total_turn_deg: u32,
+    max_turn_deg: u32,
+}
+
+impl From<&PathMetrics> for MetricsJson {
+    fn from(m: &PathMetrics) -> Self {
+        MetricsJson {
+            length: m.length,
+            turns: m.turns,
+            total_turn_deg: m.total_turn_deg,
+            max_turn_deg: m.max_turn_deg,
+        }
+    }
+}
+
+/// The work behind a path: an exact search's counts, or a colony's run.
+#[derive(Serialize)]
+#[serde(untagged)]
+pub enum Work {
+    Search {
+        expanded: u32,
+        generated: usize,
+        jump_points: Vec<[u32; 2]>,
+    },
+    Colony {
+        iterations: u32,
+        stabilized_at: Option<u32>,
+        /// The JPS length (`null` when there is none).
+        optimal: f64,
+    },
+}
+
+pub fn xy(grid: &Grid, cells: &[u32]) -> Vec<[u32; 2]> {
+    cells
+        .iter()
+        .map(|&c| {
+            let (x, y) = grid.coords(c);
+            [x, y]
+        })
+        .collect()
+}
+
+pub fn path_text(
+    algo: &str,
+    rule: Rule,
+    grid: &Grid,
+    path: &[u32],
+    metrics: &PathMetrics,
+) -> String {
+    let mut out = String::new();
+    writeln!(out, "algorithm {algo}, rule {rule}").unwrap();
+    writeln!(
+        out,
+        "length {:.4}, turns {}, total turn {} deg, largest turn {} deg",
+        metrics.length, metrics.turns, metrics.total_turn_deg, metrics.max_turn_deg
+    )
+    .unwrap();
+    let xy: Vec<String> = xy(grid, path)
+        .iter()
+        .map(|[x, y]| format!("({x},{y})"))
+        .collect();
+    writeln!(out, "path (x,y): {}", xy.join(" ")).unwrap();
+    let nums: Vec<String> = path.iter().map(|&c| paper_number(c).to_string()).collect();
+    writeln!(out, "cells (paper numbers): {}", nums.join(" ")).unwrap();
+    out
+}
+
+/// `jpiaco compare --json`.
+#[derive(Serialize)]
+pub struct CompareJson {
+    optimal: f64,
+    optimal_turns: u32,
+    rule: &'static str,
+    seeds: u32,
+    iterations: u32,
+    rows: Vec<CompareRowJson>,
+}
+
+#[derive(Serialize)]
+struct CompareRowJson {
+    name: &'static str,
+    mean_best: Option<f64>,
+    best: Option<f64>,
+    ratio: Option<f64>,
+    mean_turns: Option<f64>,
+    mean_max_turn_deg: Option<f64>,
+    mean_total_turn_deg: Option<f64>,
+    mean_stabilized: Option<f64>,
+    ms_per_iter: Option<f64>,
+    arrival_rate: f64,
+    final_arrival_rate: f64,
+    runs_found: u32,
+    runs: u32,
+}
+
+impl CompareJson {
+    pub fn new(r: &CompareReport, rule: Rule, timings: Timings) -> Self {
+        let rows = r
+            .rows
+            .iter()
+            .map(|row| CompareRowJson {
+                name: row.name,
+                mean_best: row.mean_best,
+                best: row.best,
+                ratio: row.ratio,
+                mean_turns: row.mean_turns,
+                mean_max_turn_deg: row.mean_max_turn_deg,
+                mean_total_turn_deg: row.mean_total_turn_deg,
+                mean_stabilized: row.mean_stabilized,
+                ms_per_iter: timings.ms(row.ms_per_iter),
+                arrival_rate: row.arrival_rate,
+                final_arrival_rate: row.final_arrival_rate,
+                runs_found: row.runs_found,
+                runs: row.runs,
+            })
+            .collect();
+        CompareJson {
+            optimal: r.optimal,
+            optimal_turns: r.optimal_turns,
+            rule: rule.name(),
+            seeds: r.seeds,
+            iterations: r.iterations,
+            rows,
+        }
+    }
+}
+
+pub fn compare_text(r: &CompareReport, rule: Rule, map: &str, timings: Timings) -> String {
+    let mut out = String::new();
+    writeln!(
+        out,
+        "{map}, rule {rule}: optimal length L {:.4}, fewest turns T {}; {} seeds x {} iterations",
+        r.optimal, r.optimal_turns, r.seeds, r.iterations
+    )
+    .unwrap();
+    writeln!(
+        out,
+        "{:<15} {:>9} {:>9} {:>9} {:>7} {:>6} {:>7} {:>7} {:>7} {:>8}",
+        "row",
+        "mean best",
+        "best",
+        "/optimal",
+        "turns",
+        "max°",
+        "stab.",
+        "arrive",
+        "found",
+        "ms/iter"
+    )
+    .unwrap();
+    for row in &r.rows {
+        writeln!(
+            out,
+            "{:<15} {:>9} {:>9} {:>9} {:>7} {:>6} {:>7} {:>6.1}% {:>7} {:>8}",
+            row.name,
+            fixed(row.mean_best, 4),
+            fixed(row.best, 4),
+            fixed(row.ratio, 4),
+            fixed(row.mean_turns, 2),
+            fixed(row.mean_max_turn_deg, 0),
+            fixed(row.mean_stabilized, 1),
+            row.arrival_rate * 100.0,
+            format!("{}/{}", row.runs_found, row.runs),
+            fixed(timings.ms(row.ms_per_iter), 3)
+        )
+        .unwrap();
+    }
+    out
+}
+
+/// The best-so-far curve of every row, one line per iteration, for plotting.
+pub fn curve_csv(r: &CompareReport) -> String {
+    let mut out = String::from("iteration");
+    for row in &r.rows {
+        out.push(',');
+        out.push_str(row.name);
+    }
+    out.push_str(",optimal\n");
+    for k in 0..r.iterations as usize {
+        write!(out, "{}", k + 1).unwrap();
+        for row in &r.rows {
+            out.push(',');
+            if let Some(v) = row.curve.get(k).copied().flatten() {
+                write!(out, "{v:.6}").unwrap();
+            }
+        }
+        writeln!(out, ",{:.6}", r.optimal).unwrap();
+    }
+    out
+}
+
+/// `jpiaco suite --json`.
+#[derive(Serialize)]
+pub struct SuiteJson<'a> {
+    seeds: u32,
+    iterations: u32,
+    rows: Vec<SuiteRowJson<'a>>,
+}
+
+#[derive(Serialize)]
+struct SuiteRowJson<'a> {
+    map: &'a str,
+    side: u32,
+    rule: &'static str,
+    optimal: f64,
+    optimal_turns: u32,
+    carved: u32,
+    aco: SuiteColonyJson,
+    jpiaco: SuiteColonyJson,
+    misses: &'a [String],
+}
+
+#[derive(Serialize)]
+struct SuiteColonyJson {
+    ratio: Option<f64>,
+    mean_best: Option<f64>,
+    mean_turns: Option<f64>,
+    final_arrival_rate: f64,
+    arrival_rate: f64,
+    mean_stabilized: Option<f64>,
+    runs_found: u32,
+    runs: u32,
+    ms_per_iter: Option<f64>,
+}
+
+impl SuiteColonyJson {
+    fn new(c: &CompareRow, timings: Timings) -> Self {
+        SuiteColonyJson {
+            ratio: c.ratio,
+            mean_best: c.mean_best,
+            mean_turns: c.mean_turns,
+            final_arrival_rate: c.final_arrival_rate,
+            arrival_rate: c.arrival_rate,
+            mean_stabilized: c.mean_stabilized,
+            runs_found: c.runs_found,
+            runs: c.runs,
+            ms_per_iter: timings.ms(c.ms_per_iter),
+        }
+    }
+}
+
+impl<'a> SuiteJson<'a> {
+    pub fn new(rows: &'a [SuiteRow], seeds: u32, iterations: u32, timings: Timings) -> Self {
+        let rows = rows
+            .iter()
+            .map(|r| SuiteRowJson {
+                map: &r.map,
+                side: r.side,
+                rule: r.rule.name(),
+                optimal: r.optimal,
+                optimal_turns: r.optimal_turns,
+                carved: r.carved,
+                aco: SuiteColonyJson::new(&r.aco, timings),
+                jpiaco: SuiteColonyJson::new(&r.jpiaco, timings),
+                misses: &r.misses,
+            })
+            .collect();
+        SuiteJson {
+            seeds,
+            iterations,
+            rows,
+        }
+    }
+}
+
+/// One progress line of the suite, on stderr while it runs.
+pub fn suite_progress(r: &SuiteRow) -> String {
+    format!(
+        "  {:<14} {:<6} aco {} jpiaco {}{}",
+        r.map,
+        r.rule.name(),
+        fixed(r.aco.ratio, 3),
+        fixed(r.jpiaco.ratio, 4),
+        if r.misses.is_empty() {
+            String::new()
+        } else {
+            format!("  MISSES: {}", r.misses.join("; "))
+        }
+    )
+}
+
+pub fn suite_text(rows: &[SuiteRow], seeds: u32, timings: Timings) -> String {
+    let mut out = String::new();
+    writeln!(out, "| map | rule | optimal L | fewest turns T | colony | mean best / L | mean turns | final arrival | found | stabilized at | ms / iter |").unwrap();
+    writeln!(
+        out,
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+    )
+    .unwrap();
+    for r in rows {
+        for (name, c) in [("aco", &r.aco), ("jpiaco", &r.jpiaco)] {
+            writeln!(
+                out,
+                "| {} | {} | {:.2} | {} | {name} | {} | {} | {:.0}% | {}/{} | {} | {} |",
+                r.map,
+                r.rule.name(),
+                r.optimal,
+                r.optimal_turns,
+                fixed(c.ratio, 4),
+                fixed(c.mean_turns, 1),
+                c.final_arrival_rate * 100.0,
+                c.runs_found,
+                c.runs,
+                fixed(c.mean_stabilized, 1),
+                fixed(timings.ms(c.ms_per_iter), 3)
+            )
+            .unwrap();
+        }
+    }
+    let missed: Vec<_> = rows.iter().filter(|r| !r.misses.is_empty()).collect();
+    writeln!(out).unwrap();
+    if missed.is_empty() {
+        writeln!(
+            out,
+            "targets: all {} rows met ({seeds} seeds each)",
+            rows.len()
+        )
+        .unwrap();
+    } else {
+        for r in missed {
+            writeln!(
+                out,
+                "MISSED {} {}: {}",
+                r.map,
+                r.rule.name(),
+                r.misses.join("; ")
+            )
+            .unwrap();
+        }
+    }
+    out
+}
