@@ -232,7 +232,8 @@ pub fn run_parallel<T: Send, R: Send>(
         .num_threads(threads.max(1))
         .build()
     {
-        Ok(pool) => pool.install(|| jobs.into_par_iter().map(f).collect()),
+        // One job per task, so the last runs spread over the threads too.
+        Ok(pool) => pool.install(|| jobs.into_par_iter().with_max_len(1).map(f).collect()),
         // No threads to be had: the same runs, one after another.
         Err(_) => jobs.into_iter().map(f).collect(),
     }
