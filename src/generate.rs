@@ -171,6 +171,18 @@ pub fn blocks(width: u32, height: u32, density: f64, seed: u64) -> Result<Grid, 
     Ok(g)
 }
 
+/// Start and goal of a generated map: the free cells nearest the top-left and bottom-right
+/// corners (the corners themselves on a map with no free cell), joined by `carve_passage`.
+/// Returns `(start, goal, walls unblocked)`. The suite, `jpiaco gen --connect` and the
+/// page's presets all place their endpoints this way.
+pub fn connect_corners(grid: &mut Grid) -> ((u32, u32), (u32, u32), u32) {
+    let (w, h) = (grid.width(), grid.height());
+    let s = grid.nearest_free(0, 0).unwrap_or((0, 0));
+    let g = grid.nearest_free(w - 1, h - 1).unwrap_or((w - 1, h - 1));
+    let carved = carve_passage(grid, s, g);
+    (s, g, carved)
+}
+
 /// Makes `goal` reachable from `start` by unblocking the fewest walls, and returns how many
 /// were unblocked (0 when they are already connected; then nothing changes).
 ///

@@ -75,11 +75,7 @@ pub fn generated(kind: Kind, side: u32, seed: u64) -> Result<SuiteMap, String> {
         Kind::Blocks => generate::blocks(side, side, BLOCK_DENSITY, seed)?,
         Kind::Maze => generate::maze(side, side, seed)?,
     };
-    let s = grid.nearest_free(0, 0).unwrap_or((0, 0));
-    let g = grid
-        .nearest_free(side - 1, side - 1)
-        .unwrap_or((side - 1, side - 1));
-    let carved = generate::carve_passage(&mut grid, s, g);
+    let (s, g, carved) = generate::connect_corners(&mut grid);
     Ok(SuiteMap {
         name: format!("{}_{side}", kind.name()),
         side,

@@ -572,3 +572,45 @@ fn queries_make_a_scen_that_scen_solves() {
         assert!(a["max_rel_error"].as_f64().unwrap() <= 1e-8, "{a}");
     }
 }
+
+#[test]
+fn gen_blocks_with_connect_joins_the_corners() {
+    // Dense blocks leave the corners apart for this seed without --connect.
+    let args = [
+        "gen",
+        "blocks",
+        "--size",
+        "60x60",
+        "--density",
+        "0.6",
+        "--seed",
+        "3",
+    ];
+    let plain = jpiaco(&args);
+    assert!(plain.status.success());
+    let joined = jpiaco(&[&args[..], &["--connect"]].concat());
+    assert!(joined.status.success());
+    let note = String::from_utf8_lossy(&joined.stderr);
+    assert!(note.contains("unblocked"), "{note}");
+    let route = |text: &[u8]| {
+        let f = tmp_file("blocks.map", &String::from_utf8_lossy(text));
+        let g = jpiaco::mapfmt::parse_map(&std::fs::read_to_string(&f).unwrap()).unwrap();
+        let s = g.nearest_free(0, 0).unwrap();
+        let t = g.nearest_free(59, 59).unwrap();
+        jpiaco::Searcher::new()
+            .jps(
+                &g,
+                g.index(s.0, s.1),
+                g.index(t.0, t.1),
+                jpiaco::Rule::Strict,
+            )
+            .found
+    };
+    assert!(route(&joined.stdout), "--connect joins the corners");
+    let carved: u32 = note
+        .split_whitespace()
+        .nth(2)
+        .and_then(|n| n.parse().ok())
+        .expect("the count of walls unblocked");
+    assert_eq!(carved > 0, !route(&plain.stdout), "{note}");
+}

@@ -161,7 +161,7 @@ struct GenArgs {
     /// Width and height in cells.
     #[arg(long, value_name = "WxH", default_value = "64x64", value_parser = parse_size)]
     size: (u32, u32),
-    /// Share of blocked cells (random maps).
+    /// Share of blocked cells (random and blocks maps).
     #[arg(long, value_name = "D", default_value_t = 0.2, value_parser = parse_share)]
     density: f64,
     /// Side of a room in cells (rooms maps).
@@ -173,11 +173,17 @@ struct GenArgs {
     /// Output format: movingai (.map) or matrix (rows of 0 and 1).
     #[arg(long, default_value = "movingai", value_parser = MapFormat::parse)]
     format: MapFormat,
+    /// Join the free cells nearest the top-left and bottom-right corners by unblocking the
+    /// fewest walls, as the page's presets do (the count goes to stderr).
+    #[arg(long)]
+    connect: bool,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
 enum GenKind {
     Random,
+    /// Random rectangles of walls (the page's "Block obstacles").
+    Blocks,
     Rooms,
     Maze,
 }
@@ -515,12 +521,20 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
 
 fn cmd_gen(a: GenArgs) -> Result<String, Fail> {
     let (w, h) = a.size;
-    let grid = match a.kind {
+    let mut grid = match a.kind {
         GenKind::Random => generate::random_obstacles(w, h, a.density, a.seed),
+        GenKind::Blocks => generate::blocks(w, h, a.density, a.seed),
         GenKind::Rooms => generate::rooms(w, h, a.room, GEN_EXTRA_DOORS, a.seed),
         GenKind::Maze => generate::maze(w, h, a.seed),
     }
     .map_err(Fail::BadInput)?;
+    if a.connect {
+        let (s, g, carved) = generate::connect_corners(&mut grid);
+        eprintln!(
+            "jpiaco: unblocked {carved} walls to join ({},{}) and ({},{})",
+            s.0, s.1, g.0, g.1
+        );
+    }
     Ok(write_map(&grid, a.format))
 }
 
