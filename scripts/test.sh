@@ -2,6 +2,7 @@
 # The one command that runs every test; it installs what is missing first.
 #   1. native:  cargo test --release (unit, property, CLI, determinism fixture)
 #   2. wasm:    the JS API tests (tests/wasm_api.rs) in Node and in headless Chrome
+#   2b. node:   the npm package (scripts/package.sh nodejs) and its quickstart example
 #   3. page:    trunk build, then the end-to-end tests in headless Chromium (playwright-core)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,6 +18,9 @@ wasm-pack test --node -- --test wasm_api
 echo "== wasm in headless Chrome: wasm-pack test --headless --chrome"
 WASM_BINDGEN_USE_BROWSER=1 wasm-pack test --headless --chrome \
   --chromedriver "$(command -v chromedriver)" -- --test wasm_api
+
+echo "== node package: scripts/package.sh nodejs, then examples/node/quickstart.mjs"
+node --test tests/node_example.test.mjs
 
 echo "== page: trunk build --release, then end-to-end tests in headless Chromium"
 trunk build --release --offline

@@ -129,11 +129,11 @@ impl Params {
         Params::default().with_switches(false)
     }
 
-    /// These settings with every JPIACO switch (`SWITCHES`) set to `on`: `false` gives the
+    /// These settings with every JPIACO switch (`switches()`) set to `on`: `false` gives the
     /// classic colony with the same shared settings, `true` full JPIACO.
     pub fn with_switches(&self, on: bool) -> Params {
         let mut p = self.clone();
-        for name in SWITCHES {
+        for name in switches() {
             p.set_field(name, &Value::Bool(on))
                 .expect("every switch is a boolean parameter");
         }
@@ -145,31 +145,27 @@ impl Params {
         *self == self.with_switches(false)
     }
 
-    /// Checks every field; the error names the field and the allowed range.
+    /// Checks every field against its `Spec` in `PARAMS` (and `pauMin <= pauMax`); the error
+    /// names the field and what is allowed.
     pub fn validate(&self) -> Result<(), ParamError> {
-        int_range("ants", self.ants, 1, MAX_ANTS)?;
-        real_range("alpha", self.alpha, 0.0, MAX_EXPONENT, Open::No)?;
-        real_range("beta", self.beta, 0.0, MAX_EXPONENT, Open::No)?;
-        real_range("rho", self.rho, 0.0, 1.0, Open::Both)?;
-        real_range("q", self.q, 0.0, MAX_SCALE, Open::Low)?;
-        int_range("iterations", self.iterations, 1, MAX_ITERATIONS)?;
-        real_range("tau0", self.tau0, 0.0, MAX_SCALE, Open::Low)?;
-        real_range("etaGoal", self.eta_goal, 0.0, MAX_SCALE, Open::Low)?;
-        if let Some(s) = self.max_steps {
-            int_range("maxSteps", s, 1, u32::MAX)?;
+        for (name, v) in self.fields() {
+            let kind = spec_of(name).expect("every field has a spec").kind;
+            if !kind.admits(&v) {
+                return Err(ParamError::new(
+                    name,
+                    format!("must be {}, got {v}", kind.allowed()),
+                ));
+            }
         }
-        real_range("gau", self.gau, 1.0, MAX_SCALE, Open::No)?;
-        real_range("turnWeight", self.turn_weight, 0.0, MAX_SCALE, Open::No)?;
-        real_range("pauMax", self.pau_max, 0.0, MAX_SCALE, Open::No)?;
-        real_range("pauMin", self.pau_min, 0.0, self.pau_max, Open::No).map_err(|_| {
-            ParamError::new(
+        if self.pau_min > self.pau_max {
+            return Err(ParamError::new(
                 "pauMin",
                 format!(
                     "must be a number in [0, pauMax = {}], got {}",
                     self.pau_max, self.pau_min
                 ),
-            )
-        })?;
+            ));
+        }
         Ok(())
     }
 
@@ -272,45 +268,6 @@ impl fmt::Display for ParamError {
 }
 
 impl std::error::Error for ParamError {}
-
-#[derive(Clone, Copy, PartialEq)]
-enum Open {
-    No,
-    Low,
-    Both,
-}
-
-fn real_range(field: &'static str, v: f64, lo: f64, hi: f64, open: Open) -> Result<(), ParamError> {
-    let ok = v.is_finite()
-        && match open {
-            Open::No => v >= lo && v <= hi,
-            Open::Low => v > lo && v <= hi,
-            Open::Both => v > lo && v < hi,
-        };
-    if ok {
-        return Ok(());
-    }
-    let range = match open {
-        Open::No => format!("[{lo}, {hi}]"),
-        Open::Low => format!("({lo}, {hi}]"),
-        Open::Both => format!("({lo}, {hi})"),
-    };
-    Err(ParamError::new(
-        field,
-        format!("must be a number in {range}, got {v}"),
-    ))
-}
-
-fn int_range(field: &'static str, v: u32, lo: u32, hi: u32) -> Result<(), ParamError> {
-    if v >= lo && v <= hi {
-        Ok(())
-    } else {
-        Err(ParamError::new(
-            field,
-            format!("must be an integer in {lo}..={hi}, got {v}"),
-        ))
-    }
-}
 
 #[cfg(test)]
 mod tests {
@@ -428,138 +385,282 @@ impl fmt::Display for Value {
     }
 }
 
-/// Every parameter name a user can set, in display order.
-pub const FIELD_NAMES: &[&str] = &[
-    "ants",
-    "alpha",
-    "beta",
-    "rho",
-    "q",
-    "iterations",
-    "tau0",
-    "etaGoal",
-    "rule",
-    "deadEnd",
-    "maxSteps",
-    "maxBacktracks",
-    "seed",
-    "jpsSeed",
-    "gau",
-    "seedMode",
-    "turnHeuristic",
-    "turnWeight",
-    "rewardPunish",
-    "pauMax",
-    "pauMin",
-    "maxMin",
-    "fieldHeuristic",
-    "seedFewestTurns",
-    "turnTieBreak",
-    "eliteDeposit",
+/// Where a parameter belongs, for grouping it in a form: the colony's own settings, what
+/// only JPIACO reads (the switches and their settings), and the limits of a walk or a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Group {
+    Colony,
+    Jpiaco,
+    Limits,
+}
+
+impl Group {
+    pub fn name(self) -> &'static str {
+        match self {
+            Group::Colony => "colony",
+            Group::Jpiaco => "jpiaco",
+            Group::Limits => "limits",
+        }
+    }
+}
+
+/// The values a parameter takes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Kind {
+    /// An integer in `lo..=hi`; with `auto`, also unset (`null`: a documented rule picks it).
+    Int { lo: u64, hi: u64, auto: bool },
+    /// A finite number from `lo` to `hi`; `open_lo` / `open_hi` leave that end out.
+    Real {
+        lo: f64,
+        hi: f64,
+        open_lo: bool,
+        open_hi: bool,
+    },
+    /// One of these words.
+    Choice(&'static [&'static str]),
+    /// On or off: a switch that makes JPIACO of the classic colony (the classic board has
+    /// every switch off).
+    Switch,
+}
+
+impl Kind {
+    /// What the kind allows, in words: "an integer in 1..=10000", "a number in (0, 1)".
+    pub fn allowed(&self) -> String {
+        match *self {
+            Kind::Int { lo, hi, auto } => {
+                let unset = if auto { ", or unset (auto)" } else { "" };
+                format!("an integer in {lo}..={hi}{unset}")
+            }
+            Kind::Real {
+                lo,
+                hi,
+                open_lo,
+                open_hi,
+            } => format!(
+                "a number in {}{lo}, {hi}{}",
+                if open_lo { '(' } else { '[' },
+                if open_hi { ')' } else { ']' }
+            ),
+            Kind::Choice(words) => words
+                .iter()
+                .map(|w| format!("{w:?}"))
+                .collect::<Vec<_>>()
+                .join(" or "),
+            Kind::Switch => "true or false".into(),
+        }
+    }
+
+    /// Whether `v` is a value of this kind (words are checked by their own parsers).
+    fn admits(&self, v: &Value) -> bool {
+        match (*self, v) {
+            (Kind::Int { auto: true, .. }, Value::Null) => true,
+            (Kind::Int { lo, hi, .. }, Value::Num(x)) => {
+                x.is_finite() && x.fract() == 0.0 && *x >= lo as f64 && *x <= hi as f64
+            }
+            (
+                Kind::Real {
+                    lo,
+                    hi,
+                    open_lo,
+                    open_hi,
+                },
+                Value::Num(x),
+            ) => {
+                x.is_finite()
+                    && (if open_lo { *x > lo } else { *x >= lo })
+                    && (if open_hi { *x < hi } else { *x <= hi })
+            }
+            (Kind::Choice(_), Value::Str(_)) | (Kind::Switch, Value::Bool(_)) => true,
+            _ => false,
+        }
+    }
+}
+
+/// One parameter: its names, what it takes, where it belongs and what it means. `PARAMS`
+/// lists them all; the setters by name, the CLI's flags, the page's form
+/// (`Planner.paramSchema()`) and the README's table all come from it.
+#[derive(Clone, Copy, Debug)]
+pub struct Spec {
+    /// The name in `setParams`, links and JSON.
+    pub name: &'static str,
+    /// The CLI flag, without `--`.
+    pub flag: &'static str,
+    /// A short label for a form.
+    pub label: &'static str,
+    pub group: Group,
+    pub kind: Kind,
+    /// One line on what it does.
+    pub meaning: &'static str,
+}
+
+const fn int(lo: u64, hi: u64) -> Kind {
+    Kind::Int {
+        lo,
+        hi,
+        auto: false,
+    }
+}
+
+const fn real(lo: f64, hi: f64, open_lo: bool, open_hi: bool) -> Kind {
+    Kind::Real {
+        lo,
+        hi,
+        open_lo,
+        open_hi,
+    }
+}
+
+const fn spec(
+    name: &'static str,
+    flag: &'static str,
+    label: &'static str,
+    group: Group,
+    kind: Kind,
+    meaning: &'static str,
+) -> Spec {
+    Spec {
+        name,
+        flag,
+        label,
+        group,
+        kind,
+        meaning,
+    }
+}
+
+/// Every parameter a user can set, in display order.
+pub const PARAMS: &[Spec] = &[
+    spec("ants", "ants", "ants m", Group::Colony, int(1, MAX_ANTS as u64), "ants per iteration"),
+    spec("alpha", "alpha", "alpha", Group::Colony, real(0.0, MAX_EXPONENT, false, false), "pheromone exponent"),
+    spec("beta", "beta", "beta", Group::Colony, real(0.0, MAX_EXPONENT, false, false), "heuristic exponent"),
+    spec("rho", "rho", "rho (evaporation)", Group::Colony, real(0.0, 1.0, true, true), "evaporation rate"),
+    spec("q", "q", "Q", Group::Colony, real(0.0, MAX_SCALE, true, false), "deposit constant Q"),
+    spec("iterations", "iters", "iterations K", Group::Limits, int(1, MAX_ITERATIONS as u64), "iterations of a run (K; also the length of the Pau schedule)"),
+    spec("tau0", "tau0", "tau0", Group::Colony, real(0.0, MAX_SCALE, true, false), "uniform initial pheromone"),
+    spec("etaGoal", "eta-goal", "eta at goal", Group::Colony, real(0.0, MAX_SCALE, true, false), "heuristic value of a step onto the goal"),
+    spec("rule", "rule", "diagonal rule", Group::Colony, Kind::Choice(&["strict", "cut"]), "diagonal rule: strict (no corner cutting) or cut"),
+    spec("deadEnd", "dead-end", "dead end", Group::Limits, Kind::Choice(&["die", "backtrack"]), "what an ant with no allowed neighbour does (both colonies)"),
+    spec("maxSteps", "max-steps", "max steps", Group::Limits, Kind::Int { lo: 1, hi: u32::MAX as u64, auto: true }, "moves (forward and back) before an ant gives up; auto: 20x the optimal path's steps, doubled after each iteration with no path yet"),
+    spec("maxBacktracks", "max-backtracks", "max back-steps", Group::Limits, Kind::Int { lo: 0, hi: u32::MAX as u64, auto: true }, "back-steps before a backtracking ant gives up; auto: no bound of its own"),
+    spec("seed", "seed", "seed", Group::Limits, int(0, MAX_JS_SEED), "seed of the run's random stream"),
+    spec("jpsSeed", "jps-seed", "JPS seeding", Group::Jpiaco, Kind::Switch, "improvement 1: JPS seeds the initial pheromone"),
+    spec("gau", "gau", "Gau (seed factor)", Group::Jpiaco, real(1.0, MAX_SCALE, false, false), "seed cells get this many times the base pheromone"),
+    spec("seedMode", "seed-mode", "seed cells", Group::Jpiaco, Kind::Choice(&["path", "jumpPoints"]), "which cells JPS seeding raises"),
+    spec("turnHeuristic", "turn-heuristic", "Turn-aware heuristic", Group::Jpiaco, Kind::Switch, "improvement 2: the heuristic counts turns"),
+    spec("turnWeight", "turn-weight", "turn weight", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "cost of one turn (field form) or of 45 degrees (paper form), in cells"),
+    spec("rewardPunish", "reward-punish", "Reward and punishment", Group::Jpiaco, Kind::Switch, "improvement 3: adaptive reward of the best and punishment of the worst ant"),
+    spec("pauMax", "pau-max", "Pau max", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "reward and punishment factor Pau in the first iteration"),
+    spec("pauMin", "pau-min", "Pau min", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "Pau in the last iteration (at most pauMax)"),
+    spec("maxMin", "max-min", "Max-Min bounds", Group::Jpiaco, Kind::Switch, "improvement 4: Max-Min pheromone bounds"),
+    spec("fieldHeuristic", "field-heuristic", "Distance-field heuristic (ours)", Group::Jpiaco, Kind::Switch, "ours: the heuristic reads the exact distance-to-goal field"),
+    spec("seedFewestTurns", "seed-fewest-turns", "Seed the fewest-turn optimal path (ours)", Group::Jpiaco, Kind::Switch, "ours: seed the optimal path with the fewest turns"),
+    spec("turnTieBreak", "turn-tie-break", "Fewer turns break length ties (ours)", Group::Jpiaco, Kind::Switch, "ours: an equally short path with fewer turns replaces the best"),
+    spec("eliteDeposit", "elite-deposit", "Elitist deposit (ours)", Group::Jpiaco, Kind::Switch, "ours: only the iteration's best ant and the best so far deposit"),
 ];
 
-/// The switches that make JPIACO of the classic colony: the paper's four improvements,
-/// then this project's changes beyond the paper. The classic board runs with all of them
-/// off, the JPIACO board with the user's choice (all on by default).
-pub const SWITCHES: &[&str] = &[
-    "jpsSeed",
-    "turnHeuristic",
-    "rewardPunish",
-    "maxMin",
-    "fieldHeuristic",
-    "seedFewestTurns",
-    "turnTieBreak",
-    "eliteDeposit",
-];
+/// The parameter called `name`, if there is one.
+pub fn spec_of(name: &str) -> Option<&'static Spec> {
+    PARAMS.iter().find(|s| s.name == name)
+}
+
+/// The parameter table as Markdown, for the README (`jpiaco params` prints it; a test
+/// checks that the README carries exactly this).
+pub fn markdown_table() -> String {
+    let mut out = String::from(
+        "| name (JS / CLI) | group | default | allowed | meaning |\n| --- | --- | --- | --- | --- |\n",
+    );
+    for (spec, (_, default)) in PARAMS.iter().zip(Params::default().fields()) {
+        let default = match default {
+            Value::Num(x) => x.to_string(),
+            Value::Str(s) => s,
+            Value::Bool(b) => (if b { "on" } else { "off" }).to_string(),
+            Value::Null => "auto".to_string(),
+        };
+        let allowed = match spec.kind {
+            Kind::Switch => "on, off".to_string(),
+            k => k.allowed(),
+        };
+        out += &format!(
+            "| `{}` / `--{}` | {} | {default} | {allowed} | {} |\n",
+            spec.name,
+            spec.flag,
+            spec.group.name(),
+            spec.meaning
+        );
+    }
+    out
+}
+
+/// The switches that make JPIACO of the classic colony, in table order: the paper's four
+/// improvements, then this project's changes. The classic board runs with all of them off.
+pub fn switches() -> impl Iterator<Item = &'static str> {
+    PARAMS
+        .iter()
+        .filter(|s| s.kind == Kind::Switch)
+        .map(|s| s.name)
+}
 
 /// Largest seed a JavaScript number holds exactly.
 pub const MAX_JS_SEED: u64 = (1 << 53) - 1;
 
 impl Params {
-    /// Sets one field by its user-facing name, checking its type (not yet its range:
-    /// `validate` does that for the whole struct).
+    /// Sets one field by its user-facing name, checking it against its `Spec` (type and
+    /// range; `validate` adds the one rule between fields, `pauMin <= pauMax`).
     pub fn set_field(&mut self, name: &str, v: &Value) -> Result<(), ParamError> {
-        let field = FIELD_NAMES
-            .iter()
-            .copied()
-            .find(|&f| f == name)
-            .ok_or_else(|| {
-                ParamError::new(
-                    "params",
-                    format!(
-                        "unknown parameter {name:?}; known: {}",
-                        FIELD_NAMES.join(", ")
-                    ),
-                )
-            })?;
-        let num = || match v {
-            Value::Num(x) if x.is_finite() => Ok(*x),
-            _ => Err(ParamError::new(
+        let spec = spec_of(name).ok_or_else(|| {
+            let known: Vec<&str> = PARAMS.iter().map(|s| s.name).collect();
+            ParamError::new(
+                "params",
+                format!("unknown parameter {name:?}; known: {}", known.join(", ")),
+            )
+        })?;
+        let field = spec.name;
+        if !spec.kind.admits(v) {
+            return Err(ParamError::new(
                 field,
-                format!("must be a finite number, got {v}"),
-            )),
+                format!("must be {}, got {v}", spec.kind.allowed()),
+            ));
+        }
+        // `admits` has checked the type and range, so these read the value as it is.
+        let num = match v {
+            Value::Num(x) => *x,
+            _ => f64::NAN,
         };
-        let int = |lo: u64, hi: u64| match v {
-            Value::Num(x)
-                if x.is_finite() && x.fract() == 0.0 && *x >= lo as f64 && *x <= hi as f64 =>
-            {
-                Ok(*x as u64)
-            }
-            _ => Err(ParamError::new(
-                field,
-                format!("must be an integer in {lo}..={hi}, got {v}"),
-            )),
-        };
-        let boolean = || match v {
-            Value::Bool(b) => Ok(*b),
-            _ => Err(ParamError::new(
-                field,
-                format!("must be true or false, got {v}"),
-            )),
-        };
-        let text = || match v {
-            Value::Str(s) => Ok(s.as_str()),
-            _ => Err(ParamError::new(field, format!("must be a string, got {v}"))),
+        let auto = (!matches!(v, Value::Null)).then_some(num as u32);
+        let on = matches!(v, Value::Bool(true));
+        let word = match v {
+            Value::Str(s) => s.as_str(),
+            _ => "",
         };
         let choice = |r: Result<(), String>| r.map_err(|m| ParamError::new(field, m));
         match field {
-            "ants" => self.ants = int(1, MAX_ANTS as u64)? as u32,
-            "alpha" => self.alpha = num()?,
-            "beta" => self.beta = num()?,
-            "rho" => self.rho = num()?,
-            "q" => self.q = num()?,
-            "iterations" => self.iterations = int(1, MAX_ITERATIONS as u64)? as u32,
-            "tau0" => self.tau0 = num()?,
-            "etaGoal" => self.eta_goal = num()?,
-            "rule" => choice(Rule::parse(text()?).map(|r| self.rule = r))?,
-            "deadEnd" => choice(DeadEnd::parse(text()?).map(|d| self.dead_end = d))?,
-            "maxSteps" => {
-                self.max_steps = match v {
-                    Value::Null => None,
-                    _ => Some(int(1, u32::MAX as u64)? as u32),
-                }
-            }
-            "maxBacktracks" => {
-                self.max_backtracks = match v {
-                    Value::Null => None,
-                    _ => Some(int(0, u32::MAX as u64)? as u32),
-                }
-            }
-            "seed" => self.seed = int(0, MAX_JS_SEED)?,
-            "jpsSeed" => self.jps_seed = boolean()?,
-            "gau" => self.gau = num()?,
-            "seedMode" => choice(SeedMode::parse(text()?).map(|m| self.seed_mode = m))?,
-            "turnHeuristic" => self.turn_heuristic = boolean()?,
-            "turnWeight" => self.turn_weight = num()?,
-            "rewardPunish" => self.reward_punish = boolean()?,
-            "pauMax" => self.pau_max = num()?,
-            "pauMin" => self.pau_min = num()?,
-            "maxMin" => self.max_min = boolean()?,
-            "fieldHeuristic" => self.field_heuristic = boolean()?,
-            "seedFewestTurns" => self.seed_fewest_turns = boolean()?,
-            "turnTieBreak" => self.turn_tie_break = boolean()?,
-            "eliteDeposit" => self.elite_deposit = boolean()?,
-            _ => unreachable!("every name in FIELD_NAMES is handled"),
+            "ants" => self.ants = num as u32,
+            "alpha" => self.alpha = num,
+            "beta" => self.beta = num,
+            "rho" => self.rho = num,
+            "q" => self.q = num,
+            "iterations" => self.iterations = num as u32,
+            "tau0" => self.tau0 = num,
+            "etaGoal" => self.eta_goal = num,
+            "rule" => choice(Rule::parse(word).map(|r| self.rule = r))?,
+            "deadEnd" => choice(DeadEnd::parse(word).map(|d| self.dead_end = d))?,
+            "maxSteps" => self.max_steps = auto,
+            "maxBacktracks" => self.max_backtracks = auto,
+            "seed" => self.seed = num as u64,
+            "jpsSeed" => self.jps_seed = on,
+            "gau" => self.gau = num,
+            "seedMode" => choice(SeedMode::parse(word).map(|m| self.seed_mode = m))?,
+            "turnHeuristic" => self.turn_heuristic = on,
+            "turnWeight" => self.turn_weight = num,
+            "rewardPunish" => self.reward_punish = on,
+            "pauMax" => self.pau_max = num,
+            "pauMin" => self.pau_min = num,
+            "maxMin" => self.max_min = on,
+            "fieldHeuristic" => self.field_heuristic = on,
+            "seedFewestTurns" => self.seed_fewest_turns = on,
+            "turnTieBreak" => self.turn_tie_break = on,
+            "eliteDeposit" => self.elite_deposit = on,
+            _ => unreachable!("every parameter of PARAMS is handled"),
         }
         Ok(())
     }
@@ -627,7 +728,9 @@ mod field_tests {
         };
         let back = Params::default().with_fields(p.fields()).unwrap();
         assert_eq!(back, p);
-        assert_eq!(p.fields().len(), FIELD_NAMES.len());
+        let names: Vec<&str> = p.fields().iter().map(|(n, _)| *n).collect();
+        let table: Vec<&str> = PARAMS.iter().map(|s| s.name).collect();
+        assert_eq!(names, table, "fields() follows PARAMS");
     }
 
     #[test]

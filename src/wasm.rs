@@ -13,7 +13,7 @@ use crate::generate;
 use crate::grid::{Grid, MAX_SIDE};
 use crate::mapfmt::MapFormat;
 use crate::metrics::PathMetrics;
-use crate::params::Value;
+use crate::params::{Kind, Value};
 use crate::planner::Planner as Session;
 use crate::search::SearchResult;
 
@@ -97,6 +97,16 @@ fn size_density_seed(
 fn set(obj: &Object, key: &str, v: impl Into<JsValue>) {
     // Setting a plain property on a fresh Object cannot fail.
     let _ = Reflect::set(obj, &JsValue::from_str(key), &v.into());
+}
+
+/// A parameter value as JavaScript sees it.
+fn js_value(v: Value) -> JsValue {
+    match v {
+        Value::Num(n) => JsValue::from_f64(n),
+        Value::Str(s) => JsValue::from_str(&s),
+        Value::Bool(b) => JsValue::from_bool(b),
+        Value::Null => JsValue::NULL,
+    }
 }
 
 fn opt_num(v: Option<f64>) -> JsValue {
@@ -348,15 +358,61 @@ impl Planner {
     pub fn params(&self) -> Object {
         let o = Object::new();
         for (k, v) in self.s.params().fields() {
-            let js = match v {
-                Value::Num(n) => JsValue::from_f64(n),
-                Value::Str(s) => JsValue::from_str(&s),
-                Value::Bool(b) => JsValue::from_bool(b),
-                Value::Null => JsValue::NULL,
-            };
-            set(&o, k, js);
+            set(&o, k, js_value(v));
         }
         o
+    }
+
+    /// Every parameter, in display order, from the one table in Rust (`params::PARAMS`):
+    /// `{name, flag, label, group, kind, min, max, minOpen, maxOpen, auto, choices,
+    /// default, meaning, allowed}`. `kind` is `"int"`, `"real"`, `"choice"` or `"switch"`;
+    /// `min`/`max` are set for numbers, `choices` for words; `allowed` says it in words.
+    /// The page builds its parameter form from it.
+    #[wasm_bindgen(js_name = paramSchema)]
+    pub fn param_schema() -> Array {
+        let defaults = crate::params::Params::default().fields();
+        crate::params::PARAMS
+            .iter()
+            .zip(defaults)
+            .map(|(spec, (_, default))| {
+                let o = Object::new();
+                set(&o, "name", spec.name);
+                set(&o, "flag", format!("--{}", spec.flag));
+                set(&o, "label", spec.label);
+                set(&o, "group", spec.group.name());
+                set(&o, "meaning", spec.meaning);
+                set(&o, "allowed", spec.kind.allowed());
+                set(&o, "default", js_value(default));
+                let kind = match spec.kind {
+                    Kind::Int { lo, hi, auto } => {
+                        set(&o, "min", lo as f64);
+                        set(&o, "max", hi as f64);
+                        set(&o, "auto", auto);
+                        "int"
+                    }
+                    Kind::Real {
+                        lo,
+                        hi,
+                        open_lo,
+                        open_hi,
+                    } => {
+                        set(&o, "min", lo);
+                        set(&o, "max", hi);
+                        set(&o, "minOpen", open_lo);
+                        set(&o, "maxOpen", open_hi);
+                        "real"
+                    }
+                    Kind::Choice(words) => {
+                        let a: Array = words.iter().map(|w| JsValue::from_str(w)).collect();
+                        set(&o, "choices", a);
+                        "choice"
+                    }
+                    Kind::Switch => "switch",
+                };
+                set(&o, "kind", kind);
+                JsValue::from(o)
+            })
+            .collect()
     }
 
     /// JPS on the current map: `{found, length, turns, totalTurnDeg, maxTurnDeg, path,
@@ -379,10 +435,7 @@ impl Planner {
     /// The names of the switches that make JPIACO of the classic colony (`setParams`
     /// names, in order): the classic board runs with all of them off.
     pub fn switches() -> Array {
-        crate::params::SWITCHES
-            .iter()
-            .map(|s| JsValue::from_str(s))
-            .collect()
+        crate::params::switches().map(JsValue::from_str).collect()
     }
 
     /// One query between any two free cells, without moving start and goal:

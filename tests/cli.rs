@@ -614,3 +614,26 @@ fn gen_blocks_with_connect_joins_the_corners() {
         .expect("the count of walls unblocked");
     assert_eq!(carved > 0, !route(&plain.stdout), "{note}");
 }
+
+#[test]
+fn the_readme_parameter_table_is_the_schema() {
+    let out = jpiaco(&["params"]);
+    assert!(out.status.success());
+    let table = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(table, jpiaco::params::markdown_table());
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let begin = readme
+        .find("<!-- params:begin")
+        .expect("README has the params block");
+    let body = &readme[begin..];
+    let body = &body[body.find('\n').unwrap() + 1..body.find("<!-- params:end -->").unwrap()];
+    assert_eq!(
+        body, table,
+        "README's parameter table differs from `jpiaco params`: paste its output"
+    );
+    // Every parameter is in it, by its setParams name and its flag.
+    for spec in jpiaco::params::PARAMS {
+        assert!(table.contains(&format!("`{}` / `--{}`", spec.name, spec.flag)));
+    }
+}

@@ -650,3 +650,62 @@ fn fewest_turns_is_t_and_switches_come_from_rust() {
     assert_eq!(names.len(), 8);
     assert!(names.iter().any(|n| n == "fieldHeuristic"));
 }
+
+#[wasm_bindgen_test]
+fn param_schema_lists_every_parameter_with_its_default_and_range() {
+    let p = Planner::new(n(20.0), n(20.0)).unwrap();
+    let params = p.params();
+    let schema = Planner::param_schema();
+    let names: Vec<String> = schema
+        .iter()
+        .map(|s| get(&s.unchecked_into(), "name").as_string().unwrap())
+        .collect();
+    let keys: Vec<String> = Object::keys(&params)
+        .iter()
+        .map(|k| k.as_string().unwrap())
+        .collect();
+    assert_eq!(names, keys, "the schema lists exactly params(), in order");
+    let switches: Vec<String> = Planner::switches()
+        .iter()
+        .map(|s| s.as_string().unwrap())
+        .collect();
+    for entry in schema.iter() {
+        let e: Object = entry.unchecked_into();
+        let name = get(&e, "name").as_string().unwrap();
+        // The default is the value a fresh planner has.
+        let default = get(&e, "default");
+        assert_eq!(default, get(&params, &name), "{name} default");
+        let kind = get(&e, "kind").as_string().unwrap();
+        assert_eq!(kind == "switch", switches.contains(&name), "{name}");
+        assert!(!get(&e, "meaning").as_string().unwrap().is_empty());
+        assert!(get(&e, "flag").as_string().unwrap().starts_with("--"));
+        match kind.as_str() {
+            "int" | "real" => {
+                let (lo, hi) = (
+                    get(&e, "min").as_f64().unwrap(),
+                    get(&e, "max").as_f64().unwrap(),
+                );
+                assert!(lo <= hi, "{name}");
+                // Just past the top is refused, with the schema's words in the message.
+                let over = if hi < 1e15 {
+                    hi * 2.0 + 1.0
+                } else {
+                    f64::INFINITY
+                };
+                let mut fresh = Planner::new(n(20.0), n(20.0)).unwrap();
+                let msg = message(fresh.set_params(obj(&[(&name, n(over))])));
+                let allowed = get(&e, "allowed").as_string().unwrap();
+                assert!(
+                    msg.contains(allowed.split(',').next().unwrap()),
+                    "{name}: {msg}"
+                );
+            }
+            "choice" => {
+                let words = Array::from(&get(&e, "choices"));
+                assert!(words.includes(&default, 0), "{name}");
+            }
+            "switch" => assert!(default.as_bool().is_some()),
+            other => panic!("{name}: unknown kind {other}"),
+        }
+    }
+}

@@ -74,6 +74,9 @@ enum Cmd {
                       colony (aco: all off, jpiaco: all on)."
     )]
     Suite(SuiteArgs),
+    /// Prints the colony's parameter table (names, flags, defaults, ranges, meanings) as
+    /// Markdown, the table of the README.
+    Params,
 }
 
 /// Bounds of the flags that set how much work a command does, so that a typo cannot
@@ -390,6 +393,7 @@ fn main() -> ExitCode {
         Cmd::Path(a) => cmd_path(a),
         Cmd::Compare(a) => cmd_compare(a),
         Cmd::Suite(a) => cmd_suite(a),
+        Cmd::Params => Ok(jpiaco::params::markdown_table()),
     };
     match result {
         Ok(out) => {

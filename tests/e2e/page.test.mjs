@@ -281,3 +281,39 @@ test('the random preset at 256 and 512: both colonies show a best length after 1
   }
   await page.close();
 });
+
+test('the parameter form and the switches are built from Planner.paramSchema()', async () => {
+  const page = await fresh();
+  const found = await page.evaluate(() => {
+    const schema = Array.from(window.wasmBindings.Planner.paramSchema());
+    return schema.map((s) => {
+      const field = document.getElementById(`param-${s.name}`);
+      const box = document.getElementById(`sw-${s.name}`);
+      return {
+        name: s.name, kind: s.kind, label: s.label, allowed: s.allowed, def: s.default,
+        field: field && { tag: field.tagName, title: field.title, min: field.min, max: field.max,
+          options: field.tagName === 'SELECT' ? Array.from(field.options, (o) => o.value) : null,
+          label: document.querySelector(`label[for=param-${s.name}]`)?.textContent },
+        box: box && { checked: box.checked, label: box.parentElement.textContent.trim() },
+        choices: s.choices ? Array.from(s.choices) : null,
+      };
+    });
+  });
+  assert.ok(found.length >= 26, `schema has ${found.length} parameters`);
+  for (const s of found) {
+    if (s.kind === 'switch') {
+      assert.ok(s.box, `${s.name} has a checkbox`);
+      assert.equal(s.box.checked, s.def, `${s.name} checkbox shows its default`);
+      assert.equal(s.box.label, s.label);
+      assert.equal(s.field, null);
+      continue;
+    }
+    assert.ok(s.field, `${s.name} has a field`);
+    assert.equal(s.field.label, s.label);
+    assert.ok(s.field.title.includes(s.allowed), `${s.name} title says ${s.allowed}`);
+    if (s.kind === 'choice') assert.deepEqual(s.field.options, s.choices);
+    else assert.equal(s.field.tag, 'INPUT');
+  }
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -1,7 +1,7 @@
 // The page: boots the planner, wires the controls, and runs the frame loop.
 
 import { Machine } from './machine.js';
-import { World, SWITCHES } from './world.js';
+import { World, SWITCHES, SCHEMA } from './world.js';
 import { Board } from './render.js';
 import { Chart } from './chart.js';
 import { attachPointer } from './pointer.js';
@@ -278,6 +278,17 @@ async function main() {
 
   // ---- parameters ----
   const panel = new ParamsPanel($('params-form'), world, () => mapChanged());
+  // One checkbox per switch, labelled from the schema.
+  for (const spec of SCHEMA.filter((s) => SWITCHES.includes(s.name))) {
+    const label = document.createElement('label');
+    const box = document.createElement('input');
+    box.type = 'checkbox';
+    box.id = `sw-${spec.name}`;
+    box.dataset.param = spec.name;
+    label.title = spec.meaning;
+    label.append(box, ` ${spec.label}`);
+    $('improvements').append(label);
+  }
   function syncSwitches() {
     const p = world.params();
     for (const k of SWITCHES) $(`sw-${k}`).checked = p[k];

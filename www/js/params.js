@@ -1,22 +1,8 @@
-// The parameters panel: one field per setParams name (the four switches have their own
-// checkboxes). A value the planner refuses shows its message next to the field and is not
-// applied.
+// The parameters panel: one field per parameter of Rust's table (`Planner.paramSchema()`;
+// the switches have their own checkboxes). A value the planner refuses shows its message
+// next to the field and is not applied.
 
-import { SWITCHES } from './world.js';
-
-const CHOICES = {
-  rule: ['strict', 'cut'],
-  deadEnd: ['die', 'backtrack'],
-  seedMode: ['path', 'jumpPoints'],
-};
-const OPTIONAL = new Set(['maxSteps', 'maxBacktracks']);
-const LABELS = {
-  ants: 'ants m', alpha: 'alpha', beta: 'beta', rho: 'rho (evaporation)', q: 'Q',
-  iterations: 'iterations K', tau0: 'tau0', etaGoal: 'eta at goal', rule: 'diagonal rule',
-  deadEnd: 'dead end', maxSteps: 'max steps', maxBacktracks: 'max back-steps', seed: 'seed',
-  gau: 'Gau (seed factor)', seedMode: 'seed cells', turnWeight: 'turn weight',
-  pauMax: 'Pau max', pauMin: 'Pau min',
-};
+import { SWITCHES, SCHEMA } from './world.js';
 
 export class ParamsPanel {
   constructor(form, world, onApplied) {
@@ -25,20 +11,22 @@ export class ParamsPanel {
     this.onApplied = onApplied;
     this.inputs = {};
     this.errors = {};
+    this.specs = {};
     this.build();
   }
 
+  /** One field per parameter of the schema, in its order (the switches have checkboxes). */
   build() {
-    const params = this.world.params();
-    for (const name of Object.keys(params)) {
+    for (const spec of SCHEMA) {
+      const { name } = spec;
       if (SWITCHES.includes(name)) continue;
       const label = document.createElement('label');
       label.htmlFor = `param-${name}`;
-      label.textContent = LABELS[name] || name;
+      label.textContent = spec.label;
       let input;
-      if (CHOICES[name]) {
+      if (spec.kind === 'choice') {
         input = document.createElement('select');
-        for (const v of CHOICES[name]) {
+        for (const v of spec.choices) {
           const o = document.createElement('option');
           o.value = v;
           o.textContent = v;
@@ -47,11 +35,15 @@ export class ParamsPanel {
       } else {
         input = document.createElement('input');
         input.type = 'number';
-        input.step = 'any';
-        if (OPTIONAL.has(name)) input.placeholder = 'auto';
+        input.step = spec.kind === 'int' ? '1' : 'any';
+        input.min = String(spec.min);
+        input.max = String(spec.max);
+        if (spec.auto) input.placeholder = 'auto';
       }
       input.id = `param-${name}`;
       input.dataset.param = name;
+      input.dataset.group = spec.group;
+      input.title = `${spec.meaning}; ${spec.allowed}`;
       input.addEventListener('change', () => this.apply(name));
       const error = document.createElement('div');
       error.className = 'field-error';
@@ -60,6 +52,7 @@ export class ParamsPanel {
       this.form.append(label, input, error);
       this.inputs[name] = input;
       this.errors[name] = error;
+      this.specs[name] = spec;
     }
     this.refresh();
   }
@@ -78,8 +71,9 @@ export class ParamsPanel {
   apply(name) {
     const input = this.inputs[name];
     let value;
-    if (CHOICES[name]) value = input.value;
-    else if (input.value.trim() === '' && OPTIONAL.has(name)) value = null;
+    const spec = this.specs[name];
+    if (spec.kind === 'choice') value = input.value;
+    else if (input.value.trim() === '' && spec.auto) value = null;
     else value = input.value.trim() === '' ? NaN : Number(input.value);
     try {
       this.world.setParams({ [name]: value });

@@ -6,6 +6,11 @@
  * filled in when the first World is built: the classic board runs with all of them off.
  */
 export let SWITCHES = [];
+/**
+ * Every parameter from Rust's one table (`params::PARAMS`, through `Planner.paramSchema()`):
+ * name, label, group, kind, range or choices, default, meaning. Filled in with `SWITCHES`.
+ */
+export let SCHEMA = [];
 /** Every switch off: the classic colony. */
 const classicSwitches = () => Object.fromEntries(SWITCHES.map((k) => [k, false]));
 /** Iterations averaged for "time per iteration". */
@@ -17,6 +22,7 @@ export class World {
     this.jp = new wasm.Planner(20, 20);
     this.aco = new wasm.Planner(20, 20);
     SWITCHES = Array.from(wasm.Planner.switches());
+    SCHEMA = Array.from(wasm.Planner.paramSchema());
     this.aco.setParams(classicSwitches());
     this.clearRun();
   }

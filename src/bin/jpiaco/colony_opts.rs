@@ -1,34 +1,21 @@
 //! The colony options of `path`, `compare` and `suite`, built at run time from the
-//! parameter table of `jpiaco::params` (`Params::fields()`): one flag per parameter, its
+//! parameter table `jpiaco::params::PARAMS`: one flag per parameter, its
 //! default and allowed range read from there, so the CLI cannot drift from the library.
 
 use clap::builder::{PossibleValue, PossibleValuesParser, StringValueParser, TypedValueParser};
 use clap::{Arg, ArgAction, ArgMatches, Args, Command, FromArgMatches};
-use jpiaco::params::{Value, SWITCHES};
+use jpiaco::params::{spec_of, Kind, Value};
 use jpiaco::Params;
 
 /// Parameters the subcommands take as their own flags (`--rule`, suite's `--rules`).
 const NOT_COLONY_OPTIONS: &[&str] = &["rule"];
 
-/// Flags that do not follow from their parameter's name (kept from the first CLI).
-const RENAMED: &[(&str, &str)] = &[("iterations", "iters")];
-
 const OPTIONS_HEADING: &str = "Colony options";
 const SWITCHES_HEADING: &str = "Colony switches (compare and suite set them per row)";
 
-/// The flag of a parameter: `etaGoal` is `--eta-goal`.
+/// The flag of a parameter, from its `Spec`: `etaGoal` is `--eta-goal`.
 fn flag_of(field: &str) -> String {
-    if let Some((_, flag)) = RENAMED.iter().find(|(f, _)| *f == field) {
-        return format!("--{flag}");
-    }
-    let mut flag = String::from("--");
-    for c in field.chars() {
-        if c.is_ascii_uppercase() {
-            flag.push('-');
-        }
-        flag.push(c.to_ascii_lowercase());
-    }
-    flag
+    format!("--{}", spec_of(field).map_or(field, |s| s.flag))
 }
 
 /// Every parameter that has a colony flag, with its default.
@@ -39,54 +26,11 @@ fn colony_fields() -> impl Iterator<Item = (&'static str, Value)> {
         .filter(|(f, _)| !NOT_COLONY_OPTIONS.contains(f))
 }
 
-/// What a parameter means, for the help (from the doc comments of `Params`). A parameter
-/// added to `params.rs` gets its flag anyway, with no words until it is added here.
-fn describe(field: &str) -> &'static str {
-    match field {
-        "ants" => "Ants per iteration (m)",
-        "alpha" => "Pheromone exponent",
-        "beta" => "Heuristic exponent",
-        "rho" => "Evaporation rate",
-        "q" => "Deposit constant Q",
-        "iterations" => "Iterations of a run (K; also the length of the Pau schedule)",
-        "tau0" => "Uniform initial pheromone of the classic colony",
-        "etaGoal" => "Heuristic value of a step onto the goal",
-        "deadEnd" => "What an ant with no allowed neighbour does",
-        "maxSteps" => "Moves (forward and back) before an ant gives up; unset: a multiple of the optimal path's steps, grown until an ant arrives",
-        "maxBacktracks" => "Back-steps before a backtracking ant gives up; unset: no bound of its own",
-        "seed" => "Seed of the run's random stream (compare and suite run seeds 1..=--seeds)",
-        "jpsSeed" => "Improvement 1: JPS seeding of the initial pheromone",
-        "gau" => "Seed cells get this many times the base pheromone",
-        "seedMode" => "Which cells JPS seeding raises",
-        "turnHeuristic" => "Improvement 2: turn-aware heuristic",
-        "turnWeight" => "Weight of one 45-degree turn, in cells of distance",
-        "rewardPunish" => "Improvement 3: adaptive reward and punishment",
-        "pauMax" => "Reward/punishment factor Pau in the first iteration",
-        "pauMin" => "Pau in the last iteration",
-        "maxMin" => "Improvement 4: Max-Min pheromone bounds",
-        "fieldHeuristic" => "The heuristic reads the exact distance-to-goal field",
-        "seedFewestTurns" => "Seed the optimal path with the fewest turns, not JPS's path",
-        "turnTieBreak" => "An equally short path with fewer turns replaces the best",
-        "eliteDeposit" => "Only the iteration's best ant and the best so far deposit",
-        _ => "",
-    }
-}
-
-/// What `jpiaco::params` accepts for `field`, in its own words ("a number in [0, 20]").
-/// Each range is stated once, in the validation, so the help asks the validation: the
-/// message for a value below every range (a number) or no word at all (a word).
-fn accepted(field: &str, default: &Value) -> String {
-    let probe = match default {
-        Value::Str(_) => Value::Str(String::new()),
-        _ => Value::Num(-f64::MAX),
-    };
-    let Err(e) = Params::default().with_fields([(field, probe)]) else {
-        return String::from("any number");
-    };
-    let what = e.message.strip_prefix("must be ").unwrap_or(&e.message);
-    what.split_once(", got")
-        .map_or(what, |(w, _)| w)
-        .to_string()
+/// A meaning from the table as the first words of a help line.
+fn capitalized(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map_or_else(String::new, |f| f.to_uppercase().chain(c).collect())
 }
 
 fn show_default(v: &Value) -> String {
@@ -107,9 +51,10 @@ fn arg(field: &'static str, default: &Value) -> Arg {
         .long(long.clone())
         .action(ArgAction::Set)
         .value_name(long.to_uppercase().replace('-', "_"));
-    let about = describe(field);
+    let spec = spec_of(field).expect("every field has a spec");
+    let about = capitalized(spec.meaning);
     let shown = show_default(default);
-    let arg = arg.help_heading(if SWITCHES.contains(&field) {
+    let arg = arg.help_heading(if spec.kind == Kind::Switch {
         SWITCHES_HEADING
     } else {
         OPTIONS_HEADING
@@ -131,14 +76,14 @@ fn arg(field: &'static str, default: &Value) -> Arg {
         Value::Str(_) => arg
             .help(format!(
                 "{about}: {} [default: {shown}]",
-                accepted(field, default)
+                spec.kind.allowed()
             ))
             .value_parser(StringValueParser::new().map(Value::Str)),
         Value::Num(_) | Value::Null => arg
             .allow_negative_numbers(true)
             .help(format!(
                 "{about}; {} [default: {shown}]",
-                accepted(field, default)
+                spec.kind.allowed()
             ))
             .value_parser(|s: &str| s.parse::<f64>().map(Value::Num)),
     }
