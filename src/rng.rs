@@ -1,37 +1,30 @@
-//! A random generator with a fixed algorithm (xoshiro256**, seeded by SplitMix64), so a
-//! seed gives the same run natively and in WebAssembly (DESIGN 7).
+//! A random generator with a fixed algorithm, xoshiro256** seeded by SplitMix64, so a seed
+//! gives the same run natively and in WebAssembly (DESIGN 7). The generator is
+//! `rand_xoshiro`'s, behind `rand_core`'s traits (`SeedableRng`, and `Rng`, the name
+//! rand_core 0.10 gives what was `RngCore`); a test checks it bit for bit against a plain
+//! implementation, so the recorded runs (the determinism fixtures) stay as they were.
 
+use std::convert::Infallible;
+
+use rand_core::{Rng as _, SeedableRng, TryRng};
+use rand_xoshiro::Xoshiro256StarStar;
+
+use crate::params::MAX_JS_SEED;
+
+/// The colony's and the generators' random stream.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Rng {
-    s: [u64; 4],
-}
+pub struct Rng(Xoshiro256StarStar);
 
 impl Rng {
+    /// The stream of `seed`: SplitMix64 of the seed fills the xoshiro256** state.
     pub fn new(seed: u64) -> Rng {
-        let mut sm = seed;
-        let mut next = || {
-            sm = sm.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = sm;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^ (z >> 31)
-        };
-        Rng {
-            s: [next(), next(), next(), next()],
-        }
+        Rng(Xoshiro256StarStar::seed_from_u64(seed))
     }
 
+    /// The next 64 random bits.
     #[inline]
     pub fn next_u64(&mut self) -> u64 {
-        let result = self.s[1].wrapping_mul(5).rotate_left(7).wrapping_mul(9);
-        let t = self.s[1] << 17;
-        self.s[2] ^= self.s[0];
-        self.s[3] ^= self.s[1];
-        self.s[1] ^= self.s[2];
-        self.s[0] ^= self.s[3];
-        self.s[2] ^= t;
-        self.s[3] = self.s[3].rotate_left(45);
-        result
+        self.0.next_u64()
     }
 
     /// Uniform in [0, 1) with 53 random bits.
@@ -47,9 +40,78 @@ impl Rng {
     }
 }
 
+/// So the stream can drive anything written against `rand_core` (and `rand`).
+impl TryRng for Rng {
+    type Error = Infallible;
+
+    fn try_next_u32(&mut self) -> Result<u32, Infallible> {
+        self.0.try_next_u32()
+    }
+
+    fn try_next_u64(&mut self) -> Result<u64, Infallible> {
+        self.0.try_next_u64()
+    }
+
+    fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Infallible> {
+        self.0.try_fill_bytes(dst)
+    }
+}
+
+/// A seed drawn from the operating system (the browser's `crypto.getRandomValues` in
+/// WebAssembly), at most `MAX_JS_SEED` so that JavaScript holds it exactly.
+pub fn fresh_seed() -> Result<u64, String> {
+    getrandom::u64()
+        .map(|s| s & MAX_JS_SEED)
+        .map_err(|e| format!("no random seed from the system: {e}"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// xoshiro256** seeded by SplitMix64, written out (the algorithm's published form):
+    /// the reference the library's generator must equal.
+    struct Plain {
+        s: [u64; 4],
+    }
+
+    impl Plain {
+        fn new(seed: u64) -> Plain {
+            let mut sm = seed;
+            let mut next = || {
+                sm = sm.wrapping_add(0x9E37_79B9_7F4A_7C15);
+                let mut z = sm;
+                z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+                z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+                z ^ (z >> 31)
+            };
+            Plain {
+                s: [next(), next(), next(), next()],
+            }
+        }
+
+        fn next_u64(&mut self) -> u64 {
+            let result = self.s[1].wrapping_mul(5).rotate_left(7).wrapping_mul(9);
+            let t = self.s[1] << 17;
+            self.s[2] ^= self.s[0];
+            self.s[3] ^= self.s[1];
+            self.s[1] ^= self.s[2];
+            self.s[0] ^= self.s[3];
+            self.s[2] ^= t;
+            self.s[3] = self.s[3].rotate_left(45);
+            result
+        }
+    }
+
+    #[test]
+    fn the_library_generator_is_the_plain_algorithm_bit_for_bit() {
+        for seed in (0..200u64).chain([u64::MAX, MAX_JS_SEED, 1 << 63]) {
+            let (mut ours, mut plain) = (Rng::new(seed), Plain::new(seed));
+            for k in 0..500 {
+                assert_eq!(ours.next_u64(), plain.next_u64(), "seed {seed}, draw {k}");
+            }
+        }
+    }
 
     #[test]
     fn fixed_stream() {
@@ -75,5 +137,13 @@ mod tests {
         for _ in 0..1000 {
             assert!(r.below(5) < 5);
         }
+    }
+
+    #[test]
+    fn fresh_seeds_fit_javascript_and_differ() {
+        let a = fresh_seed().unwrap();
+        let b = fresh_seed().unwrap();
+        assert!(a <= MAX_JS_SEED && b <= MAX_JS_SEED);
+        assert_ne!(a, b, "two 53-bit draws in a row");
     }
 }

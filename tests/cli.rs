@@ -637,3 +637,42 @@ fn the_readme_parameter_table_is_the_schema() {
         assert!(table.contains(&format!("`{}` / `--{}`", spec.name, spec.flag)));
     }
 }
+
+#[test]
+fn seed_random_says_the_seed_it_drew_and_that_seed_repeats_the_run() {
+    let base = [
+        "path",
+        &map("classic20.txt"),
+        "--from",
+        "0,0",
+        "--to",
+        "19,19",
+        "--algo",
+        "aco",
+        "--json",
+    ]
+    .map(String::from);
+    let args = |seed: &str| {
+        let mut a: Vec<String> = base.to_vec();
+        a.extend(["--seed".to_string(), seed.to_string()]);
+        a
+    };
+    let drawn = Command::new(env!("CARGO_BIN_EXE_jpiaco"))
+        .args(args("random"))
+        .output()
+        .unwrap();
+    assert!(drawn.status.success());
+    let note = String::from_utf8_lossy(&drawn.stderr);
+    let seed = note
+        .rsplit("drew ")
+        .next()
+        .and_then(|s| s.trim().parse::<u64>().ok())
+        .unwrap_or_else(|| panic!("no seed in {note:?}"));
+    assert!(seed <= jpiaco::params::MAX_JS_SEED);
+    let again = Command::new(env!("CARGO_BIN_EXE_jpiaco"))
+        .args(args(&seed.to_string()))
+        .output()
+        .unwrap();
+    assert_eq!(drawn.stdout, again.stdout, "--seed {seed} repeats the run");
+    fails(&args("soon").iter().map(String::as_str).collect::<Vec<_>>(), 2, "random");
+}

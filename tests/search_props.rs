@@ -66,7 +66,7 @@ proptest! {
         rule in rule_strategy(),
         backtrack in any::<bool>(),
         classic in any::<bool>(),
-        seed in any::<u64>(),
+        seed in 0..=jpiaco::params::MAX_JS_SEED,
     ) {
         let base = if classic { Params::classic() } else { Params::default() };
         let params = Params {

@@ -79,6 +79,12 @@ fn arg(field: &'static str, default: &Value) -> Arg {
                 spec.kind.allowed()
             ))
             .value_parser(StringValueParser::new().map(Value::Str)),
+        Value::Num(_) | Value::Null if field == SEED_FIELD => arg
+            .help(format!(
+                "{about}; {}, or \"{RANDOM_SEED}\" for a fresh one (printed on stderr) [default: {shown}]",
+                spec.kind.allowed()
+            ))
+            .value_parser(seed_value),
         Value::Num(_) | Value::Null => arg
             .allow_negative_numbers(true)
             .help(format!(
@@ -87,6 +93,24 @@ fn arg(field: &'static str, default: &Value) -> Arg {
             ))
             .value_parser(|s: &str| s.parse::<f64>().map(Value::Num)),
     }
+}
+
+/// The parameter `--seed random` draws for.
+const SEED_FIELD: &str = "seed";
+const RANDOM_SEED: &str = "random";
+
+/// A seed as given, or a fresh one from the system for `random` (said on stderr, so the
+/// run can be repeated with `--seed N`).
+fn seed_value(s: &str) -> Result<Value, String> {
+    if s != RANDOM_SEED {
+        return s
+            .parse::<f64>()
+            .map(Value::Num)
+            .map_err(|e| format!("{e} (a seed is an integer or \"{RANDOM_SEED}\")"));
+    }
+    let seed = jpiaco::rng::fresh_seed()?;
+    eprintln!("jpiaco: --seed {RANDOM_SEED} drew {seed}");
+    Ok(Value::Num(seed as f64))
 }
 
 /// The colony options given on the command line, applied on top of a subcommand's base
