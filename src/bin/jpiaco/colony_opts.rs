@@ -80,6 +80,7 @@ fn arg(field: &'static str, default: &Value) -> Arg {
             ))
             .value_parser(StringValueParser::new().map(Value::Str)),
         Value::Num(_) | Value::Null if field == SEED_FIELD => arg
+            .allow_negative_numbers(true)
             .help(format!(
                 "{about}; {}, or \"{RANDOM_SEED}\" for a fresh one (printed on stderr) [default: {shown}]",
                 spec.kind.allowed()
