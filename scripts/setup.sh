@@ -56,9 +56,17 @@ install_wasm() {
   fi
 }
 
+# CI runs clippy and rustdoc; rustup toolchains may come without clippy.
+install_native() {
+  if ! cargo clippy --version >/dev/null 2>&1; then
+    log "adding rust component clippy"
+    rustup component add clippy
+  fi
+}
+
 case "$what" in
-  native) ;;
-  wasm|all) install_wasm ;;
+  native) install_native ;;
+  wasm|all) install_native; install_wasm ;;
   *) echo "usage: scripts/setup.sh [native|wasm|all]" >&2; exit 2 ;;
 esac
 log "ready ($what)"

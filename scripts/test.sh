@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The one command that runs every test; it installs what is missing first.
-#   1. native:  cargo test --release (unit, property, CLI, determinism fixture)
+#   1. native:  cargo test --release (unit, property, CLI, determinism fixture, doc examples),
+#               cargo doc with warnings as errors, cargo clippy with warnings as errors
 #   2. wasm:    the JS API tests (tests/wasm_api.rs) in Node and in headless Chrome
 #   2b. node:   the npm package (scripts/package.sh nodejs) and its quickstart example
 #   3. page:    trunk build, then the end-to-end tests in headless Chromium (playwright-core)
@@ -11,6 +12,12 @@ scripts/setup.sh all
 
 echo "== native: cargo test --release"
 cargo test --release
+
+echo "== native: cargo doc --no-deps (warnings are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
+
+echo "== native: cargo clippy --release --all-targets (warnings are errors)"
+cargo clippy --release --all-targets -- -D warnings
 
 echo "== wasm in Node: wasm-pack test --node"
 wasm-pack test --node -- --test wasm_api

@@ -15,10 +15,13 @@ pub fn dijkstra(grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult 
 }
 
 impl Searcher {
+    /// A* reusing this searcher's buffers, so repeated queries on one map allocate nothing
+    /// per cell.
     pub fn astar(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
         self.best_first(grid, start, goal, rule, true)
     }
 
+    /// Dijkstra (A* with a zero heuristic) reusing this searcher's buffers.
     pub fn dijkstra(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
         self.best_first(grid, start, goal, rule, false)
     }

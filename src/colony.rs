@@ -42,9 +42,17 @@ pub enum ColonyError {
     /// Start or goal is outside the map or on a wall.
     Endpoint(String),
     /// The map has more cells than a colony runs on.
-    TooLarge { cells: usize },
+    TooLarge {
+        /// Cells of the refused map.
+        cells: usize,
+    },
     /// No path joins start and goal under the diagonal rule.
-    Unreachable { start: u32, goal: u32 },
+    Unreachable {
+        /// Start cell index.
+        start: u32,
+        /// Goal cell index.
+        goal: u32,
+    },
 }
 
 impl fmt::Display for ColonyError {
@@ -73,11 +81,16 @@ impl std::error::Error for ColonyError {}
 pub struct StepStats {
     /// 1-based number of the iteration just run.
     pub iteration: u32,
+    /// Ants of this iteration that reached the goal.
     pub arrived: u32,
+    /// Ants of this iteration that stopped short of the goal (dead end or move budget);
+    /// `arrived + lost` is the colony size.
     pub lost: u32,
-    /// Shortest, mean and longest length among this iteration's arrived ants.
+    /// Shortest length among this iteration's arrived ants (`None` when none arrived).
     pub iter_best: Option<f64>,
+    /// Mean length of this iteration's arrived ants (`None` when none arrived).
     pub iter_mean: Option<f64>,
+    /// Longest length among this iteration's arrived ants (`None` when none arrived).
     pub iter_worst: Option<f64>,
     /// The best path so far (length, turns, turn angles), if any ant has arrived yet.
     pub best: Option<PathMetrics>,
@@ -85,14 +98,29 @@ pub struct StepStats {
     pub improved: bool,
     /// `Pau(k)` used this iteration (0 when reward and punishment is off).
     pub pau: f64,
-    /// Smallest and largest pheromone on a free cell after the update.
+    /// Smallest pheromone on a free cell after the update.
     pub tau_min: f64,
+    /// Largest pheromone on a free cell after the update (the top of the drawn scale).
     pub tau_max: f64,
     /// The iteration in which the best path last improved.
     pub stabilized_at: Option<u32>,
 }
 
 /// A colony on one map, from one start to one goal, with one set of parameters.
+///
+/// ```rust
+/// use jpiaco::{generate, Colony, Params};
+///
+/// let mut grid = generate::random_obstacles(20, 20, 0.25, 3).unwrap();
+/// let ((sx, sy), (gx, gy), _) = generate::connect_corners(&mut grid);
+/// let (start, goal) = (grid.index(sx, sy), grid.index(gx, gy));
+/// let mut colony = Colony::new(grid, start, goal, Params::default()).unwrap();
+/// while !colony.finished() {
+///     colony.step();
+/// }
+/// // The best path found is as short as the optimum JPS gave when the colony was built.
+/// assert_eq!(colony.best_metrics().unwrap().length, colony.jps().length);
+/// ```
 pub struct Colony {
     grid: Grid,
     params: Params,
@@ -583,18 +611,23 @@ impl Colony {
         &self.ant_cells[self.ant_offsets[a] as usize..self.ant_offsets[a + 1] as usize]
     }
 
+    /// The map the colony runs on (owned: edits need a new colony).
     pub fn grid(&self) -> &Grid {
         &self.grid
     }
+    /// The validated parameters the colony was built with.
     pub fn params(&self) -> &Params {
         &self.params
     }
+    /// Start cell index.
     pub fn start(&self) -> u32 {
         self.start
     }
+    /// Goal cell index.
     pub fn goal(&self) -> u32 {
         self.goal
     }
+    /// Iterations run since construction or the last [`Colony::reset`].
     pub fn iteration(&self) -> u32 {
         self.iteration
     }
@@ -614,6 +647,8 @@ impl Colony {
     pub fn seed_path(&self) -> Option<&[u32]> {
         self.seed_path.as_deref()
     }
+    /// The cells whose initial pheromone was raised by `gau` (empty without JPS seeding),
+    /// so a view can mark what the colony started from.
     pub fn seed_cells(&self) -> &[u32] {
         &self.seed_cells
     }
@@ -625,12 +660,15 @@ impl Colony {
     pub fn pheromone_f64(&self) -> &[f64] {
         &self.tau
     }
+    /// Cells of the best path so far, start to goal (empty until an ant arrives).
     pub fn best_path(&self) -> &[u32] {
         &self.best_path
     }
+    /// Length, turns and turn angles of [`Colony::best_path`], if any ant has arrived.
     pub fn best_metrics(&self) -> Option<PathMetrics> {
         self.best_metrics
     }
+    /// The iteration in which the best path last improved: how fast the run converged.
     pub fn stabilized_at(&self) -> Option<u32> {
         self.stabilized_at
     }
@@ -638,6 +676,7 @@ impl Colony {
     pub fn ant_cells(&self) -> &[u32] {
         &self.ant_cells
     }
+    /// Where each ant's path starts in [`Colony::ant_cells`]; one more entry than ants.
     pub fn ant_offsets(&self) -> &[u32] {
         &self.ant_offsets
     }

@@ -14,11 +14,14 @@ use crate::search::Searcher;
 /// The exact searches a scenario run can use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Exact {
+    /// Jump point search, the fast one.
     Jps,
+    /// Plain A*, the baseline JPS is timed against.
     Astar,
 }
 
 impl Exact {
+    /// The name the CLI takes and prints (`jps` or `astar`).
     pub fn name(self) -> &'static str {
         match self {
             Exact::Jps => "jps",
@@ -30,13 +33,17 @@ impl Exact {
 /// One algorithm's totals over a scenario file.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ScenSummary {
+    /// The algorithm, as [`Exact::name`].
     pub name: &'static str,
+    /// Scenario rows run.
     pub rows: usize,
     /// Rows where a path was found.
     pub solved: usize,
     /// Largest `|length - optimal| / optimal` over solved rows (absolute when optimal is 0).
     pub max_rel_error: f64,
+    /// Mean wall time of one query in microseconds (endpoint checks excluded).
     pub us_per_query: f64,
+    /// Mean nodes expanded per query: the work measure that does not depend on the machine.
     pub mean_expanded: f64,
 }
 
@@ -90,7 +97,9 @@ pub fn run_scenarios(
 /// A row of the comparison: a named variant of the parameters.
 #[derive(Clone, Debug)]
 pub struct Variant {
+    /// The row's label in the report (`aco`, `jpiaco`, `jpiaco_no_field`, ...).
     pub name: &'static str,
+    /// The parameters every seed of the row runs with (the seed itself is replaced).
     pub params: Params,
 }
 
@@ -151,9 +160,11 @@ pub fn table2_variants(base: &Params) -> Vec<Variant> {
 /// One row of the comparison, over all seeds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CompareRow {
+    /// The variant's name.
     pub name: &'static str,
     /// Runs (seeds) in which some ant reached the goal.
     pub runs_found: u32,
+    /// Runs (seeds) in all.
     pub runs: u32,
     /// Mean over found runs of the final best length.
     pub mean_best: Option<f64>,
@@ -161,14 +172,20 @@ pub struct CompareRow {
     pub best: Option<f64>,
     /// `mean_best / optimal`.
     pub ratio: Option<f64>,
+    /// Mean over found runs of the final best path's turns.
     pub mean_turns: Option<f64>,
+    /// Mean over found runs of the final best path's sharpest turn, in degrees.
     pub mean_max_turn_deg: Option<f64>,
+    /// Mean over found runs of the final best path's summed turn angles, in degrees.
     pub mean_total_turn_deg: Option<f64>,
+    /// Mean over found runs of the iteration the best path last improved in.
     pub mean_stabilized: Option<f64>,
     /// Fraction of all ants over all iterations and runs that arrived.
     pub arrival_rate: f64,
     /// Fraction of the ants of the last iteration that arrived, mean over runs.
     pub final_arrival_rate: f64,
+    /// Wall time of one iteration in milliseconds, mean over runs (per core when the
+    /// runs share threads).
     pub ms_per_iter: f64,
     /// Mean over runs of the best length so far after each iteration (None before any run found one).
     pub curve: Vec<Option<f64>>,
@@ -177,11 +194,16 @@ pub struct CompareRow {
 /// The comparison on one map.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CompareReport {
+    /// The JPS optimum the rows' lengths are measured against.
     pub optimal: f64,
     /// The fewest turns of any optimal path (exact, `fewest_turns`).
     pub optimal_turns: u32,
+    /// Runs per variant (seeds `1..=seeds`).
     pub seeds: u32,
+    /// Iterations per run, as the last variant sets them (the variants of
+    /// [`table2_variants`] all share one count).
     pub iterations: u32,
+    /// One row per variant, in the order given.
     pub rows: Vec<CompareRow>,
 }
 
@@ -275,6 +297,7 @@ pub fn compare(
     compare_with_threads(grid, start, goal, variants, seeds, default_threads())
 }
 
+/// [`compare`] on exactly `threads` threads, so tests and benchmarks can pin the count.
 pub fn compare_with_threads(
     grid: &Grid,
     start: u32,

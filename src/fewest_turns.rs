@@ -3,7 +3,8 @@
 //!
 //! Why this way: a move `i -> j` in direction `d` lies on some shortest path exactly when
 //! `g(i) + step(d) + D(j) == g(goal)`, with `g` the distance from start and `D` the
-//! distance to goal. Kept as exact step counts ([`Counts`]), that test has no tolerance.
+//! distance to goal. Kept as exact step counts ([`Counts`](crate::field::Counts)), that
+//! test has no tolerance.
 //! Those moves form a DAG ordered by `g`, so one pass over its cells in increasing `g`
 //! minimises turns over the states (cell, incoming direction): staying on the heading
 //! costs 0, changing it costs 1. The work is two distance fields plus a sort of the cells

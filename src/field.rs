@@ -16,20 +16,26 @@ use crate::metrics::length_of_counts;
 /// A distance in step counts. `UNREACHED` marks cells with no path to the source.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Counts {
+    /// Straight steps (cost 1 each).
     pub straight: u32,
+    /// Diagonal steps (cost `sqrt(2)` each).
     pub diagonal: u32,
 }
 
 impl Counts {
+    /// The distance of the source to itself.
     pub const ZERO: Counts = Counts {
         straight: 0,
         diagonal: 0,
     };
+    /// The marker for a cell with no path to the source: [`Counts::length`] is infinite
+    /// for it, so it never looks shorter than a real distance.
     pub const UNREACHED: Counts = Counts {
         straight: u32::MAX,
         diagonal: u32::MAX,
     };
 
+    /// Whether this is a real distance rather than [`Counts::UNREACHED`].
     #[inline]
     pub fn reached(self) -> bool {
         self != Counts::UNREACHED
@@ -61,6 +67,7 @@ impl Counts {
         }
     }
 
+    /// The sum of two distances, as when a path is joined from two pieces.
     #[inline]
     pub fn plus(self, o: Counts) -> Counts {
         Counts {

@@ -63,6 +63,11 @@ pub fn maze(width: u32, height: u32, seed: u64) -> Result<Grid, String> {
     Ok(g)
 }
 
+/// Room side of the rooms maps the page, `jpiaco gen rooms` and the quality suite make.
+pub const ROOM_SIDE: u32 = 15;
+/// Share of extra doors of those maps, so there is more than one way round a room.
+pub const ROOM_EXTRA_DOORS: f64 = 0.3;
+
 /// Rooms: a grid of square rooms of side `room` separated by one-cell walls, each wall
 /// between neighbouring rooms pierced by one door at a random place, and a share of extra
 /// doors (`extra_doors` in [0, 1]) so there is more than one way round.

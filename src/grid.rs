@@ -12,9 +12,11 @@ pub const MAX_SIDE: u32 = 4096;
 /// Cost of a diagonal step.
 pub const SQRT2: f64 = std::f64::consts::SQRT_2;
 
-/// The eight directions, clockwise from east. Neighbouring indices differ by 45 degrees,
-/// so the turn between two headings is their distance on this circle.
+/// The eight directions, clockwise from east: the `x` step of direction `d`. Neighbouring
+/// indices differ by 45 degrees, so the turn between two headings is their distance on
+/// this circle.
 pub const DX: [i32; 8] = [1, 1, 0, -1, -1, -1, 0, 1];
+/// The `y` step of direction `d` (`y` grows downwards, so index 2 is south).
 pub const DY: [i32; 8] = [0, 1, 1, 1, 0, -1, -1, -1];
 
 /// Direction index of a unit step `(dx, dy)`, each component in -1..=1, not both zero.
@@ -56,6 +58,7 @@ pub enum Rule {
 }
 
 impl Rule {
+    /// The rule's name in the CLI, share links and the page (`strict` or `cut`).
     pub fn name(self) -> &'static str {
         match self {
             Rule::Strict => "strict",
@@ -63,6 +66,7 @@ impl Rule {
         }
     }
 
+    /// Reads a name written by [`Rule::name`]; the error says which names are accepted.
     pub fn parse(s: &str) -> Result<Rule, String> {
         match s {
             "strict" => Ok(Rule::Strict),
@@ -251,21 +255,26 @@ impl Grid {
         Ok(g)
     }
 
+    /// Number of columns.
     #[inline]
     pub fn width(&self) -> u32 {
         self.width
     }
 
+    /// Number of rows.
     #[inline]
     pub fn height(&self) -> u32 {
         self.height
     }
 
+    /// Number of cells (`width * height`), the size of any per-cell array.
     #[inline]
     pub fn len(&self) -> usize {
         self.cells.len()
     }
 
+    /// Always false for a grid built by [`Grid::new`], whose sides are at least 1; it
+    /// exists to pair with [`Grid::len`].
     #[inline]
     pub fn is_empty(&self) -> bool {
         self.cells.is_empty()
@@ -276,16 +285,19 @@ impl Grid {
         &self.cells
     }
 
+    /// Row-major cell index of (x, y), the form every search takes.
     #[inline]
     pub fn index(&self, x: u32, y: u32) -> u32 {
         y * self.width + x
     }
 
+    /// (x, y) of cell index `i`; the inverse of [`Grid::index`].
     #[inline]
     pub fn coords(&self, i: u32) -> (u32, u32) {
         (i % self.width, i / self.width)
     }
 
+    /// Whether (x, y) lies on the map; signed so a neighbour of an edge cell can be asked.
     #[inline]
     pub fn in_bounds(&self, x: i32, y: i32) -> bool {
         (x as u32) < self.width && (y as u32) < self.height
@@ -297,11 +309,14 @@ impl Grid {
         self.in_bounds(x, y) && self.cells[(y as u32 * self.width + x as u32) as usize] == 0
     }
 
+    /// Whether cell index `i` is free; by index for the hot loops, so `i` must be inside
+    /// the map (unlike [`Grid::free`], which takes anything).
     #[inline]
     pub fn free_index(&self, i: u32) -> bool {
         self.cells[i as usize] == 0
     }
 
+    /// Blocks or frees (x, y), keeping the bit lines JPS scans in step with the cells.
     pub fn set_blocked(&mut self, x: u32, y: u32, blocked: bool) {
         let i = self.index(x, y) as usize;
         self.cells[i] = blocked as u8;
@@ -309,6 +324,7 @@ impl Grid {
         self.cols.set(x as usize + 1, y as usize + 1, blocked);
     }
 
+    /// Frees every cell, keeping the size.
     pub fn clear(&mut self) {
         *self = Grid::new(self.width, self.height).expect("same size as before");
     }

@@ -160,6 +160,26 @@ impl Jumper<'_> {
 }
 
 impl Searcher {
+    /// JPS reusing this searcher's buffers: the form to call when one map is queried
+    /// many times.
+    ///
+    /// ```rust
+    /// use jpiaco::{mapfmt::parse_map, Rule, Searcher};
+    ///
+    /// let grid = parse_map("000\n010\n000\n").unwrap();
+    /// let (start, goal) = (grid.index(0, 0), grid.index(2, 2));
+    /// let mut searcher = Searcher::new();
+    ///
+    /// // `strict` may not cut the wall's corners: four straight steps round it.
+    /// let strict = searcher.jps(&grid, start, goal, Rule::Strict);
+    /// assert!(strict.found);
+    /// assert_eq!(strict.length, 4.0);
+    ///
+    /// // `cut` may: the two steps round a corner become one diagonal.
+    /// let cut = searcher.jps(&grid, start, goal, Rule::Cut);
+    /// assert_eq!(cut.length, 2.0 + std::f64::consts::SQRT_2);
+    /// assert_eq!(cut.path.len(), 4);
+    /// ```
     pub fn jps(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
         self.begin(grid.len());
         let (gx, gy) = grid.coords(goal);

@@ -14,6 +14,39 @@
 //! - [`metrics`]: path length, turns and turn angles;
 //! - [`generate`]: random and maze maps;
 //! - [`experiment`]: the scenario run and the ACO / JPIACO comparison the CLI prints.
+//!
+//! # Quick start
+//!
+//! A map from text, its optimum by JPS, and a colony run until it finds that optimum:
+//!
+//! ```rust
+//! use jpiaco::{mapfmt::parse_map, Colony, Params, Rule, Searcher};
+//!
+//! // Matrix text, 0 free and 1 blocked (MovingAI `.map` text is read as well).
+//! let grid = parse_map(
+//!     "00000\n\
+//!      01100\n\
+//!      00010\n\
+//!      01000\n\
+//!      00000\n",
+//! )
+//! .unwrap();
+//! let (start, goal) = (grid.index(0, 0), grid.index(4, 4));
+//!
+//! // The exact optimum: six straight steps and one diagonal, no corner cut (`strict`).
+//! let jps = Searcher::new().jps(&grid, start, goal, Rule::Strict);
+//! assert!(jps.found);
+//! assert_eq!(jps.length, 6.0 + std::f64::consts::SQRT_2);
+//!
+//! // JPIACO with the default parameters, stepped through all its iterations, ends on
+//! // that optimum.
+//! let mut colony = Colony::new(grid, start, goal, Params::default()).unwrap();
+//! let last = colony.step_many(colony.params().iterations).unwrap();
+//! assert!(colony.finished());
+//! assert_eq!(last.best.unwrap().length, jps.length);
+//! ```
+
+#![warn(missing_docs)]
 
 pub mod astar;
 pub mod colony;

@@ -14,9 +14,13 @@ use crate::params::{Params, Value};
 /// Everything a link carries.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LinkState {
+    /// The map.
     pub grid: Grid,
+    /// Start (x, y); inside the map, but not checked to be free.
     pub start: (u32, u32),
+    /// Goal (x, y); inside the map, but not checked to be free.
     pub goal: (u32, u32),
+    /// The colony parameters, validated on decoding.
     pub params: Params,
 }
 
@@ -25,6 +29,7 @@ pub const MAX_LINK_BYTES: usize = 4 * 1024 * 1024;
 
 const B64: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
 
+/// The link text of `state` (without a leading `#`), choosing the shorter cell encoding.
 pub fn encode(state: &LinkState) -> String {
     let g = &state.grid;
     let params: Vec<String> = state
@@ -114,6 +119,9 @@ fn err(message: impl Into<String>) -> MapError {
     }
 }
 
+/// Reads a link written by [`encode`] (a leading `#` is allowed). A wrong checksum, part
+/// or parameter is an error saying which; parameters the link leaves out keep their
+/// defaults.
 pub fn decode(text: &str) -> Result<LinkState, MapError> {
     if text.len() > MAX_LINK_BYTES {
         return Err(err(format!(

@@ -15,7 +15,10 @@ pub const MAX_TEXT_BYTES: usize = 40 * 1024 * 1024;
 /// A parse error: the 1-based line it was found on (if any) and what was wrong.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct MapError {
+    /// The 1-based line, or `None` when the error concerns the whole text (a missing
+    /// header, a wrong row count).
     pub line: Option<usize>,
+    /// What was wrong and what was expected, for the user to read.
     pub message: String,
 }
 
@@ -48,11 +51,14 @@ impl std::error::Error for MapError {}
 /// The map formats a user can read and write.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MapFormat {
+    /// MovingAI `.map`: a header, then `.` free and `@` blocked (the benchmark format).
     MovingAi,
+    /// Matrix text: rows of `0` free and `1` blocked, as a MATLAB matrix is written.
     Matrix,
 }
 
 impl MapFormat {
+    /// Reads a format name as the CLI takes it: `movingai` or `map`, `matrix` or `txt`.
     pub fn parse(s: &str) -> Result<Self, String> {
         match s {
             "movingai" | "map" => Ok(MapFormat::MovingAi),
@@ -76,6 +82,20 @@ fn check_text_size(text: &str) -> Result<(), MapError> {
 
 /// Reads either format: MovingAI when the first non-blank line starts with `type`,
 /// matrix text otherwise.
+///
+/// ```rust
+/// use jpiaco::mapfmt::parse_map;
+///
+/// let matrix = parse_map("0 1 0\n0 0 0\n").unwrap();
+/// let movingai = parse_map("type octile\nheight 2\nwidth 3\nmap\n.@.\n...\n").unwrap();
+/// assert_eq!(matrix, movingai);
+/// assert_eq!((matrix.width(), matrix.height()), (3, 2));
+/// assert!(!matrix.free(1, 0));
+///
+/// // A ragged row is refused, naming its line.
+/// let err = parse_map("010\n01\n").unwrap_err();
+/// assert_eq!(err.line, Some(2));
+/// ```
 pub fn parse_map(text: &str) -> Result<Grid, MapError> {
     let first = text.lines().map(str::trim).find(|l| !l.is_empty());
     match first {
@@ -215,6 +235,8 @@ fn clip(s: &str) -> String {
     }
 }
 
+/// MovingAI `.map` text of `grid` (`type octile`, `.` free, `@` blocked), which
+/// [`parse_movingai`] reads back to the same grid.
 pub fn write_movingai(grid: &Grid) -> String {
     let mut out = format!(
         "type octile\nheight {}\nwidth {}\nmap\n",
@@ -289,6 +311,8 @@ pub fn parse_matrix(text: &str) -> Result<Grid, MapError> {
     Grid::from_cells(w, rows, cells).map_err(MapError::whole)
 }
 
+/// Matrix text of `grid` (`0` free, `1` blocked, no separators), which [`parse_matrix`]
+/// reads back to the same grid.
 pub fn write_matrix(grid: &Grid) -> String {
     let mut out = String::with_capacity(grid.len() + grid.height() as usize);
     for row in grid.cells().chunks(grid.width() as usize) {
@@ -301,14 +325,23 @@ pub fn write_matrix(grid: &Grid) -> String {
 /// One row of a MovingAI `.scen` file.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scenario {
+    /// Difficulty bucket (`optimal / SCEN_BUCKET_LENGTH` in MovingAI's files).
     pub bucket: u32,
+    /// Name of the map file the row belongs to.
     pub map: String,
+    /// Map width the row was made for.
     pub width: u32,
+    /// Map height the row was made for.
     pub height: u32,
+    /// Start x.
     pub sx: u32,
+    /// Start y.
     pub sy: u32,
+    /// Goal x.
     pub gx: u32,
+    /// Goal y.
     pub gy: u32,
+    /// The optimal length, which a search's result is checked against.
     pub optimal: f64,
 }
 
@@ -429,6 +462,8 @@ pub fn write_scen(rows: &[Scenario]) -> String {
 /// `random_scenarios` gives up: on a map of mostly disconnected pockets it would
 /// otherwise draw forever.
 pub const QUERY_TRIES_PER_PAIR: u32 = 100;
+/// The fewest draws `random_scenarios` allows in all, so a small `n` on a patchy map
+/// still gets a fair chance.
 pub const MIN_QUERY_TRIES: u32 = 1000;
 
 /// Why `random_scenarios` made fewer rows than asked.
@@ -437,7 +472,12 @@ pub enum ScenarioError {
     /// A pair needs two distinct free cells.
     TooFewFreeCells,
     /// The draws ran out (see `QUERY_TRIES_PER_PAIR`) with only `found` connected pairs.
-    TooFewPairs { found: u32, tries: u32 },
+    TooFewPairs {
+        /// Connected pairs found before the draws ran out.
+        found: u32,
+        /// Draws made.
+        tries: u32,
+    },
 }
 
 impl fmt::Display for ScenarioError {

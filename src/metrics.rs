@@ -6,11 +6,15 @@ use crate::grid::{dir_of, is_diagonal, turn_units, Grid, Rule, SQRT2};
 /// Degrees in one unit of heading change.
 pub const DEG_PER_UNIT: u32 = 45;
 
+/// What the paper measures of a path: its length and how much it turns. The step counts
+/// are kept beside the length so lengths can be compared exactly (see `field`).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct PathMetrics {
     /// Sum of step costs: straight steps plus `sqrt(2)` times diagonal steps.
     pub length: f64,
+    /// Orthogonal steps (cost 1).
     pub straight_steps: u32,
+    /// Diagonal steps (cost `sqrt(2)`).
     pub diagonal_steps: u32,
     /// Cells where the direction changes.
     pub turns: u32,

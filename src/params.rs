@@ -18,12 +18,14 @@ pub enum DeadEnd {
 }
 
 impl DeadEnd {
+    /// The policy's name in the CLI, links and the page (`die` or `backtrack`).
     pub fn name(self) -> &'static str {
         match self {
             DeadEnd::Die => "die",
             DeadEnd::Backtrack => "backtrack",
         }
     }
+    /// Reads a name written by [`DeadEnd::name`]; the error lists the accepted names.
     pub fn parse(s: &str) -> Result<Self, String> {
         match s {
             "die" => Ok(DeadEnd::Die),
@@ -44,12 +46,14 @@ pub enum SeedMode {
 }
 
 impl SeedMode {
+    /// The mode's name in the CLI, links and the page (`jumpPoints` or `path`).
     pub fn name(self) -> &'static str {
         match self {
             SeedMode::JumpPoints => "jumpPoints",
             SeedMode::Path => "path",
         }
     }
+    /// Reads a name written by [`SeedMode::name`] (also `jump-points`, `jump_points`).
     pub fn parse(s: &str) -> Result<Self, String> {
         match s {
             "jumpPoints" | "jump-points" | "jump_points" => Ok(SeedMode::JumpPoints),
@@ -79,7 +83,9 @@ pub struct Params {
     pub tau0: f64,
     /// Heuristic value of a step onto the goal.
     pub eta_goal: f64,
+    /// The diagonal rule the ants, JPS and the optimum all share.
     pub rule: Rule,
+    /// What an ant with no allowed neighbour does (both colonies).
     pub dead_end: DeadEnd,
     /// Moves (forward and back) before an ant gives up; `None` means
     /// `max(MOVE_BUDGET_FACTOR * steps of the optimal path, W + H)`, multiplied by
@@ -96,6 +102,7 @@ pub struct Params {
     pub jps_seed: bool,
     /// Seed cells get `gau` times the base pheromone.
     pub gau: f64,
+    /// Which cells of the seeded path get the raised pheromone.
     pub seed_mode: SeedMode,
     /// Improvement 2: turn-aware heuristic.
     pub turn_heuristic: bool,
@@ -218,11 +225,16 @@ impl Default for Params {
 /// jump-point seeding: on classic20 it brings the mean best length from about 3% above the
 /// optimum to within 0.3%.
 pub const DEFAULT_SEED_MODE: SeedMode = SeedMode::Path;
+/// Default `gau`: seed cells start with ten times the base pheromone (tuned, see above).
 pub const DEFAULT_GAU: f64 = 10.0;
+/// Default `turn_weight`, tuned for the distance-field heuristic the defaults use (see
+/// `PAPER_TURN_WEIGHT` for the paper's form).
 pub const DEFAULT_TURN_WEIGHT: f64 = 0.3;
 /// The turn weight tuned for the paper's form (Euclidean heuristic) on classic20.
 pub const PAPER_TURN_WEIGHT: f64 = 1.0;
+/// Default `pau_max`, `Pau` in the first iteration (tuned, see above).
 pub const DEFAULT_PAU_MAX: f64 = 30.0;
+/// Default `pau_min`, `Pau` in the last iteration (tuned, see above).
 pub const DEFAULT_PAU_MIN: f64 = 1.0;
 
 /// The default move budget of an ant, in multiples of the optimal path's step count
@@ -242,20 +254,29 @@ pub const MOVE_BUDGET_GROWTH: u32 = 2;
 /// two moves per reachable cell it always arrives.
 pub const MOVE_BUDGET_CAP_PER_CELL: u32 = 2;
 
-/// Bounds that keep a run finite and its numbers representable.
+/// Bounds that keep a run finite and its numbers representable: the most ants per
+/// iteration.
 pub const MAX_ANTS: u32 = 10_000;
+/// The most iterations of a run.
 pub const MAX_ITERATIONS: u32 = 1_000_000;
+/// The largest `alpha` and `beta`, so `tau^alpha` and `eta^beta` stay finite.
 pub const MAX_EXPONENT: f64 = 20.0;
+/// The largest constant (`q`, `tau0`, `eta_goal`, `gau`, `turn_weight`, `Pau`), so
+/// products of them stay finite.
 pub const MAX_SCALE: f64 = 1e6;
 
 /// A rejected parameter: which field, and what is allowed.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ParamError {
+    /// The field's user-facing name (as in `PARAMS`), or `params` for an unknown name,
+    /// so a form can mark the input at fault.
     pub field: &'static str,
+    /// What is allowed, and what was given.
     pub message: String,
 }
 
 impl ParamError {
+    /// An error on `field` (a user-facing name).
     pub fn new(field: &'static str, message: String) -> Self {
         ParamError { field, message }
     }
@@ -368,9 +389,13 @@ mod tests {
 /// maps the user-facing names (`ants`, `turnWeight`, ...) onto the struct.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
+    /// A number; integer fields take it only when it is whole.
     Num(f64),
+    /// A word (`rule`, `deadEnd`, `seedMode`).
     Str(String),
+    /// A switch.
     Bool(bool),
+    /// Unset: an auto field (`maxSteps`, `maxBacktracks`) picks its value by rule.
     Null,
 }
 
@@ -389,12 +414,16 @@ impl fmt::Display for Value {
 /// only JPIACO reads (the switches and their settings), and the limits of a walk or a run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Group {
+    /// Settings every colony reads (ants, exponents, evaporation, ...).
     Colony,
+    /// The JPIACO switches and the settings only they read.
     Jpiaco,
+    /// Limits of a walk or a run (iterations, move budget, seed).
     Limits,
 }
 
 impl Group {
+    /// The group's name in `Planner.paramSchema()`, which the page's form groups by.
     pub fn name(self) -> &'static str {
         match self {
             Group::Colony => "colony",
@@ -408,12 +437,23 @@ impl Group {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kind {
     /// An integer in `lo..=hi`; with `auto`, also unset (`null`: a documented rule picks it).
-    Int { lo: u64, hi: u64, auto: bool },
+    Int {
+        /// Smallest value.
+        lo: u64,
+        /// Largest value.
+        hi: u64,
+        /// Whether `null` (auto) is allowed too.
+        auto: bool,
+    },
     /// A finite number from `lo` to `hi`; `open_lo` / `open_hi` leave that end out.
     Real {
+        /// Lower end.
         lo: f64,
+        /// Upper end.
         hi: f64,
+        /// Whether `lo` itself is left out.
         open_lo: bool,
+        /// Whether `hi` itself is left out.
         open_hi: bool,
     },
     /// One of these words.
@@ -487,7 +527,9 @@ pub struct Spec {
     pub flag: &'static str,
     /// A short label for a form.
     pub label: &'static str,
+    /// Where a form groups it.
     pub group: Group,
+    /// The values it takes, checked by the setters.
     pub kind: Kind,
     /// One line on what it does.
     pub meaning: &'static str,

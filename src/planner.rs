@@ -9,6 +9,8 @@ use crate::mapfmt::{self, MapError, MapFormat};
 use crate::params::Params;
 use crate::search::{SearchResult, Searcher};
 
+/// One editing session: what the page shows and edits. Any change to the map, the
+/// endpoints or the parameters drops the colony, so a run never mixes two maps.
 pub struct Planner {
     grid: Grid,
     start: (u32, u32),
@@ -88,6 +90,7 @@ impl Planner {
         Ok(())
     }
 
+    /// The map as text in `format`, for saving or copying.
     pub fn to_map_text(&self, format: MapFormat) -> String {
         mapfmt::write_map(&self.grid, format)
     }
@@ -121,15 +124,19 @@ impl Planner {
         Ok(())
     }
 
+    /// The current map.
     pub fn grid(&self) -> &Grid {
         &self.grid
     }
+    /// The current (validated) parameters.
     pub fn params(&self) -> &Params {
         &self.params
     }
+    /// Start (x, y).
     pub fn start(&self) -> (u32, u32) {
         self.start
     }
+    /// Goal (x, y).
     pub fn goal(&self) -> (u32, u32) {
         self.goal
     }
@@ -199,6 +206,7 @@ impl Planner {
         Ok(changed)
     }
 
+    /// Frees every cell (start and goal stay); stops the colony.
     pub fn clear(&mut self) {
         self.grid.clear();
         self.colony = None;
@@ -221,6 +229,7 @@ impl Planner {
         self.set_endpoint("start", x, y)
     }
 
+    /// Moves the goal; refused (with the reason) outside the map or on a wall.
     pub fn set_goal(&mut self, x: u32, y: u32) -> Result<(), String> {
         self.set_endpoint("goal", x, y)
     }
@@ -255,6 +264,8 @@ impl Planner {
         Ok(self.searcher.jps(&self.grid, s, g, self.params.rule))
     }
 
+    /// A* on the current map, start and goal, under the current rule: the baseline JPS
+    /// is measured against.
     pub fn astar(&mut self) -> Result<SearchResult, ColonyError> {
         let (s, g) = self.endpoints()?;
         Ok(self.searcher.astar(&self.grid, s, g, self.params.rule))

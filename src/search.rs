@@ -10,6 +10,8 @@ use crate::metrics::{path_metrics, turning_points, PathMetrics};
 /// The answer of one exact search.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SearchResult {
+    /// Whether the goal is reachable from the start; when it is not, `path` is empty and
+    /// `length` is 0.
     pub found: bool,
     /// Length of `path` (0 when not found).
     pub length: f64,
@@ -21,6 +23,7 @@ pub struct SearchResult {
     pub generated: Vec<u32>,
     /// Nodes taken off the open list and expanded.
     pub expanded: u32,
+    /// Length, turns and turn angles of `path`, for comparing it with a colony's path.
     pub metrics: PathMetrics,
 }
 
@@ -96,6 +99,8 @@ pub struct Searcher {
 }
 
 impl Searcher {
+    /// An empty searcher; its buffers are sized to the map on the first query (and again
+    /// only when the map's size changes).
     pub fn new() -> Self {
         Self::default()
     }

@@ -18,12 +18,16 @@ use crate::params::Params;
 pub enum Kind {
     /// Scattered single-cell walls, each cell blocked with the given percentage.
     Noise(u32),
+    /// Square rooms joined by doors ([`generate::rooms`]).
     Rooms,
+    /// Random wall rectangles ([`generate::blocks`]).
     Blocks,
+    /// A perfect maze of one-cell corridors ([`generate::maze`]).
     Maze,
 }
 
 impl Kind {
+    /// The kind's name in map names and the report (`noise20`, `rooms`, ...).
     pub fn name(self) -> String {
         match self {
             Kind::Noise(p) => format!("noise{p}"),
@@ -45,9 +49,7 @@ pub const KINDS: [Kind; 6] = [
 ];
 /// Map sides of the full suite.
 pub const SIDES: [u32; 5] = [20, 50, 100, 256, 512];
-/// Room side of the rooms kind and wall share of the blocks kind (the page's presets).
-pub const ROOM_SIDE: u32 = 15;
-pub const ROOM_EXTRA_DOORS: f64 = 0.3;
+/// Share of wall cells of the blocks kind.
 pub const BLOCK_DENSITY: f64 = 0.25;
 /// Every map of the suite is generated from this seed (colony seeds are 1..=N).
 pub const MAP_SEED: u64 = 2026;
@@ -55,11 +57,15 @@ pub const MAP_SEED: u64 = 2026;
 /// One map of the suite with its query.
 #[derive(Clone, Debug)]
 pub struct SuiteMap {
+    /// The map's name in the report (`rooms_256`, `arena`, ...).
     pub name: String,
     /// Map side (the larger of width and height).
     pub side: u32,
+    /// The map.
     pub grid: Grid,
+    /// Start cell index.
     pub start: u32,
+    /// Goal cell index.
     pub goal: u32,
     /// Walls the generator's map lost to connect start and goal.
     pub carved: u32,
@@ -71,7 +77,13 @@ pub struct SuiteMap {
 pub fn generated(kind: Kind, side: u32, seed: u64) -> Result<SuiteMap, String> {
     let mut grid = match kind {
         Kind::Noise(p) => generate::random_obstacles(side, side, p as f64 / 100.0, seed)?,
-        Kind::Rooms => generate::rooms(side, side, ROOM_SIDE, ROOM_EXTRA_DOORS, seed)?,
+        Kind::Rooms => generate::rooms(
+            side,
+            side,
+            generate::ROOM_SIDE,
+            generate::ROOM_EXTRA_DOORS,
+            seed,
+        )?,
         Kind::Blocks => generate::blocks(side, side, BLOCK_DENSITY, seed)?,
         Kind::Maze => generate::maze(side, side, seed)?,
     };
@@ -143,17 +155,21 @@ pub fn maps(sides: &[u32], movingai: bool) -> Vec<SuiteMap> {
 /// What the suite holds each colony to (issue "colonies at scale").
 #[derive(Clone, Copy, Debug)]
 pub struct Targets {
-    /// JPIACO's mean best / optimum, up to `large_side` and above it.
+    /// JPIACO's mean best / optimum allowed on maps up to `large_side` wide.
     pub ratio: f64,
+    /// The mean best / optimum allowed on maps wider than `large_side`.
     pub ratio_large: f64,
+    /// The side above which `ratio_large` applies.
     pub large_side: u32,
     /// JPIACO's mean turns at most `turns_factor * T + turns_extra`.
     pub turns_factor: f64,
+    /// The turns allowed beyond `turns_factor * T`, so a short path may take one more.
     pub turns_extra: f64,
     /// Share of JPIACO's ants arriving in the last iteration, at least.
     pub final_arrival: f64,
 }
 
+/// The targets the suite checks (`jpiaco suite` reports every miss).
 pub const TARGETS: Targets = Targets {
     ratio: 1.01,
     ratio_large: 1.02,
@@ -166,13 +182,21 @@ pub const TARGETS: Targets = Targets {
 /// One map, one rule: the optimum and both colonies' rows.
 #[derive(Clone, Debug)]
 pub struct SuiteRow {
+    /// The map's name.
     pub map: String,
+    /// The map's side, which picks the ratio target.
     pub side: u32,
+    /// The diagonal rule of this row.
     pub rule: Rule,
+    /// The JPS optimum.
     pub optimal: f64,
+    /// The fewest turns of any optimal path, the `T` of the turns target.
     pub optimal_turns: u32,
+    /// Walls carved to connect start and goal (0 for fixed maps).
     pub carved: u32,
+    /// The classic colony's row.
     pub aco: CompareRow,
+    /// JPIACO's row.
     pub jpiaco: CompareRow,
     /// The targets this row misses, in words (empty when all hold).
     pub misses: Vec<String>,

@@ -19,9 +19,6 @@ use crate::search::SearchResult;
 
 /// Most iterations one `stepMany` call runs, so a call always returns promptly.
 const MAX_STEP_MANY: u32 = 100_000;
-/// `loadRooms`: the room side and the share of extra doors `jpiaco gen rooms` uses.
-const ROOM_SIDE: u32 = 15;
-const ROOM_EXTRA_DOORS: f64 = 0.25;
 
 fn err(msg: impl std::fmt::Display) -> JsError {
     JsError::new(&msg.to_string())
@@ -196,7 +193,14 @@ impl Planner {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
         let seed = int_arg(&seed, "seed", 0, u32::MAX)?;
-        let g = generate::rooms(w, h, ROOM_SIDE, ROOM_EXTRA_DOORS, seed as u64).map_err(err)?;
+        let g = generate::rooms(
+            w,
+            h,
+            generate::ROOM_SIDE,
+            generate::ROOM_EXTRA_DOORS,
+            seed as u64,
+        )
+        .map_err(err)?;
         Ok(self.s.load_connected(g))
     }
 
@@ -245,11 +249,13 @@ impl Planner {
         self.s.load_link(&text).map_err(err)
     }
 
+    /// Map width in cells, for sizing the canvas.
     #[wasm_bindgen(getter)]
     pub fn width(&self) -> u32 {
         self.s.grid().width()
     }
 
+    /// Map height in cells.
     #[wasm_bindgen(getter)]
     pub fn height(&self) -> u32 {
         self.s.grid().height()
@@ -261,6 +267,7 @@ impl Planner {
         Array::of2(&x.into(), &y.into())
     }
 
+    /// `[x, y]` of the goal.
     pub fn goal(&self) -> Array {
         let (x, y) = self.s.goal();
         Array::of2(&x.into(), &y.into())
@@ -299,16 +306,19 @@ impl Planner {
         self.s.paint_line(x0, y0, x1, y1, b).map_err(err)
     }
 
+    /// Frees every cell (start and goal stay); stops the colony.
     pub fn clear(&mut self) {
         self.s.clear();
     }
 
+    /// Moves the start; throws (with the reason) outside the map or on a wall.
     #[wasm_bindgen(js_name = setStart)]
     pub fn set_start(&mut self, x: JsValue, y: JsValue) -> Result<(), JsError> {
         let (x, y) = self.xy(&x, &y)?;
         self.s.set_start(x, y).map_err(err)
     }
 
+    /// Moves the goal; throws (with the reason) outside the map or on a wall.
     #[wasm_bindgen(js_name = setGoal)]
     pub fn set_goal(&mut self, x: JsValue, y: JsValue) -> Result<(), JsError> {
         let (x, y) = self.xy(&x, &y)?;
@@ -421,6 +431,8 @@ impl Planner {
         Ok(search_object(&self.s.jps().map_err(err)?))
     }
 
+    /// A* on the current map, in the form of `jps()`: the baseline to hold JPS's
+    /// `expanded` against.
     pub fn astar(&mut self) -> Result<Object, JsError> {
         Ok(search_object(&self.s.astar().map_err(err)?))
     }

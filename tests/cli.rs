@@ -674,5 +674,9 @@ fn seed_random_says_the_seed_it_drew_and_that_seed_repeats_the_run() {
         .output()
         .unwrap();
     assert_eq!(drawn.stdout, again.stdout, "--seed {seed} repeats the run");
-    fails(&args("soon").iter().map(String::as_str).collect::<Vec<_>>(), 2, "random");
+    fails(
+        &args("soon").iter().map(String::as_str).collect::<Vec<_>>(),
+        2,
+        "random",
+    );
 }

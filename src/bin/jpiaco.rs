@@ -168,7 +168,7 @@ struct GenArgs {
     #[arg(long, value_name = "D", default_value_t = 0.2, value_parser = parse_share)]
     density: f64,
     /// Side of a room in cells (rooms maps).
-    #[arg(long, value_name = "N", default_value_t = 15)]
+    #[arg(long, value_name = "N", default_value_t = generate::ROOM_SIDE)]
     room: u32,
     /// Seed of the map's random stream.
     #[arg(long, value_name = "N", default_value_t = 1)]
@@ -190,9 +190,6 @@ enum GenKind {
     Rooms,
     Maze,
 }
-
-/// The share of extra doors of `gen rooms` (see `generate::rooms`): more than one way round.
-const GEN_EXTRA_DOORS: f64 = 0.25;
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
     s.split_once('x')
@@ -528,7 +525,7 @@ fn cmd_gen(a: GenArgs) -> Result<String, Fail> {
     let mut grid = match a.kind {
         GenKind::Random => generate::random_obstacles(w, h, a.density, a.seed),
         GenKind::Blocks => generate::blocks(w, h, a.density, a.seed),
-        GenKind::Rooms => generate::rooms(w, h, a.room, GEN_EXTRA_DOORS, a.seed),
+        GenKind::Rooms => generate::rooms(w, h, a.room, generate::ROOM_EXTRA_DOORS, a.seed),
         GenKind::Maze => generate::maze(w, h, a.seed),
     }
     .map_err(Fail::BadInput)?;
