@@ -40,7 +40,12 @@ pub enum ColonyError {
     /// A parameter is out of range.
     Params(ParamError),
     /// Start or goal is outside the map or on a wall.
-    Endpoint(String),
+    Endpoint {
+        /// `start` or `goal`.
+        which: &'static str,
+        /// What was wrong, with the cell.
+        message: String,
+    },
     /// The map has more cells than a colony runs on.
     TooLarge {
         /// Cells of the refused map.
@@ -59,7 +64,7 @@ impl fmt::Display for ColonyError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ColonyError::Params(e) => write!(f, "{e}"),
-            ColonyError::Endpoint(e) => f.write_str(e),
+            ColonyError::Endpoint { message, .. } => f.write_str(message),
             ColonyError::TooLarge { cells } => write!(
                 f,
                 "the map has {cells} cells; a colony runs on at most {MAX_COLONY_CELLS} (2048 x 2048)"
@@ -176,16 +181,22 @@ impl Colony {
         }
         for (what, c) in [("start", start), ("goal", goal)] {
             if c as usize >= grid.len() {
-                return Err(ColonyError::Endpoint(format!(
-                    "{what} cell {} is outside the {}x{} map",
-                    c + 1,
-                    grid.width(),
-                    grid.height()
-                )));
+                return Err(ColonyError::Endpoint {
+                    which: what,
+                    message: format!(
+                        "{what} cell {} is outside the {}x{} map",
+                        c + 1,
+                        grid.width(),
+                        grid.height()
+                    ),
+                });
             }
             let (x, y) = grid.coords(c);
             grid.check_endpoint(what, x as i64, y as i64)
-                .map_err(ColonyError::Endpoint)?;
+                .map_err(|message| ColonyError::Endpoint {
+                    which: what,
+                    message,
+                })?;
         }
         let jps = Searcher::new().jps(&grid, start, goal, params.rule);
         if !jps.found {
@@ -940,7 +951,10 @@ mod tests {
         let e = Colony::new(g.clone(), 2, 0, Params::default())
             .err()
             .unwrap();
-        assert!(matches!(e, ColonyError::Endpoint(_)), "{e}");
+        assert!(
+            matches!(e, ColonyError::Endpoint { which: "start", .. }),
+            "{e}"
+        );
         let e = Colony::new(g, 0, 99, Params::default()).err().unwrap();
         assert!(e.to_string().contains("outside"), "{e}");
     }

@@ -307,7 +307,10 @@ pub fn compare_with_threads(
     threads: usize,
 ) -> Result<CompareReport, ColonyError> {
     let Some(first) = variants.first() else {
-        return Err(ColonyError::Endpoint("no variant to run".into()));
+        return Err(ColonyError::Params(crate::params::ParamError::new(
+            "variants",
+            "no variant to run".into(),
+        )));
     };
     // Validates everything (and finds the optimum) once, before any run.
     let probe = Colony::new(grid.clone(), start, goal, first.params.clone())?;

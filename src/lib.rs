@@ -8,6 +8,7 @@
 //! - [`jps`], [`astar`]: the exact searches (JPS and its A* / Dijkstra reference);
 //! - [`fewest_turns`]: the exact shortest path with the fewest turns;
 //! - [`colony`]: classic ACO and JPIACO behind one `step()`;
+//! - [`error`]: the crate's error, by concern (`kind()`, `field()`), as JavaScript sees it;
 //! - [`planner`]: an editing session (map, endpoints, parameters, colony), wrapped by the wasm API;
 //! - [`params`]: the validated parameter struct;
 //! - [`linkfmt`]: the share-link format (map, start, goal, parameters);
@@ -50,6 +51,7 @@
 
 pub mod astar;
 pub mod colony;
+pub mod error;
 pub mod experiment;
 pub mod fewest_turns;
 pub mod field;
@@ -67,6 +69,7 @@ pub mod search;
 pub mod suite;
 
 pub use colony::{Colony, ColonyError, StepStats};
+pub use error::Error;
 pub use grid::{Grid, Rule};
 pub use params::{DeadEnd, ParamError, Params, SeedMode};
 pub use search::{SearchResult, Searcher};

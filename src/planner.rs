@@ -2,7 +2,8 @@
 //! colony run on them. The WebAssembly `Planner` is a thin wrapper over this, so every rule
 //! of editing (what is refused, what restarts a run) is plain Rust, tested natively.
 
-use crate::colony::{Colony, ColonyError, StepStats};
+use crate::colony::{Colony, StepStats};
+use crate::error::Error;
 use crate::grid::Grid;
 use crate::linkfmt::{self, LinkState};
 use crate::mapfmt::{self, MapError, MapFormat};
@@ -20,13 +21,17 @@ pub struct Planner {
     searcher: Searcher,
 }
 
+/// The cell index of endpoint `which` at `(x, y)`, or why it cannot be one.
+fn endpoint(grid: &Grid, which: &'static str, (x, y): (u32, u32)) -> Result<u32, Error> {
+    grid.check_endpoint(which, x as i64, y as i64)
+        .map_err(|message| Error::Endpoint { which, message })
+}
+
 impl Planner {
     /// An empty map with start top-left and goal bottom-right.
-    pub fn new(width: u32, height: u32) -> Result<Planner, String> {
-        Ok(Planner::from_grid(
-            Grid::new(width, height)?,
-            Params::default(),
-        ))
+    pub fn new(width: u32, height: u32) -> Result<Planner, Error> {
+        let grid = Grid::new(width, height).map_err(|m| Error::argument("size", m))?;
+        Ok(Planner::from_grid(grid, Params::default()))
     }
 
     /// A map with start and goal on the free cells nearest its top-left and bottom-right
@@ -46,7 +51,7 @@ impl Planner {
     }
 
     /// Parses map text (MovingAI or matrix); on error nothing changes.
-    pub fn from_map_text(text: &str) -> Result<Planner, MapError> {
+    pub fn from_map_text(text: &str) -> Result<Planner, Error> {
         Ok(Planner::from_grid(
             mapfmt::parse_map(text)?,
             Params::default(),
@@ -84,7 +89,7 @@ impl Planner {
     }
 
     /// Parses and loads map text; on error the current map stays.
-    pub fn load_map_text(&mut self, text: &str) -> Result<(), MapError> {
+    pub fn load_map_text(&mut self, text: &str) -> Result<(), Error> {
         let grid = mapfmt::parse_map(text)?;
         self.load_grid(grid);
         Ok(())
@@ -106,7 +111,7 @@ impl Planner {
     }
 
     /// Loads a share link; on error nothing changes. Start or goal on a wall is refused.
-    pub fn load_link(&mut self, text: &str) -> Result<(), MapError> {
+    pub fn load_link(&mut self, text: &str) -> Result<(), Error> {
         let s = linkfmt::decode(text)?;
         for (what, (x, y)) in [("start", s.start), ("goal", s.goal)] {
             s.grid
@@ -145,12 +150,12 @@ impl Planner {
         self.colony.as_ref()
     }
 
-    fn check_xy(&self, x: u32, y: u32) -> Result<(), String> {
-        if x >= self.grid.width() || y >= self.grid.height() {
-            return Err(format!(
-                "cell ({x},{y}) is outside the {}x{} map",
-                self.grid.width(),
-                self.grid.height()
+    fn check_xy(&self, x: u32, y: u32) -> Result<(), Error> {
+        let (w, h) = (self.grid.width(), self.grid.height());
+        if x >= w || y >= h {
+            return Err(Error::argument(
+                if x >= w { "x" } else { "y" },
+                format!("cell ({x},{y}) is outside the {w}x{h} map"),
             ));
         }
         Ok(())
@@ -158,7 +163,7 @@ impl Planner {
 
     /// Sets one cell. Start and goal cells are never blocked (returns false, nothing
     /// changes). Returns whether the cell changed; a change stops the colony.
-    pub fn set_cell(&mut self, x: u32, y: u32, blocked: bool) -> Result<bool, String> {
+    pub fn set_cell(&mut self, x: u32, y: u32, blocked: bool) -> Result<bool, Error> {
         self.check_xy(x, y)?;
         if blocked && ((x, y) == self.start || (x, y) == self.goal) {
             return Ok(false);
@@ -181,7 +186,7 @@ impl Planner {
         x1: u32,
         y1: u32,
         blocked: bool,
-    ) -> Result<u32, String> {
+    ) -> Result<u32, Error> {
         self.check_xy(x0, y0)?;
         self.check_xy(x1, y1)?;
         let (mut x, mut y) = (x0 as i64, y0 as i64);
@@ -212,8 +217,8 @@ impl Planner {
         self.colony = None;
     }
 
-    fn set_endpoint(&mut self, what: &str, x: u32, y: u32) -> Result<(), String> {
-        let i = self.grid.check_endpoint(what, x as i64, y as i64)?;
+    fn set_endpoint(&mut self, what: &'static str, x: u32, y: u32) -> Result<(), Error> {
+        let i = endpoint(&self.grid, what, (x, y))?;
         let p = self.grid.coords(i);
         if what == "start" {
             self.start = p;
@@ -225,18 +230,18 @@ impl Planner {
     }
 
     /// Moves the start; refused (with the reason) outside the map or on a wall.
-    pub fn set_start(&mut self, x: u32, y: u32) -> Result<(), String> {
+    pub fn set_start(&mut self, x: u32, y: u32) -> Result<(), Error> {
         self.set_endpoint("start", x, y)
     }
 
     /// Moves the goal; refused (with the reason) outside the map or on a wall.
-    pub fn set_goal(&mut self, x: u32, y: u32) -> Result<(), String> {
+    pub fn set_goal(&mut self, x: u32, y: u32) -> Result<(), Error> {
         self.set_endpoint("goal", x, y)
     }
 
     /// Replaces the parameters (validated); a change stops the colony.
-    pub fn set_params(&mut self, params: Params) -> Result<(), String> {
-        params.validate().map_err(|e| e.to_string())?;
+    pub fn set_params(&mut self, params: Params) -> Result<(), Error> {
+        params.validate()?;
         if params != self.params {
             self.params = params;
             self.colony = None;
@@ -244,36 +249,29 @@ impl Planner {
         Ok(())
     }
 
-    fn endpoints(&self) -> Result<(u32, u32), ColonyError> {
-        let (sx, sy) = self.start;
-        let (gx, gy) = self.goal;
-        let s = self
-            .grid
-            .check_endpoint("start", sx as i64, sy as i64)
-            .map_err(ColonyError::Endpoint)?;
-        let g = self
-            .grid
-            .check_endpoint("goal", gx as i64, gy as i64)
-            .map_err(ColonyError::Endpoint)?;
-        Ok((s, g))
+    fn endpoints(&self) -> Result<(u32, u32), Error> {
+        Ok((
+            endpoint(&self.grid, "start", self.start)?,
+            endpoint(&self.grid, "goal", self.goal)?,
+        ))
     }
 
     /// JPS on the current map, start and goal, under the current rule.
-    pub fn jps(&mut self) -> Result<SearchResult, ColonyError> {
+    pub fn jps(&mut self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
         Ok(self.searcher.jps(&self.grid, s, g, self.params.rule))
     }
 
     /// A* on the current map, start and goal, under the current rule: the baseline JPS
     /// is measured against.
-    pub fn astar(&mut self) -> Result<SearchResult, ColonyError> {
+    pub fn astar(&mut self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
         Ok(self.searcher.astar(&self.grid, s, g, self.params.rule))
     }
 
     /// The optimal path with the fewest turns (`fewest_turns`): the T of "optimal length L,
     /// fewest turns T". Not found when the goal is unreachable.
-    pub fn fewest_turns(&self) -> Result<SearchResult, ColonyError> {
+    pub fn fewest_turns(&self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
         let path = crate::fewest_turns::fewest_turn_path(&self.grid, s, g, self.params.rule)
             .unwrap_or_default();
@@ -287,11 +285,9 @@ impl Planner {
         algo: crate::experiment::Exact,
         from: (u32, u32),
         to: (u32, u32),
-    ) -> Result<SearchResult, String> {
-        let s = self
-            .grid
-            .check_endpoint("start", from.0 as i64, from.1 as i64)?;
-        let g = self.grid.check_endpoint("goal", to.0 as i64, to.1 as i64)?;
+    ) -> Result<SearchResult, Error> {
+        let s = endpoint(&self.grid, "start", from)?;
+        let g = endpoint(&self.grid, "goal", to)?;
         Ok(match algo {
             crate::experiment::Exact::Jps => self.searcher.jps(&self.grid, s, g, self.params.rule),
             crate::experiment::Exact::Astar => {
@@ -301,7 +297,7 @@ impl Planner {
     }
 
     /// A fresh colony on the current state: JPS seeding, iteration 0.
-    pub fn reset(&mut self) -> Result<(), ColonyError> {
+    pub fn reset(&mut self) -> Result<(), Error> {
         let (s, g) = self.endpoints()?;
         self.colony = None;
         self.colony = Some(Colony::new(self.grid.clone(), s, g, self.params.clone())?);
@@ -310,7 +306,7 @@ impl Planner {
 
     /// One iteration. After a change to the map, the endpoints or the parameters, the
     /// run restarts from iteration 1 on the new state.
-    pub fn step(&mut self) -> Result<StepStats, ColonyError> {
+    pub fn step(&mut self) -> Result<StepStats, Error> {
         if self.colony.is_none() {
             self.reset()?;
         }
@@ -318,7 +314,7 @@ impl Planner {
     }
 
     /// `n` iterations (at least one); the stats of the last.
-    pub fn step_many(&mut self, n: u32) -> Result<StepStats, ColonyError> {
+    pub fn step_many(&mut self, n: u32) -> Result<StepStats, Error> {
         let mut last = self.step()?;
         for _ in 1..n {
             last = self.step()?;
@@ -393,9 +389,13 @@ mod tests {
         let mut p = Planner::new(5, 5).unwrap();
         p.set_cell(2, 2, true).unwrap();
         let e = p.set_start(2, 2).unwrap_err();
-        assert!(e.contains("wall"), "{e}");
+        assert!(e.to_string().contains("wall"), "{e}");
         assert_eq!(p.start(), (0, 0));
-        assert!(p.set_goal(5, 1).unwrap_err().contains("outside"));
+        assert!(p
+            .set_goal(5, 1)
+            .unwrap_err()
+            .to_string()
+            .contains("outside"));
     }
 
     #[test]

@@ -4,7 +4,7 @@
 
 use std::time::{Duration, Instant};
 
-use jpiaco::colony::{ColonyError, MAX_COLONY_CELLS};
+use jpiaco::colony::MAX_COLONY_CELLS;
 use jpiaco::grid::Grid;
 use jpiaco::metrics::validate_path;
 use jpiaco::planner::Planner;
@@ -87,7 +87,10 @@ fn walled_in_goal_and_start_are_unreachable() {
             p.set_start(cx, cy).unwrap();
         }
         let e = quick(what, || p.step().unwrap_err());
-        assert!(matches!(e, ColonyError::Unreachable { .. }), "{what}: {e}");
+        assert!(
+            matches!(e, jpiaco::Error::Unreachable { .. }),
+            "{what}: {e}"
+        );
         assert!(e.to_string().contains("unreachable"));
         for rule in [Rule::Strict, Rule::Cut] {
             p.set_params(Params {
@@ -149,7 +152,7 @@ fn big_maps_step_promptly_and_too_big_is_refused() {
     let mut huge = Planner::new(2049, 2048).unwrap();
     let e = quick("too big", || huge.step().unwrap_err());
     assert!(
-        matches!(e, ColonyError::TooLarge { cells } if cells > MAX_COLONY_CELLS),
+        matches!(e, jpiaco::Error::TooLarge { cells } if cells > MAX_COLONY_CELLS),
         "{e}"
     );
     assert!(e.to_string().contains("2048 x 2048"));

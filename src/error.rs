@@ -1,0 +1,176 @@
+//! The crate's error, one enum by concern, so a caller can tell a bad parameter from a bad
+//! map or an unreachable goal without reading the message: `kind()` names the concern for
+//! machines and `field()` the parameter or argument at fault, where there is one. The wasm
+//! layer turns it into a JavaScript `Error` carrying both as properties.
+
+use std::fmt;
+
+use crate::colony::ColonyError;
+use crate::mapfmt::MapError;
+use crate::params::ParamError;
+
+/// Why a call was refused. Every variant leaves the state it was called on unchanged.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// A parameter is out of range or of the wrong type.
+    Param(ParamError),
+    /// Map, scenario or link text that cannot be read.
+    Map(MapError),
+    /// An argument (a coordinate, a size, a density, a seed, a format) that is not allowed.
+    Argument {
+        /// The argument's name, as the caller knows it (`x`, `width`, `format`).
+        name: &'static str,
+        /// What was wrong and what is allowed.
+        message: String,
+    },
+    /// Start or goal outside the map or on a wall.
+    Endpoint {
+        /// `start` or `goal`.
+        which: &'static str,
+        /// What was wrong, with the cell.
+        message: String,
+    },
+    /// No path joins start and goal.
+    Unreachable {
+        /// Start cell index.
+        start: u32,
+        /// Goal cell index.
+        goal: u32,
+    },
+    /// The map has more cells than a colony runs on.
+    TooLarge {
+        /// Cells of the map.
+        cells: usize,
+    },
+}
+
+impl Error {
+    /// An argument error.
+    pub fn argument(name: &'static str, message: impl Into<String>) -> Error {
+        Error::Argument {
+            name,
+            message: message.into(),
+        }
+    }
+
+    /// The concern, for machines: `param`, `map`, `argument`, `endpoint`, `unreachable`
+    /// or `too-large`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Error::Param(_) => "param",
+            Error::Map(_) => "map",
+            Error::Argument { .. } => "argument",
+            Error::Endpoint { .. } => "endpoint",
+            Error::Unreachable { .. } => "unreachable",
+            Error::TooLarge { .. } => "too-large",
+        }
+    }
+
+    /// The parameter or argument at fault (`start`/`goal` for an endpoint), if any.
+    pub fn field(&self) -> Option<&'static str> {
+        match self {
+            Error::Param(e) => Some(e.field),
+            Error::Argument { name, .. } => Some(name),
+            Error::Endpoint { which, .. } => Some(which),
+            _ => None,
+        }
+    }
+
+    /// The 1-based line of a map or link error, if it has one.
+    pub fn line(&self) -> Option<usize> {
+        match self {
+            Error::Map(e) => e.line,
+            _ => None,
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Param(e) => write!(f, "{e}"),
+            Error::Map(e) => write!(f, "{e}"),
+            Error::Argument { message, .. } | Error::Endpoint { message, .. } => {
+                f.write_str(message)
+            }
+            Error::Unreachable { start, goal } => write!(
+                f,
+                "{}",
+                ColonyError::Unreachable {
+                    start: *start,
+                    goal: *goal
+                }
+            ),
+            Error::TooLarge { cells } => write!(f, "{}", ColonyError::TooLarge { cells: *cells }),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+impl From<ParamError> for Error {
+    fn from(e: ParamError) -> Error {
+        Error::Param(e)
+    }
+}
+
+impl From<MapError> for Error {
+    fn from(e: MapError) -> Error {
+        Error::Map(e)
+    }
+}
+
+impl From<ColonyError> for Error {
+    fn from(e: ColonyError) -> Error {
+        match e {
+            ColonyError::Params(p) => Error::Param(p),
+            ColonyError::Endpoint { which, message } => Error::Endpoint { which, message },
+            ColonyError::TooLarge { cells } => Error::TooLarge { cells },
+            ColonyError::Unreachable { start, goal } => Error::Unreachable { start, goal },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::grid::Grid;
+    use crate::params::Params;
+    use crate::planner::Planner;
+
+    #[test]
+    fn each_refusal_names_its_kind_and_field() {
+        let mut p = Planner::new(10, 10).unwrap();
+        let e = p.set_cell(12, 3, true).unwrap_err();
+        assert_eq!((e.kind(), e.field()), ("argument", Some("x")), "{e}");
+        let e = p.set_cell(3, 10, true).unwrap_err();
+        assert_eq!((e.kind(), e.field()), ("argument", Some("y")), "{e}");
+        p.set_cell(5, 5, true).unwrap();
+        let e = p.set_goal(5, 5).unwrap_err();
+        assert_eq!((e.kind(), e.field()), ("endpoint", Some("goal")), "{e}");
+        assert!(e.to_string().contains("wall"), "{e}");
+        let bad = Params {
+            rho: 2.0,
+            ..Params::default()
+        };
+        let e = p.set_params(bad).unwrap_err();
+        assert_eq!((e.kind(), e.field()), ("param", Some("rho")), "{e}");
+        assert!(e.to_string().starts_with("rho: must be"), "{e}");
+        let e = p
+            .load_map_text("type octile\nheight 1\nwidth 2\nmap\n.\n")
+            .unwrap_err();
+        assert_eq!(e.kind(), "map", "{e}");
+        assert!(e.line().is_some(), "{e}");
+        let e = Planner::new(0, 5).err().unwrap();
+        assert_eq!((e.kind(), e.field()), ("argument", Some("size")), "{e}");
+        // A wall between start and goal.
+        let mut walled = Planner::from_grid(Grid::new(3, 3).unwrap(), Params::default());
+        for y in 0..3 {
+            walled.set_cell(1, y, true).unwrap();
+        }
+        let e = walled.reset().unwrap_err();
+        assert_eq!((e.kind(), e.field()), ("unreachable", None), "{e}");
+        assert!(e.to_string().contains("unreachable"), "{e}");
+        // Nothing above changed the planner's parameters.
+        assert_eq!(p.params(), &Params::default());
+    }
+}
