@@ -50,8 +50,9 @@ install_wasm() {
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $missing
   fi
   cargo fetch --quiet
-  if [ -f tests/e2e/package.json ] && [ ! -d tests/e2e/node_modules/playwright-core ]; then
-    log "installing playwright-core (npm, no browser download)"
+  if [ -f tests/e2e/package.json ] && { [ ! -d tests/e2e/node_modules/playwright-core ] ||
+    [ ! -d tests/e2e/node_modules/typescript ]; }; then
+    log "installing playwright-core and typescript (npm, no browser download)"
     (cd tests/e2e && npm install --no-audit --no-fund --silent)
   fi
 }

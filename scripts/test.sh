@@ -4,6 +4,7 @@
 #               cargo doc with warnings as errors, cargo clippy with warnings as errors
 #   2. wasm:    the JS API tests (tests/wasm_api.rs) in Node and in headless Chrome
 #   2b. node:   the npm package (scripts/package.sh nodejs) and its quickstart example
+#   2c. types:  the package's .d.ts has no `any`, and tests/ts/example.ts type-checks (tsc)
 #   3. page:    trunk build, then the end-to-end tests in headless Chromium (playwright-core)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,6 +29,11 @@ WASM_BINDGEN_USE_BROWSER=1 wasm-pack test --headless --chrome \
 
 echo "== node package: scripts/package.sh nodejs, then examples/node/quickstart.mjs"
 node --test tests/node_example.test.mjs
+
+# After the step above, which builds pkg/nodejs (and its jpiaco.d.ts) with scripts/package.sh.
+echo "== TypeScript: tsc --noEmit on tests/ts"
+node tests/ts/no_any.mjs
+tests/e2e/node_modules/.bin/tsc -p tests/ts
 
 echo "== page: trunk build --release, then end-to-end tests in headless Chromium"
 trunk build --release --offline

@@ -110,6 +110,152 @@ fn opt_num(v: Option<f64>) -> JsValue {
     v.map_or(JsValue::NULL, JsValue::from_f64)
 }
 
+// The TypeScript types of the objects the API takes and returns, named by the
+// `unchecked_param_type` / `unchecked_return_type` attributes below (tests/ts compiles an
+// example against them). The fields follow `stats_object`, `search_object`, `find_path`,
+// `ant_paths`, `param_schema` and `Params::fields()`.
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &str = r#"
+/** The diagonal rule: `"strict"` (no corner cutting) or `"cut"`. */
+export type Rule = "strict" | "cut";
+/** What an ant with no allowed neighbour does. */
+export type DeadEnd = "die" | "backtrack";
+/** Which cells JPS seeding raises. */
+export type SeedMode = "path" | "jumpPoints";
+/** Map text formats of `toMapText` (`"map"` and `"txt"` are other names of the two). */
+export type MapFormat = "movingai" | "matrix" | "map" | "txt";
+/** The exact search of `findPath`. */
+export type Algo = "jps" | "astar";
+
+/** Every parameter by its name (`params()`; `setParams` takes a part of it). */
+export interface Params {
+    ants: number;
+    alpha: number;
+    beta: number;
+    rho: number;
+    q: number;
+    iterations: number;
+    tau0: number;
+    etaGoal: number;
+    rule: Rule;
+    deadEnd: DeadEnd;
+    /** `null`: auto. */
+    maxSteps: number | null;
+    /** `null`: auto (no bound of its own). */
+    maxBacktracks: number | null;
+    seed: number;
+    jpsSeed: boolean;
+    gau: number;
+    seedMode: SeedMode;
+    turnHeuristic: boolean;
+    turnWeight: number;
+    rewardPunish: boolean;
+    pauMax: number;
+    pauMin: number;
+    maxMin: boolean;
+    fieldHeuristic: boolean;
+    seedFewestTurns: boolean;
+    turnTieBreak: boolean;
+    eliteDeposit: boolean;
+}
+
+/** The name of a switch (a boolean parameter), as `switches()` lists them. */
+export type SwitchName = {
+    [K in keyof Params]-?: Params[K] extends boolean ? K : never;
+}[keyof Params];
+
+/** Where a form groups a parameter. */
+export type ParamGroup = "colony" | "jpiaco" | "limits";
+
+/** What every entry of `paramSchema()` has. */
+export interface ParamSpecBase {
+    name: keyof Params;
+    /** The CLI flag, e.g. `"--ants"`. */
+    flag: `--${string}`;
+    label: string;
+    group: ParamGroup;
+    meaning: string;
+    /** What the parameter takes, in words. */
+    allowed: string;
+}
+/** An integer parameter in `min..=max`; with `auto`, `null` too. */
+export interface IntParamSpec extends ParamSpecBase {
+    kind: "int";
+    min: number;
+    max: number;
+    auto: boolean;
+    default: number | null;
+}
+/** A number parameter from `min` to `max`; `minOpen` / `maxOpen` leave that end out. */
+export interface RealParamSpec extends ParamSpecBase {
+    kind: "real";
+    min: number;
+    max: number;
+    minOpen: boolean;
+    maxOpen: boolean;
+    default: number;
+}
+/** A parameter that takes one of `choices`. */
+export interface ChoiceParamSpec extends ParamSpecBase {
+    kind: "choice";
+    choices: string[];
+    default: string;
+}
+/** A switch: on or off. */
+export interface SwitchParamSpec extends ParamSpecBase {
+    kind: "switch";
+    default: boolean;
+}
+/** One entry of `paramSchema()`, told apart by `kind`. */
+export type ParamSpec = IntParamSpec | RealParamSpec | ChoiceParamSpec | SwitchParamSpec;
+
+/** The result of `jps()`, `astar()` and `fewestTurns()`; cells are indices (`y * width + x`). */
+export interface SearchResult {
+    found: boolean;
+    length: number;
+    turns: number;
+    totalTurnDeg: number;
+    maxTurnDeg: number;
+    path: Uint32Array;
+    jumpPoints: Uint32Array;
+    generated: Uint32Array;
+    expanded: number;
+}
+
+/** The result of `findPath()`. */
+export interface PathQuery {
+    found: boolean;
+    length: number;
+    path: Uint32Array;
+}
+
+/** The stats of one iteration (`step()`, `stepMany()`); `null` where there is no value yet. */
+export interface StepStats {
+    iteration: number;
+    arrived: number;
+    lost: number;
+    iterBest: number | null;
+    iterMean: number | null;
+    iterWorst: number | null;
+    bestLength: number | null;
+    bestTurns: number | null;
+    bestTotalTurnDeg: number | null;
+    bestMaxTurnDeg: number | null;
+    improved: boolean;
+    pau: number;
+    tauMin: number;
+    tauMax: number;
+    stabilizedAt: number | null;
+}
+
+/** Views of the last iteration's ants (`antPaths()`). */
+export interface AntPaths {
+    cells: Uint32Array;
+    offsets: Uint32Array;
+    arrived: Uint8Array;
+}
+"#;
+
 /// A map, its start and goal, the colony parameters, and the colony run on them.
 #[wasm_bindgen]
 pub struct Planner {
@@ -120,7 +266,10 @@ pub struct Planner {
 impl Planner {
     /// An empty `width x height` map (each side 1..=4096), start top-left, goal bottom-right.
     #[wasm_bindgen(constructor)]
-    pub fn new(width: JsValue, height: JsValue) -> Result<Planner, JsError> {
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
+    ) -> Result<Planner, JsError> {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
         Ok(Planner {
@@ -130,7 +279,9 @@ impl Planner {
 
     /// A planner from MovingAI `.map` or matrix text.
     #[wasm_bindgen(js_name = fromMapText)]
-    pub fn from_map_text(text: JsValue) -> Result<Planner, JsError> {
+    pub fn from_map_text(
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+    ) -> Result<Planner, JsError> {
         let text = str_arg(&text, "text")?;
         Ok(Planner {
             s: Session::from_map_text(&text).map_err(err)?,
@@ -145,7 +296,10 @@ impl Planner {
 
     /// Replaces the map with parsed text; on error the current map stays.
     #[wasm_bindgen(js_name = loadMapText)]
-    pub fn load_map_text(&mut self, text: JsValue) -> Result<(), JsError> {
+    pub fn load_map_text(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+    ) -> Result<(), JsError> {
         let text = str_arg(&text, "text")?;
         self.s.load_map_text(&text).map_err(err)
     }
@@ -156,10 +310,10 @@ impl Planner {
     #[wasm_bindgen(js_name = loadRandom)]
     pub fn load_random(
         &mut self,
-        width: JsValue,
-        height: JsValue,
-        density: JsValue,
-        seed: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] density: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
     ) -> Result<u32, JsError> {
         let (w, h, d, seed) = size_density_seed(&width, &height, &density, &seed)?;
         let g = generate::random_obstacles(w, h, d, seed).map_err(err)?;
@@ -171,10 +325,10 @@ impl Planner {
     #[wasm_bindgen(js_name = loadBlocks)]
     pub fn load_blocks(
         &mut self,
-        width: JsValue,
-        height: JsValue,
-        density: JsValue,
-        seed: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] density: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
     ) -> Result<u32, JsError> {
         let (w, h, d, seed) = size_density_seed(&width, &height, &density, &seed)?;
         let g = generate::blocks(w, h, d, seed).map_err(err)?;
@@ -186,9 +340,9 @@ impl Planner {
     #[wasm_bindgen(js_name = loadRooms)]
     pub fn load_rooms(
         &mut self,
-        width: JsValue,
-        height: JsValue,
-        seed: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
     ) -> Result<u32, JsError> {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
@@ -208,9 +362,9 @@ impl Planner {
     #[wasm_bindgen(js_name = loadMaze)]
     pub fn load_maze(
         &mut self,
-        width: JsValue,
-        height: JsValue,
-        seed: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
     ) -> Result<(), JsError> {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
@@ -222,7 +376,11 @@ impl Planner {
 
     /// Replaces the map with an empty one of the given size.
     #[wasm_bindgen(js_name = loadEmpty)]
-    pub fn load_empty(&mut self, width: JsValue, height: JsValue) -> Result<(), JsError> {
+    pub fn load_empty(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
+    ) -> Result<(), JsError> {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
         self.s.load_grid(Grid::new(w, h).map_err(err)?);
@@ -231,7 +389,10 @@ impl Planner {
 
     /// The map as `"movingai"` or `"matrix"` text.
     #[wasm_bindgen(js_name = toMapText)]
-    pub fn to_map_text(&self, format: JsValue) -> Result<String, JsError> {
+    pub fn to_map_text(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "MapFormat")] format: JsValue,
+    ) -> Result<String, JsError> {
         let f = str_arg(&format, "format")?;
         Ok(self.s.to_map_text(MapFormat::parse(&f).map_err(err)?))
     }
@@ -244,7 +405,10 @@ impl Planner {
 
     /// Loads a share link; on error nothing changes.
     #[wasm_bindgen(js_name = loadLink)]
-    pub fn load_link(&mut self, text: JsValue) -> Result<(), JsError> {
+    pub fn load_link(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+    ) -> Result<(), JsError> {
         let text = str_arg(&text, "link")?;
         self.s.load_link(&text).map_err(err)
     }
@@ -262,12 +426,14 @@ impl Planner {
     }
 
     /// `[x, y]` of the start.
+    #[wasm_bindgen(unchecked_return_type = "[number, number]")]
     pub fn start(&self) -> Array {
         let (x, y) = self.s.start();
         Array::of2(&x.into(), &y.into())
     }
 
     /// `[x, y]` of the goal.
+    #[wasm_bindgen(unchecked_return_type = "[number, number]")]
     pub fn goal(&self) -> Array {
         let (x, y) = self.s.goal();
         Array::of2(&x.into(), &y.into())
@@ -283,7 +449,12 @@ impl Planner {
 
     /// Blocks or frees one cell; returns whether it changed (start and goal stay free).
     #[wasm_bindgen(js_name = setCell)]
-    pub fn set_cell(&mut self, x: JsValue, y: JsValue, blocked: JsValue) -> Result<bool, JsError> {
+    pub fn set_cell(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "boolean")] blocked: JsValue,
+    ) -> Result<bool, JsError> {
         let (x, y) = self.xy(&x, &y)?;
         let b = bool_arg(&blocked, "blocked")?;
         self.s.set_cell(x, y, b).map_err(err)
@@ -294,11 +465,11 @@ impl Planner {
     #[wasm_bindgen(js_name = paintLine)]
     pub fn paint_line(
         &mut self,
-        x0: JsValue,
-        y0: JsValue,
-        x1: JsValue,
-        y1: JsValue,
-        blocked: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] x0: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y0: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] x1: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y1: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "boolean")] blocked: JsValue,
     ) -> Result<u32, JsError> {
         let (x0, y0) = self.xy(&x0, &y0)?;
         let (x1, y1) = self.xy(&x1, &y1)?;
@@ -313,21 +484,32 @@ impl Planner {
 
     /// Moves the start; throws (with the reason) outside the map or on a wall.
     #[wasm_bindgen(js_name = setStart)]
-    pub fn set_start(&mut self, x: JsValue, y: JsValue) -> Result<(), JsError> {
+    pub fn set_start(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+    ) -> Result<(), JsError> {
         let (x, y) = self.xy(&x, &y)?;
         self.s.set_start(x, y).map_err(err)
     }
 
     /// Moves the goal; throws (with the reason) outside the map or on a wall.
     #[wasm_bindgen(js_name = setGoal)]
-    pub fn set_goal(&mut self, x: JsValue, y: JsValue) -> Result<(), JsError> {
+    pub fn set_goal(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+    ) -> Result<(), JsError> {
         let (x, y) = self.xy(&x, &y)?;
         self.s.set_goal(x, y).map_err(err)
     }
 
     /// Sets parameters by name (see `params()`); all or nothing.
     #[wasm_bindgen(js_name = setParams)]
-    pub fn set_params(&mut self, params: JsValue) -> Result<(), JsError> {
+    pub fn set_params(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Partial<Params>")] params: JsValue,
+    ) -> Result<(), JsError> {
         if !params.is_object() || Array::is_array(&params) {
             return Err(err(format!(
                 "setParams takes an object of parameters, got {}",
@@ -365,6 +547,7 @@ impl Planner {
     }
 
     /// The current parameters as a plain object.
+    #[wasm_bindgen(unchecked_return_type = "Params")]
     pub fn params(&self) -> Object {
         let o = Object::new();
         for (k, v) in self.s.params().fields() {
@@ -378,7 +561,7 @@ impl Planner {
     /// default, meaning, allowed}`. `kind` is `"int"`, `"real"`, `"choice"` or `"switch"`;
     /// `min`/`max` are set for numbers, `choices` for words; `allowed` says it in words.
     /// The page builds its parameter form from it.
-    #[wasm_bindgen(js_name = paramSchema)]
+    #[wasm_bindgen(js_name = paramSchema, unchecked_return_type = "ParamSpec[]")]
     pub fn param_schema() -> Array {
         let defaults = crate::params::Params::default().fields();
         crate::params::PARAMS
@@ -427,25 +610,28 @@ impl Planner {
 
     /// JPS on the current map: `{found, length, turns, totalTurnDeg, maxTurnDeg, path,
     /// jumpPoints, generated, expanded}` with cells as `Uint32Array`s of indices.
+    #[wasm_bindgen(unchecked_return_type = "SearchResult")]
     pub fn jps(&mut self) -> Result<Object, JsError> {
         Ok(search_object(&self.s.jps().map_err(err)?))
     }
 
     /// A* on the current map, in the form of `jps()`: the baseline to hold JPS's
     /// `expanded` against.
+    #[wasm_bindgen(unchecked_return_type = "SearchResult")]
     pub fn astar(&mut self) -> Result<Object, JsError> {
         Ok(search_object(&self.s.astar().map_err(err)?))
     }
 
     /// The optimal path with the fewest turns among all optimal paths (exact), in the form
     /// of `jps()`: its `turns` is the T the page shows beside the optimal length.
-    #[wasm_bindgen(js_name = fewestTurns)]
+    #[wasm_bindgen(js_name = fewestTurns, unchecked_return_type = "SearchResult")]
     pub fn fewest_turns(&self) -> Result<Object, JsError> {
         Ok(search_object(&self.s.fewest_turns().map_err(err)?))
     }
 
     /// The names of the switches that make JPIACO of the classic colony (`setParams`
     /// names, in order): the classic board runs with all of them off.
+    #[wasm_bindgen(unchecked_return_type = "SwitchName[]")]
     pub fn switches() -> Array {
         crate::params::switches().map(JsValue::from_str).collect()
     }
@@ -453,14 +639,14 @@ impl Planner {
     /// One query between any two free cells, without moving start and goal:
     /// `{found, length, path}` (path as a `Uint32Array` of indices). `algo` is `"jps"`
     /// (default) or `"astar"`.
-    #[wasm_bindgen(js_name = findPath)]
+    #[wasm_bindgen(js_name = findPath, unchecked_return_type = "PathQuery")]
     pub fn find_path(
         &mut self,
-        sx: JsValue,
-        sy: JsValue,
-        gx: JsValue,
-        gy: JsValue,
-        algo: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] sx: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] sy: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] gx: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] gy: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Algo")] algo: JsValue,
     ) -> Result<Object, JsError> {
         let from = self.xy(&sx, &sy)?;
         let to = self.xy(&gx, &gy)?;
@@ -492,13 +678,17 @@ impl Planner {
     }
 
     /// One iteration; its stats. After a change the run restarts at iteration 1.
+    #[wasm_bindgen(unchecked_return_type = "StepStats")]
     pub fn step(&mut self) -> Result<Object, JsError> {
         Ok(stats_object(&self.s.step().map_err(err)?))
     }
 
     /// `n` iterations (1..=100000); the stats of the last.
-    #[wasm_bindgen(js_name = stepMany)]
-    pub fn step_many(&mut self, n: JsValue) -> Result<Object, JsError> {
+    #[wasm_bindgen(js_name = stepMany, unchecked_return_type = "StepStats")]
+    pub fn step_many(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] n: JsValue,
+    ) -> Result<Object, JsError> {
         let n = int_arg(&n, "n", 1, MAX_STEP_MANY)?;
         Ok(stats_object(&self.s.step_many(n).map_err(err)?))
     }
@@ -544,7 +734,7 @@ impl Planner {
 
     /// Views of the last iteration's ants: `{cells, offsets, arrived}`; ant `a` walked
     /// `cells[offsets[a] .. offsets[a + 1]]`, and `arrived[a]` is 1 if it reached the goal.
-    #[wasm_bindgen(js_name = antPaths)]
+    #[wasm_bindgen(js_name = antPaths, unchecked_return_type = "AntPaths")]
     pub fn ant_paths(&self) -> Object {
         let o = Object::new();
         let (cells, offsets, arrived): (&[u32], &[u32], &[u8]) = match self.s.colony() {
