@@ -8,20 +8,38 @@ use js_sys::{Array, Float32Array, Object, Reflect, Uint32Array, Uint8Array};
 use wasm_bindgen::prelude::*;
 
 use crate::colony::StepStats;
+use crate::error::Error;
 use crate::experiment::Exact;
 use crate::generate;
 use crate::grid::{Grid, MAX_SIDE};
 use crate::mapfmt::MapFormat;
 use crate::metrics::PathMetrics;
-use crate::params::{Kind, Value};
+use crate::params::{Kind, ParamError, Value};
 use crate::planner::Planner as Session;
 use crate::search::SearchResult;
 
 /// Most iterations one `stepMany` call runs, so a call always returns promptly.
 const MAX_STEP_MANY: u32 = 100_000;
 
-fn err(msg: impl std::fmt::Display) -> JsError {
-    JsError::new(&msg.to_string())
+/// The JavaScript `Error` a refusal throws: the message, and `kind` plus (where there is
+/// one) `field` and `line` from the crate's `Error`, so a script can tell a bad parameter
+/// from a bad map without reading the message.
+fn throw(e: impl Into<Error>) -> JsValue {
+    let e = e.into();
+    let js = js_sys::Error::new(&e.to_string());
+    set(&js, "kind", e.kind());
+    if let Some(field) = e.field() {
+        set(&js, "field", field);
+    }
+    if let Some(line) = e.line() {
+        set(&js, "line", line as f64);
+    }
+    js.into()
+}
+
+/// The refusal of argument `name`.
+fn bad_arg(name: &'static str, message: impl Into<String>) -> JsValue {
+    throw(Error::argument(name, message))
 }
 
 fn describe(v: &JsValue) -> String {
@@ -44,34 +62,45 @@ fn describe(v: &JsValue) -> String {
 }
 
 /// An integer argument in `lo..=hi`.
-fn int_arg(v: &JsValue, name: &str, lo: u32, hi: u32) -> Result<u32, JsError> {
+fn int_arg(v: &JsValue, name: &'static str, lo: u32, hi: u32) -> Result<u32, JsValue> {
     match v.as_f64() {
         Some(n) if n.fract() == 0.0 && n >= lo as f64 && n <= hi as f64 => Ok(n as u32),
-        _ => Err(err(format!(
-            "{name} must be an integer in {lo}..={hi}, got {}",
-            describe(v)
-        ))),
+        _ => Err(bad_arg(
+            name,
+            format!(
+                "{name} must be an integer in {lo}..={hi}, got {}",
+                describe(v)
+            ),
+        )),
     }
 }
 
-fn bool_arg(v: &JsValue, name: &str) -> Result<bool, JsError> {
-    v.as_bool()
-        .ok_or_else(|| err(format!("{name} must be true or false, got {}", describe(v))))
+fn bool_arg(v: &JsValue, name: &'static str) -> Result<bool, JsValue> {
+    v.as_bool().ok_or_else(|| {
+        bad_arg(
+            name,
+            format!("{name} must be true or false, got {}", describe(v)),
+        )
+    })
 }
 
-fn num_arg(v: &JsValue, name: &str) -> Result<f64, JsError> {
+fn num_arg(v: &JsValue, name: &'static str) -> Result<f64, JsValue> {
     match v.as_f64() {
         Some(n) if n.is_finite() => Ok(n),
-        _ => Err(err(format!(
-            "{name} must be a finite number, got {}",
-            describe(v)
-        ))),
+        _ => Err(bad_arg(
+            name,
+            format!("{name} must be a finite number, got {}", describe(v)),
+        )),
     }
 }
 
-fn str_arg(v: &JsValue, name: &str) -> Result<String, JsError> {
-    v.as_string()
-        .ok_or_else(|| err(format!("{name} must be a string, got {}", describe(v))))
+fn str_arg(v: &JsValue, name: &'static str) -> Result<String, JsValue> {
+    v.as_string().ok_or_else(|| {
+        bad_arg(
+            name,
+            format!("{name} must be a string, got {}", describe(v)),
+        )
+    })
 }
 
 /// The arguments of a generated map with a wall density: sides, density in [0, 1], seed.
@@ -80,12 +109,15 @@ fn size_density_seed(
     height: &JsValue,
     density: &JsValue,
     seed: &JsValue,
-) -> Result<(u32, u32, f64, u64), JsError> {
+) -> Result<(u32, u32, f64, u64), JsValue> {
     let w = int_arg(width, "width", 1, MAX_SIDE)?;
     let h = int_arg(height, "height", 1, MAX_SIDE)?;
     let d = num_arg(density, "density")?;
     if !(0.0..=1.0).contains(&d) {
-        return Err(err(format!("density must be in [0, 1], got {d}")));
+        return Err(bad_arg(
+            "density",
+            format!("density must be in [0, 1], got {d}"),
+        ));
     }
     let seed = int_arg(seed, "seed", 0, u32::MAX)?;
     Ok((w, h, d, seed as u64))
@@ -269,11 +301,11 @@ impl Planner {
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
-    ) -> Result<Planner, JsError> {
+    ) -> Result<Planner, JsValue> {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
         Ok(Planner {
-            s: Session::new(w, h).map_err(err)?,
+            s: Session::new(w, h).map_err(throw)?,
         })
     }
 
@@ -281,10 +313,10 @@ impl Planner {
     #[wasm_bindgen(js_name = fromMapText)]
     pub fn from_map_text(
         #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
-    ) -> Result<Planner, JsError> {
+    ) -> Result<Planner, JsValue> {
         let text = str_arg(&text, "text")?;
         Ok(Planner {
-            s: Session::from_map_text(&text).map_err(err)?,
+            s: Session::from_map_text(&text).map_err(throw)?,
         })
     }
 
@@ -299,9 +331,9 @@ impl Planner {
     pub fn load_map_text(
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
-    ) -> Result<(), JsError> {
+    ) -> Result<(), JsValue> {
         let text = str_arg(&text, "text")?;
-        self.s.load_map_text(&text).map_err(err)
+        self.s.load_map_text(&text).map_err(throw)
     }
 
     /// Replaces the map with random obstacles (`density` in [0, 1]). Start and goal stay
@@ -314,9 +346,9 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] density: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
-    ) -> Result<u32, JsError> {
+    ) -> Result<u32, JsValue> {
         let (w, h, d, seed) = size_density_seed(&width, &height, &density, &seed)?;
-        let g = generate::random_obstacles(w, h, d, seed).map_err(err)?;
+        let g = generate::random_obstacles(w, h, d, seed).map_err(|m| bad_arg("size", m))?;
         Ok(self.s.load_connected(g))
     }
 
@@ -329,9 +361,9 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] density: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
-    ) -> Result<u32, JsError> {
+    ) -> Result<u32, JsValue> {
         let (w, h, d, seed) = size_density_seed(&width, &height, &density, &seed)?;
-        let g = generate::blocks(w, h, d, seed).map_err(err)?;
+        let g = generate::blocks(w, h, d, seed).map_err(|m| bad_arg("size", m))?;
         Ok(self.s.load_connected(g))
     }
 
@@ -343,7 +375,7 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
-    ) -> Result<u32, JsError> {
+    ) -> Result<u32, JsValue> {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
         let seed = int_arg(&seed, "seed", 0, u32::MAX)?;
@@ -354,7 +386,7 @@ impl Planner {
             generate::ROOM_EXTRA_DOORS,
             seed as u64,
         )
-        .map_err(err)?;
+        .map_err(|m| bad_arg("size", m))?;
         Ok(self.s.load_connected(g))
     }
 
@@ -365,11 +397,11 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
-    ) -> Result<(), JsError> {
+    ) -> Result<(), JsValue> {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
         let seed = int_arg(&seed, "seed", 0, u32::MAX)?;
-        let g = generate::maze(w, h, seed as u64).map_err(err)?;
+        let g = generate::maze(w, h, seed as u64).map_err(|m| bad_arg("size", m))?;
         self.s.load_grid(g);
         Ok(())
     }
@@ -380,10 +412,11 @@ impl Planner {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
-    ) -> Result<(), JsError> {
+    ) -> Result<(), JsValue> {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
-        self.s.load_grid(Grid::new(w, h).map_err(err)?);
+        self.s
+            .load_grid(Grid::new(w, h).map_err(|m| bad_arg("size", m))?);
         Ok(())
     }
 
@@ -392,9 +425,11 @@ impl Planner {
     pub fn to_map_text(
         &self,
         #[wasm_bindgen(unchecked_param_type = "MapFormat")] format: JsValue,
-    ) -> Result<String, JsError> {
+    ) -> Result<String, JsValue> {
         let f = str_arg(&format, "format")?;
-        Ok(self.s.to_map_text(MapFormat::parse(&f).map_err(err)?))
+        Ok(self
+            .s
+            .to_map_text(MapFormat::parse(&f).map_err(|m| bad_arg("format", m))?))
     }
 
     /// Map, start, goal and parameters as one share-link string.
@@ -408,9 +443,9 @@ impl Planner {
     pub fn load_link(
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
-    ) -> Result<(), JsError> {
+    ) -> Result<(), JsValue> {
         let text = str_arg(&text, "link")?;
-        self.s.load_link(&text).map_err(err)
+        self.s.load_link(&text).map_err(throw)
     }
 
     /// Map width in cells, for sizing the canvas.
@@ -439,7 +474,7 @@ impl Planner {
         Array::of2(&x.into(), &y.into())
     }
 
-    fn xy(&self, x: &JsValue, y: &JsValue) -> Result<(u32, u32), JsError> {
+    fn xy(&self, x: &JsValue, y: &JsValue) -> Result<(u32, u32), JsValue> {
         let g = self.s.grid();
         Ok((
             int_arg(x, "x", 0, g.width() - 1)?,
@@ -454,10 +489,10 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
         #[wasm_bindgen(unchecked_param_type = "boolean")] blocked: JsValue,
-    ) -> Result<bool, JsError> {
+    ) -> Result<bool, JsValue> {
         let (x, y) = self.xy(&x, &y)?;
         let b = bool_arg(&blocked, "blocked")?;
-        self.s.set_cell(x, y, b).map_err(err)
+        self.s.set_cell(x, y, b).map_err(throw)
     }
 
     /// Sets every cell of a 4-connected line (a drag between two pointer events).
@@ -470,11 +505,11 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "number")] x1: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] y1: JsValue,
         #[wasm_bindgen(unchecked_param_type = "boolean")] blocked: JsValue,
-    ) -> Result<u32, JsError> {
+    ) -> Result<u32, JsValue> {
         let (x0, y0) = self.xy(&x0, &y0)?;
         let (x1, y1) = self.xy(&x1, &y1)?;
         let b = bool_arg(&blocked, "blocked")?;
-        self.s.paint_line(x0, y0, x1, y1, b).map_err(err)
+        self.s.paint_line(x0, y0, x1, y1, b).map_err(throw)
     }
 
     /// Frees every cell (start and goal stay); stops the colony.
@@ -488,9 +523,9 @@ impl Planner {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
-    ) -> Result<(), JsError> {
+    ) -> Result<(), JsValue> {
         let (x, y) = self.xy(&x, &y)?;
-        self.s.set_start(x, y).map_err(err)
+        self.s.set_start(x, y).map_err(throw)
     }
 
     /// Moves the goal; throws (with the reason) outside the map or on a wall.
@@ -499,9 +534,9 @@ impl Planner {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
-    ) -> Result<(), JsError> {
+    ) -> Result<(), JsValue> {
         let (x, y) = self.xy(&x, &y)?;
-        self.s.set_goal(x, y).map_err(err)
+        self.s.set_goal(x, y).map_err(throw)
     }
 
     /// Sets parameters by name (see `params()`); all or nothing.
@@ -509,12 +544,15 @@ impl Planner {
     pub fn set_params(
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "Partial<Params>")] params: JsValue,
-    ) -> Result<(), JsError> {
+    ) -> Result<(), JsValue> {
         if !params.is_object() || Array::is_array(&params) {
-            return Err(err(format!(
-                "setParams takes an object of parameters, got {}",
-                describe(&params)
-            )));
+            return Err(bad_arg(
+                "params",
+                format!(
+                    "setParams takes an object of parameters, got {}",
+                    describe(&params)
+                ),
+            ));
         }
         let obj: &Object = params.unchecked_ref();
         let mut fields = Vec::new();
@@ -531,9 +569,17 @@ impl Planner {
             } else if v.is_null() {
                 Value::Null
             } else {
-                return Err(err(format!(
-                    "{key}: must be a number, string or boolean, got {}",
-                    describe(&v)
+                // A known parameter is the field at fault; an unknown one is named in words.
+                let (field, which) = match crate::params::spec_of(&key) {
+                    Some(spec) => (spec.name, String::new()),
+                    None => ("params", format!("{key:?} ")),
+                };
+                return Err(throw(ParamError::new(
+                    field,
+                    format!(
+                        "{which}must be a number, string or boolean, got {}",
+                        describe(&v)
+                    ),
                 )));
             };
             fields.push((key, value));
@@ -542,8 +588,8 @@ impl Planner {
             .s
             .params()
             .with_fields(fields.iter().map(|(k, v)| (k.as_str(), v.clone())))
-            .map_err(err)?;
-        self.s.set_params(p).map_err(err)
+            .map_err(throw)?;
+        self.s.set_params(p).map_err(throw)
     }
 
     /// The current parameters as a plain object.
@@ -611,22 +657,22 @@ impl Planner {
     /// JPS on the current map: `{found, length, turns, totalTurnDeg, maxTurnDeg, path,
     /// jumpPoints, generated, expanded}` with cells as `Uint32Array`s of indices.
     #[wasm_bindgen(unchecked_return_type = "SearchResult")]
-    pub fn jps(&mut self) -> Result<Object, JsError> {
-        Ok(search_object(&self.s.jps().map_err(err)?))
+    pub fn jps(&mut self) -> Result<Object, JsValue> {
+        Ok(search_object(&self.s.jps().map_err(throw)?))
     }
 
     /// A* on the current map, in the form of `jps()`: the baseline to hold JPS's
     /// `expanded` against.
     #[wasm_bindgen(unchecked_return_type = "SearchResult")]
-    pub fn astar(&mut self) -> Result<Object, JsError> {
-        Ok(search_object(&self.s.astar().map_err(err)?))
+    pub fn astar(&mut self) -> Result<Object, JsValue> {
+        Ok(search_object(&self.s.astar().map_err(throw)?))
     }
 
     /// The optimal path with the fewest turns among all optimal paths (exact), in the form
     /// of `jps()`: its `turns` is the T the page shows beside the optimal length.
     #[wasm_bindgen(js_name = fewestTurns, unchecked_return_type = "SearchResult")]
-    pub fn fewest_turns(&self) -> Result<Object, JsError> {
-        Ok(search_object(&self.s.fewest_turns().map_err(err)?))
+    pub fn fewest_turns(&self) -> Result<Object, JsValue> {
+        Ok(search_object(&self.s.fewest_turns().map_err(throw)?))
     }
 
     /// The names of the switches that make JPIACO of the classic colony (`setParams`
@@ -634,6 +680,15 @@ impl Planner {
     #[wasm_bindgen(unchecked_return_type = "SwitchName[]")]
     pub fn switches() -> Array {
         crate::params::switches().map(JsValue::from_str).collect()
+    }
+
+    /// A fresh seed from the system (`crypto.getRandomValues` in a browser), at most
+    /// 2^53 - 1 so that a JavaScript number holds it exactly: the page's "New seed".
+    #[wasm_bindgen(js_name = freshSeed)]
+    pub fn fresh_seed() -> Result<f64, JsValue> {
+        crate::rng::fresh_seed()
+            .map(|s| s as f64)
+            .map_err(|m| bad_arg("seed", m))
     }
 
     /// One query between any two free cells, without moving start and goal:
@@ -647,7 +702,7 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "number")] gx: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] gy: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "Algo")] algo: JsValue,
-    ) -> Result<Object, JsError> {
+    ) -> Result<Object, JsValue> {
         let from = self.xy(&sx, &sy)?;
         let to = self.xy(&gx, &gy)?;
         let algo = if algo.is_undefined() {
@@ -657,13 +712,14 @@ impl Planner {
                 "jps" => Exact::Jps,
                 "astar" => Exact::Astar,
                 other => {
-                    return Err(err(format!(
-                        "algo must be \"jps\" or \"astar\", got {other:?}"
-                    )))
+                    return Err(bad_arg(
+                        "algo",
+                        format!("algo must be \"jps\" or \"astar\", got {other:?}"),
+                    ))
                 }
             }
         };
-        let r = self.s.query(algo, from, to).map_err(err)?;
+        let r = self.s.query(algo, from, to).map_err(throw)?;
         let o = Object::new();
         set(&o, "found", r.found);
         set(&o, "length", r.length);
@@ -673,14 +729,14 @@ impl Planner {
 
     /// A fresh colony (JPS seeding, iteration 0). Throws if start or goal is on a wall or
     /// the goal is unreachable.
-    pub fn reset(&mut self) -> Result<(), JsError> {
-        self.s.reset().map_err(err)
+    pub fn reset(&mut self) -> Result<(), JsValue> {
+        self.s.reset().map_err(throw)
     }
 
     /// One iteration; its stats. After a change the run restarts at iteration 1.
     #[wasm_bindgen(unchecked_return_type = "StepStats")]
-    pub fn step(&mut self) -> Result<Object, JsError> {
-        Ok(stats_object(&self.s.step().map_err(err)?))
+    pub fn step(&mut self) -> Result<Object, JsValue> {
+        Ok(stats_object(&self.s.step().map_err(throw)?))
     }
 
     /// `n` iterations (1..=100000); the stats of the last.
@@ -688,9 +744,9 @@ impl Planner {
     pub fn step_many(
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "number")] n: JsValue,
-    ) -> Result<Object, JsError> {
+    ) -> Result<Object, JsValue> {
         let n = int_arg(&n, "n", 1, MAX_STEP_MANY)?;
-        Ok(stats_object(&self.s.step_many(n).map_err(err)?))
+        Ok(stats_object(&self.s.step_many(n).map_err(throw)?))
     }
 
     /// Iterations run since the last reset (0 without a colony).

@@ -28,15 +28,24 @@ fn obj(pairs: &[(&str, JsValue)]) -> JsValue {
 
 /// The message of the `Error` a call threw.
 #[track_caller]
-fn message<T>(r: Result<T, wasm_bindgen::JsError>) -> String {
+fn message<T>(r: Result<T, JsValue>) -> String {
     match r {
         Ok(_) => panic!("expected an error"),
-        Err(e) => {
-            let v: JsValue = e.into();
+        Err(v) => {
             assert!(v.is_instance_of::<Error>(), "not an Error");
+            assert!(get(v.unchecked_ref(), "kind").is_string(), "no kind");
             String::from(v.unchecked_into::<Error>().message())
         }
     }
+}
+
+/// The `kind` and `field` of a refusal (`field` "" when it has none).
+fn kind_field<T>(r: Result<T, JsValue>) -> (String, String) {
+    let e: Object = r.err().expect("expected an error").unchecked_into();
+    (
+        get(&e, "kind").as_string().unwrap(),
+        get(&e, "field").as_string().unwrap_or_default(),
+    )
 }
 
 /// Copies a view into a Vec without the hazard of `to_vec` (allocating first may grow
@@ -708,4 +717,55 @@ fn param_schema_lists_every_parameter_with_its_default_and_range() {
             other => panic!("{name}: unknown kind {other}"),
         }
     }
+}
+
+#[wasm_bindgen_test]
+fn refusals_carry_kind_and_field() {
+    let mut p = Planner::new(n(10.0), n(10.0)).unwrap();
+    let kf = |k: &str, f: &str| (k.to_string(), f.to_string());
+    assert_eq!(
+        kind_field(p.set_cell(n(12.0), n(1.0), JsValue::TRUE)),
+        kf("argument", "x")
+    );
+    assert_eq!(
+        kind_field(p.set_cell(n(1.5), n(1.0), JsValue::TRUE)),
+        kf("argument", "x")
+    );
+    assert_eq!(
+        kind_field(p.set_params(obj(&[("rho", n(2.0))]))),
+        kf("param", "rho")
+    );
+    assert_eq!(
+        kind_field(p.set_params(obj(&[("bogus", n(1.0))]))),
+        kf("param", "params")
+    );
+    assert_eq!(
+        kind_field(p.set_params(obj(&[("ants", Object::new().into())]))),
+        kf("param", "ants")
+    );
+    p.set_cell(n(4.0), n(4.0), JsValue::TRUE).unwrap();
+    assert_eq!(
+        kind_field(p.set_goal(n(4.0), n(4.0))),
+        kf("endpoint", "goal")
+    );
+    let bad_map = "type octile\nheight 1\nwidth 2\nmap\n.\n";
+    let e: Object = p
+        .load_map_text(JsValue::from_str(bad_map))
+        .err()
+        .unwrap()
+        .unchecked_into();
+    assert_eq!(get(&e, "kind").as_string().as_deref(), Some("map"));
+    assert!(
+        get(&e, "line").as_f64().is_some(),
+        "a map error has its line"
+    );
+    assert_eq!(
+        kind_field(p.to_map_text(JsValue::from_str("png"))),
+        kf("argument", "format")
+    );
+    // A wall across the map: the goal is unreachable.
+    for y in 0..10 {
+        p.set_cell(n(5.0), n(y as f64), JsValue::TRUE).unwrap();
+    }
+    assert_eq!(kind_field(p.reset()), kf("unreachable", ""));
 }

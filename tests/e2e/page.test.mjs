@@ -317,3 +317,23 @@ test('the parameter form and the switches are built from Planner.paramSchema()',
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('"New seed" draws a fresh seed for both colonies and shows it in the form', async () => {
+  const page = await fresh();
+  const seedOf = () => page.evaluate(() => [jpiacoPage.world.jp.params().seed, jpiacoPage.world.aco.params().seed, Number(document.getElementById('param-seed').value)]);
+  const before = await seedOf();
+  await page.click('[data-testid=new-seed]');
+  const first = await seedOf();
+  await page.click('[data-testid=new-seed]');
+  const second = await seedOf();
+  for (const s of [first, second]) {
+    assert.equal(s[0], s[1], 'both colonies share the seed');
+    assert.equal(s[0], s[2], 'the form shows it');
+    assert.ok(Number.isInteger(s[0]) && s[0] >= 0 && s[0] <= Number.MAX_SAFE_INTEGER);
+  }
+  assert.notEqual(first[0], before[0]);
+  assert.notEqual(first[0], second[0]);
+  assert.match(await text(page, 'status'), /New seed \d+/);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

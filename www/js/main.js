@@ -278,6 +278,12 @@ async function main() {
 
   // ---- parameters ----
   const panel = new ParamsPanel($('params-form'), world, () => mapChanged());
+  $('new-seed').addEventListener('click', () => {
+    const seed = wasm.Planner.freshSeed();
+    world.setParams({ seed });
+    panel.refresh();
+    mapChanged(`New seed ${seed} for both colonies.`);
+  });
   // One checkbox per switch, labelled from the schema.
   for (const spec of SCHEMA.filter((s) => SWITCHES.includes(s.name))) {
     const label = document.createElement('label');
