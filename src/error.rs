@@ -161,7 +161,7 @@ mod tests {
         assert_eq!(e.kind(), "map", "{e}");
         assert!(e.line().is_some(), "{e}");
         let e = Planner::new(0, 5).err().unwrap();
-        assert_eq!((e.kind(), e.field()), ("argument", Some("size")), "{e}");
+        assert_eq!((e.kind(), e.field()), ("argument", Some("width")), "{e}");
         // A wall between start and goal.
         let mut walled = Planner::from_grid(Grid::new(3, 3).unwrap(), Params::default());
         for y in 0..3 {

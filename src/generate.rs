@@ -1,10 +1,11 @@
 //! Generated maps for presets, tests and benchmarks, deterministic for a seed.
 
+use crate::error::Error;
 use crate::grid::Grid;
 use crate::rng::Rng;
 
 /// Each cell blocked with probability `density` (clamped to [0, 1]).
-pub fn random_obstacles(width: u32, height: u32, density: f64, seed: u64) -> Result<Grid, String> {
+pub fn random_obstacles(width: u32, height: u32, density: f64, seed: u64) -> Result<Grid, Error> {
     let mut g = Grid::new(width, height)?;
     let density = density.clamp(0.0, 1.0);
     let mut rng = Rng::new(seed);
@@ -20,7 +21,7 @@ pub fn random_obstacles(width: u32, height: u32, density: f64, seed: u64) -> Res
 
 /// A perfect maze (depth-first carving): corridors on even coordinates, one cell wide,
 /// every free cell reachable from every other under either diagonal rule.
-pub fn maze(width: u32, height: u32, seed: u64) -> Result<Grid, String> {
+pub fn maze(width: u32, height: u32, seed: u64) -> Result<Grid, Error> {
     let mut g = Grid::new(width, height)?;
     for y in 0..height {
         for x in 0..width {
@@ -77,7 +78,7 @@ pub fn rooms(
     room: u32,
     extra_doors: f64,
     seed: u64,
-) -> Result<Grid, String> {
+) -> Result<Grid, Error> {
     let mut g = Grid::new(width, height)?;
     let room = room.max(1);
     let pitch = room + 1;
@@ -145,7 +146,7 @@ pub fn rooms(
 /// (width from the map's width, height from its height), placed until the share of wall
 /// cells reaches `density` (clamped to [0, 1]). A rectangle may hang over the map's edge
 /// (it is clipped), so every cell is equally likely to be covered, edges included.
-pub fn blocks(width: u32, height: u32, density: f64, seed: u64) -> Result<Grid, String> {
+pub fn blocks(width: u32, height: u32, density: f64, seed: u64) -> Result<Grid, Error> {
     let mut g = Grid::new(width, height)?;
     let density = density.clamp(0.0, 1.0);
     let cells = g.len() as u64;

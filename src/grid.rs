@@ -3,6 +3,7 @@
 //! Cells are stored row-major, `i = y * W + x`, (0,0) top-left, `y` downwards (MovingAI).
 //! Users see the paper's 1-based number `n = i + 1`.
 
+use crate::error::Error;
 use std::fmt;
 
 /// Largest side accepted for a map, so that a hostile file is refused with an error
@@ -224,7 +225,7 @@ impl BitLines {
 
 impl Grid {
     /// An all-free grid. Sides must be in `1..=MAX_SIDE`.
-    pub fn new(width: u32, height: u32) -> Result<Grid, String> {
+    pub fn new(width: u32, height: u32) -> Result<Grid, Error> {
         check_size(width, height)?;
         Ok(Grid {
             width,
@@ -236,13 +237,16 @@ impl Grid {
     }
 
     /// A grid from row-major cells, nonzero meaning blocked.
-    pub fn from_cells(width: u32, height: u32, cells: Vec<u8>) -> Result<Grid, String> {
+    pub fn from_cells(width: u32, height: u32, cells: Vec<u8>) -> Result<Grid, Error> {
         check_size(width, height)?;
         if cells.len() != width as usize * height as usize {
-            return Err(format!(
-                "a {width}x{height} grid needs {} cells, got {}",
-                width as usize * height as usize,
-                cells.len()
+            return Err(Error::argument(
+                "cells",
+                format!(
+                    "a {width}x{height} grid needs {} cells, got {}",
+                    width as usize * height as usize,
+                    cells.len()
+                ),
             ));
         }
         let mut g = Grid::new(width, height)?;
@@ -426,10 +430,14 @@ impl Grid {
     }
 }
 
-fn check_size(width: u32, height: u32) -> Result<(), String> {
-    if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
-        return Err(format!(
-            "map size {width}x{height} is out of range: each side must be in 1..={MAX_SIDE}"
+fn check_size(width: u32, height: u32) -> Result<(), Error> {
+    let fits = |side| (1..=MAX_SIDE).contains(&side);
+    if !fits(width) || !fits(height) {
+        return Err(Error::argument(
+            if fits(width) { "height" } else { "width" },
+            format!(
+                "map size {width}x{height} is out of range: each side must be in 1..={MAX_SIDE}"
+            ),
         ));
     }
     Ok(())
@@ -510,8 +518,8 @@ mod tests {
 
     #[test]
     fn size_limits() {
-        assert!(Grid::new(0, 5).is_err());
-        assert!(Grid::new(MAX_SIDE + 1, 5).is_err());
+        assert_eq!(Grid::new(0, 5).unwrap_err().field(), Some("width"));
+        assert_eq!(Grid::new(5, MAX_SIDE + 1).unwrap_err().field(), Some("height"));
         assert!(Grid::from_cells(2, 2, vec![0; 3]).is_err());
     }
 

@@ -175,7 +175,7 @@ pub fn decode(text: &str) -> Result<LinkState, MapError> {
         .ok_or_else(|| err("expected the cells as m=..."))?;
     let n = w as usize * h as usize;
     let cells = decode_cells(m, n)?;
-    let grid = Grid::from_cells(w, h, cells).map_err(err)?;
+    let grid = Grid::from_cells(w, h, cells).map_err(|e| err(e.to_string()))?;
     let p = parts[5]
         .strip_prefix("p=")
         .ok_or_else(|| err("expected the parameters as p=..."))?;

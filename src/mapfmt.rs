@@ -209,7 +209,7 @@ pub fn parse_movingai(text: &str) -> Result<Grid, MapError> {
             "the map has {rows} rows, the header says height {h}"
         )));
     }
-    Grid::from_cells(w, h, cells).map_err(MapError::whole)
+    Grid::from_cells(w, h, cells).map_err(|e| MapError::whole(e.to_string()))
 }
 
 fn parse_side(line: usize, what: &str, v: &str) -> Result<u32, MapError> {
@@ -308,7 +308,7 @@ pub fn parse_matrix(text: &str) -> Result<Grid, MapError> {
             "no cells found: expected rows of 0 (free) and 1 (blocked)",
         ));
     };
-    Grid::from_cells(w, rows, cells).map_err(MapError::whole)
+    Grid::from_cells(w, rows, cells).map_err(|e| MapError::whole(e.to_string()))
 }
 
 /// Matrix text of `grid` (`0` free, `1` blocked, no separators), which [`parse_matrix`]

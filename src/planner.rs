@@ -30,7 +30,7 @@ fn endpoint(grid: &Grid, which: &'static str, (x, y): (u32, u32)) -> Result<u32,
 impl Planner {
     /// An empty map with start top-left and goal bottom-right.
     pub fn new(width: u32, height: u32) -> Result<Planner, Error> {
-        let grid = Grid::new(width, height).map_err(|m| Error::argument("size", m))?;
+        let grid = Grid::new(width, height)?;
         Ok(Planner::from_grid(grid, Params::default()))
     }
 

@@ -74,7 +74,7 @@ pub struct SuiteMap {
 /// A generated map: start and goal on the free cells nearest the top-left and bottom-right
 /// corners, joined by carving the fewest walls if the map left them apart (as the page
 /// does for its presets).
-pub fn generated(kind: Kind, side: u32, seed: u64) -> Result<SuiteMap, String> {
+pub fn generated(kind: Kind, side: u32, seed: u64) -> Result<SuiteMap, crate::Error> {
     let mut grid = match kind {
         Kind::Noise(p) => generate::random_obstacles(side, side, p as f64 / 100.0, seed)?,
         Kind::Rooms => generate::rooms(

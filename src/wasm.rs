@@ -348,7 +348,7 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
     ) -> Result<u32, JsValue> {
         let (w, h, d, seed) = size_density_seed(&width, &height, &density, &seed)?;
-        let g = generate::random_obstacles(w, h, d, seed).map_err(|m| bad_arg("size", m))?;
+        let g = generate::random_obstacles(w, h, d, seed).map_err(throw)?;
         Ok(self.s.load_connected(g))
     }
 
@@ -363,7 +363,7 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
     ) -> Result<u32, JsValue> {
         let (w, h, d, seed) = size_density_seed(&width, &height, &density, &seed)?;
-        let g = generate::blocks(w, h, d, seed).map_err(|m| bad_arg("size", m))?;
+        let g = generate::blocks(w, h, d, seed).map_err(throw)?;
         Ok(self.s.load_connected(g))
     }
 
@@ -386,7 +386,7 @@ impl Planner {
             generate::ROOM_EXTRA_DOORS,
             seed as u64,
         )
-        .map_err(|m| bad_arg("size", m))?;
+        .map_err(throw)?;
         Ok(self.s.load_connected(g))
     }
 
@@ -401,7 +401,7 @@ impl Planner {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
         let seed = int_arg(&seed, "seed", 0, u32::MAX)?;
-        let g = generate::maze(w, h, seed as u64).map_err(|m| bad_arg("size", m))?;
+        let g = generate::maze(w, h, seed as u64).map_err(throw)?;
         self.s.load_grid(g);
         Ok(())
     }
@@ -415,8 +415,7 @@ impl Planner {
     ) -> Result<(), JsValue> {
         let w = int_arg(&width, "width", 1, MAX_SIDE)?;
         let h = int_arg(&height, "height", 1, MAX_SIDE)?;
-        self.s
-            .load_grid(Grid::new(w, h).map_err(|m| bad_arg("size", m))?);
+        self.s.load_grid(Grid::new(w, h).map_err(throw)?);
         Ok(())
     }
 

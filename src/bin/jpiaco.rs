@@ -528,7 +528,7 @@ fn cmd_gen(a: GenArgs) -> Result<String, Fail> {
         GenKind::Rooms => generate::rooms(w, h, a.room, generate::ROOM_EXTRA_DOORS, a.seed),
         GenKind::Maze => generate::maze(w, h, a.seed),
     }
-    .map_err(Fail::BadInput)?;
+    .map_err(|e| Fail::BadInput(e.to_string()))?;
     if a.connect {
         let (s, g, carved) = generate::connect_corners(&mut grid);
         eprintln!(
