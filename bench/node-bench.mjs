@@ -169,11 +169,16 @@ const reps = quick ? 1 : 7;
   warmUp(WARM_MS, () => { try { warm.stepMany(10); } catch { /* unreachable map: still warms */ } });
 }
 for (const row of native.colony) {
-  const m = row.run.match(/^(\w+) (classic20|random(\d+))(?: ants(\d+))?$/);
-  const [, variant, mapName, side] = m;
+  const m = row.run.match(/^(\w+) (classic20|random(\d+)|noise(\d+)_(\d+))(?: ants(\d+))?$/);
+  const [, variant, mapName, side, noise, noiseSide] = m;
   let planner;
   if (mapName === 'classic20') {
     planner = wasm.Planner.fromMapText(readFileSync(join(shared, 'classic20.txt'), 'utf8'));
+  } else if (noise) {
+    // The suite's map: the same generator, seed and carved passage as src/suite.rs.
+    planner = new wasm.Planner(+noiseSide, +noiseSide);
+    planner.loadRandom(+noiseSide, +noiseSide, +noise / 100, row.map_seed);
+    planner.resetEndpoints();
   } else {
     planner = new wasm.Planner(+side, +side);
     planner.loadRandom(+side, +side, DENSITY, row.map_seed);

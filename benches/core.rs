@@ -2,7 +2,8 @@
 //!
 //! Medians of repeated runs: JPS and A* per query on the MovingAI arena scenarios and on the
 //! 512x512 maps of `bench-out/maps` (made by scripts/bench.sh, if present), and one colony
-//! iteration (50 ants) on classic20 and random maps of 100, 256 and 512 cells a side, and
+//! iteration (50 ants) on classic20, random maps of 100, 256 and 512 cells a side and the
+//! quality suite's `noise20_256`, and
 //! with 10..200 ants on 100x100. The colony runs are the same runs the Node half times in
 //! wasm (same maps, seeds and iterations), so their ratio compares equal work.
 
@@ -12,6 +13,7 @@ use std::time::Instant;
 
 use jpiaco::generate::random_obstacles;
 use jpiaco::mapfmt::{parse_map, parse_scen};
+use jpiaco::suite;
 use jpiaco::{Colony, Grid, Params, Rule, Searcher};
 
 /// Colony protocol shared with bench/node-bench.mjs: iterations run untimed first, then
@@ -21,6 +23,9 @@ const TIMED_ITERATIONS: u32 = 30;
 const RANDOM_DENSITY: f64 = 0.2;
 pub const COLONY_SIDES: [u32; 3] = [100, 256, 512];
 pub const ANT_COUNTS: [u32; 5] = [10, 25, 50, 100, 200];
+/// The suite map timed as well: `noise20_256`.
+const SUITE_NOISE: u32 = 20;
+const SUITE_SIDE: u32 = 256;
 
 /// Median seconds of `reps` runs of `f`.
 fn median(reps: usize, mut f: impl FnMut()) -> f64 {
@@ -57,7 +62,11 @@ fn random_map(side: u32) -> (Grid, u64) {
 
 /// Milliseconds per iteration over the timed iterations, median of `reps` fresh runs.
 fn colony_ms(grid: &Grid, params: &Params, reps: usize) -> f64 {
-    let (s, g) = (0, grid.len() as u32 - 1);
+    colony_ms_between(grid, 0, grid.len() as u32 - 1, params, reps)
+}
+
+/// `colony_ms` from cell `s` to cell `g`.
+fn colony_ms_between(grid: &Grid, s: u32, g: u32, params: &Params, reps: usize) -> f64 {
     // Only the timed iterations count; each repetition is a fresh run.
     let mut t: Vec<f64> = (0..reps)
         .map(|_| {
@@ -175,6 +184,18 @@ fn main() {
             let ms = colony_ms(&g, &params, reps);
             rows.push((format!("{name} random{side}"), side, 50, seed, ms));
         }
+        // The quality suite's own 256x256 map of the page's random preset (noise 20%),
+        // between the suite's start and goal.
+        let m =
+            suite::generated(suite::Kind::Noise(SUITE_NOISE), SUITE_SIDE, suite::MAP_SEED).unwrap();
+        let ms = colony_ms_between(&m.grid, m.start, m.goal, &params, reps);
+        rows.push((
+            format!("{name} {}", m.name),
+            SUITE_SIDE,
+            50,
+            suite::MAP_SEED,
+            ms,
+        ));
     }
     let (g100, seed100) = random_map(100);
     for ants in ANT_COUNTS {

@@ -519,7 +519,10 @@ mod tests {
     #[test]
     fn size_limits() {
         assert_eq!(Grid::new(0, 5).unwrap_err().field(), Some("width"));
-        assert_eq!(Grid::new(5, MAX_SIDE + 1).unwrap_err().field(), Some("height"));
+        assert_eq!(
+            Grid::new(5, MAX_SIDE + 1).unwrap_err().field(),
+            Some("height")
+        );
         assert!(Grid::from_cells(2, 2, vec![0; 3]).is_err());
     }
 
