@@ -10,7 +10,7 @@ use std::fmt;
 use crate::fewest_turns::fewest_turn_path;
 use crate::field::{distance_field, turns_to_goal};
 use crate::grid::{euclid, is_diagonal, step_cost, turn_units, Grid};
-use crate::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
+use crate::metrics::{length_of_counts, path_metrics, turning_points, validate_path, PathMetrics};
 use crate::params::{
     DeadEnd, ParamError, Params, SeedMode, MOVE_BUDGET_CAP_PER_CELL, MOVE_BUDGET_FACTOR,
     MOVE_BUDGET_GROWTH,
@@ -58,6 +58,13 @@ pub enum ColonyError {
         /// Goal cell index.
         goal: u32,
     },
+    /// An edit gave a map of another size (a run keeps its map's size).
+    Resized {
+        /// The run's map size.
+        from: (u32, u32),
+        /// The edited map's size.
+        to: (u32, u32),
+    },
 }
 
 impl fmt::Display for ColonyError {
@@ -74,6 +81,11 @@ impl fmt::Display for ColonyError {
                 "goal (cell {}) is unreachable from start (cell {})",
                 goal + 1,
                 start + 1
+            ),
+            ColonyError::Resized { from, to } => write!(
+                f,
+                "an edit cannot change the map's size ({}x{} to {}x{}): start a new run",
+                from.0, from.1, to.0, to.1
             ),
         }
     }
@@ -179,25 +191,7 @@ impl Colony {
         if grid.len() > MAX_COLONY_CELLS {
             return Err(ColonyError::TooLarge { cells: grid.len() });
         }
-        for (what, c) in [("start", start), ("goal", goal)] {
-            if c as usize >= grid.len() {
-                return Err(ColonyError::Endpoint {
-                    which: what,
-                    message: format!(
-                        "{what} cell {} is outside the {}x{} map",
-                        c + 1,
-                        grid.width(),
-                        grid.height()
-                    ),
-                });
-            }
-            let (x, y) = grid.coords(c);
-            grid.check_endpoint(what, x as i64, y as i64)
-                .map_err(|message| ColonyError::Endpoint {
-                    which: what,
-                    message,
-                })?;
-        }
+        check_endpoints(&grid, start, goal)?;
         let jps = Searcher::new().jps(&grid, start, goal, params.rule);
         if !jps.found {
             return Err(ColonyError::Unreachable { start, goal });
@@ -316,11 +310,7 @@ impl Colony {
         self.ant_offsets.push(0);
         self.ant_lengths.clear();
         self.ant_arrived.clear();
-        let tau_base = if p.jps_seed && p.max_min {
-            tau_max_for(p, self.jps.length)
-        } else {
-            p.tau0
-        };
+        let tau_base = self.tau_base();
         for (i, t) in self.base.iter_mut().enumerate() {
             *t = if self.grid.free_index(i as u32) {
                 tau_base
@@ -328,19 +318,113 @@ impl Colony {
                 0.0
             };
         }
-        self.seed_cells = if p.jps_seed {
-            let path = self.seed_path.as_deref().unwrap_or(&self.jps.path);
-            match p.seed_mode {
-                SeedMode::JumpPoints => turning_points(&self.grid, path),
-                SeedMode::Path => path.to_vec(),
-            }
-        } else {
-            Vec::new()
-        };
+        self.seed_cells = self.seed_cells_now();
+        let p = &self.params;
         for &c in &self.seed_cells {
             self.base[c as usize] = p.gau * tau_base;
         }
         self.settle(None);
+    }
+
+    /// The pheromone a free cell starts with: `tau_max` of the optimum under Max-Min with
+    /// seeding, else `tau0`.
+    fn tau_base(&self) -> f64 {
+        let p = &self.params;
+        if p.jps_seed && p.max_min {
+            tau_max_for(p, self.jps.length)
+        } else {
+            p.tau0
+        }
+    }
+
+    /// The cells JPS seeding raises on the current map (none without seeding).
+    fn seed_cells_now(&self) -> Vec<u32> {
+        let p = &self.params;
+        if !p.jps_seed {
+            return Vec::new();
+        }
+        let path = self.seed_path.as_deref().unwrap_or(&self.jps.path);
+        match p.seed_mode {
+            SeedMode::JumpPoints => turning_points(&self.grid, path),
+            SeedMode::Path => path.to_vec(),
+        }
+    }
+
+    /// Changes the map (same size) and the endpoints in the middle of a run. The iteration
+    /// count, the random stream and the pheromone of cells that stay free go on: a newly
+    /// blocked cell loses its pheromone (no ant can step on it), a newly freed one gets the
+    /// starting level, the exact search reruns (the new optimum), and a best path that
+    /// crosses a wall of the new map, or joins other endpoints, is dropped, so the best is
+    /// then the best found on the current map. With `reseed_on_edit` (and `jps_seed`) the
+    /// new seed path is raised again, to at least `gau` times the starting level. The move
+    /// budget starts again from its first value. On error (an endpoint outside the map or
+    /// on a wall, an unreachable goal, another size) nothing changes.
+    pub fn edit(&mut self, grid: Grid, start: u32, goal: u32) -> Result<(), ColonyError> {
+        if (grid.width(), grid.height()) != (self.grid.width(), self.grid.height()) {
+            return Err(ColonyError::Resized {
+                from: (self.grid.width(), self.grid.height()),
+                to: (grid.width(), grid.height()),
+            });
+        }
+        check_endpoints(&grid, start, goal)?;
+        let rule = self.params.rule;
+        let jps = Searcher::new().jps(&grid, start, goal, rule);
+        if !jps.found {
+            return Err(ColonyError::Unreachable { start, goal });
+        }
+        let moved = (start, goal) != (self.start, self.goal);
+        let old = std::mem::replace(&mut self.grid, grid);
+        self.start = start;
+        self.goal = goal;
+        self.masks = self.grid.move_masks(rule);
+        self.jps = jps;
+        let p = &self.params;
+        self.seed_path = (p.jps_seed && p.seed_fewest_turns)
+            .then(|| fewest_turn_path(&self.grid, start, goal, rule))
+            .flatten();
+        self.set_move_budget();
+        self.max_steps = self.initial_max_steps;
+        self.build_heuristic();
+        let tau_base = self.tau_base();
+        for i in 0..self.grid.len() {
+            match (old.free_index(i as u32), self.grid.free_index(i as u32)) {
+                (true, false) => self.set_tau(i, 0.0),
+                (false, true) => self.set_tau(i, tau_base),
+                _ => {}
+            }
+        }
+        if self.params.jps_seed && self.params.reseed_on_edit {
+            self.seed_cells = self.seed_cells_now();
+            let seeded = self.params.gau * tau_base;
+            for k in 0..self.seed_cells.len() {
+                let c = self.seed_cells[k] as usize;
+                self.set_tau(c, self.tau[c].max(seeded));
+            }
+        }
+        let still_a_path = validate_path(&self.grid, &self.best_path, start, goal, rule).is_ok();
+        if moved || !still_a_path {
+            self.best_path.clear();
+            self.best_metrics = None;
+            self.stabilized_at = None;
+        }
+        // The last iteration's ants walked the old map: nothing of them is shown any more.
+        self.ant_cells.clear();
+        self.ant_offsets.clear();
+        self.ant_offsets.push(0);
+        self.ant_lengths.clear();
+        self.ant_arrived.clear();
+        Ok(())
+    }
+
+    /// Sets the pheromone of cell `i` as the next iteration's ants see it (and its
+    /// evaporated copy, which the next update deposits onto).
+    fn set_tau(&mut self, i: usize, t: f64) {
+        self.tau[i] = t;
+        self.tau_view[i] = t as f32;
+        self.base[i] = t * (1.0 - self.params.rho);
+        if self.params.alpha != 1.0 {
+            self.tau_alpha[i] = pow(t, self.params.alpha);
+        }
     }
 
     /// Runs one iteration: every ant walks, then the pheromone is updated.
@@ -887,6 +971,30 @@ fn walk_ant<S: Score>(
     let diagonal = ant.dirs.iter().filter(|&&d| is_diagonal(d)).count() as u32;
     let straight = ant.dirs.len() as u32 - diagonal;
     Some(length_of_counts(straight, diagonal))
+}
+
+/// Start and goal must be cells of `grid` and free.
+fn check_endpoints(grid: &Grid, start: u32, goal: u32) -> Result<(), ColonyError> {
+    for (what, c) in [("start", start), ("goal", goal)] {
+        if c as usize >= grid.len() {
+            return Err(ColonyError::Endpoint {
+                which: what,
+                message: format!(
+                    "{what} cell {} is outside the {}x{} map",
+                    c + 1,
+                    grid.width(),
+                    grid.height()
+                ),
+            });
+        }
+        let (x, y) = grid.coords(c);
+        grid.check_endpoint(what, x as i64, y as i64)
+            .map_err(|message| ColonyError::Endpoint {
+                which: what,
+                message,
+            })?;
+    }
+    Ok(())
 }
 
 /// `tau_max = Q / (rho * L)` of the Max-Min bounds.

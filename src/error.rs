@@ -127,6 +127,7 @@ impl From<ColonyError> for Error {
             ColonyError::Endpoint { which, message } => Error::Endpoint { which, message },
             ColonyError::TooLarge { cells } => Error::TooLarge { cells },
             ColonyError::Unreachable { start, goal } => Error::Unreachable { start, goal },
+            resized @ ColonyError::Resized { .. } => Error::argument("map", resized.to_string()),
         }
     }
 }

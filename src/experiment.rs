@@ -145,6 +145,7 @@ pub fn table2_variants(base: &Params) -> Vec<Variant> {
                 seed_fewest_turns: false,
                 turn_tie_break: false,
                 elite_deposit: false,
+                reseed_on_edit: false,
                 seed_mode: SeedMode::JumpPoints,
                 turn_weight: PAPER_TURN_WEIGHT,
                 ..jpiaco.clone()

@@ -8,6 +8,7 @@
 //! - [`jps`], [`astar`]: the exact searches (JPS and its A* / Dijkstra reference);
 //! - [`fewest_turns`]: the exact shortest path with the fewest turns;
 //! - [`colony`]: classic ACO and JPIACO behind one `step()`;
+//! - [`dynamic`]: change scripts replayed on both colonies (`jpiaco dynamic`);
 //! - [`error`]: the crate's error, by concern (`kind()`, `field()`), as JavaScript sees it;
 //! - [`planner`]: an editing session (map, endpoints, parameters, colony), wrapped by the wasm API;
 //! - [`params`]: the validated parameter struct;
@@ -51,6 +52,7 @@
 
 pub mod astar;
 pub mod colony;
+pub mod dynamic;
 pub mod error;
 pub mod experiment;
 pub mod fewest_turns;

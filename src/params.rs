@@ -128,6 +128,9 @@ pub struct Params {
     /// Beyond the paper: only the iteration's best ant and the best path so far deposit
     /// (the Max-Min ant system's rule) instead of every arrived ant.
     pub elite_deposit: bool,
+    /// Beyond the paper: after a map edit during a run (`Colony::edit`), the new seed path
+    /// is raised again.
+    pub reseed_on_edit: bool,
 }
 
 impl Params {
@@ -216,6 +219,7 @@ impl Default for Params {
             seed_fewest_turns: true,
             turn_tie_break: true,
             elite_deposit: true,
+            reseed_on_edit: true,
         }
     }
 }
@@ -598,6 +602,7 @@ pub const PARAMS: &[Spec] = &[
     spec("seedFewestTurns", "seed-fewest-turns", "Seed the fewest-turn optimal path (ours)", Group::Jpiaco, Kind::Switch, "ours: seed the optimal path with the fewest turns"),
     spec("turnTieBreak", "turn-tie-break", "Fewer turns break length ties (ours)", Group::Jpiaco, Kind::Switch, "ours: an equally short path with fewer turns replaces the best"),
     spec("eliteDeposit", "elite-deposit", "Elitist deposit (ours)", Group::Jpiaco, Kind::Switch, "ours: only the iteration's best ant and the best so far deposit"),
+    spec("reseedOnEdit", "reseed-on-edit", "Re-seed after an edit (ours)", Group::Jpiaco, Kind::Switch, "ours: after a map edit during a run, JPS seeds its new path again"),
 ];
 
 /// The parameter called `name`, if there is one.
@@ -702,6 +707,7 @@ impl Params {
             "seedFewestTurns" => self.seed_fewest_turns = on,
             "turnTieBreak" => self.turn_tie_break = on,
             "eliteDeposit" => self.elite_deposit = on,
+            "reseedOnEdit" => self.reseed_on_edit = on,
             _ => unreachable!("every parameter of PARAMS is handled"),
         }
         Ok(())
@@ -751,6 +757,7 @@ impl Params {
             ("seedFewestTurns", Value::Bool(self.seed_fewest_turns)),
             ("turnTieBreak", Value::Bool(self.turn_tie_break)),
             ("eliteDeposit", Value::Bool(self.elite_deposit)),
+            ("reseedOnEdit", Value::Bool(self.reseed_on_edit)),
         ]
     }
 }

@@ -189,6 +189,7 @@ export interface Params {
     seedFewestTurns: boolean;
     turnTieBreak: boolean;
     eliteDeposit: boolean;
+    reseedOnEdit: boolean;
 }
 
 /** The name of a switch (a boolean parameter), as `switches()` lists them. */

@@ -680,3 +680,81 @@ fn seed_random_says_the_seed_it_drew_and_that_seed_repeats_the_run() {
         "random",
     );
 }
+
+#[test]
+fn dynamic_replays_a_wall_across_the_best_path_and_jpiaco_recovers() {
+    let events = map("events/classic20-wall.txt");
+    let out = jpiaco(&[
+        "dynamic",
+        &map("classic20.txt"),
+        "--from",
+        "0,0",
+        "--to",
+        "19,19",
+        "--events",
+        &events,
+        "--seeds",
+        "5",
+        "--json",
+    ]);
+    let v = json(&out);
+    let ev = &v["events"][0];
+    assert_eq!(ev["iteration"], 30);
+    let optimal = ev["optimal"].as_f64().unwrap();
+    assert!(optimal > 37.9, "the wall lengthens the optimum: {optimal}");
+    let rows = ev["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    assert_eq!(rows[0]["name"], "aco");
+    let jp = &rows[1];
+    assert_eq!(jp["name"], "jpiaco");
+    assert_eq!(jp["recovered_runs"], 5, "{jp}");
+    assert_eq!(jp["runs"], 5);
+    assert!(jp["mean_recovery"].as_f64().unwrap() >= 1.0);
+    assert!(jp["mean_best_after"].as_f64().unwrap() <= optimal * 1.01);
+    // A bad line is refused with its number; an event that cuts the goal off names its line.
+    let bad = tmp_file("bad-events.txt", "# ok\n30 block 1,1\n");
+    fails(
+        &[
+            "dynamic",
+            &map("classic20.txt"),
+            "--from",
+            "0,0",
+            "--to",
+            "19,19",
+            "--events",
+            &bad,
+        ],
+        2,
+        "line 2",
+    );
+    let cut = tmp_file("cut-events.txt", "10 block 0,10 19,10\n");
+    fails(
+        &[
+            "dynamic",
+            &map("classic20.txt"),
+            "--from",
+            "0,0",
+            "--to",
+            "19,19",
+            "--events",
+            &cut,
+        ],
+        2,
+        "line 1",
+    );
+    let late = tmp_file("late-events.txt", "500 free 0,0 1,1\n");
+    fails(
+        &[
+            "dynamic",
+            &map("classic20.txt"),
+            "--from",
+            "0,0",
+            "--to",
+            "19,19",
+            "--events",
+            &late,
+        ],
+        2,
+        "after the run's last",
+    );
+}

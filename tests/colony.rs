@@ -444,3 +444,119 @@ fn the_default_budget_grows_until_an_ant_arrives_and_the_reference_agrees() {
     c.step_many(3);
     assert_eq!(c.move_budget(), start_budget);
 }
+
+/// An open map with a wall dropped across the middle, leaving one gap at the bottom.
+fn wall_with_gap(g: &Grid) -> Grid {
+    let mut edited = g.clone();
+    let x = g.width() / 2;
+    for y in 0..g.height() - 2 {
+        edited.set_blocked(x, y, true);
+    }
+    edited
+}
+
+#[test]
+fn an_edit_keeps_the_run_going_on_the_new_map() {
+    let g = Grid::new(40, 40).unwrap();
+    let (s, t) = (g.index(0, 0), g.index(39, 39));
+    for p in [Params::default(), Params::classic()] {
+        let mut c = Colony::new(g.clone(), s, t, p.clone()).unwrap();
+        c.step_many(10);
+        let edited = wall_with_gap(&g);
+        c.edit(edited.clone(), s, t).unwrap();
+        assert_eq!(c.iteration(), 10, "the run goes on");
+        for i in 0..edited.len() as u32 {
+            if !edited.free_index(i) {
+                assert_eq!(
+                    c.pheromone_f64()[i as usize],
+                    0.0,
+                    "a new wall has no pheromone"
+                );
+            }
+        }
+        let optimal = c.jps().length;
+        let dijkstra = jpiaco::astar::dijkstra(&edited, s, t, p.rule).length;
+        assert!(
+            (optimal - dijkstra).abs() < 1e-9,
+            "the optimum moved with the map"
+        );
+        let mut recovered = None;
+        for k in 11..=110 {
+            let st = c.step();
+            assert_eq!(st.iteration, k);
+            for a in 0..c.ant_offsets().len() - 1 {
+                let path =
+                    &c.ant_cells()[c.ant_offsets()[a] as usize..c.ant_offsets()[a + 1] as usize];
+                assert!(
+                    path.iter().all(|&i| edited.free_index(i)),
+                    "an ant crossed a wall"
+                );
+            }
+            if let Some(b) = st.best {
+                jpiaco::metrics::validate_path(&edited, c.best_path(), s, t, p.rule).unwrap();
+                if recovered.is_none() && b.length <= optimal * 1.01 {
+                    recovered = Some(k);
+                }
+            }
+        }
+        if !p.is_classic() {
+            assert!(
+                recovered.is_some(),
+                "JPIACO gets within 1% of the new optimum"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_refused_edit_changes_nothing() {
+    let g = Grid::new(20, 20).unwrap();
+    let (s, t) = (g.index(0, 0), g.index(19, 19));
+    let mut c = Colony::new(g.clone(), s, t, Params::default()).unwrap();
+    c.step_many(5);
+    let tau = c.pheromone_f64().to_vec();
+    let best = c.best_path().to_vec();
+    // A full wall: the goal is cut off.
+    let mut cut = g.clone();
+    for y in 0..20 {
+        cut.set_blocked(10, y, true);
+    }
+    let e = c.edit(cut, s, t).unwrap_err();
+    assert!(matches!(e, jpiaco::ColonyError::Unreachable { .. }), "{e}");
+    let e = c.edit(Grid::new(21, 20).unwrap(), s, t).unwrap_err();
+    assert!(e.to_string().contains("size"), "{e}");
+    let mut walled = g.clone();
+    walled.set_blocked(19, 19, true);
+    assert!(c.edit(walled, s, t).is_err(), "the goal on a wall");
+    assert_eq!(c.pheromone_f64(), &tau[..]);
+    assert_eq!(c.best_path(), &best[..]);
+    assert_eq!(c.grid(), &g);
+    assert_eq!(c.iteration(), 5);
+    // Moving the goal drops the best path (it joined the old goal).
+    c.edit(g.clone(), s, g.index(10, 19)).unwrap();
+    assert!(c.best_path().is_empty());
+    assert_eq!(c.step().iteration, 6);
+}
+
+#[test]
+fn reseeding_after_an_edit_is_a_switch() {
+    let g = Grid::new(30, 30).unwrap();
+    let (s, t) = (g.index(0, 0), g.index(29, 29));
+    let edited = wall_with_gap(&g);
+    let seeded = |reseed: bool| {
+        let p = Params {
+            reseed_on_edit: reseed,
+            ..Params::default()
+        };
+        let mut c = Colony::new(g.clone(), s, t, p).unwrap();
+        c.step_many(3);
+        c.edit(edited.clone(), s, t).unwrap();
+        let tau = c.pheromone_f64();
+        let path = c.jps().path.clone();
+        path.iter().map(|&i| tau[i as usize]).sum::<f64>()
+    };
+    assert!(
+        seeded(true) > seeded(false),
+        "re-seeding raises the new path"
+    );
+}

@@ -656,7 +656,8 @@ fn fewest_turns_is_t_and_switches_come_from_rust() {
         .iter()
         .map(|s| s.as_string().unwrap())
         .collect();
-    assert_eq!(names.len(), 8);
+    let from_table: Vec<String> = jpiaco::params::switches().map(String::from).collect();
+    assert_eq!(names, from_table, "the switch list is the parameter table's");
     assert!(names.iter().any(|n| n == "fieldHeuristic"));
 }
 

@@ -18,6 +18,7 @@ use jpiaco::generate;
 use jpiaco::grid::{Grid, Rule};
 use jpiaco::mapfmt::{parse_map, parse_scen, random_scenarios, write_map, write_scen, MapFormat};
 use jpiaco::suite;
+use jpiaco::{dynamic, experiment::Variant};
 use jpiaco::{Colony, ColonyError, Params, SearchResult, Searcher};
 
 use colony_opts::ColonyArgs;
@@ -74,6 +75,16 @@ enum Cmd {
                       colony (aco: all off, jpiaco: all on)."
     )]
     Suite(SuiteArgs),
+    /// Replays a change script (walls dropped or removed, start or goal moved during the
+    /// run) on both colonies over seeds, and says how fast each got back within 1% of the
+    /// new optimum.
+    #[command(
+        args_override_self = true,
+        after_help = "Event lines: `ITER block X0,Y0 X1,Y1`, `ITER free X0,Y0 X1,Y1` (inclusive \
+                      rectangles), `ITER start X,Y`, `ITER goal X,Y`; an event applies before \
+                      iteration ITER runs; `#` starts a comment."
+    )]
+    Dynamic(DynamicArgs),
     /// Prints the colony's parameter table (names, flags, defaults, ranges, meanings) as
     /// Markdown, the table of the README.
     Params,
@@ -304,6 +315,28 @@ struct CompareArgs {
     colony: ColonyArgs,
 }
 
+#[derive(clap::Args)]
+struct DynamicArgs {
+    /// The map: MovingAI .map or matrix text.
+    map: String,
+    #[command(flatten)]
+    ends: Endpoints,
+    /// The change script.
+    #[arg(long, value_name = "FILE")]
+    events: String,
+    #[command(flatten)]
+    rule: RuleArg,
+    /// Runs per colony (seeds 1..=N).
+    #[arg(long, value_name = "N", default_value_t = 10,
+          value_parser = clap::value_parser!(u32).range(range_i64(COMPARE_SEEDS)))]
+    seeds: u32,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+    #[command(flatten)]
+    colony: ColonyArgs,
+}
+
 /// The lists are fully qualified `Vec`s: to clap that is one value holding the whole
 /// comma-separated list (as before), not a flag that repeats.
 #[derive(clap::Args)]
@@ -390,6 +423,7 @@ fn main() -> ExitCode {
         Cmd::Path(a) => cmd_path(a),
         Cmd::Compare(a) => cmd_compare(a),
         Cmd::Suite(a) => cmd_suite(a),
+        Cmd::Dynamic(a) => cmd_dynamic(a),
         Cmd::Params => Ok(jpiaco::params::markdown_table()),
     };
     match result {
@@ -568,6 +602,46 @@ fn cmd_compare(a: CompareArgs) -> Result<String, Fail> {
         json_line(&report::CompareJson::new(&report, rule, timings))
     } else {
         report::compare_text(&report, rule, &a.map, timings)
+    })
+}
+
+fn cmd_dynamic(a: DynamicArgs) -> Result<String, Fail> {
+    let grid = load_map(&a.map)?;
+    let (start, goal) = a.ends.cells(&grid)?;
+    let rule = a.rule.rule;
+    let base = a
+        .colony
+        .params(Params::default(), rule)
+        .map_err(Fail::BadInput)?;
+    let events = dynamic::parse_events(&read_text(&a.events)?)
+        .map_err(|e| Fail::BadInput(format!("{}: {e}", a.events)))?;
+    if !Searcher::new().jps(&grid, start, goal, rule).found {
+        return Err(Fail::from(ColonyError::Unreachable { start, goal }));
+    }
+    let variants = [
+        Variant {
+            name: "aco",
+            params: base.with_switches(false),
+        },
+        Variant {
+            name: "jpiaco",
+            params: base,
+        },
+    ];
+    let reports = dynamic::replay(
+        &grid,
+        grid.coords(start),
+        grid.coords(goal),
+        &events,
+        &variants,
+        a.seeds,
+        default_threads(),
+    )
+    .map_err(|e| Fail::BadInput(e.to_string()))?;
+    Ok(if a.json {
+        json_line(&report::DynamicJson::new(&reports))
+    } else {
+        report::dynamic_text(&reports, &a.map, a.seeds)
     })
 }
 

@@ -473,3 +473,78 @@ pub fn suite_text(rows: &[SuiteRow], seeds: u32, timings: Timings) -> String {
     }
     out
 }
+
+/// `dynamic --json`: per change, the new optimum and each colony's recovery.
+#[derive(Serialize)]
+pub struct DynamicJson<'a> {
+    events: Vec<DynamicEventJson<'a>>,
+}
+
+#[derive(Serialize)]
+struct DynamicEventJson<'a> {
+    iteration: u32,
+    optimal: f64,
+    rows: Vec<DynamicRowJson<'a>>,
+}
+
+#[derive(Serialize)]
+struct DynamicRowJson<'a> {
+    name: &'a str,
+    recovered_runs: u32,
+    runs: u32,
+    mean_recovery: Option<f64>,
+    mean_best_after: Option<f64>,
+}
+
+impl<'a> DynamicJson<'a> {
+    /// The document of `reports`.
+    pub fn new(reports: &'a [jpiaco::dynamic::EventReport]) -> Self {
+        DynamicJson {
+            events: reports
+                .iter()
+                .map(|r| DynamicEventJson {
+                    iteration: r.iteration,
+                    optimal: r.optimal,
+                    rows: r
+                        .rows
+                        .iter()
+                        .map(|row| DynamicRowJson {
+                            name: row.name,
+                            recovered_runs: row.recovered_runs,
+                            runs: row.runs,
+                            mean_recovery: row.mean_recovery,
+                            mean_best_after: row.mean_best_after,
+                        })
+                        .collect(),
+                })
+                .collect(),
+        }
+    }
+}
+
+/// `dynamic`'s table: one line per change and colony.
+pub fn dynamic_text(reports: &[jpiaco::dynamic::EventReport], map: &str, seeds: u32) -> String {
+    let mut out = format!(
+        "{map}: {} change(s), {seeds} seeds; recovered = best within {:.0}% of the new optimum\n\
+         | before iteration | new optimum | colony | recovered | mean iterations to recover | mean best at the next change |\n\
+         | --- | --- | --- | --- | --- | --- |\n",
+        reports.len(),
+        (jpiaco::dynamic::RECOVERY_FACTOR - 1.0) * 100.0
+    );
+    for r in reports {
+        for row in &r.rows {
+            out += &format!(
+                "| {} | {:.4} | {} | {}/{} | {} | {} |\n",
+                r.iteration,
+                r.optimal,
+                row.name,
+                row.recovered_runs,
+                row.runs,
+                row.mean_recovery.map_or("-".into(), |m| format!("{m:.1}")),
+                row.mean_best_after
+                    .map_or("-".into(), |m| format!("{m:.4}")),
+            );
+        }
+    }
+    out
+}
