@@ -11,6 +11,7 @@
 //! - [`dynamic`]: change scripts replayed on both colonies (`jpiaco dynamic`);
 //! - [`error`]: the crate's error, by concern (`kind()`, `field()`), as JavaScript sees it;
 //! - [`planner`]: an editing session (map, endpoints, parameters, colony), wrapped by the wasm API;
+//! - [`smooth`]: any-angle shortcuts of a grid path (string pulling with line of sight);
 //! - [`params`]: the validated parameter struct;
 //! - [`linkfmt`]: the share-link format (map, start, goal, parameters);
 //! - [`metrics`]: path length, turns and turn angles;
@@ -68,6 +69,7 @@ pub mod planner;
 pub mod power;
 pub mod rng;
 pub mod search;
+pub mod smooth;
 pub mod suite;
 
 pub use colony::{Colony, ColonyError, StepStats};

@@ -758,3 +758,42 @@ fn dynamic_replays_a_wall_across_the_best_path_and_jpiaco_recovers() {
         "after the run's last",
     );
 }
+
+#[test]
+fn path_smooth_adds_the_shortcut_path() {
+    let v = json(&jpiaco(&[
+        "path",
+        &map("classic20.txt"),
+        "--from",
+        "0,0",
+        "--to",
+        "19,19",
+        "--smooth",
+        "--json",
+    ]));
+    let s = &v["smoothed"];
+    let length = s["length"].as_f64().unwrap();
+    assert!(length <= v["length"].as_f64().unwrap() + 1e-9);
+    let w = s["waypoints"].as_array().unwrap();
+    assert_eq!(w.first().unwrap(), &serde_json::json!([0, 0]));
+    assert_eq!(w.last().unwrap(), &serde_json::json!([19, 19]));
+    // On an empty map the smoothed path is the straight line.
+    let text = (0..7)
+        .map(|_| "0".repeat(12))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let empty = tmp_file("empty.txt", &text);
+    let v = json(&jpiaco(&[
+        "path", &empty, "--from", "0,0", "--to", "11,6", "--smooth", "--json",
+    ]));
+    assert_eq!(
+        v["smoothed"]["waypoints"],
+        serde_json::json!([[0, 0], [11, 6]])
+    );
+    assert!((v["smoothed"]["length"].as_f64().unwrap() - (121f64 + 36.0).sqrt()).abs() < 1e-9);
+    // Without --smooth there is no such field.
+    let plain = json(&jpiaco(&[
+        "path", &empty, "--from", "0,0", "--to", "11,6", "--json",
+    ]));
+    assert!(plain.get("smoothed").is_none());
+}

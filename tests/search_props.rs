@@ -5,6 +5,7 @@
 use jpiaco::astar::dijkstra;
 use jpiaco::grid::{Grid, Rule};
 use jpiaco::metrics::validate_path;
+use jpiaco::smooth::{smooth, waypoint_length};
 use jpiaco::{Colony, DeadEnd, Params, Searcher};
 use proptest::prelude::*;
 
@@ -24,6 +25,51 @@ fn map_strategy() -> impl Strategy<Value = (Grid, u32, u32)> {
                 (Grid::from_cells(w, h, cells).unwrap(), s, g)
             })
     })
+}
+
+/// Whether the segment between the centres of cells `a` and `b` meets the square of cell
+/// `c`: its closed square (`strict`: touching a corner counts) or its open one (`cut`). An
+/// independent check of `smooth::line_of_sight`: a clipping of the segment to the square in
+/// exact integer arithmetic (coordinates doubled, so centres are integers).
+fn segment_meets_cell(grid: &Grid, a: u32, b: u32, c: u32, closed: bool) -> bool {
+    let p = |i: u32| {
+        let (x, y) = grid.coords(i);
+        (2 * x as i64 + 1, 2 * y as i64 + 1)
+    };
+    let ((ax, ay), (bx, by)) = (p(a), p(b));
+    let (cx, cy) = grid.coords(c);
+    let (lo_x, lo_y) = (2 * cx as i64, 2 * cy as i64);
+    // The parameter interval [lo, hi] (as fractions n / d, d > 0) where one coordinate is
+    // inside [lo, lo + 2]; None when it never is.
+    let range = |a: i64, b: i64, lo: i64| -> Option<((i64, i64), (i64, i64))> {
+        let d = b - a;
+        if d == 0 {
+            let inside = if closed {
+                a >= lo && a <= lo + 2
+            } else {
+                a > lo && a < lo + 2
+            };
+            return inside.then_some(((0, 1), (1, 1)));
+        }
+        let (t0, t1) = ((lo - a, d), (lo + 2 - a, d));
+        let norm = |(n, d): (i64, i64)| if d < 0 { (-n, -d) } else { (n, d) };
+        let (t0, t1) = (norm(t0), norm(t1));
+        let less = |x: (i64, i64), y: (i64, i64)| x.0 * y.1 < y.0 * x.1;
+        Some(if less(t0, t1) { (t0, t1) } else { (t1, t0) })
+    };
+    let (Some(rx), Some(ry)) = (range(ax, bx, lo_x), range(ay, by, lo_y)) else {
+        return false;
+    };
+    let cmp = |x: (i64, i64), y: (i64, i64)| (x.0 * y.1).cmp(&(y.0 * x.1));
+    let max = |x, y| if cmp(x, y).is_ge() { x } else { y };
+    let min = |x, y| if cmp(x, y).is_le() { x } else { y };
+    let lo = max(max(rx.0, ry.0), (0, 1));
+    let hi = min(min(rx.1, ry.1), (1, 1));
+    if closed {
+        cmp(lo, hi).is_le()
+    } else {
+        cmp(lo, hi).is_lt()
+    }
 }
 
 fn rule_strategy() -> impl Strategy<Value = Rule> {
@@ -57,6 +103,29 @@ proptest! {
             }
         } else {
             prop_assert!(j.path.is_empty() && a.path.is_empty());
+        }
+    }
+
+    #[test]
+    fn smoothed_paths_stay_clear_and_are_never_longer((grid, s, g) in map_strategy(), rule in rule_strategy()) {
+        let r = Searcher::new().jps(&grid, s, g, rule);
+        if !r.found {
+            return Ok(());
+        }
+        let w = smooth(&grid, &r.path, rule);
+        prop_assert_eq!(w.first(), Some(&s));
+        prop_assert_eq!(w.last(), Some(&g));
+        prop_assert!(waypoint_length(&grid, &w) <= r.length + 1e-9);
+        for seg in w.windows(2) {
+            for c in 0..grid.len() as u32 {
+                if !grid.free_index(c) {
+                    prop_assert!(
+                        !segment_meets_cell(&grid, seg[0], seg[1], c, rule == Rule::Strict),
+                        "segment {:?} -> {:?} meets wall {:?} under {}",
+                        grid.coords(seg[0]), grid.coords(seg[1]), grid.coords(c), rule
+                    );
+                }
+            }
         }
     }
 

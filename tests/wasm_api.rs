@@ -657,7 +657,10 @@ fn fewest_turns_is_t_and_switches_come_from_rust() {
         .map(|s| s.as_string().unwrap())
         .collect();
     let from_table: Vec<String> = jpiaco::params::switches().map(String::from).collect();
-    assert_eq!(names, from_table, "the switch list is the parameter table's");
+    assert_eq!(
+        names, from_table,
+        "the switch list is the parameter table's"
+    );
     assert!(names.iter().any(|n| n == "fieldHeuristic"));
 }
 

@@ -268,6 +268,10 @@ struct PathArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    /// Also give the any-angle smoothed path: straight shortcuts between path cells in
+    /// line of sight under the rule (waypoints at cell centres).
+    #[arg(long)]
+    smooth: bool,
     #[command(flatten)]
     colony: ColonyArgs,
 }
@@ -542,15 +546,37 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
         }
         return Err(Fail::NoPath(why));
     }
+    let smoothed = a.smooth.then(|| {
+        let waypoints = jpiaco::smooth::smooth(&grid, &path, rule);
+        report::SmoothedJson {
+            length: jpiaco::smooth::waypoint_length(&grid, &waypoints),
+            waypoints: report::xy(&grid, &waypoints),
+        }
+    });
     Ok(if a.json {
+        let mut result = report::FoundPath::new(&grid, &path, &metrics, work);
+        result.smoothed = smoothed;
         json_line(&report::PathJson {
             found: true,
             algo,
             rule: rule.name(),
-            result: Some(report::FoundPath::new(&grid, &path, &metrics, work)),
+            result: Some(result),
         })
     } else {
-        report::path_text(algo, rule, &grid, &path, &metrics)
+        let mut out = report::path_text(algo, rule, &grid, &path, &metrics);
+        if let Some(s) = smoothed {
+            let pts: Vec<String> = s
+                .waypoints
+                .iter()
+                .map(|[x, y]| format!("({x},{y})"))
+                .collect();
+            out += &format!(
+                "smoothed length {:.4}, waypoints (cell centres): {}\n",
+                s.length,
+                pts.join(" ")
+            );
+        }
+        out
     })
 }
 

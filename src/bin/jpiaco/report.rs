@@ -124,6 +124,16 @@ pub struct FoundPath {
     pub cells: Vec<u32>,
     #[serde(flatten)]
     pub work: Work,
+    /// With `--smooth`: the any-angle shortcut of the path.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub smoothed: Option<SmoothedJson>,
+}
+
+/// `path --smooth`: the smoothed path's length and its waypoints (cell centres, as `[x, y]`).
+#[derive(Serialize)]
+pub struct SmoothedJson {
+    pub length: f64,
+    pub waypoints: Vec<[u32; 2]>,
 }
 
 impl FoundPath {
@@ -133,6 +143,7 @@ impl FoundPath {
             path: xy(grid, path),
             cells: path.iter().map(|&c| paper_number(c)).collect(),
             work,
+            smoothed: None,
         }
     }
 }
