@@ -51,9 +51,10 @@ pub fn line_of_sight(grid: &Grid, a: u32, b: u32, rule: Rule) -> bool {
 }
 
 /// The smoothed path: waypoints (cell indices, centres meant) from the first cell of
-/// `path` to its last, each the farthest later path cell in sight of the one before (string
-/// pulling). Each shortcut replaces a piece of the path by a straight segment between its
-/// ends, so the result is never longer than `path`.
+/// `path` to its last. Each straight segment runs along the path for as long as the next
+/// path cell stays in sight of its start (greedy string pulling: one pass, so it stays
+/// cheap on the long paths of the classic colony). Each shortcut replaces a piece of the
+/// path by a straight segment between its ends, so the result is never longer than `path`.
 pub fn smooth(grid: &Grid, path: &[u32], rule: Rule) -> Vec<u32> {
     let Some(&first) = path.first() else {
         return Vec::new();
@@ -61,9 +62,9 @@ pub fn smooth(grid: &Grid, path: &[u32], rule: Rule) -> Vec<u32> {
     let mut out = vec![first];
     let mut i = 0;
     while i + 1 < path.len() {
-        let mut j = path.len() - 1;
-        while j > i + 1 && !line_of_sight(grid, path[i], path[j], rule) {
-            j -= 1;
+        let mut j = i + 1;
+        while j + 1 < path.len() && line_of_sight(grid, path[i], path[j + 1], rule) {
+            j += 1;
         }
         out.push(path[j]);
         i = j;

@@ -287,6 +287,12 @@ export interface AntPaths {
     offsets: Uint32Array;
     arrived: Uint8Array;
 }
+
+/** The any-angle smoothed form of a path (`smoothPath()`): waypoints at cell centres. */
+export interface Smoothed {
+    length: number;
+    waypoints: Uint32Array;
+}
 "#;
 
 /// A map, its start and goal, the colony parameters, and the colony run on them.
@@ -772,6 +778,42 @@ impl Planner {
     pub fn pheromone(&self) -> Float32Array {
         let v: &[f32] = self.s.colony().map_or(&[], |c| c.pheromone());
         unsafe { Float32Array::view(v) }
+    }
+
+    /// The any-angle smoothed form of `path` (cell indices, e.g. `bestPath()` or a JPS
+    /// path) under the current rule: `{length, waypoints}`, waypoints at cell centres
+    /// (`smooth::smooth`). Throws on an index outside the map.
+    #[wasm_bindgen(js_name = smoothPath, unchecked_return_type = "Smoothed")]
+    pub fn smooth_path(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Uint32Array")] path: JsValue,
+    ) -> Result<Object, JsValue> {
+        if !path.is_instance_of::<Uint32Array>() {
+            return Err(bad_arg(
+                "path",
+                format!(
+                    "path must be a Uint32Array of cells, got {}",
+                    describe(&path)
+                ),
+            ));
+        }
+        let cells = Uint32Array::from(path).to_vec();
+        let grid = self.s.grid();
+        if let Some(&c) = cells.iter().find(|&&c| c as usize >= grid.len()) {
+            return Err(bad_arg(
+                "path",
+                format!(
+                    "cell {c} is outside the {}x{} map",
+                    grid.width(),
+                    grid.height()
+                ),
+            ));
+        }
+        let w = crate::smooth::smooth(grid, &cells, self.s.params().rule);
+        let o = Object::new();
+        set(&o, "length", crate::smooth::waypoint_length(grid, &w));
+        set(&o, "waypoints", Uint32Array::from(&w[..]));
+        Ok(o)
     }
 
     /// View: the best path so far, cell indices.

@@ -767,6 +767,18 @@ fn refusals_carry_kind_and_field() {
         kind_field(p.to_map_text(JsValue::from_str("png"))),
         kf("argument", "format")
     );
+    assert_eq!(
+        kind_field(p.smooth_path(JsValue::from_str("x"))),
+        kf("argument", "path")
+    );
+    let outside = Uint32Array::from(&[0u32, 1000][..]);
+    assert_eq!(
+        kind_field(p.smooth_path(outside.into())),
+        kf("argument", "path")
+    );
+    let line = Uint32Array::from(&[0u32, 1, 2, 3][..]);
+    let sm: Object = p.smooth_path(line.into()).unwrap().unchecked_into();
+    assert_eq!(get(&sm, "length").as_f64(), Some(3.0));
     // A wall across the map: the goal is unreachable.
     for y in 0..10 {
         p.set_cell(n(5.0), n(y as f64), JsValue::TRUE).unwrap();

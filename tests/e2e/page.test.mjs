@@ -337,3 +337,28 @@ test('"New seed" draws a fresh seed for both colonies and shows it in the form',
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('the smoothed layer draws and its length is at most the grid length', async () => {
+  const page = await fresh();
+  await page.check('[data-testid=layer-smooth]');
+  // Before a run the JPIACO board shows the smoothed JPS path.
+  const before = await page.evaluate(() => jpiacoPage.world.jpsSmoothed && jpiacoPage.world.jpsSmoothed.length);
+  assert.ok(before > 0 && before <= (await page.evaluate(() => jpiacoPage.world.optimal())) + 1e-9);
+  for (let i = 0; i < 5; i++) await page.click('[data-testid=step]');
+  for (const name of ['aco', 'jpiaco']) {
+    const smoothed = Number(await text(page, `smoothed-length-${name}`));
+    const best = Number(await text(page, `best-length-${name}`));
+    assert.ok(Number.isFinite(smoothed) && smoothed > 0, `${name}: ${smoothed}`);
+    assert.ok(smoothed <= best + 1e-4, `${name}: smoothed ${smoothed} > grid ${best}`);
+  }
+  // The layer is drawn: the smoothed colour appears on the JPIACO board.
+  const drawn = await page.evaluate(() => {
+    const c = document.querySelector('#grid');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    for (let i = 0; i < d.length; i += 4) if (d[i] === 10 && d[i + 1] === 143 && d[i + 2] === 112) return true;
+    return false;
+  });
+  assert.ok(drawn, 'the smoothed path is on the board');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

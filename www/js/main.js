@@ -47,6 +47,7 @@ async function main() {
     jps: $('layer-jps').checked,
     ants: $('layer-ants').checked,
     best: $('layer-best').checked,
+    smooth: $('layer-smooth').checked,
   });
   let dirty = true;
   let jpsPhaseUntil = 0;
@@ -123,6 +124,8 @@ async function main() {
       const s = world.last[key];
       $(`iteration-${name}`).textContent = String(s ? s.iteration : 0);
       $(`best-length-${name}`).textContent = s && s.bestLength != null ? s.bestLength.toFixed(4) : '-';
+      const sm = world.smoothed[key];
+      $(`smoothed-length-${name}`).textContent = sm ? sm.length.toFixed(4) : '-';
       $(`turns-${name}`).textContent = s && s.bestTurns != null ? String(s.bestTurns) : '-';
       $(`angles-${name}`).textContent = s && s.bestTurns != null ? `${s.bestTotalTurnDeg}° / ${s.bestMaxTurnDeg}°` : '-';
       $(`stabilized-${name}`).textContent = s && s.stabilizedAt != null ? String(s.stabilizedAt) : '-';
@@ -233,8 +236,8 @@ async function main() {
     if (dirty) {
       const t0 = performance.now();
       const l = layers();
-      boards.aco.draw(world.aco, { ...l, jps: false }, null);
-      boards.jp.draw(world.jp, l, l.jps ? world.jps : null);
+      boards.aco.draw(world.aco, { ...l, jps: false }, null, world.smoothed.aco);
+      boards.jp.draw(world.jp, l, l.jps ? world.jps : null, world.smoothed.jp || world.jpsSmoothed);
       chart.draw(world.history, world.optimal(), world.iterations());
       drawMs = performance.now() - t0;
       dirty = false;
@@ -261,7 +264,7 @@ async function main() {
       reset();
     }
   });
-  for (const id of ['layer-pheromone', 'layer-jps', 'layer-ants', 'layer-best']) {
+  for (const id of ['layer-pheromone', 'layer-jps', 'layer-ants', 'layer-best', 'layer-smooth']) {
     $(id).addEventListener('change', () => { dirty = true; });
   }
 

@@ -83,9 +83,9 @@ export class Board {
 
   /**
    * Draws `planner`'s state. `layers` says which overlays to show; `jps` is the JPS result
-   * to show (or null).
+   * to show (or null); `smoothed` the any-angle form of the path shown (or null).
    */
-  draw(planner, layers, jps) {
+  draw(planner, layers, jps, smoothed = null) {
     const { w, h } = this;
     const data = this.image.data;
     const cells = planner.cells();
@@ -146,6 +146,11 @@ export class Board {
       const best = planner.bestPath();
       ctx.lineWidth = Math.max(1.5, this.cell * 0.3);
       this.polyline(best, '#1f5fd6', []);
+    }
+    if (layers.smooth && smoothed) {
+      // Straight segments between cell centres: the any-angle shortcut of the path.
+      ctx.lineWidth = Math.max(1.5, this.cell * 0.22);
+      this.polyline(smoothed.waypoints, '#0a8f70', [6, 3]);
     }
     const [sx, sy] = planner.start();
     const [gx, gy] = planner.goal();

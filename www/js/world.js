@@ -41,6 +41,9 @@ export class World {
     this.last = { aco: null, jp: null };
     this.times = { aco: [], jp: [] };
     this.jps = null;
+    /** The any-angle smoothed best path of each colony (`smoothPath`), kept from its last improvement. */
+    this.smoothed = { aco: null, jp: null };
+    this.jpsSmoothed = null;
   }
 
   width() { return this.jp.width; }
@@ -98,6 +101,7 @@ export class World {
     this.jps = this.jp.jps();
     // T of "optimal length L, fewest turns T": the exact fewest-turn optimal path.
     this.fewestTurns = this.jps.found ? this.jp.fewestTurns().turns : null;
+    this.jpsSmoothed = this.jps.found ? this.jp.smoothPath(this.jps.path) : null;
     return this.jps;
   }
 
@@ -126,6 +130,8 @@ export class World {
       times.push(dt);
       if (times.length > TIMING_WINDOW) times.shift();
       this.last[name] = s;
+      // Smoothing walks the best path once: only when it changed.
+      if (s.improved) this.smoothed[name] = p.smoothPath(p.bestPath());
       const h = this.history[name];
       h.n = s.iteration;
       const prev = h.points.length ? h.points[h.points.length - 1][1] : null;
