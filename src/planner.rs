@@ -10,14 +10,17 @@ use crate::mapfmt::{self, MapError, MapFormat};
 use crate::params::Params;
 use crate::search::{SearchResult, Searcher};
 
-/// One editing session: what the page shows and edits. Any change to the map, the
-/// endpoints or the parameters drops the colony, so a run never mixes two maps.
+/// One editing session: what the page shows and edits. Painting and moving the endpoints
+/// during a run keep the run going: the colony takes the changed map at its next step
+/// (`Colony::edit`). Loading another map or changing the parameters drops the colony.
 pub struct Planner {
     grid: Grid,
     start: (u32, u32),
     goal: (u32, u32),
     params: Params,
     colony: Option<Colony>,
+    /// The map or the endpoints changed since the colony last took them.
+    edited: bool,
     searcher: Searcher,
 }
 
@@ -46,6 +49,7 @@ impl Planner {
             goal,
             params,
             colony: None,
+            edited: false,
             searcher: Searcher::new(),
         }
     }
@@ -162,7 +166,8 @@ impl Planner {
     }
 
     /// Sets one cell. Start and goal cells are never blocked (returns false, nothing
-    /// changes). Returns whether the cell changed; a change stops the colony.
+    /// changes). Returns whether the cell changed; a running colony takes the change at its
+    /// next step.
     pub fn set_cell(&mut self, x: u32, y: u32, blocked: bool) -> Result<bool, Error> {
         self.check_xy(x, y)?;
         if blocked && ((x, y) == self.start || (x, y) == self.goal) {
@@ -173,7 +178,7 @@ impl Planner {
             return Ok(false);
         }
         self.grid.set_blocked(x, y, blocked);
-        self.colony = None;
+        self.edited = true;
         Ok(true)
     }
 
@@ -211,10 +216,10 @@ impl Planner {
         Ok(changed)
     }
 
-    /// Frees every cell (start and goal stay); stops the colony.
+    /// Frees every cell (start and goal stay); a running colony takes it at its next step.
     pub fn clear(&mut self) {
         self.grid.clear();
-        self.colony = None;
+        self.edited = true;
     }
 
     fn set_endpoint(&mut self, what: &'static str, x: u32, y: u32) -> Result<(), Error> {
@@ -225,7 +230,7 @@ impl Planner {
         } else {
             self.goal = p;
         }
-        self.colony = None;
+        self.edited = true;
         Ok(())
     }
 
@@ -301,14 +306,23 @@ impl Planner {
         let (s, g) = self.endpoints()?;
         self.colony = None;
         self.colony = Some(Colony::new(self.grid.clone(), s, g, self.params.clone())?);
+        self.edited = false;
         Ok(())
     }
 
-    /// One iteration. After a change to the map, the endpoints or the parameters, the
-    /// run restarts from iteration 1 on the new state.
+    /// One iteration. After painting or moving an endpoint, the run goes on on the changed
+    /// map (`Colony::edit`); if the change leaves the goal unreachable the step is refused
+    /// and the run waits, whole, for an edit that joins them again. After a new map or new
+    /// parameters the run starts from iteration 1.
     pub fn step(&mut self) -> Result<StepStats, Error> {
         if self.colony.is_none() {
             self.reset()?;
+        }
+        if self.edited {
+            let (s, g) = self.endpoints()?;
+            let colony = self.colony.as_mut().expect("reset built a colony");
+            colony.edit(self.grid.clone(), s, g)?;
+            self.edited = false;
         }
         Ok(self.colony.as_mut().expect("reset built a colony").step())
     }
@@ -328,7 +342,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn painting_refuses_endpoints_and_restarts_runs() {
+    fn painting_refuses_endpoints_and_keeps_runs_going() {
         let mut p = Planner::new(10, 10).unwrap();
         assert_eq!(p.start(), (0, 0));
         assert_eq!(p.goal(), (9, 9));
@@ -340,8 +354,38 @@ mod tests {
         p.step().unwrap();
         assert_eq!(p.colony().unwrap().iteration(), 2);
         p.set_cell(6, 6, true).unwrap();
-        assert!(p.colony().is_none());
+        let st = p.step().unwrap();
+        assert_eq!(st.iteration, 3, "the run goes on on the changed map");
+        assert_eq!(
+            p.colony().unwrap().pheromone_f64()[p.grid().index(6, 6) as usize],
+            0.0
+        );
+        // New parameters start a new run.
+        p.set_params(Params {
+            ants: 7,
+            ..Params::default()
+        })
+        .unwrap();
         assert_eq!(p.step().unwrap().iteration, 1);
+    }
+
+    #[test]
+    fn an_edit_that_cuts_the_goal_off_pauses_the_run_and_loses_nothing() {
+        let mut p = Planner::new(12, 12).unwrap();
+        p.step_many(4).unwrap();
+        let best = p.colony().unwrap().best_path().to_vec();
+        p.paint_line(6, 0, 6, 11, true).unwrap();
+        let e = p.step().unwrap_err();
+        assert_eq!(e.kind(), "unreachable", "{e}");
+        assert_eq!(
+            p.colony().unwrap().iteration(),
+            4,
+            "nothing ran, nothing was lost"
+        );
+        assert_eq!(p.colony().unwrap().best_path(), &best[..]);
+        // Undo part of the wall: the run goes on from iteration 5.
+        p.set_cell(6, 11, false).unwrap();
+        assert_eq!(p.step().unwrap().iteration, 5);
     }
 
     #[test]

@@ -761,7 +761,8 @@ impl Planner {
         self.s.colony().map_or(0, |c| c.iteration())
     }
 
-    /// Whether a colony is ready (false after any change until `reset` or `step`).
+    /// Whether a colony exists: after `reset` or `step`, until a new map or new parameters
+    /// (painting and moving the endpoints keep it; it takes the change at its next step).
     #[wasm_bindgen(getter, js_name = hasColony)]
     pub fn has_colony(&self) -> bool {
         self.s.colony().is_some()

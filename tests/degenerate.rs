@@ -129,14 +129,14 @@ fn every_ant_lost_still_reports() {
 }
 
 #[test]
-fn editing_during_a_run_restarts_it_on_the_new_map() {
+fn editing_during_a_run_goes_on_on_the_new_map() {
     let mut p = Planner::new(30, 30).unwrap();
     p.step_many(10).unwrap();
     p.paint_line(0, 15, 28, 15, true).unwrap();
-    assert!(p.colony().is_none(), "an edit stops the run");
     let st = p.step().unwrap();
-    assert_eq!(st.iteration, 1);
+    assert_eq!(st.iteration, 11, "the run goes on");
     let c = p.colony().unwrap();
+    assert_eq!(c.grid(), p.grid(), "the colony runs on the edited map");
     if st.best.is_some() {
         validate_path(c.grid(), c.best_path(), c.start(), c.goal(), Rule::Strict).unwrap();
         assert!(c.best_path().iter().all(|&i| c.grid().free_index(i)));

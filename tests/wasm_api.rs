@@ -573,14 +573,33 @@ fn degenerate_maps_finish_with_documented_results() {
     assert_eq!(get(&s, "arrived").as_f64(), Some(0.0));
     assert!(get(&s, "bestLength").is_null());
     assert!(get(&s, "stabilizedAt").is_null());
-    // Edited during a run: the next step starts over on the new map.
+    // Edited during a run: the run goes on on the new map; new walls hold no pheromone and
+    // no ant or best path crosses them.
     let mut p = Planner::new(n(20.0), n(20.0)).unwrap();
     p.step_many(n(5.0)).unwrap();
     p.paint_line(n(0.0), n(10.0), n(18.0), n(10.0), JsValue::TRUE)
         .unwrap();
-    assert!(!p.has_colony());
+    assert!(p.has_colony());
     let s = p.step().unwrap();
-    assert_eq!(get(&s, "iteration").as_f64(), Some(1.0));
+    assert_eq!(get(&s, "iteration").as_f64(), Some(6.0));
+    let cells = copy_u8(|| p.cells());
+    let tau = p.pheromone().to_vec();
+    let ants = p.ant_paths();
+    let ant_cells = Uint32Array::from(get(&ants, "cells")).to_vec();
+    for i in 0..cells.len() {
+        if cells[i] != 0 {
+            assert_eq!(tau[i], 0.0, "cell {i}: a new wall lost its pheromone");
+        }
+    }
+    assert!(
+        ant_cells.iter().all(|&c| cells[c as usize] == 0),
+        "an ant crossed a wall"
+    );
+    let best = p.best_path().to_vec();
+    assert!(
+        best.iter().all(|&c| cells[c as usize] == 0),
+        "the best crosses a wall"
+    );
     // Too big for a colony: refused before allocating.
     let mut p = Planner::new(n(2049.0), n(2048.0)).unwrap();
     assert!(message(p.reset()).contains("2048 x 2048"));
