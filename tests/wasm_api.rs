@@ -804,3 +804,31 @@ fn refusals_carry_kind_and_field() {
     }
     assert_eq!(kind_field(p.reset()), kf("unreachable", ""));
 }
+
+#[wasm_bindgen_test]
+fn a_run_with_an_edit_is_the_same_through_the_js_api_as_natively() {
+    // Natively: the colony stepped, edited (a wall with a gap), stepped again.
+    let g = jpiaco::Grid::new(24, 24).unwrap();
+    let mut walled = g.clone();
+    for y in 0..20 {
+        walled.set_blocked(12, y, true);
+    }
+    let mut c =
+        jpiaco::Colony::new(g.clone(), 0, g.len() as u32 - 1, jpiaco::Params::default()).unwrap();
+    c.step_many(6);
+    c.edit(walled, 0, g.len() as u32 - 1).unwrap();
+    let native = c.step_many(6).unwrap();
+    // Through the JS API: the same map, painted during the run.
+    let mut p = Planner::new(n(24.0), n(24.0)).unwrap();
+    p.step_many(n(6.0)).unwrap();
+    p.paint_line(n(12.0), n(0.0), n(12.0), n(19.0), JsValue::TRUE)
+        .unwrap();
+    let s = p.step_many(n(6.0)).unwrap();
+    assert_eq!(get(&s, "iteration").as_f64(), Some(12.0));
+    assert_eq!(
+        get(&s, "bestLength").as_f64(),
+        native.best.map(|b| b.length)
+    );
+    assert_eq!(p.best_path().to_vec(), c.best_path());
+    assert_eq!(p.pheromone().to_vec(), c.pheromone());
+}
