@@ -155,16 +155,45 @@ test('broken and garbled links keep the saved map', async () => {
   }
 });
 
-test('editing during a run stops it and the next run uses the new map', async () => {
+test('editing during a run keeps it going on the new map, marks the chart and measures recovery', async () => {
   const page = await open();
+  await page.evaluate(() => jpiacoPage.setSpeed(5));
   await page.click('[data-testid=play]');
   await page.waitForFunction(() => Number(document.querySelector('[data-testid=iteration-jpiaco]').textContent) >= 3);
+  const before = Number(await page.textContent('[data-testid=iteration-jpiaco]'));
   await paintCell(page, 15, 1);
-  assert.equal(await page.textContent('[data-testid=state]'), 'idle');
-  assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), '0');
-  await page.click('[data-testid=step]');
-  assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), '1');
+  assert.equal(await page.textContent('[data-testid=state]'), 'running', 'the run goes on');
   assert.equal((await cells(page))[1 * 20 + 15], 1);
+  await page.waitForFunction((k) => Number(document.querySelector('[data-testid=iteration-jpiaco]').textContent) >= k + 3, before);
+  assert.ok(Number(await page.textContent('[data-testid=iteration-jpiaco]')) > before, 'the iteration counter kept going');
+  assert.equal(await page.evaluate(() => document.querySelector('[data-testid=chart]').dataset.edits), '1');
+  // No ant of either colony, and neither best path, crosses the new wall.
+  const crossed = await page.evaluate(() => {
+    const w = jpiacoPage.world;
+    const wall = 1 * 20 + 15;
+    return [w.aco, w.jp].some((p) => Array.from(p.antPaths().cells).includes(wall) || Array.from(p.bestPath()).includes(wall));
+  });
+  assert.equal(crossed, false);
+  await page.waitForFunction(() => /iterations/.test(document.querySelector('[data-testid=recovery-jpiaco]').textContent));
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('an edit that cuts the goal off mid-run pauses it, and erasing lets it go on', async () => {
+  const page = await open();
+  await page.click('[data-testid=step]');
+  await page.click('[data-testid=step]');
+  assert.equal(await page.textContent('[data-testid=state]'), 'paused');
+  // Wall the goal corner (19,19) in: (18,19), (18,18), (19,18).
+  for (const [x, y] of [[18, 19], [18, 18], [19, 18]]) await paintCell(page, x, y);
+  assert.equal(await page.textContent('[data-testid=state]'), 'paused');
+  await page.click('[data-testid=step]');
+  assert.match(await page.textContent('[data-testid=status]'), /cut off/);
+  assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), '2', 'nothing lost, nothing run');
+  // Erase one of the walls: the run goes on from iteration 3.
+  await paintCell(page, 19, 18);
+  await page.click('[data-testid=step]');
+  assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), '3');
   assert.deepEqual(page.errors, []);
   await page.close();
 });

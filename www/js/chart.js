@@ -1,7 +1,7 @@
 // The convergence chart: best length so far per iteration for both colonies, with the
 // optimal JPS length as a dashed reference line.
 
-const COLOURS = { aco: '#d9822b', jp: '#1f5fd6', optimal: '#1b8a3a' };
+const COLOURS = { aco: '#d9822b', jp: '#1f5fd6', optimal: '#1b8a3a', edit: '#8a5a9e' };
 
 export class Chart {
   constructor(canvas) {
@@ -9,7 +9,8 @@ export class Chart {
     this.ctx = canvas.getContext('2d');
   }
 
-  draw(history, optimal, iterations) {
+  /** `edits`: the iterations at which the map changed during the run (marked by a line). */
+  draw(history, optimal, iterations, edits = []) {
     const c = this.canvas;
     const dpr = window.devicePixelRatio || 1;
     const cssW = c.clientWidth || 300;
@@ -64,6 +65,17 @@ export class Chart {
       ctx.stroke();
       ctx.setLineDash([]);
     }
+    ctx.strokeStyle = COLOURS.edit;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([2, 3]);
+    for (const k of edits) {
+      ctx.beginPath();
+      ctx.moveTo(X(Math.max(k, 1)), pad.t);
+      ctx.lineTo(X(Math.max(k, 1)), pad.t + H);
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
+    c.dataset.edits = String(edits.length);
     for (const name of ['aco', 'jp']) {
       // Best-so-far is a step function: draw it from its change points to the last iteration.
       const { n: last, points } = history[name];

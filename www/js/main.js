@@ -1,7 +1,7 @@
 // The page: boots the planner, wires the controls, and runs the frame loop.
 
 import { Machine } from './machine.js';
-import { World, SWITCHES, SCHEMA } from './world.js';
+import { World, SWITCHES, SCHEMA, RECOVERY_PENDING } from './world.js';
 import { Board } from './render.js';
 import { Chart } from './chart.js';
 import { attachPointer } from './pointer.js';
@@ -124,6 +124,8 @@ async function main() {
       const s = world.last[key];
       $(`iteration-${name}`).textContent = String(s ? s.iteration : 0);
       $(`best-length-${name}`).textContent = s && s.bestLength != null ? s.bestLength.toFixed(4) : '-';
+      const rec = world.recovery[key];
+      $(`recovery-${name}`).textContent = rec == null ? '-' : (rec === RECOVERY_PENDING ? 'not yet' : `${rec} iterations`);
       const sm = world.smoothed[key];
       $(`smoothed-length-${name}`).textContent = sm ? sm.length.toFixed(4) : '-';
       $(`turns-${name}`).textContent = s && s.bestTurns != null ? String(s.bestTurns) : '-';
@@ -152,6 +154,13 @@ async function main() {
     try {
       world.step();
     } catch (e) {
+      if (world.iteration() > 0 && e.kind === 'unreachable') {
+        // An edit cut the goal off mid-run: the run waits, whole, for an edit that joins
+        // them again (then Play goes on from the same iteration).
+        setStatus(`The goal is cut off from the start: the run is paused at iteration ${world.iteration()}. Erase a wall to go on.`, 'error');
+        machine.send('pause');
+        return false;
+      }
       setStatus(e.message, 'error');
       machine.send('fail');
       return false;
@@ -238,7 +247,7 @@ async function main() {
       const l = layers();
       boards.aco.draw(world.aco, { ...l, jps: false }, null, world.smoothed.aco);
       boards.jp.draw(world.jp, l, l.jps ? world.jps : null, world.smoothed.jp || world.jpsSmoothed);
-      chart.draw(world.history, world.optimal(), world.iterations());
+      chart.draw(world.history, world.optimal(), world.iterations(), world.edits);
       drawMs = performance.now() - t0;
       dirty = false;
     }
@@ -269,11 +278,37 @@ async function main() {
   }
 
   // ---- editing ----
+  // A stroke during a run (running or paused) keeps it going: the colonies take the changed
+  // map at their next step, the exact search reruns and the chart's optimum line moves.
+  let strokeFrom = null;
   const pointerHooks = {
     tool: () => $('tool').value,
-    begin: () => machine.send('edit'),
-    changed: () => { world.clearRun(); dirty = true; },
-    end: () => { machine.send('done'); mapChanged(); },
+    begin: () => {
+      strokeFrom = world.iteration() > 0 && ['running', 'paused'].includes(machine.state) ? machine.state : null;
+      machine.send('edit');
+    },
+    changed: () => { if (!strokeFrom) world.clearRun(); dirty = true; },
+    end: () => {
+      if (!strokeFrom) {
+        machine.send('done');
+        mapChanged();
+        return;
+      }
+      machine.send(strokeFrom === 'running' ? 'resume' : 'resumePaused');
+      strokeFrom = null;
+      try {
+        const r = world.runJps();
+        world.markEdit();
+        setStatus(r.found
+          ? `Map changed at iteration ${world.iteration()}: the optimum is now ${r.length.toFixed(4)}; the run goes on.`
+          : 'The goal is cut off from the start: erase a wall to go on.', r.found ? 'ok' : 'error');
+      } catch (e) {
+        setStatus(e.message, 'error');
+      }
+      persist();
+      showStats();
+      dirty = true;
+    },
     error: (e) => setStatus(e.message, 'error'),
   };
   attachPointer(boards.jp, world, pointerHooks);

@@ -13,6 +13,10 @@ export let SWITCHES = [];
 export let SCHEMA = [];
 /** Every switch off: the classic colony. */
 const classicSwitches = () => Object.fromEntries(SWITCHES.map((k) => [k, false]));
+/** A colony is back when its best is within this factor of the new optimum (as `jpiaco dynamic`). */
+const RECOVERY_FACTOR = 1.01;
+/** Recovery not reached yet since the last edit. */
+export const RECOVERY_PENDING = 'pending';
 /** Iterations averaged for "time per iteration". */
 const TIMING_WINDOW = 20;
 
@@ -41,6 +45,10 @@ export class World {
     this.last = { aco: null, jp: null };
     this.times = { aco: [], jp: [] };
     this.jps = null;
+    /** Iterations at which the map changed during this run. */
+    this.edits = [];
+    /** Per colony: iterations from the last edit until its best was within 1% of the new optimum. */
+    this.recovery = { aco: null, jp: null };
     /** The any-angle smoothed best path of each colony (`smoothPath`), kept from its last improvement. */
     this.smoothed = { aco: null, jp: null };
     this.jpsSmoothed = null;
@@ -61,6 +69,21 @@ export class World {
     return r;
   }
 
+  /** The same, for an edit during a run: the run (history, stats) is kept. */
+  bothKeepingRun(f) {
+    const r = f(this.jp);
+    f(this.aco);
+    return r;
+  }
+
+  /** Notes that the map changed at the current iteration (the chart marks it). */
+  markEdit() {
+    this.edits.push(this.iteration());
+    this.recovery = { aco: RECOVERY_PENDING, jp: RECOVERY_PENDING };
+    // A best on the old map may be gone; its smoothed form comes back with the next best.
+    this.smoothed = { aco: null, jp: null };
+  }
+
   loadText(text) { this.both((p) => { p.loadMapText(text); p.resetEndpoints(); }); }
   loadEmpty(w, h) { this.both((p) => { p.loadEmpty(w, h); p.resetEndpoints(); }); }
   loadMaze(w, h, seed) { this.both((p) => { p.loadMaze(w, h, seed); p.resetEndpoints(); }); }
@@ -74,9 +97,11 @@ export class World {
   loadRandom(w, h, density, seed) { return this.loadJoined(w, h, (p) => p.loadRandom(w, h, density, seed)); }
   loadBlocks(w, h, density, seed) { return this.loadJoined(w, h, (p) => p.loadBlocks(w, h, density, seed)); }
   loadRooms(w, h, seed) { return this.loadJoined(w, h, (p) => p.loadRooms(w, h, seed)); }
-  paintLine(x0, y0, x1, y1, blocked) { return this.both((p) => p.paintLine(x0, y0, x1, y1, blocked)); }
-  setStart(x, y) { this.both((p) => p.setStart(x, y)); }
-  setGoal(x, y) { this.both((p) => p.setGoal(x, y)); }
+  // Painting and moving markers keep the planners' runs going (they take the change at
+  // their next step); the page clears its history itself when no run is on.
+  paintLine(x0, y0, x1, y1, blocked) { return this.bothKeepingRun((p) => p.paintLine(x0, y0, x1, y1, blocked)); }
+  setStart(x, y) { this.bothKeepingRun((p) => p.setStart(x, y)); }
+  setGoal(x, y) { this.bothKeepingRun((p) => p.setGoal(x, y)); }
   clear() { this.both((p) => p.clear()); }
 
   toLink() { return this.jp.toLink(); }
@@ -132,6 +157,10 @@ export class World {
       this.last[name] = s;
       // Smoothing walks the best path once: only when it changed.
       if (s.improved) this.smoothed[name] = p.smoothPath(p.bestPath());
+      const opt = this.optimal();
+      if (this.recovery[name] === RECOVERY_PENDING && s.bestLength != null && opt != null && s.bestLength <= opt * RECOVERY_FACTOR) {
+        this.recovery[name] = s.iteration - this.edits[this.edits.length - 1];
+      }
       const h = this.history[name];
       h.n = s.iteration;
       const prev = h.points.length ? h.points[h.points.length - 1][1] : null;
