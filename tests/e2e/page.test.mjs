@@ -362,3 +362,28 @@ test('the smoothed layer draws and its length is at most the grid length', async
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('undo and redo, one stroke at a time, also during a run', async () => {
+  const page = await fresh();
+  const box = await page.locator('[data-testid=grid]').boundingBox();
+  const click = async (x, y) => page.mouse.click(box.x + ((x + 0.5) / 20) * box.width, box.y + ((y + 0.5) / 20) * box.height);
+  const cell = (x, y) => page.evaluate(([x, y]) => jpiacoPage.world.jp.cells()[y * 20 + x], [x, y]);
+  assert.equal(await page.isDisabled('[data-testid=undo]'), true);
+  await click(15, 1);
+  assert.equal(await cell(15, 1), 1);
+  await page.click('[data-testid=undo]');
+  assert.equal(await cell(15, 1), 0, 'undo frees the painted cell');
+  await page.keyboard.press('Control+Shift+Z');
+  assert.equal(await cell(15, 1), 1, 'redo paints it again');
+  // During a run: the run goes on through undo, on both planners alike.
+  await page.click('[data-testid=step]');
+  await page.click('[data-testid=step]');
+  await click(16, 1);
+  await page.keyboard.press('Control+Z');
+  assert.equal(await cell(16, 1), 0);
+  assert.equal(await page.evaluate(() => jpiacoPage.world.aco.cells()[1 * 20 + 16]), 0);
+  await page.click('[data-testid=step]');
+  assert.equal(await text(page, 'iteration-jpiaco'), '3', 'the run went on');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

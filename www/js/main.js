@@ -281,9 +281,69 @@ async function main() {
   // A stroke during a run (running or paused) keeps it going: the colonies take the changed
   // map at their next step, the exact search reruns and the chart's optimum line moves.
   let strokeFrom = null;
+  // Undo and redo, one stroke (or marker drag) at a time: snapshots of map and endpoints.
+  const undoStack = [];
+  const redoStack = [];
+  const MAX_UNDO = 200;
+  function syncUndo() {
+    $('undo').disabled = !undoStack.length;
+    $('redo').disabled = !redoStack.length;
+  }
+  function forgetHistory() {
+    undoStack.length = 0;
+    redoStack.length = 0;
+    syncUndo();
+  }
+  /** After a change of map or endpoints: the run goes on if there is one, else a fresh start. */
+  function edited(what) {
+    if (world.iteration() > 0 && ['running', 'paused'].includes(machine.state)) {
+      try {
+        const r = world.runJps();
+        world.markEdit();
+        setStatus(r.found
+          ? `${what} at iteration ${world.iteration()}: the optimum is now ${r.length.toFixed(4)}; the run goes on.`
+          : 'The goal is cut off from the start: erase a wall to go on.', r.found ? 'ok' : 'error');
+      } catch (e) {
+        setStatus(e.message, 'error');
+      }
+      persist();
+      showStats();
+      dirty = true;
+    } else {
+      world.clearRun();
+      mapChanged(`${what}.`);
+    }
+  }
+  function undoRedo(from, to, what) {
+    if (!from.length || machine.state === 'editing') return;
+    if (from[from.length - 1].gen !== (world.mapGeneration || 0)) {
+      forgetHistory();
+      return;
+    }
+    const snap = from.pop();
+    to.push(world.snapshot());
+    world.restore(snap);
+    syncUndo();
+    edited(what);
+  }
+  const undo = () => undoRedo(undoStack, redoStack, 'Undone');
+  const redo = () => undoRedo(redoStack, undoStack, 'Redone');
+  $('undo').addEventListener('click', undo);
+  $('redo').addEventListener('click', redo);
+  document.addEventListener('keydown', (ev) => {
+    if (!(ev.ctrlKey || ev.metaKey) || (ev.key !== 'z' && ev.key !== 'Z' && ev.key !== 'y')) return;
+    ev.preventDefault();
+    if (ev.key === 'y' || ev.shiftKey) redo(); else undo();
+  });
   const pointerHooks = {
     tool: () => $('tool').value,
     begin: () => {
+      const now = world.snapshot();
+      if (undoStack.length && undoStack[undoStack.length - 1].gen !== now.gen) forgetHistory();
+      undoStack.push(now);
+      if (undoStack.length > MAX_UNDO) undoStack.shift();
+      redoStack.length = 0;
+      syncUndo();
       strokeFrom = world.iteration() > 0 && ['running', 'paused'].includes(machine.state) ? machine.state : null;
       machine.send('edit');
     },
@@ -296,18 +356,7 @@ async function main() {
       }
       machine.send(strokeFrom === 'running' ? 'resume' : 'resumePaused');
       strokeFrom = null;
-      try {
-        const r = world.runJps();
-        world.markEdit();
-        setStatus(r.found
-          ? `Map changed at iteration ${world.iteration()}: the optimum is now ${r.length.toFixed(4)}; the run goes on.`
-          : 'The goal is cut off from the start: erase a wall to go on.', r.found ? 'ok' : 'error');
-      } catch (e) {
-        setStatus(e.message, 'error');
-      }
-      persist();
-      showStats();
-      dirty = true;
+      edited('Map changed');
     },
     error: (e) => setStatus(e.message, 'error'),
   };

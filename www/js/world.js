@@ -66,6 +66,8 @@ export class World {
     const r = f(this.jp);
     f(this.aco);
     this.clearRun();
+    // A new map: undo and redo snapshots of the old one no longer apply.
+    this.mapGeneration = (this.mapGeneration || 0) + 1;
     return r;
   }
 
@@ -74,6 +76,31 @@ export class World {
     const r = f(this.jp);
     f(this.aco);
     return r;
+  }
+
+  setCell(x, y, blocked) { return this.bothKeepingRun((p) => p.setCell(x, y, blocked)); }
+
+  /** The map and endpoints, for undo and redo. */
+  snapshot() {
+    return { cells: Uint8Array.from(this.jp.cells()), start: this.start(), goal: this.goal(), gen: this.mapGeneration || 0 };
+  }
+
+  /**
+   * Brings the map and endpoints back to `snap` (same size) cell by cell, so a run keeps
+   * going: walls first freed, then the endpoints moved, then walls blocked. Returns the
+   * cells changed.
+   */
+  restore(snap) {
+    const cur = this.jp.cells();
+    const w = this.width();
+    const differ = [];
+    for (let i = 0; i < snap.cells.length; i++) if (cur[i] !== snap.cells[i]) differ.push(i);
+    let changed = 0;
+    for (const i of differ) if (!snap.cells[i]) changed += this.setCell(i % w, Math.floor(i / w), false) ? 1 : 0;
+    this.setStart(...snap.start);
+    this.setGoal(...snap.goal);
+    for (const i of differ) if (snap.cells[i]) changed += this.setCell(i % w, Math.floor(i / w), true) ? 1 : 0;
+    return changed;
   }
 
   /** Notes that the map changed at the current iteration (the chart marks it). */
