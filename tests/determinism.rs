@@ -52,7 +52,14 @@ fn run(case: &fixture::Case) -> String {
         ])
         .unwrap();
     p.set_params(params).unwrap();
-    let st = p.step_many(case.iters).unwrap();
+    let st = match case.edit {
+        Some((k, [x0, y0, x1, y1])) => {
+            p.step_many(k).unwrap();
+            p.paint_line(x0, y0, x1, y1, true).unwrap();
+            p.step_many(case.iters - k).unwrap()
+        }
+        None => p.step_many(case.iters).unwrap(),
+    };
     let c = p.colony().unwrap();
     fixture::outputs(
         st.best.map(|m| m.length),

@@ -307,7 +307,16 @@ fn same_seed_same_run_as_native() {
             .map(|(k, v)| (k.as_str(), v.clone()))
             .collect();
         p.set_params(obj(&refs)).unwrap();
-        let s = p.step_many(n(case.iters as f64)).unwrap();
+        let s = match case.edit {
+            Some((k, [x0, y0, x1, y1])) => {
+                p.step_many(n(k as f64)).unwrap();
+                let xy = |v: u32| n(v as f64);
+                p.paint_line(xy(x0), xy(y0), xy(x1), xy(y1), JsValue::TRUE)
+                    .unwrap();
+                p.step_many(n((case.iters - k) as f64)).unwrap()
+            }
+            None => p.step_many(n(case.iters as f64)).unwrap(),
+        };
         let ants = copy_u32(|| get(&p.ant_paths(), "cells").unchecked_into());
         let best = copy_u32(|| p.best_path());
         let got = fixture::outputs(

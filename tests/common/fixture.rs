@@ -11,6 +11,9 @@ pub struct Case {
     pub seed: u64,
     pub dead_end: String,
     pub iters: u32,
+    /// An edit during the run, `K:X0,Y0,X1,Y1`: a wall painted from (X0,Y0) to (X1,Y1)
+    /// after iteration K (the run goes on on the changed map).
+    pub edit: Option<(u32, [u32; 4])>,
     /// Outputs recorded for this case, if the line has them.
     pub length_bits: Option<String>,
     pub stabilized: Option<String>,
@@ -36,6 +39,11 @@ pub fn parse(text: &str) -> Vec<Case> {
                 seed: get("seed").expect("seed").parse().unwrap(),
                 dead_end: get("deadEnd").expect("deadEnd"),
                 iters: get("iters").expect("iters").parse().unwrap(),
+                edit: get("edit").map(|e| {
+                    let (k, xy) = e.split_once(':').expect("edit=K:X0,Y0,X1,Y1");
+                    let v: Vec<u32> = xy.split(',').map(|n| n.parse().unwrap()).collect();
+                    (k.parse().unwrap(), [v[0], v[1], v[2], v[3]])
+                }),
                 length_bits: get("length"),
                 stabilized: get("stabilized"),
                 ants: get("ants"),
@@ -47,8 +55,11 @@ pub fn parse(text: &str) -> Vec<Case> {
 
 impl Case {
     pub fn inputs(&self) -> String {
+        let edit = self.edit.map_or(String::new(), |(k, [a, b, c, d])| {
+            format!(" edit={k}:{a},{b},{c},{d}")
+        });
         format!(
-            "map={} rule={} variant={} seed={} deadEnd={} iters={}",
+            "map={} rule={} variant={} seed={} deadEnd={} iters={}{edit}",
             self.map, self.rule, self.variant, self.seed, self.dead_end, self.iters
         )
     }
