@@ -387,3 +387,23 @@ test('undo and redo, one stroke at a time, also during a run', async () => {
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('the curves export as CSV: a header and one line per iteration', async () => {
+  const page = await fresh();
+  for (let i = 0; i < 6; i++) await page.click('[data-testid=step]');
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('[data-testid=export-csv]')]);
+  assert.equal(dl.suggestedFilename(), 'jpiaco-curves.csv');
+  const { readFileSync } = await import('node:fs');
+  const lines = readFileSync(await dl.path(), 'utf8').trim().split('\n');
+  assert.equal(lines[0], 'iteration,aco_best,jpiaco_best,optimal');
+  assert.equal(lines.length, 1 + 6, 'one line per iteration');
+  const optimal = await page.evaluate(() => jpiacoPage.world.optimal());
+  lines.slice(1).forEach((l, k) => {
+    const [it, , jp, opt] = l.split(',');
+    assert.equal(Number(it), k + 1);
+    assert.ok(Math.abs(Number(opt) - optimal) < 1e-9, l);
+    assert.ok(Number(jp) >= optimal - 1e-9, l);
+  });
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -466,6 +466,7 @@ async function main() {
     a.click();
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }
+  $('export-csv').addEventListener('click', () => download(world.curveCsv(), 'jpiaco-curves.csv'));
   $('download-map').addEventListener('click', () => download(world.jp.toMapText('movingai'), 'jpiaco.map'));
   $('download-matrix').addEventListener('click', () => download(world.jp.toMapText('matrix'), 'jpiaco.txt'));
   $('clear').addEventListener('click', () => { world.clear(); mapChanged('Walls cleared.'); });

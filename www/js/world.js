@@ -45,6 +45,8 @@ export class World {
     this.last = { aco: null, jp: null };
     this.times = { aco: [], jp: [] };
     this.jps = null;
+    /** The optimum over the run: [iteration, length] from that iteration on. */
+    this.optimumPoints = [];
     /** Iterations at which the map changed during this run. */
     this.edits = [];
     /** Per colony: iterations from the last edit until its best was within 1% of the new optimum. */
@@ -154,7 +156,30 @@ export class World {
     // T of "optimal length L, fewest turns T": the exact fewest-turn optimal path.
     this.fewestTurns = this.jps.found ? this.jp.fewestTurns().turns : null;
     this.jpsSmoothed = this.jps.found ? this.jp.smoothPath(this.jps.path) : null;
+    if (this.jps.found) this.optimumPoints.push([this.iteration(), this.jps.length]);
     return this.jps;
+  }
+
+  /**
+   * The convergence curves as CSV: per iteration run, each colony's best length so far and
+   * the optimum of the map it ran on (empty where there is none yet).
+   */
+  curveCsv() {
+    const n = Math.max(this.history.aco.n, this.history.jp.n);
+    const at = (points, k) => {
+      let v = '';
+      for (const [i, len] of points) if (i <= k) v = len;
+      return v;
+    };
+    // An edit after iteration i applies from iteration i + 1.
+    const optimum = (k) => {
+      let v = '';
+      for (const [i, len] of this.optimumPoints) if (i < k) v = len;
+      return v;
+    };
+    const rows = ['iteration,aco_best,jpiaco_best,optimal'];
+    for (let k = 1; k <= n; k++) rows.push(`${k},${at(this.history.aco.points, k)},${at(this.history.jp.points, k)},${optimum(k)}`);
+    return rows.join('\n') + '\n';
   }
 
   optimal() { return this.jps && this.jps.found ? this.jps.length : null; }
