@@ -302,14 +302,8 @@ impl Colony {
         self.rng = Rng::new(p.seed);
         self.iteration = 0;
         self.max_steps = self.initial_max_steps;
-        self.best_path.clear();
-        self.best_metrics = None;
-        self.stabilized_at = None;
-        self.ant_cells.clear();
-        self.ant_offsets.clear();
-        self.ant_offsets.push(0);
-        self.ant_lengths.clear();
-        self.ant_arrived.clear();
+        self.forget_best();
+        self.clear_ants();
         let tau_base = self.tau_base();
         for (i, t) in self.base.iter_mut().enumerate() {
             *t = if self.grid.free_index(i as u32) {
@@ -403,17 +397,27 @@ impl Colony {
         }
         let still_a_path = validate_path(&self.grid, &self.best_path, start, goal, rule).is_ok();
         if moved || !still_a_path {
-            self.best_path.clear();
-            self.best_metrics = None;
-            self.stabilized_at = None;
+            self.forget_best();
         }
         // The last iteration's ants walked the old map: nothing of them is shown any more.
+        self.clear_ants();
+        Ok(())
+    }
+
+    /// No best path yet (nor an iteration it stabilized at).
+    fn forget_best(&mut self) {
+        self.best_path.clear();
+        self.best_metrics = None;
+        self.stabilized_at = None;
+    }
+
+    /// No ants of a last iteration.
+    fn clear_ants(&mut self) {
         self.ant_cells.clear();
         self.ant_offsets.clear();
         self.ant_offsets.push(0);
         self.ant_lengths.clear();
         self.ant_arrived.clear();
-        Ok(())
     }
 
     /// Sets the pheromone of cell `i` as the next iteration's ants see it (and its
@@ -431,11 +435,7 @@ impl Colony {
     pub fn step(&mut self) -> StepStats {
         self.iteration += 1;
         let k = self.iteration;
-        self.ant_cells.clear();
-        self.ant_offsets.clear();
-        self.ant_offsets.push(0);
-        self.ant_lengths.clear();
-        self.ant_arrived.clear();
+        self.clear_ants();
         for _ in 0..self.params.ants {
             let length = self.walk();
             self.ant_offsets.push(self.ant_cells.len() as u32);

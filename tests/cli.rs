@@ -712,51 +712,22 @@ fn dynamic_replays_a_wall_across_the_best_path_and_jpiaco_recovers() {
     assert!(jp["mean_recovery"].as_f64().unwrap() >= 1.0);
     assert!(jp["mean_best_after"].as_f64().unwrap() <= optimal * 1.01);
     // A bad line is refused with its number; an event that cuts the goal off names its line.
-    let bad = tmp_file("bad-events.txt", "# ok\n30 block 1,1\n");
-    fails(
-        &[
-            "dynamic",
-            &map("classic20.txt"),
-            "--from",
-            "0,0",
-            "--to",
-            "19,19",
-            "--events",
-            &bad,
-        ],
-        2,
-        "line 2",
-    );
-    let cut = tmp_file("cut-events.txt", "10 block 0,10 19,10\n");
-    fails(
-        &[
-            "dynamic",
-            &map("classic20.txt"),
-            "--from",
-            "0,0",
-            "--to",
-            "19,19",
-            "--events",
-            &cut,
-        ],
-        2,
-        "line 1",
-    );
-    let late = tmp_file("late-events.txt", "500 free 0,0 1,1\n");
-    fails(
-        &[
-            "dynamic",
-            &map("classic20.txt"),
-            "--from",
-            "0,0",
-            "--to",
-            "19,19",
-            "--events",
-            &late,
-        ],
-        2,
-        "after the run's last",
-    );
+    for (name, script, needle) in [
+        ("bad-events.txt", "# ok\n30 block 1,1\n", "line 2"),
+        ("cut-events.txt", "10 block 0,10 19,10\n", "line 1"),
+        (
+            "late-events.txt",
+            "500 free 0,0 1,1\n",
+            "after the run's last",
+        ),
+    ] {
+        let events = tmp_file(name, script);
+        let m = map("classic20.txt");
+        let args = [
+            "dynamic", &m, "--from", "0,0", "--to", "19,19", "--events", &events,
+        ];
+        fails(&args, 2, needle);
+    }
 }
 
 #[test]

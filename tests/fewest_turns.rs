@@ -14,31 +14,12 @@ use jpiaco::metrics::{path_metrics, validate_path};
 use jpiaco::Searcher;
 use proptest::prelude::*;
 
+mod common;
+use common::strategies;
+
 /// Lengths closer than this are equal (exact lengths of different step counts on these
 /// small maps differ by far more).
 const EPS: f64 = 1e-9;
-
-/// A random map of side 1..=5 with its start and goal forced free.
-fn small_map() -> impl Strategy<Value = (Grid, u32, u32)> {
-    (1u32..=5, 1u32..=5, 0.0f64..0.4).prop_flat_map(|(w, h, density)| {
-        let n = (w * h) as usize;
-        (
-            prop::collection::vec(prop::bool::weighted(density), n),
-            0..w * h,
-            0..w * h,
-        )
-            .prop_map(move |(blocked, s, g)| {
-                let mut cells: Vec<u8> = blocked.into_iter().map(u8::from).collect();
-                cells[s as usize] = 0;
-                cells[g as usize] = 0;
-                (Grid::from_cells(w, h, cells).unwrap(), s, g)
-            })
-    })
-}
-
-fn rule_strategy() -> impl Strategy<Value = Rule> {
-    prop_oneof![Just(Rule::Strict), Just(Rule::Cut)]
-}
 
 /// The brute-force answer: (shortest length, fewest turns among paths of that length).
 struct Best {
@@ -114,7 +95,7 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
     #[test]
-    fn matches_brute_force((grid, s, g) in small_map(), rule in rule_strategy()) {
+    fn matches_brute_force((grid, s, g) in strategies::map(1..=5, 0.4), rule in strategies::rule()) {
         let truth = brute_force(&grid, s, g, rule);
         let dij = dijkstra(&grid, s, g, rule);
         let got = fewest_turn_path(&grid, s, g, rule);

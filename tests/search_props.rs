@@ -9,23 +9,8 @@ use jpiaco::smooth::{smooth, waypoint_length};
 use jpiaco::{Colony, DeadEnd, Params, Searcher};
 use proptest::prelude::*;
 
-/// A random map with its start and goal forced free.
-fn map_strategy() -> impl Strategy<Value = (Grid, u32, u32)> {
-    (2u32..28, 2u32..28, 0.0f64..0.45).prop_flat_map(|(w, h, density)| {
-        let n = (w * h) as usize;
-        (
-            prop::collection::vec(prop::bool::weighted(density), n),
-            0..w * h,
-            0..w * h,
-        )
-            .prop_map(move |(blocked, s, g)| {
-                let mut cells: Vec<u8> = blocked.into_iter().map(u8::from).collect();
-                cells[s as usize] = 0;
-                cells[g as usize] = 0;
-                (Grid::from_cells(w, h, cells).unwrap(), s, g)
-            })
-    })
-}
+mod common;
+use common::strategies;
 
 /// Whether the segment between the centres of cells `a` and `b` meets the square of cell
 /// `c`: its closed square (`strict`: touching a corner counts) or its open one (`cut`). An
@@ -72,15 +57,11 @@ fn segment_meets_cell(grid: &Grid, a: u32, b: u32, c: u32, closed: bool) -> bool
     }
 }
 
-fn rule_strategy() -> impl Strategy<Value = Rule> {
-    prop_oneof![Just(Rule::Strict), Just(Rule::Cut)]
-}
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(600))]
 
     #[test]
-    fn jps_and_astar_equal_dijkstra((grid, s, g) in map_strategy(), rule in rule_strategy()) {
+    fn jps_and_astar_equal_dijkstra((grid, s, g) in strategies::map(2..=27, 0.45), rule in strategies::rule()) {
         let mut searcher = Searcher::new();
         let truth = dijkstra(&grid, s, g, rule);
         let j = searcher.jps(&grid, s, g, rule);
@@ -107,7 +88,7 @@ proptest! {
     }
 
     #[test]
-    fn smoothed_paths_stay_clear_and_are_never_longer((grid, s, g) in map_strategy(), rule in rule_strategy()) {
+    fn smoothed_paths_stay_clear_and_are_never_longer((grid, s, g) in strategies::map(2..=27, 0.45), rule in strategies::rule()) {
         let r = Searcher::new().jps(&grid, s, g, rule);
         if !r.found {
             return Ok(());
@@ -131,8 +112,8 @@ proptest! {
 
     #[test]
     fn colony_paths_are_legal(
-        (grid, s, g) in map_strategy(),
-        rule in rule_strategy(),
+        (grid, s, g) in strategies::map(2..=27, 0.45),
+        rule in strategies::rule(),
         backtrack in any::<bool>(),
         classic in any::<bool>(),
         seed in 0..=jpiaco::params::MAX_JS_SEED,

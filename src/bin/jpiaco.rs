@@ -606,18 +606,28 @@ fn cmd_queries(a: QueriesArgs) -> Result<String, Fail> {
     Ok(write_scen(&rows))
 }
 
-fn cmd_compare(a: CompareArgs) -> Result<String, Fail> {
-    let grid = load_map(&a.map)?;
-    let (start, goal) = a.ends.cells(&grid)?;
-    let rule = a.rule.rule;
-    let base = a
-        .colony
+/// What `compare` and `dynamic` start from: the map, start and goal cells, and the base
+/// parameters; an unreachable goal is refused before any colony work.
+fn experiment_inputs(
+    map: &str,
+    ends: &Endpoints,
+    rule: Rule,
+    colony: &ColonyArgs,
+) -> Result<(Grid, u32, u32, Params), Fail> {
+    let grid = load_map(map)?;
+    let (start, goal) = ends.cells(&grid)?;
+    let base = colony
         .params(Params::default(), rule)
         .map_err(Fail::BadInput)?;
-    // Refuse an unreachable goal before any colony work.
     if !Searcher::new().jps(&grid, start, goal, rule).found {
         return Err(Fail::from(ColonyError::Unreachable { start, goal }));
     }
+    Ok((grid, start, goal, base))
+}
+
+fn cmd_compare(a: CompareArgs) -> Result<String, Fail> {
+    let rule = a.rule.rule;
+    let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, rule, &a.colony)?;
     let report = compare(&grid, start, goal, &table2_variants(&base), a.seeds)?;
     if let Some(path) = &a.curve {
         std::fs::write(path, report::curve_csv(&report))
@@ -632,18 +642,9 @@ fn cmd_compare(a: CompareArgs) -> Result<String, Fail> {
 }
 
 fn cmd_dynamic(a: DynamicArgs) -> Result<String, Fail> {
-    let grid = load_map(&a.map)?;
-    let (start, goal) = a.ends.cells(&grid)?;
-    let rule = a.rule.rule;
-    let base = a
-        .colony
-        .params(Params::default(), rule)
-        .map_err(Fail::BadInput)?;
+    let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, a.rule.rule, &a.colony)?;
     let events = dynamic::parse_events(&read_text(&a.events)?)
         .map_err(|e| Fail::BadInput(format!("{}: {e}", a.events)))?;
-    if !Searcher::new().jps(&grid, start, goal, rule).found {
-        return Err(Fail::from(ColonyError::Unreachable { start, goal }));
-    }
     let variants = [
         Variant {
             name: "aco",

@@ -18,3 +18,36 @@ pub fn load(name: &str) -> Grid {
     let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
     parse_map(&text).unwrap()
 }
+
+/// Proptest strategies shared by the property tests.
+pub mod strategies {
+    use jpiaco::grid::{Grid, Rule};
+    use proptest::prelude::*;
+
+    /// A random map with sides in `sides`, each cell a wall with a probability below
+    /// `max_density`, and its start and goal forced free.
+    pub fn map(
+        sides: std::ops::RangeInclusive<u32>,
+        max_density: f64,
+    ) -> impl Strategy<Value = (Grid, u32, u32)> {
+        (sides.clone(), sides, 0.0f64..max_density).prop_flat_map(|(w, h, density)| {
+            let n = (w * h) as usize;
+            (
+                prop::collection::vec(prop::bool::weighted(density), n),
+                0..w * h,
+                0..w * h,
+            )
+                .prop_map(move |(blocked, s, g)| {
+                    let mut cells: Vec<u8> = blocked.into_iter().map(u8::from).collect();
+                    cells[s as usize] = 0;
+                    cells[g as usize] = 0;
+                    (Grid::from_cells(w, h, cells).unwrap(), s, g)
+                })
+        })
+    }
+
+    /// Either diagonal rule.
+    pub fn rule() -> impl Strategy<Value = Rule> {
+        prop_oneof![Just(Rule::Strict), Just(Rule::Cut)]
+    }
+}
