@@ -188,11 +188,25 @@ impl Colony {
     /// and lays the initial pheromone. Start and goal are cell indices.
     pub fn new(grid: Grid, start: u32, goal: u32, params: Params) -> Result<Colony, ColonyError> {
         params.validate().map_err(ColonyError::Params)?;
+        check_endpoints(&grid, start, goal)?;
+        let jps = Searcher::new().jps(&grid, start, goal, params.rule);
+        Colony::with_search(grid, start, goal, params, jps)
+    }
+
+    /// As [`Colony::new`], with the exact search already run on this map, endpoints and
+    /// rule: a session that runs several colonies on one map searches once for all.
+    pub fn with_search(
+        grid: Grid,
+        start: u32,
+        goal: u32,
+        params: Params,
+        jps: SearchResult,
+    ) -> Result<Colony, ColonyError> {
+        params.validate().map_err(ColonyError::Params)?;
         if grid.len() > MAX_COLONY_CELLS {
             return Err(ColonyError::TooLarge { cells: grid.len() });
         }
         check_endpoints(&grid, start, goal)?;
-        let jps = Searcher::new().jps(&grid, start, goal, params.rule);
         if !jps.found {
             return Err(ColonyError::Unreachable { start, goal });
         }
@@ -354,15 +368,34 @@ impl Colony {
     /// budget starts again from its first value. On error (an endpoint outside the map or
     /// on a wall, an unreachable goal, another size) nothing changes.
     pub fn edit(&mut self, grid: Grid, start: u32, goal: u32) -> Result<(), ColonyError> {
+        self.check_same_size(&grid)?;
+        check_endpoints(&grid, start, goal)?;
+        let jps = Searcher::new().jps(&grid, start, goal, self.params.rule);
+        self.edit_with_search(grid, start, goal, jps)
+    }
+
+    fn check_same_size(&self, grid: &Grid) -> Result<(), ColonyError> {
         if (grid.width(), grid.height()) != (self.grid.width(), self.grid.height()) {
             return Err(ColonyError::Resized {
                 from: (self.grid.width(), self.grid.height()),
                 to: (grid.width(), grid.height()),
             });
         }
+        Ok(())
+    }
+
+    /// As [`Colony::edit`], with the exact search already run on the new map, endpoints and
+    /// this colony's rule (see [`Colony::with_search`]).
+    pub fn edit_with_search(
+        &mut self,
+        grid: Grid,
+        start: u32,
+        goal: u32,
+        jps: SearchResult,
+    ) -> Result<(), ColonyError> {
+        self.check_same_size(&grid)?;
         check_endpoints(&grid, start, goal)?;
         let rule = self.params.rule;
-        let jps = Searcher::new().jps(&grid, start, goal, rule);
         if !jps.found {
             return Err(ColonyError::Unreachable { start, goal });
         }

@@ -103,6 +103,23 @@ pub struct Variant {
     pub params: Params,
 }
 
+/// The two colonies every side-by-side comparison runs (the page's two boards, `jpiaco
+/// dynamic`, the quality suite), in the order they are shown: the classic colony (`aco`,
+/// every switch off) and JPIACO (`jpiaco`) with `base`'s switches as set. The one place
+/// that says which board runs which colony.
+pub fn comparison(base: &Params) -> [Variant; 2] {
+    [
+        Variant {
+            name: "aco",
+            params: base.with_switches(false),
+        },
+        Variant {
+            name: "jpiaco",
+            params: base.clone(),
+        },
+    ]
+}
+
 /// The rows of the comparison, all from `base`'s shared settings (ants, iterations,
 /// rule, dead-end policy, move budget):
 /// - `aco`: the classic colony (every switch off);

@@ -1,25 +1,82 @@
 //! An editing session: a map being painted, its start and goal, the parameters, and the
-//! colony run on them. The WebAssembly `Planner` is a thin wrapper over this, so every rule
+//! colonies run on them. The WebAssembly `Planner` is a thin wrapper over this, so every rule
 //! of editing (what is refused, what restarts a run) is plain Rust, tested natively.
+//!
+//! A session runs one board (the colony its parameters describe) or the comparison the
+//! page shows ([`Boards::Comparison`]: classic ACO and JPIACO side by side, from
+//! [`crate::experiment::comparison`]). The boards share the map, the endpoints, the
+//! parameters and one exact search per change.
 
 use crate::colony::{Colony, StepStats};
+use crate::dynamic::RECOVERY_FACTOR;
 use crate::error::Error;
+use crate::experiment::{comparison, Variant};
 use crate::grid::Grid;
 use crate::linkfmt::{self, LinkState};
 use crate::mapfmt::{self, MapError, MapFormat};
 use crate::params::Params;
 use crate::search::{SearchResult, Searcher};
 
+/// Which colonies a session runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Boards {
+    /// One board, named [`SINGLE_BOARD`], running the parameters as set.
+    Single,
+    /// The classic colony and JPIACO on one map, as [`crate::experiment::comparison`] says.
+    Comparison,
+}
+
+/// The name of the one board of a [`Boards::Single`] session.
+pub const SINGLE_BOARD: &str = "colony";
+
+impl Boards {
+    /// The boards' names and parameters for the session's parameters `base`.
+    pub fn variants(self, base: &Params) -> Vec<Variant> {
+        match self {
+            Boards::Single => vec![Variant {
+                name: SINGLE_BOARD,
+                params: base.clone(),
+            }],
+            Boards::Comparison => comparison(base).to_vec(),
+        }
+    }
+
+    /// The boards' names, in order.
+    pub fn names(self) -> Vec<&'static str> {
+        self.variants(&Params::default())
+            .into_iter()
+            .map(|v| v.name)
+            .collect()
+    }
+}
+
+/// A change of map or endpoints that a run took on, and how each board recovered from it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EditRecord {
+    /// The iteration the run had reached; the changed map applies from the next.
+    pub iteration: u32,
+    /// The optimal length on the changed map.
+    pub optimal: f64,
+    /// Per board: iterations after the change until its best was within
+    /// [`RECOVERY_FACTOR`] of `optimal` (`None`: not yet, or not before the next change).
+    pub recovery: Vec<Option<u32>>,
+}
+
 /// One editing session: what the page shows and edits. Painting and moving the endpoints
-/// during a run keep the run going: the colony takes the changed map at its next step
-/// (`Colony::edit`). Loading another map or changing the parameters drops the colony.
+/// during a run keep the run going: the colonies take the changed map at their next step
+/// (`Colony::edit`), or at once with [`Planner::apply_edits`]. Loading another map or
+/// changing the parameters drops the run.
 pub struct Planner {
     grid: Grid,
     start: (u32, u32),
     goal: (u32, u32),
     params: Params,
-    colony: Option<Colony>,
-    /// The map or the endpoints changed since the colony last took them.
+    boards: Boards,
+    /// One colony per board while a run is on; empty when there is none.
+    colonies: Vec<Colony>,
+    /// The changes the current run took on, in order.
+    edits: Vec<EditRecord>,
+    /// The map or the endpoints changed since the colonies last took them.
     edited: bool,
     searcher: Searcher,
 }
@@ -48,10 +105,57 @@ impl Planner {
             start,
             goal,
             params,
-            colony: None,
+            boards: Boards::Single,
+            colonies: Vec::new(),
+            edits: Vec::new(),
             edited: false,
             searcher: Searcher::new(),
         }
+    }
+
+    /// An empty map, as [`Planner::new`], running the comparison's two boards.
+    pub fn comparison(width: u32, height: u32) -> Result<Planner, Error> {
+        let mut p = Planner::new(width, height)?;
+        p.set_boards(Boards::Comparison);
+        Ok(p)
+    }
+
+    /// Chooses the boards; a change drops the run.
+    pub fn set_boards(&mut self, boards: Boards) {
+        if boards != self.boards {
+            self.boards = boards;
+            self.drop_run();
+        }
+    }
+
+    /// Which boards the session runs.
+    pub fn boards(&self) -> Boards {
+        self.boards
+    }
+
+    /// The boards' names and the parameters each runs with.
+    pub fn board_variants(&self) -> Vec<Variant> {
+        self.boards.variants(&self.params)
+    }
+
+    /// The index of the board called `name`, or an error listing the names there are.
+    pub fn board_index(&self, name: &str) -> Result<usize, Error> {
+        let names = self.boards.names();
+        names.iter().position(|&n| n == name).ok_or_else(|| {
+            Error::argument(
+                "board",
+                format!(
+                    "no board \"{name}\" in this session; its boards are {}",
+                    names.join(", ")
+                ),
+            )
+        })
+    }
+
+    /// No run: the next step starts one.
+    fn drop_run(&mut self) {
+        self.colonies.clear();
+        self.edits.clear();
     }
 
     /// Parses map text (MovingAI or matrix); on error nothing changes.
@@ -67,7 +171,7 @@ impl Planner {
         let fresh = Planner::from_grid(self.grid.clone(), Params::default());
         self.start = fresh.start;
         self.goal = fresh.goal;
-        self.colony = None;
+        self.drop_run();
     }
 
     /// Replaces the map, keeping start and goal where they are still inside and free,
@@ -80,7 +184,7 @@ impl Planner {
         self.start = fit(self.start, &grid);
         self.goal = fit(self.goal, &grid);
         self.grid = grid;
-        self.colony = None;
+        self.drop_run();
     }
 
     /// Loads a generated map as [`Planner::load_grid`] does, then unblocks the fewest walls
@@ -129,7 +233,7 @@ impl Planner {
         self.start = s.start;
         self.goal = s.goal;
         self.params = s.params;
-        self.colony = None;
+        self.drop_run();
         Ok(())
     }
 
@@ -149,9 +253,25 @@ impl Planner {
     pub fn goal(&self) -> (u32, u32) {
         self.goal
     }
-    /// The running colony, if one has been started since the last change.
+    /// The colony of the last board (the session's own colony; JPIACO in a comparison),
+    /// if a run has been started since the last change of map or parameters.
     pub fn colony(&self) -> Option<&Colony> {
-        self.colony.as_ref()
+        self.colonies.last()
+    }
+
+    /// Every board's colony, in board order (empty when no run is on).
+    pub fn colonies(&self) -> &[Colony] {
+        &self.colonies
+    }
+
+    /// The changes of map or endpoints the current run took on.
+    pub fn edits(&self) -> &[EditRecord] {
+        &self.edits
+    }
+
+    /// The iteration the run has reached (0 when none is on).
+    pub fn iteration(&self) -> u32 {
+        self.colony().map_or(0, Colony::iteration)
     }
 
     fn check_xy(&self, x: u32, y: u32) -> Result<(), Error> {
@@ -249,7 +369,7 @@ impl Planner {
         params.validate()?;
         if params != self.params {
             self.params = params;
-            self.colony = None;
+            self.drop_run();
         }
         Ok(())
     }
@@ -301,33 +421,87 @@ impl Planner {
         })
     }
 
-    /// A fresh colony on the current state: JPS seeding, iteration 0.
+    /// A fresh run on the current state: one exact search, then every board's colony
+    /// seeded from it, iteration 0.
     pub fn reset(&mut self) -> Result<(), Error> {
         let (s, g) = self.endpoints()?;
-        self.colony = None;
-        self.colony = Some(Colony::new(self.grid.clone(), s, g, self.params.clone())?);
+        self.drop_run();
+        let jps = self.searcher.jps(&self.grid, s, g, self.params.rule);
+        let mut colonies = Vec::new();
+        for v in self.board_variants() {
+            colonies.push(Colony::with_search(
+                self.grid.clone(),
+                s,
+                g,
+                v.params,
+                jps.clone(),
+            )?);
+        }
+        self.colonies = colonies;
         self.edited = false;
         Ok(())
     }
 
-    /// One iteration. After painting or moving an endpoint, the run goes on on the changed
-    /// map (`Colony::edit`); if the change leaves the goal unreachable the step is refused
-    /// and the run waits, whole, for an edit that joins them again. After a new map or new
-    /// parameters the run starts from iteration 1.
-    pub fn step(&mut self) -> Result<StepStats, Error> {
-        if self.colony.is_none() {
-            self.reset()?;
+    /// Hands a change of map or endpoints to a run now instead of at its next step: one
+    /// exact search, then every colony takes the changed map (`Colony::edit`), and the
+    /// change is recorded (`edits`). Returns the record, or `None` when no run is on or
+    /// nothing changed. If the change leaves the goal unreachable it is refused and the
+    /// run waits, whole, for an edit that joins them again.
+    pub fn apply_edits(&mut self) -> Result<Option<&EditRecord>, Error> {
+        if self.colonies.is_empty() || !self.edited {
+            return Ok(None);
         }
-        if self.edited {
-            let (s, g) = self.endpoints()?;
-            let colony = self.colony.as_mut().expect("reset built a colony");
-            colony.edit(self.grid.clone(), s, g)?;
-            self.edited = false;
+        let (s, g) = self.endpoints()?;
+        let jps = self.searcher.jps(&self.grid, s, g, self.params.rule);
+        if !jps.found {
+            return Err(Error::Unreachable { start: s, goal: g });
         }
-        Ok(self.colony.as_mut().expect("reset built a colony").step())
+        let record = EditRecord {
+            iteration: self.iteration(),
+            optimal: jps.length,
+            recovery: vec![None; self.colonies.len()],
+        };
+        for c in &mut self.colonies {
+            c.edit_with_search(self.grid.clone(), s, g, jps.clone())?;
+        }
+        self.edited = false;
+        self.edits.push(record);
+        Ok(self.edits.last())
     }
 
-    /// `n` iterations (at least one); the stats of the last.
+    /// One iteration of every board, in board order (a run starts if none is on). After
+    /// painting or moving an endpoint, the run goes on on the changed map
+    /// ([`Planner::apply_edits`]); if the change leaves the goal unreachable the step is
+    /// refused and the run waits, whole. After a new map or new parameters the run starts
+    /// from iteration 1.
+    pub fn step_boards(&mut self) -> Result<Vec<StepStats>, Error> {
+        if self.colonies.is_empty() {
+            self.reset()?;
+        }
+        self.apply_edits()?;
+        let stats: Vec<StepStats> = self.colonies.iter_mut().map(Colony::step).collect();
+        if let Some(last) = self.edits.last_mut() {
+            for (rec, st) in last.recovery.iter_mut().zip(&stats) {
+                let back = st
+                    .best
+                    .is_some_and(|b| b.length <= last.optimal * RECOVERY_FACTOR);
+                if rec.is_none() && back {
+                    *rec = Some(st.iteration - last.iteration);
+                }
+            }
+        }
+        Ok(stats)
+    }
+
+    /// One iteration of every board; the stats of the last (see [`Planner::colony`]).
+    pub fn step(&mut self) -> Result<StepStats, Error> {
+        Ok(self
+            .step_boards()?
+            .pop()
+            .expect("a session has at least one board"))
+    }
+
+    /// `n` iterations (at least one); the stats of the last board's last.
     pub fn step_many(&mut self, n: u32) -> Result<StepStats, Error> {
         let mut last = self.step()?;
         for _ in 1..n {
@@ -367,6 +541,106 @@ mod tests {
         })
         .unwrap();
         assert_eq!(p.step().unwrap().iteration, 1);
+    }
+
+    /// A map with a wall of random gaps, for the session tests.
+    fn comparison_on_noise() -> Planner {
+        let g = crate::generate::random_obstacles(30, 30, 0.2, 7).unwrap();
+        let mut p = Planner::comparison(30, 30).unwrap();
+        p.load_connected(g);
+        p.set_params(Params {
+            ants: 12,
+            iterations: 60,
+            ..Params::default()
+        })
+        .unwrap();
+        p
+    }
+
+    #[test]
+    fn a_comparison_runs_the_classic_colony_and_jpiaco_as_lone_colonies_would() {
+        let mut p = comparison_on_noise();
+        assert_eq!(p.boards().names(), ["aco", "jpiaco"]);
+        let (s, g) = p.endpoints().unwrap();
+        let mut lone: Vec<Colony> = p
+            .board_variants()
+            .into_iter()
+            .map(|v| Colony::new(p.grid().clone(), s, g, v.params).unwrap())
+            .collect();
+        for _ in 0..15 {
+            let both = p.step_boards().unwrap();
+            assert_eq!(both.len(), 2);
+            for (st, c) in both.iter().zip(&mut lone) {
+                assert_eq!(st, &c.step(), "board and lone colony differ");
+            }
+        }
+        let [aco, jp] = p.colonies() else {
+            panic!("two boards")
+        };
+        assert!(aco.params().is_classic());
+        assert_eq!(jp.params(), p.params());
+        assert_eq!(aco.jps().length, jp.jps().length, "one search for both");
+        // Switching one improvement off changes JPIACO only; the classic board stays classic.
+        p.set_params(Params {
+            turn_heuristic: false,
+            ..p.params().clone()
+        })
+        .unwrap();
+        assert!(p.colonies().is_empty(), "new parameters drop the run");
+        p.step_boards().unwrap();
+        assert!(p.colonies()[0].params().is_classic());
+        assert!(!p.colonies()[1].params().turn_heuristic);
+        assert!(p.board_index("jpiaco").unwrap() == 1);
+        let e = p.board_index("pso").unwrap_err();
+        assert_eq!(e.field(), Some("board"));
+        assert!(e.to_string().contains("aco, jpiaco"), "{e}");
+    }
+
+    #[test]
+    fn an_edit_during_a_comparison_keeps_both_runs_going_on_the_new_map() {
+        let mut p = comparison_on_noise();
+        for _ in 0..20 {
+            p.step_boards().unwrap();
+        }
+        let before = p.colony().unwrap().jps().length;
+        // A wall across the JPIACO best path (start and goal are never blocked).
+        let best = p.colony().unwrap().best_path().to_vec();
+        let mid = p.grid().coords(best[best.len() / 2]);
+        p.paint_line(mid.0, 0, mid.0, 29, true).unwrap();
+        p.set_cell(mid.0, 0, false).unwrap();
+        let rec = p
+            .apply_edits()
+            .unwrap()
+            .expect("a run took the edit")
+            .clone();
+        assert_eq!(rec.iteration, 20);
+        assert!(rec.optimal > before, "{} vs {before}", rec.optimal);
+        assert_eq!(rec.recovery, [None, None]);
+        assert!(p.apply_edits().unwrap().is_none(), "nothing new to apply");
+        for c in p.colonies() {
+            assert_eq!(c.jps().length, rec.optimal);
+            assert!(c.best_path().is_empty(), "the best crossed the new wall");
+        }
+        for _ in 0..40 {
+            let both = p.step_boards().unwrap();
+            assert!(both.iter().all(|st| st.iteration > 20));
+            let grid = p.grid();
+            for c in p.colonies() {
+                for y in 1..30 {
+                    let i = grid.index(mid.0, y) as usize;
+                    assert_eq!(c.pheromone_f64()[i], 0.0);
+                }
+                assert!(c.ant_cells().iter().all(|&i| grid.free_index(i)));
+                assert!(c.best_path().iter().all(|&i| grid.free_index(i)));
+            }
+        }
+        assert_eq!(p.iteration(), 60);
+        let rec = &p.edits()[0];
+        let jp = rec.recovery[1].expect("JPIACO is back within 1% of the new optimum");
+        assert!((1..=40).contains(&jp), "{jp}");
+        assert!(
+            p.colony().unwrap().best_metrics().unwrap().length <= rec.optimal * RECOVERY_FACTOR
+        );
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //! all kinds and sizes at once, against targets written down in [`Targets`].
 
 use crate::colony::ColonyError;
-use crate::experiment::{compare_with_threads, CompareRow, Variant};
+use crate::experiment::{compare_with_threads, comparison, CompareRow};
 use crate::field::distance_field;
 use crate::generate;
 use crate::grid::{Grid, Rule};
@@ -265,16 +265,7 @@ pub fn run(
                 rule,
                 ..base.clone()
             };
-            let variants = [
-                Variant {
-                    name: "aco",
-                    params: p.with_switches(false),
-                },
-                Variant {
-                    name: "jpiaco",
-                    params: p,
-                },
-            ];
+            let variants = comparison(&p);
             let r = compare_with_threads(&m.grid, m.start, m.goal, &variants, seeds, threads)?;
             let mut it = r.rows.into_iter();
             let (aco, jpiaco) = (it.next().unwrap(), it.next().unwrap());

@@ -7,7 +7,7 @@
 use js_sys::{Array, Float32Array, Object, Reflect, Uint32Array, Uint8Array};
 use wasm_bindgen::prelude::*;
 
-use crate::colony::StepStats;
+use crate::colony::{Colony, StepStats};
 use crate::error::Error;
 use crate::experiment::Exact;
 use crate::generate;
@@ -15,7 +15,7 @@ use crate::grid::{Grid, MAX_SIDE};
 use crate::mapfmt::MapFormat;
 use crate::metrics::PathMetrics;
 use crate::params::{Kind, ParamError, Value};
-use crate::planner::Planner as Session;
+use crate::planner::{Boards, EditRecord, Planner as Session};
 use crate::search::SearchResult;
 
 /// Most iterations one `stepMany` call runs, so a call always returns promptly.
@@ -288,6 +288,19 @@ export interface AntPaths {
     arrived: Uint8Array;
 }
 
+/** A board of a session: `"colony"` alone, or `"aco"` and `"jpiaco"` in a comparison. */
+export type BoardName = "colony" | "aco" | "jpiaco";
+
+/** A change of map or endpoints a run took on (`applyEdits()`, `edits()`). */
+export interface EditRecord {
+    /** The iteration the run had reached; the changed map applies from the next. */
+    iteration: number;
+    /** The optimal length on the changed map. */
+    optimal: number;
+    /** Per board, in `boards()` order: iterations until its best was within 1% of `optimal`; `null` not yet. */
+    recovery: (number | null)[];
+}
+
 /** The any-angle smoothed form of a path (`smoothPath()`): waypoints at cell centres. */
 export interface Smoothed {
     length: number;
@@ -295,10 +308,42 @@ export interface Smoothed {
 }
 "#;
 
-/// A map, its start and goal, the colony parameters, and the colony run on them.
+/// A map, its start and goal, the colony parameters, and the colonies run on them: one
+/// board (`new Planner`) or the classic colony and JPIACO side by side
+/// (`Planner.comparison`).
 #[wasm_bindgen]
 pub struct Planner {
     s: Session,
+}
+
+/// The JavaScript object of an edit record.
+fn edit_object(r: &EditRecord) -> Object {
+    let o = Object::new();
+    set(&o, "iteration", r.iteration);
+    set(&o, "optimal", r.optimal);
+    let rec: Array = r
+        .recovery
+        .iter()
+        .map(|k| opt_num(k.map(f64::from)))
+        .collect();
+    set(&o, "recovery", rec);
+    o
+}
+
+impl Planner {
+    /// The colony of board `board` (a name of `boards()` or an index; undefined: the last
+    /// board), `None` when no run is on.
+    fn colony_of(&self, board: &JsValue) -> Result<Option<&Colony>, JsValue> {
+        let n = self.s.boards().names().len();
+        let i = if board.is_undefined() {
+            n - 1
+        } else if let Some(name) = board.as_string() {
+            self.s.board_index(&name).map_err(throw)?
+        } else {
+            int_arg(board, "board", 0, n as u32 - 1)? as usize
+        };
+        Ok(self.s.colonies().get(i))
+    }
 }
 
 #[wasm_bindgen]
@@ -314,6 +359,45 @@ impl Planner {
         Ok(Planner {
             s: Session::new(w, h).map_err(throw)?,
         })
+    }
+
+    /// An empty `width x height` map running two boards side by side, the classic colony
+    /// (`"aco"`, every switch off) and JPIACO (`"jpiaco"`, the parameters as set): the
+    /// page's comparison. Edits, parameters and the exact search are shared.
+    pub fn comparison(
+        #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
+    ) -> Result<Planner, JsValue> {
+        let mut p = Planner::new(width, height)?;
+        p.s.set_boards(Boards::Comparison);
+        Ok(p)
+    }
+
+    /// The boards' names, in the order `stepBoards()` reports them.
+    #[wasm_bindgen(unchecked_return_type = "BoardName[]")]
+    pub fn boards(&self) -> Array {
+        self.s
+            .boards()
+            .names()
+            .into_iter()
+            .map(JsValue::from_str)
+            .collect()
+    }
+
+    /// The parameters board `board` runs with (undefined: the last board): in a comparison,
+    /// `"aco"` has every switch off.
+    #[wasm_bindgen(js_name = boardParams, unchecked_return_type = "Params")]
+    pub fn board_params(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "BoardName | number")] board: JsValue,
+    ) -> Result<Object, JsValue> {
+        let variants = self.s.board_variants();
+        let i = match board.as_string() {
+            Some(name) => self.s.board_index(&name).map_err(throw)?,
+            None if board.is_undefined() => variants.len() - 1,
+            None => int_arg(&board, "board", 0, variants.len() as u32 - 1)? as usize,
+        };
+        Ok(params_object(&variants[i].params))
     }
 
     /// A planner from MovingAI `.map` or matrix text.
@@ -601,11 +685,7 @@ impl Planner {
     /// The current parameters as a plain object.
     #[wasm_bindgen(unchecked_return_type = "Params")]
     pub fn params(&self) -> Object {
-        let o = Object::new();
-        for (k, v) in self.s.params().fields() {
-            set(&o, k, js_value(v));
-        }
-        o
+        params_object(self.s.params())
     }
 
     /// Every parameter, in display order, from the one table in Rust (`params::PARAMS`):
@@ -739,10 +819,34 @@ impl Planner {
         self.s.reset().map_err(throw)
     }
 
-    /// One iteration; its stats. After a change the run restarts at iteration 1.
+    /// One iteration of every board; the stats of the last board. After a new map or new
+    /// parameters the run restarts at iteration 1; after painting it goes on.
     #[wasm_bindgen(unchecked_return_type = "StepStats")]
     pub fn step(&mut self) -> Result<Object, JsValue> {
         Ok(stats_object(&self.s.step().map_err(throw)?))
+    }
+
+    /// One iteration of every board; the stats of each, in `boards()` order.
+    #[wasm_bindgen(js_name = stepBoards, unchecked_return_type = "StepStats[]")]
+    pub fn step_boards(&mut self) -> Result<Array, JsValue> {
+        let stats = self.s.step_boards().map_err(throw)?;
+        Ok(stats.iter().map(stats_object).collect())
+    }
+
+    /// Hands the edits since the last step to the run now (one exact search; the colonies
+    /// take the changed map) and returns the change's record, or `null` when no run is on or
+    /// nothing changed. Throws (`kind` `"unreachable"`), changing nothing, when the edits
+    /// cut the goal off: the run then waits for an edit that joins them again.
+    #[wasm_bindgen(js_name = applyEdits, unchecked_return_type = "EditRecord | null")]
+    pub fn apply_edits(&mut self) -> Result<JsValue, JsValue> {
+        let r = self.s.apply_edits().map_err(throw)?;
+        Ok(r.map_or(JsValue::NULL, |r| edit_object(r).into()))
+    }
+
+    /// The changes the current run took on, with each board's recovery.
+    #[wasm_bindgen(unchecked_return_type = "EditRecord[]")]
+    pub fn edits(&self) -> Array {
+        self.s.edits().iter().map(edit_object).collect()
     }
 
     /// `n` iterations (1..=100000); the stats of the last.
@@ -758,7 +862,7 @@ impl Planner {
     /// Iterations run since the last reset (0 without a colony).
     #[wasm_bindgen(getter)]
     pub fn iteration(&self) -> u32 {
-        self.s.colony().map_or(0, |c| c.iteration())
+        self.s.iteration()
     }
 
     /// Whether a colony exists: after `reset` or `step`, until a new map or new parameters
@@ -775,10 +879,14 @@ impl Planner {
         unsafe { Uint8Array::view(self.s.grid().cells()) }
     }
 
-    /// View: pheromone per cell (empty without a colony).
-    pub fn pheromone(&self) -> Float32Array {
-        let v: &[f32] = self.s.colony().map_or(&[], |c| c.pheromone());
-        unsafe { Float32Array::view(v) }
+    /// View: pheromone per cell of board `board` (a name of `boards()` or an index;
+    /// undefined: the last board); empty without a run.
+    pub fn pheromone(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "BoardName | number")] board: JsValue,
+    ) -> Result<Float32Array, JsValue> {
+        let v: &[f32] = self.colony_of(&board)?.map_or(&[], |c| c.pheromone());
+        Ok(unsafe { Float32Array::view(v) })
     }
 
     /// The any-angle smoothed form of `path` (cell indices, e.g. `bestPath()` or a JPS
@@ -817,26 +925,37 @@ impl Planner {
         Ok(o)
     }
 
-    /// View: the best path so far, cell indices.
+    /// View: board `board`'s best path so far (as `pheromone`), cell indices.
     #[wasm_bindgen(js_name = bestPath)]
-    pub fn best_path(&self) -> Uint32Array {
-        let v: &[u32] = self.s.colony().map_or(&[], |c| c.best_path());
-        unsafe { Uint32Array::view(v) }
+    pub fn best_path(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "BoardName | number")] board: JsValue,
+    ) -> Result<Uint32Array, JsValue> {
+        let v: &[u32] = self.colony_of(&board)?.map_or(&[], |c| c.best_path());
+        Ok(unsafe { Uint32Array::view(v) })
     }
 
-    /// View: the cells JPS seeded.
+    /// View: the cells JPS seeded on board `board` (as `pheromone`; none on the classic
+    /// colony).
     #[wasm_bindgen(js_name = seedCells)]
-    pub fn seed_cells(&self) -> Uint32Array {
-        let v: &[u32] = self.s.colony().map_or(&[], |c| c.seed_cells());
-        unsafe { Uint32Array::view(v) }
+    pub fn seed_cells(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "BoardName | number")] board: JsValue,
+    ) -> Result<Uint32Array, JsValue> {
+        let v: &[u32] = self.colony_of(&board)?.map_or(&[], |c| c.seed_cells());
+        Ok(unsafe { Uint32Array::view(v) })
     }
 
     /// Views of the last iteration's ants: `{cells, offsets, arrived}`; ant `a` walked
     /// `cells[offsets[a] .. offsets[a + 1]]`, and `arrived[a]` is 1 if it reached the goal.
+    /// On board `board`, as `pheromone`.
     #[wasm_bindgen(js_name = antPaths, unchecked_return_type = "AntPaths")]
-    pub fn ant_paths(&self) -> Object {
+    pub fn ant_paths(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "BoardName | number")] board: JsValue,
+    ) -> Result<Object, JsValue> {
         let o = Object::new();
-        let (cells, offsets, arrived): (&[u32], &[u32], &[u8]) = match self.s.colony() {
+        let (cells, offsets, arrived): (&[u32], &[u32], &[u8]) = match self.colony_of(&board)? {
             Some(c) => (c.ant_cells(), c.ant_offsets(), c.ant_arrived()),
             None => (&[], &[], &[]),
         };
@@ -845,8 +964,16 @@ impl Planner {
             set(&o, "offsets", Uint32Array::view(offsets));
             set(&o, "arrived", Uint8Array::view(arrived));
         }
-        o
+        Ok(o)
     }
+}
+
+fn params_object(p: &crate::params::Params) -> Object {
+    let o = Object::new();
+    for (k, v) in p.fields() {
+        set(&o, k, js_value(v));
+    }
+    o
 }
 
 fn metrics_into(o: &Object, m: &PathMetrics) {

@@ -66,14 +66,14 @@ fn stepping_advances_and_views_change() {
     assert_eq!((p.width(), p.height()), (20, 20));
     assert_eq!(p.cells().length(), 400);
     p.reset().unwrap();
-    let before: Vec<f32> = p.pheromone().to_vec();
+    let before: Vec<f32> = p.pheromone(JsValue::UNDEFINED).unwrap().to_vec();
     assert_eq!(before.len(), 400);
-    assert!(p.seed_cells().length() > 0);
+    assert!(p.seed_cells(JsValue::UNDEFINED).unwrap().length() > 0);
     let s1 = p.step().unwrap();
     assert_eq!(get(&s1, "iteration").as_f64(), Some(1.0));
-    let after: Vec<f32> = p.pheromone().to_vec();
+    let after: Vec<f32> = p.pheromone(JsValue::UNDEFINED).unwrap().to_vec();
     assert_ne!(before, after, "pheromone did not change");
-    let ants = p.ant_paths();
+    let ants = p.ant_paths(JsValue::UNDEFINED).unwrap();
     let offsets: Uint32Array = get(&ants, "offsets").unchecked_into();
     assert_eq!(offsets.length(), 51);
     let cells: Uint32Array = get(&ants, "cells").unchecked_into();
@@ -86,7 +86,7 @@ fn stepping_advances_and_views_change() {
     let optimal = get(&jps, "length").as_f64().unwrap();
     assert!((optimal - 37.8995).abs() < 1e-4);
     assert!(best >= optimal - 1e-9);
-    assert!(p.best_path().length() > 1);
+    assert!(p.best_path(JsValue::UNDEFINED).unwrap().length() > 1);
     let jp: Uint32Array = get(&jps, "jumpPoints").unchecked_into();
     assert_eq!(jp.get_index(0), 0);
     assert!(get(&jps, "expanded").as_f64().unwrap() > 0.0);
@@ -264,9 +264,23 @@ fn map_text_and_links_round_trip() {
 fn same_seed_same_run_as_native() {
     let cases = fixture::parse(include_str!("fixtures/determinism.txt"));
     assert!(cases.len() >= 6);
-    for case in &cases {
+    // Through a lone planner, and through the comparison session (the board named like the
+    // case's variant: its other board runs beside it and must not disturb it).
+    for (case, comparison) in cases.iter().flat_map(|c| [(c, false), (c, true)]) {
         let parts: Vec<&str> = case.map.split(':').collect();
         let mut p = classic20();
+        if comparison {
+            let mut q = Planner::comparison(n(20.0), n(20.0)).unwrap();
+            q.load_map_text(JsValue::from_str(fixture::CLASSIC20))
+                .unwrap();
+            q.reset_endpoints();
+            p = q;
+        }
+        let board = if comparison {
+            JsValue::from_str(&case.variant)
+        } else {
+            JsValue::UNDEFINED
+        };
         match parts[0] {
             "classic20" => {}
             // The native half loads the generator's map as it is: joined already, so
@@ -307,18 +321,23 @@ fn same_seed_same_run_as_native() {
             .map(|(k, v)| (k.as_str(), v.clone()))
             .collect();
         p.set_params(obj(&refs)).unwrap();
-        let s = match case.edit {
-            Some((k, [x0, y0, x1, y1])) => {
-                p.step_many(n(k as f64)).unwrap();
-                let xy = |v: u32| n(v as f64);
-                p.paint_line(xy(x0), xy(y0), xy(x1), xy(y1), JsValue::TRUE)
-                    .unwrap();
-                p.step_many(n((case.iters - k) as f64)).unwrap()
-            }
-            None => p.step_many(n(case.iters as f64)).unwrap(),
+        let bi = if comparison {
+            let names: Vec<String> = p.boards().iter().filter_map(|v| v.as_string()).collect();
+            names.iter().position(|b| *b == case.variant).unwrap()
+        } else {
+            0
         };
-        let ants = copy_u32(|| get(&p.ant_paths(), "cells").unchecked_into());
-        let best = copy_u32(|| p.best_path());
+        let mut last = JsValue::NULL;
+        for k in 1..=case.iters {
+            if case.edit.is_some_and(|(at, _)| at + 1 == k) {
+                let [x0, y0, x1, y1] = case.edit.unwrap().1.map(|v| n(v as f64));
+                p.paint_line(x0, y0, x1, y1, JsValue::TRUE).unwrap();
+            }
+            last = p.step_boards().unwrap().get(bi as u32);
+        }
+        let s: Object = last.unchecked_into();
+        let ants = copy_u32(|| get(&p.ant_paths(board.clone()).unwrap(), "cells").unchecked_into());
+        let best = copy_u32(|| p.best_path(board.clone()).unwrap());
         let got = fixture::outputs(
             get(&s, "bestLength").as_f64(),
             get(&s, "stabilizedAt").as_f64().map(|k| k as u32),
@@ -332,7 +351,7 @@ fn same_seed_same_run_as_native() {
             case.ants.as_deref().unwrap(),
             case.path.as_deref().unwrap()
         );
-        assert_eq!(got, want, "{}", case.inputs());
+        assert_eq!(got, want, "{} (comparison: {comparison})", case.inputs());
     }
 }
 
@@ -592,8 +611,8 @@ fn degenerate_maps_finish_with_documented_results() {
     let s = p.step().unwrap();
     assert_eq!(get(&s, "iteration").as_f64(), Some(6.0));
     let cells = copy_u8(|| p.cells());
-    let tau = p.pheromone().to_vec();
-    let ants = p.ant_paths();
+    let tau = p.pheromone(JsValue::UNDEFINED).unwrap().to_vec();
+    let ants = p.ant_paths(JsValue::UNDEFINED).unwrap();
     let ant_cells = Uint32Array::from(get(&ants, "cells")).to_vec();
     for i in 0..cells.len() {
         if cells[i] != 0 {
@@ -604,7 +623,7 @@ fn degenerate_maps_finish_with_documented_results() {
         ant_cells.iter().all(|&c| cells[c as usize] == 0),
         "an ant crossed a wall"
     );
-    let best = p.best_path().to_vec();
+    let best = p.best_path(JsValue::UNDEFINED).unwrap().to_vec();
     assert!(
         best.iter().all(|&c| cells[c as usize] == 0),
         "the best crosses a wall"
@@ -644,7 +663,7 @@ fn long_run_memory_is_flat() {
     let tmin = get(&s, "tauMin").as_f64().unwrap();
     let tmax = get(&s, "tauMax").as_f64().unwrap();
     assert!(tmin > 0.0 && tmin <= tmax && tmax.is_finite());
-    let path = copy_u32(|| p.best_path());
+    let path = copy_u32(|| p.best_path(JsValue::UNDEFINED).unwrap());
     let cells = copy_u8(|| p.cells());
     assert_eq!(path[0], 0);
     assert_eq!(*path.last().unwrap(), 100 * 100 - 1);
@@ -838,6 +857,82 @@ fn a_run_with_an_edit_is_the_same_through_the_js_api_as_natively() {
         get(&s, "bestLength").as_f64(),
         native.best.map(|b| b.length)
     );
-    assert_eq!(p.best_path().to_vec(), c.best_path());
-    assert_eq!(p.pheromone().to_vec(), c.pheromone());
+    assert_eq!(
+        p.best_path(JsValue::UNDEFINED).unwrap().to_vec(),
+        c.best_path()
+    );
+    assert_eq!(
+        p.pheromone(JsValue::UNDEFINED).unwrap().to_vec(),
+        c.pheromone()
+    );
+}
+
+#[wasm_bindgen_test]
+fn a_comparison_session_runs_both_colonies_and_takes_edits_during_the_run() {
+    let mut p = Planner::comparison(n(24.0), n(24.0)).unwrap();
+    let names: Vec<String> = p.boards().iter().filter_map(|v| v.as_string()).collect();
+    assert_eq!(names, ["aco", "jpiaco"]);
+    // The classic board has every switch off; JPIACO runs the parameters as set.
+    let aco = p.board_params(JsValue::from_str("aco")).unwrap();
+    let jp = p.board_params(JsValue::UNDEFINED).unwrap();
+    for sw in Planner::switches().iter() {
+        let k = sw.as_string().unwrap();
+        assert_eq!(get(&aco, &k).as_bool(), Some(false), "{k}");
+        assert_eq!(get(&jp, &k), get(&p.params(), &k), "{k}");
+    }
+    p.set_params(obj(&[("turnHeuristic", JsValue::FALSE)]))
+        .unwrap();
+    assert_eq!(
+        get(&p.board_params(n(1.0)).unwrap(), "turnHeuristic").as_bool(),
+        Some(false)
+    );
+    for _ in 0..6 {
+        let both = p.step_boards().unwrap();
+        assert_eq!(both.length(), 2);
+    }
+    assert!(p.apply_edits().unwrap().is_null(), "nothing to apply");
+    // A wall with a gap at the bottom, painted during the run.
+    p.paint_line(n(12.0), n(0.0), n(12.0), n(20.0), JsValue::TRUE)
+        .unwrap();
+    let rec: Object = p.apply_edits().unwrap().unchecked_into();
+    assert_eq!(get(&rec, "iteration").as_f64(), Some(6.0));
+    let optimal = get(&rec, "optimal").as_f64().unwrap();
+    let opt_now = get(&p.jps().unwrap(), "length").as_f64().unwrap();
+    assert_eq!(optimal, opt_now);
+    for _ in 0..30 {
+        let both = p.step_boards().unwrap();
+        for b in 0..2 {
+            let s: Object = both.get(b).unchecked_into();
+            assert!(get(&s, "iteration").as_f64().unwrap() > 6.0);
+            let board = JsValue::from_str(&names[b as usize]);
+            let tau = p.pheromone(board.clone()).unwrap().to_vec();
+            let cells = copy_u8(|| p.cells());
+            for y in 0..=20 {
+                assert_eq!(
+                    tau[y * 24 + 12],
+                    0.0,
+                    "{}: wall cell has pheromone",
+                    names[b as usize]
+                );
+            }
+            let ants =
+                copy_u32(|| get(&p.ant_paths(board.clone()).unwrap(), "cells").unchecked_into());
+            let best = copy_u32(|| p.best_path(board.clone()).unwrap());
+            assert!(ants.iter().chain(&best).all(|&c| cells[c as usize] == 0));
+        }
+    }
+    assert_eq!(p.iteration(), 36);
+    let edits = p.edits();
+    assert_eq!(edits.length(), 1);
+    let rec: Object = edits.get(0).unchecked_into();
+    let recovery: Array = get(&rec, "recovery").unchecked_into();
+    assert_eq!(recovery.length(), 2);
+    assert!(recovery.get(1).as_f64().is_some(), "JPIACO recovered");
+    // A board that is not there is refused, naming the boards there are.
+    let (kind, field) = kind_field(p.pheromone(JsValue::from_str("pso")));
+    assert_eq!((kind.as_str(), field.as_str()), ("argument", "board"));
+    assert!(message(p.best_path(n(2.0))).contains("board"));
+    // A lone planner has one board.
+    let lone = Planner::new(n(5.0), n(5.0)).unwrap();
+    assert_eq!(lone.boards().length(), 1);
 }

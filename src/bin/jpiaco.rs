@@ -13,12 +13,14 @@ use std::ops::RangeInclusive;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use jpiaco::experiment::{compare, default_threads, run_scenarios, table2_variants, Exact};
+use jpiaco::dynamic;
+use jpiaco::experiment::{
+    compare, comparison, default_threads, run_scenarios, table2_variants, Exact,
+};
 use jpiaco::generate;
 use jpiaco::grid::{Grid, Rule};
 use jpiaco::mapfmt::{parse_map, parse_scen, random_scenarios, write_map, write_scen, MapFormat};
 use jpiaco::suite;
-use jpiaco::{dynamic, experiment::Variant};
 use jpiaco::{Colony, ColonyError, Params, SearchResult, Searcher};
 
 use colony_opts::ColonyArgs;
@@ -645,16 +647,7 @@ fn cmd_dynamic(a: DynamicArgs) -> Result<String, Fail> {
     let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, a.rule.rule, &a.colony)?;
     let events = dynamic::parse_events(&read_text(&a.events)?)
         .map_err(|e| Fail::BadInput(format!("{}: {e}", a.events)))?;
-    let variants = [
-        Variant {
-            name: "aco",
-            params: base.with_switches(false),
-        },
-        Variant {
-            name: "jpiaco",
-            params: base,
-        },
-    ];
+    let variants = comparison(&base);
     let reports = dynamic::replay(
         &grid,
         grid.coords(start),
