@@ -475,13 +475,31 @@ impl Planner {
     /// refused and the run waits, whole. After a new map or new parameters the run starts
     /// from iteration 1.
     pub fn step_boards(&mut self) -> Result<Vec<StepStats>, Error> {
+        let timed = self.step_boards_timed(|| 0.0)?;
+        Ok(timed.into_iter().map(|(st, _)| st).collect())
+    }
+
+    /// As [`Planner::step_boards`], with the time each board's iteration took on `clock`
+    /// (milliseconds; the core has no clock of its own, as wasm has none without the host).
+    pub fn step_boards_timed(
+        &mut self,
+        mut clock: impl FnMut() -> f64,
+    ) -> Result<Vec<(StepStats, f64)>, Error> {
         if self.colonies.is_empty() {
             self.reset()?;
         }
         self.apply_edits()?;
-        let stats: Vec<StepStats> = self.colonies.iter_mut().map(Colony::step).collect();
+        let out: Vec<(StepStats, f64)> = self
+            .colonies
+            .iter_mut()
+            .map(|c| {
+                let t0 = clock();
+                let st = c.step();
+                (st, clock() - t0)
+            })
+            .collect();
         if let Some(last) = self.edits.last_mut() {
-            for (rec, st) in last.recovery.iter_mut().zip(&stats) {
+            for (rec, (st, _)) in last.recovery.iter_mut().zip(&out) {
                 let back = st
                     .best
                     .is_some_and(|b| b.length <= last.optimal * RECOVERY_FACTOR);
@@ -490,7 +508,7 @@ impl Planner {
                 }
             }
         }
-        Ok(stats)
+        Ok(out)
     }
 
     /// One iteration of every board; the stats of the last (see [`Planner::colony`]).

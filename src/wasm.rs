@@ -279,6 +279,8 @@ export interface StepStats {
     tauMin: number;
     tauMax: number;
     stabilizedAt: number | null;
+    /** `stepBoards()` only: the time this board's iteration took, in ms. */
+    ms?: number;
 }
 
 /** Views of the last iteration's ants (`antPaths()`). */
@@ -314,6 +316,22 @@ export interface Smoothed {
 #[wasm_bindgen]
 pub struct Planner {
     s: Session,
+}
+
+/// The host's `performance.now()` in ms (0 where the host has none): wasm has no clock of
+/// its own, and this one call is all the API needs of the host.
+fn now_ms() -> f64 {
+    let global = js_sys::global();
+    let Ok(perf) = Reflect::get(&global, &JsValue::from_str("performance")) else {
+        return 0.0;
+    };
+    let Ok(now) = Reflect::get(&perf, &JsValue::from_str("now")) else {
+        return 0.0;
+    };
+    now.dyn_ref::<js_sys::Function>()
+        .and_then(|f| f.call0(&perf).ok())
+        .and_then(|v| v.as_f64())
+        .unwrap_or(0.0)
 }
 
 /// The JavaScript object of an edit record.
@@ -826,11 +844,19 @@ impl Planner {
         Ok(stats_object(&self.s.step().map_err(throw)?))
     }
 
-    /// One iteration of every board; the stats of each, in `boards()` order.
+    /// One iteration of every board; the stats of each, in `boards()` order, each with `ms`,
+    /// the time its iteration took (the host's `performance.now()`).
     #[wasm_bindgen(js_name = stepBoards, unchecked_return_type = "StepStats[]")]
     pub fn step_boards(&mut self) -> Result<Array, JsValue> {
-        let stats = self.s.step_boards().map_err(throw)?;
-        Ok(stats.iter().map(stats_object).collect())
+        let stats = self.s.step_boards_timed(now_ms).map_err(throw)?;
+        Ok(stats
+            .iter()
+            .map(|(st, ms)| {
+                let o = stats_object(st);
+                set(&o, "ms", *ms);
+                o
+            })
+            .collect())
     }
 
     /// Hands the edits since the last step to the run now (one exact search; the colonies

@@ -8,7 +8,7 @@ mod fixture;
 use jpiaco::generate;
 use jpiaco::mapfmt::parse_map;
 use jpiaco::params::Value;
-use jpiaco::planner::Planner;
+use jpiaco::planner::{Boards, Planner};
 use jpiaco::Params;
 
 const PATH: &str = concat!(
@@ -16,7 +16,9 @@ const PATH: &str = concat!(
     "/tests/fixtures/determinism.txt"
 );
 
-fn run(case: &fixture::Case) -> String {
+/// The case's run, on a lone planner or as its board of the comparison session (the other
+/// board runs beside it and must not disturb it).
+fn run(case: &fixture::Case, boards: Boards) -> String {
     let parts: Vec<&str> = case.map.split(':').collect();
     let grid = match parts[0] {
         "classic20" => parse_map(fixture::CLASSIC20).unwrap(),
@@ -52,15 +54,22 @@ fn run(case: &fixture::Case) -> String {
         ])
         .unwrap();
     p.set_params(params).unwrap();
-    let st = match case.edit {
-        Some((k, [x0, y0, x1, y1])) => {
-            p.step_many(k).unwrap();
-            p.paint_line(x0, y0, x1, y1, true).unwrap();
-            p.step_many(case.iters - k).unwrap()
-        }
-        None => p.step_many(case.iters).unwrap(),
+    p.set_boards(boards);
+    let b = match boards {
+        Boards::Single => 0,
+        Boards::Comparison => p.board_index(&case.variant).unwrap(),
     };
-    let c = p.colony().unwrap();
+    let mut last = None;
+    for k in 1..=case.iters {
+        if let Some((at, [x0, y0, x1, y1])) = case.edit {
+            if at + 1 == k {
+                p.paint_line(x0, y0, x1, y1, true).unwrap();
+            }
+        }
+        last = Some(p.step_boards().unwrap().swap_remove(b));
+    }
+    let st = last.expect("at least one iteration");
+    let c = &p.colonies()[b];
     fixture::outputs(
         st.best.map(|m| m.length),
         st.stabilized_at,
@@ -81,7 +90,10 @@ fn native_runs_match_the_fixture() {
         .collect();
     let mut mismatches = Vec::new();
     for case in &cases {
-        let got = run(case);
+        let got = run(case, Boards::Single);
+        if run(case, Boards::Comparison) != got {
+            mismatches.push(format!("{} (as a board of the comparison)", case.inputs()));
+        }
         let want = format!(
             "length={} stabilized={} ants={} path={}",
             case.length_bits.as_deref().unwrap_or("?"),

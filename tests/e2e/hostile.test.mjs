@@ -39,7 +39,7 @@ async function open({ init, hash = '' } = {}) {
 }
 
 const status = (page) => page.textContent('[data-testid=status]');
-const cells = (page) => page.evaluate(() => Array.from(jpiacoPage.world.jp.cells()));
+const cells = (page) => page.evaluate(() => Array.from(jpiacoPage.world.cells()));
 
 async function paintCell(page, x, y) {
   const box = await page.locator('[data-testid=grid]').boundingBox();
@@ -171,7 +171,7 @@ test('editing during a run keeps it going on the new map, marks the chart and me
   const crossed = await page.evaluate(() => {
     const w = jpiacoPage.world;
     const wall = 1 * 20 + 15;
-    return [w.aco, w.jp].some((p) => Array.from(p.antPaths().cells).includes(wall) || Array.from(p.bestPath()).includes(wall));
+    return Object.values(w.views).some((p) => Array.from(p.antPaths().cells).includes(wall) || Array.from(p.bestPath()).includes(wall));
   });
   assert.equal(crossed, false);
   await page.waitForFunction(() => /iterations/.test(document.querySelector('[data-testid=recovery-jpiaco]').textContent));

@@ -56,7 +56,7 @@ async function cellPoint(page, testid, x, y) {
   return [box.x + ((x + 0.5) / w) * box.width, box.y + ((y + 0.5) / h) * box.height];
 }
 
-const cellsOf = (page, which) => page.evaluate((w) => Array.from(jpiacoPage.world[w].cells()), which);
+const cellsOf = (page, which) => page.evaluate((w) => Array.from(jpiacoPage.world.views[w].cells()), which);
 
 async function loadPreset(page, name, w, h) {
   if (w) await page.fill('#map-w', String(w));
@@ -75,7 +75,7 @@ test('painting a wall by dragging blocks those cells on both maps', async () => 
   // Few intermediate events: the pointer skips cells, paintLine must fill them.
   await page.mouse.move(x1, y1, { steps: 3 });
   await page.mouse.up();
-  for (const which of ['jp', 'aco']) {
+  for (const which of ['jpiaco', 'aco']) {
     const cells = await cellsOf(page, which);
     for (let x = 3; x <= 16; x++) assert.equal(cells[10 * 20 + x], 1, `${which}: cell (${x},10) not blocked`);
     assert.equal(cells.reduce((a, b) => a + b, 0), 14, `${which}: only the stroke is blocked`);
@@ -87,7 +87,7 @@ test('painting a wall by dragging blocks those cells on both maps', async () => 
   await page.mouse.down();
   await page.mouse.move(fx, fy, { steps: 2 });
   await page.mouse.up();
-  const cells = await cellsOf(page, 'jp');
+  const cells = await cellsOf(page, 'jpiaco');
   for (let x = 5; x <= 8; x++) assert.equal(cells[10 * 20 + x], 0, `cell (${x},10) not erased`);
   // Dragging the goal marker moves it.
   const [gx, gy] = await cellPoint(page, 'grid', 19, 19);
@@ -141,7 +141,7 @@ test('presets, files, reload and bad input', async () => {
   const map = 'type octile\nheight 4\nwidth 6\nmap\n......\n.@@@@.\n......\n@@@@@.\n';
   await page.setInputFiles('[data-testid=file]', { name: 'small.map', mimeType: 'text/plain', buffer: Buffer.from(map) });
   await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('Opened small.map'));
-  const opened = await cellsOf(page, 'jp');
+  const opened = await cellsOf(page, 'jpiaco');
   assert.equal(opened.length, 24);
   assert.deepEqual(opened.slice(6, 12), [0, 1, 1, 1, 1, 0]);
 
@@ -160,14 +160,14 @@ test('presets, files, reload and bad input', async () => {
   await page.waitForTimeout(600);
   await page.reload();
   await page.waitForSelector('body[data-ready=true]');
-  assert.deepEqual(await cellsOf(page, 'jp'), opened);
+  assert.deepEqual(await cellsOf(page, 'jpiaco'), opened);
 
   // A bad file shows a message and keeps the map.
   await page.setInputFiles('[data-testid=file]', { name: 'bad.map', mimeType: 'text/plain', buffer: Buffer.from('type octile\nheight 2\nwidth 2\nmap\n..\n.X\n') });
   await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('bad.map was not loaded'));
   const status = await text(page, 'status');
   assert.match(status, /line 6/);
-  assert.deepEqual(await cellsOf(page, 'jp'), opened);
+  assert.deepEqual(await cellsOf(page, 'jpiaco'), opened);
 
   // A bad parameter shows a message next to its field and is not applied.
   await page.fill('#param-alpha', '-1');
@@ -176,7 +176,7 @@ test('presets, files, reload and bad input', async () => {
   assert.equal(await page.evaluate(() => jpiacoPage.world.params().alpha), 1);
   await page.fill('#param-ants', '12');
   await page.dispatchEvent('#param-ants', 'change');
-  assert.equal(await page.evaluate(() => jpiacoPage.world.aco.params().ants), 12);
+  assert.equal(await page.evaluate(() => jpiacoPage.world.views.aco.params().ants), 12);
 
   // An unreachable goal is reported in the status line.
   await page.setInputFiles('[data-testid=file]', { name: 'walled.txt', mimeType: 'text/plain', buffer: Buffer.from('00100\n00100\n00100\n') });
@@ -192,13 +192,13 @@ test('a shared link opens the same map; a broken link keeps the current one', as
   const page = await fresh();
   await loadPreset(page, 'random', 30, 20);
   const link = await page.evaluate(() => jpiacoPage.world.toLink());
-  const cells = await cellsOf(page, 'jp');
+  const cells = await cellsOf(page, 'jpiaco');
   const other = await open('#' + encodeURIComponent(link));
-  assert.deepEqual(await cellsOf(other, 'jp'), cells);
+  assert.deepEqual(await cellsOf(other, 'jpiaco'), cells);
   await other.close();
   const broken = await open('#' + encodeURIComponent(link.slice(0, link.length / 2)));
   assert.match(await text(broken, 'status'), /link is broken/);
-  assert.equal((await cellsOf(broken, 'jp')).length, cells.length, 'kept the saved map');
+  assert.equal((await cellsOf(broken, 'jpiaco')).length, cells.length, 'kept the saved map');
   assert.deepEqual(broken.errors, []);
   await broken.close();
   await page.close();
@@ -231,7 +231,7 @@ test('generated presets always join S and G; a carved passage is reported', asyn
   await page.click('#apply-preset');
   await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('carved'));
   assert.match(await text(page, 'status'), /optimal length \d+\.\d{4} — carved a passage through \d+ walls? to connect S and G\.$/);
-  const cells = await cellsOf(page, 'jp');
+  const cells = await cellsOf(page, 'jpiaco');
   assert.deepEqual(await cellsOf(page, 'aco'), cells, 'both boards carved alike');
   // S and G on (or next to) the corners, as for every preset.
   const [s, g] = await page.evaluate(() => [jpiacoPage.world.start(), jpiacoPage.world.goal()]);
@@ -242,12 +242,12 @@ test('generated presets always join S and G; a carved passage is reported', asyn
   await page.fill('#density', '40');
   await loadPreset(page, 'blocks', 80, 60);
   assert.match(await text(page, 'status'), /^Loaded preset Block obstacles \(80x60\), optimal length/);
-  const blocks = await cellsOf(page, 'jp');
+  const blocks = await cellsOf(page, 'jpiaco');
   const share = blocks.reduce((a, b) => a + b, 0) / blocks.length;
   assert.ok(share > 0.3 && share < 0.45, `wall share ${share}`);
   await loadPreset(page, 'rooms', 70, 50);
   assert.match(await text(page, 'status'), /^Loaded preset Rooms \(70x50\), optimal length/);
-  const rooms = await cellsOf(page, 'jp');
+  const rooms = await cellsOf(page, 'jpiaco');
   assert.ok(rooms.reduce((a, b) => a + b, 0) > 100, 'rooms have walls');
   await page.screenshot({ path: join(shots, 'rooms.png'), fullPage: true });
 
@@ -320,7 +320,7 @@ test('the parameter form and the switches are built from Planner.paramSchema()',
 
 test('"New seed" draws a fresh seed for both colonies and shows it in the form', async () => {
   const page = await fresh();
-  const seedOf = () => page.evaluate(() => [jpiacoPage.world.jp.params().seed, jpiacoPage.world.aco.params().seed, Number(document.getElementById('param-seed').value)]);
+  const seedOf = () => page.evaluate(() => [jpiacoPage.world.views.jpiaco.params().seed, jpiacoPage.world.views.aco.params().seed, Number(document.getElementById('param-seed').value)]);
   const before = await seedOf();
   await page.click('[data-testid=new-seed]');
   const first = await seedOf();
@@ -367,7 +367,7 @@ test('undo and redo, one stroke at a time, also during a run', async () => {
   const page = await fresh();
   const box = await page.locator('[data-testid=grid]').boundingBox();
   const click = async (x, y) => page.mouse.click(box.x + ((x + 0.5) / 20) * box.width, box.y + ((y + 0.5) / 20) * box.height);
-  const cell = (x, y) => page.evaluate(([x, y]) => jpiacoPage.world.jp.cells()[y * 20 + x], [x, y]);
+  const cell = (x, y) => page.evaluate(([x, y]) => jpiacoPage.world.cells()[y * 20 + x], [x, y]);
   assert.equal(await page.isDisabled('[data-testid=undo]'), true);
   await click(15, 1);
   assert.equal(await cell(15, 1), 1);
@@ -381,7 +381,7 @@ test('undo and redo, one stroke at a time, also during a run', async () => {
   await click(16, 1);
   await page.keyboard.press('Control+Z');
   assert.equal(await cell(16, 1), 0);
-  assert.equal(await page.evaluate(() => jpiacoPage.world.aco.cells()[1 * 20 + 16]), 0);
+  assert.equal(await page.evaluate(() => jpiacoPage.world.views.aco.cells()[1 * 20 + 16]), 0);
   await page.click('[data-testid=step]');
   assert.equal(await text(page, 'iteration-jpiaco'), '3', 'the run went on');
   assert.deepEqual(page.errors, []);
@@ -404,6 +404,65 @@ test('the curves export as CSV: a header and one line per iteration', async () =
     assert.ok(Math.abs(Number(opt) - optimal) < 1e-9, l);
     assert.ok(Number(jp) >= optimal - 1e-9, l);
   });
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('a wall across the JPIACO best path while it runs: both runs go on around it, the chart moves the optimum, undo brings the old map back', async () => {
+  const page = await fresh();
+  await page.evaluate(() => jpiacoPage.setSpeed(15));
+  await page.click('[data-testid=play]');
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid=iteration-jpiaco]').textContent) >= 5);
+  const before = await page.evaluate(() => ({
+    cells: Array.from(jpiacoPage.world.cells()),
+    best: Array.from(jpiacoPage.world.views.jpiaco.bestPath()),
+    optimal: jpiacoPage.world.optimal(),
+  }));
+  assert.ok(before.best.length > 4, 'JPIACO has a best path');
+  // A vertical wall of up to five cells through the middle of that path.
+  const mid = before.best[Math.floor(before.best.length / 2)];
+  const [x, y] = [mid % 20, Math.floor(mid / 20)];
+  const [top, bottom] = [Math.max(0, y - 2), Math.min(19, y + 2)];
+  const p0 = await cellPoint(page, 'grid', x, y);
+  const p1 = await cellPoint(page, 'grid', x, top);
+  const p2 = await cellPoint(page, 'grid', x, bottom);
+  await page.mouse.move(...p0);
+  await page.mouse.down();
+  await page.mouse.move(...p1, { steps: 4 });
+  await page.mouse.move(...p2, { steps: 8 });
+  await page.mouse.up();
+  const wall = await page.evaluate(([x, top, bottom]) => {
+    const c = jpiacoPage.world.cells();
+    const out = [];
+    for (let y = top; y <= bottom; y++) if (c[y * 20 + x]) out.push(y * 20 + x);
+    return out;
+  }, [x, top, bottom]);
+  assert.ok(wall.includes(mid), 'the wall crosses the best path');
+  assert.equal(await text(page, 'state'), 'running', 'the run goes on');
+  const it0 = await num(page, 'iteration-jpiaco');
+  await page.waitForFunction((k) => ['iteration-jpiaco', 'iteration-aco'].every((id) => Number(document.querySelector(`[data-testid=${id}]`).textContent) >= k + 5), it0);
+  // The chart marks the edit and draws the new optimum, which is A*'s on the new map.
+  const chart = await page.evaluate(() => ({ ...document.querySelector('[data-testid=chart]').dataset }));
+  const astar = await page.evaluate(() => jpiacoPage.world.planner.astar().length);
+  assert.equal(chart.edits, '1');
+  assert.equal(chart.optima, '2', 'the optimum line steps at the edit');
+  assert.equal(chart.optimal, astar.toFixed(4));
+  assert.equal(await text(page, 'optimal-length'), astar.toFixed(4));
+  assert.ok(astar >= before.optimal - 1e-9);
+  // The JPIACO best path now goes around the wall.
+  await page.waitForFunction(() => jpiacoPage.world.views.jpiaco.bestPath().length > 0);
+  const after = await page.evaluate(() => Array.from(jpiacoPage.world.views.jpiaco.bestPath()));
+  assert.ok(after.every((c) => !wall.includes(c)), 'the best path avoids the wall');
+  assert.notDeepEqual(after, before.best);
+  // Undo: the wall-free map is back and the run goes on.
+  await page.click('[data-testid=undo]');
+  assert.deepEqual(await page.evaluate(() => Array.from(jpiacoPage.world.cells())), before.cells);
+  assert.equal(await text(page, 'state'), 'running');
+  const it1 = await num(page, 'iteration-jpiaco');
+  await page.waitForFunction((k) => Number(document.querySelector('[data-testid=iteration-jpiaco]').textContent) >= k + 3, it1);
+  const back = await page.evaluate(() => ({ ...document.querySelector('[data-testid=chart]').dataset }));
+  assert.equal(back.edits, '2');
+  assert.equal(back.optimal, before.optimal.toFixed(4));
   assert.deepEqual(page.errors, []);
   await page.close();
 });

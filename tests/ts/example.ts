@@ -5,6 +5,8 @@
 import {
   Planner,
   type AntPaths,
+  type BoardName,
+  type EditRecord,
   type Params,
   type ParamSpec,
   type PathQuery,
@@ -97,7 +99,23 @@ planner.clear();
 const copy: Planner = Planner.fromMapText(text);
 copy.free();
 
+// Both colonies in one session.
+const session = Planner.comparison(30, 30);
+const names: BoardName[] = session.boards();
+const both: StepStats[] = session.stepBoards();
+const acoMs: number | undefined = both[0].ms;
+const acoTau: Float32Array = session.pheromone('aco');
+const jpBest: Uint32Array = session.bestPath('jpiaco');
+const firstBoard: AntPaths = session.antPaths(0);
+const classicParams: Params = session.boardParams('aco');
+session.paintLine(15, 0, 15, 20, true);
+const record: EditRecord | null = session.applyEdits();
+const recovered: (number | null)[] = session.edits().map((e) => e.recovery[1]);
+session.free();
+
 // Wrong types are rejected.
+// @ts-expect-error: no board "pso"
+session.pheromone('pso');
 // @ts-expect-error: ants is a number
 planner.setParams({ ants: 'many' });
 // @ts-expect-error: rule is "strict" or "cut"
@@ -133,5 +151,6 @@ export const used = [
   size, optimal, jumpPoints, expanded, turns, viaAstar, queryCells, ants, maxSteps, rule,
   described, first, arrivedFirst, best, bestOrOptimal, stable, tau, improved, pheromone,
   firstAnt, arrived, bestPath, seeds, cells, iteration, ready, changed, painted, sure, z,
-  notASwitch, asArray,
+  notASwitch, asArray, names, both, acoMs, acoTau, jpBest, firstBoard, classicParams, record,
+  recovered,
 ];

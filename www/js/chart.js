@@ -1,7 +1,7 @@
 // The convergence chart: best length so far per iteration for both colonies, with the
 // optimal JPS length as a dashed reference line.
 
-const COLOURS = { aco: '#d9822b', jp: '#1f5fd6', optimal: '#1b8a3a', edit: '#8a5a9e' };
+const COLOURS = { aco: '#d9822b', jpiaco: '#1f5fd6', optimal: '#1b8a3a', edit: '#8a5a9e' };
 
 export class Chart {
   constructor(canvas) {
@@ -9,8 +9,12 @@ export class Chart {
     this.ctx = canvas.getContext('2d');
   }
 
-  /** `edits`: the iterations at which the map changed during the run (marked by a line). */
-  draw(history, optimal, iterations, edits = []) {
+  /**
+   * `optimal`: the optimum of the current map; `optimumPoints`: the run's optimum over time,
+   * `[iteration, length]` from that iteration on (a step line; an edit moves it);
+   * `edits`: the iterations at which the map changed during the run (marked by a line).
+   */
+  draw(history, optimal, iterations, edits = [], optimumPoints = []) {
     const c = this.canvas;
     const dpr = window.devicePixelRatio || 1;
     const cssW = c.clientWidth || 300;
@@ -20,10 +24,14 @@ export class Chart {
     const ctx = this.ctx;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, cssW, cssH);
-    const n = Math.max(history.aco.n, history.jp.n);
-    c.dataset.points = String(history.aco.n + history.jp.n);
-    const values = [...history.aco.points, ...history.jp.points].map((p) => p[1]);
-    if (optimal != null) values.push(optimal);
+    const n = Math.max(history.aco.n, history.jpiaco.n);
+    c.dataset.points = String(history.aco.n + history.jpiaco.n);
+    const values = [...history.aco.points, ...history.jpiaco.points].map((p) => p[1]);
+    // Without a run, the current optimum is the whole line.
+    const optima = optimumPoints.length ? optimumPoints : (optimal != null ? [[0, optimal]] : []);
+    for (const [, v] of optima) values.push(v);
+    c.dataset.optimal = optima.length ? optima[optima.length - 1][1].toFixed(4) : '';
+    c.dataset.optima = String(optima.length);
     const pad = { l: 44, r: 8, t: 8, b: 22 };
     const W = cssW - pad.l - pad.r;
     const H = cssH - pad.t - pad.b;
@@ -56,12 +64,16 @@ export class Chart {
     ctx.fillText('1', X(1), pad.t + H + 4);
     ctx.fillText(String(xmax), X(xmax), pad.t + H + 4);
     ctx.fillText('iteration', pad.l + W / 2, pad.t + H + 4);
-    if (optimal != null) {
+    if (optima.length) {
       ctx.strokeStyle = COLOURS.optimal;
       ctx.setLineDash([5, 4]);
       ctx.beginPath();
-      ctx.moveTo(pad.l, Y(optimal));
-      ctx.lineTo(pad.l + W, Y(optimal));
+      optima.forEach(([k, v], j) => {
+        const x0 = X(Math.max(k, 1));
+        const x1 = j + 1 < optima.length ? X(Math.max(optima[j + 1][0], 1)) : pad.l + W;
+        if (j === 0) ctx.moveTo(x0, Y(v)); else ctx.lineTo(x0, Y(v));
+        ctx.lineTo(x1, Y(v));
+      });
       ctx.stroke();
       ctx.setLineDash([]);
     }
@@ -76,7 +88,7 @@ export class Chart {
     }
     ctx.setLineDash([]);
     c.dataset.edits = String(edits.length);
-    for (const name of ['aco', 'jp']) {
+    for (const name of ['aco', 'jpiaco']) {
       // Best-so-far is a step function: draw it from its change points to the last iteration.
       const { n: last, points } = history[name];
       if (!points.length) continue;
@@ -93,7 +105,7 @@ export class Chart {
     }
     ctx.textAlign = 'left';
     ctx.textBaseline = 'top';
-    const legend = [['classic ACO', COLOURS.aco], ['JPIACO', COLOURS.jp], ['optimal (JPS)', COLOURS.optimal]];
+    const legend = [['classic ACO', COLOURS.aco], ['JPIACO', COLOURS.jpiaco], ['optimal (JPS)', COLOURS.optimal]];
     let lx = pad.l + 6;
     for (const [label, colour] of legend) {
       ctx.fillStyle = colour;

@@ -40,7 +40,7 @@ const fmt = (v, d = 4) => (v == null || Number.isNaN(v) ? '-' : Number(v).toFixe
 async function main() {
   const wasm = await bindings();
   const world = new World(wasm);
-  const boards = { aco: new Board($('grid-aco')), jp: new Board($('grid')) };
+  const boards = { aco: new Board($('grid-aco')), jpiaco: new Board($('grid')) };
   const chart = new Chart($('chart'));
   const layers = () => ({
     pheromone: $('layer-pheromone').checked,
@@ -120,19 +120,20 @@ async function main() {
     $('fewest-turns').textContent = opt == null || world.fewestTurns == null ? '-' : String(world.fewestTurns);
     const r = world.jps;
     $('jps-info').textContent = r && r.found ? `(the JPS path has ${r.turns} turns; ${r.expanded} nodes expanded)` : '';
-    for (const [name, key] of [['aco', 'aco'], ['jpiaco', 'jp']]) {
-      const s = world.last[key];
+    const recovery = world.recovery;
+    for (const name of world.names) {
+      const s = world.last[name];
       $(`iteration-${name}`).textContent = String(s ? s.iteration : 0);
       $(`best-length-${name}`).textContent = s && s.bestLength != null ? s.bestLength.toFixed(4) : '-';
-      const rec = world.recovery[key];
+      const rec = recovery[name];
       $(`recovery-${name}`).textContent = rec == null ? '-' : (rec === RECOVERY_PENDING ? 'not yet' : `${rec} iterations`);
-      const sm = world.smoothed[key];
+      const sm = world.smoothed[name];
       $(`smoothed-length-${name}`).textContent = sm ? sm.length.toFixed(4) : '-';
       $(`turns-${name}`).textContent = s && s.bestTurns != null ? String(s.bestTurns) : '-';
       $(`angles-${name}`).textContent = s && s.bestTurns != null ? `${s.bestTotalTurnDeg}° / ${s.bestMaxTurnDeg}°` : '-';
       $(`stabilized-${name}`).textContent = s && s.stabilizedAt != null ? String(s.stabilizedAt) : '-';
       $(`ants-${name}`).textContent = s ? `${s.arrived} / ${s.lost}` : '-';
-      const ms = world.msPerIteration(key);
+      const ms = world.msPerIteration(name);
       $(`ms-${name}`).textContent = ms == null ? '-' : `${ms.toFixed(2)} ms`;
     }
   }
@@ -168,7 +169,7 @@ async function main() {
     if (world.iteration() >= world.iterations()) {
       machine.send('finish');
       const a = world.last.aco;
-      const j = world.last.jp;
+      const j = world.last.jpiaco;
       setStatus(`Finished ${world.iteration()} iterations: classic ACO best ${fmt(a.bestLength)}, JPIACO best ${fmt(j.bestLength)}, optimal ${fmt(world.optimal())}.`, 'ok');
     }
     return true;
@@ -245,9 +246,9 @@ async function main() {
     if (dirty) {
       const t0 = performance.now();
       const l = layers();
-      boards.aco.draw(world.aco, { ...l, jps: false }, null, world.smoothed.aco);
-      boards.jp.draw(world.jp, l, l.jps ? world.jps : null, world.smoothed.jp || world.jpsSmoothed);
-      chart.draw(world.history, world.optimal(), world.iterations(), world.edits);
+      boards.aco.draw(world.views.aco, { ...l, jps: false }, null, world.smoothed.aco);
+      boards.jpiaco.draw(world.views.jpiaco, l, l.jps ? world.jps : null, world.smoothed.jpiaco || world.jpsSmoothed);
+      chart.draw(world.history, world.optimal(), world.iterations(), world.edits, world.optimumPoints);
       drawMs = performance.now() - t0;
       dirty = false;
     }
@@ -299,7 +300,8 @@ async function main() {
     if (world.iteration() > 0 && ['running', 'paused'].includes(machine.state)) {
       try {
         const r = world.runJps();
-        world.markEdit();
+        // The colonies take the change now: the chart marks it with the new optimum.
+        if (r.found) world.applyEdits();
         setStatus(r.found
           ? `${what} at iteration ${world.iteration()}: the optimum is now ${r.length.toFixed(4)}; the run goes on.`
           : 'The goal is cut off from the start: erase a wall to go on.', r.found ? 'ok' : 'error');
@@ -360,7 +362,7 @@ async function main() {
     },
     error: (e) => setStatus(e.message, 'error'),
   };
-  attachPointer(boards.jp, world, pointerHooks);
+  attachPointer(boards.jpiaco, world, pointerHooks);
   attachPointer(boards.aco, world, pointerHooks);
 
   // ---- parameters ----
@@ -467,8 +469,8 @@ async function main() {
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }
   $('export-csv').addEventListener('click', () => download(world.curveCsv(), 'jpiaco-curves.csv'));
-  $('download-map').addEventListener('click', () => download(world.jp.toMapText('movingai'), 'jpiaco.map'));
-  $('download-matrix').addEventListener('click', () => download(world.jp.toMapText('matrix'), 'jpiaco.txt'));
+  $('download-map').addEventListener('click', () => download(world.toMapText('movingai'), 'jpiaco.map'));
+  $('download-matrix').addEventListener('click', () => download(world.toMapText('matrix'), 'jpiaco.txt'));
   $('clear').addEventListener('click', () => { world.clear(); mapChanged('Walls cleared.'); });
   $('share').addEventListener('click', async () => {
     const url = `${location.origin}${location.pathname}#${world.toLink()}`;

@@ -18,7 +18,7 @@ export function attachPointer(board, world, hooks) {
     if (x === sx && y === sy) mode = 'start';
     else if (x === gx && y === gy) mode = 'goal';
     else if (hooks.tool() === 'erase') mode = 'erase';
-    else mode = world.jp.cells()[y * world.width() + x] ? 'erase' : 'paint';
+    else mode = world.cells()[y * world.width() + x] ? 'erase' : 'paint';
     canvas.setPointerCapture(ev.pointerId);
     hooks.begin(mode);
     last = cell;
@@ -50,7 +50,7 @@ export function attachPointer(board, world, hooks) {
       if (mode === 'paint' || mode === 'erase') {
         const [lx, ly] = last || cell;
         world.paintLine(lx, ly, x, y, mode === 'paint');
-      } else if (world.jp.cells()[y * world.width() + x] === 0) {
+      } else if (world.cells()[y * world.width() + x] === 0) {
         // Markers follow the pointer over free cells and wait where it crosses walls.
         if (mode === 'start') world.setStart(x, y); else world.setGoal(x, y);
       }

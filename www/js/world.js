@@ -1,9 +1,10 @@
-// Two planners in lockstep on one map: classic ACO and JPIACO. Every edit goes to both;
-// the shared parameters go to both; the four improvements only to JPIACO.
+// The page's one session: a wasm `Planner.comparison` that runs both colonies on one map
+// (which board runs which colony is Rust's rule, `experiment::comparison`). This module
+// keeps only what the page shows over time: the curves, the timings, the smoothed paths.
 
 /**
  * The switches that make JPIACO of the classic colony, from Rust (`params::SWITCHES`),
- * filled in when the first World is built: the classic board runs with all of them off.
+ * filled in when the first World is built.
  */
 export let SWITCHES = [];
 /**
@@ -11,28 +12,46 @@ export let SWITCHES = [];
  * name, label, group, kind, range or choices, default, meaning. Filled in with `SWITCHES`.
  */
 export let SCHEMA = [];
-/** Every switch off: the classic colony. */
-const classicSwitches = () => Object.fromEntries(SWITCHES.map((k) => [k, false]));
-/** A colony is back when its best is within this factor of the new optimum (as `jpiaco dynamic`). */
-const RECOVERY_FACTOR = 1.01;
 /** Recovery not reached yet since the last edit. */
 export const RECOVERY_PENDING = 'pending';
 /** Iterations averaged for "time per iteration". */
 const TIMING_WINDOW = 20;
 
+/**
+ * One board's views for drawing (`Board.draw`): the session's map and endpoints, this
+ * board's pheromone, paths and seed cells.
+ */
+class BoardView {
+  constructor(planner, name) {
+    this.planner = planner;
+    this.name = name;
+  }
+  cells() { return this.planner.cells(); }
+  start() { return this.planner.start(); }
+  goal() { return this.planner.goal(); }
+  pheromone() { return this.planner.pheromone(this.name); }
+  bestPath() { return this.planner.bestPath(this.name); }
+  antPaths() { return this.planner.antPaths(this.name); }
+  seedCells() { return this.planner.seedCells(this.name); }
+  params() { return this.planner.boardParams(this.name); }
+}
+
 export class World {
   constructor(wasm) {
     this.wasm = wasm;
-    this.jp = new wasm.Planner(20, 20);
-    this.aco = new wasm.Planner(20, 20);
+    this.planner = wasm.Planner.comparison(20, 20);
     SWITCHES = Array.from(wasm.Planner.switches());
     SCHEMA = Array.from(wasm.Planner.paramSchema());
-    this.aco.setParams(classicSwitches());
+    /** The boards' names from Rust, in order: `aco` (classic) and `jpiaco`. */
+    this.names = Array.from(this.planner.boards());
+    /** A drawing view per board, by name. */
+    this.views = Object.fromEntries(this.names.map((n) => [n, new BoardView(this.planner, n)]));
     this.clearRun();
   }
 
-  get planners() {
-    return [this.aco, this.jp];
+  /** A record per board name. */
+  perBoard(f) {
+    return Object.fromEntries(this.names.map((n) => [n, f(n)]));
   }
 
   /**
@@ -41,50 +60,53 @@ export class World {
    * iteration and length): a run left going for hours stays small.
    */
   clearRun() {
-    this.history = { aco: { n: 0, points: [] }, jp: { n: 0, points: [] } };
-    this.last = { aco: null, jp: null };
-    this.times = { aco: [], jp: [] };
+    this.history = this.perBoard(() => ({ n: 0, points: [] }));
+    this.last = this.perBoard(() => null);
+    this.times = this.perBoard(() => []);
     this.jps = null;
     /** The optimum over the run: [iteration, length] from that iteration on. */
     this.optimumPoints = [];
     /** Iterations at which the map changed during this run. */
     this.edits = [];
-    /** Per colony: iterations from the last edit until its best was within 1% of the new optimum. */
-    this.recovery = { aco: null, jp: null };
     /** The any-angle smoothed best path of each colony (`smoothPath`), kept from its last improvement. */
-    this.smoothed = { aco: null, jp: null };
+    this.smoothed = this.perBoard(() => null);
     this.jpsSmoothed = null;
   }
 
-  width() { return this.jp.width; }
-  height() { return this.jp.height; }
-  start() { return Array.from(this.jp.start()); }
-  goal() { return Array.from(this.jp.goal()); }
-  iteration() { return this.last.jp ? this.last.jp.iteration : 0; }
-  iterations() { return this.jp.params().iterations; }
+  width() { return this.planner.width; }
+  height() { return this.planner.height; }
+  start() { return Array.from(this.planner.start()); }
+  goal() { return Array.from(this.planner.goal()); }
+  cells() { return this.planner.cells(); }
+  iteration() { return this.planner.iteration; }
+  iterations() { return this.planner.params().iterations; }
 
-  /** Runs `f` on JPIACO first (which validates and throws, changing nothing), then on ACO. */
-  both(f) {
-    const r = f(this.jp);
-    f(this.aco);
+  /**
+   * Per board: iterations from the last edit until its best was within 1% of the new
+   * optimum (Rust's record), `RECOVERY_PENDING` while not yet, `null` with no edit.
+   */
+  get recovery() {
+    const all = this.planner.hasColony ? this.planner.edits() : [];
+    const last = all[all.length - 1];
+    return this.perBoard((n) => {
+      if (!last) return null;
+      const k = last.recovery[this.names.indexOf(n)];
+      return k == null ? RECOVERY_PENDING : k;
+    });
+  }
+
+  /** A change of map that drops the run (history, stats); undo snapshots no longer apply. */
+  replaced(r) {
     this.clearRun();
-    // A new map: undo and redo snapshots of the old one no longer apply.
     this.mapGeneration = (this.mapGeneration || 0) + 1;
     return r;
   }
 
-  /** The same, for an edit during a run: the run (history, stats) is kept. */
-  bothKeepingRun(f) {
-    const r = f(this.jp);
-    f(this.aco);
-    return r;
-  }
-
-  setCell(x, y, blocked) { return this.bothKeepingRun((p) => p.setCell(x, y, blocked)); }
+  setCell(x, y, blocked) { return this.planner.setCell(x, y, blocked); }
 
   /** The map and endpoints, for undo and redo. */
   snapshot() {
-    return { cells: Uint8Array.from(this.jp.cells()), start: this.start(), goal: this.goal(), gen: this.mapGeneration || 0 };
+    return { cells: Uint8Array.from(this.planner.cells()), start: this.start(), goal: this.goal(), gen: this.mapGeneration || 0 };
   }
 
   /**
@@ -93,7 +115,7 @@ export class World {
    * cells changed.
    */
   restore(snap) {
-    const cur = this.jp.cells();
+    const cur = this.planner.cells();
     const w = this.width();
     const differ = [];
     for (let i = 0; i < snap.cells.length; i++) if (cur[i] !== snap.cells[i]) differ.push(i);
@@ -105,58 +127,64 @@ export class World {
     return changed;
   }
 
-  /** Notes that the map changed at the current iteration (the chart marks it). */
-  markEdit() {
-    this.edits.push(this.iteration());
-    this.recovery = { aco: RECOVERY_PENDING, jp: RECOVERY_PENDING };
-    // A best on the old map may be gone; its smoothed form comes back with the next best.
-    this.smoothed = { aco: null, jp: null };
+  /**
+   * Hands the edits to the run now (Rust reruns the exact search once and records the
+   * change): the chart gets the edit mark and the new optimum. Throws (kind `unreachable`)
+   * when the goal is cut off; the run then waits, whole.
+   */
+  applyEdits() {
+    const rec = this.planner.applyEdits();
+    if (rec) {
+      this.edits.push(rec.iteration);
+      this.optimumPoints.push([rec.iteration, rec.optimal]);
+      // A best on the old map may be gone; its smoothed form comes back with the next best.
+      this.smoothed = this.perBoard(() => null);
+    }
+    return rec;
   }
 
-  loadText(text) { this.both((p) => { p.loadMapText(text); p.resetEndpoints(); }); }
-  loadEmpty(w, h) { this.both((p) => { p.loadEmpty(w, h); p.resetEndpoints(); }); }
-  loadMaze(w, h, seed) { this.both((p) => { p.loadMaze(w, h, seed); p.resetEndpoints(); }); }
+  loadText(text) { this.replaced(this.planner.loadMapText(text)); this.planner.resetEndpoints(); }
+  loadEmpty(w, h) { this.replaced(this.planner.loadEmpty(w, h)); this.planner.resetEndpoints(); }
+  loadMaze(w, h, seed) { this.replaced(this.planner.loadMaze(w, h, seed)); this.planner.resetEndpoints(); }
   /**
    * A generated map that can cut S off from G: S and G go on the free cells nearest the
    * top-left and bottom-right corners (an empty map of the new size with its corners as
    * endpoints first, which the load keeps), then the planner carves the fewest walls that
-   * join them. Returns the number of walls carved (the same on both planners).
+   * join them. Returns the number of walls carved.
    */
-  loadJoined(w, h, load) { return this.both((p) => { p.loadEmpty(w, h); p.resetEndpoints(); return load(p); }); }
+  loadJoined(w, h, load) {
+    this.planner.loadEmpty(w, h);
+    this.planner.resetEndpoints();
+    return this.replaced(load(this.planner));
+  }
   loadRandom(w, h, density, seed) { return this.loadJoined(w, h, (p) => p.loadRandom(w, h, density, seed)); }
   loadBlocks(w, h, density, seed) { return this.loadJoined(w, h, (p) => p.loadBlocks(w, h, density, seed)); }
   loadRooms(w, h, seed) { return this.loadJoined(w, h, (p) => p.loadRooms(w, h, seed)); }
-  // Painting and moving markers keep the planners' runs going (they take the change at
-  // their next step); the page clears its history itself when no run is on.
-  paintLine(x0, y0, x1, y1, blocked) { return this.bothKeepingRun((p) => p.paintLine(x0, y0, x1, y1, blocked)); }
-  setStart(x, y) { this.bothKeepingRun((p) => p.setStart(x, y)); }
-  setGoal(x, y) { this.bothKeepingRun((p) => p.setGoal(x, y)); }
-  clear() { this.both((p) => p.clear()); }
+  // Painting and moving markers keep the run going (the colonies take the change at their
+  // next step, or at `applyEdits`); the page clears its history itself when no run is on.
+  paintLine(x0, y0, x1, y1, blocked) { return this.planner.paintLine(x0, y0, x1, y1, blocked); }
+  setStart(x, y) { this.planner.setStart(x, y); }
+  setGoal(x, y) { this.planner.setGoal(x, y); }
+  clear() { this.replaced(this.planner.clear()); }
 
-  toLink() { return this.jp.toLink(); }
-  loadLink(link) {
-    this.both((p) => p.loadLink(link));
-    this.aco.setParams(classicSwitches());
-  }
+  toLink() { return this.planner.toLink(); }
+  toMapText(format) { return this.planner.toMapText(format); }
+  loadLink(link) { this.replaced(this.planner.loadLink(link)); }
 
-  /** Sets parameters by name; the switches go to JPIACO only. Throws (changing nothing) on a bad value. */
+  /** Sets parameters by name (Rust gives the classic board every switch off). Throws, changing nothing, on a bad value. */
   setParams(obj) {
-    this.jp.setParams(obj);
-    const shared = { ...obj };
-    for (const k of SWITCHES) delete shared[k];
-    this.aco.setParams(shared);
+    this.planner.setParams(obj);
     this.clearRun();
   }
 
-  params() { return this.jp.params(); }
+  params() { return this.planner.params(); }
 
   /** JPS on the current map; also the reference line of the chart. */
   runJps() {
-    this.jps = this.jp.jps();
+    this.jps = this.planner.jps();
     // T of "optimal length L, fewest turns T": the exact fewest-turn optimal path.
-    this.fewestTurns = this.jps.found ? this.jp.fewestTurns().turns : null;
-    this.jpsSmoothed = this.jps.found ? this.jp.smoothPath(this.jps.path) : null;
-    if (this.jps.found) this.optimumPoints.push([this.iteration(), this.jps.length]);
+    this.fewestTurns = this.jps.found ? this.planner.fewestTurns().turns : null;
+    this.jpsSmoothed = this.jps.found ? this.planner.smoothPath(this.jps.path) : null;
     return this.jps;
   }
 
@@ -165,7 +193,7 @@ export class World {
    * the optimum of the map it ran on (empty where there is none yet).
    */
   curveCsv() {
-    const n = Math.max(this.history.aco.n, this.history.jp.n);
+    const n = Math.max(...this.names.map((b) => this.history[b].n));
     const at = (points, k) => {
       let v = '';
       for (const [i, len] of points) if (i <= k) v = len;
@@ -177,8 +205,8 @@ export class World {
       for (const [i, len] of this.optimumPoints) if (i < k) v = len;
       return v;
     };
-    const rows = ['iteration,aco_best,jpiaco_best,optimal'];
-    for (let k = 1; k <= n; k++) rows.push(`${k},${at(this.history.aco.points, k)},${at(this.history.jp.points, k)},${optimum(k)}`);
+    const rows = [`iteration,${this.names.map((b) => `${b}_best`).join(',')},optimal`];
+    for (let k = 1; k <= n; k++) rows.push(`${k},${this.names.map((b) => at(this.history[b].points, k)).join(',')},${optimum(k)}`);
     return rows.join('\n') + '\n';
   }
 
@@ -193,31 +221,26 @@ export class World {
       const [gx, gy] = this.goal();
       throw new Error(`Goal unreachable: no path from start (${sx},${sy}) to goal (${gx},${gy}) under the ${this.params().rule} rule.`);
     }
-    this.aco.reset();
-    this.jp.reset();
+    this.optimumPoints.push([0, r.length]);
+    this.planner.reset();
   }
 
-  /** One iteration of each colony. */
+  /** One iteration of each colony (one call into Rust). */
   step() {
-    for (const [name, p] of [['aco', this.aco], ['jp', this.jp]]) {
-      const t0 = performance.now();
-      const s = p.step();
-      const dt = performance.now() - t0;
+    const stats = this.planner.stepBoards();
+    stats.forEach((s, k) => {
+      const name = this.names[k];
       const times = this.times[name];
-      times.push(dt);
+      times.push(s.ms);
       if (times.length > TIMING_WINDOW) times.shift();
       this.last[name] = s;
       // Smoothing walks the best path once: only when it changed.
-      if (s.improved) this.smoothed[name] = p.smoothPath(p.bestPath());
-      const opt = this.optimal();
-      if (this.recovery[name] === RECOVERY_PENDING && s.bestLength != null && opt != null && s.bestLength <= opt * RECOVERY_FACTOR) {
-        this.recovery[name] = s.iteration - this.edits[this.edits.length - 1];
-      }
+      if (s.improved) this.smoothed[name] = this.planner.smoothPath(this.planner.bestPath(name));
       const h = this.history[name];
       h.n = s.iteration;
       const prev = h.points.length ? h.points[h.points.length - 1][1] : null;
       if (s.bestLength != null && s.bestLength !== prev) h.points.push([s.iteration, s.bestLength]);
-    }
+    });
   }
 
   msPerIteration(name) {
