@@ -214,6 +214,38 @@ fn one_run(
     Ok((trace, optima))
 }
 
+/// Applies one event's change to a session the way `apply` does to a map: a rectangle's
+/// cells one by one (start and goal stay free), an endpoint moved (refused on a wall). The
+/// run takes it at the session's next step or `apply_edits`.
+pub fn apply_to_planner(p: &mut crate::planner::Planner, e: &Event) -> Result<(), Error> {
+    let (w, h) = (p.grid().width(), p.grid().height());
+    let inside = |(x, y): (u32, u32)| {
+        if x < w && y < h {
+            Ok(())
+        } else {
+            Err(Error::argument(
+                "events",
+                format!("cell ({x},{y}) is outside the {w}x{h} map"),
+            ))
+        }
+    };
+    match e.change {
+        Change::Block(a, b) | Change::Free(a, b) => {
+            inside(a)?;
+            inside(b)?;
+            let blocked = matches!(e.change, Change::Block(..));
+            for y in a.1.min(b.1)..=a.1.max(b.1) {
+                for x in a.0.min(b.0)..=a.0.max(b.0) {
+                    p.set_cell(x, y, blocked)?;
+                }
+            }
+        }
+        Change::Start(x, y) => p.set_start(x, y)?,
+        Change::Goal(x, y) => p.set_goal(x, y)?,
+    }
+    Ok(())
+}
+
 /// Replays `events` on every variant for seeds `1..=seeds` (runs spread over `threads`).
 /// Events after the last iteration are refused, as is a change that leaves the goal
 /// unreachable (naming its line).

@@ -37,6 +37,13 @@ pub enum Error {
         /// Goal cell index.
         goal: u32,
     },
+    /// A run report that cannot be read (`runreport`).
+    Report {
+        /// The 1-based line of malformed JSON, where there is one.
+        line: Option<usize>,
+        /// What is wrong.
+        message: String,
+    },
     /// The map has more cells than a colony runs on.
     TooLarge {
         /// Cells of the map.
@@ -53,8 +60,8 @@ impl Error {
         }
     }
 
-    /// The concern, for machines: `param`, `map`, `argument`, `endpoint`, `unreachable`
-    /// or `too-large`.
+    /// The concern, for machines: `param`, `map`, `argument`, `endpoint`, `unreachable`,
+    /// `report` or `too-large`.
     pub fn kind(&self) -> &'static str {
         match self {
             Error::Param(_) => "param",
@@ -62,6 +69,7 @@ impl Error {
             Error::Argument { .. } => "argument",
             Error::Endpoint { .. } => "endpoint",
             Error::Unreachable { .. } => "unreachable",
+            Error::Report { .. } => "report",
             Error::TooLarge { .. } => "too-large",
         }
     }
@@ -80,6 +88,7 @@ impl Error {
     pub fn line(&self) -> Option<usize> {
         match self {
             Error::Map(e) => e.line,
+            Error::Report { line, .. } => *line,
             _ => None,
         }
     }
@@ -101,6 +110,10 @@ impl fmt::Display for Error {
                     goal: *goal
                 }
             ),
+            Error::Report { line, message } => match line {
+                Some(l) => write!(f, "run report, line {l}: {message}"),
+                None => write!(f, "run report: {message}"),
+            },
             Error::TooLarge { cells } => write!(f, "{}", ColonyError::TooLarge { cells: *cells }),
         }
     }

@@ -68,6 +68,7 @@ pub mod params;
 pub mod planner;
 pub mod power;
 pub mod rng;
+pub mod runreport;
 pub mod search;
 pub mod smooth;
 pub mod suite;

@@ -15,6 +15,10 @@ use crate::grid::Grid;
 use crate::linkfmt::{self, LinkState};
 use crate::mapfmt::{self, MapError, MapFormat};
 use crate::params::Params;
+use crate::runreport::{
+    params_json, BoardBest, BoardStats, IterationRow, ReportEvent, RunReport, REPORT_FORMAT,
+    REPORT_VERSION,
+};
 use crate::search::{SearchResult, Searcher};
 
 /// Which colonies a session runs.
@@ -60,6 +64,21 @@ pub struct EditRecord {
     /// Per board: iterations after the change until its best was within
     /// [`RECOVERY_FACTOR`] of `optimal` (`None`: not yet, or not before the next change).
     pub recovery: Vec<Option<u32>>,
+    /// Cells the change freed (indices).
+    pub freed: Vec<u32>,
+    /// Cells it blocked.
+    pub blocked: Vec<u32>,
+    /// Start and goal after it.
+    pub ends: ((u32, u32), (u32, u32)),
+}
+
+/// What a run report needs of the current run besides its changes: its first state and
+/// every iteration's stats, for the first `iterations` iterations (a run stepped on past
+/// them keeps a bounded log).
+struct RunLog {
+    start_link: String,
+    optimal: f64,
+    rows: Vec<IterationRow>,
 }
 
 /// One editing session: what the page shows and edits. Painting and moving the endpoints
@@ -76,6 +95,10 @@ pub struct Planner {
     colonies: Vec<Colony>,
     /// The changes the current run took on, in order.
     edits: Vec<EditRecord>,
+    /// The current run's first state and stats (`None` when no run is on).
+    log: Option<RunLog>,
+    /// Every board's stats of the run's last iteration (empty before the first).
+    last: Vec<StepStats>,
     /// The map or the endpoints changed since the colonies last took them.
     edited: bool,
     searcher: Searcher,
@@ -108,6 +131,8 @@ impl Planner {
             boards: Boards::Single,
             colonies: Vec::new(),
             edits: Vec::new(),
+            log: None,
+            last: Vec::new(),
             edited: false,
             searcher: Searcher::new(),
         }
@@ -156,6 +181,8 @@ impl Planner {
     fn drop_run(&mut self) {
         self.colonies.clear();
         self.edits.clear();
+        self.log = None;
+        self.last.clear();
     }
 
     /// Parses map text (MovingAI or matrix); on error nothing changes.
@@ -267,6 +294,12 @@ impl Planner {
     /// The changes of map or endpoints the current run took on.
     pub fn edits(&self) -> &[EditRecord] {
         &self.edits
+    }
+
+    /// Every board's stats of the run's last iteration, in board order (empty before the
+    /// first iteration of a run).
+    pub fn last_stats(&self) -> &[StepStats] {
+        &self.last
     }
 
     /// The iteration the run has reached (0 when none is on).
@@ -438,6 +471,11 @@ impl Planner {
             )?);
         }
         self.colonies = colonies;
+        self.log = Some(RunLog {
+            start_link: self.to_link(),
+            optimal: jps.length,
+            rows: Vec::new(),
+        });
         self.edited = false;
         Ok(())
     }
@@ -456,10 +494,19 @@ impl Planner {
         if !jps.found {
             return Err(Error::Unreachable { start: s, goal: g });
         }
+        let old = self.colonies[0].grid();
+        let changed = |now_free: bool| -> Vec<u32> {
+            (0..self.grid.len() as u32)
+                .filter(|&i| old.free_index(i) != now_free && self.grid.free_index(i) == now_free)
+                .collect()
+        };
         let record = EditRecord {
             iteration: self.iteration(),
             optimal: jps.length,
             recovery: vec![None; self.colonies.len()],
+            freed: changed(true),
+            blocked: changed(false),
+            ends: (self.start, self.goal),
         };
         for c in &mut self.colonies {
             c.edit_with_search(self.grid.clone(), s, g, jps.clone())?;
@@ -498,6 +545,15 @@ impl Planner {
                 (st, clock() - t0)
             })
             .collect();
+        self.last = out.iter().map(|(st, _)| st.clone()).collect();
+        if let Some(log) = &mut self.log {
+            if log.rows.len() < self.params.iterations as usize {
+                log.rows.push(IterationRow {
+                    iteration: out[0].0.iteration,
+                    boards: out.iter().map(|(st, _)| BoardStats::from(st)).collect(),
+                });
+            }
+        }
         if let Some(last) = self.edits.last_mut() {
             for (rec, (st, _)) in last.recovery.iter_mut().zip(&out) {
                 let back = st
@@ -526,6 +582,117 @@ impl Planner {
             last = self.step()?;
         }
         Ok(last)
+    }
+}
+
+impl Planner {
+    /// The current run as a report (`runreport`): its first state, its changes, every
+    /// iteration's stats and each board's best. Refused without a run, or once the run has
+    /// gone past its `iterations` (the report covers those).
+    pub fn run_report(&self) -> Result<RunReport, Error> {
+        let refuse = |m: &str| Error::Report {
+            line: None,
+            message: m.to_string(),
+        };
+        let log = self
+            .log
+            .as_ref()
+            .ok_or_else(|| refuse("no run to report: start one first"))?;
+        if self.iteration() as usize != log.rows.len() {
+            return Err(refuse(&format!(
+                "the run went on past its {} iterations; a report covers a run of at most that many",
+                log.rows.len()
+            )));
+        }
+        let g = &self.grid;
+        let xy = |i: u32| {
+            let (x, y) = g.coords(i);
+            [x, y]
+        };
+        let first = linkfmt::decode(&log.start_link).expect("the planner wrote this link");
+        Ok(RunReport {
+            format: REPORT_FORMAT.to_string(),
+            version: REPORT_VERSION,
+            generator: format!("jpiaco {}", env!("CARGO_PKG_VERSION")),
+            link: log.start_link.clone(),
+            width: g.width(),
+            height: g.height(),
+            start: [first.start.0, first.start.1],
+            goal: [first.goal.0, first.goal.1],
+            params: params_json(&first.params),
+            boards: self.boards.names().iter().map(|n| n.to_string()).collect(),
+            optimal: log.optimal,
+            events: self
+                .edits
+                .iter()
+                .map(|e| ReportEvent {
+                    iteration: e.iteration,
+                    freed: e.freed.iter().map(|&i| xy(i)).collect(),
+                    blocked: e.blocked.iter().map(|&i| xy(i)).collect(),
+                    start: [e.ends.0 .0, e.ends.0 .1],
+                    goal: [e.ends.1 .0, e.ends.1 .1],
+                    optimal: e.optimal,
+                })
+                .collect(),
+            iterations: log.rows.clone(),
+            best: self
+                .boards
+                .names()
+                .iter()
+                .zip(&self.colonies)
+                .map(|(name, c)| BoardBest {
+                    board: name.to_string(),
+                    length: c.best_metrics().map(|m| m.length),
+                    path: c.best_path().iter().map(|&i| xy(i)).collect(),
+                })
+                .collect(),
+        })
+    }
+
+    /// Runs `report`'s run again from its first state, with its changes at their
+    /// iterations: the session as it ends, for comparing (`RunReport::first_difference`)
+    /// and showing. Boards named other than a session's are refused.
+    pub fn replay_report(report: &RunReport) -> Result<Planner, Error> {
+        let mut p = Planner::new(1, 1)?;
+        p.load_link(&report.link)?;
+        let boards = [Boards::Single, Boards::Comparison]
+            .into_iter()
+            .find(|b| b.names() == report.boards)
+            .ok_or_else(|| Error::Report {
+                line: None,
+                message: format!(
+                    "boards {:?}: a session runs [\"{SINGLE_BOARD}\"] or [\"aco\", \"jpiaco\"]",
+                    report.boards
+                ),
+            })?;
+        p.set_boards(boards);
+        p.reset()?;
+        let mut events = report.events.iter().peekable();
+        let n = report.iterations.len() as u32;
+        for k in 0..=n {
+            while let Some(e) = events.next_if(|e| e.iteration == k) {
+                p.apply_event(e)?;
+            }
+            if k < n {
+                p.step_boards()?;
+            }
+        }
+        Ok(p)
+    }
+
+    /// One recorded change, as the page restores a snapshot: free, move the endpoints,
+    /// block; then the run takes it.
+    fn apply_event(&mut self, e: &ReportEvent) -> Result<(), Error> {
+        for &[x, y] in &e.freed {
+            self.set_cell(x, y, false)?;
+        }
+        self.set_start(e.start[0], e.start[1])?;
+        self.set_goal(e.goal[0], e.goal[1])?;
+        for &[x, y] in &e.blocked {
+            self.set_cell(x, y, true)?;
+        }
+        self.apply_edits()?;
+        Ok(())
     }
 }
 

@@ -16,6 +16,7 @@ use crate::mapfmt::MapFormat;
 use crate::metrics::PathMetrics;
 use crate::params::{Kind, ParamError, Value};
 use crate::planner::{Boards, EditRecord, Planner as Session};
+use crate::runreport::RunReport;
 use crate::search::SearchResult;
 
 /// Most iterations one `stepMany` call runs, so a call always returns promptly.
@@ -301,6 +302,16 @@ export interface EditRecord {
     optimal: number;
     /** Per board, in `boards()` order: iterations until its best was within 1% of `optimal`; `null` not yet. */
     recovery: (number | null)[];
+}
+
+/** What `openReport()` found when it ran a report again. */
+export interface ReportCheck {
+    iterations: number;
+    events: number;
+    /** Every iteration's stats and each best path are the report's. */
+    reproduced: boolean;
+    /** Where the rerun first differs, in words; `null` when reproduced. */
+    difference: string | null;
 }
 
 /** The any-angle smoothed form of a path (`smoothPath()`): waypoints at cell centres. */
@@ -867,6 +878,50 @@ impl Planner {
     pub fn apply_edits(&mut self) -> Result<JsValue, JsValue> {
         let r = self.s.apply_edits().map_err(throw)?;
         Ok(r.map_or(JsValue::NULL, |r| edit_object(r).into()))
+    }
+
+    /// Every board's stats of the run's last iteration, in `boards()` order (empty before
+    /// the first).
+    #[wasm_bindgen(js_name = lastStats, unchecked_return_type = "StepStats[]")]
+    pub fn last_stats(&self) -> Array {
+        self.s.last_stats().iter().map(stats_object).collect()
+    }
+
+    /// The current run as a run report, JSON text (`runreport`): its first map, endpoints
+    /// and parameters as a share link, the changes during it, every iteration's stats per
+    /// board and each board's best path. Throws (`kind` `"report"`) without a run.
+    #[wasm_bindgen(js_name = runReport)]
+    pub fn run_report(&self) -> Result<String, JsValue> {
+        Ok(self.s.run_report().map_err(throw)?.to_json())
+    }
+
+    /// Opens a run report: reads it, runs it again from its first state with its changes,
+    /// and on success takes that session's place (map, endpoints, parameters, boards, the
+    /// run at its last iteration). Returns `{iterations, events, reproduced, difference}`:
+    /// `reproduced` when every iteration's stats and each best path are the report's,
+    /// else `difference` says where they first differ. A bad report throws (`kind`
+    /// `"report"`, with `line` for malformed JSON) and changes nothing.
+    #[wasm_bindgen(js_name = openReport, unchecked_return_type = "ReportCheck")]
+    pub fn open_report(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+    ) -> Result<Object, JsValue> {
+        let text = str_arg(&text, "text")?;
+        let report = RunReport::parse(&text).map_err(throw)?;
+        let replayed = Session::replay_report(&report).map_err(throw)?;
+        let again = replayed.run_report().map_err(throw)?;
+        let difference = report.first_difference(&again);
+        self.s = replayed;
+        let o = Object::new();
+        set(&o, "iterations", report.iterations.len() as u32);
+        set(&o, "events", report.events.len() as u32);
+        set(&o, "reproduced", difference.is_none());
+        set(
+            &o,
+            "difference",
+            difference.map_or(JsValue::NULL, |d| JsValue::from_str(&d)),
+        );
+        Ok(o)
     }
 
     /// The changes the current run took on, with each board's recovery.

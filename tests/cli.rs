@@ -355,6 +355,8 @@ fn help_exits_0_for_every_subcommand() {
         vec!["path", "--help"],
         vec!["compare", "--help"],
         vec!["suite", "-h"],
+        vec!["run", "--help"],
+        vec!["replay", "--help"],
     ] {
         let out = jpiaco(&args);
         assert_eq!(out.status.code(), Some(0), "{args:?}");
@@ -767,4 +769,62 @@ fn path_smooth_adds_the_shortcut_path() {
         "path", &empty, "--from", "0,0", "--to", "11,6", "--json",
     ]));
     assert!(plain.get("smoothed").is_none());
+}
+
+#[test]
+fn run_writes_a_report_that_replay_reproduces_and_a_changed_one_does_not() {
+    let out_path = tmp_file("run.json", "");
+    let events = map("events/classic20-wall.txt");
+    let classic = map("classic20.txt");
+    let args = [
+        "run", &classic, "--from", "0,0", "--to", "19,19", "--events", &events, "--report",
+        &out_path, "--iters", "60", "--json",
+    ];
+    let summary = json(&jpiaco(&args));
+    assert_eq!(summary["iterations"], 60);
+    assert_eq!(summary["events"], 1);
+    assert_eq!(summary["boards"][0]["name"], "aco");
+    assert_eq!(summary["boards"][1]["name"], "jpiaco");
+    let report: Value = serde_json::from_str(&std::fs::read_to_string(&out_path).unwrap()).unwrap();
+    assert_eq!(report["format"], "jpiaco-run-report");
+    assert_eq!(
+        report["events"][0]["iteration"], 29,
+        "the wall comes before iteration 30"
+    );
+    assert_eq!(report["iterations"].as_array().unwrap().len(), 60);
+    let check = json(&jpiaco(&["replay", &out_path, "--json"]));
+    assert_eq!(check["reproduced"], true);
+    let text = jpiaco(&["replay", &out_path]);
+    assert!(String::from_utf8_lossy(&text.stdout).contains("reproduced exactly"));
+    // One number changed: exit 1, naming the iteration, board and field.
+    let mut changed = report.clone();
+    changed["iterations"][44]["boards"][0]["arrived"] = 999.into();
+    let bad = tmp_file("changed.json", &changed.to_string());
+    fails(&["replay", &bad], 1, "iteration 45, board aco: arrived 999");
+    // Cut short, another version, not a report: exit 2 with what is wrong.
+    let text = std::fs::read_to_string(&out_path).unwrap();
+    fails(
+        &["replay", &tmp_file("cut.json", &text[..text.len() / 3])],
+        2,
+        "cut short",
+    );
+    let mut v2 = report.clone();
+    v2["version"] = 2.into();
+    fails(
+        &["replay", &tmp_file("v2.json", &v2.to_string())],
+        2,
+        "version 2",
+    );
+    fails(&["replay", &classic], 2, "run report");
+    fails(&["replay", "/nonexistent/r.json"], 2, "cannot read");
+    // An event after the run's last iteration, or a bad event line, is refused.
+    let late = tmp_file("late.txt", "500 block 1,1 2,2\n");
+    fails(
+        &[
+            "run", &classic, "--from", "0,0", "--to", "19,19", "--events", &late, "--report",
+            &out_path,
+        ],
+        2,
+        "after the run's last",
+    );
 }

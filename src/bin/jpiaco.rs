@@ -20,6 +20,8 @@ use jpiaco::experiment::{
 use jpiaco::generate;
 use jpiaco::grid::{Grid, Rule};
 use jpiaco::mapfmt::{parse_map, parse_scen, random_scenarios, write_map, write_scen, MapFormat};
+use jpiaco::planner::{Boards, Planner};
+use jpiaco::runreport::{RunReport, MAX_REPORT_BYTES};
 use jpiaco::suite;
 use jpiaco::{Colony, ColonyError, Params, SearchResult, Searcher};
 
@@ -87,6 +89,20 @@ enum Cmd {
                       iteration ITER runs; `#` starts a comment."
     )]
     Dynamic(DynamicArgs),
+    /// Runs both colonies side by side as the page does (one seed, the run's iterations),
+    /// optionally with a change script, and writes the run report the page opens.
+    #[command(
+        args_override_self = true,
+        after_help = "The colony options are shared; the classic colony has every switch off. \
+                      The report is JSON (format jpiaco-run-report, version 1): `jpiaco replay` \
+                      and the page's \"Open run report\" run it again."
+    )]
+    Run(RunArgs),
+    /// Runs a run report (the page's or `jpiaco run`'s) again from its first state and
+    /// checks that every iteration and best path is the same: exit 0 if so, 1 with the
+    /// first difference if not, 2 for a report that cannot be read.
+    #[command(args_override_self = true)]
+    Replay(ReplayArgs),
     /// Prints the colony's parameter table (names, flags, defaults, ranges, meanings) as
     /// Markdown, the table of the README.
     Params,
@@ -343,6 +359,36 @@ struct DynamicArgs {
     colony: ColonyArgs,
 }
 
+#[derive(clap::Args)]
+struct RunArgs {
+    /// The map: MovingAI .map or matrix text.
+    map: String,
+    #[command(flatten)]
+    ends: Endpoints,
+    /// A change script (as `jpiaco dynamic` reads it), applied during the run.
+    #[arg(long, value_name = "FILE")]
+    events: Option<String>,
+    /// Where to write the run report (JSON).
+    #[arg(long, value_name = "FILE.json")]
+    report: String,
+    #[command(flatten)]
+    rule: RuleArg,
+    /// Print JSON instead of a summary.
+    #[arg(long)]
+    json: bool,
+    #[command(flatten)]
+    colony: ColonyArgs,
+}
+
+#[derive(clap::Args)]
+struct ReplayArgs {
+    /// The run report (JSON).
+    report: String,
+    /// Print JSON instead of a sentence.
+    #[arg(long)]
+    json: bool,
+}
+
 /// The lists are fully qualified `Vec`s: to clap that is one value holding the whole
 /// comma-separated list (as before), not a flag that repeats.
 #[derive(clap::Args)]
@@ -404,11 +450,24 @@ fn parse_names(s: &str) -> Result<Vec<String>, String> {
 /// Exit codes beside success (2 is also clap's, for a usage error).
 const EXIT_NO_PATH: u8 = 1;
 const EXIT_BAD_INPUT: u8 = 2;
+/// `replay`: the report did not reproduce.
+const EXIT_DIFFERS: u8 = 1;
 
 /// A failure after parsing, and its exit code.
 enum Fail {
     NoPath(String),
     BadInput(String),
+    /// `replay`: the run came out otherwise than its report (exit 1).
+    Differs(String),
+}
+
+impl From<jpiaco::Error> for Fail {
+    fn from(e: jpiaco::Error) -> Fail {
+        match e {
+            jpiaco::Error::Unreachable { .. } => Fail::NoPath(e.to_string()),
+            _ => Fail::BadInput(e.to_string()),
+        }
+    }
 }
 
 impl From<ColonyError> for Fail {
@@ -430,6 +489,8 @@ fn main() -> ExitCode {
         Cmd::Compare(a) => cmd_compare(a),
         Cmd::Suite(a) => cmd_suite(a),
         Cmd::Dynamic(a) => cmd_dynamic(a),
+        Cmd::Run(a) => cmd_run(a),
+        Cmd::Replay(a) => cmd_replay(a),
         Cmd::Params => Ok(jpiaco::params::markdown_table()),
     };
     match result {
@@ -440,6 +501,10 @@ fn main() -> ExitCode {
         Err(Fail::NoPath(msg)) => {
             eprintln!("jpiaco: {msg}");
             ExitCode::from(EXIT_NO_PATH)
+        }
+        Err(Fail::Differs(msg)) => {
+            eprintln!("jpiaco: {msg}");
+            ExitCode::from(EXIT_DIFFERS)
         }
         Err(Fail::BadInput(msg)) => {
             eprintln!("jpiaco: {msg}");
@@ -712,4 +777,93 @@ fn cmd_suite(a: SuiteArgs) -> Result<String, Fail> {
         )));
     }
     Ok(out)
+}
+
+fn cmd_run(a: RunArgs) -> Result<String, Fail> {
+    let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, a.rule.rule, &a.colony)?;
+    let events = match &a.events {
+        Some(path) => dynamic::parse_events(&read_text(path)?)
+            .map_err(|e| Fail::BadInput(format!("{path}: {e}")))?,
+        None => Vec::new(),
+    };
+    let mut p = Planner::from_grid(grid, base);
+    p.set_boards(Boards::Comparison);
+    let (s, g) = (p.grid().coords(start), p.grid().coords(goal));
+    p.set_start(s.0, s.1)?;
+    p.set_goal(g.0, g.1)?;
+    p.reset()?;
+    let iterations = p.params().iterations;
+    if let Some(e) = events.iter().find(|e| e.iteration > iterations) {
+        return Err(Fail::BadInput(format!(
+            "events line {}: iteration {} is after the run's last ({iterations})",
+            e.line, e.iteration
+        )));
+    }
+    for k in 1..=iterations {
+        let group: Vec<&dynamic::Event> = events.iter().filter(|e| e.iteration == k).collect();
+        for e in &group {
+            dynamic::apply_to_planner(&mut p, e)
+                .map_err(|err| Fail::BadInput(format!("events line {}: {err}", e.line)))?;
+        }
+        if let Some(e) = group.first() {
+            p.apply_edits()
+                .map_err(|err| Fail::NoPath(format!("events line {}: {err}", e.line)))?;
+        }
+        p.step_boards()?;
+    }
+    let report = p.run_report()?;
+    std::fs::write(&a.report, report.to_json())
+        .map_err(|e| Fail::BadInput(format!("cannot write {}: {e}", a.report)))?;
+    let summary = report::RunJson::new(&a.report, &report);
+    Ok(if a.json {
+        json_line(&summary)
+    } else {
+        summary.text()
+    })
+}
+
+fn cmd_replay(a: ReplayArgs) -> Result<String, Fail> {
+    // Refused before reading, so a huge file is not read whole first.
+    let size = std::fs::metadata(&a.report)
+        .map_err(|e| Fail::BadInput(format!("cannot read {}: {e}", a.report)))?
+        .len();
+    if size > MAX_REPORT_BYTES as u64 {
+        return Err(Fail::BadInput(format!(
+            "{}: {:.1} MB; the largest run report accepted is {} MB",
+            a.report,
+            size as f64 / 1048576.0,
+            MAX_REPORT_BYTES / 1048576
+        )));
+    }
+    let bad = |e: jpiaco::Error| Fail::BadInput(format!("{}: {e}", a.report));
+    let report = RunReport::parse(&read_text(&a.report)?).map_err(bad)?;
+    let again = Planner::replay_report(&report)
+        .and_then(|p| p.run_report())
+        .map_err(bad)?;
+    let difference = report.first_difference(&again);
+    let check = report::ReplayJson {
+        report: &a.report,
+        iterations: report.iterations.len(),
+        events: report.events.len(),
+        reproduced: difference.is_none(),
+        difference: difference.clone(),
+    };
+    match difference {
+        Some(d) if !a.json => Err(Fail::Differs(format!(
+            "{}: the run differs from its report: {d}",
+            a.report
+        ))),
+        Some(_) => {
+            print!("{}", json_line(&check));
+            Err(Fail::Differs(format!(
+                "{}: the run differs from its report",
+                a.report
+            )))
+        }
+        None if a.json => Ok(json_line(&check)),
+        None => Ok(format!(
+            "{}: reproduced exactly ({} iterations, {} changes of the map during the run)\n",
+            a.report, check.iterations, check.events
+        )),
+    }
 }

@@ -559,3 +559,68 @@ pub fn dynamic_text(reports: &[jpiaco::dynamic::EventReport], map: &str, seeds: 
     }
     out
 }
+
+/// `jpiaco run`'s summary: where the report went and what the run found.
+#[derive(Serialize)]
+pub struct RunJson<'a> {
+    pub report: &'a str,
+    pub iterations: usize,
+    pub events: usize,
+    pub optimal: f64,
+    pub boards: Vec<RunBoardJson<'a>>,
+}
+
+/// One board of [`RunJson`].
+#[derive(Serialize)]
+pub struct RunBoardJson<'a> {
+    pub name: &'a str,
+    pub best_length: Option<f64>,
+}
+
+impl<'a> RunJson<'a> {
+    pub fn new(path: &'a str, r: &'a jpiaco::runreport::RunReport) -> Self {
+        RunJson {
+            report: path,
+            iterations: r.iterations.len(),
+            events: r.events.len(),
+            optimal: r.events.last().map_or(r.optimal, |e| e.optimal),
+            boards: r
+                .best
+                .iter()
+                .map(|b| RunBoardJson {
+                    name: &b.board,
+                    best_length: b.length,
+                })
+                .collect(),
+        }
+    }
+
+    pub fn text(&self) -> String {
+        let bests: Vec<String> = self
+            .boards
+            .iter()
+            .map(|b| {
+                let l = b.best_length.map_or("-".into(), |l| format!("{l:.4}"));
+                format!("{} best {l}", b.name)
+            })
+            .collect();
+        format!(
+            "wrote {}: {} iterations ({} changes of the map during the run); {}; optimal {:.4}\n",
+            self.report,
+            self.iterations,
+            self.events,
+            bests.join(", "),
+            self.optimal
+        )
+    }
+}
+
+/// `jpiaco replay --json`.
+#[derive(Serialize)]
+pub struct ReplayJson<'a> {
+    pub report: &'a str,
+    pub iterations: usize,
+    pub events: usize,
+    pub reproduced: bool,
+    pub difference: Option<String>,
+}

@@ -1,0 +1,155 @@
+//! Run reports (`src/runreport.rs`): a run with changes during it, written, read back and
+//! replayed, gives the same run; bad reports are refused with a message naming the part.
+
+use jpiaco::generate;
+use jpiaco::planner::{Boards, Planner};
+use jpiaco::runreport::{RunReport, MAX_REPORT_BYTES};
+use jpiaco::Params;
+
+/// A comparison run on a random 40x40 map with two changes during it (a wall, then a moved
+/// goal), 40 iterations.
+fn edited_run() -> Planner {
+    let mut p = Planner::comparison(40, 40).unwrap();
+    p.load_connected(generate::random_obstacles(40, 40, 0.2, 3).unwrap());
+    p.set_params(Params {
+        ants: 15,
+        iterations: 40,
+        seed: 11,
+        ..Params::default()
+    })
+    .unwrap();
+    for _ in 0..12 {
+        p.step_boards().unwrap();
+    }
+    p.paint_line(20, 0, 20, 30, true).unwrap();
+    p.apply_edits().unwrap();
+    for _ in 0..10 {
+        p.step_boards().unwrap();
+    }
+    p.set_cell(20, 10, false).unwrap();
+    let g = p.grid().nearest_free(35, 20).unwrap();
+    p.set_goal(g.0, g.1).unwrap();
+    while p.iteration() < 40 {
+        p.step_boards().unwrap();
+    }
+    p
+}
+
+#[test]
+fn a_report_read_back_and_replayed_is_the_same_run() {
+    let p = edited_run();
+    let report = p.run_report().unwrap();
+    assert_eq!(report.iterations.len(), 40);
+    assert_eq!(report.events.len(), 2);
+    assert_eq!(report.boards, ["aco", "jpiaco"]);
+    let text = report.to_json();
+    let read = RunReport::parse(&text).unwrap();
+    assert!(
+        read == report,
+        "JSON round trip, every number bit for bit: {:?}",
+        report.first_difference(&read)
+    );
+    let again = Planner::replay_report(&read).unwrap();
+    let replayed = again.run_report().unwrap();
+    assert_eq!(report.first_difference(&replayed), None);
+    assert!(replayed == report);
+    assert_eq!(again.grid(), p.grid());
+    // A changed number is found and named.
+    let mut other = report.clone();
+    other.iterations[17].boards[1].arrived += 1;
+    let diff = report.first_difference(&other).unwrap();
+    assert!(
+        diff.contains("iteration 18") && diff.contains("jpiaco"),
+        "{diff}"
+    );
+    // A lone planner's run round-trips too.
+    let mut lone = Planner::new(12, 12).unwrap();
+    lone.step_many(5).unwrap();
+    let r = lone.run_report().unwrap();
+    assert_eq!(r.boards, ["colony"]);
+    let back = Planner::replay_report(&RunReport::parse(&r.to_json()).unwrap()).unwrap();
+    assert_eq!(back.boards(), Boards::Single);
+    assert!(back.run_report().unwrap() == r);
+}
+
+#[test]
+fn no_report_without_a_run_or_past_its_iterations() {
+    let mut p = Planner::comparison(10, 10).unwrap();
+    assert_eq!(p.run_report().unwrap_err().kind(), "report");
+    p.set_params(Params {
+        iterations: 3,
+        ..Params::default()
+    })
+    .unwrap();
+    p.step_many(3).unwrap();
+    assert!(p.run_report().is_ok());
+    p.step().unwrap();
+    let e = p.run_report().unwrap_err();
+    assert!(e.to_string().contains("past its 3 iterations"), "{e}");
+}
+
+/// `text` is refused as a report, with a message that contains `says`.
+fn refused(text: &str, says: &str) {
+    let e = RunReport::parse(text).unwrap_err();
+    assert_eq!(e.kind(), "report", "{e}");
+    assert!(e.to_string().contains(says), "{says:?} not in: {e}");
+}
+
+#[test]
+fn bad_reports_are_refused_naming_what_is_wrong() {
+    let p = edited_run();
+    let good = p.run_report().unwrap().to_json();
+    let with = |f: &dyn Fn(&mut serde_json::Value)| {
+        let mut v: serde_json::Value = serde_json::from_str(&good).unwrap();
+        f(&mut v);
+        v.to_string()
+    };
+    refused(&good[..good.len() / 2], "cut short");
+    refused(
+        "{\"format\": \"jpiaco-run-report\", \"version\": 1,,}",
+        "line 1",
+    );
+    refused("[1, 2, 3]", "not a run report");
+    refused("", "cut short");
+    refused(&with(&|v| v["format"] = "csv".into()), "not a run report");
+    refused(&with(&|v| v["version"] = 2.into()), "version 2");
+    refused(&with(&|v| v["version"] = 1e300.into()), "version");
+    refused(
+        &with(&|v| v["iterations"][3]["boards"][0]["arrived"] = 1e300.into()),
+        "not valid",
+    );
+    refused(&with(&|v| v["width"] = 4_000_000_000u64.into()), "width");
+    refused(&with(&|v| v["params"]["ants"] = 7.into()), "params.ants");
+    refused(&with(&|v| v["params"]["antz"] = 7.into()), "params.antz");
+    refused(
+        &with(&|v| v["link"] = "<script>alert(1)</script>".into()),
+        "link",
+    );
+    refused(
+        &with(&|v| v["best"][1]["path"][0] = serde_json::json!([400, 2])),
+        "outside the 40x40 map",
+    );
+    refused(
+        &with(&|v| v["events"][0]["iteration"] = 99.into()),
+        "events[0]",
+    );
+    refused(
+        &with(&|v| v["iterations"][5]["iteration"] = 9.into()),
+        "iterations[5]",
+    );
+    refused(&with(&|v| v["surprise"] = true.into()), "unknown field");
+    refused(&with(&|v| v["boards"] = serde_json::json!([])), "empty");
+    refused(
+        &" ".repeat(MAX_REPORT_BYTES + 1),
+        "the largest accepted is 16 MB",
+    );
+    // Markup in a free-text field is kept as text (the page shows it as text).
+    let r = RunReport::parse(&with(&|v| v["generator"] = "<b>x</b>".into())).unwrap();
+    assert_eq!(r.generator, "<b>x</b>");
+    // Boards that are no session's cannot be replayed.
+    let mut odd = r.clone();
+    odd.boards = vec!["pso".into(), "jpiaco".into()];
+    odd.best[0].board = "pso".into();
+    let e = Planner::replay_report(&odd).err().unwrap();
+    assert!(e.to_string().contains("a session runs"), "{e}");
+}
