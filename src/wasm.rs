@@ -895,6 +895,12 @@ impl Planner {
         Ok(self.s.run_report().map_err(throw)?.to_json())
     }
 
+    /// The largest run report `openReport` reads, in bytes (`runreport::MAX_REPORT_BYTES`).
+    #[wasm_bindgen(js_name = maxReportBytes)]
+    pub fn max_report_bytes() -> u32 {
+        crate::runreport::MAX_REPORT_BYTES as u32
+    }
+
     /// Opens a run report: reads it, runs it again from its first state with its changes,
     /// and on success takes that session's place (map, endpoints, parameters, boards, the
     /// run at its last iteration). Returns `{iterations, events, reproduced, difference}`:

@@ -936,3 +936,53 @@ fn a_comparison_session_runs_both_colonies_and_takes_edits_during_the_run() {
     let lone = Planner::new(n(5.0), n(5.0)).unwrap();
     assert_eq!(lone.boards().length(), 1);
 }
+
+#[wasm_bindgen_test]
+fn a_run_report_reopened_reproduces_the_run_and_a_bad_one_changes_nothing() {
+    let mut p = Planner::comparison(n(24.0), n(24.0)).unwrap();
+    p.set_params(obj(&[("iterations", n(30.0)), ("ants", n(12.0))]))
+        .unwrap();
+    for _ in 0..10 {
+        p.step_boards().unwrap();
+    }
+    p.paint_line(n(12.0), n(0.0), n(12.0), n(20.0), JsValue::TRUE)
+        .unwrap();
+    for _ in 0..20 {
+        p.step_boards().unwrap();
+    }
+    let text = p.run_report().unwrap();
+    let mut q = Planner::new(n(5.0), n(5.0)).unwrap();
+    let check = q.open_report(JsValue::from_str(&text)).unwrap();
+    assert_eq!(get(&check, "reproduced").as_bool(), Some(true));
+    assert_eq!(get(&check, "iterations").as_f64(), Some(30.0));
+    assert_eq!(get(&check, "events").as_f64(), Some(1.0));
+    assert_eq!(q.iteration(), 30);
+    assert_eq!(q.boards().length(), 2);
+    assert_eq!(copy_u8(|| q.cells()), copy_u8(|| p.cells()));
+    for b in ["aco", "jpiaco"] {
+        let board = || JsValue::from_str(b);
+        assert_eq!(
+            copy_u32(|| q.best_path(board()).unwrap()),
+            copy_u32(|| p.best_path(board()).unwrap()),
+            "{b}"
+        );
+    }
+    let last: Object = q.last_stats().get(1).unchecked_into();
+    assert_eq!(get(&last, "iteration").as_f64(), Some(30.0));
+    // Bad reports: refused with kind "report", and the planner keeps its run.
+    for bad in [
+        text[..text.len() / 2].to_string(),
+        text.replace("\"version\": 1", "\"version\": 7"),
+        "{}".to_string(),
+        text.replace("\"width\": 24", "\"width\": 1e300"),
+    ] {
+        let (kind, _) = kind_field(q.open_report(JsValue::from_str(&bad)));
+        assert_eq!(kind, "report", "{}", &bad[..bad.len().min(80)]);
+        assert_eq!(q.iteration(), 30);
+    }
+    assert!(message(q.open_report(n(3.0))).contains("text"));
+    assert_eq!(
+        kind_field(Planner::new(n(4.0), n(4.0)).unwrap().run_report()).0,
+        "report"
+    );
+}

@@ -466,3 +466,115 @@ test('a wall across the JPIACO best path while it runs: both runs go on around i
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+/** Downloads what clicking `testid` saves; resolves to [file name, bytes]. */
+async function downloaded(page, testid) {
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`[data-testid=${testid}]`)]);
+  const { readFileSync } = await import('node:fs');
+  return [dl.suggestedFilename(), readFileSync(await dl.path())];
+}
+
+/** Hands the page a file through the `open-report` picker. */
+function openReportFile(page, name, text) {
+  return page.evaluate(({ name, text }) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], name, { type: 'application/json' }));
+    const input = document.querySelector('[data-testid=open-report]');
+    input.files = dt.files;
+    input.dispatchEvent(new Event('change'));
+  }, { name, text });
+}
+
+test('a saved run report reopens to the same run, matches the CLI replay, and bad reports change nothing', async () => {
+  const page = await fresh();
+  for (let i = 0; i < 10; i++) await page.click('[data-testid=step]');
+  // A wall painted during the run is part of the report.
+  const [px, py] = await cellPoint(page, 'grid', 10, 4);
+  await page.mouse.click(px, py);
+  for (let i = 0; i < 8; i++) await page.click('[data-testid=step]');
+  const [name, bytes] = await downloaded(page, 'export-report');
+  assert.equal(name, 'jpiaco-run.json');
+  const report = JSON.parse(bytes.toString('utf8'));
+  assert.equal(report.format, 'jpiaco-run-report');
+  assert.equal(report.iterations.length, 18);
+  assert.equal(report.events.length, 1);
+  const before = await page.evaluate(() => ({
+    aco: Array.from(jpiacoPage.world.views.aco.bestPath()),
+    jpiaco: Array.from(jpiacoPage.world.views.jpiaco.bestPath()),
+    lengths: [document.querySelector('[data-testid=best-length-aco]').textContent, document.querySelector('[data-testid=best-length-jpiaco]').textContent],
+  }));
+  // The CLI runs the page's report again and finds it the same.
+  const { writeFileSync, mkdtempSync } = await import('node:fs');
+  const { tmpdir } = await import('node:os');
+  const { execFileSync } = await import('node:child_process');
+  const file = join(mkdtempSync(join(tmpdir(), 'jpiaco-report-')), 'run.json');
+  writeFileSync(file, bytes);
+  const root = join(here, '..', '..');
+  const cli = execFileSync('cargo', ['run', '--release', '--quiet', '--bin', 'jpiaco', '--', 'replay', file, '--json'], { cwd: root, encoding: 'utf8' });
+  assert.equal(JSON.parse(cli).reproduced, true, cli);
+  // Another page, another map: opening the report brings the run back, exactly.
+  const other = await fresh();
+  await other.evaluate(() => jpiacoPage.loadRandom(30, 30, 0.2, 5));
+  await openReportFile(other, 'run.json', bytes.toString('utf8'));
+  await other.waitForFunction(() => /reproduced exactly/.test(document.querySelector('[data-testid=status]').textContent));
+  assert.equal(await text(other, 'iteration-jpiaco'), '18');
+  assert.equal(await text(other, 'iteration-aco'), '18');
+  const after = await other.evaluate(() => ({
+    aco: Array.from(jpiacoPage.world.views.aco.bestPath()),
+    jpiaco: Array.from(jpiacoPage.world.views.jpiaco.bestPath()),
+    lengths: [document.querySelector('[data-testid=best-length-aco]').textContent, document.querySelector('[data-testid=best-length-jpiaco]').textContent],
+  }));
+  assert.deepEqual(after, before);
+  assert.equal(await other.evaluate(() => document.querySelector('[data-testid=chart]').dataset.edits), '1');
+  // Bad reports: each refused with a message; the reopened run stays as it is.
+  const good = bytes.toString('utf8');
+  const hostile = [
+    ['cut.json', good.slice(0, good.length / 2), /cut short/],
+    ['v9.json', good.replace('"version": 1', '"version": 9'), /version 9/],
+    ['huge.json', good.replace('"width": 20', '"width": 1e308'), /not valid/],
+    ['markup.json', good.replace(/"link": "[^"]*"/, '"link": "<img src=x onerror=alert(1)>"'), /link/],
+    ['other.json', '{"hello": "<b>world</b>"}', /not a run report/],
+  ];
+  for (const [fname, body, says] of hostile) {
+    await openReportFile(other, fname, body);
+    await other.waitForFunction((f) => document.querySelector('[data-testid=status]').textContent.includes(f), fname);
+    const status = await text(other, 'status');
+    assert.match(status, says, fname);
+    assert.match(status, /kept/, fname);
+    assert.equal(await text(other, 'iteration-jpiaco'), '18', fname);
+  }
+  assert.equal(await other.evaluate(() => document.querySelectorAll('img').length), 0, 'markup stays text');
+  // A 50 MB file is refused before it is read.
+  await other.evaluate(() => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([new Uint8Array(50 * 1024 * 1024).fill(32)], 'big.json'));
+    const input = document.querySelector('[data-testid=open-report]');
+    input.files = dt.files;
+    input.dispatchEvent(new Event('change'));
+  });
+  await other.waitForFunction(() => /big\.json is 50\.0 MB/.test(document.querySelector('[data-testid=status]').textContent));
+  assert.deepEqual(page.errors, []);
+  assert.deepEqual(other.errors, []);
+  await page.close();
+  await other.close();
+});
+
+test('the chart exports as SVG and PNG, each board as PNG', async () => {
+  const page = await fresh();
+  for (let i = 0; i < 5; i++) await page.click('[data-testid=step]');
+  const [svgName, svg] = await downloaded(page, 'export-chart-svg');
+  assert.equal(svgName, 'jpiaco-chart.svg');
+  const s = svg.toString('utf8');
+  assert.match(s, /^<svg xmlns="http:\/\/www\.w3\.org\/2000\/svg"/);
+  assert.equal((s.match(/<polyline /g) || []).length, 3, 'two colonies and the optimum');
+  assert.match(s, /JPIACO/);
+  const PNG = [0x89, 0x50, 0x4e, 0x47];
+  for (const [id, want] of [['export-chart-png', 'jpiaco-chart.png'], ['export-board-aco', 'jpiaco-board-aco.png'], ['export-board-jpiaco', 'jpiaco-board-jpiaco.png']]) {
+    const [fname, png] = await downloaded(page, id);
+    assert.equal(fname, want);
+    assert.deepEqual(Array.from(png.subarray(0, 4)), PNG, id);
+    assert.ok(png.length > 500, `${id}: ${png.length} bytes`);
+  }
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -1,12 +1,19 @@
 // The convergence chart: best length so far per iteration for both colonies, with the
-// optimal JPS length as a dashed reference line.
+// optimal JPS length as a dashed reference line. The chart is laid out once as a list of
+// shapes (`scene`), then drawn on the canvas or written as SVG (the "Chart as SVG"
+// export): both show the same figure.
 
-const COLOURS = { aco: '#d9822b', jpiaco: '#1f5fd6', optimal: '#1b8a3a', edit: '#8a5a9e' };
+const COLOURS = { aco: '#d9822b', jpiaco: '#1f5fd6', optimal: '#1b8a3a', edit: '#8a5a9e', frame: '#c8cdd5', axis: '#5d6675', text: '#1d2330' };
+const FONT = '11px system-ui, sans-serif';
+const PAD = { l: 44, r: 8, t: 8, b: 22 };
+/** The boards in the chart, with their legend labels. */
+const SERIES = [['aco', 'classic ACO'], ['jpiaco', 'JPIACO']];
 
 export class Chart {
   constructor(canvas) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
+    this.last = null;
   }
 
   /**
@@ -24,95 +31,138 @@ export class Chart {
     const ctx = this.ctx;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, cssW, cssH);
-    const n = Math.max(history.aco.n, history.jpiaco.n);
-    c.dataset.points = String(history.aco.n + history.jpiaco.n);
-    const values = [...history.aco.points, ...history.jpiaco.points].map((p) => p[1]);
-    // Without a run, the current optimum is the whole line.
-    const optima = optimumPoints.length ? optimumPoints : (optimal != null ? [[0, optimal]] : []);
-    for (const [, v] of optima) values.push(v);
-    c.dataset.optimal = optima.length ? optima[optima.length - 1][1].toFixed(4) : '';
-    c.dataset.optima = String(optima.length);
-    const pad = { l: 44, r: 8, t: 8, b: 22 };
-    const W = cssW - pad.l - pad.r;
-    const H = cssH - pad.t - pad.b;
-    ctx.strokeStyle = '#c8cdd5';
-    ctx.lineWidth = 1;
-    ctx.strokeRect(pad.l, pad.t, W, H);
-    ctx.fillStyle = '#5d6675';
-    ctx.font = '11px system-ui, sans-serif';
-    if (!values.length) {
-      ctx.fillText('best length per iteration appears here', pad.l + 8, pad.t + 16);
-      return;
+    ctx.font = FONT;
+    const scene = layout({ history, optimal, iterations, edits, optimumPoints }, cssW, cssH, (s) => ctx.measureText(s).width);
+    Object.assign(c.dataset, scene.data);
+    this.last = scene;
+    paintCanvas(ctx, scene.shapes);
+  }
+
+  /** The chart as last drawn, as an SVG document. */
+  toSvg() {
+    const s = this.last;
+    if (!s) return '';
+    return svgOf(s.shapes, s.width, s.height);
+  }
+}
+
+/** The figure as shapes: lines (`pts`, `colour`, `width`, `dash`), rects, texts. */
+function layout({ history, optimal, iterations, edits, optimumPoints }, cssW, cssH, measure) {
+  const shapes = [];
+  const n = Math.max(...SERIES.map(([k]) => history[k].n));
+  const values = SERIES.flatMap(([k]) => history[k].points.map((p) => p[1]));
+  // Without a run, the current optimum is the whole line.
+  const optima = optimumPoints.length ? optimumPoints : (optimal != null ? [[0, optimal]] : []);
+  for (const [, v] of optima) values.push(v);
+  const data = {
+    points: String(SERIES.reduce((a, [k]) => a + history[k].n, 0)),
+    optimal: optima.length ? optima[optima.length - 1][1].toFixed(4) : '',
+    optima: String(optima.length),
+    edits: String(edits.length),
+  };
+  const W = cssW - PAD.l - PAD.r;
+  const H = cssH - PAD.t - PAD.b;
+  const text = (x, y, s, align, baseline, colour = COLOURS.axis) => shapes.push({ kind: 'text', x, y, s, align, baseline, colour });
+  shapes.push({ kind: 'rect', x: PAD.l, y: PAD.t, w: W, h: H, colour: COLOURS.frame, fill: false });
+  if (!values.length) {
+    text(PAD.l + 8, PAD.t + 16, 'best length per iteration appears here', 'left', 'alphabetic');
+    return { shapes, data, width: cssW, height: cssH };
+  }
+  let lo = Math.min(...values);
+  let hi = Math.max(...values);
+  if (hi - lo < 1e-9) { lo -= 1; hi += 1; }
+  const span = hi - lo;
+  lo -= span * 0.05;
+  hi += span * 0.05;
+  const xmax = Math.max(n, iterations || 1, 2);
+  const X = (k) => PAD.l + ((k - 1) / (xmax - 1)) * W;
+  const Y = (v) => PAD.t + (1 - (v - lo) / (hi - lo)) * H;
+  for (let t = 0; t <= 4; t++) {
+    const v = lo + ((hi - lo) * t) / 4;
+    text(PAD.l - 4, Y(v), v.toFixed(1), 'right', 'middle');
+  }
+  text(X(1), PAD.t + H + 4, '1', 'center', 'top');
+  text(X(xmax), PAD.t + H + 4, String(xmax), 'center', 'top');
+  text(PAD.l + W / 2, PAD.t + H + 4, 'iteration', 'center', 'top');
+  if (optima.length) {
+    const pts = [];
+    optima.forEach(([k, v], j) => {
+      const x1 = j + 1 < optima.length ? X(Math.max(optima[j + 1][0], 1)) : PAD.l + W;
+      pts.push([X(Math.max(k, 1)), Y(v)], [x1, Y(v)]);
+    });
+    shapes.push({ kind: 'line', pts, colour: COLOURS.optimal, width: 1, dash: [5, 4] });
+  }
+  for (const k of edits) {
+    const x = X(Math.max(k, 1));
+    shapes.push({ kind: 'line', pts: [[x, PAD.t], [x, PAD.t + H]], colour: COLOURS.edit, width: 1, dash: [2, 3] });
+  }
+  for (const [name] of SERIES) {
+    // Best-so-far is a step function: drawn from its change points to the last iteration.
+    const { n: last, points } = history[name];
+    if (!points.length) continue;
+    const pts = [[X(points[0][0]), Y(points[0][1])]];
+    for (let k = 1; k < points.length; k++) {
+      pts.push([X(points[k][0]), Y(points[k - 1][1])], [X(points[k][0]), Y(points[k][1])]);
     }
-    let lo = Math.min(...values);
-    let hi = Math.max(...values);
-    if (hi - lo < 1e-9) { lo -= 1; hi += 1; }
-    const span = hi - lo;
-    lo -= span * 0.05;
-    hi += span * 0.05;
-    const xmax = Math.max(n, iterations || 1, 2);
-    const X = (k) => pad.l + ((k - 1) / (xmax - 1)) * W;
-    const Y = (v) => pad.t + (1 - (v - lo) / (hi - lo)) * H;
-    ctx.textAlign = 'right';
-    ctx.textBaseline = 'middle';
-    for (let t = 0; t <= 4; t++) {
-      const v = lo + ((hi - lo) * t) / 4;
-      ctx.fillText(v.toFixed(1), pad.l - 4, Y(v));
-    }
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'top';
-    ctx.fillText('1', X(1), pad.t + H + 4);
-    ctx.fillText(String(xmax), X(xmax), pad.t + H + 4);
-    ctx.fillText('iteration', pad.l + W / 2, pad.t + H + 4);
-    if (optima.length) {
-      ctx.strokeStyle = COLOURS.optimal;
-      ctx.setLineDash([5, 4]);
+    pts.push([X(Math.max(last, points[points.length - 1][0])), Y(points[points.length - 1][1])]);
+    shapes.push({ kind: 'line', pts, colour: COLOURS[name], width: 2, dash: [] });
+  }
+  const legend = [...SERIES.map(([k, label]) => [label, COLOURS[k]]), ['optimal (JPS)', COLOURS.optimal]];
+  let lx = PAD.l + 6;
+  for (const [label, colour] of legend) {
+    shapes.push({ kind: 'rect', x: lx, y: PAD.t + 5, w: 10, h: 3, colour, fill: true });
+    text(lx + 13, PAD.t + 1, label, 'left', 'top', COLOURS.text);
+    lx += measure(label) + 26;
+  }
+  return { shapes, data, width: cssW, height: cssH };
+}
+
+function paintCanvas(ctx, shapes) {
+  for (const s of shapes) {
+    if (s.kind === 'rect') {
+      if (s.fill) {
+        ctx.fillStyle = s.colour;
+        ctx.fillRect(s.x, s.y, s.w, s.h);
+      } else {
+        ctx.strokeStyle = s.colour;
+        ctx.lineWidth = 1;
+        ctx.strokeRect(s.x, s.y, s.w, s.h);
+      }
+    } else if (s.kind === 'text') {
+      ctx.fillStyle = s.colour;
+      ctx.textAlign = s.align;
+      ctx.textBaseline = s.baseline;
+      ctx.fillText(s.s, s.x, s.y);
+    } else {
+      ctx.strokeStyle = s.colour;
+      ctx.lineWidth = s.width;
+      ctx.setLineDash(s.dash);
       ctx.beginPath();
-      optima.forEach(([k, v], j) => {
-        const x0 = X(Math.max(k, 1));
-        const x1 = j + 1 < optima.length ? X(Math.max(optima[j + 1][0], 1)) : pad.l + W;
-        if (j === 0) ctx.moveTo(x0, Y(v)); else ctx.lineTo(x0, Y(v));
-        ctx.lineTo(x1, Y(v));
-      });
+      s.pts.forEach(([x, y], i) => (i ? ctx.lineTo(x, y) : ctx.moveTo(x, y)));
       ctx.stroke();
       ctx.setLineDash([]);
     }
-    ctx.strokeStyle = COLOURS.edit;
-    ctx.lineWidth = 1;
-    ctx.setLineDash([2, 3]);
-    for (const k of edits) {
-      ctx.beginPath();
-      ctx.moveTo(X(Math.max(k, 1)), pad.t);
-      ctx.lineTo(X(Math.max(k, 1)), pad.t + H);
-      ctx.stroke();
-    }
-    ctx.setLineDash([]);
-    c.dataset.edits = String(edits.length);
-    for (const name of ['aco', 'jpiaco']) {
-      // Best-so-far is a step function: draw it from its change points to the last iteration.
-      const { n: last, points } = history[name];
-      if (!points.length) continue;
-      ctx.strokeStyle = COLOURS[name];
-      ctx.lineWidth = 2;
-      ctx.beginPath();
-      ctx.moveTo(X(points[0][0]), Y(points[0][1]));
-      for (let k = 1; k < points.length; k++) {
-        ctx.lineTo(X(points[k][0]), Y(points[k - 1][1]));
-        ctx.lineTo(X(points[k][0]), Y(points[k][1]));
-      }
-      ctx.lineTo(X(Math.max(last, points[points.length - 1][0])), Y(points[points.length - 1][1]));
-      ctx.stroke();
-    }
-    ctx.textAlign = 'left';
-    ctx.textBaseline = 'top';
-    const legend = [['classic ACO', COLOURS.aco], ['JPIACO', COLOURS.jpiaco], ['optimal (JPS)', COLOURS.optimal]];
-    let lx = pad.l + 6;
-    for (const [label, colour] of legend) {
-      ctx.fillStyle = colour;
-      ctx.fillRect(lx, pad.t + 5, 10, 3);
-      ctx.fillStyle = '#1d2330';
-      ctx.fillText(label, lx + 13, pad.t + 1);
-      lx += ctx.measureText(label).width + 26;
+  }
+}
+
+const esc = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+const r2 = (v) => Math.round(v * 100) / 100;
+const ANCHOR = { left: 'start', center: 'middle', right: 'end' };
+const BASELINE = { top: 'hanging', middle: 'central', alphabetic: 'alphabetic' };
+
+function svgOf(shapes, w, h) {
+  const out = [`<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}" font-family="system-ui, sans-serif" font-size="11">`,
+    `<rect width="${w}" height="${h}" fill="#fff"/>`];
+  for (const s of shapes) {
+    if (s.kind === 'rect') {
+      out.push(`<rect x="${r2(s.x)}" y="${r2(s.y)}" width="${r2(s.w)}" height="${r2(s.h)}" ${s.fill ? `fill="${s.colour}"` : `fill="none" stroke="${s.colour}"`}/>`);
+    } else if (s.kind === 'text') {
+      out.push(`<text x="${r2(s.x)}" y="${r2(s.y)}" fill="${s.colour}" text-anchor="${ANCHOR[s.align]}" dominant-baseline="${BASELINE[s.baseline]}">${esc(s.s)}</text>`);
+    } else {
+      const dash = s.dash.length ? ` stroke-dasharray="${s.dash.join(' ')}"` : '';
+      out.push(`<polyline fill="none" stroke="${s.colour}" stroke-width="${s.width}"${dash} points="${s.pts.map(([x, y]) => `${r2(x)},${r2(y)}`).join(' ')}"/>`);
     }
   }
+  out.push('</svg>');
+  return out.join('\n') + '\n';
 }

@@ -469,6 +469,64 @@ async function main() {
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }
   $('export-csv').addEventListener('click', () => download(world.curveCsv(), 'jpiaco-curves.csv'));
+  // ---- exports for a lab report, and reopening a run ----
+  function downloadBlob(blob, name) {
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = name;
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  }
+  const savePng = (canvas, name) => canvas.toBlob((b) => (b ? downloadBlob(b, name) : setStatus('The image could not be made.', 'error')), 'image/png');
+  const on = (id, f) => { const el = $(id); if (el) el.addEventListener('click', f); };
+  on('export-chart-svg', () => downloadBlob(new Blob([chart.toSvg()], { type: 'image/svg+xml' }), 'jpiaco-chart.svg'));
+  on('export-chart-png', () => savePng($('chart'), 'jpiaco-chart.png'));
+  on('export-board-aco', () => savePng($('grid-aco'), 'jpiaco-board-aco.png'));
+  on('export-board-jpiaco', () => savePng($('grid'), 'jpiaco-board-jpiaco.png'));
+  on('export-report', () => {
+    try {
+      downloadBlob(new Blob([world.runReport()], { type: 'application/json' }), 'jpiaco-run.json');
+      setStatus(`Saved the run report (${world.iteration()} iterations); "Open run report" runs it again exactly.`, 'ok');
+    } catch (e) {
+      setStatus(`No run report: ${e.message}`, 'error');
+    }
+  });
+  async function openReport(file) {
+    if (!file) return;
+    const limit = wasm.Planner.maxReportBytes();
+    if (file.size > limit) {
+      setStatus(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest run report accepted is ${limit / 1048576} MB. The current map and run are kept.`, 'error');
+      return;
+    }
+    let check;
+    try {
+      check = world.openReport(await file.text());
+    } catch (e) {
+      setStatus(`${file.name} was not opened: ${e.message}. The current map and run are kept.`, 'error');
+      return;
+    }
+    machine.send('reset');
+    machine.send('step');
+    if (world.iteration() >= world.iterations()) machine.send('finish');
+    panel.refresh();
+    syncSwitches();
+    forgetHistory();
+    layout();
+    persist();
+    showStats();
+    dirty = true;
+    const bests = world.names.map((n) => `${n} best ${fmt(world.last[n] && world.last[n].bestLength)}`).join(', ');
+    setStatus(check.reproduced
+      ? `Opened ${file.name}: ${check.iterations} iterations run again, reproduced exactly (${bests}).`
+      : `Opened ${file.name}: run again, but it differs from the report: ${check.difference}.`, check.reproduced ? 'ok' : 'error');
+  }
+  const reportInput = $('open-report');
+  if (reportInput) {
+    reportInput.addEventListener('change', (ev) => {
+      openReport(ev.target.files[0]);
+      ev.target.value = '';
+    });
+  }
   $('download-map').addEventListener('click', () => download(world.toMapText('movingai'), 'jpiaco.map'));
   $('download-matrix').addEventListener('click', () => download(world.toMapText('matrix'), 'jpiaco.txt'));
   $('clear').addEventListener('click', () => { world.clear(); mapChanged('Walls cleared.'); });

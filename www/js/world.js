@@ -212,6 +212,38 @@ export class World {
 
   optimal() { return this.jps && this.jps.found ? this.jps.length : null; }
 
+  /** The current run as run-report JSON (Rust's `runreport`); throws without a run. */
+  runReport() { return this.planner.runReport(); }
+
+  /**
+   * Opens a run report: Rust reads it, runs it again from its first state and takes that
+   * session's place (a bad report throws and changes nothing). The page's history, chart
+   * and stats are then rebuilt from the report's iterations. Returns Rust's check
+   * (`{iterations, events, reproduced, difference}`).
+   */
+  openReport(text) {
+    const check = this.replaced(this.planner.openReport(text));
+    const report = JSON.parse(text);
+    report.iterations.forEach((row) => {
+      row.boards.forEach((b, k) => {
+        const h = this.history[this.names[k]];
+        h.n = row.iteration;
+        const prev = h.points.length ? h.points[h.points.length - 1][1] : null;
+        if (b.bestLength != null && b.bestLength !== prev) h.points.push([row.iteration, b.bestLength]);
+      });
+    });
+    this.optimumPoints = [[0, report.optimal], ...report.events.map((e) => [e.iteration, e.optimal])];
+    this.edits = report.events.map((e) => e.iteration);
+    const last = this.planner.lastStats();
+    this.names.forEach((n, k) => {
+      this.last[n] = last[k] || null;
+      const best = this.planner.bestPath(n);
+      this.smoothed[n] = best.length ? this.planner.smoothPath(best) : null;
+    });
+    this.runJps();
+    return check;
+  }
+
   /** A fresh run on both colonies. Throws a readable Error when it cannot start. */
   reset() {
     this.clearRun();
