@@ -2,7 +2,7 @@
 
 import { Machine } from './machine.js';
 import { World, SWITCHES, SCHEMA, RECOVERY_PENDING } from './world.js';
-import { Board } from './render.js';
+import { Board, drawLegend } from './render.js';
 import { Chart } from './chart.js';
 import { attachPointer } from './pointer.js';
 import { ParamsPanel } from './params.js';
@@ -83,11 +83,22 @@ async function main() {
   }
 
   // ---- layout ----
+  // Each board gets its figure's width; beside each other (laptop, tablet) the boards also
+  // end at the window's bottom edge, legend included, so they are seen whole without
+  // scrolling; one above the other (phone), each takes at most 70% of the window's height.
   function layout() {
-    const boardsEl = $('boards');
-    const maxW = Math.max(100, (boardsEl.clientWidth - 24) / 2);
-    const maxH = Math.max(100, window.innerHeight - 120);
-    for (const b of Object.values(boards)) b.layout(world.width(), world.height(), maxW, maxH);
+    const row = $('boards').querySelector('.board-row');
+    const canvas = boards.jpiaco.canvas;
+    const stacked = getComputedStyle(row).flexDirection === 'column';
+    const maxW = Math.max(100, canvas.parentElement.clientWidth);
+    let maxH = window.innerHeight * 0.7;
+    if (!stacked) {
+      const top = canvas.getBoundingClientRect().top + window.scrollY;
+      const below = $('boards').getBoundingClientRect().bottom - row.getBoundingClientRect().bottom;
+      maxH = window.innerHeight - top - below - 12;
+    }
+    for (const b of Object.values(boards)) b.layout(world.width(), world.height(), maxW, Math.max(160, maxH));
+    drawLegend($('pheromone-legend'));
     dirty = true;
   }
   window.addEventListener('resize', layout);

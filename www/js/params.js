@@ -1,8 +1,16 @@
 // The parameters panel: one field per parameter of Rust's table (`Planner.paramSchema()`;
-// the switches have their own checkboxes). A value the planner refuses shows its message
-// next to the field and is not applied.
+// the switches have their own checkboxes), in one collapsible group per schema `group`
+// (colony, jpiaco, limits). A value the planner refuses shows its message next to the
+// field and is not applied.
 
 import { SWITCHES, SCHEMA } from './world.js';
+
+/** The groups in panel order, with their headings; a group not listed here comes last. */
+const GROUPS = [
+  ['colony', 'Colony (both boards)'],
+  ['jpiaco', 'JPIACO settings'],
+  ['limits', 'Limits and seed'],
+];
 
 export class ParamsPanel {
   constructor(form, world, onApplied) {
@@ -15,8 +23,34 @@ export class ParamsPanel {
     this.build();
   }
 
-  /** One field per parameter of the schema, in its order (the switches have checkboxes). */
+  /**
+   * A `<details>` per group that has fields, open at first (the user folds what they do not
+   * need), in GROUPS order; returns the fields' container per group name.
+   */
+  buildGroups() {
+    const groups = {};
+    const names = new Set([...GROUPS.map(([g]) => g), ...SCHEMA.map((s) => s.group)]);
+    for (const g of names) {
+      if (!SCHEMA.some((s) => s.group === g && !SWITCHES.includes(s.name))) continue;
+      const details = document.createElement('details');
+      details.className = 'param-group';
+      details.id = `params-${g}`;
+      details.dataset.group = g;
+      details.open = true;
+      const summary = document.createElement('summary');
+      summary.textContent = (GROUPS.find(([n]) => n === g) || [g, g])[1];
+      const fields = document.createElement('div');
+      fields.className = 'fields';
+      details.append(summary, fields);
+      this.form.append(details);
+      groups[g] = fields;
+    }
+    return groups;
+  }
+
+  /** One field per parameter of the schema, in its order, in its group's section. */
   build() {
+    const groups = this.buildGroups();
     for (const spec of SCHEMA) {
       const { name } = spec;
       if (SWITCHES.includes(name)) continue;
@@ -49,7 +83,7 @@ export class ParamsPanel {
       error.className = 'field-error';
       error.id = `param-${name}-error`;
       error.setAttribute('aria-live', 'polite');
-      this.form.append(label, input, error);
+      groups[spec.group].append(label, input, error);
       this.inputs[name] = input;
       this.errors[name] = error;
       this.specs[name] = spec;

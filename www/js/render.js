@@ -24,9 +24,20 @@ function tint(data, i, rgb, a) {
   for (let c = 0; c < 3; c++) data[p + c] = data[p + c] * (1 - a) + rgb[c] * a;
 }
 
-/** 256-entry heat colour table: white, yellow, orange, red. */
-const HEAT = (() => {
-  const stops = [[255, 255, 255], [255, 236, 140], [255, 160, 60], [215, 40, 30]];
+/**
+ * The pheromone scale, low to high: white (no more than the least-marked free cell), then
+ * viridis read backwards from its yellow end to its blue (0.25) stop. Viridis is
+ * perceptually uniform and its lightness falls monotonically, so it reads the same with any
+ * colour vision and in grey; stopping at blue keeps the strongest trails apart from the
+ * walls (dark grey) and the start (green) and goal (red) markers.
+ */
+export const PHEROMONE_STOPS = [
+  [255, 255, 255], [253, 231, 37], [170, 220, 50], [94, 201, 98], [40, 174, 128],
+  [33, 145, 140], [44, 114, 142], [59, 82, 139],
+];
+/** The scale as a 256-entry RGB lookup table, interpolated between the stops. */
+export const PHEROMONE_LUT = (() => {
+  const stops = PHEROMONE_STOPS;
   const lut = new Uint8ClampedArray(256 * 3);
   for (let i = 0; i < 256; i++) {
     const t = (i / 255) * (stops.length - 1);
@@ -36,7 +47,27 @@ const HEAT = (() => {
   }
   return lut;
 })();
-const HEAT32 = Uint32Array.from({ length: 256 }, (_, i) => rgba32(HEAT.subarray(i * 3, i * 3 + 3)));
+const PHEROMONE32 = Uint32Array.from({ length: 256 }, (_, i) => rgba32(PHEROMONE_LUT.subarray(i * 3, i * 3 + 3)));
+
+/** Draws the pheromone scale, low (left) to high, across `canvas` (the legend by the boards). */
+export function drawLegend(canvas) {
+  if (!canvas) return;
+  const { width, height } = canvas;
+  const ctx = canvas.getContext('2d');
+  const img = ctx.createImageData(width, height);
+  for (let x = 0; x < width; x++) {
+    const i = Math.round((x / Math.max(1, width - 1)) * 255) * 3;
+    for (let y = 0; y < height; y++) {
+      const p = (y * width + x) * 4;
+      img.data[p] = PHEROMONE_LUT[i];
+      img.data[p + 1] = PHEROMONE_LUT[i + 1];
+      img.data[p + 2] = PHEROMONE_LUT[i + 2];
+      img.data[p + 3] = 255;
+    }
+  }
+  ctx.putImageData(img, 0, 0);
+  canvas.dataset.scale = 'viridis';
+}
 
 export class Board {
   constructor(canvas) {
@@ -50,9 +81,12 @@ export class Board {
     this.h = 0;
   }
 
-  /** Fits a w x h map into maxW x maxH CSS pixels with square cells. */
+  /**
+   * Fits a w x h map into maxW x maxH CSS pixels with square cells (below one CSS pixel
+   * a cell when the map is larger than the space: the board never overflows or stretches).
+   */
   layout(w, h, maxW, maxH) {
-    const cell = Math.max(1, Math.min(maxW / w, maxH / h));
+    const cell = Math.min(maxW / w, maxH / h);
     this.cell = cell;
     this.w = w;
     this.h = h;
@@ -90,16 +124,23 @@ export class Board {
     const data = this.image.data;
     const cells = planner.cells();
     const tau = layers.pheromone ? planner.pheromone() : null;
+    // The scale runs from the least-marked free cell (white) to the most-marked one, so a
+    // uniform field (the classic colony before its first deposit) is all white.
     let max = 0;
+    let min = Infinity;
     if (tau && tau.length === cells.length) {
-      for (let i = 0; i < tau.length; i++) if (tau[i] > max) max = tau[i];
+      for (let i = 0; i < tau.length; i++) {
+        if (cells[i]) continue;
+        if (tau[i] > max) max = tau[i];
+        if (tau[i] < min) min = tau[i];
+      }
     }
     // One 32-bit write per cell (RGBA bytes in little-endian order, as every browser has).
     const px = this.pixels;
-    if (max > 0) {
-      const inv = 1 / max;
+    if (max > min) {
+      const inv = 1 / (max - min);
       for (let i = 0; i < cells.length; i++) {
-        px[i] = cells[i] ? WALL32 : HEAT32[Math.round(Math.sqrt(tau[i] * inv) * 255)];
+        px[i] = cells[i] ? WALL32 : PHEROMONE32[Math.round(Math.sqrt((tau[i] - min) * inv) * 255)];
       }
     } else {
       for (let i = 0; i < cells.length; i++) px[i] = cells[i] ? WALL32 : FREE32;
@@ -143,8 +184,13 @@ export class Board {
       }
     }
     if (layers.best) {
+      // Blue with a white casing: it stands out on every colour of the pheromone scale.
       const best = planner.bestPath();
-      ctx.lineWidth = Math.max(1.5, this.cell * 0.3);
+      const width = Math.max(1.5, this.cell * 0.3);
+      ctx.lineJoin = 'round';
+      ctx.lineWidth = width + Math.max(1.5, this.cell * 0.12);
+      this.polyline(best, 'rgba(255, 255, 255, 0.85)', []);
+      ctx.lineWidth = width;
       this.polyline(best, '#1f5fd6', []);
     }
     if (layers.smooth && smoothed) {
