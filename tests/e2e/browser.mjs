@@ -6,12 +6,17 @@ import { join } from 'node:path';
 
 export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 
-export async function launch() {
+/**
+ * A fresh browser context (its own profile). `options` go to playwright's context, over the
+ * defaults: a 1400x900 viewport, say, or `{ viewport, hasTouch: true, isMobile: true }` for a phone.
+ */
+export async function launch(options = {}) {
   const dir = mkdtempSync(join(tmpdir(), 'jpiaco-chromium-'));
   return chromium.launchPersistentContext(dir, {
     executablePath: CHROMIUM,
     headless: true,
     viewport: { width: 1400, height: 900 },
+    ...options,
     args: [
       '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
       '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',

@@ -7,8 +7,11 @@ const FREE = [255, 255, 255];
 const rgba32 = ([r, g, b]) => ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
 const WALL32 = rgba32(WALL);
 const FREE32 = rgba32(FREE);
-/** Ant trails: arrived ants green, lost ants grey, as [rgb, alpha]. */
-const ANT_ARRIVED = [[20, 120, 60], 0.35];
+/**
+ * Ant trails: arrived ants magenta, lost ants grey, as [rgb, alpha] (magenta is on no part
+ * of the pheromone scale, which has the greens).
+ */
+const ANT_ARRIVED = [[190, 40, 140], 0.35];
 const ANT_LOST = [[90, 90, 90], 0.25];
 /**
  * Below this many CSS pixels per cell, ant trails go into the map image (one pixel per
@@ -17,6 +20,8 @@ const ANT_LOST = [[90, 90, 90], 0.25];
  * the iteration itself.
  */
 const ANT_LINE_MIN_CELL_PX = 6;
+/** Free cells sampled for the pheromone scale's base (their median is white). */
+const BASE_SAMPLES = 2048;
 
 /** Blends colour `rgb` at opacity `a` into pixel `i` of `data` (RGBA bytes). */
 function tint(data, i, rgb, a) {
@@ -76,6 +81,7 @@ export class Board {
     this.off = document.createElement('canvas');
     this.offCtx = this.off.getContext('2d');
     this.image = null;
+    this.sample = new Float64Array(BASE_SAMPLES);
     this.cell = 1;
     this.w = 0;
     this.h = 0;
@@ -124,23 +130,29 @@ export class Board {
     const data = this.image.data;
     const cells = planner.cells();
     const tau = layers.pheromone ? planner.pheromone() : null;
-    // The scale runs from the least-marked free cell (white) to the most-marked one, so a
+    // The scale runs from the typical free cell (white: the median of a sample, so the
+    // untouched bulk of the map stays white whatever its level) to the most-marked one; a
     // uniform field (the classic colony before its first deposit) is all white.
     let max = 0;
-    let min = Infinity;
+    let base = 0;
     if (tau && tau.length === cells.length) {
+      const sample = this.sample;
+      const stride = Math.max(1, Math.ceil(cells.length / BASE_SAMPLES));
+      let n = 0;
       for (let i = 0; i < tau.length; i++) {
         if (cells[i]) continue;
         if (tau[i] > max) max = tau[i];
-        if (tau[i] < min) min = tau[i];
+        if (i % stride === 0 && n < sample.length) sample[n++] = tau[i];
       }
+      base = n ? sample.subarray(0, n).sort()[n >> 1] : 0;
     }
     // One 32-bit write per cell (RGBA bytes in little-endian order, as every browser has).
     const px = this.pixels;
-    if (max > min) {
-      const inv = 1 / (max - min);
+    if (max > base) {
+      const inv = 1 / (max - base);
       for (let i = 0; i < cells.length; i++) {
-        px[i] = cells[i] ? WALL32 : PHEROMONE32[Math.round(Math.sqrt((tau[i] - min) * inv) * 255)];
+        const t = tau[i] - base;
+        px[i] = cells[i] ? WALL32 : (t > 0 ? PHEROMONE32[Math.round(Math.sqrt(t * inv) * 255)] : FREE32);
       }
     } else {
       for (let i = 0; i < cells.length; i++) px[i] = cells[i] ? WALL32 : FREE32;

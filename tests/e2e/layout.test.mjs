@@ -1,0 +1,241 @@
+// The page's layout at a laptop's size (1280x800) and a phone's (390x844): what is seen
+// without scrolling, square cells at any map size, touch painting, the keyboard focus, the
+// pheromone legend. Saves the README's screenshots to docs/screenshots/.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { serve } from './server.mjs';
+import { launch } from './browser.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, '..', '..');
+const shots = join(root, 'docs', 'screenshots');
+mkdirSync(shots, { recursive: true });
+
+const LAPTOP = { width: 1280, height: 800 };
+const PHONE = { width: 390, height: 844 };
+
+let server;
+let url;
+let laptop;
+let phone;
+
+before(async () => {
+  ({ server, url } = await serve(join(root, 'dist')));
+  laptop = await launch({ viewport: LAPTOP });
+  phone = await launch({ viewport: PHONE, hasTouch: true, isMobile: true });
+});
+
+after(async () => {
+  await laptop?.close();
+  await phone?.close();
+  server?.close();
+});
+
+/** A page of `ctx` with storage cleared, on the default map (classic20). */
+async function fresh(ctx) {
+  const page = await ctx.newPage();
+  page.errors = [];
+  page.on('pageerror', (e) => page.errors.push(e.message));
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 15000 });
+  await page.evaluate(() => localStorage.clear());
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 15000 });
+  return page;
+}
+
+async function assertNoHorizontalScroll(page, what) {
+  const [scrollWidth, innerWidth] = await page.evaluate(() => [document.documentElement.scrollWidth, window.innerWidth]);
+  assert.ok(scrollWidth <= innerWidth, `${what}: the page is ${scrollWidth}px wide in a ${innerWidth}px window`);
+}
+
+/** Asserts that `selector` is wholly inside the window with the page not scrolled. */
+async function assertInView(page, selector) {
+  const { box, scrollY, w, h } = await page.evaluate((s) => {
+    const r = document.querySelector(s).getBoundingClientRect();
+    return { box: [r.left, r.top, r.right, r.bottom], scrollY: window.scrollY, w: window.innerWidth, h: window.innerHeight };
+  }, selector);
+  assert.equal(scrollY, 0);
+  const [l, t, r, b] = box;
+  assert.ok(r > l && b > t, `${selector} has no size`);
+  assert.ok(l >= 0 && t >= 0 && r <= w && b <= h, `${selector} at [${box.map(Math.round)}] is not inside ${w}x${h}`);
+}
+
+/** Each board's CSS size against the map's: square cells within a pixel. */
+async function assertSquareCells(page, what) {
+  const boards = await page.evaluate(() => {
+    const w = jpiacoPage.world.width();
+    const h = jpiacoPage.world.height();
+    return ['grid-aco', 'grid'].map((id) => {
+      const r = document.getElementById(id).getBoundingClientRect();
+      return { id, w, h, cssW: r.width, cssH: r.height };
+    });
+  });
+  for (const b of boards) {
+    assert.ok(Math.abs(b.cssW - (b.cssH * b.w) / b.h) <= 1, `${what}: ${b.id} is ${b.cssW}x${b.cssH} CSS px for a ${b.w}x${b.h} map`);
+  }
+  return boards;
+}
+
+const AT_A_GLANCE = ['[data-testid=play]', '[data-testid=iteration-aco]', '[data-testid=iteration-jpiaco]', '#stats table', '[data-testid=grid-aco]', '[data-testid=grid]'];
+
+test('1280x800: boards, Play, the counters and the stats without scrolling; square cells at every map size', async () => {
+  const page = await fresh(laptop);
+  await assertNoHorizontalScroll(page, 'classic20');
+  for (const s of AT_A_GLANCE) await assertInView(page, s);
+  // Controls, stats and chart beside the boards, not under them.
+  const [grid, play, chart] = await page.evaluate(() => ['grid', 'play', 'chart'].map((id) => document.getElementById(id).getBoundingClientRect().toJSON()));
+  assert.ok(play.left >= grid.right && chart.left >= grid.right, 'the run controls and the chart are right of the boards');
+  // The boards take the free space: each well over a quarter of the window's width.
+  const [square] = await assertSquareCells(page, 'classic20');
+  assert.ok(square.cssW >= 0.3 * LAPTOP.width, `a board is only ${square.cssW}px wide`);
+  for (const [w, h] of [[100, 40], [40, 100], [512, 512], [10, 10]]) {
+    await page.evaluate(([w, h]) => jpiacoPage.loadRandom(w, h, 0.2, 1), [w, h]);
+    await assertSquareCells(page, `${w}x${h}`);
+    await assertNoHorizontalScroll(page, `${w}x${h}`);
+    for (const s of AT_A_GLANCE) await assertInView(page, s);
+  }
+  await page.evaluate(() => jpiacoPage.loadRandom(20, 20, 0, 1));
+  await page.close();
+
+  // The screenshot: classic20 after ten iterations.
+  const shot = await fresh(laptop);
+  for (let i = 0; i < 10; i++) await shot.click('[data-testid=step]');
+  assert.equal(await shot.textContent('[data-testid=iteration-jpiaco]'), '10');
+  await shot.screenshot({ path: join(shots, 'laptop-1280x800.png') });
+  assert.deepEqual(shot.errors, []);
+  await shot.close();
+});
+
+test('1280x800 during a run on a random 100x100 map: still all in view', async () => {
+  const page = await fresh(laptop);
+  // 30 iterations a second: paused mid-run, before the 100th iteration ends it.
+  await page.evaluate(() => { jpiacoPage.loadRandom(100, 100, 0.2, 1); jpiacoPage.setSpeed(30); });
+  await page.click('[data-testid=play]');
+  await page.waitForFunction(() => jpiacoPage.world.iteration() >= 40, null, { timeout: 60000 });
+  await page.click('[data-testid=pause]');
+  assert.equal(await page.textContent('[data-testid=state]'), 'paused');
+  // Long numbers in the stats table wrap inside the sidebar.
+  await assertNoHorizontalScroll(page, 'running');
+  for (const s of AT_A_GLANCE) await assertInView(page, s);
+  await assertSquareCells(page, '100x100');
+  await page.screenshot({ path: join(shots, 'run-1280x800.png') });
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('390x844: everything below the boards, no horizontal scroll, a tap paints a wall', async () => {
+  const page = await fresh(phone);
+  await assertNoHorizontalScroll(page, 'classic20');
+  await assertSquareCells(page, 'classic20');
+  const order = await page.evaluate(() => ['grid-aco', 'grid', 'play', 'stats', 'exports', 'params'].map((id) => document.getElementById(id).getBoundingClientRect().toJSON()));
+  for (let k = 1; k < order.length; k++) assert.ok(order[k].top >= order[k - 1].bottom - 1, `item ${k} of the phone order is not below item ${k - 1}`);
+  const board = order[1];
+  assert.ok(board.width >= PHONE.width - 40, `the JPIACO board is ${board.width}px wide on a ${PHONE.width}px phone`);
+  await page.screenshot({ path: join(shots, 'phone-390x844.png') });
+
+  // A tap on a free cell of the JPIACO board paints it, on both boards.
+  const target = await page.evaluate(() => {
+    const w = jpiacoPage.world.width();
+    const h = jpiacoPage.world.height();
+    const cells = jpiacoPage.world.cells();
+    const [s, g] = [jpiacoPage.world.start(), jpiacoPage.world.goal()];
+    for (let y = Math.floor(h / 2); y < h; y++) {
+      for (let x = 0; x < w; x++) {
+        const endpoint = (x === s[0] && y === s[1]) || (x === g[0] && y === g[1]);
+        if (!cells[y * w + x] && !endpoint) return { x, y, w, h };
+      }
+    }
+    return null;
+  });
+  assert.ok(target, 'classic20 has a free cell');
+  const grid = page.locator('[data-testid=grid]');
+  await grid.scrollIntoViewIfNeeded();
+  const box = await grid.boundingBox();
+  await page.touchscreen.tap(box.x + ((target.x + 0.5) / target.w) * box.width, box.y + ((target.y + 0.5) / target.h) * box.height);
+  const i = target.y * target.w + target.x;
+  assert.equal(await page.evaluate((i) => jpiacoPage.world.cells()[i], i), 1, `cell (${target.x},${target.y}) not painted by the tap`);
+  assert.equal(await page.evaluate((i) => jpiacoPage.world.views.aco.cells()[i], i), 1, 'the classic board has the wall too');
+
+  for (const [w, h] of [[100, 40], [40, 100]]) {
+    await page.evaluate(([w, h]) => jpiacoPage.loadRandom(w, h, 0.2, 1), [w, h]);
+    await assertSquareCells(page, `phone ${w}x${h}`);
+    await assertNoHorizontalScroll(page, `phone ${w}x${h}`);
+  }
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('every control is reached by Tab and shows where the focus is', async () => {
+  const page = await fresh(laptop);
+  // The controls a user can operate now: enabled and shown.
+  const controls = await page.evaluate(() => Array.from(
+    document.querySelectorAll('button, input, select, summary, textarea, [tabindex]'),
+    (el) => (el.disabled || el.closest('[hidden]') || !el.getClientRects().length ? null : el.id || el.textContent.trim()),
+  ).filter(Boolean));
+  assert.ok(controls.length > 40, `${controls.length} controls`);
+  const reached = new Set();
+  let playAt = -1;
+  for (let k = 0; k < controls.length + 10; k++) {
+    await page.keyboard.press('Tab');
+    const f = await page.evaluate(() => {
+      const el = document.activeElement;
+      if (!el || el === document.body) return null;
+      const cs = getComputedStyle(el);
+      return {
+        key: el.id || el.textContent.trim(),
+        outline: cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) >= 2,
+        shadow: cs.boxShadow !== 'none',
+        focusVisible: el.matches(':focus-visible'),
+      };
+    });
+    if (!f) continue;
+    reached.add(f.key);
+    assert.ok(f.focusVisible, `${f.key} is focused without :focus-visible`);
+    assert.ok(f.outline || f.shadow, `${f.key} has no visible focus ring`);
+    if (f.key === 'play' && playAt < 0) playAt = k;
+  }
+  assert.ok(playAt >= 0, 'Tab reaches Play');
+  const missed = controls.filter((c) => !reached.has(c));
+  assert.deepEqual(missed, [], 'controls Tab never reached');
+  // Enter on the focused Play button starts the run.
+  await page.focus('[data-testid=play]');
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() => jpiacoPage.machine.state === 'running');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('the pheromone legend: a light low end, a dark high end, next to the boards', async () => {
+  const page = await fresh(laptop);
+  await assertInView(page, '[data-testid=pheromone-legend]');
+  const legend = await page.evaluate(() => {
+    const c = document.querySelector('[data-testid=pheromone-legend]');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, 1).data;
+    const lum = (p) => 0.2126 * d[p] + 0.7152 * d[p + 1] + 0.0722 * d[p + 2];
+    const l = [];
+    for (let x = 0; x < c.width; x++) l.push(lum(x * 4));
+    return { scale: c.dataset.scale, lum: l, text: document.querySelector('[data-testid=legend]').textContent };
+  });
+  assert.equal(legend.scale, 'viridis');
+  assert.ok(legend.lum[0] > 240, `low end luminance ${legend.lum[0]}`);
+  assert.ok(legend.lum[legend.lum.length - 1] < 100, `high end luminance ${legend.lum.at(-1)}`);
+  // Lightness falls monotonically: the scale reads the same in grey and with any colour vision.
+  for (let x = 1; x < legend.lum.length; x++) assert.ok(legend.lum[x] <= legend.lum[x - 1] + 0.5, `luminance rises at ${x}`);
+  assert.match(legend.text, /low/);
+  assert.match(legend.text, /high/);
+  assert.match(legend.text, /wall/);
+  // The hook elements are on the page: exports, run reports, explain a move (panel hidden).
+  for (const id of ['export-csv', 'export-report', 'export-chart-svg', 'export-chart-png', 'export-board-aco', 'export-board-jpiaco', 'open-report', 'explain']) {
+    assert.ok(await page.isVisible(`[data-testid=${id}]`), `${id} is shown`);
+  }
+  assert.equal(await page.getAttribute('[data-testid=open-report]', 'type'), 'file');
+  assert.match(await page.getAttribute('[data-testid=open-report]', 'accept'), /\.json/);
+  assert.equal(await page.isHidden('[data-testid=explain-panel]'), true);
+  assert.equal(await page.locator('[data-testid=explain-panel] [data-testid=explain-next]').count(), 1);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
