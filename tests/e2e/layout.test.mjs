@@ -98,7 +98,15 @@ test('1280x800: boards, Play, the counters and the stats without scrolling; squa
     await assertNoHorizontalScroll(page, `${w}x${h}`);
     for (const s of AT_A_GLANCE) await assertInView(page, s);
   }
-  await page.evaluate(() => jpiacoPage.loadRandom(20, 20, 0, 1));
+  // A status line long enough to wrap: the header grows, and a tall map's boards (their
+  // height is the limit) shrink to stay in view.
+  await page.evaluate(() => jpiacoPage.loadRandom(40, 100, 0.2, 1));
+  await page.evaluate(() => { document.querySelector('[data-testid=status]').textContent = 'A long status line. '.repeat(30); });
+  await page.waitForFunction(() => document.querySelector('header').getBoundingClientRect().height > 60);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  for (const s of AT_A_GLANCE) await assertInView(page, s);
+  await assertSquareCells(page, 'after a long status line');
+  assert.deepEqual(page.errors, []);
   await page.close();
 
   // The screenshot: classic20 after ten iterations.
@@ -159,6 +167,28 @@ test('390x844: everything below the boards, no horizontal scroll, a tap paints a
   const i = target.y * target.w + target.x;
   assert.equal(await page.evaluate((i) => jpiacoPage.world.cells()[i], i), 1, `cell (${target.x},${target.y}) not painted by the tap`);
   assert.equal(await page.evaluate((i) => jpiacoPage.world.views.aco.cells()[i], i), 1, 'the classic board has the wall too');
+
+  // A touch drag paints a stroke and does not scroll the page.
+  const run = await page.evaluate(() => {
+    const w = jpiacoPage.world.width();
+    const cells = jpiacoPage.world.cells();
+    const [s, g] = [jpiacoPage.world.start(), jpiacoPage.world.goal()];
+    const free = (x, y) => !cells[y * w + x] && !(x === s[0] && y === s[1]) && !(x === g[0] && y === g[1]);
+    for (let y = 1; y < jpiacoPage.world.height(); y++) {
+      for (let x = 0; x + 3 < w; x++) if ([0, 1, 2, 3].every((d) => free(x + d, y))) return { x, y };
+    }
+    return null;
+  });
+  assert.ok(run, 'classic20 has four free cells in a row');
+  const at = (x, y) => ({ x: box.x + ((x + 0.5) / target.w) * box.width, y: box.y + ((y + 0.5) / target.h) * box.height });
+  const scrolled = await page.evaluate(() => window.scrollY);
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [at(run.x, run.y)] });
+  for (let d = 1; d <= 3; d++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [at(run.x + d, run.y)] });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  const row = await page.evaluate(({ x, y, w }) => Array.from(jpiacoPage.world.cells().slice(y * w + x, y * w + x + 4)), { ...run, w: target.w });
+  assert.deepEqual(row, [1, 1, 1, 1], `the touch stroke along row ${run.y} from x=${run.x}`);
+  assert.equal(await page.evaluate(() => window.scrollY), scrolled, 'the drag did not scroll the page');
 
   for (const [w, h] of [[100, 40], [40, 100]]) {
     await page.evaluate(([w, h]) => jpiacoPage.loadRandom(w, h, 0.2, 1), [w, h]);

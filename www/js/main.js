@@ -102,6 +102,8 @@ async function main() {
     dirty = true;
   }
   window.addEventListener('resize', layout);
+  // The header grows when a long status line wraps: the boards move down and shrink to fit.
+  new ResizeObserver(() => layout()).observe(document.querySelector('header'));
 
   // ---- state changes ----
   function mapChanged(message) {
