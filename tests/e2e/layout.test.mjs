@@ -228,7 +228,8 @@ test('every control is reached by Tab and shows where the focus is', async () =>
     assert.ok(f.outline || f.shadow, `${f.key} has no visible focus ring`);
     if (f.key === 'play' && playAt < 0) playAt = k;
   }
-  assert.ok(playAt >= 0, 'Tab reaches Play');
+  // Page order is reading order: the boards' two buttons, then Play.
+  assert.ok(playAt >= 0 && playAt <= 4, `Tab reaches Play at press ${playAt + 1}`);
   const missed = controls.filter((c) => !reached.has(c));
   assert.deepEqual(missed, [], 'controls Tab never reached');
   // Enter on the focused Play button starts the run.
