@@ -95,7 +95,7 @@ async function main() {
     if (!stacked) {
       const top = canvas.getBoundingClientRect().top + window.scrollY;
       const below = $('boards').getBoundingClientRect().bottom - row.getBoundingClientRect().bottom;
-      maxH = window.innerHeight - top - below - 12;
+      maxH = window.innerHeight - top - below - 12; // 12: main's bottom padding
     }
     for (const b of Object.values(boards)) b.layout(world.width(), world.height(), maxW, Math.max(160, maxH));
     drawLegend($('pheromone-legend'));
