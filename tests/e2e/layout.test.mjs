@@ -1,6 +1,7 @@
 // The page's layout at a laptop's size (1280x800) and a phone's (390x844): what is seen
 // without scrolling, square cells at any map size, touch painting, the keyboard focus, the
-// pheromone legend. Saves the README's screenshots to docs/screenshots/.
+// pheromone legend. Takes the README's screenshots: into tests/e2e/screenshots/ (not kept),
+// or, with UPDATE_SCREENSHOTS=1, into docs/screenshots/ where the README shows them.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
@@ -11,7 +12,7 @@ import { launch } from './browser.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..', '..');
-const shots = join(root, 'docs', 'screenshots');
+const shots = process.env.UPDATE_SCREENSHOTS ? join(root, 'docs', 'screenshots') : join(here, 'screenshots');
 mkdirSync(shots, { recursive: true });
 
 const LAPTOP = { width: 1280, height: 800 };
