@@ -163,6 +163,11 @@ pub struct Colony {
     tau_view: Vec<f32>,
     /// `tau^alpha`, kept only when alpha is not 1 (else the ants read `tau`).
     tau_alpha: Vec<f64>,
+    /// `tau` and `tau_alpha` as the last iteration's ants saw them, for a replay of those
+    /// ants (`crate::explain`). Each update swaps buffers instead of copying, so keeping
+    /// them costs memory, not time.
+    tau_seen: Vec<f64>,
+    tau_alpha_seen: Vec<f64>,
     eta_beta: Vec<f64>,
     eta_stride: usize,
     /// Distance from each cell to the goal (field heuristic only; else empty).
@@ -181,6 +186,10 @@ pub struct Colony {
     ant_offsets: Vec<u32>,
     ant_lengths: Vec<f64>,
     ant_arrived: Vec<u8>,
+    /// The random stream at the start of each of the last iteration's ants, and the move
+    /// budget they had: with `tau_seen`, all a replay of one ant needs.
+    ant_rngs: Vec<Rng>,
+    ants_budget: u32,
 }
 
 impl Colony {
@@ -231,6 +240,12 @@ impl Colony {
             } else {
                 vec![0.0; n]
             },
+            tau_seen: vec![0.0; n],
+            tau_alpha_seen: if params.alpha == 1.0 {
+                Vec::new()
+            } else {
+                vec![0.0; n]
+            },
             eta_beta: Vec::new(),
             eta_stride: 1,
             field: Vec::new(),
@@ -245,6 +260,8 @@ impl Colony {
             ant_offsets: vec![0],
             ant_lengths: Vec::new(),
             ant_arrived: Vec::new(),
+            ant_rngs: Vec::new(),
+            ants_budget: 0,
             jps,
             grid,
             params,
@@ -451,6 +468,7 @@ impl Colony {
         self.ant_offsets.push(0);
         self.ant_lengths.clear();
         self.ant_arrived.clear();
+        self.ant_rngs.clear();
     }
 
     /// Sets the pheromone of cell `i` as the next iteration's ants see it (and its
@@ -469,12 +487,29 @@ impl Colony {
         self.iteration += 1;
         let k = self.iteration;
         self.clear_ants();
+        self.ants_budget = self.max_steps;
+        // Out of `self` while the ants walk, so that the walk can borrow the rest.
+        let mut ant = std::mem::take(&mut self.ant);
+        let mut cells = std::mem::take(&mut self.ant_cells);
+        let mut rng = self.rng.clone();
+        let tau_alpha = tau_alpha_of(&self.params, &self.tau, &self.tau_alpha);
         for _ in 0..self.params.ants {
-            let length = self.walk();
-            self.ant_offsets.push(self.ant_cells.len() as u32);
+            self.ant_rngs.push(rng.clone());
+            let length = self.walk(
+                &mut ant,
+                &mut cells,
+                &mut rng,
+                tau_alpha,
+                self.max_steps,
+                &mut Unwatched,
+            );
+            self.ant_offsets.push(cells.len() as u32);
             self.ant_arrived.push(length.is_some() as u8);
             self.ant_lengths.push(length.unwrap_or(f64::NAN));
         }
+        self.rng = rng;
+        self.ant = ant;
+        self.ant_cells = cells;
         self.update(k)
     }
 
@@ -487,27 +522,29 @@ impl Colony {
         last
     }
 
-    /// One ant from start: appends its cells to `ant_cells`, returns its length if it
-    /// reached the goal. Picks the scoring rule once, so each rule gets its own loop.
-    fn walk(&mut self) -> Option<f64> {
+    /// One ant from start: appends its cells to `path`, returns its length if it reached
+    /// the goal. Picks the scoring rule once, so each rule gets its own loop. `tau_alpha`
+    /// and `max_steps` are what the ants of the iteration see; `watch` is told every
+    /// weighing and choice (a no-op in a run, the explanation in a replay).
+    fn walk<W: Watch>(
+        &self,
+        ant: &mut AntScratch,
+        path: &mut Vec<u32>,
+        rng: &mut Rng,
+        tau_alpha: &[f64],
+        max_steps: u32,
+        watch: &mut W,
+    ) -> Option<f64> {
         let p = &self.params;
-        let tau_alpha: &[f64] = if p.alpha == 1.0 {
-            &self.tau
-        } else {
-            &self.tau_alpha
-        };
         let terrain = Terrain {
             masks: &self.masks,
             offsets: self.offsets,
             start: self.start,
             goal: self.goal,
-            max_steps: self.max_steps,
+            max_steps,
             max_backtracks: self.max_backtracks,
             backtrack: p.dead_end == DeadEnd::Backtrack,
         };
-        let ant = &mut self.ant;
-        let path = &mut self.ant_cells;
-        let rng = &mut self.rng;
         macro_rules! field {
             ($turns:literal) => {
                 FieldScore::<$turns> {
@@ -521,23 +558,58 @@ impl Colony {
         }
         let eta_beta = &self.eta_beta;
         match (p.field_heuristic, p.turn_heuristic) {
-            (true, true) => walk_ant(&terrain, &field!(true), ant, path, rng),
-            (true, false) => walk_ant(&terrain, &field!(false), ant, path, rng),
+            (true, true) => walk_ant(&terrain, &field!(true), ant, path, rng, watch),
+            (true, false) => walk_ant(&terrain, &field!(false), ant, path, rng, watch),
             (false, true) => {
                 let score = TableScore::<TURN_CLASSES> {
                     tau_alpha,
                     eta_beta,
                 };
-                walk_ant(&terrain, &score, ant, path, rng)
+                walk_ant(&terrain, &score, ant, path, rng, watch)
             }
             (false, false) => {
                 let score = TableScore::<1> {
                     tau_alpha,
                     eta_beta,
                 };
-                walk_ant(&terrain, &score, ant, path, rng)
+                walk_ant(&terrain, &score, ant, path, rng, watch)
             }
         }
+    }
+
+    /// Walks ant `a` of the last iteration again, from the random stream and the pheromone
+    /// it had, through the same walk as the colony's, telling `watch` every weighing and
+    /// choice. Returns its path and its length if it arrived (exactly what it recorded),
+    /// or `None` when the last iteration has no ant `a`.
+    pub(crate) fn replay<W: Watch>(
+        &self,
+        a: usize,
+        watch: &mut W,
+    ) -> Option<(Vec<u32>, Option<f64>)> {
+        let mut rng = self.ant_rngs.get(a)?.clone();
+        let tau_alpha = tau_alpha_of(&self.params, &self.tau_seen, &self.tau_alpha_seen);
+        let mut ant = AntScratch::new(self.grid.len());
+        let mut path = Vec::new();
+        let length = self.walk(
+            &mut ant,
+            &mut path,
+            &mut rng,
+            tau_alpha,
+            self.ants_budget,
+            watch,
+        );
+        Some((path, length))
+    }
+
+    /// The pheromone the last iteration's ants saw (what [`Colony::pheromone_f64`] was
+    /// before that iteration's update).
+    pub fn seen_pheromone(&self) -> &[f64] {
+        &self.tau_seen
+    }
+
+    /// The move budget the last iteration's ants had (the budget may have grown since).
+    pub fn seen_move_budget(&self) -> u32 {
+        self.ants_budget
     }
 
     /// The global update, reward and punishment, Max-Min bounds, and the stats.
@@ -697,6 +769,9 @@ impl Colony {
         let alpha = self.params.alpha;
         let mut lo = f64::INFINITY;
         let mut hi = f64::NEG_INFINITY;
+        // What the ants saw stays for a replay; the loop below overwrites every cell.
+        std::mem::swap(&mut self.tau, &mut self.tau_seen);
+        std::mem::swap(&mut self.tau_alpha, &mut self.tau_alpha_seen);
         // Without bounds the clamp is to (-inf, inf): a no-op, so one loop serves both.
         let (min, max) = bounds.unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
         let cells = self.grid.cells();
@@ -827,6 +902,7 @@ struct Terrain<'a> {
 
 /// An ant's scratch, reused by every ant: visit stamps (a cell is taboo while it holds
 /// the current stamp, so nothing is cleared between ants) and the headings walked so far.
+#[derive(Default)]
 struct AntScratch {
     visited: Vec<u32>,
     stamp: u32,
@@ -853,17 +929,117 @@ impl AntScratch {
     }
 }
 
+/// The factors of one candidate's weight `tau^alpha * eta^beta`, as the walk computed
+/// them (a replay reports them; the colony's run multiplies them and drops them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Factors {
+    /// `tau_j^alpha`.
+    pub tau_alpha: f64,
+    /// `eta_ij^beta`.
+    pub eta_beta: f64,
+    /// The turn term inside `eta` (turn-aware heuristic only): with the distance
+    /// heuristic the heading change `theta_ij / 45deg`, with the field heuristic the
+    /// extra turns `extra_ij`.
+    pub turn: Option<u32>,
+    /// `regret_ij` (field heuristic only).
+    pub regret: Option<f64>,
+}
+
+/// What a roulette-wheel spin drew.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Spin {
+    /// The candidate chosen.
+    pub pick: usize,
+    /// The point on the wheel: `r * total` (`r * n` when the choice was uniform).
+    pub target: f64,
+    /// Every weight was zero (or the total not finite), so each candidate had `1 / n`.
+    pub uniform: bool,
+}
+
+/// Where an ant stands when it moves or stops.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct At<'a> {
+    /// The cell it is on.
+    pub cell: u32,
+    /// The heading it entered the cell by (`None` at the start).
+    pub heading: Option<u8>,
+    /// Moves made so far, forward and back (what the move budget counts).
+    pub moves: u32,
+    /// Back steps made so far.
+    pub back_steps: u32,
+    /// Its path so far, start to `cell`.
+    pub path: &'a [u32],
+}
+
+/// How an ant's walk ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum End {
+    /// It reached the goal.
+    Arrived,
+    /// Its move budget ran out before the goal.
+    OutOfMoves,
+    /// A dead end it does not step back from.
+    DeadEnd(DeadEndCause),
+}
+
+/// Why an ant at a dead end died rather than stepped back.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DeadEndCause {
+    /// The dead-end policy is `die`.
+    Policy,
+    /// It has made its `max_backtracks` back steps.
+    BacktrackLimit,
+    /// It is back at the start: there is no cell to step back to.
+    AtStart,
+}
+
+/// Told what an ant does, move by move. Every method is a no-op by default, so the
+/// colony's run ([`Unwatched`]) compiles to the walk alone.
+pub(crate) trait Watch {
+    /// Candidate `c` of the coming choice weighs `factors`.
+    #[inline(always)]
+    fn weighed(&mut self, _c: usize, _factors: Factors) {}
+    /// The ant at `at` drew `spin` among `cells` (reached by `dirs`, weights `weights`,
+    /// summing to `total`) with the random number `r`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn chose(
+        &mut self,
+        _at: &At,
+        _cells: &[u32],
+        _dirs: &[u8],
+        _weights: &[f64],
+        _total: f64,
+        _r: f64,
+        _spin: Spin,
+    ) {
+    }
+    /// The ant at the dead end `at` stepped back to `to`.
+    #[inline(always)]
+    fn backtracked(&mut self, _at: &At, _to: u32) {}
+    /// The ant's walk ended at `at`.
+    #[inline(always)]
+    fn ended(&mut self, _at: &At, _end: End) {}
+}
+
+/// The colony's own run: nobody watches.
+pub(crate) struct Unwatched;
+
+impl Watch for Unwatched {}
+
 /// How an ant weighs the steps open to it: `tau^alpha * eta^beta` per candidate.
 trait Score {
     /// Writes the weight of each candidate (cell `cells[c]`, reached by heading `dirs[c]`)
-    /// from `cur`, which the ant entered by heading `last`, and returns their sum.
-    fn weigh(
+    /// from `cur`, which the ant entered by heading `last`, tells `watch` its factors, and
+    /// returns their sum.
+    fn weigh<W: Watch>(
         &self,
         cur: u32,
         last: Option<u8>,
         cells: &[u32],
         dirs: &[u8],
         weights: &mut [f64],
+        watch: &mut W,
     ) -> f64;
 }
 
@@ -876,22 +1052,35 @@ struct TableScore<'a, const STRIDE: usize> {
 
 impl<const STRIDE: usize> Score for TableScore<'_, STRIDE> {
     #[inline]
-    fn weigh(
+    fn weigh<W: Watch>(
         &self,
         _: u32,
         last: Option<u8>,
         cells: &[u32],
         dirs: &[u8],
         weights: &mut [f64],
+        watch: &mut W,
     ) -> f64 {
         let mut total = 0.0;
-        for ((&j, &d), w) in cells.iter().zip(dirs).zip(weights.iter_mut()) {
+        for (c, ((&j, &d), w)) in cells.iter().zip(dirs).zip(weights.iter_mut()).enumerate() {
             let t = match last {
                 Some(l) if STRIDE > 1 => turn_units(l, d) as usize,
                 _ => 0,
             };
-            *w = self.tau_alpha[j as usize] * self.eta_beta[j as usize * STRIDE + t];
+            let tau_alpha = self.tau_alpha[j as usize];
+            let eta_beta = self.eta_beta[j as usize * STRIDE + t];
+            *w = tau_alpha * eta_beta;
             total += *w;
+            let turn = (STRIDE > 1).then_some(t as u32);
+            watch.weighed(
+                c,
+                Factors {
+                    tau_alpha,
+                    eta_beta,
+                    turn,
+                    regret: None,
+                },
+            );
         }
         total
     }
@@ -911,13 +1100,14 @@ struct FieldScore<'a, const TURNS: bool> {
 
 impl<const TURNS: bool> Score for FieldScore<'_, TURNS> {
     #[inline]
-    fn weigh(
+    fn weigh<W: Watch>(
         &self,
         cur: u32,
         last: Option<u8>,
         cells: &[u32],
         dirs: &[u8],
         weights: &mut [f64],
+        watch: &mut W,
     ) -> f64 {
         let mut turns = [0u32; 8];
         let mut fewest = u32::MAX;
@@ -930,27 +1120,42 @@ impl<const TURNS: bool> Score for FieldScore<'_, TURNS> {
         }
         let here = self.field[cur as usize];
         let mut total = 0.0;
-        for (((&j, &d), w), &t) in cells.iter().zip(dirs).zip(weights.iter_mut()).zip(&turns) {
+        let lanes = cells.iter().zip(dirs).zip(weights.iter_mut()).zip(&turns);
+        for (c, (((&j, &d), w), &t)) in lanes.enumerate() {
             let regret = (step_cost(d) + self.field[j as usize] - here).max(0.0);
             let mut cost = 1.0 + regret;
+            let extra = t.saturating_sub(fewest);
             if TURNS {
-                cost += self.turn_weight * t.saturating_sub(fewest) as f64;
+                cost += self.turn_weight * extra as f64;
             }
-            *w = self.tau_alpha[j as usize] * pow(1.0 / cost, self.beta);
+            let tau_alpha = self.tau_alpha[j as usize];
+            let eta_beta = pow(1.0 / cost, self.beta);
+            *w = tau_alpha * eta_beta;
             total += *w;
+            watch.weighed(
+                c,
+                Factors {
+                    tau_alpha,
+                    eta_beta,
+                    turn: TURNS.then_some(extra),
+                    regret: Some(regret),
+                },
+            );
         }
         total
     }
 }
 
 /// One ant from `terrain.start`: appends its cells to `path`, returns its length if it
-/// reached the goal within the move budget.
-fn walk_ant<S: Score>(
+/// reached the goal within the move budget. `watch` is told each choice, back step and
+/// the end.
+fn walk_ant<S: Score, W: Watch>(
     terrain: &Terrain,
     score: &S,
     ant: &mut AntScratch,
     path: &mut Vec<u32>,
     rng: &mut Rng,
+    watch: &mut W,
 ) -> Option<f64> {
     let stamp = ant.fresh_stamp();
     let first = path.len();
@@ -963,11 +1168,23 @@ fn walk_ant<S: Score>(
     let mut cells = [0u32; 8];
     let mut dirs = [0u8; 8];
     let mut weights = [0f64; 8];
+    // Where the ant stands, for `watch` (never built in the colony's own run).
+    macro_rules! at {
+        () => {
+            At {
+                cell: cur,
+                heading: ant.dirs.last().copied(),
+                moves,
+                back_steps,
+                path: path.get(first..).unwrap_or_default(),
+            }
+        };
+    }
     while cur != terrain.goal {
         if moves >= terrain.max_steps {
+            watch.ended(&at!(), End::OutOfMoves);
             return None;
         }
-        moves += 1;
         let mask = terrain.masks[cur as usize];
         // Branch-free: a direction the mask forbids points back at `cur`, which is
         // always visited, so one test drops it along with visited cells.
@@ -984,23 +1201,47 @@ fn walk_ant<S: Score>(
         }
         if n == 0 {
             // Dead end. The dead cell stays marked visited: taboo for this ant.
-            if terrain.backtrack && back_steps < terrain.max_backtracks && path.len() > first + 1 {
+            let can_back = path.len() > first + 1;
+            if terrain.backtrack && back_steps < terrain.max_backtracks && can_back {
+                let to = path[path.len() - 2];
+                watch.backtracked(&at!(), to);
+                moves += 1;
                 path.pop();
                 ant.dirs.pop();
-                cur = *path.last().unwrap();
+                cur = to;
                 back_steps += 1;
                 continue;
             }
+            let cause = if !terrain.backtrack {
+                DeadEndCause::Policy
+            } else if can_back {
+                DeadEndCause::BacktrackLimit
+            } else {
+                DeadEndCause::AtStart
+            };
+            watch.ended(&at!(), End::DeadEnd(cause));
             return None;
         }
         let last = ant.dirs.last().copied();
-        let total = score.weigh(cur, last, &cells[..n], &dirs[..n], &mut weights[..n]);
-        let pick = roulette(&weights[..n], total, rng.next_f64());
-        cur = cells[pick];
+        let total = score.weigh(cur, last, &cells[..n], &dirs[..n], &mut weights[..n], watch);
+        let r = rng.next_f64();
+        let spin = roulette(&weights[..n], total, r);
+        watch.chose(
+            &at!(),
+            &cells[..n],
+            &dirs[..n],
+            &weights[..n],
+            total,
+            r,
+            spin,
+        );
+        moves += 1;
+        cur = cells[spin.pick];
         ant.visited[cur as usize] = stamp;
         path.push(cur);
-        ant.dirs.push(dirs[pick]);
+        ant.dirs.push(dirs[spin.pick]);
     }
+    watch.ended(&at!(), End::Arrived);
     let diagonal = ant.dirs.iter().filter(|&&d| is_diagonal(d)).count() as u32;
     let straight = ant.dirs.len() as u32 - diagonal;
     Some(length_of_counts(straight, diagonal))
@@ -1035,13 +1276,27 @@ fn tau_max_for(p: &Params, length: f64) -> f64 {
     p.q / (p.rho * length.max(MIN_DEPOSIT_LENGTH))
 }
 
+/// What the ants read as `tau^alpha`: `tau` itself when alpha is 1 (no table is kept).
+fn tau_alpha_of<'a>(p: &Params, tau: &'a [f64], tau_alpha: &'a [f64]) -> &'a [f64] {
+    if p.alpha == 1.0 {
+        tau
+    } else {
+        tau_alpha
+    }
+}
+
 /// Roulette-wheel choice among `weights` summing to `total`, with `r` uniform in [0, 1).
 /// When every weight is zero (pheromone evaporated to nothing) the choice is uniform.
 #[inline]
-fn roulette(weights: &[f64], total: f64, r: f64) -> usize {
+pub(crate) fn roulette(weights: &[f64], total: f64, r: f64) -> Spin {
     let n = weights.len();
-    if !(total > 0.0 && total.is_finite()) {
-        return ((r * n as f64) as usize).min(n - 1);
+    if !wheel_has_weight(total) {
+        let target = r * n as f64;
+        return Spin {
+            pick: (target as usize).min(n - 1),
+            target,
+            uniform: true,
+        };
     }
     // The first index whose running sum passes the target is the number of running sums
     // that do not (weights are never negative): counted without a data-dependent branch.
@@ -1052,7 +1307,27 @@ fn roulette(weights: &[f64], total: f64, r: f64) -> usize {
         acc += w;
         below += (acc <= target) as usize;
     }
-    below.min(n - 1)
+    Spin {
+        pick: below.min(n - 1),
+        target,
+        uniform: false,
+    }
+}
+
+/// Whether a wheel of weights summing to `total` chooses by weight (else uniformly).
+#[inline]
+fn wheel_has_weight(total: f64) -> bool {
+    total > 0.0 && total.is_finite()
+}
+
+/// The chance [`roulette`] gives a candidate of weight `w` among `n` summing to `total`:
+/// `p(i->j) = w / total`, or `1 / n` when the wheel has no weight.
+pub(crate) fn chance(w: f64, total: f64, n: usize) -> f64 {
+    if wheel_has_weight(total) {
+        w / total
+    } else {
+        1.0 / n as f64
+    }
 }
 
 #[cfg(test)]
@@ -1061,10 +1336,10 @@ mod tests {
 
     #[test]
     fn roulette_picks_by_weight() {
-        assert_eq!(roulette(&[1.0, 1.0], 2.0, 0.0), 0);
-        assert_eq!(roulette(&[1.0, 1.0], 2.0, 0.6), 1);
-        assert_eq!(roulette(&[0.0, 3.0], 3.0, 0.0), 1);
-        assert_eq!(roulette(&[0.0, 0.0, 0.0], 0.0, 0.7), 2);
+        assert_eq!(roulette(&[1.0, 1.0], 2.0, 0.0).pick, 0);
+        assert_eq!(roulette(&[1.0, 1.0], 2.0, 0.6).pick, 1);
+        assert_eq!(roulette(&[0.0, 3.0], 3.0, 0.0).pick, 1);
+        assert_eq!(roulette(&[0.0, 0.0, 0.0], 0.0, 0.7).pick, 2);
     }
 
     #[test]
