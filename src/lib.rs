@@ -8,6 +8,7 @@
 //! - [`jps`], [`astar`]: the exact searches (JPS and its A* / Dijkstra reference);
 //! - [`fewest_turns`]: the exact shortest path with the fewest turns;
 //! - [`colony`]: classic ACO and JPIACO behind one `step()`;
+//! - [`explain`]: one ant's moves replayed, each candidate's factors and chance, the draw;
 //! - [`dynamic`]: change scripts replayed on both colonies (`jpiaco dynamic`);
 //! - [`error`]: the crate's error, by concern (`kind()`, `field()`), as JavaScript sees it;
 //! - [`planner`]: an editing session (map, endpoints, parameters, colony), wrapped by the wasm API;
@@ -56,6 +57,7 @@ pub mod colony;
 pub mod dynamic;
 pub mod error;
 pub mod experiment;
+pub mod explain;
 pub mod fewest_turns;
 pub mod field;
 pub mod generate;

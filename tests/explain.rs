@@ -1,0 +1,266 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! Explain a move: the replayed walk is the colony's. For every ant of an iteration and
+//! every move, on several maps, both rules, both colonies, both dead-end policies and
+//! alpha 1 and not 1: the explained pick is the ant's next cell, the probabilities sum to
+//! 1, every candidate is a legal move (and every legal move a candidate), and the factors
+//! multiply to the weight.
+
+mod common;
+
+use std::collections::HashSet;
+
+use jpiaco::colony::DeadEndCause;
+use jpiaco::explain::{explain_ant, explain_at, explain_move, formula, Move, MoveKind};
+use jpiaco::grid::{Grid, Rule, DX, DY};
+use jpiaco::power::pow;
+use jpiaco::{generate, Colony, DeadEnd, Params};
+
+/// Probabilities must sum to 1 within this.
+const SUM_TOLERANCE: f64 = 1e-6;
+/// Iterations run before the explained one, so the pheromone is no longer uniform.
+const WARM_ITERATIONS: u32 = 3;
+/// An alpha that is not 1, so `tau^alpha` comes from its own table.
+const ODD_ALPHA: f64 = 1.5;
+
+/// The maps: classic20, a random map and a maze, with their start and goal.
+fn maps() -> Vec<(&'static str, Grid, u32, u32)> {
+    let classic = common::load("classic20.txt");
+    let (s, g) = (classic.index(0, 0), classic.index(19, 19));
+    let mut out = vec![("classic20", classic, s, g)];
+    for (name, mut grid) in [
+        (
+            "random40",
+            generate::random_obstacles(40, 40, 0.25, 5).unwrap(),
+        ),
+        ("maze21", generate::maze(21, 21, 2).unwrap()),
+    ] {
+        let ((sx, sy), (gx, gy), _) = generate::connect_corners(&mut grid);
+        let (s, g) = (grid.index(sx, sy), grid.index(gx, gy));
+        out.push((name, grid, s, g));
+    }
+    out
+}
+
+/// Checks every move of every ant of `colony`'s last iteration (`seen`: the pheromone
+/// before that iteration) and returns the kinds of move met.
+fn check_iteration(colony: &Colony, seen: &[f64], what: &str) -> HashSet<&'static str> {
+    let p = colony.params();
+    let grid = colony.grid();
+    assert_eq!(
+        colony.seen_pheromone(),
+        seen,
+        "{what}: the pheromone the ants saw"
+    );
+    let mut kinds = HashSet::new();
+    let offsets = colony.ant_offsets();
+    for a in 0..colony.ant_arrived().len() {
+        let recorded = &colony.ant_cells()[offsets[a] as usize..offsets[a + 1] as usize];
+        let moves = explain_ant(colony, a as u32).unwrap();
+        let what = format!("{what}, ant {a}");
+        // The path as the moves build it, with the move that pushed each cell.
+        let mut stack = vec![colony.start()];
+        let mut pushed_by: Vec<Option<usize>> = vec![None];
+        let mut visited: HashSet<u32> = HashSet::from([colony.start()]);
+        let mut survivors = Vec::new();
+        for (k, m) in moves.iter().enumerate() {
+            let what = format!("{what}, move {k}");
+            assert_eq!(m.index as usize, k, "{what}");
+            assert_eq!(m.ant as usize, a, "{what}");
+            assert_eq!(m.path, stack, "{what}: the path so far");
+            assert_eq!(m.cell, *stack.last().unwrap(), "{what}");
+            assert_eq!(grid.coords(m.cell), (m.x, m.y), "{what}");
+            assert_eq!(m.kind.is_last(), k + 1 == moves.len(), "{what}");
+            kinds.insert(m.kind.name());
+            let legal = legal_moves(grid, m.cell, p.rule, &visited);
+            match m.kind {
+                MoveKind::Step => {
+                    check_choice(m, p, seen, &legal, &what);
+                    let next = m.next.unwrap();
+                    stack.push(next);
+                    pushed_by.push(Some(k));
+                    visited.insert(next);
+                }
+                MoveKind::Backtrack => {
+                    assert!(legal.is_empty(), "{what}: a back step at a dead end");
+                    assert_eq!(p.dead_end, DeadEnd::Backtrack, "{what}");
+                    assert!(m.candidates.is_empty() && m.draw.is_none(), "{what}");
+                    assert_eq!(m.next, Some(stack[stack.len() - 2]), "{what}");
+                    stack.pop();
+                    pushed_by.pop();
+                }
+                MoveKind::DeadEnd(cause) => {
+                    assert!(legal.is_empty(), "{what}: a dead end");
+                    let expected = match (p.dead_end, stack.len()) {
+                        (DeadEnd::Die, _) => DeadEndCause::Policy,
+                        (DeadEnd::Backtrack, 1) => DeadEndCause::AtStart,
+                        (DeadEnd::Backtrack, _) => DeadEndCause::BacktrackLimit,
+                    };
+                    assert_eq!(cause, expected, "{what}");
+                    if cause == DeadEndCause::BacktrackLimit {
+                        assert_eq!(Some(m.back_steps), p.max_backtracks, "{what}");
+                    }
+                }
+                MoveKind::OutOfMoves => {
+                    assert_eq!(m.moves, colony.seen_move_budget(), "{what}");
+                    assert_ne!(m.cell, colony.goal(), "{what}");
+                }
+                MoveKind::Arrived => assert_eq!(m.cell, colony.goal(), "{what}"),
+            }
+            if m.kind.is_last() {
+                assert!(m.next.is_none() && m.candidates.is_empty(), "{what}");
+            }
+        }
+        assert_eq!(stack, recorded, "{what}: the moves build the recorded path");
+        assert_eq!(
+            moves.last().unwrap().kind == MoveKind::Arrived,
+            colony.ant_arrived()[a] == 1,
+            "{what}"
+        );
+        // Every choice that stayed on the path picked the recorded path's next cell.
+        for (depth, by) in pushed_by.iter().enumerate() {
+            if let Some(k) = *by {
+                survivors.push(k);
+                assert_eq!(moves[k].next, Some(recorded[depth]), "{what}, move {k}");
+                assert_eq!(moves[k].path.len(), depth, "{what}, move {k}");
+            }
+        }
+        // A click on a path cell opens the move made there last: on along the path.
+        for (i, &c) in recorded.iter().enumerate() {
+            let m = explain_at(colony, a as u32, c).unwrap().unwrap();
+            if i + 1 < recorded.len() {
+                assert_eq!(m.next, Some(recorded[i + 1]), "{what}, cell {c}");
+                assert_eq!(m.kind, MoveKind::Step, "{what}, cell {c}");
+            } else {
+                assert!(m.kind.is_last(), "{what}, cell {c}");
+            }
+            assert_eq!(m, moves[m.index as usize], "{what}, cell {c}");
+        }
+        // One move by its number is the same move.
+        let k = moves.len() / 2;
+        assert_eq!(explain_move(colony, a as u32, k as u32).unwrap(), moves[k]);
+        assert!(survivors.len() + 1 == recorded.len(), "{what}");
+    }
+    kinds
+}
+
+/// The cells the ant may step to from `cell` under `rule`, found from the grid alone.
+fn legal_moves(grid: &Grid, cell: u32, rule: Rule, visited: &HashSet<u32>) -> Vec<(u32, u8)> {
+    let (x, y) = grid.coords(cell);
+    (0..8u8)
+        .filter(|&d| grid.can_step(x as i32, y as i32, d, rule))
+        .map(|d| {
+            let j = grid.index(
+                (x as i32 + DX[d as usize]) as u32,
+                (y as i32 + DY[d as usize]) as u32,
+            );
+            (j, d)
+        })
+        .filter(|(j, _)| !visited.contains(j))
+        .collect()
+}
+
+/// One roulette choice: the candidates are the legal moves, their factors multiply to
+/// their weights, the chances sum to 1, and the draw lands in the picked one's slice.
+fn check_choice(m: &Move, p: &Params, seen: &[f64], legal: &[(u32, u8)], what: &str) {
+    let got: Vec<(u32, u8)> = m.candidates.iter().map(|c| (c.cell, c.heading)).collect();
+    assert_eq!(
+        got, legal,
+        "{what}: the candidates are the legal moves, in order"
+    );
+    let draw = m.draw.expect("a step has a draw");
+    assert!((0.0..1.0).contains(&draw.r), "{what}");
+    let total: f64 = m.candidates.iter().map(|c| c.weight).sum();
+    assert_eq!(total, draw.total, "{what}");
+    let sum: f64 = m.candidates.iter().map(|c| c.p).sum();
+    assert!(
+        (sum - 1.0).abs() < SUM_TOLERANCE,
+        "{what}: sum of p is {sum}"
+    );
+    let picked: Vec<usize> = (0..m.candidates.len())
+        .filter(|&c| m.candidates[c].picked)
+        .collect();
+    assert_eq!(picked, [draw.pick], "{what}: one candidate is picked");
+    assert_eq!(m.next, Some(m.candidates[draw.pick].cell), "{what}");
+    let below: f64 = m.candidates[..draw.pick].iter().map(|c| c.p).sum();
+    let upto = below + m.candidates[draw.pick].p;
+    assert!(
+        draw.uniform || (below - SUM_TOLERANCE <= draw.r && draw.r < upto + SUM_TOLERANCE),
+        "{what}: r {} outside the picked slice [{below}, {upto})",
+        draw.r
+    );
+    if !draw.uniform {
+        assert_eq!(draw.target, draw.r * draw.total, "{what}");
+    }
+    for c in &m.candidates {
+        assert_eq!(c.weight, c.tau_alpha * c.eta_beta, "{what}");
+        assert_eq!(c.tau, seen[c.cell as usize], "{what}");
+        assert_eq!(c.tau_alpha, pow(c.tau, p.alpha), "{what}");
+        assert_eq!(c.turn.is_some(), p.turn_heuristic, "{what}");
+        assert_eq!(c.regret.is_some(), p.field_heuristic, "{what}");
+        assert!(c.eta_beta > 0.0 && c.eta_beta.is_finite(), "{what}");
+    }
+}
+
+#[test]
+fn every_explained_move_is_the_move_the_colony_made() {
+    let mut kinds = HashSet::new();
+    for (name, grid, start, goal) in maps() {
+        for rule in [Rule::Strict, Rule::Cut] {
+            for (colony, base) in [("aco", Params::classic()), ("jpiaco", Params::default())] {
+                for dead_end in [DeadEnd::Backtrack, DeadEnd::Die] {
+                    for alpha in [1.0, ODD_ALPHA] {
+                        let p = Params {
+                            rule,
+                            dead_end,
+                            alpha,
+                            ants: 20,
+                            ..base.clone()
+                        };
+                        let what =
+                            format!("{name} {} {colony} {dead_end:?} alpha {alpha}", rule.name());
+                        let mut c = Colony::new(grid.clone(), start, goal, p).unwrap();
+                        c.step_many(WARM_ITERATIONS);
+                        let seen = c.pheromone_f64().to_vec();
+                        c.step();
+                        kinds.extend(check_iteration(&c, &seen, &what));
+                    }
+                }
+            }
+        }
+    }
+    for k in ["step", "backtrack", "deadEnd", "outOfMoves", "arrived"] {
+        assert!(kinds.contains(k), "no move of kind {k} was checked");
+    }
+}
+
+#[test]
+fn tight_limits_and_an_edit_are_explained_too() {
+    let (name, grid, start, goal) = maps().swap_remove(1);
+    // A small move budget and few back steps: ants run out of both.
+    let p = Params {
+        max_steps: Some(60),
+        max_backtracks: Some(2),
+        ants: 30,
+        ..Params::classic()
+    };
+    let mut c = Colony::new(grid.clone(), start, goal, p).unwrap();
+    let seen = c.pheromone_f64().to_vec();
+    c.step();
+    let kinds = check_iteration(&c, &seen, name);
+    assert!(
+        kinds.contains("outOfMoves") && kinds.contains("deadEnd"),
+        "{kinds:?}"
+    );
+    // After an edit the ants are gone until the next iteration, which walks the new map.
+    // (Freeing a wall keeps the goal reachable.)
+    let mut edited = grid.clone();
+    let wall = (0..grid.len() as u32).find(|&i| !grid.free_index(i)).unwrap();
+    let (wx, wy) = grid.coords(wall);
+    edited.set_blocked(wx, wy, false);
+    c.edit(edited, start, goal).unwrap();
+    assert_eq!(explain_move(&c, 0, 0).unwrap_err().field(), Some("ant"));
+    let seen = c.pheromone_f64().to_vec();
+    c.step();
+    check_iteration(&c, &seen, "after an edit");
+    assert_eq!(formula(&c).move_budget, 60);
+}
