@@ -973,7 +973,7 @@ pub(crate) struct At<'a> {
 
 /// How an ant's walk ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum End {
+pub(crate) enum Outcome {
     /// It reached the goal.
     Arrived,
     /// Its move budget ran out before the goal.
@@ -1019,7 +1019,7 @@ pub(crate) trait Watch {
     fn backtracked(&mut self, _at: &At, _to: u32) {}
     /// The ant's walk ended at `at`.
     #[inline(always)]
-    fn ended(&mut self, _at: &At, _end: End) {}
+    fn ended(&mut self, _at: &At, _end: Outcome) {}
 }
 
 /// The colony's own run: nobody watches.
@@ -1182,7 +1182,7 @@ fn walk_ant<S: Score, W: Watch>(
     }
     while cur != terrain.goal {
         if moves >= terrain.max_steps {
-            watch.ended(&at!(), End::OutOfMoves);
+            watch.ended(&at!(), Outcome::OutOfMoves);
             return None;
         }
         let mask = terrain.masks[cur as usize];
@@ -1219,7 +1219,7 @@ fn walk_ant<S: Score, W: Watch>(
             } else {
                 DeadEndCause::AtStart
             };
-            watch.ended(&at!(), End::DeadEnd(cause));
+            watch.ended(&at!(), Outcome::DeadEnd(cause));
             return None;
         }
         let last = ant.dirs.last().copied();
@@ -1241,7 +1241,7 @@ fn walk_ant<S: Score, W: Watch>(
         path.push(cur);
         ant.dirs.push(dirs[spin.pick]);
     }
-    watch.ended(&at!(), End::Arrived);
+    watch.ended(&at!(), Outcome::Arrived);
     let diagonal = ant.dirs.iter().filter(|&&d| is_diagonal(d)).count() as u32;
     let straight = ant.dirs.len() as u32 - diagonal;
     Some(length_of_counts(straight, diagonal))

@@ -31,7 +31,7 @@
 
 use std::fmt::Write as _;
 
-use crate::colony::{chance, At, DeadEndCause, End, Factors, Spin, Watch};
+use crate::colony::{chance, At, DeadEndCause, Factors, Outcome, Spin, Watch};
 use crate::error::Error;
 use crate::grid::Rule;
 use crate::params::DeadEnd;
@@ -285,11 +285,11 @@ impl Watch for Recorder<'_> {
         self.record(at, MoveKind::Backtrack, Some(to), None);
     }
 
-    fn ended(&mut self, at: &At, end: End) {
+    fn ended(&mut self, at: &At, end: Outcome) {
         let kind = match end {
-            End::Arrived => MoveKind::Arrived,
-            End::OutOfMoves => MoveKind::OutOfMoves,
-            End::DeadEnd(cause) => MoveKind::DeadEnd(cause),
+            Outcome::Arrived => MoveKind::Arrived,
+            Outcome::OutOfMoves => MoveKind::OutOfMoves,
+            Outcome::DeadEnd(cause) => MoveKind::DeadEnd(cause),
         };
         self.record(at, kind, None, None);
     }

@@ -10,6 +10,7 @@ use wasm_bindgen::prelude::*;
 use crate::colony::{Colony, StepStats};
 use crate::error::Error;
 use crate::experiment::Exact;
+use crate::explain;
 use crate::generate;
 use crate::grid::{Grid, MAX_SIDE};
 use crate::mapfmt::MapFormat;
@@ -318,6 +319,93 @@ export interface ReportCheck {
 export interface Smoothed {
     length: number;
     waypoints: Uint32Array;
+}
+
+/** What an explained move was; the last three end the ant's walk. */
+export type MoveKind = "step" | "backtrack" | "deadEnd" | "outOfMoves" | "arrived";
+/** Why an ant died at a dead end: `deadEnd = die`, its back steps used up, or back at the start. */
+export type DeadEndCause = "policy" | "maxBacktracks" | "atStart";
+/** Which `eta` the ants use (`explainFormula()`). */
+export type Heuristic = "distance" | "distanceTurns" | "field" | "fieldTurns";
+
+/** One step open to the ant, in the roulette wheel's order (clockwise from east). */
+export interface ExplainCandidate {
+    cell: number;
+    x: number;
+    y: number;
+    /** The step's heading, 0..7 clockwise from east. */
+    heading: number;
+    /** The pheromone the ant saw on the cell. */
+    tau: number;
+    tauAlpha: number;
+    etaBeta: number;
+    /** The turn term in eta (turn-aware heuristic only): theta / 45deg with the distance heuristic, extra turns with the field heuristic. */
+    turn: number | null;
+    /** The length the step gives away (field heuristic only). */
+    regret: number | null;
+    /** tauAlpha * etaBeta. */
+    weight: number;
+    /** p(i->j): weight / total (1 / n when every weight is zero). */
+    p: number;
+    picked: boolean;
+}
+
+/** The roulette-wheel draw of a `"step"`. */
+export interface ExplainDraw {
+    /** The random number drawn, in [0, 1): where the wheel stopped, as a fraction. */
+    r: number;
+    /** r * total (r * n when uniform). */
+    target: number;
+    /** The sum of the candidates' weights. */
+    total: number;
+    /** Every weight was zero: each candidate had 1 / n. */
+    uniform: boolean;
+    /** Index of the picked candidate in `candidates`. */
+    pick: number;
+}
+
+/** One move of one ant of the last iteration (`explainMove()`, `explainAt()`). */
+export interface ExplainedMove {
+    ant: number;
+    /** The move's number in the ant's walk, from 0. */
+    index: number;
+    kind: MoveKind;
+    /** Set when `kind` is `"deadEnd"`. */
+    deadEnd: DeadEndCause | null;
+    cell: number;
+    x: number;
+    y: number;
+    /** The heading the ant entered the cell by (`null` on the start cell). */
+    heading: number | null;
+    /** Moves made before this one, forward and back (what the move budget counts). */
+    moves: number;
+    backSteps: number;
+    /** The path so far, start to `cell`. */
+    path: Uint32Array;
+    /** Empty unless `kind` is `"step"`. */
+    candidates: ExplainCandidate[];
+    draw: ExplainDraw | null;
+    /** The cell the ant moves to (the picked candidate, or the cell a back step returns to). */
+    next: number | null;
+    /** Whether the walk ends with this move. */
+    last: boolean;
+}
+
+/** The choice rule with the colony's values (`explainFormula()`). */
+export interface ExplainFormula {
+    heuristic: Heuristic;
+    alpha: number;
+    beta: number;
+    turnWeight: number;
+    etaGoal: number;
+    rule: Rule;
+    deadEnd: DeadEnd;
+    /** The moves each ant of the last iteration had. */
+    moveBudget: number;
+    /** `null`: no bound of its own. */
+    maxBacktracks: number | null;
+    /** The formulas with the values filled in, one a line. */
+    text: string;
 }
 "#;
 
@@ -1060,6 +1148,158 @@ fn params_object(p: &crate::params::Params) -> Object {
     for (k, v) in p.fields() {
         set(&o, k, js_value(v));
     }
+    o
+}
+
+/// Explain a move (issue 11): the last iteration's ants replayed move by move through the
+/// colony's own walk (`crate::explain`). The page's explain panel calls these.
+#[wasm_bindgen]
+impl Planner {
+    /// Move `move` (from 0) of ant `ant` of the last iteration: the cell, every candidate
+    /// with `tauAlpha`, `etaBeta`, `turn`, `weight` and `p`, the draw and the pick, or the
+    /// back step or end of the walk. Throws for an ant or a move that does not exist.
+    /// One call replays the ant from its start, so "next move" is `move + 1`.
+    #[wasm_bindgen(js_name = explainMove, unchecked_return_type = "ExplainedMove")]
+    pub fn explain_move(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] ant: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] index: JsValue,
+    ) -> Result<Object, JsValue> {
+        explain_move_object(self.s.colony(), &ant, &index)
+    }
+
+    /// The last move ant `ant` made on cell (x, y): on a cell of its drawn path, the choice
+    /// that led on along it (on the last cell, how the walk ended); `null` when the ant was
+    /// never there. Throws for an ant that does not exist.
+    #[wasm_bindgen(js_name = explainAt, unchecked_return_type = "ExplainedMove | null")]
+    pub fn explain_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] ant: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        let (x, y) = self.xy(&x, &y)?;
+        let cell = self.s.grid().index(x, y);
+        explain_at_object(self.s.colony(), &ant, cell)
+    }
+
+    /// The choice rule of the colony's ants with its values: `{heuristic, alpha, beta,
+    /// turnWeight, etaGoal, rule, deadEnd, moveBudget, maxBacktracks, text}`. Throws when
+    /// no iteration has run.
+    #[wasm_bindgen(js_name = explainFormula, unchecked_return_type = "ExplainFormula")]
+    pub fn explain_formula(&self) -> Result<Object, JsValue> {
+        Ok(formula_object(&explain::formula(explained_colony(
+            self.s.colony(),
+        )?)))
+    }
+}
+
+/// The colony whose ants are explained; refused when there is none.
+fn explained_colony(colony: Option<&Colony>) -> Result<&Colony, JsValue> {
+    colony.ok_or_else(|| {
+        bad_arg(
+            "ant",
+            "no ants to explain: run an iteration first (its ants are explained)",
+        )
+    })
+}
+
+/// `explainMove` on a colony (the per-board API calls this with its board's colony).
+fn explain_move_object(
+    colony: Option<&Colony>,
+    ant: &JsValue,
+    index: &JsValue,
+) -> Result<Object, JsValue> {
+    let colony = explained_colony(colony)?;
+    let ant = int_arg(ant, "ant", 0, u32::MAX)?;
+    let index = int_arg(index, "move", 0, u32::MAX)?;
+    let m = explain::explain_move(colony, ant, index).map_err(throw)?;
+    Ok(move_object(&m))
+}
+
+/// `explainAt` on a colony, for the cell index `cell`.
+fn explain_at_object(
+    colony: Option<&Colony>,
+    ant: &JsValue,
+    cell: u32,
+) -> Result<JsValue, JsValue> {
+    let colony = explained_colony(colony)?;
+    let ant = int_arg(ant, "ant", 0, u32::MAX)?;
+    let m = explain::explain_at(colony, ant, cell).map_err(throw)?;
+    Ok(m.map_or(JsValue::NULL, |m| move_object(&m).into()))
+}
+
+fn opt_u32(v: Option<u32>) -> JsValue {
+    opt_num(v.map(f64::from))
+}
+
+/// An `ExplainedMove`.
+fn move_object(m: &explain::Move) -> Object {
+    let o = Object::new();
+    set(&o, "ant", m.ant);
+    set(&o, "index", m.index);
+    set(&o, "kind", m.kind.name());
+    let cause = match m.kind {
+        explain::MoveKind::DeadEnd(c) => JsValue::from_str(c.name()),
+        _ => JsValue::NULL,
+    };
+    set(&o, "deadEnd", cause);
+    set(&o, "cell", m.cell);
+    set(&o, "x", m.x);
+    set(&o, "y", m.y);
+    set(&o, "heading", opt_u32(m.heading.map(u32::from)));
+    set(&o, "moves", m.moves);
+    set(&o, "backSteps", m.back_steps);
+    set(&o, "path", Uint32Array::from(&m.path[..]));
+    let candidates: Array = m
+        .candidates
+        .iter()
+        .map(|c| {
+            let co = Object::new();
+            set(&co, "cell", c.cell);
+            set(&co, "x", c.x);
+            set(&co, "y", c.y);
+            set(&co, "heading", c.heading);
+            set(&co, "tau", c.tau);
+            set(&co, "tauAlpha", c.tau_alpha);
+            set(&co, "etaBeta", c.eta_beta);
+            set(&co, "turn", opt_u32(c.turn));
+            set(&co, "regret", opt_num(c.regret));
+            set(&co, "weight", c.weight);
+            set(&co, "p", c.p);
+            set(&co, "picked", c.picked);
+            JsValue::from(co)
+        })
+        .collect();
+    set(&o, "candidates", candidates);
+    let draw = m.draw.map_or(JsValue::NULL, |d| {
+        let dobj = Object::new();
+        set(&dobj, "r", d.r);
+        set(&dobj, "target", d.target);
+        set(&dobj, "total", d.total);
+        set(&dobj, "uniform", d.uniform);
+        set(&dobj, "pick", d.pick as u32);
+        dobj.into()
+    });
+    set(&o, "draw", draw);
+    set(&o, "next", opt_u32(m.next));
+    set(&o, "last", m.kind.is_last());
+    o
+}
+
+/// An `ExplainFormula`.
+fn formula_object(f: &explain::Formula) -> Object {
+    let o = Object::new();
+    set(&o, "heuristic", f.heuristic.name());
+    set(&o, "alpha", f.alpha);
+    set(&o, "beta", f.beta);
+    set(&o, "turnWeight", f.turn_weight);
+    set(&o, "etaGoal", f.eta_goal);
+    set(&o, "rule", f.rule.name());
+    set(&o, "deadEnd", f.dead_end.name());
+    set(&o, "moveBudget", f.move_budget);
+    set(&o, "maxBacktracks", opt_u32(f.max_backtracks));
+    set(&o, "text", f.text.as_str());
     o
 }
 

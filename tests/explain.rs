@@ -254,7 +254,9 @@ fn tight_limits_and_an_edit_are_explained_too() {
     // After an edit the ants are gone until the next iteration, which walks the new map.
     // (Freeing a wall keeps the goal reachable.)
     let mut edited = grid.clone();
-    let wall = (0..grid.len() as u32).find(|&i| !grid.free_index(i)).unwrap();
+    let wall = (0..grid.len() as u32)
+        .find(|&i| !grid.free_index(i))
+        .unwrap();
     let (wx, wy) = grid.coords(wall);
     edited.set_blocked(wx, wy, false);
     c.edit(edited, start, goal).unwrap();

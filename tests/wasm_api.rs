@@ -532,6 +532,26 @@ fn every_function_refuses_bad_arguments() {
             assert!(msg.contains(name), "{name}: {msg}");
             check(msg, name, &mut p);
         }
+        check(
+            message(p.explain_move(b(), ok(0.0))),
+            "explainMove ant",
+            &mut p,
+        );
+        check(
+            message(p.explain_move(ok(0.0), b())),
+            "explainMove move",
+            &mut p,
+        );
+        check(
+            message(p.explain_at(b(), ok(0.0), ok(0.0))),
+            "explainAt ant",
+            &mut p,
+        );
+        check(
+            message(p.explain_at(ok(0.0), b(), ok(0.0))),
+            "explainAt x",
+            &mut p,
+        );
     }
     for bad in hostile_texts() {
         let b = || bad.clone();
@@ -985,4 +1005,164 @@ fn a_run_report_reopened_reproduces_the_run_and_a_bad_one_changes_nothing() {
         kind_field(Planner::new(n(4.0), n(4.0)).unwrap().run_report()).0,
         "report"
     );
+}
+
+/// The explained moves through the JS API, as natively (tests/explain.rs) on classic20:
+/// for every ant of an iteration, walked "next move" by "next move" with `explainMove`,
+/// the pick is the ant's next cell, the chances sum to 1, every candidate is a legal move
+/// and every legal move a candidate; a click on a path cell (`explainAt`) opens the move
+/// that led on along the path.
+#[wasm_bindgen_test]
+fn explained_moves_are_the_moves_the_colony_made() {
+    use jpiaco::grid::{DX, DY};
+    use std::collections::HashSet;
+
+    const SUM_TOLERANCE: f64 = 1e-6;
+    const ANTS: f64 = 8.0;
+    let grid = jpiaco::mapfmt::parse_map(fixture::CLASSIC20).unwrap();
+    let mut p = classic20();
+    let (kind, field) = kind_field(p.explain_move(n(0.0), n(0.0)));
+    assert_eq!((kind.as_str(), field.as_str()), ("argument", "ant"));
+    let mut kinds = HashSet::new();
+    for rule in ["strict", "cut"] {
+        for on in [false, true] {
+            for dead_end in ["backtrack", "die"] {
+                for alpha in [1.0, 1.5] {
+                    let mut fields = vec![
+                        ("rule".to_string(), JsValue::from_str(rule)),
+                        ("deadEnd".to_string(), JsValue::from_str(dead_end)),
+                        ("alpha".to_string(), n(alpha)),
+                        ("ants".to_string(), n(ANTS)),
+                    ];
+                    for name in Planner::switches().iter() {
+                        fields.push((name.as_string().unwrap(), JsValue::from_bool(on)));
+                    }
+                    let refs: Vec<(&str, JsValue)> = fields
+                        .iter()
+                        .map(|(k, v)| (k.as_str(), v.clone()))
+                        .collect();
+                    p.set_params(obj(&refs)).unwrap();
+                    p.step_many(n(3.0)).unwrap();
+                    let what = format!("{rule} switches {on} {dead_end} alpha {alpha}");
+                    let formula = p.explain_formula().unwrap();
+                    assert_eq!(get(&formula, "alpha").as_f64(), Some(alpha), "{what}");
+                    assert_eq!(get(&formula, "rule").as_string().unwrap(), rule);
+                    let heuristic = get(&formula, "heuristic").as_string().unwrap();
+                    assert_eq!(heuristic == "fieldTurns", on, "{what}: {heuristic}");
+                    let r = if rule == "strict" {
+                        jpiaco::Rule::Strict
+                    } else {
+                        jpiaco::Rule::Cut
+                    };
+                    let ant_cells = copy_u32(|| get(&p.ant_paths(), "cells").unchecked_into());
+                    let offsets = copy_u32(|| get(&p.ant_paths(), "offsets").unchecked_into());
+                    for a in 0..ANTS as usize {
+                        let recorded = &ant_cells[offsets[a] as usize..offsets[a + 1] as usize];
+                        let mut stack = vec![0u32];
+                        let mut visited = HashSet::from([0u32]);
+                        for k in 0.. {
+                            let what = format!("{what}, ant {a}, move {k}");
+                            let m = p.explain_move(n(a as f64), n(k as f64)).unwrap();
+                            let path: Uint32Array = get(&m, "path").unchecked_into();
+                            assert_eq!(path.to_vec(), stack, "{what}");
+                            let cell = get(&m, "cell").as_f64().unwrap() as u32;
+                            assert_eq!(cell, *stack.last().unwrap(), "{what}");
+                            let (x, y) = grid.coords(cell);
+                            let legal: Vec<u32> = (0..8u8)
+                                .filter(|&d| grid.can_step(x as i32, y as i32, d, r))
+                                .map(|d| {
+                                    let (nx, ny) =
+                                        (x as i32 + DX[d as usize], y as i32 + DY[d as usize]);
+                                    grid.index(nx as u32, ny as u32)
+                                })
+                                .filter(|j| !visited.contains(j))
+                                .collect();
+                            let kind = get(&m, "kind").as_string().unwrap();
+                            let candidates: Array = get(&m, "candidates").unchecked_into();
+                            let next = get(&m, "next").as_f64().map(|c| c as u32);
+                            match kind.as_str() {
+                                "step" => {
+                                    let mut sum = 0.0;
+                                    let mut cells = Vec::new();
+                                    let mut picked = Vec::new();
+                                    for c in candidates.iter() {
+                                        let c: Object = c.unchecked_into();
+                                        let cx = get(&c, "x").as_f64().unwrap() as u32;
+                                        let cy = get(&c, "y").as_f64().unwrap() as u32;
+                                        cells.push(grid.index(cx, cy));
+                                        sum += get(&c, "p").as_f64().unwrap();
+                                        let w = get(&c, "weight").as_f64().unwrap();
+                                        let ta = get(&c, "tauAlpha").as_f64().unwrap();
+                                        let eb = get(&c, "etaBeta").as_f64().unwrap();
+                                        assert_eq!(w, ta * eb, "{what}");
+                                        assert_eq!(get(&c, "turn").is_null(), !on, "{what}");
+                                        if get(&c, "picked").as_bool().unwrap() {
+                                            picked.push(grid.index(cx, cy));
+                                        }
+                                    }
+                                    assert_eq!(cells, legal, "{what}: candidates are legal moves");
+                                    assert!((sum - 1.0).abs() < SUM_TOLERANCE, "{what}: sum {sum}");
+                                    assert_eq!(picked.len(), 1, "{what}");
+                                    assert_eq!(next, Some(picked[0]), "{what}");
+                                    let draw: Object = get(&m, "draw").unchecked_into();
+                                    let pick = get(&draw, "pick").as_f64().unwrap() as u32;
+                                    assert_eq!(cells[pick as usize], picked[0], "{what}");
+                                    let rr = get(&draw, "r").as_f64().unwrap();
+                                    assert!((0.0..1.0).contains(&rr), "{what}");
+                                    stack.push(picked[0]);
+                                    visited.insert(picked[0]);
+                                }
+                                "backtrack" => {
+                                    assert!(legal.is_empty(), "{what}");
+                                    assert_eq!(next, Some(stack[stack.len() - 2]), "{what}");
+                                    stack.pop();
+                                }
+                                "deadEnd" => {
+                                    assert!(legal.is_empty(), "{what}");
+                                    assert!(get(&m, "deadEnd").is_string(), "{what}");
+                                }
+                                "outOfMoves" | "arrived" => {}
+                                other => panic!("{what}: kind {other}"),
+                            }
+                            kinds.insert(kind.clone());
+                            if get(&m, "last").as_bool().unwrap() {
+                                assert_eq!(kind == "arrived", cell == 399, "{what}");
+                                let (kf, field) =
+                                    kind_field(p.explain_move(n(a as f64), n(k as f64 + 1.0)));
+                                assert_eq!((kf.as_str(), field.as_str()), ("argument", "move"));
+                                break;
+                            }
+                        }
+                        assert_eq!(stack, recorded, "{what}, ant {a}: the recorded path");
+                        // A click on each cell of the drawn path.
+                        for (i, &c) in recorded.iter().enumerate() {
+                            let (x, y) = grid.coords(c);
+                            let m: Object = p
+                                .explain_at(n(a as f64), n(x as f64), n(y as f64))
+                                .unwrap()
+                                .unchecked_into();
+                            let next = get(&m, "next").as_f64().map(|c| c as u32);
+                            assert_eq!(
+                                next,
+                                recorded.get(i + 1).copied(),
+                                "{what}, ant {a}, cell {c}"
+                            );
+                        }
+                    }
+                    // No ant stands on a wall.
+                    let wall = (0..grid.len() as u32)
+                        .find(|&c| !grid.free_index(c))
+                        .unwrap();
+                    let (wx, wy) = grid.coords(wall);
+                    let at_wall = p.explain_at(n(0.0), n(wx as f64), n(wy as f64)).unwrap();
+                    assert!(at_wall.is_null(), "{what}");
+                    let (kf, field) = kind_field(p.explain_move(n(ANTS), n(0.0)));
+                    assert_eq!((kf.as_str(), field.as_str()), ("argument", "ant"));
+                }
+            }
+        }
+    }
+    for k in ["step", "backtrack", "deadEnd", "arrived"] {
+        assert!(kinds.contains(k), "no {k} move checked");
+    }
 }
