@@ -963,8 +963,6 @@ pub(crate) struct At<'a> {
     pub cell: u32,
     /// The heading it entered the cell by (`None` at the start).
     pub heading: Option<u8>,
-    /// Moves made so far, forward and back (what the move budget counts).
-    pub moves: u32,
     /// Back steps made so far.
     pub back_steps: u32,
     /// Its path so far, start to `cell`.
@@ -1174,7 +1172,6 @@ fn walk_ant<S: Score, W: Watch>(
             At {
                 cell: cur,
                 heading: ant.dirs.last().copied(),
-                moves,
                 back_steps,
                 path: path.get(first..).unwrap_or_default(),
             }

@@ -133,7 +133,8 @@ impl DeadEndCause {
 pub struct Move {
     /// The ant, 0-based in the last iteration.
     pub ant: u32,
-    /// The move's number in the ant's walk, from 0.
+    /// The move's number in the ant's walk, from 0: also the moves made before it, forward
+    /// and back, which is what the move budget counts.
     pub index: u32,
     /// What the move was.
     pub kind: MoveKind,
@@ -145,8 +146,6 @@ pub struct Move {
     pub y: u32,
     /// The heading the ant entered the cell by (`None` on the start cell).
     pub heading: Option<u8>,
-    /// Moves made before this one, forward and back (what the move budget counts).
-    pub moves: u32,
     /// Back steps made before this one.
     pub back_steps: u32,
     /// The ant's path so far, start to `cell` (back steps undone).
@@ -213,7 +212,6 @@ impl Recorder<'_> {
                 x,
                 y,
                 heading: at.heading,
-                moves: at.moves,
                 back_steps: at.back_steps,
                 path: at.path.to_vec(),
                 candidates,

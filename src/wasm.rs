@@ -367,7 +367,7 @@ export interface ExplainDraw {
 /** One move of one ant of the last iteration (`explainMove()`, `explainAt()`). */
 export interface ExplainedMove {
     ant: number;
-    /** The move's number in the ant's walk, from 0. */
+    /** The move's number in the ant's walk, from 0: also the moves made before it, forward and back (what the move budget counts). */
     index: number;
     kind: MoveKind;
     /** Set when `kind` is `"deadEnd"`. */
@@ -377,8 +377,6 @@ export interface ExplainedMove {
     y: number;
     /** The heading the ant entered the cell by (`null` on the start cell). */
     heading: number | null;
-    /** Moves made before this one, forward and back (what the move budget counts). */
-    moves: number;
     backSteps: number;
     /** The path so far, start to `cell`. */
     path: Uint32Array;
@@ -1248,7 +1246,6 @@ fn move_object(m: &explain::Move) -> Object {
     set(&o, "x", m.x);
     set(&o, "y", m.y);
     set(&o, "heading", opt_u32(m.heading.map(u32::from)));
-    set(&o, "moves", m.moves);
     set(&o, "backSteps", m.back_steps);
     set(&o, "path", Uint32Array::from(&m.path[..]));
     let candidates: Array = m

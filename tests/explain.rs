@@ -101,7 +101,7 @@ fn check_iteration(colony: &Colony, seen: &[f64], what: &str) -> HashSet<&'stati
                     }
                 }
                 MoveKind::OutOfMoves => {
-                    assert_eq!(m.moves, colony.seen_move_budget(), "{what}");
+                    assert_eq!(m.index, colony.seen_move_budget(), "{what}");
                     assert_ne!(m.cell, colony.goal(), "{what}");
                 }
                 MoveKind::Arrived => assert_eq!(m.cell, colony.goal(), "{what}"),

@@ -7,6 +7,10 @@ import {
   type AntPaths,
   type BoardName,
   type EditRecord,
+  type ExplainCandidate,
+  type ExplainedMove,
+  type ExplainFormula,
+  type MoveKind,
   type Params,
   type ParamSpec,
   type PathQuery,
@@ -80,6 +84,23 @@ const cells: Uint8Array = planner.cells();
 const iteration: number = planner.iteration;
 const ready: boolean = planner.hasColony;
 
+// Explain a move: ant 0 of the last iteration, move by move, and a click on a path cell.
+let move: ExplainedMove = planner.explainMove(0, 0);
+const walked: number[] = [];
+while (!move.last) {
+  const picked: ExplainCandidate | undefined = move.candidates.find((c) => c.picked);
+  const total: number = move.candidates.reduce((sum, c) => sum + c.p, 0);
+  const drawn: number = move.draw === null ? 0 : move.draw.r * total;
+  const turn: number = picked?.turn ?? 0;
+  walked.push(move.next ?? move.cell, drawn + turn + (picked?.tauAlpha ?? 0) * (picked?.etaBeta ?? 0));
+  move = planner.explainMove(move.ant, move.index + 1);
+}
+const ended: MoveKind = move.kind;
+const soFar: Uint32Array = move.path;
+const clicked: ExplainedMove | null = planner.explainAt(0, sx, sy);
+const formula: ExplainFormula = planner.explainFormula();
+const shown: string = `${formula.text} (alpha ${formula.alpha}, beta ${formula.beta}, ${formula.heuristic}, budget ${formula.moveBudget})`;
+
 // Editing and text.
 const changed: boolean = planner.setCell(1, 1, true);
 const painted: number = planner.paintLine(0, 5, 10, 5, false);
@@ -145,9 +166,15 @@ const notASwitch: SwitchName = 'ants';
 // @ts-expect-error: the path is a Uint32Array, not an array of numbers
 const asArray: number[] = planner.jps().path;
 
+// @ts-expect-error: a move may have no draw (back steps and ends)
+const sureDraw: number = planner.explainMove(0, 0).draw.r;
+// @ts-expect-error: the kind is one of five names
+const badKind: MoveKind = 'jump';
+
 planner.free();
 
 export const used = [
+  walked, ended, soFar, clicked, shown, sureDraw, badKind,
   size, optimal, jumpPoints, expanded, turns, viaAstar, queryCells, ants, maxSteps, rule,
   described, first, arrivedFirst, best, bestOrOptimal, stable, tau, improved, pheromone,
   firstAnt, arrived, bestPath, seeds, cells, iteration, ready, changed, painted, sure, z,
