@@ -27,8 +27,8 @@ pub const IMPROVEMENT_EPS: f64 = 1e-9;
 /// run with start = goal (length 0) stays finite.
 pub const MIN_DEPOSIT_LENGTH: f64 = 1.0;
 
-/// Largest map a colony runs on (2048 x 2048 cells): a colony keeps about 70 bytes per cell,
-/// so this bounds one at about 300 MB, within what a browser gives wasm.
+/// Largest map a colony runs on (2048 x 2048 cells): a colony keeps about 80 bytes per cell,
+/// so this bounds one at about 340 MB, within what a browser gives wasm.
 pub const MAX_COLONY_CELLS: usize = 2048 * 2048;
 
 /// Heading changes a step can make, in units of 45 degrees: 0, 45, 90, 135 and 180 degrees.

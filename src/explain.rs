@@ -2,7 +2,7 @@
 //! every candidate step's factors, its chance, the random number drawn and the step it
 //! picked (issue 11, "Explain a move").
 //!
-//! The numbers are not computed again here: [`Colony::replay`](crate::Colony) runs the
+//! The numbers are not computed again here: `Colony::replay` (crate-private) runs the
 //! colony's own walk (the same scoring and the same roulette) from the random stream and
 //! the pheromone that ant had, with a watcher that records what the walk tells it. So the
 //! explained choice is the move the colony made (`tests/colony.rs` checks every move of
