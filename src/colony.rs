@@ -956,6 +956,18 @@ pub(crate) struct Spin {
     pub uniform: bool,
 }
 
+/// A roulette choice as the walk made it: the candidates (cells reached by headings
+/// `dirs`), their weights summing to `total`, the random number `r` and what it drew.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Choice<'a> {
+    pub cells: &'a [u32],
+    pub dirs: &'a [u8],
+    pub weights: &'a [f64],
+    pub total: f64,
+    pub r: f64,
+    pub spin: Spin,
+}
+
 /// Where an ant stands when it moves or stops.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct At<'a> {
@@ -997,21 +1009,9 @@ pub(crate) trait Watch {
     /// Candidate `c` of the coming choice weighs `factors`.
     #[inline(always)]
     fn weighed(&mut self, _c: usize, _factors: Factors) {}
-    /// The ant at `at` drew `spin` among `cells` (reached by `dirs`, weights `weights`,
-    /// summing to `total`) with the random number `r`.
+    /// The ant at `at` made `choice`.
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn chose(
-        &mut self,
-        _at: &At,
-        _cells: &[u32],
-        _dirs: &[u8],
-        _weights: &[f64],
-        _total: f64,
-        _r: f64,
-        _spin: Spin,
-    ) {
-    }
+    fn chose(&mut self, _at: &At, _choice: &Choice) {}
     /// The ant at the dead end `at` stepped back to `to`.
     #[inline(always)]
     fn backtracked(&mut self, _at: &At, _to: u32) {}
@@ -1223,15 +1223,15 @@ fn walk_ant<S: Score, W: Watch>(
         let total = score.weigh(cur, last, &cells[..n], &dirs[..n], &mut weights[..n], watch);
         let r = rng.next_f64();
         let spin = roulette(&weights[..n], total, r);
-        watch.chose(
-            &at!(),
-            &cells[..n],
-            &dirs[..n],
-            &weights[..n],
+        let choice = Choice {
+            cells: &cells[..n],
+            dirs: &dirs[..n],
+            weights: &weights[..n],
             total,
             r,
             spin,
-        );
+        };
+        watch.chose(&at!(), &choice);
         moves += 1;
         cur = cells[spin.pick];
         ant.visited[cur as usize] = stamp;

@@ -31,7 +31,9 @@
 
 use std::fmt::Write as _;
 
-use crate::colony::{chance, At, DeadEndCause, Factors, Outcome, Spin, Watch};
+pub use crate::colony::DeadEndCause;
+
+use crate::colony::{chance, At, Choice, Factors, Outcome, Watch};
 use crate::error::Error;
 use crate::grid::Rule;
 use crate::params::DeadEnd;
@@ -232,16 +234,15 @@ impl Watch for Recorder<'_> {
         self.factors[c] = Some(factors);
     }
 
-    fn chose(
-        &mut self,
-        at: &At,
-        cells: &[u32],
-        dirs: &[u8],
-        weights: &[f64],
-        total: f64,
-        r: f64,
-        spin: Spin,
-    ) {
+    fn chose(&mut self, at: &At, choice: &Choice) {
+        let &Choice {
+            cells,
+            dirs,
+            weights,
+            total,
+            r,
+            spin,
+        } = choice;
         let next = cells[spin.pick];
         if !self.wants(at.cell) {
             return self.record(at, MoveKind::Step, Some(next), None);

@@ -9,8 +9,9 @@ mod common;
 
 use std::collections::HashSet;
 
-use jpiaco::colony::DeadEndCause;
-use jpiaco::explain::{explain_ant, explain_at, explain_move, formula, Move, MoveKind};
+use jpiaco::explain::{
+    explain_ant, explain_at, explain_move, formula, DeadEndCause, Move, MoveKind,
+};
 use jpiaco::grid::{Grid, Rule, DX, DY};
 use jpiaco::power::pow;
 use jpiaco::{generate, Colony, DeadEnd, Params};
