@@ -1156,39 +1156,45 @@ impl Planner {
     /// Move `move` (from 0) of ant `ant` of the last iteration: the cell, every candidate
     /// with `tauAlpha`, `etaBeta`, `turn`, `weight` and `p`, the draw and the pick, or the
     /// back step or end of the walk. Throws for an ant or a move that does not exist.
-    /// One call replays the ant from its start, so "next move" is `move + 1`.
+    /// One call replays the ant from its start, so "next move" is `move + 1`. `board` as
+    /// in `antPaths` (undefined: the last board).
     #[wasm_bindgen(js_name = explainMove, unchecked_return_type = "ExplainedMove")]
     pub fn explain_move(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] ant: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] index: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "BoardName | number")] board: JsValue,
     ) -> Result<Object, JsValue> {
-        explain_move_object(self.s.colony(), &ant, &index)
+        explain_move_object(self.colony_of(&board)?, &ant, &index)
     }
 
     /// The last move ant `ant` made on cell (x, y): on a cell of its drawn path, the choice
     /// that led on along it (on the last cell, how the walk ended); `null` when the ant was
-    /// never there. Throws for an ant that does not exist.
+    /// never there. Throws for an ant that does not exist. `board` as in `explainMove`.
     #[wasm_bindgen(js_name = explainAt, unchecked_return_type = "ExplainedMove | null")]
     pub fn explain_at(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] ant: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "BoardName | number")] board: JsValue,
     ) -> Result<JsValue, JsValue> {
         let (x, y) = self.xy(&x, &y)?;
         let cell = self.s.grid().index(x, y);
-        explain_at_object(self.s.colony(), &ant, cell)
+        explain_at_object(self.colony_of(&board)?, &ant, cell)
     }
 
     /// The choice rule of the colony's ants with its values: `{heuristic, alpha, beta,
     /// turnWeight, etaGoal, rule, deadEnd, moveBudget, maxBacktracks, text}`. Throws when
-    /// no iteration has run.
+    /// no run is on. `board` as in `explainMove`: in a comparison the classic board's rule
+    /// differs from JPIACO's.
     #[wasm_bindgen(js_name = explainFormula, unchecked_return_type = "ExplainFormula")]
-    pub fn explain_formula(&self) -> Result<Object, JsValue> {
-        Ok(formula_object(&explain::formula(explained_colony(
-            self.s.colony(),
-        )?)))
+    pub fn explain_formula(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "BoardName | number")] board: JsValue,
+    ) -> Result<Object, JsValue> {
+        let colony = explained_colony(self.colony_of(&board)?)?;
+        Ok(formula_object(&explain::formula(colony)))
     }
 }
 

@@ -533,22 +533,22 @@ fn every_function_refuses_bad_arguments() {
             check(msg, name, &mut p);
         }
         check(
-            message(p.explain_move(b(), ok(0.0))),
+            message(p.explain_move(b(), ok(0.0), JsValue::UNDEFINED)),
             "explainMove ant",
             &mut p,
         );
         check(
-            message(p.explain_move(ok(0.0), b())),
+            message(p.explain_move(ok(0.0), b(), JsValue::UNDEFINED)),
             "explainMove move",
             &mut p,
         );
         check(
-            message(p.explain_at(b(), ok(0.0), ok(0.0))),
+            message(p.explain_at(b(), ok(0.0), ok(0.0), JsValue::UNDEFINED)),
             "explainAt ant",
             &mut p,
         );
         check(
-            message(p.explain_at(ok(0.0), b(), ok(0.0))),
+            message(p.explain_at(ok(0.0), b(), ok(0.0), JsValue::UNDEFINED)),
             "explainAt x",
             &mut p,
         );
@@ -1021,7 +1021,7 @@ fn explained_moves_are_the_moves_the_colony_made() {
     const ANTS: f64 = 8.0;
     let grid = jpiaco::mapfmt::parse_map(fixture::CLASSIC20).unwrap();
     let mut p = classic20();
-    let (kind, field) = kind_field(p.explain_move(n(0.0), n(0.0)));
+    let (kind, field) = kind_field(p.explain_move(n(0.0), n(0.0), JsValue::UNDEFINED));
     assert_eq!((kind.as_str(), field.as_str()), ("argument", "ant"));
     let mut kinds = HashSet::new();
     for rule in ["strict", "cut"] {
@@ -1044,7 +1044,7 @@ fn explained_moves_are_the_moves_the_colony_made() {
                     p.set_params(obj(&refs)).unwrap();
                     p.step_many(n(3.0)).unwrap();
                     let what = format!("{rule} switches {on} {dead_end} alpha {alpha}");
-                    let formula = p.explain_formula().unwrap();
+                    let formula = p.explain_formula(JsValue::UNDEFINED).unwrap();
                     assert_eq!(get(&formula, "alpha").as_f64(), Some(alpha), "{what}");
                     assert_eq!(get(&formula, "rule").as_string().unwrap(), rule);
                     let heuristic = get(&formula, "heuristic").as_string().unwrap();
@@ -1054,15 +1054,21 @@ fn explained_moves_are_the_moves_the_colony_made() {
                     } else {
                         jpiaco::Rule::Cut
                     };
-                    let ant_cells = copy_u32(|| get(&p.ant_paths(), "cells").unchecked_into());
-                    let offsets = copy_u32(|| get(&p.ant_paths(), "offsets").unchecked_into());
+                    let ant_cells = copy_u32(|| {
+                        get(&p.ant_paths(JsValue::UNDEFINED).unwrap(), "cells").unchecked_into()
+                    });
+                    let offsets = copy_u32(|| {
+                        get(&p.ant_paths(JsValue::UNDEFINED).unwrap(), "offsets").unchecked_into()
+                    });
                     for a in 0..ANTS as usize {
                         let recorded = &ant_cells[offsets[a] as usize..offsets[a + 1] as usize];
                         let mut stack = vec![0u32];
                         let mut visited = HashSet::from([0u32]);
                         for k in 0.. {
                             let what = format!("{what}, ant {a}, move {k}");
-                            let m = p.explain_move(n(a as f64), n(k as f64)).unwrap();
+                            let m = p
+                                .explain_move(n(a as f64), n(k as f64), JsValue::UNDEFINED)
+                                .unwrap();
                             let path: Uint32Array = get(&m, "path").unchecked_into();
                             assert_eq!(path.to_vec(), stack, "{what}");
                             let cell = get(&m, "cell").as_f64().unwrap() as u32;
@@ -1127,8 +1133,11 @@ fn explained_moves_are_the_moves_the_colony_made() {
                             kinds.insert(kind.clone());
                             if get(&m, "last").as_bool().unwrap() {
                                 assert_eq!(kind == "arrived", cell == 399, "{what}");
-                                let (kf, field) =
-                                    kind_field(p.explain_move(n(a as f64), n(k as f64 + 1.0)));
+                                let (kf, field) = kind_field(p.explain_move(
+                                    n(a as f64),
+                                    n(k as f64 + 1.0),
+                                    JsValue::UNDEFINED,
+                                ));
                                 assert_eq!((kf.as_str(), field.as_str()), ("argument", "move"));
                                 break;
                             }
@@ -1138,7 +1147,12 @@ fn explained_moves_are_the_moves_the_colony_made() {
                         for (i, &c) in recorded.iter().enumerate() {
                             let (x, y) = grid.coords(c);
                             let m: Object = p
-                                .explain_at(n(a as f64), n(x as f64), n(y as f64))
+                                .explain_at(
+                                    n(a as f64),
+                                    n(x as f64),
+                                    n(y as f64),
+                                    JsValue::UNDEFINED,
+                                )
                                 .unwrap()
                                 .unchecked_into();
                             let next = get(&m, "next").as_f64().map(|c| c as u32);
@@ -1154,9 +1168,12 @@ fn explained_moves_are_the_moves_the_colony_made() {
                         .find(|&c| !grid.free_index(c))
                         .unwrap();
                     let (wx, wy) = grid.coords(wall);
-                    let at_wall = p.explain_at(n(0.0), n(wx as f64), n(wy as f64)).unwrap();
+                    let at_wall = p
+                        .explain_at(n(0.0), n(wx as f64), n(wy as f64), JsValue::UNDEFINED)
+                        .unwrap();
                     assert!(at_wall.is_null(), "{what}");
-                    let (kf, field) = kind_field(p.explain_move(n(ANTS), n(0.0)));
+                    let (kf, field) =
+                        kind_field(p.explain_move(n(ANTS), n(0.0), JsValue::UNDEFINED));
                     assert_eq!((kf.as_str(), field.as_str()), ("argument", "ant"));
                 }
             }
@@ -1165,4 +1182,22 @@ fn explained_moves_are_the_moves_the_colony_made() {
     for k in ["step", "backtrack", "deadEnd", "arrived"] {
         assert!(kinds.contains(k), "no {k} move checked");
     }
+}
+
+/// In a comparison, each board's ants are explained by board name, each with its own rule.
+#[wasm_bindgen_test]
+fn a_comparison_explains_each_board() {
+    let mut p = Planner::comparison(n(24.0), n(24.0)).unwrap();
+    p.step_many(n(2.0)).unwrap();
+    for (board, heuristic) in [("aco", "distance"), ("jpiaco", "fieldTurns")] {
+        let b = || JsValue::from_str(board);
+        let f = p.explain_formula(b()).unwrap();
+        assert_eq!(get(&f, "heuristic").as_string().unwrap(), heuristic);
+        let ants = p.ant_paths(b()).unwrap();
+        let cells = copy_u32(|| get(&ants, "cells").unchecked_into());
+        let m = p.explain_move(n(0.0), n(0.0), b()).unwrap();
+        assert_eq!(get(&m, "next").as_f64(), Some(cells[1] as f64), "{board}");
+    }
+    let (kind, field) = kind_field(p.explain_move(n(0.0), n(0.0), JsValue::from_str("x")));
+    assert_eq!(kind, "argument", "{field}");
 }

@@ -99,6 +99,7 @@ const ended: MoveKind = move.kind;
 const soFar: Uint32Array = move.path;
 const clicked: ExplainedMove | null = planner.explainAt(0, sx, sy);
 const formula: ExplainFormula = planner.explainFormula();
+const classicMove: ExplainedMove = Planner.comparison(8, 8).explainMove(0, 0, 'aco');
 const shown: string = `${formula.text} (alpha ${formula.alpha}, beta ${formula.beta}, ${formula.heuristic}, budget ${formula.moveBudget})`;
 
 // Editing and text.
@@ -174,7 +175,7 @@ const badKind: MoveKind = 'jump';
 planner.free();
 
 export const used = [
-  walked, ended, soFar, clicked, shown, sureDraw, badKind,
+  walked, ended, soFar, clicked, shown, sureDraw, badKind, classicMove,
   size, optimal, jumpPoints, expanded, turns, viaAstar, queryCells, ants, maxSteps, rule,
   described, first, arrivedFirst, best, bestOrOptimal, stable, tau, improved, pheromone,
   firstAnt, arrived, bestPath, seeds, cells, iteration, ready, changed, painted, sure, z,
