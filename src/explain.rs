@@ -366,9 +366,10 @@ pub fn explain_at(colony: &Colony, ant: u32, cell: u32) -> Result<Option<Move>, 
     Ok(kept.pop())
 }
 
-/// Every move of ant `ant`, in order (the last one ends the walk). A lost classic ant
-/// makes up to its move budget of moves, so this is for small maps and tests; a page asks
-/// for one move at a time with [`explain_move`].
+/// Every move of ant `ant`, in order (the last one ends the walk). Each move holds its path
+/// so far, so the memory grows with the square of the walk (a lost classic ant makes its
+/// whole move budget of moves): this is for small maps and tests; a page asks for one move
+/// at a time with [`explain_move`].
 ///
 /// # Errors
 ///
