@@ -578,3 +578,63 @@ test('the chart exports as SVG and PNG, each board as PNG', async () => {
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('explain a move: the candidates of the chosen cell, probabilities summing to 1, the pick is the ant\'s next cell', async () => {
+  const page = await fresh();
+  for (let i = 0; i < 3; i++) await page.click('[data-testid=step]');
+  await page.click('[data-testid=explain]');
+  assert.equal(await page.isVisible('[data-testid=explain-panel]'), true);
+  const antPath = (board, ant) => page.evaluate(([b, a]) => {
+    const { cells, offsets } = jpiacoPage.world.planner.antPaths(b);
+    return Array.from(cells.subarray(offsets[a], offsets[a + 1]));
+  }, [board, ant]);
+  const shown = () => page.evaluate(() => {
+    const panel = document.querySelector('[data-testid=explain-panel]');
+    const rows = Array.from(document.querySelectorAll('[data-testid=explain-candidate]'));
+    return {
+      board: panel.dataset.board, ant: Number(panel.dataset.ant), move: Number(panel.dataset.move), kind: panel.dataset.kind,
+      candidates: rows.map((r) => ({ x: Number(r.dataset.x), y: Number(r.dataset.y), p: Number(r.dataset.p), picked: r.dataset.picked === 'true' })),
+    };
+  });
+  const w = 20;
+  const path = await antPath('jpiaco', 0);
+  // Walk the first ant on, move by move: each pick is its next cell.
+  for (let k = 0; k < 8 && k + 1 < path.length; k++) {
+    const s = await shown();
+    assert.equal(s.board, 'jpiaco');
+    assert.equal(s.move, k);
+    if (s.kind === 'step') {
+      const sum = s.candidates.reduce((a, c) => a + c.p, 0);
+      assert.ok(Math.abs(sum - 1) < 1e-6, `p sum to ${sum}`);
+      const picked = s.candidates.filter((c) => c.picked);
+      assert.equal(picked.length, 1);
+      assert.equal(picked[0].y * w + picked[0].x, path[k + 1], `move ${k}: the pick is the ant's next cell`);
+    }
+    await page.click('[data-testid=explain-next]');
+  }
+  assert.ok((await page.textContent('#explain-formula')).includes('p(i'), 'the formula with its values');
+  // A click on a cell of an ant's path on the classic board explains that ant's move there.
+  const aco = await antPath('aco', 0);
+  const cell = aco[Math.min(3, aco.length - 2)];
+  await page.locator('[data-testid=grid-aco]').scrollIntoViewIfNeeded();
+  const [px, py] = await cellPoint(page, 'grid-aco', cell % w, Math.floor(cell / w));
+  const cellsBefore = await page.evaluate(() => Array.from(jpiacoPage.world.cells()));
+  await page.mouse.click(px, py);
+  const s = await shown();
+  assert.equal(s.board, 'aco', await text(page, 'status'));
+  assert.deepEqual(await page.evaluate(() => Array.from(jpiacoPage.world.cells())), cellsBefore, 'picking a cell paints nothing');
+  const ant = s.ant;
+  const p = await antPath('aco', ant);
+  const at = p.lastIndexOf(cell);
+  assert.ok(at >= 0, 'the ant walked through the clicked cell');
+  if (s.kind === 'step') {
+    const picked = s.candidates.find((c) => c.picked);
+    assert.equal(picked.y * w + picked.x, p[at + 1]);
+    assert.ok(Math.abs(s.candidates.reduce((a, c) => a + c.p, 0) - 1) < 1e-6);
+  }
+  // Stepping on closes the panel (its ants are gone).
+  await page.click('[data-testid=step]');
+  await page.waitForFunction(() => document.querySelector('[data-testid=explain-panel]').hidden);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -6,6 +6,7 @@ import { Board, drawLegend } from './render.js';
 import { Chart } from './chart.js';
 import { attachPointer } from './pointer.js';
 import { ParamsPanel } from './params.js';
+import { ExplainPanel } from './explain.js';
 import * as storage from './storage.js';
 
 /** Largest file the page reads (the parser's own limit is the same). */
@@ -261,6 +262,10 @@ async function main() {
       const l = layers();
       boards.aco.draw(world.views.aco, { ...l, jps: false }, null, world.smoothed.aco);
       boards.jpiaco.draw(world.views.jpiaco, l, l.jps ? world.jps : null, world.smoothed.jpiaco || world.jpsSmoothed);
+      // The explained ant's path so far and its candidates, over its board; a panel of
+      // ants that have walked on (a step, a run, a change of map) closes.
+      if (explain.open && (!canExplain() || explain.shownAt !== world.iteration() || explain.generation !== world.mapGeneration)) explain.hide();
+      if (explain.open) explain.overlay(boards[explain.board]);
       chart.draw(world.history, world.optimal(), world.iterations(), world.edits, world.optimumPoints);
       drawMs = performance.now() - t0;
       dirty = false;
@@ -375,8 +380,34 @@ async function main() {
     },
     error: (e) => setStatus(e.message, 'error'),
   };
-  attachPointer(boards.jpiaco, world, pointerHooks);
-  attachPointer(boards.aco, world, pointerHooks);
+  // ---- explain a move ----
+  // When paused (or finished), "Explain a move" opens the panel on JPIACO's first ant; while
+  // it is open, a click on a board explains the move an ant of that board made there.
+  const explain = new ExplainPanel(world, $('explain-panel'), () => { dirty = true; });
+  const canExplain = () => ['paused', 'finished'].includes(machine.state) && world.iteration() > 0;
+  $('explain').addEventListener('click', () => {
+    if (!canExplain()) {
+      setStatus('Pause the run (or step once) to explain a move of the last iteration.', 'error');
+      return;
+    }
+    try {
+      explain.show('jpiaco', 0, 0);
+      setStatus('Explaining ant 1 of JPIACO: "Next move" walks it on; click a cell of any ant\'s path on either board to explain that move.');
+    } catch (e) {
+      setStatus(e.message, 'error');
+    }
+  });
+  const pickOn = (name) => (x, y) => {
+    if (!explain.open || !canExplain()) return false;
+    try {
+      if (!explain.showAt(name, x, y)) setStatus(`No ant of the last iteration walked through (${x}, ${y}) on this board.`, 'error');
+    } catch (e) {
+      setStatus(e.message, 'error');
+    }
+    return true;
+  };
+  attachPointer(boards.jpiaco, world, { ...pointerHooks, pick: pickOn('jpiaco') });
+  attachPointer(boards.aco, world, { ...pointerHooks, pick: pickOn('aco') });
 
   // ---- parameters ----
   const panel = new ParamsPanel($('params-form'), world, () => mapChanged());

@@ -1,7 +1,8 @@
 // Painting and dragging with pointer events (mouse, pen and touch alike). A stroke that
 // starts on a free cell paints walls, one that starts on a wall erases; starting on S or G
 // drags that marker. Consecutive pointer positions are joined by paintLine, so a fast drag
-// leaves no gaps.
+// leaves no gaps. While `hooks.pick` takes a click (the "Explain a move" panel is open), a
+// press picks the cell instead of painting.
 
 export function attachPointer(board, world, hooks) {
   const canvas = board.canvas;
@@ -13,6 +14,7 @@ export function attachPointer(board, world, hooks) {
     if (!cell || ev.button > 0) return;
     ev.preventDefault();
     const [x, y] = cell;
+    if (hooks.pick && hooks.pick(x, y)) return;
     const [sx, sy] = world.start();
     const [gx, gy] = world.goal();
     if (x === sx && y === sy) mode = 'start';

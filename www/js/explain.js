@@ -1,0 +1,176 @@
+// "Explain a move": one ant of the last iteration, one move at a time, with the numbers the
+// Rust colony used to choose it (`Planner.explainMove` / `explainAt` replay the ant through
+// the colony's own walk; nothing is recomputed here). The panel lists every candidate with
+// its factors and probability, draws the roulette wheel with the number drawn, shows the
+// formula with today's values, and walks the ant on with "Next move"; the board shows the
+// ant's path so far and its candidates.
+
+const fmt = (v, d = 4) => (v == null ? '–' : Number(v).toPrecision(d));
+const KIND_TEXT = {
+  step: 'a roulette-wheel choice among its allowed neighbours',
+  backtrack: 'a dead end: no allowed neighbour, so it steps back one cell (the dead cell stays taboo)',
+  arrived: 'it reached the goal: its walk ends here',
+  outOfMoves: 'it used its whole move budget: its walk ends here, lost',
+  deadEnd: 'a dead end where it cannot go on: its walk ends here, lost',
+};
+
+export class ExplainPanel {
+  /**
+   * `world`: the page's session; `panel`: the `explain-panel` section; `onChange`: called
+   * after the shown move changes (the page redraws).
+   */
+  constructor(world, panel, onChange) {
+    this.world = world;
+    this.panel = panel;
+    this.onChange = onChange;
+    this.move = null;
+    this.board = null;
+    this.build();
+  }
+
+  build() {
+    const p = this.panel;
+    p.replaceChildren();
+    const el = (tag, props = {}, ...kids) => {
+      const e = document.createElement(tag);
+      Object.assign(e, props);
+      e.append(...kids);
+      return e;
+    };
+    this.title = el('h2', { id: 'explain-title' }, 'Explain a move');
+    this.what = el('p', { id: 'explain-what' });
+    this.formula = el('pre', { id: 'explain-formula', className: 'formula' });
+    this.rows = el('tbody', { id: 'explain-rows' });
+    this.rows.dataset.testid = 'explain-rows';
+    const head = el('tr', {}, ...['cell', 'τ^α', 'η^β', 'turn term', 'τ^α·η^β', 'p(i→j)'].map((t) => el('th', { scope: 'col' }, t)));
+    this.table = el('table', { className: 'explain-table' }, el('thead', {}, head), this.rows);
+    this.wheel = el('div', { id: 'explain-wheel', className: 'wheel', role: 'img' });
+    this.wheel.dataset.testid = 'explain-wheel';
+    this.drawText = el('p', { id: 'explain-draw' });
+    this.next = el('button', { type: 'button', id: 'explain-next', textContent: 'Next move' });
+    this.next.dataset.testid = 'explain-next';
+    this.close = el('button', { type: 'button', id: 'explain-close', textContent: 'Close' });
+    this.close.dataset.testid = 'explain-close';
+    this.next.addEventListener('click', () => this.step());
+    this.close.addEventListener('click', () => this.hide());
+    p.append(this.title, this.what, this.table, this.wheel, this.drawText, this.formula, el('div', { className: 'buttons' }, this.next, this.close));
+  }
+
+  get open() { return !this.panel.hidden; }
+
+  /** Shows move `index` of ant `ant` on board `board` (a board name). Throws Rust's refusal. */
+  show(board, ant, index) {
+    const m = this.world.planner.explainMove(ant, index, board);
+    this.board = board;
+    this.move = m;
+    this.render();
+  }
+
+  /**
+   * Shows the move an ant made at cell (x, y) of `board`: the first ant of the last iteration
+   * whose walk passed there. Returns false when no ant did.
+   */
+  showAt(board, x, y) {
+    const { cells, offsets } = this.world.planner.antPaths(board);
+    const i = y * this.world.width() + x;
+    for (let a = 0; a + 1 < offsets.length; a++) {
+      for (let k = offsets[a]; k < offsets[a + 1]; k++) {
+        if (cells[k] === i) {
+          const m = this.world.planner.explainAt(a, x, y, board);
+          if (!m) return false;
+          this.board = board;
+          this.move = m;
+          this.render();
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  /** The ant's next move (the walk replayed one move further). */
+  step() {
+    const m = this.move;
+    if (!m || m.last) return;
+    this.show(this.board, m.ant, m.index + 1);
+  }
+
+  hide() {
+    this.panel.hidden = true;
+    this.move = null;
+    this.onChange();
+  }
+
+  render() {
+    const m = this.move;
+    // The iteration and map the shown ants belong to: the page closes the panel when they change.
+    this.shownAt = this.world.iteration();
+    this.generation = this.world.mapGeneration;
+    const f = this.world.planner.explainFormula(this.board);
+    this.panel.hidden = false;
+    this.panel.dataset.board = this.board;
+    this.panel.dataset.ant = String(m.ant);
+    this.panel.dataset.move = String(m.index);
+    this.panel.dataset.kind = m.kind;
+    this.title.textContent = `Explain a move: ${this.board === 'aco' ? 'classic ACO' : 'JPIACO'}, ant ${m.ant + 1}, move ${m.index + 1}`;
+    this.what.textContent = `At cell (${m.x}, ${m.y}): ${KIND_TEXT[m.kind] || m.kind}.`;
+    this.formula.textContent = f.text;
+    const rows = (m.candidates || []).map((c) => {
+      const tr = document.createElement('tr');
+      tr.dataset.testid = 'explain-candidate';
+      tr.dataset.x = String(c.x);
+      tr.dataset.y = String(c.y);
+      tr.dataset.p = String(c.p);
+      if (c.picked) {
+        tr.dataset.picked = 'true';
+        tr.className = 'picked';
+      }
+      for (const v of [`(${c.x}, ${c.y})${c.picked ? ' ← picked' : ''}`, fmt(c.tauAlpha), fmt(c.etaBeta), c.turn == null ? '–' : fmt(c.turn, 3), fmt(c.weight), c.p.toFixed(4)]) {
+        const td = document.createElement('td');
+        td.textContent = v;
+        tr.append(td);
+      }
+      return tr;
+    });
+    this.rows.replaceChildren(...rows);
+    this.table.hidden = !rows.length;
+    // The roulette wheel as a bar: one slice per candidate, as wide as its probability, and
+    // a mark where the number drawn fell.
+    this.wheel.replaceChildren();
+    this.wheel.hidden = !m.draw;
+    if (m.draw) {
+      for (const c of m.candidates) {
+        const slice = document.createElement('span');
+        slice.className = c.picked ? 'slice picked' : 'slice';
+        slice.style.flexGrow = String(c.p);
+        slice.title = `(${c.x}, ${c.y}): p = ${c.p.toFixed(4)}`;
+        this.wheel.append(slice);
+      }
+      const mark = document.createElement('i');
+      mark.className = 'mark';
+      mark.style.left = `${(m.draw.r * 100).toFixed(2)}%`;
+      this.wheel.append(mark);
+      this.wheel.setAttribute('aria-label', `roulette wheel: the number drawn, ${m.draw.r.toFixed(4)}, falls in the slice of (${m.next % this.world.width()}, ${Math.floor(m.next / this.world.width())})`);
+      this.drawText.textContent = `Number drawn r = ${m.draw.r.toFixed(4)} (r × total = ${fmt(m.draw.target)} of ${fmt(m.draw.total)}): it falls in the slice of (${m.next % this.world.width()}, ${Math.floor(m.next / this.world.width())}), the ant's next cell.`;
+    } else {
+      this.drawText.textContent = m.kind === 'backtrack' ? `It steps back to (${m.next % this.world.width()}, ${Math.floor(m.next / this.world.width())}).` : '';
+    }
+    this.next.disabled = !!m.last;
+    this.onChange();
+  }
+
+  /** Draws the ant's path so far and its candidates on `board` (a render.js Board). */
+  overlay(board) {
+    const m = this.move;
+    if (!m || !this.open) return;
+    const ctx = board.ctx;
+    ctx.lineWidth = Math.max(2, board.cell * 0.35);
+    board.polyline(Array.from(m.path), '#e8590c', []);
+    ctx.fillStyle = '#e8590c';
+    board.dot(m.cell, 0.4);
+    for (const c of m.candidates || []) {
+      ctx.fillStyle = c.picked ? '#e8590c' : 'rgba(232, 89, 12, 0.45)';
+      board.dot(c.cell, 0.18 + 0.3 * Math.sqrt(c.p));
+    }
+  }
+}
