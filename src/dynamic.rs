@@ -92,6 +92,39 @@ pub fn parse_events(text: &str) -> Result<Vec<Event>, MapError> {
 type Scene = (Grid, (u32, u32), (u32, u32));
 
 /// The map and endpoints after `events` (all at one iteration) are applied to them.
+impl Event {
+    /// Every cell the event names is inside a `w x h` map (the message names the line).
+    fn check_inside(&self, w: u32, h: u32) -> Result<(), Error> {
+        let points = match self.change {
+            Change::Block(a, b) | Change::Free(a, b) => vec![a, b],
+            Change::Start(x, y) | Change::Goal(x, y) => vec![(x, y)],
+        };
+        match points.into_iter().find(|&(x, y)| x >= w || y >= h) {
+            Some((x, y)) => Err(Error::argument(
+                "events",
+                format!(
+                    "line {}: cell ({x},{y}) is outside the {w}x{h} map",
+                    self.line
+                ),
+            )),
+            None => Ok(()),
+        }
+    }
+
+    /// For a rectangle: its cells, and whether they become walls.
+    fn rectangle(&self) -> Option<(impl Iterator<Item = (u32, u32)>, bool)> {
+        let (a, b, blocked) = match self.change {
+            Change::Block(a, b) => (a, b, true),
+            Change::Free(a, b) => (a, b, false),
+            _ => return None,
+        };
+        let xs = a.0.min(b.0)..=a.0.max(b.0);
+        let cells =
+            (a.1.min(b.1)..=a.1.max(b.1)).flat_map(move |y| xs.clone().map(move |x| (x, y)));
+        Some((cells, blocked))
+    }
+}
+
 fn apply(
     grid: &Grid,
     start: (u32, u32),
@@ -100,40 +133,16 @@ fn apply(
 ) -> Result<Scene, Error> {
     let (mut g, mut s, mut t) = (grid.clone(), start, goal);
     for e in events {
-        let inside = |(x, y): (u32, u32)| -> Result<(), Error> {
-            if x < g.width() && y < g.height() {
-                Ok(())
-            } else {
-                Err(Error::argument(
-                    "events",
-                    format!(
-                        "line {}: cell ({x},{y}) is outside the {}x{} map",
-                        e.line,
-                        g.width(),
-                        g.height()
-                    ),
-                ))
+        e.check_inside(g.width(), g.height())?;
+        if let Some((cells, blocked)) = e.rectangle() {
+            for (x, y) in cells {
+                g.set_blocked(x, y, blocked && (x, y) != s && (x, y) != t);
             }
-        };
+        }
         match e.change {
-            Change::Block(a, b) | Change::Free(a, b) => {
-                inside(a)?;
-                inside(b)?;
-                let blocked = matches!(e.change, Change::Block(..));
-                for y in a.1.min(b.1)..=a.1.max(b.1) {
-                    for x in a.0.min(b.0)..=a.0.max(b.0) {
-                        g.set_blocked(x, y, blocked && (x, y) != s && (x, y) != t);
-                    }
-                }
-            }
-            Change::Start(x, y) => {
-                inside((x, y))?;
-                s = (x, y);
-            }
-            Change::Goal(x, y) => {
-                inside((x, y))?;
-                t = (x, y);
-            }
+            Change::Start(x, y) => s = (x, y),
+            Change::Goal(x, y) => t = (x, y),
+            _ => {}
         }
     }
     Ok((g, s, t))
@@ -218,32 +227,17 @@ fn one_run(
 /// cells one by one (start and goal stay free), an endpoint moved (refused on a wall). The
 /// run takes it at the session's next step or `apply_edits`.
 pub fn apply_to_planner(p: &mut crate::planner::Planner, e: &Event) -> Result<(), Error> {
-    let (w, h) = (p.grid().width(), p.grid().height());
-    let inside = |(x, y): (u32, u32)| {
-        if x < w && y < h {
-            Ok(())
-        } else {
-            Err(Error::argument(
-                "events",
-                format!("cell ({x},{y}) is outside the {w}x{h} map"),
-            ))
+    e.check_inside(p.grid().width(), p.grid().height())?;
+    if let Some((cells, blocked)) = e.rectangle() {
+        for (x, y) in cells {
+            p.set_cell(x, y, blocked)?;
         }
-    };
-    match e.change {
-        Change::Block(a, b) | Change::Free(a, b) => {
-            inside(a)?;
-            inside(b)?;
-            let blocked = matches!(e.change, Change::Block(..));
-            for y in a.1.min(b.1)..=a.1.max(b.1) {
-                for x in a.0.min(b.0)..=a.0.max(b.0) {
-                    p.set_cell(x, y, blocked)?;
-                }
-            }
-        }
-        Change::Start(x, y) => p.set_start(x, y)?,
-        Change::Goal(x, y) => p.set_goal(x, y)?,
     }
-    Ok(())
+    match e.change {
+        Change::Start(x, y) => p.set_start(x, y),
+        Change::Goal(x, y) => p.set_goal(x, y),
+        _ => Ok(()),
+    }
 }
 
 /// Replays `events` on every variant for seeds `1..=seeds` (runs spread over `threads`).

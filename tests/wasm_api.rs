@@ -56,6 +56,18 @@ fn copy_u32(view: impl Fn() -> Uint32Array) -> Vec<u32> {
     v
 }
 
+/// Sets `fields` and every switch `on` (JPIACO) or off (the classic colony).
+fn set_with_switches(p: &mut Planner, mut fields: Vec<(String, JsValue)>, on: bool) {
+    for name in Planner::switches().iter() {
+        fields.push((name.as_string().unwrap(), JsValue::from_bool(on)));
+    }
+    let refs: Vec<(&str, JsValue)> = fields
+        .iter()
+        .map(|(k, v)| (k.as_str(), v.clone()))
+        .collect();
+    p.set_params(obj(&refs)).unwrap();
+}
+
 fn classic20() -> Planner {
     Planner::from_map_text(JsValue::from_str(fixture::CLASSIC20)).unwrap()
 }
@@ -308,19 +320,12 @@ fn same_seed_same_run_as_native() {
         }
         // classic20 loads with start (0,0) and goal (19,19), as natively.
         let on = case.variant != "aco";
-        let mut fields = vec![
+        let fields = vec![
             ("rule".to_string(), JsValue::from_str(&case.rule)),
             ("seed".to_string(), n(case.seed as f64)),
             ("deadEnd".to_string(), JsValue::from_str(&case.dead_end)),
         ];
-        for name in Planner::switches().iter() {
-            fields.push((name.as_string().unwrap(), JsValue::from_bool(on)));
-        }
-        let refs: Vec<(&str, JsValue)> = fields
-            .iter()
-            .map(|(k, v)| (k.as_str(), v.clone()))
-            .collect();
-        p.set_params(obj(&refs)).unwrap();
+        set_with_switches(&mut p, fields, on);
         let bi = if comparison {
             let names: Vec<String> = p.boards().iter().filter_map(|v| v.as_string()).collect();
             names.iter().position(|b| *b == case.variant).unwrap()
@@ -1028,20 +1033,13 @@ fn explained_moves_are_the_moves_the_colony_made() {
         for on in [false, true] {
             for dead_end in ["backtrack", "die"] {
                 for alpha in [1.0, 1.5] {
-                    let mut fields = vec![
+                    let fields = vec![
                         ("rule".to_string(), JsValue::from_str(rule)),
                         ("deadEnd".to_string(), JsValue::from_str(dead_end)),
                         ("alpha".to_string(), n(alpha)),
                         ("ants".to_string(), n(ANTS)),
                     ];
-                    for name in Planner::switches().iter() {
-                        fields.push((name.as_string().unwrap(), JsValue::from_bool(on)));
-                    }
-                    let refs: Vec<(&str, JsValue)> = fields
-                        .iter()
-                        .map(|(k, v)| (k.as_str(), v.clone()))
-                        .collect();
-                    p.set_params(obj(&refs)).unwrap();
+                    set_with_switches(&mut p, fields, on);
                     p.step_many(n(3.0)).unwrap();
                     let what = format!("{rule} switches {on} {dead_end} alpha {alpha}");
                     let formula = p.explain_formula(JsValue::UNDEFINED).unwrap();

@@ -802,8 +802,11 @@ fn cmd_run(a: RunArgs) -> Result<String, Fail> {
     for k in 1..=iterations {
         let group: Vec<&dynamic::Event> = events.iter().filter(|e| e.iteration == k).collect();
         for e in &group {
-            dynamic::apply_to_planner(&mut p, e)
-                .map_err(|err| Fail::BadInput(format!("events line {}: {err}", e.line)))?;
+            dynamic::apply_to_planner(&mut p, e).map_err(|err| match err {
+                // A cell outside the map: the message names the line already.
+                jpiaco::Error::Argument { .. } => Fail::BadInput(format!("events {err}")),
+                _ => Fail::BadInput(format!("events line {}: {err}", e.line)),
+            })?;
         }
         if let Some(e) = group.first() {
             p.apply_edits()
