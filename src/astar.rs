@@ -1,8 +1,10 @@
 //! Plain A* with the octile heuristic: the reference and the baseline JPS is measured
 //! against (DESIGN 3). Dijkstra is the same search with a zero heuristic.
 
-use crate::grid::{octile, step_cost, Grid, Rule};
-use crate::search::{SearchResult, Searcher};
+use std::sync::OnceLock;
+
+use crate::grid::{nb_moves, octile, step_cost, Grid, Rule, DX, DY, NEIGHBOURHOODS};
+use crate::search::{SearchResult, Searcher, NO_DIR};
 
 /// A* from `start` to `goal` (cell indices, both free).
 pub fn astar(grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
@@ -36,22 +38,19 @@ impl Searcher {
     ) -> SearchResult {
         self.begin(grid.len());
         let (gx, gy) = grid.coords(goal);
-        let h = |i: u32| {
+        let h = |x: i32, y: i32| {
             if heuristic {
-                let (x, y) = grid.coords(i);
-                octile(x, y, gx, gy)
+                octile(x as u32, y as u32, gx, gy)
             } else {
                 0.0
             }
         };
-        self.relax(start, 0.0, h(start), start);
+        let moves = move_table(rule);
+        let offsets: [i64; 8] = std::array::from_fn(|d| grid.offset(d as u8));
+        let (sx, sy) = grid.coords(start);
+        self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
         let mut expanded = 0u32;
-        while let Some(node) = self.open.pop() {
-            let c = node.idx;
-            if self.is_closed(c) || node.g() > self.g[c as usize] {
-                continue;
-            }
-            self.close(c);
+        while let Some((c, gc)) = self.pop_open() {
             expanded += 1;
             if c == goal {
                 let path = self.chain(start, goal);
@@ -59,18 +58,29 @@ impl Searcher {
                 return SearchResult::finish(grid, path, generated, expanded);
             }
             let (x, y) = grid.coords(c);
-            let gc = self.g[c as usize];
-            for d in 0..8u8 {
-                if !grid.can_step(x as i32, y as i32, d, rule) {
-                    continue;
-                }
-                let n = (c as i64 + grid.offset(d)) as u32;
-                self.relax(n, gc + step_cost(d), h(n), c);
+            let (x, y) = (x as i32, y as i32);
+            let mut m = moves[grid.neighbourhood(x, y)];
+            while m != 0 {
+                let d = m.trailing_zeros() as usize;
+                m &= m - 1;
+                let n = (c as i64 + offsets[d]) as u32;
+                let hn = h(x + DX[d], y + DY[d]);
+                self.relax(n, gc + step_cost(d as u8), hn, c, d as u8);
             }
         }
         let generated = std::mem::take(&mut self.generated);
         SearchResult::finish(grid, Vec::new(), generated, expanded)
     }
+}
+
+/// The legal moves of a cell (a bit mask over direction indices) by its neighbourhood,
+/// per rule, built on first use: one lookup instead of eight bounds-checked tests.
+fn move_table(rule: Rule) -> &'static [u8; NEIGHBOURHOODS] {
+    static TABLES: OnceLock<[[u8; NEIGHBOURHOODS]; 2]> = OnceLock::new();
+    let t = TABLES.get_or_init(|| {
+        [Rule::Strict, Rule::Cut].map(|r| std::array::from_fn(|nb| nb_moves(nb, r)))
+    });
+    &t[(rule == Rule::Cut) as usize]
 }
 
 #[cfg(test)]

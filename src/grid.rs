@@ -86,7 +86,10 @@ impl fmt::Display for Rule {
 /// A rectangular map of free (0) and blocked (1) cells.
 ///
 /// Beside the cells it keeps two bit-packed copies, by rows and by columns, each with a
-/// blocked border, so JPS scans a straight line 64 cells at a time with no bounds checks.
+/// blocked border, so JPS scans a straight line 64 cells at a time with no bounds checks;
+/// and, per diagonal rule and scan direction, the bits where a straight jump stops (a wall
+/// or a forced neighbour), kept in step by [`Grid::set_blocked`] with a few word updates,
+/// so a scan reads one word per 64 cells instead of deriving the forced cells each time.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Grid {
     width: u32,
@@ -94,6 +97,54 @@ pub struct Grid {
     cells: Vec<u8>,
     rows: BitLines,
     cols: BitLines,
+    /// Jump stops along the rows, indexed by [`stop_slot`].
+    row_stops: [BitLines; STOP_SLOTS],
+    /// Jump stops along the columns, indexed by [`stop_slot`].
+    col_stops: [BitLines; STOP_SLOTS],
+}
+
+/// One stop table per diagonal rule and scan direction (towards higher or lower bits).
+const STOP_SLOTS: usize = 4;
+
+/// Bits per word of a bit line.
+const WORD_BITS: usize = 64;
+
+/// The stop table of a scan under `strict` (or `cut`) towards higher bits (`forward`).
+#[inline]
+fn stop_slot(strict: bool, forward: bool) -> usize {
+    (strict as usize) << 1 | forward as usize
+}
+
+/// The 3x3 neighbourhood of a cell, 1 = blocked (outside the map counts as blocked): the
+/// cell at offset (dx, dy) is bit `3 * (dy + 1) + (dx + 1)`. The searches look up their
+/// moves and pruned successors by this pattern in tables of [`NEIGHBOURHOODS`] entries.
+pub type Neighbourhood = usize;
+
+/// Number of distinct [`Neighbourhood`] patterns.
+pub const NEIGHBOURHOODS: usize = 1 << 9;
+
+/// Cells on a side of a neighbourhood.
+const NEIGHBOURHOOD_SIDE: usize = 3;
+
+/// Whether the neighbour at offset (dx, dy) is free in pattern `nb`.
+#[inline]
+pub fn nb_free(nb: Neighbourhood, dx: i32, dy: i32) -> bool {
+    nb >> (NEIGHBOURHOOD_SIDE as i32 * (dy + 1) + dx + 1) & 1 == 0
+}
+
+/// The directions one may step in from a cell with neighbourhood `nb` under `rule`, as a
+/// bit mask over the direction indices of [`DX`] and [`DY`].
+pub fn nb_moves(nb: Neighbourhood, rule: Rule) -> u8 {
+    let mut m = 0;
+    for d in 0..8u8 {
+        let (dx, dy) = (DX[d as usize], DY[d as usize]);
+        let ok = nb_free(nb, dx, dy)
+            && (!is_diagonal(d) || rule == Rule::Cut || (nb_free(nb, dx, 0) && nb_free(nb, 0, dy)));
+        if ok {
+            m |= 1 << d;
+        }
+    }
+    m
 }
 
 /// Lines of bits (1 = blocked) with a blocked border: line `l` holds cells `-1..=n` of one
@@ -106,13 +157,9 @@ pub struct BitLines {
 
 impl BitLines {
     fn new(lines: usize, bits: usize) -> BitLines {
-        let words = bits.div_ceil(64);
-        let mut b = BitLines {
-            words,
-            data: vec![0; lines * words],
-        };
+        let mut b = BitLines::zeros(lines, bits);
         for l in 0..lines {
-            for i in 0..words * 64 {
+            for i in 0..b.words * WORD_BITS {
                 let border = l == 0 || l == lines - 1 || i == 0 || i >= bits - 1;
                 if border {
                     b.set(l, i, true);
@@ -122,13 +169,25 @@ impl BitLines {
         b
     }
 
+    fn zeros(lines: usize, bits: usize) -> BitLines {
+        let words = bits.div_ceil(WORD_BITS);
+        BitLines {
+            words,
+            data: vec![0; lines * words],
+        }
+    }
+
+    fn lines(&self) -> usize {
+        self.data.len() / self.words
+    }
+
     #[inline]
     fn set(&mut self, line: usize, bit: usize, v: bool) {
-        let w = &mut self.data[line * self.words + bit / 64];
+        let w = &mut self.data[line * self.words + bit / WORD_BITS];
         if v {
-            *w |= 1 << (bit % 64);
+            *w |= 1 << (bit % WORD_BITS);
         } else {
-            *w &= !(1 << (bit % 64));
+            *w &= !(1 << (bit % WORD_BITS));
         }
     }
 
@@ -137,89 +196,140 @@ impl BitLines {
         self.data[line * self.words + k]
     }
 
-    /// Scans line `l` from bit `b` (exclusive) towards higher bits (`forward`) or lower ones,
-    /// for the first cell that is blocked, is `goal`, or has a forced neighbour in the side
-    /// lines `l - 1` and `l + 1` under the rule. Returns its bit and whether it is blocked.
+    /// Whether bit `b` of line `l` is set (the cell is blocked).
     #[inline]
-    pub fn scan(
-        &self,
-        l: usize,
-        b: usize,
-        forward: bool,
-        strict: bool,
-        goal: Option<usize>,
-    ) -> (usize, bool) {
+    pub fn get(&self, l: usize, b: usize) -> bool {
+        self.word(l, b / WORD_BITS) >> (b % WORD_BITS) & 1 == 1
+    }
+
+    /// Bits `b..b + 3` of line `l` as the low three bits.
+    #[inline]
+    fn bits3(&self, l: usize, b: usize) -> usize {
+        let (k, o) = (b / WORD_BITS, b % WORD_BITS);
+        let mut v = self.word(l, k) >> o;
+        if o + 3 > WORD_BITS {
+            v |= self.word(l, k + 1) << (WORD_BITS - o);
+        }
+        (v & 0b111) as usize
+    }
+
+    /// Word `k` of the stops of line `l` for a scan towards higher bits (`forward`) or
+    /// lower ones: the cells that are blocked or, entered by that scan, have a forced
+    /// neighbour in the side lines `l - 1` and `l + 1` under the rule.
+    fn stop_word(&self, l: usize, k: usize, forward: bool, strict: bool) -> u64 {
         let n = self.words;
         // The side line shifted by one: bit i holds the side cell one step behind (forward)
         // or ahead of cell i.
-        let shifted = |line: usize, k: usize, towards_high: bool| -> u64 {
+        let shifted = |line: usize, towards_high: bool| -> u64 {
             let w = self.word(line, k);
             if towards_high {
                 let carry = if k > 0 {
-                    self.word(line, k - 1) >> 63
+                    self.word(line, k - 1) >> (WORD_BITS - 1)
                 } else {
                     1
                 };
                 (w << 1) | carry
             } else {
                 let carry = if k + 1 < n {
-                    self.word(line, k + 1) << 63
+                    self.word(line, k + 1) << (WORD_BITS - 1)
                 } else {
-                    1 << 63
+                    1 << (WORD_BITS - 1)
                 };
                 (w >> 1) | carry
             }
         };
-        let stops = |k: usize| -> u64 {
-            let wall = self.word(l, k);
-            let mut forced = 0;
-            for side in [l - 1, l + 1] {
-                let s = self.word(side, k);
-                forced |= if strict {
-                    // Side cell free, the one behind it (against the move) blocked.
-                    !s & shifted(side, k, forward)
-                } else {
-                    // Side cell blocked, the one ahead of it free.
-                    s & !shifted(side, k, !forward)
-                };
-            }
-            if let Some(g) = goal {
-                if g / 64 == k {
-                    forced |= 1 << (g % 64);
-                }
-            }
-            wall | (forced & !wall)
-        };
-        if forward {
-            let mut k = (b + 1) / 64;
-            let mut mask = !0u64 << ((b + 1) % 64);
-            loop {
-                let hit = stops(k) & mask;
-                if hit != 0 {
-                    let pos = k * 64 + hit.trailing_zeros() as usize;
-                    return (pos, self.word(l, k) >> (pos % 64) & 1 == 1);
-                }
-                k += 1;
-                mask = !0;
-            }
-        } else {
-            let mut k = (b - 1) / 64;
-            let top = (b - 1) % 64;
-            let mut mask = if top == 63 {
-                !0u64
+        let wall = self.word(l, k);
+        let mut forced = 0;
+        for side in [l - 1, l + 1] {
+            let s = self.word(side, k);
+            forced |= if strict {
+                // Side cell free, the one behind it (against the move) blocked.
+                !s & shifted(side, forward)
             } else {
-                (1u64 << (top + 1)) - 1
+                // Side cell blocked, the one ahead of it free.
+                s & !shifted(side, !forward)
             };
-            loop {
-                let hit = stops(k) & mask;
-                if hit != 0 {
-                    let pos = k * 64 + 63 - hit.leading_zeros() as usize;
-                    return (pos, self.word(l, k) >> (pos % 64) & 1 == 1);
-                }
+        }
+        wall | forced
+    }
+
+    /// Scans `stops` (a stop table of these lines) on line `l` from bit `b` (exclusive)
+    /// towards higher bits (`forward`) or lower ones, for the first stop or `goal`. Returns
+    /// its bit and whether it is blocked.
+    #[inline]
+    pub fn scan(
+        &self,
+        stops: &BitLines,
+        l: usize,
+        b: usize,
+        forward: bool,
+        goal: Option<usize>,
+    ) -> (usize, bool) {
+        let line = &stops.data[l * self.words..(l + 1) * self.words];
+        let pos = if forward {
+            let mut k = (b + 1) / WORD_BITS;
+            let mut hit = line[k] & (!0u64 << ((b + 1) % WORD_BITS));
+            while hit == 0 {
+                k += 1;
+                hit = line[k];
+            }
+            k * WORD_BITS + hit.trailing_zeros() as usize
+        } else {
+            let mut k = (b - 1) / WORD_BITS;
+            let mut hit = line[k] & (!0u64 >> (WORD_BITS - 1 - (b - 1) % WORD_BITS));
+            while hit == 0 {
                 k -= 1;
-                mask = !0;
+                hit = line[k];
+            }
+            k * WORD_BITS + WORD_BITS - 1 - hit.leading_zeros() as usize
+        };
+        match goal {
+            // The goal is free, so it is reached before any wall at or past it.
+            Some(g) if (forward && g > b && g < pos) || (!forward && g < b && g > pos) => {
+                (g, false)
+            }
+            _ => (pos, self.get(l, pos)),
+        }
+    }
+
+    /// Recomputes words `ks` of lines `ls` in every stop table.
+    fn refresh_stops(
+        &self,
+        stops: &mut [BitLines; STOP_SLOTS],
+        ls: std::ops::RangeInclusive<usize>,
+        ks: std::ops::RangeInclusive<usize>,
+    ) {
+        for l in ls {
+            for k in ks.clone() {
+                for strict in [false, true] {
+                    for forward in [false, true] {
+                        let w = self.stop_word(l, k, forward, strict);
+                        stops[stop_slot(strict, forward)].data[l * self.words + k] = w;
+                    }
+                }
             }
         }
+    }
+
+    /// Every stop table of these lines, from scratch (border lines stay 0: no scan runs on them).
+    fn all_stops(&self) -> [BitLines; STOP_SLOTS] {
+        let lines = self.lines();
+        let mut stops = std::array::from_fn(|_| BitLines {
+            words: self.words,
+            data: vec![0; self.data.len()],
+        });
+        if lines > 2 {
+            self.refresh_stops(&mut stops, 1..=lines - 2, 0..=self.words - 1);
+        }
+        stops
+    }
+
+    /// The stop tables after bit `b` of line `l` changed: the words that read it.
+    fn refresh_stops_near(&self, stops: &mut [BitLines; STOP_SLOTS], l: usize, b: usize) {
+        let k = b / WORD_BITS;
+        let ks = k.saturating_sub(1)..=(k + 1).min(self.words - 1);
+        let ls = l.saturating_sub(1).max(1)..=(l + 1).min(self.lines() - 2);
+        self.refresh_stops(stops, ls, ks);
     }
 }
 
@@ -227,12 +337,16 @@ impl Grid {
     /// An all-free grid. Sides must be in `1..=MAX_SIDE`.
     pub fn new(width: u32, height: u32) -> Result<Grid, Error> {
         check_size(width, height)?;
+        let rows = BitLines::new(height as usize + 2, width as usize + 2);
+        let cols = BitLines::new(width as usize + 2, height as usize + 2);
         Ok(Grid {
             width,
             height,
             cells: vec![0; width as usize * height as usize],
-            rows: BitLines::new(height as usize + 2, width as usize + 2),
-            cols: BitLines::new(width as usize + 2, height as usize + 2),
+            row_stops: rows.all_stops(),
+            col_stops: cols.all_stops(),
+            rows,
+            cols,
         })
     }
 
@@ -253,9 +367,12 @@ impl Grid {
         for (i, c) in cells.into_iter().enumerate() {
             if c != 0 {
                 let (x, y) = g.coords(i as u32);
-                g.set_blocked(x, y, true);
+                g.set_bits(x, y, true);
             }
         }
+        // One pass over the stop tables instead of a local update per wall.
+        g.row_stops = g.rows.all_stops();
+        g.col_stops = g.cols.all_stops();
         Ok(g)
     }
 
@@ -320,8 +437,17 @@ impl Grid {
         self.cells[i as usize] == 0
     }
 
-    /// Blocks or frees (x, y), keeping the bit lines JPS scans in step with the cells.
+    /// Blocks or frees (x, y), keeping the bit lines and stop tables JPS scans in step with
+    /// the cells (a few words around the cell, not the map).
     pub fn set_blocked(&mut self, x: u32, y: u32, blocked: bool) {
+        self.set_bits(x, y, blocked);
+        let (r, c) = (y as usize + 1, x as usize + 1);
+        self.rows.refresh_stops_near(&mut self.row_stops, r, c);
+        self.cols.refresh_stops_near(&mut self.col_stops, c, r);
+    }
+
+    /// The cell and its two bits, without the stop tables.
+    fn set_bits(&mut self, x: u32, y: u32, blocked: bool) {
         let i = self.index(x, y) as usize;
         self.cells[i] = blocked as u8;
         self.rows.set(y as usize + 1, x as usize + 1, blocked);
@@ -341,6 +467,61 @@ impl Grid {
     /// The columns as bit lines (line `x + 1`, bit `y + 1`).
     pub fn col_bits(&self) -> &BitLines {
         &self.cols
+    }
+
+    /// The 3x3 neighbourhood of (x, y) as a [`Neighbourhood`] pattern, read from the bit
+    /// rows in three word reads. (x, y) must be on the map or on its border ring.
+    #[inline]
+    pub fn neighbourhood(&self, x: i32, y: i32) -> Neighbourhood {
+        let (l, b) = (y as usize, x as usize);
+        self.rows.bits3(l, b)
+            | self.rows.bits3(l + 1, b) << NEIGHBOURHOOD_SIDE
+            | self.rows.bits3(l + 2, b) << (2 * NEIGHBOURHOOD_SIDE)
+    }
+
+    /// Whether (x, y) is blocked, by its bit; (x, y) may be on the blocked border ring
+    /// around the map, so the hot loops need no bounds test.
+    #[inline]
+    pub fn blocked_or_border(&self, x: i32, y: i32) -> bool {
+        self.rows.get((y + 1) as usize, (x + 1) as usize)
+    }
+
+    /// A straight jump scan along row `y` from `x` (exclusive) east (`forward`) or west:
+    /// the first column that is blocked, is `goal_x`, or has a forced neighbour under the
+    /// rule, and whether it is blocked. `x` may be -1 or `width` (the border).
+    #[inline]
+    pub fn scan_row(
+        &self,
+        y: i32,
+        x: i32,
+        forward: bool,
+        strict: bool,
+        goal_x: Option<i32>,
+    ) -> (i32, bool) {
+        let stops = &self.row_stops[stop_slot(strict, forward)];
+        let goal = goal_x.map(|g| (g + 1) as usize);
+        let (pos, wall) = self
+            .rows
+            .scan(stops, (y + 1) as usize, (x + 1) as usize, forward, goal);
+        (pos as i32 - 1, wall)
+    }
+
+    /// [`Grid::scan_row`] along column `x`, south (`forward`) or north.
+    #[inline]
+    pub fn scan_col(
+        &self,
+        x: i32,
+        y: i32,
+        forward: bool,
+        strict: bool,
+        goal_y: Option<i32>,
+    ) -> (i32, bool) {
+        let stops = &self.col_stops[stop_slot(strict, forward)];
+        let goal = goal_y.map(|g| (g + 1) as usize);
+        let (pos, wall) = self
+            .cols
+            .scan(stops, (x + 1) as usize, (y + 1) as usize, forward, goal);
+        (pos as i32 - 1, wall)
     }
 
     /// The free cell nearest (x, y) by Chebyshev rings (row-major within a ring), if any.
@@ -490,6 +671,40 @@ mod tests {
         let g = Grid::from_cells(2, 2, vec![0, 1, 1, 0]).unwrap();
         assert!(g.can_step(0, 0, se, Rule::Cut));
         assert!(!g.can_step(0, 0, se, Rule::Strict));
+    }
+
+    #[test]
+    fn stop_tables_after_edits_equal_a_fresh_build() {
+        let mut rng = crate::rng::Rng::new(3);
+        for (w, h) in [(1, 1), (3, 2), (63, 5), (64, 66), (130, 7)] {
+            let mut g = Grid::new(w, h).unwrap();
+            for _ in 0..400 {
+                let (x, y) = (rng.below(w), rng.below(h));
+                g.set_blocked(x, y, rng.next_f64() < 0.6);
+            }
+            let fresh = Grid::from_cells(w, h, g.cells().to_vec()).unwrap();
+            assert_eq!(g, fresh, "{w}x{h}");
+        }
+    }
+
+    #[test]
+    fn neighbourhood_bits_are_the_cells() {
+        let mut rng = crate::rng::Rng::new(4);
+        let (w, h) = (130, 5);
+        let mut g = Grid::new(w, h).unwrap();
+        for _ in 0..300 {
+            g.set_blocked(rng.below(w), rng.below(h), true);
+        }
+        for y in 0..h as i32 {
+            for x in 0..w as i32 {
+                let nb = g.neighbourhood(x, y);
+                for dy in -1..=1 {
+                    for dx in -1..=1 {
+                        assert_eq!(nb_free(nb, dx, dy), g.free(x + dx, y + dy), "({x},{y})");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -3,13 +3,85 @@
 //! `cut` follows Harabor and Grastien (AAAI 2011). `strict` (no corner cutting) follows
 //! the JPS+ rules: forced neighbours arise on straight moves only, and a diagonal jump
 //! continues only while both orthogonal cells beside the step are free.
+//!
+//! What keeps an expansion cheap: the pruned successor directions come from one table
+//! lookup by the incoming direction and the 3x3 neighbourhood (three word reads of the
+//! bit rows); straight scans read the grid's precomputed stop bits, 64 cells a word;
+//! the node store and open list are [`Searcher`]'s compact ones.
 
-use crate::grid::{octile, Grid, Rule, SQRT2};
-use crate::search::{SearchResult, Searcher};
+use std::sync::OnceLock;
+
+use crate::grid::{nb_free, octile, Grid, Neighbourhood, Rule, DX, DY, NEIGHBOURHOODS, SQRT2};
+use crate::search::{SearchResult, Searcher, NO_DIR};
 
 /// JPS from `start` to `goal` (cell indices, both free).
 pub fn jps(grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
     Searcher::new().jps(grid, start, goal, rule)
+}
+
+/// Incoming directions a successor table is indexed by: the eight moves and [`NO_DIR`].
+const FROM_DIRS: usize = NO_DIR as usize + 1;
+
+/// Pruned successor directions (a bit mask over direction indices) by incoming direction
+/// and neighbourhood, for one rule. Directions whose first step is illegal are left out,
+/// so a jump never starts into a wall.
+pub(crate) type SuccessorTable = [[u8; NEIGHBOURHOODS]; FROM_DIRS];
+
+/// The successor table of `rule`, built on first use.
+pub(crate) fn successor_table(rule: Rule) -> &'static SuccessorTable {
+    static TABLES: OnceLock<[Box<SuccessorTable>; 2]> = OnceLock::new();
+    let t = TABLES.get_or_init(|| [build_successors(Rule::Strict), build_successors(Rule::Cut)]);
+    &t[(rule == Rule::Cut) as usize]
+}
+
+fn build_successors(rule: Rule) -> Box<SuccessorTable> {
+    let mut t = Box::new([[0u8; NEIGHBOURHOODS]; FROM_DIRS]);
+    for (from, row) in t.iter_mut().enumerate() {
+        for (nb, cell) in row.iter_mut().enumerate() {
+            let (dx, dy) = if from == NO_DIR as usize {
+                (0, 0)
+            } else {
+                (DX[from], DY[from])
+            };
+            *cell = pruned(nb, dx, dy, rule == Rule::Strict) & crate::grid::nb_moves(nb, rule);
+        }
+    }
+    t
+}
+
+/// The directions worth scanning from a cell with neighbourhood `nb`, reached by a move
+/// (dx, dy); all eight at the start (0, 0).
+fn pruned(nb: Neighbourhood, dx: i32, dy: i32, strict: bool) -> u8 {
+    let free = |x: i32, y: i32| nb_free(nb, x, y);
+    let bit = |x: i32, y: i32| 1u8 << crate::grid::dir_of(x, y).expect("a unit move");
+    if dx == 0 && dy == 0 {
+        return u8::MAX;
+    }
+    if dx != 0 && dy != 0 {
+        let mut m = bit(dx, 0) | bit(0, dy) | bit(dx, dy);
+        if !strict {
+            if !free(-dx, 0) {
+                m |= bit(-dx, dy);
+            }
+            if !free(0, -dy) {
+                m |= bit(dx, -dy);
+            }
+        }
+        return m;
+    }
+    let mut m = bit(dx, dy);
+    let (sx, sy) = (dy, dx);
+    for s in [1, -1] {
+        let (px, py) = (sx * s, sy * s);
+        if strict {
+            if free(px, py) && !free(px - dx, py - dy) {
+                m |= bit(px, py) | bit(px + dx, py + dy);
+            }
+        } else if !free(px, py) {
+            m |= bit(px + dx, py + dy);
+        }
+    }
+    m
 }
 
 /// The read-only context of one query's jumps.
@@ -21,9 +93,10 @@ struct Jumper<'a> {
 }
 
 impl Jumper<'_> {
+    /// Free, for any cell on the map or its border ring.
     #[inline]
     fn free(&self, x: i32, y: i32) -> bool {
-        self.grid.free(x, y)
+        !self.grid.blocked_or_border(x, y)
     }
 
     #[inline]
@@ -54,41 +127,28 @@ impl Jumper<'_> {
     }
 
     /// A straight scan from (x, y) in direction (dx, 0) or (0, dy) to the next jump point,
-    /// 64 cells at a time on the grid's bit lines.
+    /// 64 cells at a time on the grid's stop tables.
     #[inline]
     fn straight(&self, x: i32, y: i32, dx: i32, dy: i32) -> Option<(i32, i32)> {
         if dy == 0 {
-            let goal = (y == self.gy).then_some(self.gx as usize + 1);
-            let (pos, wall) = self.grid.row_bits().scan(
-                y as usize + 1,
-                x as usize + 1,
-                dx > 0,
-                self.strict,
-                goal,
-            );
-            (!wall).then_some((pos as i32 - 1, y))
+            let goal = (y == self.gy).then_some(self.gx);
+            let (pos, wall) = self.grid.scan_row(y, x, dx > 0, self.strict, goal);
+            (!wall).then_some((pos, y))
         } else {
-            let goal = (x == self.gx).then_some(self.gy as usize + 1);
-            let (pos, wall) = self.grid.col_bits().scan(
-                x as usize + 1,
-                y as usize + 1,
-                dy > 0,
-                self.strict,
-                goal,
-            );
-            (!wall).then_some((x, pos as i32 - 1))
+            let goal = (x == self.gx).then_some(self.gy);
+            let (pos, wall) = self.grid.scan_col(x, y, dy > 0, self.strict, goal);
+            (!wall).then_some((x, pos))
         }
     }
 
-    /// Scans from (x, y) in direction (dx, dy) to the next jump point.
+    /// Scans from (x, y) in direction (dx, dy) to the next jump point; the first step
+    /// must be legal (the successor tables leave out the others).
+    #[inline]
     fn jump(&self, mut x: i32, mut y: i32, dx: i32, dy: i32) -> Option<(i32, i32)> {
         if dx == 0 || dy == 0 {
             return self.straight(x, y, dx, dy);
         }
         loop {
-            if !self.step_ok(x, y, dx, dy) {
-                return None;
-            }
             x += dx;
             y += dy;
             if x == self.gx && y == self.gy {
@@ -102,6 +162,9 @@ impl Jumper<'_> {
             }
             if self.straight(x, y, dx, 0).is_some() || self.straight(x, y, 0, dy).is_some() {
                 return Some((x, y));
+            }
+            if !self.step_ok(x, y, dx, dy) {
+                return None;
             }
         }
     }
@@ -118,42 +181,6 @@ impl Jumper<'_> {
             y += dy;
             if (x == self.gx && y == self.gy) || self.straight_forced(x, y, dx, dy) {
                 return Some((x, y));
-            }
-        }
-    }
-
-    /// Directions worth scanning from (x, y), reached by a move (dx, dy); all eight at the start.
-    fn successors(&self, x: i32, y: i32, dx: i32, dy: i32, out: &mut Vec<(i32, i32)>) {
-        out.clear();
-        if dx == 0 && dy == 0 {
-            for d in 0..8 {
-                out.push((crate::grid::DX[d], crate::grid::DY[d]));
-            }
-            return;
-        }
-        if dx != 0 && dy != 0 {
-            out.extend_from_slice(&[(dx, 0), (0, dy), (dx, dy)]);
-            if !self.strict {
-                if !self.free(x - dx, y) {
-                    out.push((-dx, dy));
-                }
-                if !self.free(x, y - dy) {
-                    out.push((dx, -dy));
-                }
-            }
-            return;
-        }
-        out.push((dx, dy));
-        let (sx, sy) = (dy, dx);
-        for s in [1, -1] {
-            let (px, py) = (sx * s, sy * s);
-            if self.strict {
-                if self.free(x + px, y + py) && !self.free(x + px - dx, y + py - dy) {
-                    out.push((px, py));
-                    out.push((px + dx, py + dy));
-                }
-            } else if !self.free(x + px, y + py) {
-                out.push((px + dx, py + dy));
             }
         }
     }
@@ -189,32 +216,26 @@ impl Searcher {
             gx: gx as i32,
             gy: gy as i32,
         };
+        let table = successor_table(rule);
         let h = |x: i32, y: i32| octile(x as u32, y as u32, gx, gy);
         let (sx, sy) = grid.coords(start);
-        self.relax(start, 0.0, h(sx as i32, sy as i32), start);
+        self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
         let mut expanded = 0u32;
-        let mut dirs = Vec::with_capacity(8);
-        while let Some(node) = self.open.pop() {
-            let c = node.idx;
-            if self.is_closed(c) || node.g() > self.g[c as usize] {
-                continue;
-            }
-            self.close(c);
+        while let Some((c, gc)) = self.pop_open() {
             expanded += 1;
             if c == goal {
                 let waypoints = self.chain(start, goal);
-                let path = interpolate(grid, &waypoints);
                 let generated = std::mem::take(&mut self.generated);
-                return SearchResult::finish(grid, path, generated, expanded);
+                return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
             }
             let (x, y) = grid.coords(c);
             let (x, y) = (x as i32, y as i32);
-            let (px, py) = grid.coords(self.parent[c as usize]);
-            let dx = (x - px as i32).signum();
-            let dy = (y - py as i32).signum();
-            j.successors(x, y, dx, dy, &mut dirs);
-            let gc = self.g[c as usize];
-            for &(ddx, ddy) in &dirs {
+            let from = self.nodes[c as usize].dir as usize;
+            let mut dirs = table[from][grid.neighbourhood(x, y)];
+            while dirs != 0 {
+                let d = dirs.trailing_zeros() as usize;
+                dirs &= dirs - 1;
+                let (ddx, ddy) = (DX[d], DY[d]);
                 if let Some((nx, ny)) = j.jump(x, y, ddx, ddy) {
                     let steps = (nx - x).abs().max((ny - y).abs()) as f64;
                     let cost = if ddx != 0 && ddy != 0 {
@@ -223,35 +244,13 @@ impl Searcher {
                         steps
                     };
                     let n = grid.index(nx as u32, ny as u32);
-                    self.relax(n, gc + cost, h(nx, ny), c);
+                    self.relax(n, gc + cost, h(nx, ny), c, d as u8);
                 }
             }
         }
         let generated = std::mem::take(&mut self.generated);
         SearchResult::finish(grid, Vec::new(), generated, expanded)
     }
-}
-
-/// Every cell between consecutive jump points (each pair is joined by a straight or
-/// diagonal line).
-fn interpolate(grid: &Grid, waypoints: &[u32]) -> Vec<u32> {
-    let mut out = Vec::new();
-    if let Some(&first) = waypoints.first() {
-        out.push(first);
-    }
-    for w in waypoints.windows(2) {
-        let (ax, ay) = grid.coords(w[0]);
-        let (bx, by) = grid.coords(w[1]);
-        let dx = (bx as i32 - ax as i32).signum();
-        let dy = (by as i32 - ay as i32).signum();
-        let (mut x, mut y) = (ax as i32, ay as i32);
-        while (x, y) != (bx as i32, by as i32) {
-            x += dx;
-            y += dy;
-            out.push(grid.index(x as u32, y as u32));
-        }
-    }
-    out
 }
 
 #[cfg(test)]
@@ -292,6 +291,34 @@ mod tests {
                         }
                     }
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn waypoint_results_equal_cell_by_cell_results() {
+        use crate::rng::Rng;
+        let mut rng = Rng::new(9);
+        let mut searcher = Searcher::new();
+        for _ in 0..200 {
+            let (w, h) = (2 + rng.below(30), 2 + rng.below(30));
+            let mut g = Grid::new(w, h).unwrap();
+            for y in 0..h {
+                for x in 0..w {
+                    if rng.next_f64() < 0.3 {
+                        g.set_blocked(x, y, true);
+                    }
+                }
+            }
+            let (s, t) = (rng.below(w * h), rng.below(w * h));
+            if !g.free_index(s) || !g.free_index(t) {
+                continue;
+            }
+            for rule in [Rule::Strict, Rule::Cut] {
+                let r = searcher.jps(&g, s, t, rule);
+                let again =
+                    SearchResult::finish(&g, r.path.clone(), r.generated.clone(), r.expanded);
+                assert_eq!(r, again);
             }
         }
     }

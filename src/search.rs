@@ -1,11 +1,8 @@
 //! What the exact searches (JPS, A*, Dijkstra) share: their result, the open list and
 //! per-cell state that is reused across queries, so one query costs its work, not the map size.
 
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
-
-use crate::grid::Grid;
-use crate::metrics::{path_metrics, turning_points, PathMetrics};
+use crate::grid::{dir_of, is_diagonal, turn_units, Grid};
+use crate::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics, DEG_PER_UNIT};
 
 /// The answer of one exact search.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -44,44 +41,200 @@ impl SearchResult {
     }
 }
 
+impl SearchResult {
+    /// [`SearchResult::finish`] for a path given by its waypoints (each consecutive pair on
+    /// one straight or diagonal line, as JPS returns them): the metrics and turning points
+    /// come from the segments, not cell by cell, and equal those of the full path.
+    pub(crate) fn from_waypoints(
+        grid: &Grid,
+        waypoints: &[u32],
+        generated: Vec<u32>,
+        expanded: u32,
+    ) -> Self {
+        let path = interpolate(grid, waypoints);
+        let mut m = PathMetrics::default();
+        let mut jump_points = Vec::new();
+        jump_points.extend(waypoints.first());
+        let mut last: Option<u8> = None;
+        for (k, w) in waypoints.windows(2).enumerate() {
+            let (ax, ay) = grid.coords(w[0]);
+            let (bx, by) = grid.coords(w[1]);
+            let (dx, dy) = (bx as i32 - ax as i32, by as i32 - ay as i32);
+            let steps = dx.unsigned_abs().max(dy.unsigned_abs());
+            let d = dir_of(dx.signum(), dy.signum()).expect("waypoints differ");
+            if is_diagonal(d) {
+                m.diagonal_steps += steps;
+            } else {
+                m.straight_steps += steps;
+            }
+            if let Some(l) = last {
+                let t = turn_units(l, d) as u32 * DEG_PER_UNIT;
+                if t > 0 {
+                    m.turns += 1;
+                    m.total_turn_deg += t;
+                    m.max_turn_deg = m.max_turn_deg.max(t);
+                    jump_points.push(waypoints[k]);
+                }
+            }
+            last = Some(d);
+        }
+        if path.len() > 1 {
+            jump_points.extend(waypoints.last());
+        }
+        m.length = length_of_counts(m.straight_steps, m.diagonal_steps);
+        SearchResult {
+            found: !path.is_empty(),
+            length: m.length,
+            jump_points,
+            path,
+            generated,
+            expanded,
+            metrics: m,
+        }
+    }
+}
+
+/// Every cell between consecutive waypoints (each pair is joined by a straight or
+/// diagonal line).
+pub(crate) fn interpolate(grid: &Grid, waypoints: &[u32]) -> Vec<u32> {
+    let mut out = Vec::new();
+    if let Some(&first) = waypoints.first() {
+        out.push(first);
+    }
+    for w in waypoints.windows(2) {
+        let (ax, ay) = grid.coords(w[0]);
+        let (bx, by) = grid.coords(w[1]);
+        let dx = (bx as i32 - ax as i32).signum();
+        let dy = (by as i32 - ay as i32).signum();
+        let step = dy as i64 * grid.width() as i64 + dx as i64;
+        let n = ax.abs_diff(bx).max(ay.abs_diff(by));
+        let mut c = w[0] as i64;
+        for _ in 0..n {
+            c += step;
+            out.push(c as u32);
+        }
+    }
+    out
+}
+
+/// The direction of the start node, which has no incoming move (directions are 0..8).
+pub(crate) const NO_DIR: u8 = 8;
+
 /// An open-list entry. Costs are non-negative, so their IEEE bits order like the numbers:
-/// the heap compares integers, not floats.
+/// the heap compares integers, not floats. `key` holds f in its high half and the
+/// complement of g in its low half, so one 128-bit comparison orders by f, then by the
+/// deeper node (larger g).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct OpenNode {
+    /// The bits of f.
     f: u64,
-    g: u64,
+    /// The complement of the bits of g.
+    not_g: u64,
     pub idx: u32,
 }
+
+/// Bits of a cost in the 128-bit comparison key.
+const COST_BITS: u32 = 64;
 
 impl OpenNode {
     #[inline]
     pub fn new(f: f64, g: f64, idx: u32) -> Self {
         OpenNode {
             f: f.to_bits(),
-            g: g.to_bits(),
+            not_g: !g.to_bits(),
             idx,
         }
     }
 
     #[inline]
-    pub fn g(&self) -> f64 {
-        f64::from_bits(self.g)
+    fn key(&self) -> u128 {
+        (self.f as u128) << COST_BITS | self.not_g as u128
+    }
+
+    /// Whether `self` comes off the open list before `o`: smallest f first, then the
+    /// deeper node (largest g), then the lower index, so ties break the same way on every
+    /// platform.
+    #[inline]
+    fn before(&self, o: &Self) -> bool {
+        (self.key(), self.idx) < (o.key(), o.idx)
     }
 }
 
-impl PartialOrd for OpenNode {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
+/// One cell's search state, together so a visit touches one cache line.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct Node {
+    pub g: f64,
+    pub parent: u32,
+    /// The direction of the move from the parent (JPS prunes by it); [`NO_DIR`] at the start.
+    pub dir: u8,
+    /// `2 * generation` when seen in the current query, plus 1 once closed.
+    mark: u32,
 }
-impl Ord for OpenNode {
-    /// Max-heap order: smallest f first, then the deeper node (largest g), then the
-    /// lower index, so ties break the same way on every platform.
+
+/// A binary min-heap of open-list entries in a flat vector: the std heap's order, with
+/// the comparison inlined to one 128-bit compare and the index. Superseded entries stay
+/// in it and are skipped when they come off (decrease-key, which keeps one entry per
+/// node, measured slower: every move must also write the node's heap position).
+#[derive(Default)]
+pub(crate) struct OpenList {
+    heap: Vec<OpenNode>,
+}
+
+impl OpenList {
     #[inline]
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.f.cmp(&self.f)
-            .then(self.g.cmp(&o.g))
-            .then(o.idx.cmp(&self.idx))
+    fn clear(&mut self) {
+        self.heap.clear();
+    }
+
+    #[inline]
+    fn push(&mut self, n: OpenNode) {
+        let mut i = self.heap.len();
+        self.heap.push(n);
+        while i > 0 {
+            let p = (i - 1) / 2;
+            if !n.before(&self.heap[p]) {
+                break;
+            }
+            self.heap[i] = self.heap[p];
+            i = p;
+        }
+        self.heap[i] = n;
+    }
+
+    #[inline]
+    fn pop(&mut self) -> Option<OpenNode> {
+        let last = self.heap.pop()?;
+        let len = self.heap.len();
+        if len == 0 {
+            return Some(last);
+        }
+        let top = self.heap[0];
+        // Move the hole down to a leaf along the smaller children, then sift `last` up
+        // from there: fewer comparisons than a plain sift-down, as in the std heap.
+        let mut i = 0;
+        loop {
+            let c = 2 * i + 1;
+            if c >= len {
+                break;
+            }
+            let c = if c + 1 < len && self.heap[c + 1].before(&self.heap[c]) {
+                c + 1
+            } else {
+                c
+            };
+            self.heap[i] = self.heap[c];
+            i = c;
+        }
+        while i > 0 {
+            let p = (i - 1) / 2;
+            if !last.before(&self.heap[p]) {
+                break;
+            }
+            self.heap[i] = self.heap[p];
+            i = p;
+        }
+        self.heap[i] = last;
+        Some(top)
     }
 }
 
@@ -89,14 +242,14 @@ impl Ord for OpenNode {
 /// the current query, so nothing is cleared between queries.
 #[derive(Default)]
 pub struct Searcher {
-    stamp: Vec<u32>,
-    closed: Vec<u32>,
-    pub(crate) g: Vec<f64>,
-    pub(crate) parent: Vec<u32>,
+    pub(crate) nodes: Vec<Node>,
     generation: u32,
-    pub(crate) open: BinaryHeap<OpenNode>,
+    open: OpenList,
     pub(crate) generated: Vec<u32>,
 }
+
+/// The last generation before the marks (`2 * generation + 1`) would overflow.
+const MAX_GENERATION: u32 = u32::MAX / 2 - 1;
 
 impl Searcher {
     /// An empty searcher; its buffers are sized to the map on the first query (and again
@@ -107,17 +260,13 @@ impl Searcher {
 
     /// Starts a query on a map of `n` cells.
     pub(crate) fn begin(&mut self, n: usize) {
-        if self.stamp.len() != n {
-            self.stamp = vec![0; n];
-            self.closed = vec![0; n];
-            self.g = vec![0.0; n];
-            self.parent = vec![0; n];
+        if self.nodes.len() != n {
+            self.nodes = vec![Node::default(); n];
             self.generation = 0;
         }
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 {
-            self.stamp.fill(0);
-            self.closed.fill(0);
+        self.generation += 1;
+        if self.generation > MAX_GENERATION {
+            self.nodes.fill(Node::default());
             self.generation = 1;
         }
         self.open.clear();
@@ -125,29 +274,44 @@ impl Searcher {
     }
 
     #[inline]
-    pub(crate) fn is_closed(&self, i: u32) -> bool {
-        self.closed[i as usize] == self.generation
+    fn seen_mark(&self) -> u32 {
+        self.generation * 2
     }
 
+    /// Takes the next node to expand off the open list: skips entries that are closed or
+    /// superseded by a cheaper one, and closes the node it returns.
     #[inline]
-    pub(crate) fn close(&mut self, i: u32) {
-        self.closed[i as usize] = self.generation;
+    pub(crate) fn pop_open(&mut self) -> Option<(u32, f64)> {
+        let closed = self.seen_mark() + 1;
+        while let Some(e) = self.open.pop() {
+            let n = &mut self.nodes[e.idx as usize];
+            if n.mark == closed || e.not_g != !n.g.to_bits() {
+                continue;
+            }
+            n.mark = closed;
+            return Some((e.idx, n.g));
+        }
+        None
     }
 
-    /// Offers node `i` with cost `g` from `parent`; pushes it if it is new or better.
+    /// Offers node `i` with cost `g` from `parent`, reached by a move in direction `dir`;
+    /// pushes it if it is new or cheaper.
     #[inline]
-    pub(crate) fn relax(&mut self, i: u32, g: f64, h: f64, parent: u32) {
-        let iu = i as usize;
-        if self.stamp[iu] == self.generation {
-            if g >= self.g[iu] || self.closed[iu] == self.generation {
+    pub(crate) fn relax(&mut self, i: u32, g: f64, h: f64, parent: u32, dir: u8) {
+        let seen = self.seen_mark();
+        let n = &mut self.nodes[i as usize];
+        if n.mark >= seen {
+            // Seen in this query: closed, or open at a cost as good.
+            if n.mark > seen || g >= n.g {
                 return;
             }
         } else {
-            self.stamp[iu] = self.generation;
+            n.mark = seen;
             self.generated.push(i);
         }
-        self.g[iu] = g;
-        self.parent[iu] = parent;
+        n.g = g;
+        n.parent = parent;
+        n.dir = dir;
         self.open.push(OpenNode::new(g + h, g, i));
     }
 
@@ -156,7 +320,7 @@ impl Searcher {
         let mut out = vec![goal];
         let mut c = goal;
         while c != start {
-            c = self.parent[c as usize];
+            c = self.nodes[c as usize].parent;
             out.push(c);
         }
         out.reverse();
