@@ -106,6 +106,9 @@ pub struct Grid {
 /// One stop table per diagonal rule and scan direction (towards higher or lower bits).
 const STOP_SLOTS: usize = 4;
 
+/// The `goal` of a [`BitLines::scan`] with no goal on its line.
+pub const NO_GOAL: usize = usize::MAX;
+
 /// Bits per word of a bit line.
 const WORD_BITS: usize = 64;
 
@@ -254,41 +257,48 @@ impl BitLines {
     }
 
     /// Scans `stops` (a stop table of these lines) on line `l` from bit `b` (exclusive)
-    /// towards higher bits (`forward`) or lower ones, for the first stop or `goal`. Returns
-    /// its bit and whether it is blocked.
-    #[inline]
-    pub fn scan(
+    /// towards higher bits (`FORWARD`) or lower ones, for the first stop or `goal`
+    /// ([`NO_GOAL`] for none). Returns its bit and whether it is blocked.
+    #[inline(always)]
+    pub fn scan<const FORWARD: bool>(
         &self,
         stops: &BitLines,
         l: usize,
         b: usize,
-        forward: bool,
-        goal: Option<usize>,
+        goal: usize,
     ) -> (usize, bool) {
-        let line = &stops.data[l * self.words..(l + 1) * self.words];
-        let pos = if forward {
+        let base = l * self.words;
+        let pos = if FORWARD {
             let mut k = (b + 1) / WORD_BITS;
-            let mut hit = line[k] & (!0u64 << ((b + 1) % WORD_BITS));
+            let mut hit = stops.data[base + k] & (!0u64 << ((b + 1) % WORD_BITS));
             while hit == 0 {
                 k += 1;
-                hit = line[k];
+                hit = stops.data[base + k];
             }
             k * WORD_BITS + hit.trailing_zeros() as usize
         } else {
             let mut k = (b - 1) / WORD_BITS;
-            let mut hit = line[k] & (!0u64 >> (WORD_BITS - 1 - (b - 1) % WORD_BITS));
+            let mut hit = stops.data[base + k] & (!0u64 >> (WORD_BITS - 1 - (b - 1) % WORD_BITS));
             while hit == 0 {
                 k -= 1;
-                hit = line[k];
+                hit = stops.data[base + k];
             }
             k * WORD_BITS + WORD_BITS - 1 - hit.leading_zeros() as usize
         };
-        match goal {
-            // The goal is free, so it is reached before any wall at or past it.
-            Some(g) if (forward && g > b && g < pos) || (!forward && g < b && g > pos) => {
-                (g, false)
-            }
-            _ => (pos, self.get(l, pos)),
+        // The goal is free, so it is reached before any stop past it. NO_GOAL fails both
+        // tests.
+        let before_stop = if FORWARD {
+            goal > b && goal < pos
+        } else {
+            goal < b && goal > pos
+        };
+        if before_stop {
+            (goal, false)
+        } else {
+            (
+                pos,
+                self.data[base + pos / WORD_BITS] >> (pos % WORD_BITS) & 1 == 1,
+            )
         }
     }
 
@@ -486,41 +496,40 @@ impl Grid {
         self.rows.get((y + 1) as usize, (x + 1) as usize)
     }
 
-    /// A straight jump scan along row `y` from `x` (exclusive) east (`forward`) or west:
-    /// the first column that is blocked, is `goal_x`, or has a forced neighbour under the
-    /// rule, and whether it is blocked. `x` may be -1 or `width` (the border).
-    #[inline]
-    pub fn scan_row(
+    /// A straight jump scan along row `y` from `x` (exclusive) east (`FORWARD`) or west:
+    /// the first column that is blocked, is `goal_x` (`None` for no goal on this row), or
+    /// has a forced neighbour under the rule, and whether it is blocked. `x` may be -1 or
+    /// `width` (the border).
+    #[inline(always)]
+    pub fn scan_row<const FORWARD: bool>(
         &self,
         y: i32,
         x: i32,
-        forward: bool,
         strict: bool,
         goal_x: Option<i32>,
     ) -> (i32, bool) {
-        let stops = &self.row_stops[stop_slot(strict, forward)];
-        let goal = goal_x.map(|g| (g + 1) as usize);
-        let (pos, wall) = self
-            .rows
-            .scan(stops, (y + 1) as usize, (x + 1) as usize, forward, goal);
+        let stops = &self.row_stops[stop_slot(strict, FORWARD)];
+        let goal = goal_x.map_or(NO_GOAL, |g| (g + 1) as usize);
+        let (pos, wall) =
+            self.rows
+                .scan::<FORWARD>(stops, (y + 1) as usize, (x + 1) as usize, goal);
         (pos as i32 - 1, wall)
     }
 
-    /// [`Grid::scan_row`] along column `x`, south (`forward`) or north.
-    #[inline]
-    pub fn scan_col(
+    /// [`Grid::scan_row`] along column `x`, south (`FORWARD`) or north.
+    #[inline(always)]
+    pub fn scan_col<const FORWARD: bool>(
         &self,
         x: i32,
         y: i32,
-        forward: bool,
         strict: bool,
         goal_y: Option<i32>,
     ) -> (i32, bool) {
-        let stops = &self.col_stops[stop_slot(strict, forward)];
-        let goal = goal_y.map(|g| (g + 1) as usize);
-        let (pos, wall) = self
-            .cols
-            .scan(stops, (x + 1) as usize, (y + 1) as usize, forward, goal);
+        let stops = &self.col_stops[stop_slot(strict, FORWARD)];
+        let goal = goal_y.map_or(NO_GOAL, |g| (g + 1) as usize);
+        let (pos, wall) =
+            self.cols
+                .scan::<FORWARD>(stops, (x + 1) as usize, (y + 1) as usize, goal);
         (pos as i32 - 1, wall)
     }
 

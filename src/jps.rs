@@ -126,28 +126,60 @@ impl Jumper<'_> {
         }
     }
 
-    /// A straight scan from (x, y) in direction (dx, 0) or (0, dy) to the next jump point,
-    /// 64 cells at a time on the grid's stop tables.
-    #[inline]
+    /// A straight scan from (x, y) along its row, east (`EAST`) or west, to the next jump
+    /// point, 64 cells at a time on the grid's stop tables.
+    #[inline(always)]
+    fn row<const EAST: bool>(&self, x: i32, y: i32) -> Option<(i32, i32)> {
+        let goal = (y == self.gy).then_some(self.gx);
+        let (pos, wall) = self.grid.scan_row::<EAST>(y, x, self.strict, goal);
+        (!wall).then_some((pos, y))
+    }
+
+    /// [`Jumper::row`] along the column, south (`SOUTH`) or north.
+    #[inline(always)]
+    fn col<const SOUTH: bool>(&self, x: i32, y: i32) -> Option<(i32, i32)> {
+        let goal = (x == self.gx).then_some(self.gy);
+        let (pos, wall) = self.grid.scan_col::<SOUTH>(x, y, self.strict, goal);
+        (!wall).then_some((x, pos))
+    }
+
+    /// A straight scan from (x, y) in direction (dx, 0) or (0, dy).
+    #[cfg(test)]
     fn straight(&self, x: i32, y: i32, dx: i32, dy: i32) -> Option<(i32, i32)> {
-        if dy == 0 {
-            let goal = (y == self.gy).then_some(self.gx);
-            let (pos, wall) = self.grid.scan_row(y, x, dx > 0, self.strict, goal);
-            (!wall).then_some((pos, y))
-        } else {
-            let goal = (x == self.gx).then_some(self.gy);
-            let (pos, wall) = self.grid.scan_col(x, y, dy > 0, self.strict, goal);
-            (!wall).then_some((x, pos))
+        match (dx, dy) {
+            (1, 0) => self.row::<true>(x, y),
+            (-1, 0) => self.row::<false>(x, y),
+            (0, 1) => self.col::<true>(x, y),
+            _ => self.col::<false>(x, y),
         }
     }
 
-    /// Scans from (x, y) in direction (dx, dy) to the next jump point; the first step
-    /// must be legal (the successor tables leave out the others).
+    /// Scans from (x, y) in direction `d` to the next jump point; the first step must be
+    /// legal (the successor tables leave out the others). One specialised loop per
+    /// direction, so the scans inline with their direction fixed.
     #[inline]
-    fn jump(&self, mut x: i32, mut y: i32, dx: i32, dy: i32) -> Option<(i32, i32)> {
-        if dx == 0 || dy == 0 {
-            return self.straight(x, y, dx, dy);
+    fn jump(&self, x: i32, y: i32, d: usize) -> Option<(i32, i32)> {
+        match d {
+            0 => self.row::<true>(x, y),
+            1 => self.diagonal::<true, true>(x, y),
+            2 => self.col::<true>(x, y),
+            3 => self.diagonal::<false, true>(x, y),
+            4 => self.row::<false>(x, y),
+            5 => self.diagonal::<false, false>(x, y),
+            6 => self.col::<false>(x, y),
+            _ => self.diagonal::<true, false>(x, y),
         }
+    }
+
+    /// A diagonal jump towards east (`EAST`) or west and south (`SOUTH`) or north.
+    #[inline(always)]
+    fn diagonal<const EAST: bool, const SOUTH: bool>(
+        &self,
+        mut x: i32,
+        mut y: i32,
+    ) -> Option<(i32, i32)> {
+        let dx = if EAST { 1 } else { -1 };
+        let dy = if SOUTH { 1 } else { -1 };
         loop {
             x += dx;
             y += dy;
@@ -160,7 +192,7 @@ impl Jumper<'_> {
             {
                 return Some((x, y));
             }
-            if self.straight(x, y, dx, 0).is_some() || self.straight(x, y, 0, dy).is_some() {
+            if self.row::<EAST>(x, y).is_some() || self.col::<SOUTH>(x, y).is_some() {
                 return Some((x, y));
             }
             if !self.step_ok(x, y, dx, dy) {
@@ -236,7 +268,7 @@ impl Searcher {
                 let d = dirs.trailing_zeros() as usize;
                 dirs &= dirs - 1;
                 let (ddx, ddy) = (DX[d], DY[d]);
-                if let Some((nx, ny)) = j.jump(x, y, ddx, ddy) {
+                if let Some((nx, ny)) = j.jump(x, y, d) {
                     let steps = (nx - x).abs().max((ny - y).abs()) as f64;
                     let cost = if ddx != 0 && ddy != 0 {
                         steps * SQRT2
