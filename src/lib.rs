@@ -6,6 +6,7 @@
 //! - [`grid`]: cells, the eight moves, the `strict` and `cut` diagonal rules;
 //! - [`mapfmt`]: MovingAI `.map` / `.scen` and matrix text;
 //! - [`jps`], [`astar`]: the exact searches (JPS and its A* / Dijkstra reference);
+//! - [`jps_plus`]: JPS+ jump tables, built once and updated locally after an edit;
 //! - [`fewest_turns`]: the exact shortest path with the fewest turns;
 //! - [`colony`]: classic ACO and JPIACO behind one `step()`;
 //! - [`explain`]: one ant's moves replayed, each candidate's factors and chance, the draw;
@@ -63,6 +64,7 @@ pub mod field;
 pub mod generate;
 pub mod grid;
 pub mod jps;
+pub mod jps_plus;
 pub mod linkfmt;
 pub mod mapfmt;
 pub mod metrics;

@@ -171,23 +171,129 @@ pub(crate) struct Node {
     mark: u32,
 }
 
-/// A binary min-heap of open-list entries in a flat vector: the std heap's order, with
-/// the comparison inlined to one 128-bit compare and the index. Superseded entries stay
-/// in it and are skipped when they come off (decrease-key, which keeps one entry per
-/// node, measured slower: every move must also write the node's heap position).
-#[derive(Default)]
+/// The open list: a binary heap over the entries of the current f bucket only, and the
+/// later buckets as unsorted vectors in a ring.
+///
+/// Bucket `b` holds the entries with `b <= f < b + 1`. Every entry in the heap is in a
+/// bucket at most `current`, every other one in a later bucket, so the heap's minimum is
+/// the global minimum by (f, larger g, lower index), exactly the order of one big heap;
+/// but a push to a later bucket costs one vector push, and the heap stays as small as a
+/// bucket. Entries too far ahead for the ring wait in `far`. Superseded entries stay in
+/// and are skipped when they come off (decrease-key, which keeps one entry per node,
+/// measured slower: every heap move must also write the node's heap position).
 pub(crate) struct OpenList {
     heap: Vec<OpenNode>,
+    ring: Vec<Vec<OpenNode>>,
+    far: Vec<OpenNode>,
+    /// The bucket of the heap.
+    current: u64,
+    /// Entries in the ring.
+    pending: usize,
+}
+
+/// Buckets in the ring (a power of two): more than the f span of the open list on maps
+/// up to 512 a side, where a jump adds at most twice its cost to f.
+const RING: usize = 1 << 12;
+
+impl Default for OpenList {
+    fn default() -> Self {
+        OpenList {
+            heap: Vec::new(),
+            ring: vec![Vec::new(); RING],
+            far: Vec::new(),
+            current: 0,
+            pending: 0,
+        }
+    }
+}
+
+#[inline]
+fn bucket(e: &OpenNode) -> u64 {
+    f64::from_bits(e.f) as u64
 }
 
 impl OpenList {
-    #[inline]
+    /// Empties the list, touching only the buckets that hold entries.
     fn clear(&mut self) {
         self.heap.clear();
+        self.far.clear();
+        let mut b = self.current;
+        while self.pending > 0 {
+            b += 1;
+            let v = &mut self.ring[b as usize & (RING - 1)];
+            self.pending -= v.len();
+            v.clear();
+        }
     }
 
     #[inline]
     fn push(&mut self, n: OpenNode) {
+        let b = bucket(&n);
+        if self.heap.is_empty() && self.pending == 0 && self.far.is_empty() {
+            self.current = b;
+        }
+        if b <= self.current {
+            self.heap_push(n);
+        } else if b - self.current < RING as u64 {
+            self.ring[b as usize & (RING - 1)].push(n);
+            self.pending += 1;
+        } else {
+            self.far.push(n);
+        }
+    }
+
+    #[inline]
+    fn pop(&mut self) -> Option<OpenNode> {
+        if self.heap.is_empty() && !self.advance() {
+            return None;
+        }
+        self.heap_pop()
+    }
+
+    /// Makes the next non-empty bucket the heap; false when there is none.
+    #[cold]
+    fn advance(&mut self) -> bool {
+        if self.pending == 0 {
+            let Some(b) = self.far.iter().map(bucket).min() else {
+                return false;
+            };
+            self.current = b - 1;
+            self.refill_from_far();
+        }
+        loop {
+            self.current += 1;
+            let slot = self.current as usize & (RING - 1);
+            if !self.ring[slot].is_empty() {
+                std::mem::swap(&mut self.heap, &mut self.ring[slot]);
+                self.pending -= self.heap.len();
+                break;
+            }
+        }
+        self.refill_from_far();
+        for i in (0..self.heap.len() / 2).rev() {
+            let e = self.heap[i];
+            self.sift_down(i, e);
+        }
+        true
+    }
+
+    /// Moves the far entries that now fit in the ring into it.
+    fn refill_from_far(&mut self) {
+        let mut k = 0;
+        while k < self.far.len() {
+            let b = bucket(&self.far[k]);
+            if b - self.current < RING as u64 {
+                let e = self.far.swap_remove(k);
+                self.ring[b as usize & (RING - 1)].push(e);
+                self.pending += 1;
+            } else {
+                k += 1;
+            }
+        }
+    }
+
+    #[inline]
+    fn heap_push(&mut self, n: OpenNode) {
         let mut i = self.heap.len();
         self.heap.push(n);
         while i > 0 {
@@ -202,7 +308,27 @@ impl OpenList {
     }
 
     #[inline]
-    fn pop(&mut self) -> Option<OpenNode> {
+    fn sift_down(&mut self, mut i: usize, e: OpenNode) {
+        let len = self.heap.len();
+        loop {
+            let mut c = 2 * i + 1;
+            if c >= len {
+                break;
+            }
+            if c + 1 < len && self.heap[c + 1].before(&self.heap[c]) {
+                c += 1;
+            }
+            if !self.heap[c].before(&e) {
+                break;
+            }
+            self.heap[i] = self.heap[c];
+            i = c;
+        }
+        self.heap[i] = e;
+    }
+
+    #[inline]
+    fn heap_pop(&mut self) -> Option<OpenNode> {
         let last = self.heap.pop()?;
         let len = self.heap.len();
         if len == 0 {
