@@ -174,16 +174,19 @@ pub(crate) struct Node {
 /// The open list: a binary heap over the entries of the current f bucket only, and the
 /// later buckets as unsorted vectors in a ring.
 ///
-/// Bucket `b` holds the entries with `b <= f < b + 1`. Every entry in the heap is in a
-/// bucket at most `current`, every other one in a later bucket, so the heap's minimum is
-/// the global minimum by (f, larger g, lower index), exactly the order of one big heap;
-/// but a push to a later bucket costs one vector push, and the heap stays as small as a
-/// bucket. Entries too far ahead for the ring wait in `far`. Superseded entries stay in
-/// and are skipped when they come off (decrease-key, which keeps one entry per node,
-/// measured slower: every heap move must also write the node's heap position).
+/// Bucket `b` holds the entries with `b <= f * BUCKETS_PER_UNIT < b + 1`. Every entry in
+/// the heap is in a bucket at most `current`, every other one in a later bucket, so the
+/// heap's minimum is the global minimum by (f, larger g, lower index): exactly the order
+/// of one big heap. But a push to a later bucket is one vector push, and the heap stays
+/// as small as a bucket. Entries too far ahead for the ring wait in `far`. Superseded
+/// entries stay in and are skipped when they come off (decrease-key, which keeps one
+/// entry per node, measured slower: every heap move must also write the node's heap
+/// position).
 pub(crate) struct OpenList {
     heap: Vec<OpenNode>,
     ring: Vec<Vec<OpenNode>>,
+    /// One bit per ring slot: whether it holds entries.
+    occupied: Vec<u64>,
     far: Vec<OpenNode>,
     /// The bucket of the heap.
     current: u64,
@@ -191,15 +194,23 @@ pub(crate) struct OpenList {
     pending: usize,
 }
 
+/// Buckets per unit of f: fine enough that a bucket holds a few dozen entries on the
+/// benchmark maps.
+const BUCKETS_PER_UNIT: f64 = 8.0;
+
 /// Buckets in the ring (a power of two): more than the f span of the open list on maps
-/// up to 512 a side, where a jump adds at most twice its cost to f.
-const RING: usize = 1 << 12;
+/// up to 512 a side (a jump adds at most twice its cost to f); the rest go to `far`.
+const RING: usize = 1 << 15;
+
+/// Bits per occupancy word.
+const OCC_BITS: usize = 64;
 
 impl Default for OpenList {
     fn default() -> Self {
         OpenList {
             heap: Vec::new(),
             ring: vec![Vec::new(); RING],
+            occupied: vec![0; RING / OCC_BITS],
             far: Vec::new(),
             current: 0,
             pending: 0,
@@ -209,7 +220,7 @@ impl Default for OpenList {
 
 #[inline]
 fn bucket(e: &OpenNode) -> u64 {
-    f64::from_bits(e.f) as u64
+    (f64::from_bits(e.f) * BUCKETS_PER_UNIT) as u64
 }
 
 impl OpenList {
@@ -217,12 +228,15 @@ impl OpenList {
     fn clear(&mut self) {
         self.heap.clear();
         self.far.clear();
-        let mut b = self.current;
-        while self.pending > 0 {
-            b += 1;
-            let v = &mut self.ring[b as usize & (RING - 1)];
-            self.pending -= v.len();
-            v.clear();
+        if self.pending > 0 {
+            for (k, w) in self.occupied.iter_mut().enumerate() {
+                while *w != 0 {
+                    let slot = k * OCC_BITS + w.trailing_zeros() as usize;
+                    *w &= *w - 1;
+                    self.ring[slot].clear();
+                }
+            }
+            self.pending = 0;
         }
     }
 
@@ -235,11 +249,18 @@ impl OpenList {
         if b <= self.current {
             self.heap_push(n);
         } else if b - self.current < RING as u64 {
-            self.ring[b as usize & (RING - 1)].push(n);
-            self.pending += 1;
+            self.ring_push(b, n);
         } else {
             self.far.push(n);
         }
+    }
+
+    #[inline]
+    fn ring_push(&mut self, b: u64, n: OpenNode) {
+        let slot = b as usize & (RING - 1);
+        self.ring[slot].push(n);
+        self.occupied[slot / OCC_BITS] |= 1 << (slot % OCC_BITS);
+        self.pending += 1;
     }
 
     #[inline]
@@ -260,15 +281,20 @@ impl OpenList {
             self.current = b - 1;
             self.refill_from_far();
         }
-        loop {
-            self.current += 1;
-            let slot = self.current as usize & (RING - 1);
-            if !self.ring[slot].is_empty() {
-                std::mem::swap(&mut self.heap, &mut self.ring[slot]);
-                self.pending -= self.heap.len();
-                break;
-            }
+        // The next occupied slot after the current one, round the ring.
+        let from = (self.current as usize + 1) & (RING - 1);
+        let mut k = from / OCC_BITS;
+        let mut w = self.occupied[k] & (!0u64 << (from % OCC_BITS));
+        while w == 0 {
+            k = (k + 1) % self.occupied.len();
+            w = self.occupied[k];
         }
+        let slot = k * OCC_BITS + w.trailing_zeros() as usize;
+        let gap = (slot + RING - from) & (RING - 1);
+        self.current += gap as u64 + 1;
+        self.occupied[k] &= !(1 << (slot % OCC_BITS));
+        std::mem::swap(&mut self.heap, &mut self.ring[slot]);
+        self.pending -= self.heap.len();
         self.refill_from_far();
         for i in (0..self.heap.len() / 2).rev() {
             let e = self.heap[i];
@@ -284,8 +310,7 @@ impl OpenList {
             let b = bucket(&self.far[k]);
             if b - self.current < RING as u64 {
                 let e = self.far.swap_remove(k);
-                self.ring[b as usize & (RING - 1)].push(e);
-                self.pending += 1;
+                self.ring_push(b, e);
             } else {
                 k += 1;
             }
