@@ -6,26 +6,79 @@ use std::time::Instant;
 use crate::colony::{Colony, ColonyError};
 use crate::fewest_turns::fewest_turn_path;
 use crate::grid::{Grid, Rule};
+use crate::jps_plus::JumpTable;
 use crate::mapfmt::Scenario;
 use crate::metrics::path_metrics;
 use crate::params::{Params, SeedMode, PAPER_TURN_WEIGHT};
-use crate::search::Searcher;
+use crate::search::{SearchResult, Searcher};
 
-/// The exact searches a scenario run can use.
+/// The exact searches a scenario run can use. Every one is exact under both diagonal
+/// rules.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Exact {
-    /// Jump point search, the fast one.
+    /// Online jump point search, the fast one without preprocessing.
     Jps,
     /// Plain A*, the baseline JPS is timed against.
     Astar,
+    /// JPS with JPS2's pruning of intermediate nodes: a diagonal jump generates the jump
+    /// points its straight scans find instead of the diagonal cell they start from.
+    Jps2,
+    /// JPS+: jumps read from a table built once per map ([`crate::jps_plus`]).
+    JpsPlus,
 }
 
 impl Exact {
-    /// The name the CLI takes and prints (`jps` or `astar`).
+    /// Every exact search, in the order the CLI and the benchmarks list them.
+    pub const ALL: [Exact; 4] = [Exact::Jps, Exact::Jps2, Exact::JpsPlus, Exact::Astar];
+
+    /// The name the CLI takes and prints (`jps`, `astar`, `jps2` or `jpsplus`), also the
+    /// `algo` of the JS API's `findPath`.
     pub fn name(self) -> &'static str {
         match self {
             Exact::Jps => "jps",
             Exact::Astar => "astar",
+            Exact::Jps2 => "jps2",
+            Exact::JpsPlus => "jpsplus",
+        }
+    }
+
+    /// Reads a name written by [`Exact::name`]; the error lists the accepted names.
+    pub fn parse(s: &str) -> Result<Exact, String> {
+        Exact::ALL
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<String> = Exact::ALL
+                    .iter()
+                    .map(|a| format!("{:?}", a.name()))
+                    .collect();
+                format!("algo must be one of {}, got {s:?}", names.join(", "))
+            })
+    }
+
+    /// One query with `searcher`; `table` must be the map's jump table under `rule` for
+    /// [`Exact::JpsPlus`] (the others ignore it).
+    ///
+    /// # Panics
+    /// For [`Exact::JpsPlus`] without a table.
+    pub fn run(
+        self,
+        searcher: &mut Searcher,
+        grid: &Grid,
+        table: Option<&JumpTable>,
+        start: u32,
+        goal: u32,
+        rule: Rule,
+    ) -> SearchResult {
+        match self {
+            Exact::Jps => searcher.jps(grid, start, goal, rule),
+            Exact::Astar => searcher.astar(grid, start, goal, rule),
+            Exact::Jps2 => searcher.jps2(grid, start, goal, rule),
+            Exact::JpsPlus => {
+                let t = table.expect("JPS+ needs its jump table");
+                debug_assert_eq!(t.rule(), rule);
+                searcher.jps_plus(grid, t, start, goal)
+            }
         }
     }
 }
@@ -45,6 +98,8 @@ pub struct ScenSummary {
     pub us_per_query: f64,
     /// Mean nodes expanded per query: the work measure that does not depend on the machine.
     pub mean_expanded: f64,
+    /// Milliseconds of preprocessing before the queries (the JPS+ table; 0 for the others).
+    pub preprocess_ms: f64,
 }
 
 /// Solves every scenario row with `algo`. Rows whose points fall outside the map or on
@@ -65,16 +120,20 @@ pub fn run_scenarios(
             .map_err(|e| format!("scenario row {}: {e}", k + 1))?;
         queries.push((s, g, r.optimal));
     }
+    let t0 = Instant::now();
+    let table = (algo == Exact::JpsPlus).then(|| JumpTable::build(grid, rule));
+    let preprocess_ms = if table.is_some() {
+        t0.elapsed().as_secs_f64() * 1e3
+    } else {
+        0.0
+    };
     let mut searcher = Searcher::new();
     let mut solved = 0;
     let mut max_rel_error: f64 = 0.0;
     let mut expanded = 0u64;
     let t0 = Instant::now();
     for &(s, g, optimal) in &queries {
-        let r = match algo {
-            Exact::Jps => searcher.jps(grid, s, g, rule),
-            Exact::Astar => searcher.astar(grid, s, g, rule),
-        };
+        let r = algo.run(&mut searcher, grid, table.as_ref(), s, g, rule);
         expanded += r.expanded as u64;
         if r.found {
             solved += 1;
@@ -91,6 +150,7 @@ pub fn run_scenarios(
         max_rel_error,
         us_per_query: elapsed * 1e6 / n,
         mean_expanded: expanded as f64 / n,
+        preprocess_ms,
     })
 }
 

@@ -84,6 +84,10 @@ fn pruned(nb: Neighbourhood, dx: i32, dy: i32, strict: bool) -> u8 {
     m
 }
 
+/// A successor of a JPS2 diagonal jump: its cell, the cost of the diagonal part, the
+/// straight steps after it, and the direction of its last move.
+type Found = (i32, i32, f64, i32, u8);
+
 /// The read-only context of one query's jumps.
 struct Jumper<'a> {
     grid: &'a Grid,
@@ -201,6 +205,50 @@ impl Jumper<'_> {
         }
     }
 
+    /// A JPS2 diagonal jump towards east (`EAST`) or west and south (`SOUTH`) or north:
+    /// where a straight scan from a diagonal cell finds a jump point, that jump point is
+    /// the successor (the diagonal cell is not a node) and the diagonal goes on. Stops at
+    /// the goal, at a wall, or (cut) at a diagonal forced neighbour, which stays a node.
+    #[inline(always)]
+    fn diagonal2<const EAST: bool, const SOUTH: bool>(
+        &self,
+        mut x: i32,
+        mut y: i32,
+        out: &mut Vec<Found>,
+    ) {
+        let dx = if EAST { 1 } else { -1 };
+        let dy = if SOUTH { 1 } else { -1 };
+        let d = crate::grid::dir_of(dx, dy).expect("a unit move");
+        let (hd, vd) = (if EAST { 0 } else { 4 }, if SOUTH { 2 } else { 6 });
+        let mut k = 0;
+        loop {
+            x += dx;
+            y += dy;
+            k += 1;
+            let diag = k as f64 * SQRT2;
+            if x == self.gx && y == self.gy {
+                out.push((x, y, diag, 0, d));
+                return;
+            }
+            if !self.strict
+                && ((!self.free(x - dx, y) && self.free(x - dx, y + dy))
+                    || (!self.free(x, y - dy) && self.free(x + dx, y - dy)))
+            {
+                out.push((x, y, diag, 0, d));
+                return;
+            }
+            if let Some((jx, _)) = self.row::<EAST>(x, y) {
+                out.push((jx, y, diag, (jx - x).abs(), hd));
+            }
+            if let Some((_, jy)) = self.col::<SOUTH>(x, y) {
+                out.push((x, jy, diag, (jy - y).abs(), vd));
+            }
+            if !self.step_ok(x, y, dx, dy) {
+                return;
+            }
+        }
+    }
+
     /// The scalar form of a straight scan (cell by cell), kept as the reference the bit
     /// scan is tested against.
     #[cfg(test)]
@@ -282,6 +330,98 @@ impl Searcher {
         }
         let generated = std::mem::take(&mut self.generated);
         SearchResult::finish(grid, Vec::new(), generated, expanded)
+    }
+}
+
+impl Searcher {
+    /// JPS2 (Harabor and Grastien, ICAPS 2014): JPS whose diagonal jumps do not stop at
+    /// the cells where a straight scan finds a jump point, but generate that jump point
+    /// directly, with the diagonal cell as a corner of the edge. Same lengths as
+    /// [`Searcher::jps`] under both rules, with fewer expansions where diagonals meet
+    /// many straight jump points (under `cut`, diagonal forced neighbours stay nodes).
+    ///
+    /// ```rust
+    /// use jpiaco::{mapfmt::parse_map, Rule, Searcher};
+    ///
+    /// let grid = parse_map("0000\n0100\n0000\n").unwrap();
+    /// let r = Searcher::new().jps2(&grid, grid.index(0, 0), grid.index(3, 2), Rule::Strict);
+    /// assert_eq!(r.length, 3.0 + std::f64::consts::SQRT_2);
+    /// ```
+    pub fn jps2(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
+        self.begin(grid.len());
+        let (gx, gy) = grid.coords(goal);
+        let j = Jumper {
+            grid,
+            strict: rule == Rule::Strict,
+            gx: gx as i32,
+            gy: gy as i32,
+        };
+        let table = successor_table(rule);
+        let h = |x: i32, y: i32| octile(x as u32, y as u32, gx, gy);
+        let (sx, sy) = grid.coords(start);
+        self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
+        let mut expanded = 0u32;
+        let mut found: Vec<Found> = Vec::new();
+        while let Some((c, gc)) = self.pop_open() {
+            expanded += 1;
+            if c == goal {
+                let waypoints = self.chain_with_corners(grid, start, goal);
+                let generated = std::mem::take(&mut self.generated);
+                return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
+            }
+            let (x, y) = grid.coords(c);
+            let (x, y) = (x as i32, y as i32);
+            let from = self.nodes[c as usize].dir as usize;
+            let mut dirs = table[from][grid.neighbourhood(x, y)];
+            while dirs != 0 {
+                let d = dirs.trailing_zeros() as usize;
+                dirs &= dirs - 1;
+                found.clear();
+                match d {
+                    1 => j.diagonal2::<true, true>(x, y, &mut found),
+                    3 => j.diagonal2::<false, true>(x, y, &mut found),
+                    5 => j.diagonal2::<false, false>(x, y, &mut found),
+                    7 => j.diagonal2::<true, false>(x, y, &mut found),
+                    _ => {
+                        if let Some((nx, ny)) = j.jump(x, y, d) {
+                            let steps = (nx - x).abs().max((ny - y).abs());
+                            found.push((nx, ny, 0.0, steps, d as u8));
+                        }
+                    }
+                }
+                for &(nx, ny, diag, straight, last) in &found {
+                    let n = grid.index(nx as u32, ny as u32);
+                    let g = gc + diag + straight as f64;
+                    self.relax(n, g, h(nx, ny), c, last);
+                }
+            }
+        }
+        let generated = std::mem::take(&mut self.generated);
+        SearchResult::finish(grid, Vec::new(), generated, expanded)
+    }
+
+    /// The parent chain from `start` to `goal` with the corner of every diagonal-then-
+    /// straight edge of JPS2 put back, so each consecutive pair lies on one line.
+    fn chain_with_corners(&self, grid: &Grid, start: u32, goal: u32) -> Vec<u32> {
+        let chain = self.chain(start, goal);
+        let mut out = Vec::with_capacity(chain.len() * 2);
+        out.extend(chain.first());
+        for w in chain.windows(2) {
+            let (px, py) = grid.coords(w[0]);
+            let (nx, ny) = grid.coords(w[1]);
+            let (ddx, ddy) = (nx as i32 - px as i32, ny as i32 - py as i32);
+            if ddx != 0 && ddy != 0 && ddx.abs() != ddy.abs() {
+                let last = self.nodes[w[1] as usize].dir as usize;
+                let (cx, cy) = if DY[last] == 0 {
+                    (px as i32 + ddx.signum() * ddy.abs(), ny as i32)
+                } else {
+                    (nx as i32, py as i32 + ddy.signum() * ddx.abs())
+                };
+                out.push(grid.index(cx as u32, cy as u32));
+            }
+            out.push(w[1]);
+        }
+        out
     }
 }
 

@@ -309,6 +309,59 @@ impl Searcher {
     }
 }
 
+/// JPS+ over one map under one rule: the jump table and a searcher, for a caller that
+/// queries while the map is edited (the page while the user paints).
+///
+/// ```rust
+/// use jpiaco::{jps_plus::JpsPlus, Grid, Rule};
+///
+/// let mut grid = Grid::new(5, 5).unwrap();
+/// let mut planner = JpsPlus::build(&grid, Rule::Strict);
+/// let (s, g) = (grid.index(0, 2), grid.index(4, 2));
+/// assert_eq!(planner.query(&grid, s, g).length, 4.0);
+/// for y in 1..5 {
+///     grid.set_blocked(2, y, true);
+///     planner.update_cell(&grid, 2, y);
+/// }
+/// assert_eq!(planner.query(&grid, s, g).length, 2.0 + 2.0 * std::f64::consts::SQRT_2);
+/// ```
+pub struct JpsPlus {
+    table: JumpTable,
+    searcher: Searcher,
+}
+
+impl JpsPlus {
+    /// Builds the table of `grid` under `rule` (about 20 ms on 512x512 natively).
+    pub fn build(grid: &Grid, rule: Rule) -> JpsPlus {
+        JpsPlus {
+            table: JumpTable::build(grid, rule),
+            searcher: Searcher::new(),
+        }
+    }
+
+    /// The rule the table answers under; a change of rule needs a new [`JpsPlus::build`].
+    pub fn rule(&self) -> Rule {
+        self.table.rule()
+    }
+
+    /// The jump table.
+    pub fn table(&self) -> &JumpTable {
+        &self.table
+    }
+
+    /// Call after `grid.set_blocked(x, y, _)`, once per changed cell, before the next
+    /// query (see [`JumpTable::update_cell`]).
+    pub fn update_cell(&mut self, grid: &Grid, x: u32, y: u32) {
+        self.table.update_cell(grid, x, y);
+    }
+
+    /// The optimal path from `start` to `goal` (cell indices, both free) on `grid`, which
+    /// must be the map the table is in step with.
+    pub fn query(&mut self, grid: &Grid, start: u32, goal: u32) -> SearchResult {
+        self.searcher.jps_plus(grid, &self.table, start, goal)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

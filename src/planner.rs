@@ -446,12 +446,13 @@ impl Planner {
     ) -> Result<SearchResult, Error> {
         let s = endpoint(&self.grid, "start", from)?;
         let g = endpoint(&self.grid, "goal", to)?;
-        Ok(match algo {
-            crate::experiment::Exact::Jps => self.searcher.jps(&self.grid, s, g, self.params.rule),
-            crate::experiment::Exact::Astar => {
-                self.searcher.astar(&self.grid, s, g, self.params.rule)
-            }
-        })
+        let rule = self.params.rule;
+        // The JPS+ table is built per query here (about 20 ms on 512x512): the planner
+        // keeps none between queries yet; a caller that queries one map often holds a
+        // `jps_plus::JpsPlus` and updates it per edit instead.
+        let table = (algo == crate::experiment::Exact::JpsPlus)
+            .then(|| crate::jps_plus::JumpTable::build(&self.grid, rule));
+        Ok(algo.run(&mut self.searcher, &self.grid, table.as_ref(), s, g, rule))
     }
 
     /// A fresh run on the current state: one exact search, then every board's colony

@@ -199,18 +199,21 @@ pub(crate) struct OpenList {
 const BUCKETS_PER_UNIT: f64 = 8.0;
 
 /// Buckets in the ring (a power of two): more than the f span of the open list on maps
-/// up to 512 a side (a jump adds at most twice its cost to f); the rest go to `far`.
-const RING: usize = 1 << 15;
+/// up to 512 a side at [`BUCKETS_PER_UNIT`] (a jump adds at most twice its cost to f);
+/// entries beyond it wait in `far`.
+const RING: usize = 1 << 14;
 
 /// Bits per occupancy word.
 const OCC_BITS: usize = 64;
 
 impl Default for OpenList {
+    /// An empty list; the ring is allocated on the first [`OpenList::clear`], so a
+    /// searcher that never runs costs nothing.
     fn default() -> Self {
         OpenList {
             heap: Vec::new(),
-            ring: vec![Vec::new(); RING],
-            occupied: vec![0; RING / OCC_BITS],
+            ring: Vec::new(),
+            occupied: Vec::new(),
             far: Vec::new(),
             current: 0,
             pending: 0,
@@ -226,6 +229,10 @@ fn bucket(e: &OpenNode) -> u64 {
 impl OpenList {
     /// Empties the list, touching only the buckets that hold entries.
     fn clear(&mut self) {
+        if self.ring.is_empty() {
+            self.ring = vec![Vec::new(); RING];
+            self.occupied = vec![0; RING / OCC_BITS];
+        }
         self.heap.clear();
         self.far.clear();
         if self.pending > 0 {

@@ -159,7 +159,7 @@ export type SeedMode = "path" | "jumpPoints";
 /** Map text formats of `toMapText` (`"map"` and `"txt"` are other names of the two). */
 export type MapFormat = "movingai" | "matrix" | "map" | "txt";
 /** The exact search of `findPath`. */
-export type Algo = "jps" | "astar";
+export type Algo = "jps" | "astar" | "jps2" | "jpsplus";
 
 /** Every parameter by its name (`params()`; `setParams` takes a part of it). */
 export interface Params {
@@ -894,7 +894,8 @@ impl Planner {
 
     /// One query between any two free cells, without moving start and goal:
     /// `{found, length, path}` (path as a `Uint32Array` of indices). `algo` is `"jps"`
-    /// (default) or `"astar"`.
+    /// (default), `"astar"`, `"jps2"` or `"jpsplus"` (which builds the map's jump table
+    /// for this query).
     #[wasm_bindgen(js_name = findPath, unchecked_return_type = "PathQuery")]
     pub fn find_path(
         &mut self,
@@ -909,16 +910,7 @@ impl Planner {
         let algo = if algo.is_undefined() {
             Exact::Jps
         } else {
-            match str_arg(&algo, "algo")?.as_str() {
-                "jps" => Exact::Jps,
-                "astar" => Exact::Astar,
-                other => {
-                    return Err(bad_arg(
-                        "algo",
-                        format!("algo must be \"jps\" or \"astar\", got {other:?}"),
-                    ))
-                }
-            }
+            Exact::parse(&str_arg(&algo, "algo")?).map_err(|m| bad_arg("algo", m))?
         };
         let r = self.s.query(algo, from, to).map_err(throw)?;
         let o = Object::new();

@@ -78,10 +78,35 @@ fn scen_on_arena_is_exact_for_both() {
 }
 
 #[test]
+fn scen_all_runs_every_exact_search_exactly() {
+    let v = json(&jpiaco(&[
+        "scen",
+        &map("arena.map"),
+        &map("arena.map.scen"),
+        "--algo",
+        "all",
+        "--json",
+    ]));
+    let algos = v["algorithms"].as_array().unwrap();
+    let names: Vec<&str> = algos.iter().map(|a| a["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["jps", "jps2", "jpsplus", "astar"]);
+    for a in algos {
+        assert_eq!(a["solved"], 160, "{a}");
+        assert!(a["max_rel_error"].as_f64().unwrap() <= 1e-5, "{a}");
+        let prep = a["preprocess_ms"].as_f64().unwrap();
+        assert_eq!(prep > 0.0, a["name"] == "jpsplus", "{a}");
+    }
+}
+
+#[test]
 fn path_reports_length_turns_and_cells() {
     for (algo, rule, want) in [
         ("jps", "strict", Some(37.8995)),
         ("astar", "cut", Some(34.3848)),
+        ("jps2", "strict", Some(37.8995)),
+        ("jps2", "cut", Some(34.3848)),
+        ("jpsplus", "strict", Some(37.8995)),
+        ("jpsplus", "cut", Some(34.3848)),
         ("jpiaco", "strict", None),
         ("aco", "cut", None),
     ] {

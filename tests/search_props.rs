@@ -1,9 +1,11 @@
 #![cfg(not(target_arch = "wasm32"))]
-//! Property tests: on random maps under both rules, JPS and A* are exactly as short as
-//! Dijkstra, and every path any algorithm returns is a legal walk.
+//! Property tests: on random maps under both rules, JPS, JPS2, JPS+ and A* are exactly as
+//! short as Dijkstra, every path any algorithm returns is a legal walk, and JPS+ tables
+//! kept up to date by local edits equal tables built from scratch.
 
 use jpiaco::astar::dijkstra;
 use jpiaco::grid::{Grid, Rule};
+use jpiaco::jps_plus::JumpTable;
 use jpiaco::metrics::validate_path;
 use jpiaco::smooth::{smooth, waypoint_length};
 use jpiaco::{Colony, DeadEnd, Params, Searcher};
@@ -84,6 +86,51 @@ proptest! {
             }
         } else {
             prop_assert!(j.path.is_empty() && a.path.is_empty());
+        }
+    }
+
+    #[test]
+    fn jps2_and_jps_plus_equal_dijkstra((grid, s, g) in strategies::map(2..=27, 0.45), rule in strategies::rule()) {
+        let mut searcher = Searcher::new();
+        let truth = dijkstra(&grid, s, g, rule);
+        let table = JumpTable::build(&grid, rule);
+        let results = [
+            ("jps2", searcher.jps2(&grid, s, g, rule)),
+            ("jpsplus", searcher.jps_plus(&grid, &table, s, g)),
+        ];
+        for (name, r) in results {
+            prop_assert_eq!(r.found, truth.found, "{}", name);
+            if truth.found {
+                prop_assert!((r.length - truth.length).abs() < 1e-9, "{} {} vs dijkstra {}", name, r.length, truth.length);
+                validate_path(&grid, &r.path, s, g, rule).map_err(TestCaseError::fail)?;
+                prop_assert_eq!(r.jump_points.first(), Some(&s));
+                prop_assert_eq!(r.jump_points.last(), Some(&g));
+            } else {
+                prop_assert!(r.path.is_empty());
+            }
+        }
+    }
+
+    #[test]
+    fn jps_plus_tables_after_local_edits_equal_fresh_ones(
+        (grid, s, g) in strategies::map(1..=20, 0.45),
+        rule in strategies::rule(),
+        edits in prop::collection::vec((0u32..20, 0u32..20, any::<bool>()), 1..40),
+    ) {
+        let mut grid = grid;
+        let mut table = JumpTable::build(&grid, rule);
+        for (x, y, blocked) in edits {
+            let (x, y) = (x % grid.width(), y % grid.height());
+            grid.set_blocked(x, y, blocked);
+            table.update_cell(&grid, x, y);
+            prop_assert_eq!(&table, &JumpTable::build(&grid, rule), "after ({},{})", x, y);
+        }
+        // And the updated table still answers exactly.
+        if grid.free_index(s) && grid.free_index(g) {
+            let truth = dijkstra(&grid, s, g, rule);
+            let r = Searcher::new().jps_plus(&grid, &table, s, g);
+            prop_assert_eq!(r.found, truth.found);
+            prop_assert!((r.length - truth.length).abs() < 1e-9);
         }
     }
 

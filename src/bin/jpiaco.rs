@@ -19,6 +19,7 @@ use jpiaco::experiment::{
 };
 use jpiaco::generate;
 use jpiaco::grid::{Grid, Rule};
+use jpiaco::jps_plus::JumpTable;
 use jpiaco::mapfmt::{parse_map, parse_scen, random_scenarios, write_map, write_scen, MapFormat};
 use jpiaco::planner::{Boards, Planner};
 use jpiaco::runreport::{RunReport, MAX_REPORT_BYTES};
@@ -170,9 +171,18 @@ struct ScenArgs {
 
 #[derive(Clone, Copy, ValueEnum)]
 enum ScenAlgo {
+    /// Online jump point search.
     Jps,
+    /// Plain A*.
     Astar,
+    /// JPS with JPS2's pruning of intermediate nodes.
+    Jps2,
+    /// JPS+ (jump tables built before the queries; the build time is reported).
+    Jpsplus,
+    /// jps, then astar.
     Both,
+    /// Every exact search: jps, jps2, jpsplus, astar.
+    All,
 }
 
 impl ScenAlgo {
@@ -180,7 +190,10 @@ impl ScenAlgo {
         match self {
             ScenAlgo::Jps => vec![Exact::Jps],
             ScenAlgo::Astar => vec![Exact::Astar],
+            ScenAlgo::Jps2 => vec![Exact::Jps2],
+            ScenAlgo::Jpsplus => vec![Exact::JpsPlus],
             ScenAlgo::Both => vec![Exact::Jps, Exact::Astar],
+            ScenAlgo::All => Exact::ALL.to_vec(),
         }
     }
 }
@@ -296,19 +309,37 @@ struct PathArgs {
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum PathAlgo {
+    /// Online jump point search.
     Jps,
+    /// Plain A*.
     Astar,
+    /// JPS with JPS2's pruning of intermediate nodes.
+    Jps2,
+    /// JPS+ (builds the jump table first).
+    Jpsplus,
+    /// The classic colony.
     Aco,
+    /// JPIACO.
     Jpiaco,
 }
 
 impl PathAlgo {
     fn name(self) -> &'static str {
+        match self.exact() {
+            Some(e) => e.name(),
+            None if self == PathAlgo::Aco => "aco",
+            None => "jpiaco",
+        }
+    }
+
+    /// The exact search this is, if it is one.
+    fn exact(self) -> Option<Exact> {
         match self {
-            PathAlgo::Jps => "jps",
-            PathAlgo::Astar => "astar",
-            PathAlgo::Aco => "aco",
-            PathAlgo::Jpiaco => "jpiaco",
+            PathAlgo::Jps => Some(Exact::Jps),
+            PathAlgo::Astar => Some(Exact::Astar),
+            PathAlgo::Jps2 => Some(Exact::Jps2),
+            PathAlgo::Jpsplus => Some(Exact::JpsPlus),
+            PathAlgo::Aco | PathAlgo::Jpiaco => None,
         }
     }
 }
@@ -552,12 +583,17 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     let (start, goal) = a.ends.cells(&grid)?;
     let rule = a.rule.rule;
     let (found, path, metrics, work) = match a.algo {
-        PathAlgo::Jps | PathAlgo::Astar => {
-            let r: SearchResult = if a.algo == PathAlgo::Jps {
-                Searcher::new().jps(&grid, start, goal, rule)
-            } else {
-                Searcher::new().astar(&grid, start, goal, rule)
-            };
+        PathAlgo::Jps | PathAlgo::Astar | PathAlgo::Jps2 | PathAlgo::Jpsplus => {
+            let exact = a.algo.exact().expect("an exact search");
+            let table = (exact == Exact::JpsPlus).then(|| JumpTable::build(&grid, rule));
+            let r: SearchResult = exact.run(
+                &mut Searcher::new(),
+                &grid,
+                table.as_ref(),
+                start,
+                goal,
+                rule,
+            );
             let work = Work::Search {
                 expanded: r.expanded,
                 generated: r.generated.len(),
@@ -592,7 +628,7 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     let algo = a.algo.name();
     if !found {
         let why = match a.algo {
-            PathAlgo::Jps | PathAlgo::Astar => format!(
+            PathAlgo::Jps | PathAlgo::Astar | PathAlgo::Jps2 | PathAlgo::Jpsplus => format!(
                 "{} under rule {rule}",
                 ColonyError::Unreachable { start, goal }
             ),

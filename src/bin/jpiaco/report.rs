@@ -58,6 +58,7 @@ pub struct ScenAlgoJson {
     max_rel_error: f64,
     us_per_query: f64,
     mean_expanded: f64,
+    preprocess_ms: f64,
 }
 
 impl From<&ScenSummary> for ScenAlgoJson {
@@ -69,6 +70,7 @@ impl From<&ScenSummary> for ScenAlgoJson {
             max_rel_error: s.max_rel_error,
             us_per_query: s.us_per_query,
             mean_expanded: s.mean_expanded,
+            preprocess_ms: s.preprocess_ms,
         }
     }
 }
@@ -84,19 +86,20 @@ pub fn scen_text(map: &str, grid: &Grid, rows: usize, rule: Rule, sums: &[ScenSu
     .unwrap();
     writeln!(
         out,
-        "{:<8} {:>8} {:>14} {:>12} {:>14}",
-        "algo", "solved", "max rel error", "us/query", "mean expanded"
+        "{:<8} {:>8} {:>14} {:>12} {:>14} {:>10}",
+        "algo", "solved", "max rel error", "us/query", "mean expanded", "prep ms"
     )
     .unwrap();
     for s in sums {
         writeln!(
             out,
-            "{:<8} {:>8} {:>14.3e} {:>12.2} {:>14.1}",
+            "{:<8} {:>8} {:>14.3e} {:>12.2} {:>14.1} {:>10.2}",
             s.name,
             format!("{}/{}", s.solved, s.rows),
             s.max_rel_error,
             s.us_per_query,
-            s.mean_expanded
+            s.mean_expanded,
+            s.preprocess_ms
         )
         .unwrap();
     }
