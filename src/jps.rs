@@ -310,7 +310,7 @@ impl Searcher {
             }
             let (x, y) = grid.coords(c);
             let (x, y) = (x as i32, y as i32);
-            let from = self.nodes[c as usize].dir as usize;
+            let from = self.nodes[c as usize].dir() as usize;
             let mut dirs = table[from][grid.neighbourhood(x, y)];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
@@ -371,7 +371,7 @@ impl Searcher {
             }
             let (x, y) = grid.coords(c);
             let (x, y) = (x as i32, y as i32);
-            let from = self.nodes[c as usize].dir as usize;
+            let from = self.nodes[c as usize].dir() as usize;
             let mut dirs = table[from][grid.neighbourhood(x, y)];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
@@ -411,7 +411,7 @@ impl Searcher {
             let (nx, ny) = grid.coords(w[1]);
             let (ddx, ddy) = (nx as i32 - px as i32, ny as i32 - py as i32);
             if ddx != 0 && ddy != 0 && ddx.abs() != ddy.abs() {
-                let last = self.nodes[w[1] as usize].dir as usize;
+                let last = self.nodes[w[1] as usize].dir() as usize;
                 let (cx, cy) = if DY[last] == 0 {
                     (px as i32 + ddx.signum() * ddy.abs(), ny as i32)
                 } else {

@@ -258,7 +258,7 @@ impl Searcher {
             }
             let (x, y) = grid.coords(c);
             let (x, y) = (x as i32, y as i32);
-            let from = self.nodes[c as usize].dir as usize;
+            let from = self.nodes[c as usize].dir() as usize;
             let mut dirs = successors[from][grid.neighbourhood(x, y)];
             let entries = &table.dist[c as usize * DIRS..(c as usize + 1) * DIRS];
             while dirs != 0 {

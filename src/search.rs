@@ -160,15 +160,37 @@ impl OpenNode {
     }
 }
 
-/// One cell's search state, together so a visit touches one cache line.
+/// One cell's search state, 16 bytes together so a visit touches one cache line.
 #[derive(Clone, Copy, Default)]
 pub(crate) struct Node {
     pub g: f64,
-    pub parent: u32,
-    /// The direction of the move from the parent (JPS prunes by it); [`NO_DIR`] at the start.
-    pub dir: u8,
+    /// The parent's index in the low [`PARENT_BITS`] bits, the direction of the move from
+    /// it (JPS prunes by it; [`NO_DIR`] at the start) above them.
+    link: u32,
     /// `2 * generation` when seen in the current query, plus 1 once closed.
     mark: u32,
+}
+
+/// Bits of a parent index in [`Node`]: enough for the largest map ([`crate::grid::MAX_SIDE`]
+/// squared cells).
+const PARENT_BITS: u32 = 24;
+const _: () = assert!(
+    (crate::grid::MAX_SIDE as u64).pow(2) <= 1 << PARENT_BITS,
+    "a parent index must fit"
+);
+
+impl Node {
+    /// The parent cell.
+    #[inline]
+    pub fn parent(&self) -> u32 {
+        self.link & ((1 << PARENT_BITS) - 1)
+    }
+
+    /// The direction of the move from the parent.
+    #[inline]
+    pub fn dir(&self) -> u8 {
+        (self.link >> PARENT_BITS) as u8
+    }
 }
 
 /// The open list: a binary heap over the entries of the current f bucket only, and the
@@ -468,8 +490,7 @@ impl Searcher {
             self.generated.push(i);
         }
         n.g = g;
-        n.parent = parent;
-        n.dir = dir;
+        n.link = parent | (dir as u32) << PARENT_BITS;
         self.open.push(OpenNode::new(g + h, g, i));
     }
 
@@ -478,7 +499,7 @@ impl Searcher {
         let mut out = vec![goal];
         let mut c = goal;
         while c != start {
-            c = self.nodes[c as usize].parent;
+            c = self.nodes[c as usize].parent();
             out.push(c);
         }
         out.reverse();
