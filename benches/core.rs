@@ -1,7 +1,9 @@
 //! Native benchmark of the core: `cargo bench --bench core [-- --out FILE.json] [-- --quick]`.
 //!
-//! Medians of repeated runs: JPS and A* per query on the MovingAI arena scenarios and on the
-//! 512x512 maps of `bench-out/maps` (made by scripts/bench.sh, if present), and one colony
+//! Medians of repeated runs: every exact search (JPS, JPS2, JPS+ with its table build, A*)
+//! per query on the MovingAI arena scenarios and on the 512x512 maps of `bench-out/maps`
+//! (made by scripts/bench.sh, if present), with expansions per query; the JPS+ table's
+//! build against its local update after one edit; and one colony
 //! iteration (50 ants) on classic20, random maps of 100, 256 and 512 cells a side and the
 //! quality suite's `noise20_256`, and
 //! with 10..200 ants on 100x100. The colony runs are the same runs the Node half times in
@@ -11,7 +13,9 @@ use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use jpiaco::experiment::Exact;
 use jpiaco::generate::random_obstacles;
+use jpiaco::jps_plus::JumpTable;
 use jpiaco::mapfmt::{parse_map, parse_scen};
 use jpiaco::suite;
 use jpiaco::{Colony, Grid, Params, Rule, Searcher};
@@ -81,6 +85,51 @@ fn colony_ms_between(grid: &Grid, s: u32, g: u32, params: &Params, reps: usize) 
     t[reps / 2] * 1e3 / TIMED_ITERATIONS as f64
 }
 
+/// Edits timed for the JPS+ local update: random cells toggled one at a time.
+const UPDATE_EDITS: usize = 2000;
+
+/// The JPS+ table on random512 (or a fresh 512x512 random map): build from scratch
+/// against one local update after a cell edit, both rules; as a JSON object.
+fn jps_plus_update(maps_dir: &Path, quick: bool) -> String {
+    let m = maps_dir.join("random512.map");
+    let mut grid = if m.exists() {
+        parse_map(&read(&m)).unwrap()
+    } else {
+        random_obstacles(512, 512, 0.25, 1).unwrap()
+    };
+    let mut out = Vec::new();
+    let reps = if quick { 3 } else { 7 };
+    for rule in [Rule::Strict, Rule::Cut] {
+        let build_ms = median(reps, || {
+            black_box(JumpTable::build(&grid, rule));
+        }) * 1e3;
+        let mut table = JumpTable::build(&grid, rule);
+        let mut rng = jpiaco::rng::Rng::new(7);
+        let t0 = Instant::now();
+        for _ in 0..UPDATE_EDITS {
+            let (x, y) = (rng.below(grid.width()), rng.below(grid.height()));
+            let blocked = grid.free(x as i32, y as i32);
+            grid.set_blocked(x, y, blocked);
+            table.update_cell(&grid, x, y);
+        }
+        let update_us = t0.elapsed().as_secs_f64() * 1e6 / UPDATE_EDITS as f64;
+        assert_eq!(
+            table,
+            JumpTable::build(&grid, rule),
+            "local updates drifted"
+        );
+        println!(
+            "JPS+ table {}x{} {rule}: build {build_ms:.2} ms, local update after one edit {update_us:.1} us (incl. Grid::set_blocked)",
+            grid.width(),
+            grid.height()
+        );
+        out.push(format!(
+            "{{\"rule\": \"{rule}\", \"build_ms\": {build_ms}, \"update_us\": {update_us}}}"
+        ));
+    }
+    format!("[{}]", out.join(", "))
+}
+
 struct Queries {
     name: String,
     grid: Grid,
@@ -108,6 +157,8 @@ fn main() {
         .position(|a| a == "--out")
         .and_then(|i| args.get(i + 1).cloned());
     let quick = args.iter().any(|a| a == "--quick");
+    // `--exact-only`: the search tables alone, without the colony runs.
+    let exact_only = args.iter().any(|a| a == "--exact-only");
     let shared = root().join("maps");
     let maps_dir = root().join("bench-out/maps");
     let mut sets = vec![load_queries(
@@ -129,6 +180,7 @@ fn main() {
     println!("| map | queries | JPS us/query | A* us/query | A* / JPS | JPS max rel. error |");
     println!("| --- | --- | --- | --- | --- | --- |");
     let mut searcher = Searcher::new();
+    let mut variant_rows = Vec::new();
     for (k, q) in sets.iter().enumerate() {
         let reps = if quick {
             3
@@ -137,38 +189,84 @@ fn main() {
         } else {
             31
         };
-        let mut err: f64 = 0.0;
-        for &(s, g, opt) in &q.rows {
-            let r = searcher.jps(&q.grid, s, g, Rule::Strict);
-            err = err.max((r.length - opt).abs() / opt.max(1.0));
-        }
         let n = q.rows.len() as f64;
-        let jps = median(reps, || {
-            for &(s, g, _) in &q.rows {
-                black_box(searcher.jps(&q.grid, s, g, Rule::Strict));
+        // Every exact search: its table (JPS+), median time per query, expansions and
+        // largest error, on the same rows.
+        let mut us = Vec::new();
+        let mut err_jps: f64 = 0.0;
+        for algo in Exact::ALL {
+            let prep = if algo == Exact::JpsPlus {
+                median(reps, || {
+                    black_box(JumpTable::build(&q.grid, Rule::Strict));
+                }) * 1e3
+            } else {
+                0.0
+            };
+            let table = (algo == Exact::JpsPlus).then(|| JumpTable::build(&q.grid, Rule::Strict));
+            let mut err: f64 = 0.0;
+            let mut expanded = 0u64;
+            for &(s, g, opt) in &q.rows {
+                let r = algo.run(&mut searcher, &q.grid, table.as_ref(), s, g, Rule::Strict);
+                err = err.max((r.length - opt).abs() / opt.max(1.0));
+                expanded += r.expanded as u64;
             }
-        }) * 1e6
-            / n;
-        let astar = median(reps, || {
-            for &(s, g, _) in &q.rows {
-                black_box(searcher.astar(&q.grid, s, g, Rule::Strict));
+            if algo == Exact::Jps {
+                err_jps = err;
             }
-        }) * 1e6
-            / n;
+            let t = median(reps, || {
+                for &(s, g, _) in &q.rows {
+                    black_box(algo.run(&mut searcher, &q.grid, table.as_ref(), s, g, Rule::Strict));
+                }
+            }) * 1e6
+                / n;
+            us.push((algo, t));
+            let prep = if algo == Exact::JpsPlus { prep } else { 0.0 };
+            variant_rows.push((q.name.clone(), algo, t, expanded as f64 / n, prep, err));
+        }
+        let of = |a: Exact| us.iter().find(|(b, _)| *b == a).map(|&(_, t)| t).unwrap();
+        let (jps, astar) = (of(Exact::Jps), of(Exact::Astar));
         println!(
-            "| {} | {} | {jps:.2} | {astar:.2} | {:.1}x | {err:.1e} |",
+            "| {} | {} | {jps:.2} | {astar:.2} | {:.1}x | {err_jps:.1e} |",
             q.name,
             q.rows.len(),
             astar / jps
         );
         json += &format!(
-            "    {{\"map\": \"{}\", \"queries\": {}, \"jps_us\": {jps}, \"astar_us\": {astar}, \"jps_max_rel_error\": {err}}}{}\n",
+            "    {{\"map\": \"{}\", \"queries\": {}, \"jps_us\": {jps}, \"astar_us\": {astar}, \"jps_max_rel_error\": {err_jps}}}{}\n",
             q.name,
             q.rows.len(),
             if k + 1 < sets.len() { "," } else { "" }
         );
     }
-    json += "  ],\n  \"colony\": [\n";
+    println!();
+    println!("| map | algo | us/query | mean expanded | preprocessing ms | max rel. error |");
+    println!("| --- | --- | --- | --- | --- | --- |");
+    let mut lines = Vec::new();
+    for (map, algo, t, exp, prep, err) in &variant_rows {
+        println!(
+            "| {map} | {} | {t:.2} | {exp:.1} | {prep:.2} | {err:.1e} |",
+            algo.name()
+        );
+        lines.push(format!(
+            "    {{\"map\": \"{map}\", \"algo\": \"{}\", \"us_per_query\": {t}, \"mean_expanded\": {exp}, \"preprocess_ms\": {prep}, \"max_rel_error\": {err}}}",
+            algo.name()
+        ));
+    }
+    println!();
+    json += "  ],\n  \"exact\": [\n";
+    json += &lines.join(",\n");
+    json += "\n  ],\n  \"jps_plus_update\": ";
+    json += &jps_plus_update(&maps_dir, quick);
+    json += ",\n";
+    if exact_only {
+        json += "  \"colony\": []\n}\n";
+        if let Some(path) = out {
+            std::fs::write(&path, json).unwrap();
+            println!("\nwrote {path}");
+        }
+        return;
+    }
+    json += "  \"colony\": [\n";
 
     println!();
     println!("| colony run | ms / iteration |");
