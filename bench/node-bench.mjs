@@ -1,7 +1,9 @@
 // The Node half of scripts/bench.sh: in one process, our JPS in WebAssembly and
 // PathFinding.js 0.4.18 (JumpPointFinder, AStarFinder, DiagonalMovement.OnlyWhenNoObstacles)
 // on the same queries; and the colony in wasm on the same runs the native bench times.
-// Usage: node bench/node-bench.mjs OUT.json [--quick]
+// Usage: node bench/node-bench.mjs OUT.json [--quick] [--exact-only]
+// --exact-only: our exact searches alone (jps, jps2, astar per query; jpsplus per findPath
+// call, which builds the JPS+ table for that call), without PathFinding.js or the colony.
 import { createRequire } from 'node:module';
 import { readFileSync, writeFileSync, existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -11,14 +13,14 @@ const require = createRequire(import.meta.url);
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..');
 const wasm = require(join(root, 'target', 'pkg-node', 'jpiaco.js'));
-const PF = require('pathfinding');
-
 const out = process.argv[2] || join(root, 'bench-out', 'node.json');
 const quick = process.argv.includes('--quick');
 const colonyOnly = process.argv.includes('--colony-only');
+const exactOnly = process.argv.includes('--exact-only');
+const PF = exactOnly ? null : require('pathfinding');
 // The colony protocol and maps of benches/core.rs.
-const native = JSON.parse(readFileSync(join(root, 'bench-out', 'native.json'), 'utf8'));
-const { warm_iterations: WARM, timed_iterations: TIMED, random_density: DENSITY } = native.protocol;
+const native = exactOnly ? null : JSON.parse(readFileSync(join(root, 'bench-out', 'native.json'), 'utf8'));
+const { warm_iterations: WARM, timed_iterations: TIMED, random_density: DENSITY } = exactOnly ? {} : native.protocol;
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 const SQRT2 = Math.SQRT2;
@@ -128,6 +130,19 @@ for (const set of colonyOnly ? [] : sets) {
   const reps = quick ? 1 : big ? 3 : 15;
   const jps = timeOurs(set, 'jps', reps);
   const astar = timeOurs(set, 'astar', reps);
+  const jps2 = timeOurs(set, 'jps2', reps);
+  // findPath('jpsplus') builds the table in each call: this is build + one query.
+  const jpsplus = timeOurs(set, 'jpsplus', 1);
+  if (exactOnly) {
+    search.push({
+      map: set.name, queries: set.rows.length,
+      wasm_jps_us: jps.us, wasm_jps2_us: jps2.us, wasm_astar_us: astar.us,
+      wasm_jpsplus_build_and_query_us: jpsplus.us,
+      max_rel_error: Math.max(jps.maxRelError, jps2.maxRelError, astar.maxRelError, jpsplus.maxRelError),
+    });
+    console.error(`${set.name}: wasm JPS ${jps.us.toFixed(1)} us, JPS2 ${jps2.us.toFixed(1)} us, A* ${astar.us.toFixed(1)} us, JPS+ build + query ${(jpsplus.us / 1000).toFixed(2)} ms`);
+    continue;
+  }
   const dm = PF.DiagonalMovement.OnlyWhenNoObstacles;
   const pfJps = timePF(set, () => new PF.JumpPointFinder({ diagonalMovement: dm, heuristic: PF.Heuristic.octile }), reps);
   const pfJpsDefault = timePF(set, () => new PF.JumpPointFinder({ diagonalMovement: dm }), big ? 1 : reps);
@@ -135,7 +150,8 @@ for (const set of colonyOnly ? [] : sets) {
   const row = {
     map: set.name, queries: set.rows.length,
     wasm_jps_us: jps.us, wasm_jps_max_rel_error: jps.maxRelError,
-    wasm_astar_us: astar.us,
+    wasm_astar_us: astar.us, wasm_jps2_us: jps2.us,
+    wasm_jpsplus_build_and_query_us: jpsplus.us,
     pf_jps_us: pfJps.us, pf_jps_max_rel_error: pfJps.maxRelError, pf_jps_failed: pfJps.failed,
     pf_jps_default_heuristic_us: pfJpsDefault.us, pf_jps_default_heuristic_max_rel_error: pfJpsDefault.maxRelError,
     pf_astar_us: pfAstar.us, pf_astar_max_rel_error: pfAstar.maxRelError,
@@ -162,6 +178,11 @@ function colonyMs(planner, reps) {
 const CLASSIC = Object.fromEntries(Array.from(wasm.Planner.switches(), (k) => [k, false]));
 const colony = [];
 const reps = quick ? 1 : 7;
+if (exactOnly) {
+  writeFileSync(out, JSON.stringify({ node: process.version, search, colony }, null, 2));
+  console.error(`wrote ${out}`);
+  process.exit(0);
+}
 {
   const warm = new wasm.Planner(100, 100);
   warm.loadRandom(100, 100, DENSITY, 1);
