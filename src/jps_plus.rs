@@ -323,7 +323,8 @@ impl Searcher {
 ///     grid.set_blocked(2, y, true);
 ///     planner.update_cell(&grid, 2, y);
 /// }
-/// assert_eq!(planner.query(&grid, s, g).length, 2.0 + 2.0 * std::f64::consts::SQRT_2);
+/// // Round the wall through the gap at (2, 0), without cutting its corner.
+/// assert_eq!(planner.query(&grid, s, g).length, 4.0 + 2.0 * std::f64::consts::SQRT_2);
 /// ```
 pub struct JpsPlus {
     table: JumpTable,
