@@ -33,6 +33,7 @@ const [sx, sy]: [number, number] = planner.start();
 const [gx, gy] = planner.goal();
 const query: PathQuery = planner.findPath(sx, sy, gx, gy);
 const viaAstar: PathQuery = planner.findPath(sx, sy, gx, gy, 'astar');
+const viaJpsPlus: PathQuery = planner.findPath(sx, sy, gx, gy, 'jpsplus');
 const queryCells: Uint32Array = query.path;
 
 // Parameters: a part of Params, checked name by name.
@@ -154,7 +155,7 @@ const sure: number = last.bestLength;
 planner.loadEmpty('10', 10);
 // @ts-expect-error: blocked is a boolean
 planner.setCell(1, 1, 1);
-// @ts-expect-error: algo is "jps" or "astar"
+// @ts-expect-error: algo is "jps", "astar", "jps2" or "jpsplus"
 planner.findPath(0, 0, 1, 1, 'dijkstra');
 // @ts-expect-error: the format is "movingai" or "matrix"
 planner.toMapText('png');
@@ -176,7 +177,7 @@ planner.free();
 
 export const used = [
   walked, ended, soFar, clicked, shown, sureDraw, badKind, classicMove,
-  size, optimal, jumpPoints, expanded, turns, viaAstar, queryCells, ants, maxSteps, rule,
+  size, optimal, jumpPoints, expanded, turns, viaAstar, viaJpsPlus, queryCells, ants, maxSteps, rule,
   described, first, arrivedFirst, best, bestOrOptimal, stable, tau, improved, pheromone,
   firstAnt, arrived, bestPath, seeds, cells, iteration, ready, changed, painted, sure, z,
   notASwitch, asArray, names, both, acoMs, acoTau, jpBest, firstBoard, classicParams, record,
