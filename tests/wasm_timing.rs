@@ -1,0 +1,95 @@
+//! Every exact search timed in wasm, to set beside the native figures of
+//! `cargo bench --bench core -- --exact-only`: the same code, maps and queries (losttemple
+//! and random512 = `jpiaco gen random --size 512x512 --density 0.25 --seed 1`, each with the
+//! 100 rows of `jpiaco queries MAP --n 100 --seed 1`), without the JS API in between, and the
+//! JPS+ table timed apart from its queries. Run by hand (wasm32 only; it prints a table):
+//! `wasm-pack test --node --release -- --test wasm_timing`.
+#![cfg(target_arch = "wasm32")]
+
+use jpiaco::experiment::Exact;
+use jpiaco::generate::random_obstacles;
+use jpiaco::jps_plus::JumpTable;
+use jpiaco::mapfmt::{parse_map, random_scenarios};
+use jpiaco::{Grid, Rule, Searcher};
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::{console_log, wasm_bindgen_test};
+
+/// Timed passes over the rows (the median is reported), after one untimed pass.
+const PASSES: usize = 5;
+/// Rows per map and their seed, as in scripts/bench.sh.
+const QUERIES: u32 = 100;
+const SEED: u64 = 1;
+/// random512's generator settings, as in scripts/bench.sh.
+const SIDE: u32 = 512;
+const DENSITY: f64 = 0.25;
+
+/// `performance.now()` in milliseconds.
+fn now_ms() -> f64 {
+    let perf = js_sys::Reflect::get(&js_sys::global(), &"performance".into()).unwrap();
+    let now: js_sys::Function = js_sys::Reflect::get(&perf, &"now".into())
+        .unwrap()
+        .unchecked_into();
+    now.call0(&perf).unwrap().as_f64().unwrap()
+}
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+fn time_map(name: &str, grid: &Grid) {
+    let rows = random_scenarios(grid, name, QUERIES, SEED, Rule::Strict).unwrap();
+    let rows: Vec<(u32, u32, f64)> = rows
+        .iter()
+        .map(|r| (grid.index(r.sx, r.sy), grid.index(r.gx, r.gy), r.optimal))
+        .collect();
+    let mut searcher = Searcher::new();
+    for algo in Exact::ALL {
+        let t0 = now_ms();
+        let table = (algo == Exact::JpsPlus).then(|| JumpTable::build(grid, Rule::Strict));
+        let build_ms = now_ms() - t0;
+        let mut expanded = 0u64;
+        for &(s, g, optimal) in &rows {
+            let r = algo.run(&mut searcher, grid, table.as_ref(), s, g, Rule::Strict);
+            assert!(
+                (r.length - optimal).abs() <= 1e-6 * optimal.max(1.0),
+                "{name} {}",
+                algo.name()
+            );
+            expanded += r.expanded as u64;
+        }
+        let passes = (0..PASSES)
+            .map(|_| {
+                let t0 = now_ms();
+                for &(s, g, _) in &rows {
+                    std::hint::black_box(algo.run(
+                        &mut searcher,
+                        grid,
+                        table.as_ref(),
+                        s,
+                        g,
+                        Rule::Strict,
+                    ));
+                }
+                (now_ms() - t0) * 1e3 / rows.len() as f64
+            })
+            .collect();
+        console_log!(
+            "| {name} | {} | {:.2} | {:.1} | {:.2} |",
+            algo.name(),
+            median(passes),
+            expanded as f64 / rows.len() as f64,
+            if table.is_some() { build_ms } else { 0.0 }
+        );
+    }
+}
+
+#[wasm_bindgen_test]
+fn every_exact_search_in_wasm() {
+    console_log!("| map | algo | wasm us/query | mean expanded | table build ms |");
+    console_log!("| --- | --- | --- | --- | --- |");
+    let lost = parse_map(include_str!("../maps/losttemple.map")).unwrap();
+    time_map("losttemple.map", &lost);
+    let random = random_obstacles(SIDE, SIDE, DENSITY, SEED).unwrap();
+    time_map("random512.map", &random);
+}
