@@ -10,8 +10,10 @@
 use crate::colony::{Colony, StepStats};
 use crate::dynamic::RECOVERY_FACTOR;
 use crate::error::Error;
+use crate::experiment::Exact;
 use crate::experiment::{comparison, Variant};
 use crate::grid::Grid;
+use crate::jps_plus::JumpTable;
 use crate::linkfmt::{self, LinkState};
 use crate::mapfmt::{self, MapError, MapFormat};
 use crate::params::Params;
@@ -20,6 +22,13 @@ use crate::runreport::{
     REPORT_VERSION,
 };
 use crate::search::{SearchResult, Searcher};
+
+/// The exact search the session shows the optimum with ([`Planner::exact`]): JPS+, over a
+/// table updated locally after each painted cell (87 us per cell against a 25 ms rebuild
+/// on 512x512), exact under both diagonal rules and the fastest variant per query on three
+/// of the four 512x512 benchmark maps (README, "Exact search"). The colonies are still
+/// seeded by online JPS, whose tie-breaking the determinism fixtures record.
+pub const SESSION_EXACT: Exact = Exact::JpsPlus;
 
 /// Which colonies a session runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -99,6 +108,9 @@ pub struct Planner {
     log: Option<RunLog>,
     /// Every board's stats of the run's last iteration (empty before the first).
     last: Vec<StepStats>,
+    /// The JPS+ table of the map under the current rule, for [`Planner::exact`]: built at
+    /// the first query, then kept in step cell by cell while the map is painted.
+    jump_table: Option<JumpTable>,
     /// The map or the endpoints changed since the colonies last took them.
     edited: bool,
     searcher: Searcher,
@@ -133,6 +145,7 @@ impl Planner {
             edits: Vec::new(),
             log: None,
             last: Vec::new(),
+            jump_table: None,
             edited: false,
             searcher: Searcher::new(),
         }
@@ -211,6 +224,7 @@ impl Planner {
         self.start = fit(self.start, &grid);
         self.goal = fit(self.goal, &grid);
         self.grid = grid;
+        self.jump_table = None;
         self.drop_run();
     }
 
@@ -260,6 +274,7 @@ impl Planner {
         self.start = s.start;
         self.goal = s.goal;
         self.params = s.params;
+        self.jump_table = None;
         self.drop_run();
         Ok(())
     }
@@ -331,6 +346,9 @@ impl Planner {
             return Ok(false);
         }
         self.grid.set_blocked(x, y, blocked);
+        if let Some(t) = &mut self.jump_table {
+            t.update_cell(&self.grid, x, y);
+        }
         self.edited = true;
         Ok(true)
     }
@@ -372,6 +390,7 @@ impl Planner {
     /// Frees every cell (start and goal stay); a running colony takes it at its next step.
     pub fn clear(&mut self) {
         self.grid.clear();
+        self.jump_table = None;
         self.edited = true;
     }
 
@@ -418,6 +437,22 @@ impl Planner {
     pub fn jps(&mut self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
         Ok(self.searcher.jps(&self.grid, s, g, self.params.rule))
+    }
+
+    /// The optimal path on the current map, start and goal, under the current rule, by
+    /// [`SESSION_EXACT`] (JPS+; its table is built at the first call after a new map or
+    /// rule, and kept in step with every painted cell after that).
+    pub fn exact(&mut self) -> Result<SearchResult, Error> {
+        let (s, g) = self.endpoints()?;
+        let rule = self.params.rule;
+        if SESSION_EXACT == Exact::JpsPlus {
+            let fresh = |t: &JumpTable| t.rule() == rule && t.fits(&self.grid);
+            if !self.jump_table.as_ref().is_some_and(fresh) {
+                self.jump_table = Some(JumpTable::build(&self.grid, rule));
+            }
+        }
+        let table = self.jump_table.as_ref();
+        Ok(SESSION_EXACT.run(&mut self.searcher, &self.grid, table, s, g, rule))
     }
 
     /// A* on the current map, start and goal, under the current rule: the baseline JPS
@@ -827,6 +862,35 @@ mod tests {
         assert!(
             p.colony().unwrap().best_metrics().unwrap().length <= rec.optimal * RECOVERY_FACTOR
         );
+    }
+
+    #[test]
+    fn the_session_optimum_stays_exact_while_the_map_is_painted() {
+        let mut rng = crate::rng::Rng::new(5);
+        for rule in [crate::Rule::Strict, crate::Rule::Cut] {
+            let mut p = Planner::comparison(40, 30).unwrap();
+            p.load_connected(crate::generate::random_obstacles(40, 30, 0.25, 9).unwrap());
+            p.set_params(Params {
+                rule,
+                ..Params::default()
+            })
+            .unwrap();
+            for k in 0..60 {
+                let (x, y) = (rng.below(40), rng.below(30));
+                p.set_cell(x, y, rng.next_f64() < 0.6).unwrap();
+                if k % 20 == 19 {
+                    p.paint_line(rng.below(40), 0, rng.below(40), 29, false)
+                        .unwrap();
+                }
+                let got = p.exact().unwrap();
+                let want = p.astar().unwrap();
+                assert_eq!(got.found, want.found, "{rule:?} edit {k}");
+                assert!((got.length - want.length).abs() < 1e-9, "{rule:?} edit {k}");
+            }
+            // A new map or rule rebuilds the table.
+            p.clear();
+            assert!((p.exact().unwrap().length - p.astar().unwrap().length).abs() < 1e-9);
+        }
     }
 
     #[test]

@@ -257,6 +257,11 @@ export interface SearchResult {
     expanded: number;
 }
 
+/** The result of `exact()`: a search result and the exact search that gave it. */
+export interface ExactResult extends SearchResult {
+    algo: Algo;
+}
+
 /** The result of `findPath()`. */
 export interface PathQuery {
     found: boolean;
@@ -860,6 +865,16 @@ impl Planner {
     #[wasm_bindgen(unchecked_return_type = "SearchResult")]
     pub fn jps(&mut self) -> Result<Object, JsValue> {
         Ok(search_object(&self.s.jps().map_err(throw)?))
+    }
+
+    /// The optimum the page shows: the session's exact search under the current rule
+    /// (`planner::SESSION_EXACT`: JPS+, its jump table kept up to date cell by cell while
+    /// the map is painted), in the form of `jps()` plus `algo`, its name.
+    #[wasm_bindgen(unchecked_return_type = "ExactResult")]
+    pub fn exact(&mut self) -> Result<Object, JsValue> {
+        let o = search_object(&self.s.exact().map_err(throw)?);
+        set(&o, "algo", crate::planner::SESSION_EXACT.name());
+        Ok(o)
     }
 
     /// A* on the current map, in the form of `jps()`: the baseline to hold JPS's

@@ -448,6 +448,8 @@ test('a wall across the JPIACO best path while it runs: both runs go on around i
   assert.equal(chart.optima, '2', 'the optimum line steps at the edit');
   assert.equal(chart.optimal, astar.toFixed(4));
   assert.equal(await text(page, 'optimal-length'), astar.toFixed(4));
+  // The page's optimum comes from JPS+ (its table kept up to date as the map is painted).
+  assert.equal(await page.evaluate(() => jpiacoPage.world.jps.algo), 'jpsplus');
   assert.ok(astar >= before.optimal - 1e-9);
   // The JPIACO best path now goes around the wall.
   await page.waitForFunction(() => jpiacoPage.world.views.jpiaco.bestPath().length > 0);
@@ -635,6 +637,29 @@ test('explain a move: the candidates of the chosen cell, probabilities summing t
   // Stepping on closes the panel (its ants are gone).
   await page.click('[data-testid=step]');
   await page.waitForFunction(() => document.querySelector('[data-testid=explain-panel]').hidden);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('painting cell after cell during a run: the optimum (JPS+, updated in place) always equals A*', async () => {
+  const page = await fresh();
+  await page.evaluate(() => jpiacoPage.loadRandom(40, 40, 0.2, 3));
+  await page.evaluate(() => jpiacoPage.setSpeed(20));
+  await page.click('[data-testid=play]');
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid=iteration-jpiaco]').textContent) >= 2);
+  const cells = [[10, 10], [11, 10], [12, 11], [20, 5], [20, 6], [20, 7], [30, 30], [5, 35], [35, 5], [25, 25]];
+  for (const [x, y] of cells) {
+    const [px, py] = await cellPoint(page, 'grid', x, y);
+    await page.mouse.click(px, py);
+    const [shown, astar, algo] = await page.evaluate(() => [
+      document.querySelector('[data-testid=optimal-length]').textContent,
+      jpiacoPage.world.planner.astar(),
+      jpiacoPage.world.jps.algo,
+    ]);
+    assert.equal(algo, 'jpsplus');
+    assert.equal(shown, astar.found ? astar.length.toFixed(4) : '-', `after (${x},${y})`);
+  }
+  assert.equal(await text(page, 'state'), 'running');
   assert.deepEqual(page.errors, []);
   await page.close();
 });

@@ -7,6 +7,7 @@ import {
   type AntPaths,
   type BoardName,
   type EditRecord,
+  type ExactResult,
   type ExplainCandidate,
   type ExplainedMove,
   type ExplainFormula,
@@ -25,6 +26,8 @@ const size: number = planner.width * planner.height + opened;
 
 // Exact searches.
 const jps: SearchResult = planner.jps();
+const fastest: ExactResult = planner.exact();
+const fastestName: 'jps' | 'astar' | 'jps2' | 'jpsplus' = fastest.algo;
 const optimal: number = jps.length;
 const jumpPoints: Uint32Array = jps.jumpPoints;
 const expanded: number = planner.astar().expanded - jps.expanded;
@@ -181,5 +184,5 @@ export const used = [
   described, first, arrivedFirst, best, bestOrOptimal, stable, tau, improved, pheromone,
   firstAnt, arrived, bestPath, seeds, cells, iteration, ready, changed, painted, sure, z,
   notASwitch, asArray, names, both, acoMs, acoTau, jpBest, firstBoard, classicParams, record,
-  recovered,
+  recovered, fastestName,
 ];

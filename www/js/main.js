@@ -22,6 +22,8 @@ const SPEED_MAX_POSITION = 61;
 const SAVE_DELAY_MS = 300;
 
 const $ = (id) => document.getElementById(id);
+/** How the status line names the exact search Rust ran (`exact().algo`). */
+const EXACT_NAMES = { jps: 'JPS', jps2: 'JPS2', jpsplus: 'JPS+', astar: 'A*' };
 
 function bindings() {
   return new Promise((resolve) => {
@@ -125,7 +127,7 @@ async function main() {
     const r = world.jps;
     if (!r) return;
     if (!r.found) setStatus('Goal unreachable: no path joins S and G. Erase a wall or move a marker.', 'error');
-    else setStatus(`JPS: optimal length ${r.length.toFixed(4)}, fewest turns ${world.fewestTurns}; ${r.jumpPoints.length} jump points on the path, ${r.generated.length} generated, ${r.expanded} expanded.`);
+    else setStatus(`${EXACT_NAMES[r.algo] || r.algo} (exact): optimal length ${r.length.toFixed(4)}, fewest turns ${world.fewestTurns}; ${r.jumpPoints.length} jump points on the path, ${r.generated.length} generated, ${r.expanded} expanded.`);
   }
 
   function showStats() {
@@ -133,7 +135,7 @@ async function main() {
     $('optimal-length').textContent = opt == null ? '-' : opt.toFixed(4);
     $('fewest-turns').textContent = opt == null || world.fewestTurns == null ? '-' : String(world.fewestTurns);
     const r = world.jps;
-    $('jps-info').textContent = r && r.found ? `(the JPS path has ${r.turns} turns; ${r.expanded} nodes expanded)` : '';
+    $('jps-info').textContent = r && r.found ? `(the ${EXACT_NAMES[r.algo] || r.algo} path has ${r.turns} turns; ${r.expanded} nodes expanded)` : '';
     const recovery = world.recovery;
     for (const name of world.names) {
       const s = world.last[name];
@@ -161,7 +163,7 @@ async function main() {
       return false;
     }
     const r = world.jps;
-    setStatus(`JPS found the optimal path (length ${r.length.toFixed(4)}, ${r.jumpPoints.length} jump points); seeding JPIACO…`);
+    setStatus(`${EXACT_NAMES[r.algo] || r.algo} found the optimal path (length ${r.length.toFixed(4)}, ${r.jumpPoints.length} jump points); seeding JPIACO…`);
     return true;
   }
 

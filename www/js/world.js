@@ -179,9 +179,12 @@ export class World {
 
   params() { return this.planner.params(); }
 
-  /** JPS on the current map; also the reference line of the chart. */
+  /**
+   * The optimum of the current map, by the session's exact search (Rust's `SESSION_EXACT`:
+   * JPS+, kept up to date while the map is painted); also the reference line of the chart.
+   */
   runJps() {
-    this.jps = this.planner.jps();
+    this.jps = this.planner.exact();
     // T of "optimal length L, fewest turns T": the exact fewest-turn optimal path.
     this.fewestTurns = this.jps.found ? this.planner.fewestTurns().turns : null;
     this.jpsSmoothed = this.jps.found ? this.planner.smoothPath(this.jps.path) : null;
