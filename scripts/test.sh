@@ -2,6 +2,7 @@
 # The one command that runs every test; it installs what is missing first.
 #   1. native:  cargo test --release (unit, property, CLI, determinism fixture, doc examples),
 #               cargo doc with warnings as errors, cargo clippy with warnings as errors
+#               (natively, and for wasm32, where src/wasm.rs and the JS API tests live)
 #   2. wasm:    the JS API tests (tests/wasm_api.rs) in Node and in headless Chrome
 #   2b. node:   the npm package (scripts/package.sh nodejs) and its quickstart example
 #   2c. types:  the package's .d.ts has no `any`, and tests/ts/example.ts type-checks (tsc)
@@ -19,6 +20,9 @@ RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 
 echo "== native: cargo clippy --release --all-targets (warnings are errors)"
 cargo clippy --release --all-targets -- -D warnings
+# src/wasm.rs and tests/wasm_api.rs compile for wasm32 only: the native pass never sees them.
+echo "== wasm: cargo clippy --release --target wasm32-unknown-unknown --lib --tests (warnings are errors)"
+cargo clippy --release --target wasm32-unknown-unknown --lib --tests -- -D warnings
 
 echo "== wasm in Node: wasm-pack test --node"
 wasm-pack test --node -- --test wasm_api

@@ -504,10 +504,8 @@ fn every_function_refuses_bad_arguments() {
         }
         // Every parameter, with every bad value.
         for (name, _) in jpiaco::params::Params::default().fields() {
-            if name == "maxSteps" || name == "maxBacktracks" {
-                if bad.is_null() {
-                    continue; // null means "auto" there
-                }
+            if (name == "maxSteps" || name == "maxBacktracks") && bad.is_null() {
+                continue; // null means "auto" there
             }
             let r = p.set_params(obj(&[(name, b())]));
             // 1.5 is a fine alpha and true a fine switch; nothing else in the list is fine anywhere.
