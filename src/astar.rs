@@ -54,7 +54,7 @@ impl Searcher {
             expanded += 1;
             if c == goal {
                 let path = self.chain(start, goal);
-                let generated = std::mem::take(&mut self.generated);
+                let generated = self.take_generated();
                 return SearchResult::finish(grid, path, generated, expanded);
             }
             let (x, y) = grid.coords(c);
@@ -68,7 +68,7 @@ impl Searcher {
                 self.relax(n, gc + step_cost(d as u8), hn, c, d as u8);
             }
         }
-        let generated = std::mem::take(&mut self.generated);
+        let generated = self.take_generated();
         SearchResult::finish(grid, Vec::new(), generated, expanded)
     }
 }

@@ -216,6 +216,30 @@ impl BitLines {
         (v & 0b111) as usize
     }
 
+    /// Bits `b..b + 3` of lines `l`, `l + 1` and `l + 2`, three bits a line from the low
+    /// end: one slice bounds test for the three word reads.
+    #[inline(always)]
+    fn bits3x3(&self, l: usize, b: usize) -> usize {
+        let (k, o) = (b / WORD_BITS, b % WORD_BITS);
+        if o + NEIGHBOURHOOD_SIDE > WORD_BITS {
+            return self.bits3x3_straddling(l, b);
+        }
+        let n = self.words;
+        let i = l * n + k;
+        let d = &self.data[i..=i + 2 * n];
+        let mask = (1 << NEIGHBOURHOOD_SIDE) - 1;
+        let line = |w: u64| ((w >> o) & mask) as usize;
+        line(d[0]) | line(d[n]) << NEIGHBOURHOOD_SIDE | line(d[2 * n]) << (2 * NEIGHBOURHOOD_SIDE)
+    }
+
+    /// [`BitLines::bits3x3`] where the three bits straddle two words (one column in 64).
+    #[cold]
+    fn bits3x3_straddling(&self, l: usize, b: usize) -> usize {
+        self.bits3(l, b)
+            | self.bits3(l + 1, b) << NEIGHBOURHOOD_SIDE
+            | self.bits3(l + 2, b) << (2 * NEIGHBOURHOOD_SIDE)
+    }
+
     /// Word `k` of the stops of line `l` for a scan towards higher bits (`forward`) or
     /// lower ones: the cells that are blocked or, entered by that scan, have a forced
     /// neighbour in the side lines `l - 1` and `l + 1` under the rule.
@@ -483,10 +507,7 @@ impl Grid {
     /// rows in three word reads. (x, y) must be on the map or on its border ring.
     #[inline]
     pub fn neighbourhood(&self, x: i32, y: i32) -> Neighbourhood {
-        let (l, b) = (y as usize, x as usize);
-        self.rows.bits3(l, b)
-            | self.rows.bits3(l + 1, b) << NEIGHBOURHOOD_SIDE
-            | self.rows.bits3(l + 2, b) << (2 * NEIGHBOURHOOD_SIDE)
+        self.rows.bits3x3(y as usize, x as usize)
     }
 
     /// Whether (x, y) is blocked, by its bit; (x, y) may be on the blocked border ring

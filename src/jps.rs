@@ -305,7 +305,7 @@ impl Searcher {
             expanded += 1;
             if c == goal {
                 let waypoints = self.chain(start, goal);
-                let generated = std::mem::take(&mut self.generated);
+                let generated = self.take_generated();
                 return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
             }
             let (x, y) = grid.coords(c);
@@ -328,7 +328,7 @@ impl Searcher {
                 }
             }
         }
-        let generated = std::mem::take(&mut self.generated);
+        let generated = self.take_generated();
         SearchResult::finish(grid, Vec::new(), generated, expanded)
     }
 }
@@ -366,7 +366,7 @@ impl Searcher {
             expanded += 1;
             if c == goal {
                 let waypoints = self.chain_with_corners(grid, start, goal);
-                let generated = std::mem::take(&mut self.generated);
+                let generated = self.take_generated();
                 return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
             }
             let (x, y) = grid.coords(c);
@@ -396,7 +396,7 @@ impl Searcher {
                 }
             }
         }
-        let generated = std::mem::take(&mut self.generated);
+        let generated = self.take_generated();
         SearchResult::finish(grid, Vec::new(), generated, expanded)
     }
 

@@ -253,7 +253,7 @@ impl Searcher {
             expanded += 1;
             if c == goal {
                 let waypoints = self.chain(start, goal);
-                let generated = std::mem::take(&mut self.generated);
+                let generated = self.take_generated();
                 return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
             }
             let (x, y) = grid.coords(c);
@@ -304,7 +304,7 @@ impl Searcher {
                 self.relax(n, gc + cost, h(nx, ny), c, d as u8);
             }
         }
-        let generated = std::mem::take(&mut self.generated);
+        let generated = self.take_generated();
         SearchResult::finish(grid, Vec::new(), generated, expanded)
     }
 }

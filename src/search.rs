@@ -53,7 +53,7 @@ impl SearchResult {
     ) -> Self {
         let path = interpolate(grid, waypoints);
         let mut m = PathMetrics::default();
-        let mut jump_points = Vec::new();
+        let mut jump_points = Vec::with_capacity(waypoints.len());
         jump_points.extend(waypoints.first());
         let mut last: Option<u8> = None;
         for (k, w) in waypoints.windows(2).enumerate() {
@@ -97,24 +97,33 @@ impl SearchResult {
 /// Every cell between consecutive waypoints (each pair is joined by a straight or
 /// diagonal line).
 pub(crate) fn interpolate(grid: &Grid, waypoints: &[u32]) -> Vec<u32> {
-    let mut out = Vec::new();
-    if let Some(&first) = waypoints.first() {
-        out.push(first);
-    }
-    for w in waypoints.windows(2) {
-        let (ax, ay) = grid.coords(w[0]);
-        let (bx, by) = grid.coords(w[1]);
-        let dx = (bx as i32 - ax as i32).signum();
-        let dy = (by as i32 - ay as i32).signum();
-        let step = dy as i64 * grid.width() as i64 + dx as i64;
-        let n = ax.abs_diff(bx).max(ay.abs_diff(by));
-        let mut c = w[0] as i64;
-        for _ in 0..n {
-            c += step;
-            out.push(c as u32);
-        }
+    let w = grid.width() as i64;
+    // Sized up front: one allocation, and the segment loops below write without growing.
+    let cells = waypoints.first().map_or(0, |_| 1)
+        + waypoints
+            .windows(2)
+            .map(|p| segment(grid, p[0], p[1]).1 as usize)
+            .sum::<usize>();
+    let mut out = Vec::with_capacity(cells);
+    out.extend(waypoints.first());
+    for p in waypoints.windows(2) {
+        let ((dx, dy), n) = segment(grid, p[0], p[1]);
+        let step = dy as i64 * w + dx as i64;
+        let from = p[0] as i64;
+        out.extend((1..=n as i64).map(|k| (from + k * step) as u32));
     }
     out
+}
+
+/// The unit step (dx, dy) from cell `a` towards `b` on one straight or diagonal line, and
+/// the number of steps.
+#[inline]
+fn segment(grid: &Grid, a: u32, b: u32) -> ((i32, i32), u32) {
+    let (ax, ay) = grid.coords(a);
+    let (bx, by) = grid.coords(b);
+    let dx = (bx as i32 - ax as i32).signum();
+    let dy = (by as i32 - ay as i32).signum();
+    ((dx, dy), ax.abs_diff(bx).max(ay.abs_diff(by)))
 }
 
 /// The direction of the start node, which has no incoming move (directions are 0..8).
@@ -245,7 +254,9 @@ impl Default for OpenList {
 
 #[inline]
 fn bucket(e: &OpenNode) -> u64 {
-    (f64::from_bits(e.f) * BUCKETS_PER_UNIT) as u64
+    // Through i64: f is finite and non-negative, and the signed conversion is one
+    // instruction where the unsigned one is a branchy sequence on x86-64.
+    (f64::from_bits(e.f) * BUCKETS_PER_UNIT) as i64 as u64
 }
 
 impl OpenList {
@@ -269,7 +280,7 @@ impl OpenList {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn push(&mut self, n: OpenNode) {
         let b = bucket(&n);
         if self.heap.is_empty() && self.pending == 0 && self.far.is_empty() {
@@ -284,7 +295,7 @@ impl OpenList {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn ring_push(&mut self, b: u64, n: OpenNode) {
         let slot = b as usize & (RING - 1);
         self.ring[slot].push(n);
@@ -292,7 +303,7 @@ impl OpenList {
         self.pending += 1;
     }
 
-    #[inline]
+    #[inline(always)]
     fn pop(&mut self) -> Option<OpenNode> {
         if self.heap.is_empty() && !self.advance() {
             return None;
@@ -324,7 +335,9 @@ impl OpenList {
         self.occupied[k] &= !(1 << (slot % OCC_BITS));
         std::mem::swap(&mut self.heap, &mut self.ring[slot]);
         self.pending -= self.heap.len();
-        self.refill_from_far();
+        if !self.far.is_empty() {
+            self.refill_from_far();
+        }
         for i in (0..self.heap.len() / 2).rev() {
             let e = self.heap[i];
             self.sift_down(i, e);
@@ -346,7 +359,7 @@ impl OpenList {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn heap_push(&mut self, n: OpenNode) {
         let mut i = self.heap.len();
         self.heap.push(n);
@@ -381,7 +394,7 @@ impl OpenList {
         self.heap[i] = e;
     }
 
-    #[inline]
+    #[inline(always)]
     fn heap_pop(&mut self) -> Option<OpenNode> {
         let last = self.heap.pop()?;
         let len = self.heap.len();
@@ -426,6 +439,9 @@ pub struct Searcher {
     generation: u32,
     open: OpenList,
     pub(crate) generated: Vec<u32>,
+    /// How many nodes the last query generated: the next query's `generated` starts with
+    /// that capacity, so it rarely grows (queries on one map generate similar numbers).
+    generated_hint: usize,
 }
 
 /// The last generation before the marks (`2 * generation + 1`) would overflow.
@@ -450,7 +466,14 @@ impl Searcher {
             self.generation = 1;
         }
         self.open.clear();
-        self.generated = Vec::new();
+        self.generated = Vec::with_capacity(self.generated_hint);
+    }
+
+    /// The nodes this query generated, for its result.
+    #[inline]
+    pub(crate) fn take_generated(&mut self) -> Vec<u32> {
+        self.generated_hint = self.generated.len();
+        std::mem::take(&mut self.generated)
     }
 
     #[inline]
@@ -460,7 +483,7 @@ impl Searcher {
 
     /// Takes the next node to expand off the open list: skips entries that are closed or
     /// superseded by a cheaper one, and closes the node it returns.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn pop_open(&mut self) -> Option<(u32, f64)> {
         let closed = self.seen_mark() + 1;
         while let Some(e) = self.open.pop() {
@@ -476,7 +499,7 @@ impl Searcher {
 
     /// Offers node `i` with cost `g` from `parent`, reached by a move in direction `dir`;
     /// pushes it if it is new or cheaper.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn relax(&mut self, i: u32, g: f64, h: f64, parent: u32, dir: u8) {
         let seen = self.seen_mark();
         let n = &mut self.nodes[i as usize];
