@@ -163,9 +163,10 @@ impl OpenNode {
     /// Whether `self` comes off the open list before `o`: smallest f first, then the
     /// deeper node (largest g), then the lower index, so ties break the same way on every
     /// platform.
-    #[inline]
+    #[inline(always)]
     fn before(&self, o: &Self) -> bool {
-        (self.key(), self.idx) < (o.key(), o.idx)
+        let (a, b) = (self.key(), o.key());
+        a < b || (a == b && self.idx < o.idx)
     }
 }
 
@@ -361,17 +362,19 @@ impl OpenList {
 
     #[inline(always)]
     fn heap_push(&mut self, n: OpenNode) {
-        let mut i = self.heap.len();
         self.heap.push(n);
+        // On a slice, so the index tests fold into the loop conditions.
+        let heap = &mut self.heap[..];
+        let mut i = heap.len() - 1;
         while i > 0 {
             let p = (i - 1) / 2;
-            if !n.before(&self.heap[p]) {
+            if !n.before(&heap[p]) {
                 break;
             }
-            self.heap[i] = self.heap[p];
+            heap[i] = heap[p];
             i = p;
         }
-        self.heap[i] = n;
+        heap[i] = n;
     }
 
     #[inline]
@@ -397,11 +400,12 @@ impl OpenList {
     #[inline(always)]
     fn heap_pop(&mut self) -> Option<OpenNode> {
         let last = self.heap.pop()?;
-        let len = self.heap.len();
+        let heap = &mut self.heap[..];
+        let len = heap.len();
         if len == 0 {
             return Some(last);
         }
-        let top = self.heap[0];
+        let top = heap[0];
         // Move the hole down to a leaf along the smaller children, then sift `last` up
         // from there: fewer comparisons than a plain sift-down, as in the std heap.
         let mut i = 0;
@@ -410,23 +414,23 @@ impl OpenList {
             if c >= len {
                 break;
             }
-            let c = if c + 1 < len && self.heap[c + 1].before(&self.heap[c]) {
+            let c = if c + 1 < len && heap[c + 1].before(&heap[c]) {
                 c + 1
             } else {
                 c
             };
-            self.heap[i] = self.heap[c];
+            heap[i] = heap[c];
             i = c;
         }
         while i > 0 {
             let p = (i - 1) / 2;
-            if !last.before(&self.heap[p]) {
+            if !last.before(&heap[p]) {
                 break;
             }
-            self.heap[i] = self.heap[p];
+            heap[i] = heap[p];
             i = p;
         }
-        self.heap[i] = last;
+        heap[i] = last;
         Some(top)
     }
 }
