@@ -51,15 +51,20 @@ impl SearchResult {
         generated: Vec<u32>,
         expanded: u32,
     ) -> Self {
-        let path = interpolate(grid, waypoints);
+        // Each waypoint's coordinates once (a division each).
+        let xy: Vec<(i32, i32)> = waypoints
+            .iter()
+            .map(|&c| {
+                let (x, y) = grid.coords(c);
+                (x as i32, y as i32)
+            })
+            .collect();
         let mut m = PathMetrics::default();
         let mut jump_points = Vec::with_capacity(waypoints.len());
         jump_points.extend(waypoints.first());
         let mut last: Option<u8> = None;
-        for (k, w) in waypoints.windows(2).enumerate() {
-            let (ax, ay) = grid.coords(w[0]);
-            let (bx, by) = grid.coords(w[1]);
-            let (dx, dy) = (bx as i32 - ax as i32, by as i32 - ay as i32);
+        for (k, w) in xy.windows(2).enumerate() {
+            let (dx, dy) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
             let steps = dx.unsigned_abs().max(dy.unsigned_abs());
             let d = dir_of(dx.signum(), dy.signum()).expect("waypoints differ");
             if is_diagonal(d) {
@@ -78,6 +83,19 @@ impl SearchResult {
             }
             last = Some(d);
         }
+        // Every cell between consecutive waypoints, in one allocation of the known size.
+        let mut path = Vec::with_capacity(
+            waypoints.len().min(1) + (m.straight_steps + m.diagonal_steps) as usize,
+        );
+        path.extend(waypoints.first());
+        let width = grid.width() as i64;
+        for (p, w) in waypoints.windows(2).zip(xy.windows(2)) {
+            let (dx, dy) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
+            let step = dy.signum() as i64 * width + dx.signum() as i64;
+            let n = dx.unsigned_abs().max(dy.unsigned_abs()) as i64;
+            let from = p[0] as i64;
+            path.extend((1..=n).map(|k| (from + k * step) as u32));
+        }
         if path.len() > 1 {
             jump_points.extend(waypoints.last());
         }
@@ -92,38 +110,6 @@ impl SearchResult {
             metrics: m,
         }
     }
-}
-
-/// Every cell between consecutive waypoints (each pair is joined by a straight or
-/// diagonal line).
-pub(crate) fn interpolate(grid: &Grid, waypoints: &[u32]) -> Vec<u32> {
-    let w = grid.width() as i64;
-    // Sized up front: one allocation, and the segment loops below write without growing.
-    let cells = waypoints.first().map_or(0, |_| 1)
-        + waypoints
-            .windows(2)
-            .map(|p| segment(grid, p[0], p[1]).1 as usize)
-            .sum::<usize>();
-    let mut out = Vec::with_capacity(cells);
-    out.extend(waypoints.first());
-    for p in waypoints.windows(2) {
-        let ((dx, dy), n) = segment(grid, p[0], p[1]);
-        let step = dy as i64 * w + dx as i64;
-        let from = p[0] as i64;
-        out.extend((1..=n as i64).map(|k| (from + k * step) as u32));
-    }
-    out
-}
-
-/// The unit step (dx, dy) from cell `a` towards `b` on one straight or diagonal line, and
-/// the number of steps.
-#[inline]
-fn segment(grid: &Grid, a: u32, b: u32) -> ((i32, i32), u32) {
-    let (ax, ay) = grid.coords(a);
-    let (bx, by) = grid.coords(b);
-    let dx = (bx as i32 - ax as i32).signum();
-    let dy = (by as i32 - ay as i32).signum();
-    ((dx, dy), ax.abs_diff(bx).max(ay.abs_diff(by)))
 }
 
 /// The direction of the start node, which has no incoming move (directions are 0..8).
