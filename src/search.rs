@@ -94,7 +94,8 @@ impl SearchResult {
             let step = dy.signum() as i64 * width + dx.signum() as i64;
             let n = dx.unsigned_abs().max(dy.unsigned_abs()) as i64;
             let from = p[0] as i64;
-            path.extend((1..=n).map(|k| (from + k * step) as u32));
+            // A half-open range: its exact length lets the loop vectorise.
+            path.extend((1..n + 1).map(|k| (from + k * step) as u32));
         }
         if path.len() > 1 {
             jump_points.extend(waypoints.last());
