@@ -24,6 +24,28 @@ pub struct PathMetrics {
     pub max_turn_deg: u32,
 }
 
+impl PathMetrics {
+    /// Adds `steps` moves in direction `d` after a segment in direction `last` (`None` at
+    /// the start): the step counts, and a turn when the heading changes. Returns whether it
+    /// turned. Cell by cell (`path_metrics`) and segment by segment (JPS's waypoints) count
+    /// alike through this.
+    #[inline]
+    pub(crate) fn add_segment(&mut self, last: Option<u8>, d: u8, steps: u32) -> bool {
+        if is_diagonal(d) {
+            self.diagonal_steps += steps;
+        } else {
+            self.straight_steps += steps;
+        }
+        let t = last.map_or(0, |l| turn_units(l, d) as u32 * DEG_PER_UNIT);
+        if t > 0 {
+            self.turns += 1;
+            self.total_turn_deg += t;
+            self.max_turn_deg = self.max_turn_deg.max(t);
+        }
+        t > 0
+    }
+}
+
 /// Metrics of a path given as cell indices. The path must be a chain of unit steps
 /// (as `validate_path` checks); steps that are not are ignored.
 pub fn path_metrics(grid: &Grid, path: &[u32]) -> PathMetrics {
@@ -33,19 +55,7 @@ pub fn path_metrics(grid: &Grid, path: &[u32]) -> PathMetrics {
         let Some(d) = step_dir(grid, w[0], w[1]) else {
             continue;
         };
-        if is_diagonal(d) {
-            m.diagonal_steps += 1;
-        } else {
-            m.straight_steps += 1;
-        }
-        if let Some(l) = last {
-            let t = turn_units(l, d) as u32 * DEG_PER_UNIT;
-            if t > 0 {
-                m.turns += 1;
-                m.total_turn_deg += t;
-                m.max_turn_deg = m.max_turn_deg.max(t);
-            }
-        }
+        m.add_segment(last, d, 1);
         last = Some(d);
     }
     m.length = length_of_counts(m.straight_steps, m.diagonal_steps);

@@ -1,8 +1,8 @@
 //! What the exact searches (JPS, A*, Dijkstra) share: their result, the open list and
 //! per-cell state that is reused across queries, so one query costs its work, not the map size.
 
-use crate::grid::{dir_of, is_diagonal, turn_units, Grid};
-use crate::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics, DEG_PER_UNIT};
+use crate::grid::{dir_of, Grid};
+use crate::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
 
 /// The answer of one exact search.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -67,19 +67,8 @@ impl SearchResult {
             let (dx, dy) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
             let steps = dx.unsigned_abs().max(dy.unsigned_abs());
             let d = dir_of(dx.signum(), dy.signum()).expect("waypoints differ");
-            if is_diagonal(d) {
-                m.diagonal_steps += steps;
-            } else {
-                m.straight_steps += steps;
-            }
-            if let Some(l) = last {
-                let t = turn_units(l, d) as u32 * DEG_PER_UNIT;
-                if t > 0 {
-                    m.turns += 1;
-                    m.total_turn_deg += t;
-                    m.max_turn_deg = m.max_turn_deg.max(t);
-                    jump_points.push(waypoints[k]);
-                }
+            if m.add_segment(last, d, steps) {
+                jump_points.push(waypoints[k]);
             }
             last = Some(d);
         }
