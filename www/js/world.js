@@ -228,12 +228,7 @@ export class World {
     const check = this.replaced(this.planner.openReport(text));
     const report = JSON.parse(text);
     report.iterations.forEach((row) => {
-      row.boards.forEach((b, k) => {
-        const h = this.history[this.names[k]];
-        h.n = row.iteration;
-        const prev = h.points.length ? h.points[h.points.length - 1][1] : null;
-        if (b.bestLength != null && b.bestLength !== prev) h.points.push([row.iteration, b.bestLength]);
-      });
+      row.boards.forEach((b, k) => this.record(this.names[k], row.iteration, b.bestLength));
     });
     this.optimumPoints = [[0, report.optimal], ...report.events.map((e) => [e.iteration, e.optimal])];
     this.edits = report.events.map((e) => e.iteration);
@@ -271,11 +266,16 @@ export class World {
       this.last[name] = s;
       // Smoothing walks the best path once: only when it changed.
       if (s.improved) this.smoothed[name] = this.planner.smoothPath(this.planner.bestPath(name));
-      const h = this.history[name];
-      h.n = s.iteration;
-      const prev = h.points.length ? h.points[h.points.length - 1][1] : null;
-      if (s.bestLength != null && s.bestLength !== prev) h.points.push([s.iteration, s.bestLength]);
+      this.record(name, s.iteration, s.bestLength);
     });
+  }
+
+  /** Board `name` ran `iteration` with this best so far: a point where the best changed. */
+  record(name, iteration, bestLength) {
+    const h = this.history[name];
+    h.n = iteration;
+    const prev = h.points.length ? h.points[h.points.length - 1][1] : null;
+    if (bestLength != null && bestLength !== prev) h.points.push([iteration, bestLength]);
   }
 
   msPerIteration(name) {
