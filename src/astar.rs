@@ -4,7 +4,7 @@
 use std::sync::OnceLock;
 
 use crate::grid::{nb_moves, octile, step_cost, Grid, Rule, DX, DY, NEIGHBOURHOODS};
-use crate::search::{SearchResult, Searcher, NO_DIR};
+use crate::search::{Popped, SearchResult, Searcher, NO_DIR};
 
 /// A* from `start` to `goal` (cell indices, both free).
 pub fn astar(grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
@@ -50,7 +50,7 @@ impl Searcher {
         let (sx, sy) = grid.coords(start);
         self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
         let mut expanded = 0u32;
-        while let Some((c, gc)) = self.pop_open() {
+        while let Some(Popped { idx: c, g: gc, .. }) = self.pop_open() {
             expanded += 1;
             if c == goal {
                 let path = self.chain(start, goal);

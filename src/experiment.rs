@@ -94,7 +94,8 @@ pub struct ScenSummary {
     pub solved: usize,
     /// Largest `|length - optimal| / optimal` over solved rows (absolute when optimal is 0).
     pub max_rel_error: f64,
-    /// Mean wall time of one query in microseconds (endpoint checks excluded).
+    /// Mean wall time of one query in microseconds on a warm searcher (after one untimed
+    /// pass over the rows; endpoint checks excluded).
     pub us_per_query: f64,
     /// Mean nodes expanded per query: the work measure that does not depend on the machine.
     pub mean_expanded: f64,
@@ -127,7 +128,13 @@ pub fn run_scenarios(
     } else {
         0.0
     };
+    // One untimed pass first: the timed pass then measures what a program that queries
+    // one map many times pays per query (a warm node store and open list), not the
+    // first touch of the searcher's memory.
     let mut searcher = Searcher::new();
+    for &(s, g, _) in &queries {
+        std::hint::black_box(algo.run(&mut searcher, grid, table.as_ref(), s, g, rule));
+    }
     let mut solved = 0;
     let mut max_rel_error: f64 = 0.0;
     let mut expanded = 0u64;

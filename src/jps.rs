@@ -12,7 +12,7 @@
 use std::sync::OnceLock;
 
 use crate::grid::{nb_free, octile, Grid, Neighbourhood, Rule, DX, DY, NEIGHBOURHOODS, SQRT2};
-use crate::search::{SearchResult, Searcher, NO_DIR};
+use crate::search::{Popped, SearchResult, Searcher, NO_DIR};
 
 /// JPS from `start` to `goal` (cell indices, both free).
 pub fn jps(grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
@@ -301,7 +301,7 @@ impl Searcher {
         let (sx, sy) = grid.coords(start);
         self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
         let mut expanded = 0u32;
-        while let Some((c, gc)) = self.pop_open() {
+        while let Some(Popped { idx: c, g: gc, dir }) = self.pop_open() {
             expanded += 1;
             if c == goal {
                 let waypoints = self.chain(start, goal);
@@ -310,7 +310,7 @@ impl Searcher {
             }
             let (x, y) = grid.coords(c);
             let (x, y) = (x as i32, y as i32);
-            let from = self.nodes[c as usize].dir() as usize;
+            let from = dir as usize;
             let mut dirs = table[from][grid.neighbourhood(x, y)];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
@@ -362,7 +362,7 @@ impl Searcher {
         self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
         let mut expanded = 0u32;
         let mut found: Vec<Found> = Vec::new();
-        while let Some((c, gc)) = self.pop_open() {
+        while let Some(Popped { idx: c, g: gc, dir }) = self.pop_open() {
             expanded += 1;
             if c == goal {
                 let waypoints = self.chain_with_corners(grid, start, goal);
@@ -371,7 +371,7 @@ impl Searcher {
             }
             let (x, y) = grid.coords(c);
             let (x, y) = (x as i32, y as i32);
-            let from = self.nodes[c as usize].dir() as usize;
+            let from = dir as usize;
             let mut dirs = table[from][grid.neighbourhood(x, y)];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;

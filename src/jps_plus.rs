@@ -20,7 +20,7 @@
 
 use crate::grid::{octile, Grid, Rule, DX, DY, SQRT2};
 use crate::jps::successor_table;
-use crate::search::{SearchResult, Searcher, NO_DIR};
+use crate::search::{prefetch, Popped, SearchResult, Searcher, NO_DIR};
 
 /// Directions per cell.
 const DIRS: usize = 8;
@@ -249,7 +249,7 @@ impl Searcher {
         let (sx, sy) = grid.coords(start);
         self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
         let mut expanded = 0u32;
-        while let Some((c, gc)) = self.pop_open() {
+        while let Some(Popped { idx: c, g: gc, dir }) = self.pop_open() {
             expanded += 1;
             if c == goal {
                 let waypoints = self.chain(start, goal);
@@ -258,7 +258,7 @@ impl Searcher {
             }
             let (x, y) = grid.coords(c);
             let (x, y) = (x as i32, y as i32);
-            let from = self.nodes[c as usize].dir() as usize;
+            let from = dir as usize;
             let mut dirs = successors[from][grid.neighbourhood(x, y)];
             let entries = &table.dist[c as usize * DIRS..(c as usize + 1) * DIRS];
             while dirs != 0 {
@@ -301,6 +301,7 @@ impl Searcher {
                     steps as f64
                 };
                 let n = grid.index(nx as u32, ny as u32);
+                prefetch(&table.dist[n as usize * DIRS]);
                 self.relax(n, gc + cost, h(nx, ny), c, d as u8);
             }
         }

@@ -102,6 +102,23 @@ impl SearchResult {
     }
 }
 
+/// Asks the processor to bring the cache line of `item` in ahead of use (a hint: no
+/// effect on results; nothing on targets without a prefetch instruction, such as wasm).
+/// The searches read a node's per-cell data (the JPS+ jump entries) only when it comes
+/// off the open list, long after it was pushed: a miss on every expansion on big maps,
+/// and on the critical path, since the next pushes depend on it.
+#[inline(always)]
+pub(crate) fn prefetch<T>(item: &T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch reads nothing architecturally and cannot fault.
+    unsafe {
+        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+        _mm_prefetch::<_MM_HINT_T0>(item as *const T as *const i8);
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = item;
+}
+
 /// The direction of the start node, which has no incoming move (directions are 0..8).
 pub(crate) const NO_DIR: u8 = 8;
 
@@ -109,6 +126,10 @@ pub(crate) const NO_DIR: u8 = 8;
 /// the heap compares integers, not floats. `key` holds f in its high half and the
 /// complement of g in its low half, so one 128-bit comparison orders by f, then by the
 /// deeper node (larger g).
+///
+/// The entry also carries the direction of the move that reached the node, in what would
+/// be padding: a pop then needs neither the node's cost nor its direction from the node
+/// store (a cache miss per expansion on big maps).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct OpenNode {
     /// The bits of f.
@@ -116,6 +137,8 @@ pub(crate) struct OpenNode {
     /// The complement of the bits of g.
     not_g: u64,
     pub idx: u32,
+    /// The direction of the move from the parent ([`NO_DIR`] at the start).
+    dir: u8,
 }
 
 /// Bits of a cost in the 128-bit comparison key.
@@ -123,11 +146,12 @@ const COST_BITS: u32 = 64;
 
 impl OpenNode {
     #[inline]
-    pub fn new(f: f64, g: f64, idx: u32) -> Self {
+    pub fn new(f: f64, g: f64, idx: u32, dir: u8) -> Self {
         OpenNode {
             f: f.to_bits(),
             not_g: !g.to_bits(),
             idx,
+            dir,
         }
     }
 
@@ -146,15 +170,16 @@ impl OpenNode {
     }
 }
 
-/// One cell's search state, 16 bytes together so a visit touches one cache line.
+/// One cell's search state: its cost and how it was reached. Whether it belongs to the
+/// current query lives apart, in [`Searcher::marks`], so the test that comes first on
+/// every visit reads a small array that stays in cache, and a new node's state is only
+/// written, never read.
 #[derive(Clone, Copy, Default)]
 pub(crate) struct Node {
     pub g: f64,
     /// The parent's index in the low [`PARENT_BITS`] bits, the direction of the move from
     /// it (JPS prunes by it; [`NO_DIR`] at the start) above them.
     link: u32,
-    /// `2 * generation` when seen in the current query, plus 1 once closed.
-    mark: u32,
 }
 
 /// Bits of a parent index in [`Node`]: enough for the largest map ([`crate::grid::MAX_SIDE`]
@@ -416,7 +441,14 @@ impl OpenList {
 #[derive(Default)]
 pub struct Searcher {
     pub(crate) nodes: Vec<Node>,
-    generation: u32,
+    /// Per cell: `2 * generation` when seen in the current query, plus 1 once closed.
+    /// Two bytes a cell (512 KiB on 512x512), apart from `nodes`, so it stays in cache.
+    marks: Vec<u16>,
+    generation: u16,
+    /// Whether this query lowered an open node's cost without lowering its f (the sums
+    /// round to the same float): only then can a superseded entry come off the open list
+    /// before the node's current one, and [`Searcher::pop_open`] must compare costs.
+    f_collision: bool,
     open: OpenList,
     pub(crate) generated: Vec<u32>,
     /// How many nodes the last query generated: the next query's `generated` starts with
@@ -425,7 +457,16 @@ pub struct Searcher {
 }
 
 /// The last generation before the marks (`2 * generation + 1`) would overflow.
-const MAX_GENERATION: u32 = u32::MAX / 2 - 1;
+const MAX_GENERATION: u16 = u16::MAX / 2 - 1;
+
+/// A node taken off the open list: its cell, its cost, and the direction of the move
+/// that reached it.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Popped {
+    pub idx: u32,
+    pub g: f64,
+    pub dir: u8,
+}
 
 impl Searcher {
     /// An empty searcher; its buffers are sized to the map on the first query (and again
@@ -438,13 +479,15 @@ impl Searcher {
     pub(crate) fn begin(&mut self, n: usize) {
         if self.nodes.len() != n {
             self.nodes = vec![Node::default(); n];
+            self.marks = vec![0; n];
             self.generation = 0;
         }
         self.generation += 1;
         if self.generation > MAX_GENERATION {
-            self.nodes.fill(Node::default());
+            self.marks.fill(0);
             self.generation = 1;
         }
+        self.f_collision = false;
         self.open.clear();
         self.generated = Vec::with_capacity(self.generated_hint);
     }
@@ -457,22 +500,33 @@ impl Searcher {
     }
 
     #[inline]
-    fn seen_mark(&self) -> u32 {
+    fn seen_mark(&self) -> u16 {
         self.generation * 2
     }
 
     /// Takes the next node to expand off the open list: skips entries that are closed or
     /// superseded by a cheaper one, and closes the node it returns.
+    ///
+    /// A node's entries were pushed with falling costs and so (its h fixed) falling f:
+    /// its current entry comes off first, and every later one finds it closed. Only
+    /// when two of its f collided ([`Searcher::f_collision`]) can a superseded entry
+    /// come first; then the cost is checked against the node store.
     #[inline(always)]
-    pub(crate) fn pop_open(&mut self) -> Option<(u32, f64)> {
+    pub(crate) fn pop_open(&mut self) -> Option<Popped> {
         let closed = self.seen_mark() + 1;
         while let Some(e) = self.open.pop() {
-            let n = &mut self.nodes[e.idx as usize];
-            if n.mark == closed || e.not_g != !n.g.to_bits() {
+            let i = e.idx as usize;
+            if self.marks[i] == closed
+                || (self.f_collision && e.not_g != !self.nodes[i].g.to_bits())
+            {
                 continue;
             }
-            n.mark = closed;
-            return Some((e.idx, n.g));
+            self.marks[i] = closed;
+            return Some(Popped {
+                idx: e.idx,
+                g: f64::from_bits(!e.not_g),
+                dir: e.dir,
+            });
         }
         None
     }
@@ -482,19 +536,27 @@ impl Searcher {
     #[inline(always)]
     pub(crate) fn relax(&mut self, i: u32, g: f64, h: f64, parent: u32, dir: u8) {
         let seen = self.seen_mark();
-        let n = &mut self.nodes[i as usize];
-        if n.mark >= seen {
+        let m = &mut self.marks[i as usize];
+        let link = parent | (dir as u32) << PARENT_BITS;
+        if *m >= seen {
             // Seen in this query: closed, or open at a cost as good.
-            if n.mark > seen || g >= n.g {
+            if *m > seen {
                 return;
             }
+            let n = &mut self.nodes[i as usize];
+            if g >= n.g {
+                return;
+            }
+            if (n.g + h).to_bits() == (g + h).to_bits() {
+                self.f_collision = true;
+            }
+            *n = Node { g, link };
         } else {
-            n.mark = seen;
+            *m = seen;
             self.generated.push(i);
+            self.nodes[i as usize] = Node { g, link };
         }
-        n.g = g;
-        n.link = parent | (dir as u32) << PARENT_BITS;
-        self.open.push(OpenNode::new(g + h, g, i));
+        self.open.push(OpenNode::new(g + h, g, i, dir));
     }
 
     /// The chain of parents from `goal` back to `start`, in start-to-goal order.
@@ -507,5 +569,46 @@ impl Searcher {
         }
         out.reverse();
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_lowered_cost_with_the_same_f_still_comes_off_first() {
+        // f = g + h rounds both costs to the same float: the superseded entry (larger g)
+        // is ahead of the current one at equal f, and must be skipped.
+        let h = (1u64 << 53) as f64;
+        assert_eq!(0.5 + h, 0.25 + h);
+        let mut s = Searcher::new();
+        s.begin(4);
+        s.relax(2, 0.5, h, 0, 1);
+        s.relax(2, 0.25, h, 1, 3);
+        let p = s.pop_open().expect("the node is open");
+        assert_eq!((p.idx, p.g, p.dir), (2, 0.25, 3));
+        assert_eq!(s.nodes[2].parent(), 1);
+        assert!(s.pop_open().is_none());
+        // The next query starts clean.
+        s.begin(4);
+        assert!(!s.f_collision);
+        s.relax(2, 0.5, 1.0, 0, 1);
+        s.relax(2, 0.25, 1.0, 0, 1);
+        assert_eq!(s.pop_open().map(|p| p.g), Some(0.25));
+        assert!(s.pop_open().is_none());
+    }
+
+    #[test]
+    fn marks_survive_the_generation_wrapping_round() {
+        let mut s = Searcher::new();
+        s.begin(3);
+        s.relax(1, 1.0, 0.0, 0, 0);
+        s.generation = MAX_GENERATION;
+        s.begin(3);
+        assert_eq!(s.generation, 1);
+        assert!(s.marks.iter().all(|&m| m == 0));
+        s.relax(1, 2.0, 0.0, 0, 0);
+        assert_eq!(s.pop_open().map(|p| (p.idx, p.g)), Some((1, 2.0)));
     }
 }
