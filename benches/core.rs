@@ -195,14 +195,14 @@ fn main() {
         let mut us = Vec::new();
         let mut err_jps: f64 = 0.0;
         for algo in Exact::ALL {
-            let prep = if algo == Exact::JpsPlus {
+            let prep = if algo.needs_table() {
                 median(reps, || {
                     black_box(JumpTable::build(&q.grid, Rule::Strict));
                 }) * 1e3
             } else {
                 0.0
             };
-            let table = (algo == Exact::JpsPlus).then(|| JumpTable::build(&q.grid, Rule::Strict));
+            let table = (algo.needs_table()).then(|| JumpTable::build(&q.grid, Rule::Strict));
             let mut err: f64 = 0.0;
             let mut expanded = 0u64;
             for &(s, g, opt) in &q.rows {
@@ -220,7 +220,7 @@ fn main() {
             }) * 1e6
                 / n;
             us.push((algo, t));
-            let prep = if algo == Exact::JpsPlus { prep } else { 0.0 };
+            let prep = if algo.needs_table() { prep } else { 0.0 };
             variant_rows.push((q.name.clone(), algo, t, expanded as f64 / n, prep, err));
         }
         let of = |a: Exact| us.iter().find(|(b, _)| *b == a).map(|&(_, t)| t).unwrap();

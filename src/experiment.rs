@@ -25,21 +25,36 @@ pub enum Exact {
     Jps2,
     /// JPS+: jumps read from a table built once per map ([`crate::jps_plus`]).
     JpsPlus,
+    /// JPS2+: JPS2's pruning on JPS+'s table ([`Searcher::jps2_plus`]).
+    Jps2Plus,
 }
 
 impl Exact {
     /// Every exact search, in the order the CLI and the benchmarks list them.
-    pub const ALL: [Exact; 4] = [Exact::Jps, Exact::Jps2, Exact::JpsPlus, Exact::Astar];
+    pub const ALL: [Exact; 5] = [
+        Exact::Jps,
+        Exact::Jps2,
+        Exact::JpsPlus,
+        Exact::Jps2Plus,
+        Exact::Astar,
+    ];
 
-    /// The name the CLI takes and prints (`jps`, `astar`, `jps2` or `jpsplus`), also the
-    /// `algo` of the JS API's `findPath`.
+    /// The name the CLI takes and prints (`jps`, `astar`, `jps2`, `jpsplus` or
+    /// `jps2plus`), also the `algo` of the JS API's `findPath`.
     pub fn name(self) -> &'static str {
         match self {
             Exact::Jps => "jps",
             Exact::Astar => "astar",
             Exact::Jps2 => "jps2",
             Exact::JpsPlus => "jpsplus",
+            Exact::Jps2Plus => "jps2plus",
         }
+    }
+
+    /// Whether the search reads a [`JumpTable`] of the map (built once, then kept up to
+    /// date while the map is edited).
+    pub fn needs_table(self) -> bool {
+        matches!(self, Exact::JpsPlus | Exact::Jps2Plus)
     }
 
     /// Reads a name written by [`Exact::name`]; the error lists the accepted names.
@@ -57,10 +72,10 @@ impl Exact {
     }
 
     /// One query with `searcher`; `table` must be the map's jump table under `rule` for
-    /// [`Exact::JpsPlus`] (the others ignore it).
+    /// the searches that [need one](Exact::needs_table) (the others ignore it).
     ///
     /// # Panics
-    /// For [`Exact::JpsPlus`] without a table.
+    /// For JPS+ or JPS2+ without a table.
     pub fn run(
         self,
         searcher: &mut Searcher,
@@ -78,6 +93,11 @@ impl Exact {
                 let t = table.expect("JPS+ needs its jump table");
                 debug_assert_eq!(t.rule(), rule);
                 searcher.jps_plus(grid, t, start, goal)
+            }
+            Exact::Jps2Plus => {
+                let t = table.expect("JPS2+ needs its jump table");
+                debug_assert_eq!(t.rule(), rule);
+                searcher.jps2_plus(grid, t, start, goal)
             }
         }
     }
@@ -122,7 +142,7 @@ pub fn run_scenarios(
         queries.push((s, g, r.optimal));
     }
     let t0 = Instant::now();
-    let table = (algo == Exact::JpsPlus).then(|| JumpTable::build(grid, rule));
+    let table = algo.needs_table().then(|| JumpTable::build(grid, rule));
     let preprocess_ms = if table.is_some() {
         t0.elapsed().as_secs_f64() * 1e3
     } else {

@@ -402,7 +402,7 @@ impl Searcher {
 
     /// The parent chain from `start` to `goal` with the corner of every diagonal-then-
     /// straight edge of JPS2 put back, so each consecutive pair lies on one line.
-    fn chain_with_corners(&self, grid: &Grid, start: u32, goal: u32) -> Vec<u32> {
+    pub(crate) fn chain_with_corners(&self, grid: &Grid, start: u32, goal: u32) -> Vec<u32> {
         let chain = self.chain(start, goal);
         let mut out = Vec::with_capacity(chain.len() * 2);
         out.extend(chain.first());

@@ -270,22 +270,9 @@ impl Searcher {
                 // How far the goal lies along the ray, or along the diagonal to its row or
                 // column; 0 when it is not ahead.
                 let ahead = if dx != 0 && dy != 0 {
-                    let (ex, ey) = ((gxi - x) * dx, (gyi - y) * dy);
-                    if ex > 0 && ey > 0 {
-                        ex.min(ey)
-                    } else {
-                        0
-                    }
-                } else if dy == 0 {
-                    if gyi == y {
-                        ((gxi - x) * dx).max(0)
-                    } else {
-                        0
-                    }
-                } else if gxi == x {
-                    ((gyi - y) * dy).max(0)
+                    goal_ahead_diagonal(x, y, dx, dy, gxi, gyi)
                 } else {
-                    0
+                    goal_ahead_straight(x, y, dx, dy, gxi, gyi)
                 };
                 let steps = if ahead > 0 && ahead <= reach {
                     ahead
@@ -307,6 +294,140 @@ impl Searcher {
         }
         let generated = self.take_generated();
         SearchResult::finish(grid, Vec::new(), generated, expanded)
+    }
+}
+
+impl Searcher {
+    /// JPS2+: JPS+ with JPS2's pruning ([`Searcher::jps2`]). A diagonal jump does not
+    /// stop at the cells where the table says a straight jump finds a jump point: it
+    /// generates those jump points from the node it left (the diagonal cell a corner of
+    /// the edge) and reads on along the diagonal, so the intermediate diagonal cells are
+    /// never nodes. Under `cut`, a cell with a diagonal forced neighbour stays a node.
+    /// Same lengths as [`Searcher::jps_plus`] with the same table.
+    ///
+    /// ```rust
+    /// use jpiaco::{jps_plus::JumpTable, mapfmt::parse_map, Rule, Searcher};
+    ///
+    /// let grid = parse_map("0000\n0100\n0000\n").unwrap();
+    /// let table = JumpTable::build(&grid, Rule::Strict);
+    /// let r = Searcher::new().jps2_plus(&grid, &table, grid.index(0, 0), grid.index(3, 2));
+    /// assert_eq!(r.length, 3.0 + std::f64::consts::SQRT_2);
+    /// ```
+    ///
+    /// # Panics
+    /// If the table was built for another map size.
+    pub fn jps2_plus(
+        &mut self,
+        grid: &Grid,
+        table: &JumpTable,
+        start: u32,
+        goal: u32,
+    ) -> SearchResult {
+        assert!(table.fits(grid), "the table was built for another map size");
+        self.begin(grid.len());
+        let (gx, gy) = grid.coords(goal);
+        let (gxi, gyi) = (gx as i32, gy as i32);
+        let cut = table.rule == Rule::Cut;
+        let successors = successor_table(table.rule);
+        let h = |x: i32, y: i32| octile(x as u32, y as u32, gx, gy);
+        let (sx, sy) = grid.coords(start);
+        self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
+        let mut expanded = 0u32;
+        while let Some(Popped { idx: c, g: gc, dir }) = self.pop_open() {
+            expanded += 1;
+            if c == goal {
+                let waypoints = self.chain_with_corners(grid, start, goal);
+                let generated = self.take_generated();
+                return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
+            }
+            let (x, y) = grid.coords(c);
+            let (x, y) = (x as i32, y as i32);
+            let mut dirs = successors[dir as usize][grid.neighbourhood(x, y)];
+            // Offers the node `steps` cells from (px, py) in direction `d`, `diagonal`
+            // diagonal steps after `c`.
+            let offer = |s: &mut Searcher, px: i32, py: i32, d: usize, steps: i32, diag: i32| {
+                let (nx, ny) = (px + steps * DX[d], py + steps * DY[d]);
+                let n = grid.index(nx as u32, ny as u32);
+                prefetch(&table.dist[n as usize * DIRS]);
+                let straight = if DX[d] != 0 && DY[d] != 0 { 0 } else { steps };
+                let g = gc + diag as f64 * SQRT2 + straight as f64;
+                s.relax(n, g, h(nx, ny), c, d as u8);
+            };
+            while dirs != 0 {
+                let d = dirs.trailing_zeros() as usize;
+                dirs &= dirs - 1;
+                let (dx, dy) = (DX[d], DY[d]);
+                if dx == 0 || dy == 0 {
+                    let v = table.dist[c as usize * DIRS + d] as i32;
+                    let ahead = goal_ahead_straight(x, y, dx, dy, gxi, gyi);
+                    if ahead > 0 && ahead <= v.abs() {
+                        offer(self, x, y, d, ahead, 0);
+                    } else if v > 0 {
+                        offer(self, x, y, d, v, 0);
+                    }
+                    continue;
+                }
+                let (hd, vd) = (if dx > 0 { 0 } else { 4 }, if dy > 0 { 2 } else { 6 });
+                let (mut px, mut py, mut diag) = (x, y, 0);
+                loop {
+                    let p = (py as u32 * grid.width() + px as u32) as usize;
+                    let v = table.dist[p * DIRS + d] as i32;
+                    // The goal's row or column within reach: its cell on the diagonal is
+                    // a node (the JPS+ target), from which a straight jump ends at the goal.
+                    let ahead = goal_ahead_diagonal(px, py, dx, dy, gxi, gyi);
+                    if ahead > 0 && ahead <= v.abs() {
+                        offer(self, px, py, d, ahead, diag + ahead);
+                        break;
+                    }
+                    if v <= 0 {
+                        break;
+                    }
+                    (px, py, diag) = (px + v * dx, py + v * dy, diag + v);
+                    if cut && diagonal_forced(grid, px, py, dx, dy) {
+                        offer(self, px, py, d, 0, diag);
+                        break;
+                    }
+                    let q = (py as u32 * grid.width() + px as u32) as usize;
+                    for sd in [hd, vd] {
+                        let s = table.dist[q * DIRS + sd] as i32;
+                        if s > 0 {
+                            offer(self, px, py, sd, s, diag);
+                        }
+                    }
+                }
+            }
+        }
+        let generated = self.take_generated();
+        SearchResult::finish(grid, Vec::new(), generated, expanded)
+    }
+}
+
+/// How many steps from (x, y) along the straight direction (dx, dy) the goal lies; 0
+/// when it is not on that ray.
+#[inline]
+fn goal_ahead_straight(x: i32, y: i32, dx: i32, dy: i32, gx: i32, gy: i32) -> i32 {
+    if dy == 0 {
+        if gy == y {
+            ((gx - x) * dx).max(0)
+        } else {
+            0
+        }
+    } else if gx == x {
+        ((gy - y) * dy).max(0)
+    } else {
+        0
+    }
+}
+
+/// How many diagonal steps from (x, y) in direction (dx, dy) reach the goal's row or
+/// column, whichever comes first; 0 when the goal is not ahead on both axes.
+#[inline]
+fn goal_ahead_diagonal(x: i32, y: i32, dx: i32, dy: i32, gx: i32, gy: i32) -> i32 {
+    let (ex, ey) = ((gx - x) * dx, (gy - y) * dy);
+    if ex > 0 && ey > 0 {
+        ex.min(ey)
+    } else {
+        0
     }
 }
 
@@ -396,12 +517,16 @@ mod tests {
                     if !g.free_index(s) || !g.free_index(e) {
                         continue;
                     }
-                    let a = searcher.jps_plus(&g, &t, s, e);
                     let b = dijkstra(&g, s, e, rule);
-                    assert_eq!(a.found, b.found);
-                    assert!((a.length - b.length).abs() < 1e-9, "{rule}");
-                    if a.found {
-                        crate::metrics::validate_path(&g, &a.path, s, e, rule).unwrap();
+                    for a in [
+                        searcher.jps_plus(&g, &t, s, e),
+                        searcher.jps2_plus(&g, &t, s, e),
+                    ] {
+                        assert_eq!(a.found, b.found);
+                        assert!((a.length - b.length).abs() < 1e-9, "{rule}");
+                        if a.found {
+                            crate::metrics::validate_path(&g, &a.path, s, e, rule).unwrap();
+                        }
                     }
                 }
             }

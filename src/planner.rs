@@ -445,7 +445,7 @@ impl Planner {
     pub fn exact(&mut self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
         let rule = self.params.rule;
-        if SESSION_EXACT == Exact::JpsPlus {
+        if SESSION_EXACT.needs_table() {
             let fresh = |t: &JumpTable| t.rule() == rule && t.fits(&self.grid);
             if !self.jump_table.as_ref().is_some_and(fresh) {
                 self.jump_table = Some(JumpTable::build(&self.grid, rule));
@@ -485,8 +485,8 @@ impl Planner {
         // The JPS+ table is built per query here (about 20 ms on 512x512): the planner
         // keeps none between queries yet; a caller that queries one map often holds a
         // `jps_plus::JpsPlus` and updates it per edit instead.
-        let table = (algo == crate::experiment::Exact::JpsPlus)
-            .then(|| crate::jps_plus::JumpTable::build(&self.grid, rule));
+        let table =
+            (algo.needs_table()).then(|| crate::jps_plus::JumpTable::build(&self.grid, rule));
         Ok(algo.run(&mut self.searcher, &self.grid, table.as_ref(), s, g, rule))
     }
 

@@ -159,7 +159,7 @@ export type SeedMode = "path" | "jumpPoints";
 /** Map text formats of `toMapText` (`"map"` and `"txt"` are other names of the two). */
 export type MapFormat = "movingai" | "matrix" | "map" | "txt";
 /** The exact search of `findPath`. */
-export type Algo = "jps" | "astar" | "jps2" | "jpsplus";
+export type Algo = "jps" | "astar" | "jps2" | "jpsplus" | "jps2plus";
 
 /** Every parameter by its name (`params()`; `setParams` takes a part of it). */
 export interface Params {
@@ -909,8 +909,8 @@ impl Planner {
 
     /// One query between any two free cells, without moving start and goal:
     /// `{found, length, path}` (path as a `Uint32Array` of indices). `algo` is `"jps"`
-    /// (default), `"astar"`, `"jps2"` or `"jpsplus"` (which builds the map's jump table
-    /// for this query).
+    /// (default), `"astar"`, `"jps2"`, `"jpsplus"` or `"jps2plus"` (the last two build the
+    /// map's jump table for this query).
     #[wasm_bindgen(js_name = findPath, unchecked_return_type = "PathQuery")]
     pub fn find_path(
         &mut self,

@@ -89,12 +89,13 @@ fn scen_all_runs_every_exact_search_exactly() {
     ]));
     let algos = v["algorithms"].as_array().unwrap();
     let names: Vec<&str> = algos.iter().map(|a| a["name"].as_str().unwrap()).collect();
-    assert_eq!(names, ["jps", "jps2", "jpsplus", "astar"]);
+    assert_eq!(names, ["jps", "jps2", "jpsplus", "jps2plus", "astar"]);
     for a in algos {
         assert_eq!(a["solved"], 160, "{a}");
         assert!(a["max_rel_error"].as_f64().unwrap() <= 1e-5, "{a}");
         let prep = a["preprocess_ms"].as_f64().unwrap();
-        assert_eq!(prep > 0.0, a["name"] == "jpsplus", "{a}");
+        let with_table = a["name"] == "jpsplus" || a["name"] == "jps2plus";
+        assert_eq!(prep > 0.0, with_table, "{a}");
     }
 }
 
@@ -107,6 +108,8 @@ fn path_reports_length_turns_and_cells() {
         ("jps2", "cut", Some(34.3848)),
         ("jpsplus", "strict", Some(37.8995)),
         ("jpsplus", "cut", Some(34.3848)),
+        ("jps2plus", "strict", Some(37.8995)),
+        ("jps2plus", "cut", Some(34.3848)),
         ("jpiaco", "strict", None),
         ("aco", "cut", None),
     ] {

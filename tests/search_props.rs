@@ -90,13 +90,14 @@ proptest! {
     }
 
     #[test]
-    fn jps2_and_jps_plus_equal_dijkstra((grid, s, g) in strategies::map(2..=27, 0.45), rule in strategies::rule()) {
+    fn jps2_jps_plus_and_jps2_plus_equal_dijkstra((grid, s, g) in strategies::map(2..=27, 0.45), rule in strategies::rule()) {
         let mut searcher = Searcher::new();
         let truth = dijkstra(&grid, s, g, rule);
         let table = JumpTable::build(&grid, rule);
         let results = [
             ("jps2", searcher.jps2(&grid, s, g, rule)),
             ("jpsplus", searcher.jps_plus(&grid, &table, s, g)),
+            ("jps2plus", searcher.jps2_plus(&grid, &table, s, g)),
         ];
         for (name, r) in results {
             prop_assert_eq!(r.found, truth.found, "{}", name);

@@ -46,7 +46,7 @@ fn time_map(name: &str, grid: &Grid) {
     let mut searcher = Searcher::new();
     for algo in Exact::ALL {
         let t0 = now_ms();
-        let table = (algo == Exact::JpsPlus).then(|| JumpTable::build(grid, Rule::Strict));
+        let table = (algo.needs_table()).then(|| JumpTable::build(grid, Rule::Strict));
         let build_ms = now_ms() - t0;
         let mut expanded = 0u64;
         for &(s, g, optimal) in &rows {

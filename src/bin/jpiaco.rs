@@ -179,9 +179,11 @@ enum ScenAlgo {
     Jps2,
     /// JPS+ (jump tables built before the queries; the build time is reported).
     Jpsplus,
+    /// JPS2+ (JPS2's pruning on the JPS+ tables).
+    Jps2plus,
     /// jps, then astar.
     Both,
-    /// Every exact search: jps, jps2, jpsplus, astar.
+    /// Every exact search: jps, jps2, jpsplus, jps2plus, astar.
     All,
 }
 
@@ -192,6 +194,7 @@ impl ScenAlgo {
             ScenAlgo::Astar => vec![Exact::Astar],
             ScenAlgo::Jps2 => vec![Exact::Jps2],
             ScenAlgo::Jpsplus => vec![Exact::JpsPlus],
+            ScenAlgo::Jps2plus => vec![Exact::Jps2Plus],
             ScenAlgo::Both => vec![Exact::Jps, Exact::Astar],
             ScenAlgo::All => Exact::ALL.to_vec(),
         }
@@ -317,6 +320,8 @@ enum PathAlgo {
     Jps2,
     /// JPS+ (builds the jump table first).
     Jpsplus,
+    /// JPS2+ (builds the jump table first).
+    Jps2plus,
     /// The classic colony.
     Aco,
     /// JPIACO.
@@ -339,6 +344,7 @@ impl PathAlgo {
             PathAlgo::Astar => Some(Exact::Astar),
             PathAlgo::Jps2 => Some(Exact::Jps2),
             PathAlgo::Jpsplus => Some(Exact::JpsPlus),
+            PathAlgo::Jps2plus => Some(Exact::Jps2Plus),
             PathAlgo::Aco | PathAlgo::Jpiaco => None,
         }
     }
@@ -583,9 +589,13 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     let (start, goal) = a.ends.cells(&grid)?;
     let rule = a.rule.rule;
     let (found, path, metrics, work) = match a.algo {
-        PathAlgo::Jps | PathAlgo::Astar | PathAlgo::Jps2 | PathAlgo::Jpsplus => {
+        PathAlgo::Jps
+        | PathAlgo::Astar
+        | PathAlgo::Jps2
+        | PathAlgo::Jpsplus
+        | PathAlgo::Jps2plus => {
             let exact = a.algo.exact().expect("an exact search");
-            let table = (exact == Exact::JpsPlus).then(|| JumpTable::build(&grid, rule));
+            let table = (exact.needs_table()).then(|| JumpTable::build(&grid, rule));
             let r: SearchResult = exact.run(
                 &mut Searcher::new(),
                 &grid,
@@ -628,7 +638,11 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     let algo = a.algo.name();
     if !found {
         let why = match a.algo {
-            PathAlgo::Jps | PathAlgo::Astar | PathAlgo::Jps2 | PathAlgo::Jpsplus => format!(
+            PathAlgo::Jps
+            | PathAlgo::Astar
+            | PathAlgo::Jps2
+            | PathAlgo::Jpsplus
+            | PathAlgo::Jps2plus => format!(
                 "{} under rule {rule}",
                 ColonyError::Unreachable { start, goal }
             ),

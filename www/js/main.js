@@ -23,7 +23,7 @@ const SAVE_DELAY_MS = 300;
 
 const $ = (id) => document.getElementById(id);
 /** How the status line names the exact search Rust ran (`exact().algo`). */
-const EXACT_NAMES = { jps: 'JPS', jps2: 'JPS2', jpsplus: 'JPS+', astar: 'A*' };
+const EXACT_NAMES = { jps: 'JPS', jps2: 'JPS2', jpsplus: 'JPS+', jps2plus: 'JPS2+', astar: 'A*' };
 
 function bindings() {
   return new Promise((resolve) => {
