@@ -4,6 +4,13 @@
 //! 100 rows of `jpiaco queries MAP --n 100 --seed 1`), without the JS API in between, and the
 //! JPS+ table timed apart from its queries. Run by hand (wasm32 only; it prints a table):
 //! `wasm-pack test --node --release -- --test wasm_timing`.
+//!
+//! V8 runs a wasm function first as baseline (Liftoff) code and swaps in optimized
+//! (TurboFan) code only after the function has run for a while and its background compile
+//! is done: for the large search functions tens of milliseconds on a loaded 2-core VM.
+//! So every algorithm runs untimed for [`WARM_MS`] first; with one untimed pass alone, the
+//! short losttemple JPS and JPS2 queries (a pass is about 1 ms) were timed in Liftoff code,
+//! 1.6x slower than the optimized code, which is what the native figures compare with.
 #![cfg(target_arch = "wasm32")]
 
 use jpiaco::experiment::Exact;
@@ -14,8 +21,11 @@ use jpiaco::{Grid, Rule, Searcher};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::{console_log, wasm_bindgen_test};
 
-/// Timed passes over the rows (the median is reported), after one untimed pass.
+/// Timed passes over the rows (the median is reported), after the warm-up.
 const PASSES: usize = 5;
+/// Untimed passes over the rows run for at least this long (and at least one pass), so
+/// the timed passes run V8's optimized code, not its baseline code (see the module doc).
+const WARM_MS: f64 = 250.0;
 /// Rows per map and their seed, as in scripts/bench.sh.
 const QUERIES: u32 = 100;
 const SEED: u64 = 1;
@@ -58,19 +68,26 @@ fn time_map(name: &str, grid: &Grid) {
             );
             expanded += r.expanded as u64;
         }
+        let mut pass = || {
+            for &(s, g, _) in &rows {
+                std::hint::black_box(algo.run(
+                    &mut searcher,
+                    grid,
+                    table.as_ref(),
+                    s,
+                    g,
+                    Rule::Strict,
+                ));
+            }
+        };
+        let warm_from = now_ms();
+        while now_ms() - warm_from < WARM_MS {
+            pass();
+        }
         let passes = (0..PASSES)
             .map(|_| {
                 let t0 = now_ms();
-                for &(s, g, _) in &rows {
-                    std::hint::black_box(algo.run(
-                        &mut searcher,
-                        grid,
-                        table.as_ref(),
-                        s,
-                        g,
-                        Rule::Strict,
-                    ));
-                }
+                pass();
                 (now_ms() - t0) * 1e3 / rows.len() as f64
             })
             .collect();
