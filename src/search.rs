@@ -335,7 +335,10 @@ impl OpenList {
         let gap = (slot + RING - from) & (RING - 1);
         self.current += gap as u64 + 1;
         self.occupied[k] &= !(1 << (slot % OCC_BITS));
-        std::mem::swap(&mut self.heap, &mut self.ring[slot]);
+        // Moved, not swapped: a swap would leave the heap's grown buffer in the slot, and
+        // over many queries every slot would keep one as large as the largest bucket
+        // (237 MB in wasm after 4,000 A* queries on losttemple, and slower from 64 MB).
+        self.heap.append(&mut self.ring[slot]);
         self.pending -= self.heap.len();
         if !self.far.is_empty() {
             self.refill_from_far();
@@ -597,6 +600,25 @@ mod tests {
         s.relax(2, 0.25, 1.0, 0, 1);
         assert_eq!(s.pop_open().map(|p| p.g), Some(0.25));
         assert!(s.pop_open().is_none());
+    }
+
+    #[test]
+    fn the_ring_keeps_no_buffer_larger_than_its_own_buckets() {
+        // Each round: a big bucket, then one entry in a bucket not used before.
+        const BIG: usize = 1000;
+        let mut open = OpenList::default();
+        for round in 0..20 {
+            open.clear();
+            let one = |f: f64| OpenNode::new(f, 0.0, 0, 0);
+            open.push(one(0.0));
+            for _ in 0..BIG {
+                open.push(one(1.0));
+            }
+            open.push(one(2.0 + round as f64));
+            while open.pop().is_some() {}
+        }
+        let kept: usize = open.ring.iter().map(Vec::capacity).sum();
+        assert!(kept < 3 * BIG, "{kept} entries of capacity in the ring");
     }
 
     #[test]
