@@ -288,7 +288,6 @@ impl Searcher {
     /// assert_eq!(cut.path.len(), 4);
     /// ```
     pub fn jps(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
-        self.begin(grid.len());
         let (gx, gy) = grid.coords(goal);
         let j = Jumper {
             grid,
@@ -297,36 +296,65 @@ impl Searcher {
             gy: gy as i32,
         };
         let table = successor_table(rule);
-        let h = |x: i32, y: i32| octile(x as u32, y as u32, gx, gy);
-        let (sx, sy) = grid.coords(start);
-        self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
-        let mut expanded = 0u32;
-        while let Some(Popped { idx: c, g: gc, dir }) = self.pop_open() {
-            expanded += 1;
-            if c == goal {
-                let waypoints = self.chain(start, goal);
-                let generated = self.take_generated();
-                return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
-            }
-            let (x, y) = grid.coords(c);
-            let (x, y) = (x as i32, y as i32);
-            let from = dir as usize;
-            let mut dirs = table[from][grid.neighbourhood(x, y)];
+        self.jump_search(grid, start, goal, Corners::None, |s, c, x, y| {
+            let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
                 dirs &= dirs - 1;
-                let (ddx, ddy) = (DX[d], DY[d]);
                 if let Some((nx, ny)) = j.jump(x, y, d) {
                     let steps = (nx - x).abs().max((ny - y).abs()) as f64;
-                    let cost = if ddx != 0 && ddy != 0 {
+                    let cost = if DX[d] != 0 && DY[d] != 0 {
                         steps * SQRT2
                     } else {
                         steps
                     };
                     let n = grid.index(nx as u32, ny as u32);
-                    self.relax(n, gc + cost, h(nx, ny), c, d as u8);
+                    let h = octile(nx as u32, ny as u32, gx, gy);
+                    s.relax(n, c.g + cost, h, c.idx, d as u8);
                 }
             }
+        })
+    }
+}
+
+/// Whether a search's parent chain needs the corners of its edges put back: JPS2's edges
+/// go diagonally, then straight ([`Searcher::chain_with_corners`]).
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Corners {
+    None,
+    PutBack,
+}
+
+impl Searcher {
+    /// The best-first loop every jump point search shares: from `start`, pop the best open
+    /// node, stop at `goal`, else hand the node and its coordinates to `expand`, which
+    /// relaxes its successors. The result is built from the jump points of the chain.
+    #[inline(always)]
+    pub(crate) fn jump_search(
+        &mut self,
+        grid: &Grid,
+        start: u32,
+        goal: u32,
+        corners: Corners,
+        mut expand: impl FnMut(&mut Searcher, Popped, i32, i32),
+    ) -> SearchResult {
+        self.begin(grid.len());
+        let (gx, gy) = grid.coords(goal);
+        let (sx, sy) = grid.coords(start);
+        self.relax(start, 0.0, octile(sx, sy, gx, gy), start, NO_DIR);
+        let mut expanded = 0u32;
+        while let Some(c) = self.pop_open() {
+            expanded += 1;
+            if c.idx == goal {
+                let waypoints = match corners {
+                    Corners::None => self.chain(start, goal),
+                    Corners::PutBack => self.chain_with_corners(grid, start, goal),
+                };
+                let generated = self.take_generated();
+                return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
+            }
+            let (x, y) = grid.coords(c.idx);
+            expand(self, c, x as i32, y as i32);
         }
         let generated = self.take_generated();
         SearchResult::finish(grid, Vec::new(), generated, expanded)
@@ -348,7 +376,6 @@ impl Searcher {
     /// assert_eq!(r.length, 3.0 + std::f64::consts::SQRT_2);
     /// ```
     pub fn jps2(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
-        self.begin(grid.len());
         let (gx, gy) = grid.coords(goal);
         let j = Jumper {
             grid,
@@ -357,22 +384,9 @@ impl Searcher {
             gy: gy as i32,
         };
         let table = successor_table(rule);
-        let h = |x: i32, y: i32| octile(x as u32, y as u32, gx, gy);
-        let (sx, sy) = grid.coords(start);
-        self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
-        let mut expanded = 0u32;
         let mut found: Vec<Found> = Vec::new();
-        while let Some(Popped { idx: c, g: gc, dir }) = self.pop_open() {
-            expanded += 1;
-            if c == goal {
-                let waypoints = self.chain_with_corners(grid, start, goal);
-                let generated = self.take_generated();
-                return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
-            }
-            let (x, y) = grid.coords(c);
-            let (x, y) = (x as i32, y as i32);
-            let from = dir as usize;
-            let mut dirs = table[from][grid.neighbourhood(x, y)];
+        self.jump_search(grid, start, goal, Corners::PutBack, |s, c, x, y| {
+            let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
                 dirs &= dirs - 1;
@@ -391,13 +405,11 @@ impl Searcher {
                 }
                 for &(nx, ny, diag, straight, last) in &found {
                     let n = grid.index(nx as u32, ny as u32);
-                    let g = gc + diag + straight as f64;
-                    self.relax(n, g, h(nx, ny), c, last);
+                    let g = c.g + diag + straight as f64;
+                    s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, last);
                 }
             }
-        }
-        let generated = self.take_generated();
-        SearchResult::finish(grid, Vec::new(), generated, expanded)
+        })
     }
 
     /// The parent chain from `start` to `goal` with the corner of every diagonal-then-

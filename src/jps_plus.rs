@@ -20,7 +20,8 @@
 
 use crate::grid::{octile, Grid, Rule, DX, DY, SQRT2};
 use crate::jps::successor_table;
-use crate::search::{prefetch, Popped, SearchResult, Searcher, NO_DIR};
+use crate::jps::Corners;
+use crate::search::{prefetch, SearchResult, Searcher};
 
 /// Directions per cell.
 const DIRS: usize = 8;
@@ -127,6 +128,13 @@ impl JumpTable {
                 }
             }
         }
+    }
+
+    /// The eight entries of cell `c`, by direction.
+    #[inline]
+    fn entries(&self, c: u32) -> &[i16; DIRS] {
+        let at = c as usize * DIRS;
+        self.dist[at..at + DIRS].try_into().expect("eight entries")
     }
 
     #[inline]
@@ -241,32 +249,17 @@ impl Searcher {
         goal: u32,
     ) -> SearchResult {
         assert!(table.fits(grid), "the table was built for another map size");
-        self.begin(grid.len());
         let (gx, gy) = grid.coords(goal);
         let (gxi, gyi) = (gx as i32, gy as i32);
         let successors = successor_table(table.rule);
-        let h = |x: i32, y: i32| octile(x as u32, y as u32, gx, gy);
-        let (sx, sy) = grid.coords(start);
-        self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
-        let mut expanded = 0u32;
-        while let Some(Popped { idx: c, g: gc, dir }) = self.pop_open() {
-            expanded += 1;
-            if c == goal {
-                let waypoints = self.chain(start, goal);
-                let generated = self.take_generated();
-                return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
-            }
-            let (x, y) = grid.coords(c);
-            let (x, y) = (x as i32, y as i32);
-            let from = dir as usize;
-            let mut dirs = successors[from][grid.neighbourhood(x, y)];
-            let entries = &table.dist[c as usize * DIRS..(c as usize + 1) * DIRS];
+        self.jump_search(grid, start, goal, Corners::None, |s, c, x, y| {
+            let mut dirs = successors[c.dir as usize][grid.neighbourhood(x, y)];
+            let entries = table.entries(c.idx);
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
                 dirs &= dirs - 1;
                 let (dx, dy) = (DX[d], DY[d]);
                 let v = entries[d] as i32;
-                let reach = v.abs();
                 // How far the goal lies along the ray, or along the diagonal to its row or
                 // column; 0 when it is not ahead.
                 let ahead = if dx != 0 && dy != 0 {
@@ -274,7 +267,7 @@ impl Searcher {
                 } else {
                     goal_ahead_straight(x, y, dx, dy, gxi, gyi)
                 };
-                let steps = if ahead > 0 && ahead <= reach {
+                let steps = if ahead > 0 && ahead <= v.abs() {
                     ahead
                 } else if v > 0 {
                     v
@@ -289,11 +282,15 @@ impl Searcher {
                 };
                 let n = grid.index(nx as u32, ny as u32);
                 prefetch(&table.dist[n as usize * DIRS]);
-                self.relax(n, gc + cost, h(nx, ny), c, d as u8);
+                s.relax(
+                    n,
+                    c.g + cost,
+                    octile(nx as u32, ny as u32, gx, gy),
+                    c.idx,
+                    d as u8,
+                );
             }
-        }
-        let generated = self.take_generated();
-        SearchResult::finish(grid, Vec::new(), generated, expanded)
+        })
     }
 }
 
@@ -324,59 +321,46 @@ impl Searcher {
         goal: u32,
     ) -> SearchResult {
         assert!(table.fits(grid), "the table was built for another map size");
-        self.begin(grid.len());
         let (gx, gy) = grid.coords(goal);
         let (gxi, gyi) = (gx as i32, gy as i32);
         let cut = table.rule == Rule::Cut;
         let successors = successor_table(table.rule);
-        let h = |x: i32, y: i32| octile(x as u32, y as u32, gx, gy);
-        let (sx, sy) = grid.coords(start);
-        self.relax(start, 0.0, h(sx as i32, sy as i32), start, NO_DIR);
-        let mut expanded = 0u32;
-        while let Some(Popped { idx: c, g: gc, dir }) = self.pop_open() {
-            expanded += 1;
-            if c == goal {
-                let waypoints = self.chain_with_corners(grid, start, goal);
-                let generated = self.take_generated();
-                return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
-            }
-            let (x, y) = grid.coords(c);
-            let (x, y) = (x as i32, y as i32);
-            let mut dirs = successors[dir as usize][grid.neighbourhood(x, y)];
-            // Offers the node `steps` cells from (px, py) in direction `d`, `diagonal`
+        let width = grid.width();
+        self.jump_search(grid, start, goal, Corners::PutBack, |s, c, x, y| {
+            // Offers the node `steps` cells from (px, py) in direction `d`, `diag`
             // diagonal steps after `c`.
             let offer = |s: &mut Searcher, px: i32, py: i32, d: usize, steps: i32, diag: i32| {
                 let (nx, ny) = (px + steps * DX[d], py + steps * DY[d]);
                 let n = grid.index(nx as u32, ny as u32);
                 prefetch(&table.dist[n as usize * DIRS]);
                 let straight = if DX[d] != 0 && DY[d] != 0 { 0 } else { steps };
-                let g = gc + diag as f64 * SQRT2 + straight as f64;
-                s.relax(n, g, h(nx, ny), c, d as u8);
+                let g = c.g + diag as f64 * SQRT2 + straight as f64;
+                s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, d as u8);
             };
+            let mut dirs = successors[c.dir as usize][grid.neighbourhood(x, y)];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
                 dirs &= dirs - 1;
                 let (dx, dy) = (DX[d], DY[d]);
                 if dx == 0 || dy == 0 {
-                    let v = table.dist[c as usize * DIRS + d] as i32;
+                    let v = table.entries(c.idx)[d] as i32;
                     let ahead = goal_ahead_straight(x, y, dx, dy, gxi, gyi);
                     if ahead > 0 && ahead <= v.abs() {
-                        offer(self, x, y, d, ahead, 0);
+                        offer(s, x, y, d, ahead, 0);
                     } else if v > 0 {
-                        offer(self, x, y, d, v, 0);
+                        offer(s, x, y, d, v, 0);
                     }
                     continue;
                 }
                 let (hd, vd) = (if dx > 0 { 0 } else { 4 }, if dy > 0 { 2 } else { 6 });
                 let (mut px, mut py, mut diag) = (x, y, 0);
                 loop {
-                    let p = (py as u32 * grid.width() + px as u32) as usize;
-                    let v = table.dist[p * DIRS + d] as i32;
+                    let v = table.entries(py as u32 * width + px as u32)[d] as i32;
                     // The goal's row or column within reach: its cell on the diagonal is
                     // a node (the JPS+ target), from which a straight jump ends at the goal.
                     let ahead = goal_ahead_diagonal(px, py, dx, dy, gxi, gyi);
                     if ahead > 0 && ahead <= v.abs() {
-                        offer(self, px, py, d, ahead, diag + ahead);
+                        offer(s, px, py, d, ahead, diag + ahead);
                         break;
                     }
                     if v <= 0 {
@@ -384,21 +368,18 @@ impl Searcher {
                     }
                     (px, py, diag) = (px + v * dx, py + v * dy, diag + v);
                     if cut && diagonal_forced(grid, px, py, dx, dy) {
-                        offer(self, px, py, d, 0, diag);
+                        offer(s, px, py, d, 0, diag);
                         break;
                     }
-                    let q = (py as u32 * grid.width() + px as u32) as usize;
+                    let at = table.entries(py as u32 * width + px as u32);
                     for sd in [hd, vd] {
-                        let s = table.dist[q * DIRS + sd] as i32;
-                        if s > 0 {
-                            offer(self, px, py, sd, s, diag);
+                        if at[sd] > 0 {
+                            offer(s, px, py, sd, at[sd] as i32, diag);
                         }
                     }
                 }
             }
-        }
-        let generated = self.take_generated();
-        SearchResult::finish(grid, Vec::new(), generated, expanded)
+        })
     }
 }
 

@@ -1197,3 +1197,43 @@ fn a_comparison_explains_each_board() {
     let (kind, field) = kind_field(p.explain_move(n(0.0), n(0.0), JsValue::from_str("x")));
     assert_eq!(kind, "argument", "{field}");
 }
+
+#[wasm_bindgen_test]
+fn find_path_takes_every_exact_search_by_name_and_they_agree() {
+    let mut p =
+        Planner::from_map_text(JsValue::from_str("000000\n011110\n000010\n010000\n")).unwrap();
+    let ends = [n(0.0), n(0.0), n(5.0), n(3.0)];
+    let length = |p: &mut Planner, algo: JsValue| {
+        let r = p
+            .find_path(
+                ends[0].clone(),
+                ends[1].clone(),
+                ends[2].clone(),
+                ends[3].clone(),
+                algo,
+            )
+            .unwrap();
+        assert_eq!(get(&r, "found"), JsValue::TRUE);
+        get(&r, "length").as_f64().unwrap()
+    };
+    let default = length(&mut p, JsValue::UNDEFINED);
+    for algo in jpiaco::experiment::Exact::ALL {
+        let l = length(&mut p, JsValue::from_str(algo.name()));
+        assert!(
+            (l - default).abs() < 1e-9,
+            "{} {l} vs {default}",
+            algo.name()
+        );
+    }
+    let err = message(p.find_path(
+        n(0.0),
+        n(0.0),
+        n(5.0),
+        n(3.0),
+        JsValue::from_str("dijkstra"),
+    ));
+    assert!(
+        err.contains("jps2plus") && err.contains("dijkstra"),
+        "{err}"
+    );
+}

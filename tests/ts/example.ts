@@ -27,7 +27,7 @@ const size: number = planner.width * planner.height + opened;
 // Exact searches.
 const jps: SearchResult = planner.jps();
 const fastest: ExactResult = planner.exact();
-const fastestName: 'jps' | 'astar' | 'jps2' | 'jpsplus' = fastest.algo;
+const fastestName: 'jps' | 'astar' | 'jps2' | 'jpsplus' | 'jps2plus' = fastest.algo;
 const optimal: number = jps.length;
 const jumpPoints: Uint32Array = jps.jumpPoints;
 const expanded: number = planner.astar().expanded - jps.expanded;
@@ -37,6 +37,7 @@ const [gx, gy] = planner.goal();
 const query: PathQuery = planner.findPath(sx, sy, gx, gy);
 const viaAstar: PathQuery = planner.findPath(sx, sy, gx, gy, 'astar');
 const viaJpsPlus: PathQuery = planner.findPath(sx, sy, gx, gy, 'jpsplus');
+const viaJps2Plus: PathQuery = planner.findPath(sx, sy, gx, gy, 'jps2plus');
 const queryCells: Uint32Array = query.path;
 
 // Parameters: a part of Params, checked name by name.
@@ -158,7 +159,7 @@ const sure: number = last.bestLength;
 planner.loadEmpty('10', 10);
 // @ts-expect-error: blocked is a boolean
 planner.setCell(1, 1, 1);
-// @ts-expect-error: algo is "jps", "astar", "jps2" or "jpsplus"
+// @ts-expect-error: algo is "jps", "astar", "jps2", "jpsplus" or "jps2plus"
 planner.findPath(0, 0, 1, 1, 'dijkstra');
 // @ts-expect-error: the format is "movingai" or "matrix"
 planner.toMapText('png');
@@ -180,7 +181,7 @@ planner.free();
 
 export const used = [
   walked, ended, soFar, clicked, shown, sureDraw, badKind, classicMove,
-  size, optimal, jumpPoints, expanded, turns, viaAstar, viaJpsPlus, queryCells, ants, maxSteps, rule,
+  size, optimal, jumpPoints, expanded, turns, viaAstar, viaJpsPlus, viaJps2Plus, queryCells, ants, maxSteps, rule,
   described, first, arrivedFirst, best, bestOrOptimal, stable, tau, improved, pheromone,
   firstAnt, arrived, bestPath, seeds, cells, iteration, ready, changed, painted, sure, z,
   notASwitch, asArray, names, both, acoMs, acoTau, jpBest, firstBoard, classicParams, record,
