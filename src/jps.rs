@@ -103,7 +103,9 @@ impl Jumper<'_> {
         !self.grid.blocked_or_border(x, y)
     }
 
-    #[inline]
+    /// Whether the move (dx, dy) from (x, y) is legal under the rule (the jumps read this
+    /// from their scans; the scalar reference scan asks).
+    #[cfg(test)]
     fn step_ok(&self, x: i32, y: i32, dx: i32, dy: i32) -> bool {
         if !self.free(x + dx, y + dy) {
             return false;
@@ -130,20 +132,34 @@ impl Jumper<'_> {
         }
     }
 
+    /// The goal's column if it is on row `y`: where a row scan must stop.
+    #[inline(always)]
+    fn goal_x(&self, y: i32) -> Option<i32> {
+        (y == self.gy).then_some(self.gx)
+    }
+
+    /// The goal's row if it is on column `x`: where a column scan must stop.
+    #[inline(always)]
+    fn goal_y(&self, x: i32) -> Option<i32> {
+        (x == self.gx).then_some(self.gy)
+    }
+
     /// A straight scan from (x, y) along its row, east (`EAST`) or west, to the next jump
     /// point, 64 cells at a time on the grid's stop tables.
     #[inline(always)]
     fn row<const EAST: bool>(&self, x: i32, y: i32) -> Option<(i32, i32)> {
-        let goal = (y == self.gy).then_some(self.gx);
-        let (pos, wall) = self.grid.scan_row::<EAST>(y, x, self.strict, goal);
+        let (pos, wall) = self
+            .grid
+            .scan_row::<EAST>(y, x, self.strict, self.goal_x(y));
         (!wall).then_some((pos, y))
     }
 
     /// [`Jumper::row`] along the column, south (`SOUTH`) or north.
     #[inline(always)]
     fn col<const SOUTH: bool>(&self, x: i32, y: i32) -> Option<(i32, i32)> {
-        let goal = (x == self.gx).then_some(self.gy);
-        let (pos, wall) = self.grid.scan_col::<SOUTH>(x, y, self.strict, goal);
+        let (pos, wall) = self
+            .grid
+            .scan_col::<SOUTH>(x, y, self.strict, self.goal_y(x));
         (!wall).then_some((x, pos))
     }
 
@@ -196,10 +212,26 @@ impl Jumper<'_> {
             {
                 return Some((x, y));
             }
-            if self.row::<EAST>(x, y).is_some() || self.col::<SOUTH>(x, y).is_some() {
+            // The scans also tell whether the two cells beside the next step are free: a
+            // scan that stops at a wall one step away found it blocked.
+            let (east, east_wall) = self
+                .grid
+                .scan_row::<EAST>(y, x, self.strict, self.goal_x(y));
+            if !east_wall {
                 return Some((x, y));
             }
-            if !self.step_ok(x, y, dx, dy) {
+            let (south, south_wall) =
+                self.grid
+                    .scan_col::<SOUTH>(x, y, self.strict, self.goal_y(x));
+            if !south_wall {
+                return Some((x, y));
+            }
+            let step = if self.strict {
+                east != x + dx && south != y + dy && self.free(x + dx, y + dy)
+            } else {
+                self.free(x + dx, y + dy)
+            };
+            if !step {
                 return None;
             }
         }
@@ -237,13 +269,22 @@ impl Jumper<'_> {
                 out.push((x, y, diag, 0, d));
                 return;
             }
-            if let Some((jx, _)) = self.row::<EAST>(x, y) {
+            let (jx, east_wall) = self
+                .grid
+                .scan_row::<EAST>(y, x, self.strict, self.goal_x(y));
+            if !east_wall {
                 out.push((jx, y, diag, (jx - x).abs(), hd));
             }
-            if let Some((_, jy)) = self.col::<SOUTH>(x, y) {
+            let (jy, south_wall) = self
+                .grid
+                .scan_col::<SOUTH>(x, y, self.strict, self.goal_y(x));
+            if !south_wall {
                 out.push((x, jy, diag, (jy - y).abs(), vd));
             }
-            if !self.step_ok(x, y, dx, dy) {
+            // As in [`Jumper::diagonal`]: a scan that stopped at a wall one step away found
+            // the cell beside the next step blocked.
+            let beside_blocked = (east_wall && jx == x + dx) || (south_wall && jy == y + dy);
+            if (self.strict && beside_blocked) || !self.free(x + dx, y + dy) {
                 return;
             }
         }
