@@ -59,6 +59,15 @@ pub enum Rule {
 }
 
 impl Rule {
+    /// `Strict` for true, `Cut` for false: the rule of code compiled for one of them.
+    pub const fn of_strict(strict: bool) -> Rule {
+        if strict {
+            Rule::Strict
+        } else {
+            Rule::Cut
+        }
+    }
+
     /// The rule's name in the CLI, share links and the page (`strict` or `cut`).
     pub fn name(self) -> &'static str {
         match self {

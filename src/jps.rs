@@ -88,15 +88,15 @@ fn pruned(nb: Neighbourhood, dx: i32, dy: i32, strict: bool) -> u8 {
 /// straight steps after it, and the direction of its last move.
 type Found = (i32, i32, f64, i32, u8);
 
-/// The read-only context of one query's jumps.
-struct Jumper<'a> {
+/// The read-only context of one query's jumps, under rule `strict` (`STRICT`) or `cut`: a
+/// constant, so each rule's loops are compiled without the other's tests.
+struct Jumper<'a, const STRICT: bool> {
     grid: &'a Grid,
-    strict: bool,
     gx: i32,
     gy: i32,
 }
 
-impl Jumper<'_> {
+impl<const STRICT: bool> Jumper<'_, STRICT> {
     /// Free, for any cell on the map or its border ring.
     #[inline]
     fn free(&self, x: i32, y: i32) -> bool {
@@ -110,7 +110,7 @@ impl Jumper<'_> {
         if !self.free(x + dx, y + dy) {
             return false;
         }
-        if self.strict && dx != 0 && dy != 0 {
+        if STRICT && dx != 0 && dy != 0 {
             return self.free(x + dx, y) && self.free(x, y + dy);
         }
         true
@@ -121,7 +121,7 @@ impl Jumper<'_> {
     fn straight_forced(&self, x: i32, y: i32, dx: i32, dy: i32) -> bool {
         // (px, py) are the two sides perpendicular to the move.
         let (sx, sy) = (dy, dx);
-        if self.strict {
+        if STRICT {
             // A side cell is forced when it is free but the cell behind it is blocked:
             // the parent could not have reached it diagonally.
             (self.free(x + sx, y + sy) && !self.free(x + sx - dx, y + sy - dy))
@@ -148,18 +148,14 @@ impl Jumper<'_> {
     /// point, 64 cells at a time on the grid's stop tables.
     #[inline(always)]
     fn row<const EAST: bool>(&self, x: i32, y: i32) -> Option<(i32, i32)> {
-        let (pos, wall) = self
-            .grid
-            .scan_row::<EAST>(y, x, self.strict, self.goal_x(y));
+        let (pos, wall) = self.grid.scan_row::<EAST>(y, x, STRICT, self.goal_x(y));
         (!wall).then_some((pos, y))
     }
 
     /// [`Jumper::row`] along the column, south (`SOUTH`) or north.
     #[inline(always)]
     fn col<const SOUTH: bool>(&self, x: i32, y: i32) -> Option<(i32, i32)> {
-        let (pos, wall) = self
-            .grid
-            .scan_col::<SOUTH>(x, y, self.strict, self.goal_y(x));
+        let (pos, wall) = self.grid.scan_col::<SOUTH>(x, y, STRICT, self.goal_y(x));
         (!wall).then_some((x, pos))
     }
 
@@ -206,7 +202,7 @@ impl Jumper<'_> {
             if x == self.gx && y == self.gy {
                 return Some((x, y));
             }
-            if !self.strict
+            if !STRICT
                 && ((!self.free(x - dx, y) && self.free(x - dx, y + dy))
                     || (!self.free(x, y - dy) && self.free(x + dx, y - dy)))
             {
@@ -214,19 +210,15 @@ impl Jumper<'_> {
             }
             // The scans also tell whether the two cells beside the next step are free: a
             // scan that stops at a wall one step away found it blocked.
-            let (east, east_wall) = self
-                .grid
-                .scan_row::<EAST>(y, x, self.strict, self.goal_x(y));
+            let (east, east_wall) = self.grid.scan_row::<EAST>(y, x, STRICT, self.goal_x(y));
             if !east_wall {
                 return Some((x, y));
             }
-            let (south, south_wall) =
-                self.grid
-                    .scan_col::<SOUTH>(x, y, self.strict, self.goal_y(x));
+            let (south, south_wall) = self.grid.scan_col::<SOUTH>(x, y, STRICT, self.goal_y(x));
             if !south_wall {
                 return Some((x, y));
             }
-            let step = if self.strict {
+            let step = if STRICT {
                 east != x + dx && south != y + dy && self.free(x + dx, y + dy)
             } else {
                 self.free(x + dx, y + dy)
@@ -262,29 +254,25 @@ impl Jumper<'_> {
                 out.push((x, y, diag, 0, d));
                 return;
             }
-            if !self.strict
+            if !STRICT
                 && ((!self.free(x - dx, y) && self.free(x - dx, y + dy))
                     || (!self.free(x, y - dy) && self.free(x + dx, y - dy)))
             {
                 out.push((x, y, diag, 0, d));
                 return;
             }
-            let (jx, east_wall) = self
-                .grid
-                .scan_row::<EAST>(y, x, self.strict, self.goal_x(y));
+            let (jx, east_wall) = self.grid.scan_row::<EAST>(y, x, STRICT, self.goal_x(y));
             if !east_wall {
                 out.push((jx, y, diag, (jx - x).abs(), hd));
             }
-            let (jy, south_wall) = self
-                .grid
-                .scan_col::<SOUTH>(x, y, self.strict, self.goal_y(x));
+            let (jy, south_wall) = self.grid.scan_col::<SOUTH>(x, y, STRICT, self.goal_y(x));
             if !south_wall {
                 out.push((x, jy, diag, (jy - y).abs(), vd));
             }
             // As in [`Jumper::diagonal`]: a scan that stopped at a wall one step away found
             // the cell beside the next step blocked.
             let beside_blocked = (east_wall && jx == x + dx) || (south_wall && jy == y + dy);
-            if (self.strict && beside_blocked) || !self.free(x + dx, y + dy) {
+            if (STRICT && beside_blocked) || !self.free(x + dx, y + dy) {
                 return;
             }
         }
@@ -329,14 +317,26 @@ impl Searcher {
     /// assert_eq!(cut.path.len(), 4);
     /// ```
     pub fn jps(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
+        match rule {
+            Rule::Strict => self.jps_under::<true>(grid, start, goal),
+            Rule::Cut => self.jps_under::<false>(grid, start, goal),
+        }
+    }
+
+    /// [`Searcher::jps`] under `strict` (`STRICT`) or `cut`.
+    fn jps_under<const STRICT: bool>(
+        &mut self,
+        grid: &Grid,
+        start: u32,
+        goal: u32,
+    ) -> SearchResult {
         let (gx, gy) = grid.coords(goal);
-        let j = Jumper {
+        let j = Jumper::<STRICT> {
             grid,
-            strict: rule == Rule::Strict,
             gx: gx as i32,
             gy: gy as i32,
         };
-        let table = successor_table(rule);
+        let table = successor_table(Rule::of_strict(STRICT));
         self.jump_search(grid, start, goal, Corners::None, |s, c, x, y| {
             let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
             while dirs != 0 {
@@ -417,14 +417,26 @@ impl Searcher {
     /// assert_eq!(r.length, 3.0 + std::f64::consts::SQRT_2);
     /// ```
     pub fn jps2(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
+        match rule {
+            Rule::Strict => self.jps2_under::<true>(grid, start, goal),
+            Rule::Cut => self.jps2_under::<false>(grid, start, goal),
+        }
+    }
+
+    /// [`Searcher::jps2`] under `strict` (`STRICT`) or `cut`.
+    fn jps2_under<const STRICT: bool>(
+        &mut self,
+        grid: &Grid,
+        start: u32,
+        goal: u32,
+    ) -> SearchResult {
         let (gx, gy) = grid.coords(goal);
-        let j = Jumper {
+        let j = Jumper::<STRICT> {
             grid,
-            strict: rule == Rule::Strict,
             gx: gx as i32,
             gy: gy as i32,
         };
-        let table = successor_table(rule);
+        let table = successor_table(Rule::of_strict(STRICT));
         let mut found: Vec<Found> = Vec::new();
         self.jump_search(grid, start, goal, Corners::PutBack, |s, c, x, y| {
             let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
@@ -497,25 +509,25 @@ mod tests {
                         }
                     }
                 }
-                for strict in [true, false] {
-                    for _ in 0..200 {
-                        let (gx, gy) = (rng.below(w) as i32, rng.below(h) as i32);
-                        let j = Jumper {
-                            grid: &g,
-                            strict,
-                            gx,
-                            gy,
-                        };
-                        let (x, y) = (rng.below(w) as i32, rng.below(h) as i32);
-                        for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
-                            assert_eq!(
-                                j.straight(x, y, dx, dy),
-                                j.straight_scalar(x, y, dx, dy),
-                                "{w}x{h} strict={strict} from ({x},{y}) dir ({dx},{dy}) goal ({gx},{gy})"
-                            );
-                        }
-                    }
-                }
+                check::<true>(&g, &mut rng);
+                check::<false>(&g, &mut rng);
+            }
+        }
+    }
+
+    /// 200 random straight scans on `g`, bit scan against the scalar one.
+    fn check<const STRICT: bool>(g: &Grid, rng: &mut crate::rng::Rng) {
+        let (w, h) = (g.width(), g.height());
+        for _ in 0..200 {
+            let (gx, gy) = (rng.below(w) as i32, rng.below(h) as i32);
+            let j = Jumper::<STRICT> { grid: g, gx, gy };
+            let (x, y) = (rng.below(w) as i32, rng.below(h) as i32);
+            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
+                assert_eq!(
+                    j.straight(x, y, dx, dy),
+                    j.straight_scalar(x, y, dx, dy),
+                    "{w}x{h} strict={STRICT} from ({x},{y}) dir ({dx},{dy}) goal ({gx},{gy})"
+                );
             }
         }
     }
