@@ -173,7 +173,7 @@ impl<const STRICT: bool> Jumper<'_, STRICT> {
     /// Scans from (x, y) in direction `d` to the next jump point; the first step must be
     /// legal (the successor tables leave out the others). One specialised loop per
     /// direction, so the scans inline with their direction fixed.
-    #[inline]
+    #[inline(always)]
     fn jump(&self, x: i32, y: i32, d: usize) -> Option<(i32, i32)> {
         match d {
             0 => self.row::<true>(x, y),
