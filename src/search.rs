@@ -168,6 +168,12 @@ impl OpenNode {
         let (a, b) = (self.key(), o.key());
         a < b || (a == b && self.idx < o.idx)
     }
+
+    /// The order of [`OpenNode::before`] as an ordering (`Less`: comes off first).
+    #[inline(always)]
+    fn order(&self, o: &Self) -> std::cmp::Ordering {
+        (self.key(), self.idx).cmp(&(o.key(), o.idx))
+    }
 }
 
 /// One cell's search state: its cost and how it was reached. Whether it belongs to the
@@ -204,19 +210,28 @@ impl Node {
     }
 }
 
-/// The open list: a binary heap over the entries of the current f bucket only, and the
-/// later buckets as unsorted vectors in a ring.
+/// The open list: the entries of the current f bucket, ordered, and the later buckets as
+/// unsorted vectors in a ring.
 ///
-/// Bucket `b` holds the entries with `b <= f * BUCKETS_PER_UNIT < b + 1`. Every entry in
-/// the heap is in a bucket at most `current`, every other one in a later bucket, so the
-/// heap's minimum is the global minimum by (f, larger g, lower index): exactly the order
-/// of one big heap. But a push to a later bucket is one vector push, and the heap stays
-/// as small as a bucket. Entries too far ahead for the ring wait in `far`. Superseded
-/// entries stay in and are skipped when they come off (decrease-key, which keeps one
-/// entry per node, measured slower: every heap move must also write the node's heap
-/// position).
+/// Bucket `b` holds the entries with `b <= f * BUCKETS_PER_UNIT < b + 1`. Every entry of
+/// `now` is in a bucket at most `current`, every other one in a later bucket, so the
+/// minimum of `now` is the global minimum by (f, larger g, lower index): exactly the order
+/// of one big heap. But a push to a later bucket is one vector push, and `now` stays as
+/// small as a bucket. Entries too far ahead for the ring wait in `far`. Superseded entries
+/// stay in and are skipped when they come off (decrease-key, which keeps one entry per
+/// node, measured slower: every move must also write the node's position).
+///
+/// `now` is a vector sorted largest first (a pop takes the last, a push is a binary search
+/// and an insert) while it holds at most [`SORTED_MAX`] entries, and a binary heap beyond.
+/// Measured against a heap alone (`jpiaco scen`, interleaved): the sorted form, whose pops
+/// and pushes have no unpredictable branches, made JPS 1.3x and A* 1.5x faster on
+/// random512 and A* 1.6x on rooms512; sorted alone made A* on losttemple 14% slower (its
+/// buckets grow to thousands, each insert moving half), which the heap beyond the limit
+/// avoids.
 pub(crate) struct OpenList {
-    heap: Vec<OpenNode>,
+    now: Vec<OpenNode>,
+    /// Whether `now` is sorted largest first (else it is a binary heap).
+    sorted: bool,
     ring: Vec<Vec<OpenNode>>,
     /// One bit per ring slot: whether it holds entries.
     occupied: Vec<u64>,
@@ -226,6 +241,10 @@ pub(crate) struct OpenList {
     /// Entries in the ring.
     pending: usize,
 }
+
+/// The most entries `now` holds sorted; a bigger bucket is a heap. 512 measured best of
+/// 64, 512 and 4096 (64 gave back half the gain on random512).
+const SORTED_MAX: usize = 512;
 
 /// Buckets per unit of f: fine enough that a bucket holds a few dozen entries on the
 /// benchmark maps.
@@ -244,7 +263,8 @@ impl Default for OpenList {
     /// searcher that never runs costs nothing.
     fn default() -> Self {
         OpenList {
-            heap: Vec::new(),
+            now: Vec::new(),
+            sorted: true,
             ring: Vec::new(),
             occupied: Vec::new(),
             far: Vec::new(),
@@ -268,7 +288,8 @@ impl OpenList {
             self.ring = vec![Vec::new(); RING];
             self.occupied = vec![0; RING / OCC_BITS];
         }
-        self.heap.clear();
+        self.now.clear();
+        self.sorted = true;
         self.far.clear();
         if self.pending > 0 {
             for (k, w) in self.occupied.iter_mut().enumerate() {
@@ -285,11 +306,11 @@ impl OpenList {
     #[inline(always)]
     fn push(&mut self, n: OpenNode) {
         let b = bucket(&n);
-        if self.heap.is_empty() && self.pending == 0 && self.far.is_empty() {
+        if self.now.is_empty() && self.pending == 0 && self.far.is_empty() {
             self.current = b;
         }
         if b <= self.current {
-            self.heap_push(n);
+            self.push_now(n);
         } else if b - self.current < RING as u64 {
             self.ring_push(b, n);
         } else {
@@ -307,10 +328,14 @@ impl OpenList {
 
     #[inline(always)]
     fn pop(&mut self) -> Option<OpenNode> {
-        if self.heap.is_empty() && !self.advance() {
+        if self.now.is_empty() && !self.advance() {
             return None;
         }
-        self.heap_pop()
+        if self.sorted {
+            self.now.pop()
+        } else {
+            self.heap_pop()
+        }
     }
 
     /// Makes the next non-empty bucket the heap; false when there is none.
@@ -338,14 +363,19 @@ impl OpenList {
         // Moved, not swapped: a swap would leave the heap's grown buffer in the slot, and
         // over many queries every slot would keep one as large as the largest bucket
         // (237 MB in wasm after 4,000 A* queries on losttemple, and slower from 64 MB).
-        self.heap.append(&mut self.ring[slot]);
-        self.pending -= self.heap.len();
+        self.now.append(&mut self.ring[slot]);
+        self.pending -= self.now.len();
         if !self.far.is_empty() {
             self.refill_from_far();
         }
-        for i in (0..self.heap.len() / 2).rev() {
-            let e = self.heap[i];
-            self.sift_down(i, e);
+        self.sorted = self.now.len() <= SORTED_MAX;
+        if self.sorted {
+            self.now.sort_unstable_by(|a, b| b.order(a));
+        } else {
+            for i in (0..self.now.len() / 2).rev() {
+                let e = self.now[i];
+                self.sift_down(i, e);
+            }
         }
         true
     }
@@ -364,11 +394,27 @@ impl OpenList {
         }
     }
 
+    /// Adds `n` to the current bucket, in its form; a sorted bucket that outgrows
+    /// [`SORTED_MAX`] becomes a heap (ascending order is one).
+    #[inline(always)]
+    fn push_now(&mut self, n: OpenNode) {
+        if self.sorted {
+            if self.now.len() < SORTED_MAX {
+                let at = self.now.partition_point(|e| n.before(e));
+                self.now.insert(at, n);
+                return;
+            }
+            self.now.reverse();
+            self.sorted = false;
+        }
+        self.heap_push(n);
+    }
+
     #[inline(always)]
     fn heap_push(&mut self, n: OpenNode) {
-        self.heap.push(n);
+        self.now.push(n);
         // On a slice, so the index tests fold into the loop conditions.
-        let heap = &mut self.heap[..];
+        let heap = &mut self.now[..];
         let mut i = heap.len() - 1;
         while i > 0 {
             let p = (i - 1) / 2;
@@ -383,28 +429,28 @@ impl OpenList {
 
     #[inline]
     fn sift_down(&mut self, mut i: usize, e: OpenNode) {
-        let len = self.heap.len();
+        let len = self.now.len();
         loop {
             let mut c = 2 * i + 1;
             if c >= len {
                 break;
             }
-            if c + 1 < len && self.heap[c + 1].before(&self.heap[c]) {
+            if c + 1 < len && self.now[c + 1].before(&self.now[c]) {
                 c += 1;
             }
-            if !self.heap[c].before(&e) {
+            if !self.now[c].before(&e) {
                 break;
             }
-            self.heap[i] = self.heap[c];
+            self.now[i] = self.now[c];
             i = c;
         }
-        self.heap[i] = e;
+        self.now[i] = e;
     }
 
     #[inline(always)]
     fn heap_pop(&mut self) -> Option<OpenNode> {
-        let last = self.heap.pop()?;
-        let heap = &mut self.heap[..];
+        let last = self.now.pop()?;
+        let heap = &mut self.now[..];
         let len = heap.len();
         if len == 0 {
             return Some(last);
@@ -619,6 +665,34 @@ mod tests {
         }
         let kept: usize = open.ring.iter().map(Vec::capacity).sum();
         assert!(kept < 3 * BIG, "{kept} entries of capacity in the ring");
+    }
+
+    #[test]
+    fn the_open_list_pops_in_the_order_of_one_heap() {
+        // Pushes and pops interleaved, some buckets past the sorted limit, against the
+        // minimum by (f, larger g, lower index) of what was pushed.
+        let mut rng = crate::rng::Rng::new(3);
+        let mut open = OpenList::default();
+        for round in 0..4 {
+            open.clear();
+            let mut reference: Vec<OpenNode> = Vec::new();
+            let big = round % 2 == 1;
+            for step in 0..6000 {
+                if rng.next_f64() < 0.55 || reference.is_empty() {
+                    // Costs on a coarse grid, so f and g tie often.
+                    let f = (rng.below(if big { 4 } else { 400 }) as f64) / 4.0;
+                    let g = f - rng.below(3) as f64 / 2.0;
+                    let e = OpenNode::new(f, g.max(0.0), step, 0);
+                    open.push(e);
+                    reference.push(e);
+                } else {
+                    let k = (0..reference.len())
+                        .min_by(|&a, &b| reference[a].order(&reference[b]))
+                        .unwrap();
+                    assert_eq!(open.pop(), Some(reference.swap_remove(k)));
+                }
+            }
+        }
     }
 
     #[test]
