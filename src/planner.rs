@@ -24,7 +24,7 @@ use crate::runreport::{
 use crate::search::{SearchResult, Searcher};
 
 /// The exact search the session shows the optimum with ([`Planner::exact`]): JPS+, over a
-/// table updated locally after each painted cell (about 0.1 ms per cell against a 26-29 ms
+/// table updated locally after each painted cell (about 0.1 ms per cell against a 26-34 ms
 /// rebuild on 512x512), exact under both diagonal rules and the fastest variant per query
 /// on the random and maze benchmark maps under both rules (JPS2+, on the same table, wins on
 /// rooms: README, "Exact search"). The colonies are still seeded by online JPS, whose
