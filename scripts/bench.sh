@@ -15,16 +15,7 @@ scripts/setup.sh wasm
 [ -d bench/node_modules/pathfinding ] || (cd bench && npm install --no-audit --no-fund --silent)
 
 cargo build --release --quiet --bin jpiaco
-mkdir -p bench-out/maps
-bin=target/release/jpiaco
-maps=bench-out/maps
-[ -f $maps/random512.map ] || $bin gen random --size 512x512 --density 0.25 --seed 1 > $maps/random512.map
-[ -f $maps/rooms512.map ] || $bin gen rooms --size 512x512 --room 15 --seed 1 > $maps/rooms512.map
-[ -f $maps/maze512.map ] || $bin gen maze --size 512x512 --seed 1 > $maps/maze512.map
-[ -f $maps/losttemple.map ] || cp maps/losttemple.map $maps/
-for m in random512 rooms512 maze512 losttemple; do
-  [ -f $maps/$m.scen ] || (cd $maps && ../../$bin queries $m.map --n 100 --seed 1 > $m.scen)
-done
+scripts/bench-maps.sh
 
 echo "== native"
 cargo bench --bench core -- --out bench-out/native.json $quick

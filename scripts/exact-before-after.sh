@@ -18,14 +18,7 @@ maps=bench-out/maps
 # The maps and queries of scripts/bench.sh.
 cargo build --release --quiet --bin jpiaco
 new=target/release/jpiaco
-mkdir -p $maps
-[ -f $maps/random512.map ] || $new gen random --size 512x512 --density 0.25 --seed 1 > $maps/random512.map
-[ -f $maps/rooms512.map ] || $new gen rooms --size 512x512 --room 15 --seed 1 > $maps/rooms512.map
-[ -f $maps/maze512.map ] || $new gen maze --size 512x512 --seed 1 > $maps/maze512.map
-[ -f $maps/losttemple.map ] || cp maps/losttemple.map $maps/
-for m in random512 rooms512 maze512 losttemple; do
-  [ -f $maps/$m.scen ] || (cd $maps && ../../$new queries $m.map --n 100 --seed 1 > $m.scen)
-done
+scripts/bench-maps.sh
 
 # The old CLI, in its own worktree and build directory.
 if [ ! -x "$old_src/target/release/jpiaco" ]; then
