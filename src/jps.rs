@@ -96,7 +96,17 @@ struct Jumper<'a, const STRICT: bool> {
     gy: i32,
 }
 
-impl<const STRICT: bool> Jumper<'_, STRICT> {
+impl<'a, const STRICT: bool> Jumper<'a, STRICT> {
+    /// The jumps of a query towards `goal` on `grid`.
+    fn new(grid: &'a Grid, goal: u32) -> Self {
+        let (gx, gy) = grid.coords(goal);
+        Jumper {
+            grid,
+            gx: gx as i32,
+            gy: gy as i32,
+        }
+    }
+
     /// Free, for any cell on the map or its border ring.
     #[inline]
     fn free(&self, x: i32, y: i32) -> bool {
@@ -331,11 +341,7 @@ impl Searcher {
         goal: u32,
     ) -> SearchResult {
         let (gx, gy) = grid.coords(goal);
-        let j = Jumper::<STRICT> {
-            grid,
-            gx: gx as i32,
-            gy: gy as i32,
-        };
+        let j = Jumper::<STRICT>::new(grid, goal);
         let table = successor_table(Rule::of_strict(STRICT));
         self.jump_search(grid, start, goal, Corners::None, |s, c, x, y| {
             let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
@@ -431,11 +437,7 @@ impl Searcher {
         goal: u32,
     ) -> SearchResult {
         let (gx, gy) = grid.coords(goal);
-        let j = Jumper::<STRICT> {
-            grid,
-            gx: gx as i32,
-            gy: gy as i32,
-        };
+        let j = Jumper::<STRICT>::new(grid, goal);
         let table = successor_table(Rule::of_strict(STRICT));
         let mut found: Vec<Found> = Vec::new();
         self.jump_search(grid, start, goal, Corners::PutBack, |s, c, x, y| {

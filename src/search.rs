@@ -223,11 +223,11 @@ impl Node {
 ///
 /// `now` is a vector sorted largest first (a pop takes the last, a push is a binary search
 /// and an insert) while it holds at most [`SORTED_MAX`] entries, and a binary heap beyond.
-/// Measured against a heap alone (`jpiaco scen`, interleaved): the sorted form, whose pops
-/// and pushes have no unpredictable branches, made JPS 1.3x and A* 1.5x faster on
-/// random512 and A* 1.6x on rooms512; sorted alone made A* on losttemple 14% slower (its
-/// buckets grow to thousands, each insert moving half), which the heap beyond the limit
-/// avoids.
+/// Against a heap alone (`scripts/exact-before-after.sh 3 strict 46f84de`): the sorted
+/// form, whose pops and pushes have no unpredictable branches, made JPS 1.24x and A* 1.40x
+/// faster on random512 and A* 1.37x on rooms512. Sorted alone made A* on losttemple slower
+/// (its buckets grow to thousands, each insert moving half), which the heap beyond the
+/// limit avoids.
 pub(crate) struct OpenList {
     now: Vec<OpenNode>,
     /// Whether `now` is sorted largest first (else it is a binary heap).
