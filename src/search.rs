@@ -211,12 +211,12 @@ impl Node {
 }
 
 /// The open list: the entries of the current f bucket, ordered, and the later buckets as
-/// unsorted vectors in a ring.
+/// unsorted chains in a ring.
 ///
 /// Bucket `b` holds the entries with `b <= f * BUCKETS_PER_UNIT < b + 1`. Every entry of
 /// `now` is in a bucket at most `current`, every other one in a later bucket, so the
 /// minimum of `now` is the global minimum by (f, larger g, lower index): exactly the order
-/// of one big heap. But a push to a later bucket is one vector push, and `now` stays as
+/// of one big heap. But a push to a later bucket is an append, and `now` stays as
 /// small as a bucket. Entries too far ahead for the ring wait in `far`. Superseded entries
 /// stay in and are skipped when they come off (decrease-key, which keeps one entry per
 /// node, measured slower: every move must also write the node's position).
@@ -228,11 +228,24 @@ impl Node {
 /// faster on random512 and A* 1.37x on rooms512. Sorted alone made A* on losttemple slower
 /// (its buckets grow to thousands, each insert moving half), which the heap beyond the
 /// limit avoids.
+///
+/// The later buckets share one pool, appended to in push order, each entry linked to the
+/// previous one of its bucket; a slot holds only the index of its last entry. Against a
+/// vector per slot, whose header and buffer were both cold on most pushes (a maze query
+/// walks through thousands of buckets of an entry or two), the 10% of a maze512 JPS query
+/// `perf` put on those pushes is gone: maze512 JPS 10% and JPS+ 15% faster, A* 4-10% on
+/// every map, the rest level (interleaved runs of the two builds). The pool holds what a
+/// query pushed and is emptied, not freed, by the next one, so its memory is that of
+/// the largest query, never more.
 pub(crate) struct OpenList {
     now: Vec<OpenNode>,
     /// Whether `now` is sorted largest first (else it is a binary heap).
     sorted: bool,
-    ring: Vec<Vec<OpenNode>>,
+    /// Per ring slot: the pool index of its last entry pushed ([`NONE`] when empty).
+    heads: Vec<u32>,
+    /// The entries of the ring, in push order, each linked to the one pushed before it
+    /// into the same slot.
+    pool: Vec<Pooled>,
     /// One bit per ring slot: whether it holds entries.
     occupied: Vec<u64>,
     far: Vec<OpenNode>,
@@ -240,6 +253,8 @@ pub(crate) struct OpenList {
     current: u64,
     /// Entries in the ring.
     pending: usize,
+    /// The highest bucket pushed into the ring.
+    top: u64,
 }
 
 /// The most entries `now` holds sorted; a bigger bucket is a heap. 512 measured best of
@@ -258,6 +273,19 @@ const RING: usize = 1 << 14;
 /// Bits per occupancy word.
 const OCC_BITS: usize = 64;
 
+/// Occupancy words of the ring.
+const WORDS: usize = RING / OCC_BITS;
+
+/// No entry (an empty slot, the end of a slot's chain).
+const NONE: u32 = u32::MAX;
+
+/// A ring entry and the previous one of its slot.
+#[derive(Clone, Copy)]
+struct Pooled {
+    node: OpenNode,
+    next: u32,
+}
+
 impl Default for OpenList {
     /// An empty list; the ring is allocated on the first [`OpenList::clear`], so a
     /// searcher that never runs costs nothing.
@@ -265,11 +293,13 @@ impl Default for OpenList {
         OpenList {
             now: Vec::new(),
             sorted: true,
-            ring: Vec::new(),
+            heads: Vec::new(),
+            pool: Vec::new(),
             occupied: Vec::new(),
             far: Vec::new(),
             current: 0,
             pending: 0,
+            top: 0,
         }
     }
 }
@@ -284,23 +314,33 @@ fn bucket(e: &OpenNode) -> u64 {
 impl OpenList {
     /// Empties the list, touching only the buckets that hold entries.
     fn clear(&mut self) {
-        if self.ring.is_empty() {
-            self.ring = vec![Vec::new(); RING];
-            self.occupied = vec![0; RING / OCC_BITS];
+        if self.heads.is_empty() {
+            self.heads = vec![NONE; RING];
+            self.occupied = vec![0; WORDS];
         }
         self.now.clear();
         self.sorted = true;
         self.far.clear();
+        // The entries left lie between the current bucket and the highest one pushed
+        // (the f span of an open list is small): clear those words, not all 256 (5% of a
+        // JPS+ query on losttemple).
         if self.pending > 0 {
-            for (k, w) in self.occupied.iter_mut().enumerate() {
-                while *w != 0 {
+            let (from, to) = (self.current + 1, self.top.max(self.current + 1));
+            let words = ((to - from) as usize / OCC_BITS + 2).min(WORDS);
+            let mut k = from as usize % RING / OCC_BITS;
+            for _ in 0..words {
+                let mut w = std::mem::take(&mut self.occupied[k]);
+                while w != 0 {
                     let slot = k * OCC_BITS + w.trailing_zeros() as usize;
-                    *w &= *w - 1;
-                    self.ring[slot].clear();
+                    w &= w - 1;
+                    self.heads[slot] = NONE;
                 }
+                k = (k + 1) % WORDS;
             }
             self.pending = 0;
         }
+        self.top = 0;
+        self.pool.clear();
     }
 
     #[inline(always)]
@@ -321,7 +361,12 @@ impl OpenList {
     #[inline(always)]
     fn ring_push(&mut self, b: u64, n: OpenNode) {
         let slot = b as usize & (RING - 1);
-        self.ring[slot].push(n);
+        self.pool.push(Pooled {
+            node: n,
+            next: self.heads[slot],
+        });
+        self.heads[slot] = self.pool.len() as u32 - 1;
+        self.top = self.top.max(b);
         self.occupied[slot / OCC_BITS] |= 1 << (slot % OCC_BITS);
         self.pending += 1;
     }
@@ -353,17 +398,19 @@ impl OpenList {
         let mut k = from / OCC_BITS;
         let mut w = self.occupied[k] & (!0u64 << (from % OCC_BITS));
         while w == 0 {
-            k = (k + 1) % self.occupied.len();
+            k = (k + 1) % WORDS;
             w = self.occupied[k];
         }
         let slot = k * OCC_BITS + w.trailing_zeros() as usize;
         let gap = (slot + RING - from) & (RING - 1);
         self.current += gap as u64 + 1;
         self.occupied[k] &= !(1 << (slot % OCC_BITS));
-        // Moved, not swapped: a swap would leave the heap's grown buffer in the slot, and
-        // over many queries every slot would keep one as large as the largest bucket
-        // (237 MB in wasm after 4,000 A* queries on losttemple, and slower from 64 MB).
-        self.now.append(&mut self.ring[slot]);
+        let mut i = std::mem::replace(&mut self.heads[slot], NONE);
+        while i != NONE {
+            let e = self.pool[i as usize];
+            self.now.push(e.node);
+            i = e.next;
+        }
         self.pending -= self.now.len();
         if !self.far.is_empty() {
             self.refill_from_far();
@@ -649,7 +696,7 @@ mod tests {
     }
 
     #[test]
-    fn the_ring_keeps_no_buffer_larger_than_its_own_buckets() {
+    fn the_open_list_keeps_no_buffer_larger_than_its_largest_query() {
         // Each round: a big bucket, then one entry in a bucket not used before.
         const BIG: usize = 1000;
         let mut open = OpenList::default();
@@ -663,8 +710,11 @@ mod tests {
             open.push(one(2.0 + round as f64));
             while open.pop().is_some() {}
         }
-        let kept: usize = open.ring.iter().map(Vec::capacity).sum();
-        assert!(kept < 3 * BIG, "{kept} entries of capacity in the ring");
+        let kept = open.pool.capacity() + open.now.capacity() + open.far.capacity();
+        assert!(
+            kept < 3 * BIG,
+            "{kept} entries of capacity in the open list"
+        );
     }
 
     #[test]
