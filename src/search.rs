@@ -232,9 +232,9 @@ impl Node {
 /// The later buckets share one pool, appended to in push order, each entry linked to the
 /// previous one of its bucket; a slot holds only the index of its last entry. Against a
 /// vector per slot, whose header and buffer were both cold on most pushes (a maze query
-/// walks through thousands of buckets of an entry or two), the 10% of a maze512 JPS query
-/// `perf` put on those pushes is gone: maze512 JPS 10% and JPS+ 15% faster, A* 4-10% on
-/// every map, the rest level (interleaved runs of the two builds). The pool holds what a
+/// walks through thousands of buckets of an entry or two), the pool made maze512 JPS 1.15x
+/// and A* 1.03-1.10x faster on every map, JPS elsewhere level
+/// (`scripts/exact-before-after.sh 5 strict 12cfb3d`). The pool holds what a
 /// query pushed and is emptied, not freed, by the next one, so its memory is that of
 /// the largest query, never more.
 pub(crate) struct OpenList {
@@ -742,6 +742,35 @@ mod tests {
                     assert_eq!(open.pop(), Some(reference.swap_remove(k)));
                 }
             }
+        }
+    }
+
+    #[test]
+    fn a_cleared_list_keeps_nothing_of_the_last_query() {
+        // Queries stopped half way, with entries left in the ring (some slots reused round
+        // it) and in `far`; the next query must pop exactly its own entries, in order.
+        let mut rng = crate::rng::Rng::new(5);
+        let mut open = OpenList::default();
+        let f_max = 3 * (RING as u32) / BUCKETS_PER_UNIT as u32;
+        for round in 0..6 {
+            open.clear();
+            for step in 0..400 {
+                let f = rng.below(f_max) as f64 + round as f64;
+                open.push(OpenNode::new(f, 0.0, 1_000_000 + step, 0));
+            }
+            for _ in 0..150 {
+                open.pop();
+            }
+            open.clear();
+            let mut mine: Vec<OpenNode> = (0..60)
+                .map(|k| OpenNode::new(rng.below(f_max) as f64, 0.0, k, 0))
+                .collect();
+            for &e in &mine {
+                open.push(e);
+            }
+            let popped: Vec<OpenNode> = std::iter::from_fn(|| open.pop()).collect();
+            mine.sort_by(|a, b| a.order(b));
+            assert_eq!(popped, mine, "round {round}");
         }
     }
 
