@@ -5,13 +5,16 @@
 # searcher); the table keeps each figure's fastest round, which the VM's load cannot make
 # faster. Old commits timed a cold searcher (a fresh node store per pass); their
 # run_scenarios gets the same untimed first pass as today's, so both sides measure the same.
-# Usage: scripts/exact-before-after.sh [ROUNDS] [RULE] [REV]   (about 2 minutes per round)
+# With LANDMARKS=K in the environment, today's CLI runs with `--landmarks K` (its heuristic
+# bounded by K landmarks, built before the queries) and the old one as it was.
+# Usage: [LANDMARKS=K] scripts/exact-before-after.sh [ROUNDS] [RULE] [REV]   (about 2 minutes per round)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 rounds="${1:-5}"
 rule="${2:-strict}"
 rev="${3:-9adb884}"
+landmarks="${LANDMARKS:-0}"
 old_src="target/before-$rev"
 maps=bench-out/maps
 
@@ -56,13 +59,14 @@ for r in $(seq "$rounds"); do
     for side in old new; do
       bin=${!side}
       algos=$([ $side = old ] && echo "$old_algos" || echo all)
-      $bin scen $maps/$m.map $maps/$m.scen --algo "$algos" --rule "$rule" --repeat 3 |
+      extra=$([ $side = new ] && [ "$landmarks" != 0 ] && echo "--landmarks $landmarks" || true)
+      $bin scen $maps/$m.map $maps/$m.scen --algo "$algos" --rule "$rule" --repeat 3 $extra |
         awk -v m=$m -v s=$side '$1 ~ /^(jps|jps2|jpsplus|jps2plus|astar)$/ {print m, s, $1, $4, $5}' >> "$runs"
     done
   done
 done
 
-echo "rule $rule, $rounds rounds, fastest round, us per query (expanded per query); before = $rev"
+echo "rule $rule, $rounds rounds, fastest round, us per query (expanded per query); before = $rev$([ "$landmarks" != 0 ] && echo ", now with $landmarks landmarks" || true)"
 echo
 echo "| map | JPS before | JPS now | JPS now / before | JPS2 | JPS+ | JPS2+ | best table variant / JPS before | A* before | A* now |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"

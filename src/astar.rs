@@ -37,6 +37,9 @@ impl Searcher {
         heuristic: bool,
     ) -> SearchResult {
         self.begin(grid.len());
+        if heuristic {
+            self.aim(grid, goal, rule);
+        }
         let (gx, gy) = grid.coords(goal);
         let h = |x: i32, y: i32| {
             if heuristic {

@@ -7,6 +7,7 @@ use crate::colony::{Colony, ColonyError};
 use crate::fewest_turns::fewest_turn_path;
 use crate::grid::{Grid, Rule};
 use crate::jps_plus::JumpTable;
+use crate::landmarks::Landmarks;
 use crate::mapfmt::Scenario;
 use crate::metrics::path_metrics;
 use crate::params::{Params, SeedMode, PAPER_TURN_WEIGHT};
@@ -119,17 +120,23 @@ pub struct ScenSummary {
     pub us_per_query: f64,
     /// Mean nodes expanded per query: the work measure that does not depend on the machine.
     pub mean_expanded: f64,
-    /// Milliseconds of preprocessing before the queries (the JPS+ table; 0 for the others).
+    /// Milliseconds of preprocessing before the queries (the JPS+ table, the landmarks;
+    /// 0 when there is neither).
     pub preprocess_ms: f64,
+    /// Landmarks that bounded the heuristic ([`crate::landmarks`]; 0: octile alone).
+    pub landmarks: usize,
 }
 
-/// Solves every scenario row with `algo`. Rows whose points fall outside the map or on
-/// a wall are an error naming the row.
+/// Solves every scenario row with `algo`, its heuristic bounded by `landmarks` landmarks
+/// when that is not 0 (built before the queries, with the JPS+ table). Rows whose points
+/// fall outside the map or on a wall are an error naming the row, as is a landmark count
+/// out of range.
 pub fn run_scenarios(
     grid: &Grid,
     rows: &[Scenario],
     algo: Exact,
     rule: Rule,
+    landmarks: usize,
 ) -> Result<ScenSummary, String> {
     let mut queries = Vec::with_capacity(rows.len());
     for (k, r) in rows.iter().enumerate() {
@@ -143,7 +150,11 @@ pub fn run_scenarios(
     }
     let t0 = Instant::now();
     let table = algo.needs_table().then(|| JumpTable::build(grid, rule));
-    let preprocess_ms = if table.is_some() {
+    let mut searcher = Searcher::new();
+    if landmarks > 0 {
+        searcher.set_landmarks(Some(Landmarks::build(grid, rule, landmarks)?));
+    }
+    let preprocess_ms = if table.is_some() || landmarks > 0 {
         t0.elapsed().as_secs_f64() * 1e3
     } else {
         0.0
@@ -151,7 +162,6 @@ pub fn run_scenarios(
     // One untimed pass first: the timed pass then measures what a program that queries
     // one map many times pays per query (a warm node store and open list), not the
     // first touch of the searcher's memory.
-    let mut searcher = Searcher::new();
     for &(s, g, _) in &queries {
         std::hint::black_box(algo.run(&mut searcher, grid, table.as_ref(), s, g, rule));
     }
@@ -178,6 +188,7 @@ pub fn run_scenarios(
         us_per_query: elapsed * 1e6 / n,
         mean_expanded: expanded as f64 / n,
         preprocess_ms,
+        landmarks: searcher.landmarks().map_or(0, |l| l.cells().len()),
     })
 }
 

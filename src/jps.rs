@@ -343,7 +343,8 @@ impl Searcher {
         let (gx, gy) = grid.coords(goal);
         let j = Jumper::<STRICT>::new(grid, goal);
         let table = successor_table(Rule::of_strict(STRICT));
-        self.jump_search(grid, start, goal, Corners::None, |s, c, x, y| {
+        let rule = Rule::of_strict(STRICT);
+        self.jump_search(grid, start, goal, rule, Corners::None, |s, c, x, y| {
             let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
@@ -382,10 +383,12 @@ impl Searcher {
         grid: &Grid,
         start: u32,
         goal: u32,
+        rule: Rule,
         corners: Corners,
         mut expand: impl FnMut(&mut Searcher, Popped, i32, i32),
     ) -> SearchResult {
         self.begin(grid.len());
+        self.aim(grid, goal, rule);
         let (gx, gy) = grid.coords(goal);
         let (sx, sy) = grid.coords(start);
         self.relax(start, 0.0, octile(sx, sy, gx, gy), start, NO_DIR);
@@ -440,31 +443,38 @@ impl Searcher {
         let j = Jumper::<STRICT>::new(grid, goal);
         let table = successor_table(Rule::of_strict(STRICT));
         let mut found: Vec<Found> = Vec::new();
-        self.jump_search(grid, start, goal, Corners::PutBack, |s, c, x, y| {
-            let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
-            while dirs != 0 {
-                let d = dirs.trailing_zeros() as usize;
-                dirs &= dirs - 1;
-                found.clear();
-                match d {
-                    1 => j.diagonal2::<true, true>(x, y, &mut found),
-                    3 => j.diagonal2::<false, true>(x, y, &mut found),
-                    5 => j.diagonal2::<false, false>(x, y, &mut found),
-                    7 => j.diagonal2::<true, false>(x, y, &mut found),
-                    _ => {
-                        if let Some((nx, ny)) = j.jump(x, y, d) {
-                            let steps = (nx - x).abs().max((ny - y).abs());
-                            found.push((nx, ny, 0.0, steps, d as u8));
+        self.jump_search(
+            grid,
+            start,
+            goal,
+            Rule::of_strict(STRICT),
+            Corners::PutBack,
+            |s, c, x, y| {
+                let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
+                while dirs != 0 {
+                    let d = dirs.trailing_zeros() as usize;
+                    dirs &= dirs - 1;
+                    found.clear();
+                    match d {
+                        1 => j.diagonal2::<true, true>(x, y, &mut found),
+                        3 => j.diagonal2::<false, true>(x, y, &mut found),
+                        5 => j.diagonal2::<false, false>(x, y, &mut found),
+                        7 => j.diagonal2::<true, false>(x, y, &mut found),
+                        _ => {
+                            if let Some((nx, ny)) = j.jump(x, y, d) {
+                                let steps = (nx - x).abs().max((ny - y).abs());
+                                found.push((nx, ny, 0.0, steps, d as u8));
+                            }
                         }
                     }
+                    for &(nx, ny, diag, straight, last) in &found {
+                        let n = grid.index(nx as u32, ny as u32);
+                        let g = c.g + diag + straight as f64;
+                        s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, last);
+                    }
                 }
-                for &(nx, ny, diag, straight, last) in &found {
-                    let n = grid.index(nx as u32, ny as u32);
-                    let g = c.g + diag + straight as f64;
-                    s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, last);
-                }
-            }
-        })
+            },
+        )
     }
 
     /// The parent chain from `start` to `goal` with the corner of every diagonal-then-

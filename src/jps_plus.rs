@@ -252,45 +252,52 @@ impl Searcher {
         let (gx, gy) = grid.coords(goal);
         let (gxi, gyi) = (gx as i32, gy as i32);
         let successors = successor_table(table.rule);
-        self.jump_search(grid, start, goal, Corners::None, |s, c, x, y| {
-            let mut dirs = successors[c.dir as usize][grid.neighbourhood(x, y)];
-            let entries = table.entries(c.idx);
-            while dirs != 0 {
-                let d = dirs.trailing_zeros() as usize;
-                dirs &= dirs - 1;
-                let (dx, dy) = (DX[d], DY[d]);
-                let v = entries[d] as i32;
-                // How far the goal lies along the ray, or along the diagonal to its row or
-                // column; 0 when it is not ahead.
-                let ahead = if dx != 0 && dy != 0 {
-                    goal_ahead_diagonal(x, y, dx, dy, gxi, gyi)
-                } else {
-                    goal_ahead_straight(x, y, dx, dy, gxi, gyi)
-                };
-                let steps = if ahead > 0 && ahead <= v.abs() {
-                    ahead
-                } else if v > 0 {
-                    v
-                } else {
-                    continue;
-                };
-                let (nx, ny) = (x + steps * dx, y + steps * dy);
-                let cost = if dx != 0 && dy != 0 {
-                    steps as f64 * SQRT2
-                } else {
-                    steps as f64
-                };
-                let n = grid.index(nx as u32, ny as u32);
-                prefetch(&table.dist[n as usize * DIRS]);
-                s.relax(
-                    n,
-                    c.g + cost,
-                    octile(nx as u32, ny as u32, gx, gy),
-                    c.idx,
-                    d as u8,
-                );
-            }
-        })
+        self.jump_search(
+            grid,
+            start,
+            goal,
+            table.rule,
+            Corners::None,
+            |s, c, x, y| {
+                let mut dirs = successors[c.dir as usize][grid.neighbourhood(x, y)];
+                let entries = table.entries(c.idx);
+                while dirs != 0 {
+                    let d = dirs.trailing_zeros() as usize;
+                    dirs &= dirs - 1;
+                    let (dx, dy) = (DX[d], DY[d]);
+                    let v = entries[d] as i32;
+                    // How far the goal lies along the ray, or along the diagonal to its row or
+                    // column; 0 when it is not ahead.
+                    let ahead = if dx != 0 && dy != 0 {
+                        goal_ahead_diagonal(x, y, dx, dy, gxi, gyi)
+                    } else {
+                        goal_ahead_straight(x, y, dx, dy, gxi, gyi)
+                    };
+                    let steps = if ahead > 0 && ahead <= v.abs() {
+                        ahead
+                    } else if v > 0 {
+                        v
+                    } else {
+                        continue;
+                    };
+                    let (nx, ny) = (x + steps * dx, y + steps * dy);
+                    let cost = if dx != 0 && dy != 0 {
+                        steps as f64 * SQRT2
+                    } else {
+                        steps as f64
+                    };
+                    let n = grid.index(nx as u32, ny as u32);
+                    prefetch(&table.dist[n as usize * DIRS]);
+                    s.relax(
+                        n,
+                        c.g + cost,
+                        octile(nx as u32, ny as u32, gx, gy),
+                        c.idx,
+                        d as u8,
+                    );
+                }
+            },
+        )
     }
 }
 
@@ -326,60 +333,68 @@ impl Searcher {
         let cut = table.rule == Rule::Cut;
         let successors = successor_table(table.rule);
         let width = grid.width();
-        self.jump_search(grid, start, goal, Corners::PutBack, |s, c, x, y| {
-            // Offers the node `steps` cells from (px, py) in direction `d`, `diag`
-            // diagonal steps after `c`.
-            let offer = |s: &mut Searcher, px: i32, py: i32, d: usize, steps: i32, diag: i32| {
-                let (nx, ny) = (px + steps * DX[d], py + steps * DY[d]);
-                let n = grid.index(nx as u32, ny as u32);
-                prefetch(&table.dist[n as usize * DIRS]);
-                let straight = if DX[d] != 0 && DY[d] != 0 { 0 } else { steps };
-                let g = c.g + diag as f64 * SQRT2 + straight as f64;
-                s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, d as u8);
-            };
-            let mut dirs = successors[c.dir as usize][grid.neighbourhood(x, y)];
-            while dirs != 0 {
-                let d = dirs.trailing_zeros() as usize;
-                dirs &= dirs - 1;
-                let (dx, dy) = (DX[d], DY[d]);
-                if dx == 0 || dy == 0 {
-                    let v = table.entries(c.idx)[d] as i32;
-                    let ahead = goal_ahead_straight(x, y, dx, dy, gxi, gyi);
-                    if ahead > 0 && ahead <= v.abs() {
-                        offer(s, x, y, d, ahead, 0);
-                    } else if v > 0 {
-                        offer(s, x, y, d, v, 0);
+        self.jump_search(
+            grid,
+            start,
+            goal,
+            table.rule,
+            Corners::PutBack,
+            |s, c, x, y| {
+                // Offers the node `steps` cells from (px, py) in direction `d`, `diag`
+                // diagonal steps after `c`.
+                let offer =
+                    |s: &mut Searcher, px: i32, py: i32, d: usize, steps: i32, diag: i32| {
+                        let (nx, ny) = (px + steps * DX[d], py + steps * DY[d]);
+                        let n = grid.index(nx as u32, ny as u32);
+                        prefetch(&table.dist[n as usize * DIRS]);
+                        let straight = if DX[d] != 0 && DY[d] != 0 { 0 } else { steps };
+                        let g = c.g + diag as f64 * SQRT2 + straight as f64;
+                        s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, d as u8);
+                    };
+                let mut dirs = successors[c.dir as usize][grid.neighbourhood(x, y)];
+                while dirs != 0 {
+                    let d = dirs.trailing_zeros() as usize;
+                    dirs &= dirs - 1;
+                    let (dx, dy) = (DX[d], DY[d]);
+                    if dx == 0 || dy == 0 {
+                        let v = table.entries(c.idx)[d] as i32;
+                        let ahead = goal_ahead_straight(x, y, dx, dy, gxi, gyi);
+                        if ahead > 0 && ahead <= v.abs() {
+                            offer(s, x, y, d, ahead, 0);
+                        } else if v > 0 {
+                            offer(s, x, y, d, v, 0);
+                        }
+                        continue;
                     }
-                    continue;
-                }
-                let (hd, vd) = (if dx > 0 { 0 } else { 4 }, if dy > 0 { 2 } else { 6 });
-                let (mut px, mut py, mut diag) = (x, y, 0);
-                loop {
-                    let v = table.entries(py as u32 * width + px as u32)[d] as i32;
-                    // The goal's row or column within reach: its cell on the diagonal is
-                    // a node (the JPS+ target), from which a straight jump ends at the goal.
-                    let ahead = goal_ahead_diagonal(px, py, dx, dy, gxi, gyi);
-                    if ahead > 0 && ahead <= v.abs() {
-                        offer(s, px, py, d, ahead, diag + ahead);
-                        break;
-                    }
-                    if v <= 0 {
-                        break;
-                    }
-                    (px, py, diag) = (px + v * dx, py + v * dy, diag + v);
-                    if cut && diagonal_forced(grid, px, py, dx, dy) {
-                        offer(s, px, py, d, 0, diag);
-                        break;
-                    }
-                    let at = table.entries(py as u32 * width + px as u32);
-                    for sd in [hd, vd] {
-                        if at[sd] > 0 {
-                            offer(s, px, py, sd, at[sd] as i32, diag);
+                    let (hd, vd) = (if dx > 0 { 0 } else { 4 }, if dy > 0 { 2 } else { 6 });
+                    let (mut px, mut py, mut diag) = (x, y, 0);
+                    loop {
+                        let v = table.entries(py as u32 * width + px as u32)[d] as i32;
+                        // The goal's row or column within reach: its cell on the diagonal is
+                        // a node (the JPS+ target), from which a straight jump ends at the goal.
+                        let ahead = goal_ahead_diagonal(px, py, dx, dy, gxi, gyi);
+                        if ahead > 0 && ahead <= v.abs() {
+                            offer(s, px, py, d, ahead, diag + ahead);
+                            break;
+                        }
+                        if v <= 0 {
+                            break;
+                        }
+                        (px, py, diag) = (px + v * dx, py + v * dy, diag + v);
+                        if cut && diagonal_forced(grid, px, py, dx, dy) {
+                            offer(s, px, py, d, 0, diag);
+                            break;
+                        }
+                        let at = table.entries(py as u32 * width + px as u32);
+                        for sd in [hd, vd] {
+                            if at[sd] > 0 {
+                                offer(s, px, py, sd, at[sd] as i32, diag);
+                            }
                         }
                     }
                 }
-            }
-        })
+            },
+        )
     }
 }
 

@@ -65,6 +65,7 @@ pub mod generate;
 pub mod grid;
 pub mod jps;
 pub mod jps_plus;
+pub mod landmarks;
 pub mod linkfmt;
 pub mod mapfmt;
 pub mod metrics;

@@ -1,7 +1,8 @@
 //! What the exact searches (JPS, A*, Dijkstra) share: their result, the open list and
 //! per-cell state that is reused across queries, so one query costs its work, not the map size.
 
-use crate::grid::{dir_of, Grid};
+use crate::grid::{dir_of, Grid, Rule};
+use crate::landmarks::Landmarks;
 use crate::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
 
 /// The answer of one exact search.
@@ -550,6 +551,10 @@ pub struct Searcher {
     /// How many nodes the last query generated: the next query's `generated` starts with
     /// that capacity, so it rarely grows (queries on one map generate similar numbers).
     generated_hint: usize,
+    /// Landmark distances that strengthen the heuristic (see [`Searcher::set_landmarks`]).
+    landmarks: Option<Landmarks>,
+    /// The goal's landmark distances while a query uses them; empty otherwise.
+    goal_row: Vec<f64>,
 }
 
 /// The last generation before the marks (`2 * generation + 1`) would overflow.
@@ -584,8 +589,41 @@ impl Searcher {
             self.generation = 1;
         }
         self.f_collision = false;
+        // No landmark bound unless the query asks for one ([`Searcher::aim`]).
+        self.goal_row.clear();
         self.open.clear();
         self.generated = Vec::with_capacity(self.generated_hint);
+    }
+
+    /// Lets the query that has just begun ([`Searcher::begin`]) towards `goal` under
+    /// `rule` bound its heuristic with the landmarks, if there are any and they hold
+    /// for `rule`. Not called by Dijkstra, which has no heuristic.
+    ///
+    /// # Panics
+    /// If the landmarks were built for another map size.
+    pub(crate) fn aim(&mut self, grid: &Grid, goal: u32, rule: Rule) {
+        self.goal_row.clear();
+        if let Some(lm) = &self.landmarks {
+            assert!(
+                lm.fits(grid),
+                "the landmarks were built for another map size"
+            );
+            if lm.bounds(rule) {
+                self.goal_row.extend_from_slice(lm.row(goal));
+            }
+        }
+    }
+
+    /// Sets the landmark table the exact searches (not Dijkstra) bound their heuristic
+    /// with, or none; see [`crate::landmarks`]. The table must be of the map queried and
+    /// is used only for queries under a rule it bounds ([`Landmarks::bounds`]).
+    pub fn set_landmarks(&mut self, landmarks: Option<Landmarks>) {
+        self.landmarks = landmarks;
+    }
+
+    /// The landmark table, if one is set.
+    pub fn landmarks(&self) -> Option<&Landmarks> {
+        self.landmarks.as_ref()
     }
 
     /// The nodes this query generated, for its result.
@@ -632,27 +670,35 @@ impl Searcher {
     #[inline(always)]
     pub(crate) fn relax(&mut self, i: u32, g: f64, h: f64, parent: u32, dir: u8) {
         let seen = self.seen_mark();
-        let m = &mut self.marks[i as usize];
+        let m = self.marks[i as usize];
         let link = parent | (dir as u32) << PARENT_BITS;
-        if *m >= seen {
-            // Seen in this query: closed, or open at a cost as good.
-            if *m > seen {
-                return;
-            }
+        // Seen in this query and closed, or open at a cost as good: nothing to do (and no
+        // landmark row to read).
+        if m > seen || (m == seen && g >= self.nodes[i as usize].g) {
+            return;
+        }
+        let h = self.bounded(i, h);
+        if m == seen {
             let n = &mut self.nodes[i as usize];
-            if g >= n.g {
-                return;
-            }
             if (n.g + h).to_bits() == (g + h).to_bits() {
                 self.f_collision = true;
             }
             *n = Node { g, link };
         } else {
-            *m = seen;
+            self.marks[i as usize] = seen;
             self.generated.push(i);
             self.nodes[i as usize] = Node { g, link };
         }
         self.open.push(OpenNode::new(g + h, g, i, dir));
+    }
+
+    /// The heuristic `h` of cell `i`, raised to its landmark bound when the query has one.
+    #[inline(always)]
+    fn bounded(&self, i: u32, h: f64) -> f64 {
+        match &self.landmarks {
+            Some(lm) if !self.goal_row.is_empty() => h.max(lm.bound(i, &self.goal_row)),
+            _ => h,
+        }
     }
 
     /// The chain of parents from `goal` back to `start`, in start-to-goal order.

@@ -100,6 +100,61 @@ fn scen_all_runs_every_exact_search_exactly() {
 }
 
 #[test]
+fn scen_with_landmarks_stays_exact_and_expands_fewer_nodes() {
+    let (m, s) = (map("arena.map"), map("arena.map.scen"));
+    let run = |extra: &[&str]| {
+        let mut args = vec!["scen", m.as_str(), s.as_str(), "--algo", "all", "--json"];
+        args.extend_from_slice(extra);
+        json(&jpiaco(&args))
+    };
+    let plain = run(&[]);
+    let bounded = run(&["--landmarks", "4"]);
+    assert_eq!(plain["landmarks"], 0);
+    assert_eq!(bounded["landmarks"], 4);
+    let (p, b) = (
+        plain["algorithms"].as_array().unwrap(),
+        bounded["algorithms"].as_array().unwrap(),
+    );
+    for (p, b) in p.iter().zip(b) {
+        assert_eq!(b["solved"], 160, "{b}");
+        assert!(b["max_rel_error"].as_f64().unwrap() <= 1e-5, "{b}");
+        // The landmarks are built before the queries, for every search.
+        assert!(b["preprocess_ms"].as_f64().unwrap() > 0.0, "{b}");
+        let (pe, be) = (
+            p["mean_expanded"].as_f64().unwrap(),
+            b["mean_expanded"].as_f64().unwrap(),
+        );
+        assert!(
+            be <= pe,
+            "{}: {be} expansions with landmarks, {pe} without",
+            b["name"]
+        );
+    }
+    // A* has the most to gain: 61.7 expansions per query without, 53.8 with 4 landmarks.
+    assert!(b_exp(b, "astar") < 0.95 * b_exp(p, "astar"));
+    fails(
+        &[
+            "scen",
+            &map("arena.map"),
+            &map("arena.map.scen"),
+            "--landmarks",
+            "17",
+        ],
+        2,
+        "0..=16",
+    );
+}
+
+/// The mean expansions of search `name` in a `scen --json` list.
+fn b_exp(algos: &[Value], name: &str) -> f64 {
+    algos
+        .iter()
+        .find(|a| a["name"] == name)
+        .and_then(|a| a["mean_expanded"].as_f64())
+        .unwrap()
+}
+
+#[test]
 fn path_reports_length_turns_and_cells() {
     for (algo, rule, want) in [
         ("jps", "strict", Some(37.8995)),

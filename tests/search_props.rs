@@ -1,11 +1,13 @@
 #![cfg(not(target_arch = "wasm32"))]
 //! Property tests: on random maps under both rules, JPS, JPS2, JPS+ and A* are exactly as
-//! short as Dijkstra, every path any algorithm returns is a legal walk, and JPS+ tables
-//! kept up to date by local edits equal tables built from scratch.
+//! short as Dijkstra, with octile distance or with landmark bounds as their heuristic,
+//! every path any algorithm returns is a legal walk, and JPS+ tables kept up to date by
+//! local edits equal tables built from scratch.
 
 use jpiaco::astar::dijkstra;
 use jpiaco::grid::{Grid, Rule};
 use jpiaco::jps_plus::JumpTable;
+use jpiaco::landmarks::Landmarks;
 use jpiaco::metrics::validate_path;
 use jpiaco::smooth::{smooth, waypoint_length};
 use jpiaco::{Colony, DeadEnd, Params, Searcher};
@@ -106,6 +108,39 @@ proptest! {
                 validate_path(&grid, &r.path, s, g, rule).map_err(TestCaseError::fail)?;
                 prop_assert_eq!(r.jump_points.first(), Some(&s));
                 prop_assert_eq!(r.jump_points.last(), Some(&g));
+            } else {
+                prop_assert!(r.path.is_empty());
+            }
+        }
+    }
+
+    #[test]
+    fn every_search_bounded_by_landmarks_equals_dijkstra(
+        (grid, s, g) in strategies::map(2..=27, 0.45),
+        rule in strategies::rule(),
+        count in 1usize..=6,
+        built_cut in any::<bool>(),
+    ) {
+        // Landmarks of either rule: cut ones bound both rules, strict ones must be left
+        // out of a cut query (their distances can exceed a cut path's).
+        let lm_rule = if built_cut { Rule::Cut } else { Rule::Strict };
+        let mut searcher = Searcher::new();
+        searcher.set_landmarks(Some(Landmarks::build(&grid, lm_rule, count).unwrap()));
+        let truth = dijkstra(&grid, s, g, rule);
+        let table = JumpTable::build(&grid, rule);
+        let results = [
+            ("jps", searcher.jps(&grid, s, g, rule)),
+            ("jps2", searcher.jps2(&grid, s, g, rule)),
+            ("jpsplus", searcher.jps_plus(&grid, &table, s, g)),
+            ("jps2plus", searcher.jps2_plus(&grid, &table, s, g)),
+            ("astar", searcher.astar(&grid, s, g, rule)),
+            ("dijkstra", searcher.dijkstra(&grid, s, g, rule)),
+        ];
+        for (name, r) in results {
+            prop_assert_eq!(r.found, truth.found, "{}", name);
+            if truth.found {
+                prop_assert!((r.length - truth.length).abs() < 1e-9, "{} {} vs dijkstra {}", name, r.length, truth.length);
+                validate_path(&grid, &r.path, s, g, rule).map_err(TestCaseError::fail)?;
             } else {
                 prop_assert!(r.path.is_empty());
             }

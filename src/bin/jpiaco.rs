@@ -164,6 +164,11 @@ struct ScenArgs {
     #[arg(long, value_name = "R", default_value_t = 1,
           value_parser = clap::value_parser!(u32).range(range_i64(SCEN_REPEATS)))]
     repeat: u32,
+    /// Landmarks (ALT) that bound every search's heuristic, built before the queries
+    /// (their time is in "prep ms"); 0: octile distance alone. Every length stays exact.
+    #[arg(long, value_name = "K", default_value_t = 0,
+          value_parser = clap::value_parser!(u32).range(0..=jpiaco::landmarks::MAX_LANDMARKS as i64))]
+    landmarks: u32,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
@@ -567,7 +572,10 @@ fn cmd_scen(a: ScenArgs) -> Result<String, Fail> {
         // The median pass (by time) of `repeat` passes over all rows.
         let mut passes = Vec::new();
         for _ in 0..a.repeat {
-            passes.push(run_scenarios(&grid, &rows, search, a.rule.rule).map_err(Fail::BadInput)?);
+            passes.push(
+                run_scenarios(&grid, &rows, search, a.rule.rule, a.landmarks as usize)
+                    .map_err(Fail::BadInput)?,
+            );
         }
         passes.sort_by(|x, y| x.us_per_query.total_cmp(&y.us_per_query));
         sums.push(passes.swap_remove(passes.len() / 2));
@@ -576,6 +584,7 @@ fn cmd_scen(a: ScenArgs) -> Result<String, Fail> {
         json_line(&report::ScenJson {
             map: &a.map,
             rule: a.rule.rule.name(),
+            landmarks: sums.first().map_or(0, |s| s.landmarks),
             rows: rows.len(),
             algorithms: sums.iter().map(Into::into).collect(),
         })

@@ -46,6 +46,9 @@ fn fixed(v: Option<f64>, p: usize) -> String {
 pub struct ScenJson<'a> {
     pub map: &'a str,
     pub rule: &'static str,
+    /// Landmarks that bounded the heuristic (`--landmarks`, fewer on a map with fewer
+    /// reachable cells; 0: none).
+    pub landmarks: usize,
     pub rows: usize,
     pub algorithms: Vec<ScenAlgoJson>,
 }
@@ -77,9 +80,15 @@ impl From<&ScenSummary> for ScenAlgoJson {
 
 pub fn scen_text(map: &str, grid: &Grid, rows: usize, rule: Rule, sums: &[ScenSummary]) -> String {
     let mut out = String::new();
+    let landmarks = sums.first().map_or(0, |s| s.landmarks);
+    let bound = if landmarks > 0 {
+        format!(", {landmarks} landmarks")
+    } else {
+        String::new()
+    };
     writeln!(
         out,
-        "{map} ({}x{}), {rows} scenarios, rule {rule}",
+        "{map} ({}x{}), {rows} scenarios, rule {rule}{bound}",
         grid.width(),
         grid.height(),
     )

@@ -1,0 +1,224 @@
+//! Landmark lower bounds (ALT: A*, landmarks and the triangle inequality; Goldberg and
+//! Harrelson, SODA 2005): the exact distance from a few landmark cells to every cell,
+//! computed once per map, give every exact search a heuristic at least as strong as
+//! octile distance and still consistent, so the searches stay exact and expand fewer
+//! nodes where walls make octile distance weak (mazes, rooms).
+//!
+//! For a landmark `L` and any cells `n`, `t`, the triangle inequality gives
+//! `d(n, t) >= |d(L, t) - d(L, n)|`, and the bound changes by at most the cost of a move
+//! when `n` moves, so it is consistent; the largest over the landmarks, and over octile
+//! distance, is too. Each bound is scaled by `1 - 1e-12` so that float rounding in the
+//! subtraction never lifts it above the true distance.
+//!
+//! Distances are kept per cell, the landmarks of one cell side by side: one query reads
+//! one cache line per node it generates. The landmarks are picked farthest first: the
+//! first is the cell farthest from the first free cell, each next one the cell farthest
+//! from those picked (the usual choice for ALT; landmarks on the edge of the map bound
+//! the most queries). A table is only valid for the map it was built on: after an edit,
+//! build it again (tens of milliseconds per landmark on 512x512), which is why the page,
+//! whose map changes while the user paints, does not use one.
+
+use crate::field::distance_field;
+use crate::grid::{Grid, Rule};
+
+/// The most landmarks a table holds.
+pub const MAX_LANDMARKS: usize = 16;
+
+/// The most memory a table may take (8 bytes per cell and landmark): 16 landmarks on
+/// 1024x1024, 2 on the largest map.
+pub const MAX_BYTES: usize = 256 << 20;
+
+/// What keeps each bound below the true distance despite float rounding.
+const SHRINK: f64 = 1.0 - 1e-12;
+
+/// Exact distances from a few landmark cells to every cell of one map, under one rule.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Landmarks {
+    width: u32,
+    height: u32,
+    rule: Rule,
+    cells: Vec<u32>,
+    /// `dist[c * count + l]`: the distance from landmark `l` to cell `c`, infinite when
+    /// there is no path.
+    dist: Vec<f64>,
+}
+
+impl Landmarks {
+    /// `count` landmarks on `grid` under `rule`, picked farthest first; fewer when the
+    /// map's first connected area has fewer free cells. An error for a `count` outside
+    /// `1..=MAX_LANDMARKS`, a table over [`MAX_BYTES`] or a map with no free cell.
+    ///
+    /// ```rust
+    /// use jpiaco::{landmarks::Landmarks, mapfmt::parse_map, Rule, Searcher};
+    ///
+    /// let grid = parse_map("0000\n1110\n0000\n").unwrap();
+    /// let lm = Landmarks::build(&grid, Rule::Strict, 2).unwrap();
+    /// let mut s = Searcher::new();
+    /// s.set_landmarks(Some(lm));
+    /// let r = s.jps(&grid, grid.index(0, 0), grid.index(0, 2), Rule::Strict);
+    /// // Round the wall's end at (3, 1): three steps east, two south, three west.
+    /// assert_eq!(r.length, 8.0);
+    /// ```
+    pub fn build(grid: &Grid, rule: Rule, count: usize) -> Result<Landmarks, String> {
+        if !(1..=MAX_LANDMARKS).contains(&count) {
+            return Err(format!(
+                "landmarks: {count} is not allowed, expected 1 to {MAX_LANDMARKS}"
+            ));
+        }
+        let bytes = grid.len() * count * std::mem::size_of::<f64>();
+        if bytes > MAX_BYTES {
+            return Err(format!(
+                "landmarks: {count} on {}x{} would take {} MiB, more than the {} MiB allowed; use at most {}",
+                grid.width(),
+                grid.height(),
+                bytes >> 20,
+                MAX_BYTES >> 20,
+                MAX_BYTES / (grid.len() * std::mem::size_of::<f64>())
+            ));
+        }
+        let first = (0..grid.len() as u32)
+            .find(|&c| grid.free_index(c))
+            .ok_or("landmarks: the map has no free cell")?;
+        let mut fields: Vec<Vec<f64>> = Vec::with_capacity(count);
+        let mut cells = Vec::with_capacity(count);
+        // Per cell, the distance to the nearest landmark picked so far (to `first` before).
+        let mut nearest: Vec<f64> = lengths(grid, first, rule);
+        while cells.len() < count {
+            let Some(next) = farthest(&nearest) else {
+                break;
+            };
+            if cells.contains(&next) {
+                break; // every reachable cell is a landmark already
+            }
+            let f = lengths(grid, next, rule);
+            if cells.is_empty() {
+                nearest = f.clone();
+            } else {
+                for (n, d) in nearest.iter_mut().zip(&f) {
+                    *n = n.min(*d);
+                }
+            }
+            cells.push(next);
+            fields.push(f);
+        }
+        let k = cells.len();
+        let mut dist = vec![0.0; grid.len() * k];
+        for (l, f) in fields.iter().enumerate() {
+            for (c, d) in f.iter().enumerate() {
+                dist[c * k + l] = *d;
+            }
+        }
+        Ok(Landmarks {
+            width: grid.width(),
+            height: grid.height(),
+            rule,
+            cells,
+            dist,
+        })
+    }
+
+    /// The landmark cells, in the order they were picked.
+    pub fn cells(&self) -> &[u32] {
+        &self.cells
+    }
+
+    /// The rule the distances were computed under.
+    pub fn rule(&self) -> Rule {
+        self.rule
+    }
+
+    /// Whether the table was built for a map of `grid`'s size.
+    pub fn fits(&self, grid: &Grid) -> bool {
+        (self.width, self.height) == (grid.width(), grid.height())
+    }
+
+    /// Whether its bounds hold for a query under `rule`: distances without corner cutting
+    /// are never shorter than with it, so a `cut` table bounds both rules, a `strict`
+    /// table only `strict`.
+    pub fn bounds(&self, rule: Rule) -> bool {
+        self.rule == Rule::Cut || rule == Rule::Strict
+    }
+
+    /// The distances from every landmark to `cell`.
+    #[inline]
+    pub(crate) fn row(&self, cell: u32) -> &[f64] {
+        let k = self.cells.len();
+        &self.dist[cell as usize * k..(cell as usize + 1) * k]
+    }
+
+    /// A lower bound on the distance from `cell` to the cell whose [`Landmarks::row`] is
+    /// `goal`; landmarks that reach only one of the two (another connected area) are
+    /// left out.
+    #[inline]
+    pub(crate) fn bound(&self, cell: u32, goal: &[f64]) -> f64 {
+        let mut h: f64 = 0.0;
+        for (a, b) in self.row(cell).iter().zip(goal) {
+            let d = (a - b).abs();
+            if d.is_finite() {
+                h = h.max(d);
+            }
+        }
+        h * SHRINK
+    }
+}
+
+/// Distances from `source` as lengths (infinite where unreached).
+fn lengths(grid: &Grid, source: u32, rule: Rule) -> Vec<f64> {
+    distance_field(grid, source, rule)
+        .iter()
+        .map(|c| c.length())
+        .collect()
+}
+
+/// The reached cell with the largest finite distance (the lowest index among equals).
+fn farthest(dist: &[f64]) -> Option<u32> {
+    let mut best: Option<(f64, u32)> = None;
+    for (c, &d) in dist.iter().enumerate() {
+        if d.is_finite() && best.is_none_or(|(b, _)| d > b) {
+            best = Some((d, c as u32));
+        }
+    }
+    best.map(|(_, c)| c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mapfmt::parse_map;
+    use crate::Grid;
+
+    #[test]
+    fn landmarks_are_picked_farthest_first_and_bound_every_distance() {
+        let grid = parse_map("00000\n01110\n00010\n11010\n00000\n").unwrap();
+        let lm = Landmarks::build(&grid, Rule::Strict, 3).unwrap();
+        assert_eq!(lm.cells().len(), 3);
+        // The first landmark is the cell farthest from the first free cell (0, 0).
+        let from_first = lengths(&grid, 0, Rule::Strict);
+        assert_eq!(lm.cells()[0], farthest(&from_first).unwrap());
+        for t in (0..grid.len() as u32).filter(|&c| grid.free_index(c)) {
+            let truth = lengths(&grid, t, Rule::Strict);
+            let goal = lm.row(t).to_vec();
+            for n in (0..grid.len() as u32).filter(|&c| grid.free_index(c)) {
+                assert!(lm.bound(n, &goal) <= truth[n as usize], "{n} -> {t}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_bad_count_or_an_empty_map_is_refused() {
+        let grid = parse_map("00\n00\n").unwrap();
+        let e = Landmarks::build(&grid, Rule::Cut, 0).unwrap_err();
+        assert!(e.contains("expected 1 to 16"), "{e}");
+        assert!(Landmarks::build(&grid, Rule::Cut, MAX_LANDMARKS + 1).is_err());
+        let walls = parse_map("11\n11\n").unwrap();
+        assert!(Landmarks::build(&walls, Rule::Cut, 2).is_err());
+        let big = Grid::new(4096, 4096).unwrap();
+        let e = Landmarks::build(&big, Rule::Cut, 3).unwrap_err();
+        assert!(e.contains("use at most 2"), "{e}");
+        // More landmarks than cells: as many as there are.
+        assert_eq!(
+            Landmarks::build(&grid, Rule::Cut, 8).unwrap().cells().len(),
+            4
+        );
+    }
+}
