@@ -342,8 +342,8 @@ impl Searcher {
     ) -> SearchResult {
         let (gx, gy) = grid.coords(goal);
         let j = Jumper::<STRICT>::new(grid, goal);
-        let table = successor_table(Rule::of_strict(STRICT));
         let rule = Rule::of_strict(STRICT);
+        let table = successor_table(rule);
         self.jump_search(grid, start, goal, rule, Corners::None, |s, c, x, y| {
             let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
             while dirs != 0 {
@@ -441,40 +441,34 @@ impl Searcher {
     ) -> SearchResult {
         let (gx, gy) = grid.coords(goal);
         let j = Jumper::<STRICT>::new(grid, goal);
-        let table = successor_table(Rule::of_strict(STRICT));
+        let rule = Rule::of_strict(STRICT);
+        let table = successor_table(rule);
         let mut found: Vec<Found> = Vec::new();
-        self.jump_search(
-            grid,
-            start,
-            goal,
-            Rule::of_strict(STRICT),
-            Corners::PutBack,
-            |s, c, x, y| {
-                let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
-                while dirs != 0 {
-                    let d = dirs.trailing_zeros() as usize;
-                    dirs &= dirs - 1;
-                    found.clear();
-                    match d {
-                        1 => j.diagonal2::<true, true>(x, y, &mut found),
-                        3 => j.diagonal2::<false, true>(x, y, &mut found),
-                        5 => j.diagonal2::<false, false>(x, y, &mut found),
-                        7 => j.diagonal2::<true, false>(x, y, &mut found),
-                        _ => {
-                            if let Some((nx, ny)) = j.jump(x, y, d) {
-                                let steps = (nx - x).abs().max((ny - y).abs());
-                                found.push((nx, ny, 0.0, steps, d as u8));
-                            }
+        self.jump_search(grid, start, goal, rule, Corners::PutBack, |s, c, x, y| {
+            let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
+            while dirs != 0 {
+                let d = dirs.trailing_zeros() as usize;
+                dirs &= dirs - 1;
+                found.clear();
+                match d {
+                    1 => j.diagonal2::<true, true>(x, y, &mut found),
+                    3 => j.diagonal2::<false, true>(x, y, &mut found),
+                    5 => j.diagonal2::<false, false>(x, y, &mut found),
+                    7 => j.diagonal2::<true, false>(x, y, &mut found),
+                    _ => {
+                        if let Some((nx, ny)) = j.jump(x, y, d) {
+                            let steps = (nx - x).abs().max((ny - y).abs());
+                            found.push((nx, ny, 0.0, steps, d as u8));
                         }
                     }
-                    for &(nx, ny, diag, straight, last) in &found {
-                        let n = grid.index(nx as u32, ny as u32);
-                        let g = c.g + diag + straight as f64;
-                        s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, last);
-                    }
                 }
-            },
-        )
+                for &(nx, ny, diag, straight, last) in &found {
+                    let n = grid.index(nx as u32, ny as u32);
+                    let g = c.g + diag + straight as f64;
+                    s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, last);
+                }
+            }
+        })
     }
 
     /// The parent chain from `start` to `goal` with the corner of every diagonal-then-
