@@ -81,25 +81,20 @@ impl Landmarks {
             .ok_or("landmarks: the map has no free cell")?;
         let mut fields: Vec<Vec<f64>> = Vec::with_capacity(count);
         let mut cells = Vec::with_capacity(count);
-        // Per cell, the distance to the nearest landmark picked so far (to `first` before).
+        // The first landmark is the cell farthest from `first`; then `nearest` holds, per
+        // cell, the distance to the nearest landmark picked so far.
         let mut nearest: Vec<f64> = lengths(grid, first, rule);
-        while cells.len() < count {
-            let Some(next) = farthest(&nearest) else {
-                break;
-            };
-            if cells.contains(&next) {
-                break; // every reachable cell is a landmark already
+        let mut next = farthest(&nearest);
+        nearest.fill(f64::INFINITY);
+        while let Some(c) = next.filter(|c| cells.len() < count && !cells.contains(c)) {
+            let f = lengths(grid, c, rule);
+            for (n, d) in nearest.iter_mut().zip(&f) {
+                *n = n.min(*d);
             }
-            let f = lengths(grid, next, rule);
-            if cells.is_empty() {
-                nearest = f.clone();
-            } else {
-                for (n, d) in nearest.iter_mut().zip(&f) {
-                    *n = n.min(*d);
-                }
-            }
-            cells.push(next);
+            cells.push(c);
             fields.push(f);
+            // Once every reachable cell is a landmark, the farthest is one of them.
+            next = farthest(&nearest);
         }
         let k = cells.len();
         let mut dist = vec![0.0; grid.len() * k];

@@ -323,8 +323,8 @@ impl OpenList {
         self.sorted = true;
         self.far.clear();
         // The entries left lie between the current bucket and the highest one pushed
-        // (the f span of an open list is small): clear those words, not all 256 (5% of a
-        // JPS+ query on losttemple).
+        // (the f span of an open list is small): clear those words, not all 256 (a walk
+        // over all of them stood out in `perf` on losttemple's short JPS+ queries).
         if self.pending > 0 {
             let (from, to) = (self.current + 1, self.top.max(self.current + 1));
             let words = ((to - from) as usize / OCC_BITS + 2).min(WORDS);
@@ -602,7 +602,6 @@ impl Searcher {
     /// # Panics
     /// If the landmarks were built for another map size.
     pub(crate) fn aim(&mut self, grid: &Grid, goal: u32, rule: Rule) {
-        self.goal_row.clear();
         if let Some(lm) = &self.landmarks {
             assert!(
                 lm.fits(grid),
