@@ -103,6 +103,10 @@ impl fmt::Display for Rule {
 pub struct Grid {
     width: u32,
     height: u32,
+    /// `2^RECIPROCAL_SHIFT / width`, rounded up: [`Grid::coords`] divides by the width
+    /// with a multiply and a shift instead of a division, which the searches do once per
+    /// node they expand and the path builder once per waypoint (`perf` on maze512).
+    width_reciprocal: u64,
     cells: Vec<u8>,
     rows: BitLines,
     cols: BitLines,
@@ -111,6 +115,16 @@ pub struct Grid {
     /// Jump stops along the columns, indexed by [`stop_slot`].
     col_stops: [BitLines; STOP_SLOTS],
 }
+
+/// The shift of [`Grid::coords`]'s reciprocal. Exact for every cell index: with
+/// `r = 2^s / w` rounded up, `i * r / 2^s` exceeds `i / w` by less than `i / 2^s`, under
+/// 2^-16 for the at most 2^24 cells of a map, while the fraction of `i / w` stays
+/// `1 / w` (at least 2^-12) below the next integer; and `i * r` fits in 64 bits.
+const RECIPROCAL_SHIFT: u32 = 40;
+const _: () = assert!(
+    (MAX_SIDE as u64).pow(2) <= 1 << (RECIPROCAL_SHIFT - 16) && (MAX_SIDE as u64) < 1 << 16,
+    "coords' reciprocal must stay exact"
+);
 
 /// One stop table per diagonal rule and scan direction (towards higher or lower bits).
 const STOP_SLOTS: usize = 4;
@@ -385,6 +399,7 @@ impl Grid {
         Ok(Grid {
             width,
             height,
+            width_reciprocal: (1u64 << RECIPROCAL_SHIFT) / width as u64 + 1,
             cells: vec![0; width as usize * height as usize],
             row_stops: rows.all_stops(),
             col_stops: cols.all_stops(),
@@ -458,7 +473,9 @@ impl Grid {
     /// (x, y) of cell index `i`; the inverse of [`Grid::index`].
     #[inline]
     pub fn coords(&self, i: u32) -> (u32, u32) {
-        (i % self.width, i / self.width)
+        debug_assert!(i < 1 << 24, "no map has 2^24 cells");
+        let y = ((i as u64 * self.width_reciprocal) >> RECIPROCAL_SHIFT) as u32;
+        (i - y * self.width, y)
     }
 
     /// Whether (x, y) lies on the map; signed so a neighbour of an edge cell can be asked.
@@ -696,6 +713,21 @@ mod tests {
         assert_eq!(g.index(0, 0), 0);
         assert_eq!(paper_number(g.index(9, 9)), 100);
         assert_eq!(g.coords(23), (3, 2));
+    }
+
+    #[test]
+    fn coords_divides_exactly_for_every_width_and_row() {
+        // The reciprocal errs most on the last rows of the tallest map; coords does not
+        // read the height, so a one-row grid of each width stands for the tall one.
+        for w in 1..=MAX_SIDE {
+            let g = Grid::new(w, 1).unwrap();
+            for y in (0..8).chain(MAX_SIDE - 8..MAX_SIDE) {
+                for x in [0, 1, w / 2, w - 1].into_iter().filter(|&x| x < w) {
+                    let i = y * w + x;
+                    assert_eq!(g.coords(i), (x, y), "width {w}, cell {i}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -52,40 +52,54 @@ impl SearchResult {
         generated: Vec<u32>,
         expanded: u32,
     ) -> Self {
-        // Each waypoint's coordinates once (a division each).
-        let xy: Vec<(i32, i32)> = waypoints
-            .iter()
-            .map(|&c| {
-                let (x, y) = grid.coords(c);
-                (x as i32, y as i32)
-            })
-            .collect();
+        // One pass over the segments: their metrics, turning points, and where each one's
+        // cells lie in the path (first cell, index step, length). Each waypoint's
+        // coordinates are computed once (a division each).
+        let width = grid.width() as i32;
         let mut m = PathMetrics::default();
         let mut jump_points = Vec::with_capacity(waypoints.len());
         jump_points.extend(waypoints.first());
+        let mut segments = Vec::with_capacity(waypoints.len().saturating_sub(1));
         let mut last: Option<u8> = None;
-        for (k, w) in xy.windows(2).enumerate() {
-            let (dx, dy) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
+        let mut from_xy = waypoints.first().map(|&c| grid.coords(c));
+        for (k, w) in waypoints.windows(2).enumerate() {
+            let (x0, y0) = from_xy.expect("a first waypoint");
+            let (x1, y1) = grid.coords(w[1]);
+            from_xy = Some((x1, y1));
+            let (dx, dy) = (x1 as i32 - x0 as i32, y1 as i32 - y0 as i32);
             let steps = dx.unsigned_abs().max(dy.unsigned_abs());
             let d = dir_of(dx.signum(), dy.signum()).expect("waypoints differ");
             if m.add_segment(last, d, steps) {
                 jump_points.push(waypoints[k]);
             }
             last = Some(d);
+            segments.push((w[0], dy.signum() * width + dx.signum(), steps as usize));
         }
-        // Every cell between consecutive waypoints, in one allocation of the known size.
-        let mut path = Vec::with_capacity(
-            waypoints.len().min(1) + (m.straight_steps + m.diagonal_steps) as usize,
-        );
-        path.extend(waypoints.first());
-        let width = grid.width() as i64;
-        for (p, w) in waypoints.windows(2).zip(xy.windows(2)) {
-            let (dx, dy) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
-            let step = dy.signum() as i64 * width + dx.signum() as i64;
-            let n = dx.unsigned_abs().max(dy.unsigned_abs()) as i64;
-            let from = p[0] as i64;
-            // A half-open range: its exact length lets the loop vectorise.
-            path.extend((1..n + 1).map(|k| (from + k * step) as u32));
+        // Every cell between consecutive waypoints, written in place, a block of cells at
+        // a time: a path through a maze has thousands of segments of a few cells, and a
+        // loop that stops at each one's exact length mispredicts its exit once per segment
+        // (`perf` on maze512). A block may run past its segment; the next segment's first
+        // block overwrites that, and the last one's is cut off.
+        let cells = (m.straight_steps + m.diagonal_steps) as usize;
+        let mut path = Vec::new();
+        if let Some(&first) = waypoints.first() {
+            path = vec![0u32; 1 + cells + PATH_BLOCK];
+            path[0] = first;
+            let mut at = 1;
+            for &(from, step, n) in &segments {
+                let mut done = 0;
+                let mut c = from;
+                while done < n {
+                    let block = &mut path[at + done..at + done + PATH_BLOCK];
+                    for (k, cell) in block.iter_mut().enumerate() {
+                        *cell = c.wrapping_add_signed(step * (k as i32 + 1));
+                    }
+                    c = c.wrapping_add_signed(step * PATH_BLOCK as i32);
+                    done += PATH_BLOCK;
+                }
+                at += n;
+            }
+            path.truncate(at);
         }
         if path.len() > 1 {
             jump_points.extend(waypoints.last());
@@ -102,6 +116,9 @@ impl SearchResult {
         }
     }
 }
+
+/// Cells [`SearchResult::from_waypoints`] writes per block.
+const PATH_BLOCK: usize = 8;
 
 /// Asks the processor to bring the cache line of `item` in ahead of use (a hint: no
 /// effect on results; nothing on targets without a prefetch instruction, such as wasm).

@@ -10,7 +10,7 @@ use jpiaco::jps_plus::JumpTable;
 use jpiaco::landmarks::Landmarks;
 use jpiaco::metrics::validate_path;
 use jpiaco::smooth::{smooth, waypoint_length};
-use jpiaco::{Colony, DeadEnd, Params, Searcher};
+use jpiaco::{Colony, DeadEnd, Params, SearchResult, Searcher};
 use proptest::prelude::*;
 
 mod common;
@@ -61,6 +61,15 @@ fn segment_meets_cell(grid: &Grid, a: u32, b: u32, c: u32, closed: bool) -> bool
     }
 }
 
+/// A jump point search builds its result from the waypoints; its metrics and turning
+/// points must equal those computed cell by cell from its path.
+fn same_as_cell_by_cell(grid: &Grid, r: &SearchResult) -> Result<(), TestCaseError> {
+    let cells = SearchResult::finish(grid, r.path.clone(), Vec::new(), 0);
+    prop_assert_eq!(&r.metrics, &cells.metrics);
+    prop_assert_eq!(&r.jump_points, &cells.jump_points);
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(600))]
 
@@ -86,6 +95,7 @@ proptest! {
                 while k < j.path.len() && j.path[k] != *jp { k += 1; }
                 prop_assert!(k < j.path.len(), "jump point {} not on the path", jp);
             }
+            same_as_cell_by_cell(&grid, &j)?;
         } else {
             prop_assert!(j.path.is_empty() && a.path.is_empty());
         }
@@ -108,6 +118,7 @@ proptest! {
                 validate_path(&grid, &r.path, s, g, rule).map_err(TestCaseError::fail)?;
                 prop_assert_eq!(r.jump_points.first(), Some(&s));
                 prop_assert_eq!(r.jump_points.last(), Some(&g));
+                same_as_cell_by_cell(&grid, &r)?;
             } else {
                 prop_assert!(r.path.is_empty());
             }
