@@ -7,16 +7,26 @@
 //! For a landmark `L` and any cells `n`, `t`, the triangle inequality gives
 //! `d(n, t) >= |d(L, t) - d(L, n)|`, and the bound changes by at most the cost of a move
 //! when `n` moves, so it is consistent; the largest over the landmarks, and over octile
-//! distance, is too. Each bound is scaled by `1 - 1e-12` so that float rounding in the
-//! subtraction never lifts it above the true distance.
+//! distance, is too.
 //!
 //! Distances are kept per cell, the landmarks of one cell side by side: one query reads
-//! one cache line per node it generates. The landmarks are picked farthest first: the
-//! first is the cell farthest from the first free cell, each next one the cell farthest
-//! from those picked (the usual choice for ALT; landmarks on the edge of the map bound
-//! the most queries). A table is only valid for the map it was built on: after an edit,
-//! build it again (tens of milliseconds per landmark on 512x512), which is why the page,
-//! whose map changes while the user paints, does not use one.
+//! one cache line per node it generates. They are stored in fixed point, four bytes
+//! each, so a row of 8 landmarks is half a line and the bound is integer arithmetic. A
+//! stored distance is the true one times `2^s`, rounded down, with `s` as large as the
+//! map's longest distance allows (20 on the benchmark maps, at least 6 on any map); two
+//! stored distances then differ from `2^s` times the true difference by less than one
+//! unit. The bound scales their difference by `1 - 2^-s`: since two cells are at least
+//! one cell apart, and a move costs at least one, that takes off more than the rounding
+//! can add, so the bound stays below the true distance and consistent. It also takes one
+//! unit off the difference first, for the float rounding of the lengths it was stored
+//! from.
+//!
+//! The landmarks are picked farthest first: the first is the cell farthest from the
+//! first free cell, each next one the cell farthest from those picked (the usual choice
+//! for ALT; landmarks on the edge of the map bound the most queries). A table is only
+//! valid for the map it was built on: after an edit, build it again (tens of milliseconds
+//! per landmark on 512x512), which is why the page, whose map changes while the user
+//! paints, does not use one.
 
 use crate::field::distance_field;
 use crate::grid::{Grid, Rule};
@@ -24,12 +34,19 @@ use crate::grid::{Grid, Rule};
 /// The most landmarks a table holds.
 pub const MAX_LANDMARKS: usize = 16;
 
-/// The most memory a table may take (8 bytes per cell and landmark): 16 landmarks on
-/// 1024x1024, 2 on the largest map.
+/// The most memory a table may take (4 bytes per cell and landmark): 16 landmarks on
+/// 2048x2048, 4 on the largest map.
 pub const MAX_BYTES: usize = 256 << 20;
 
-/// What keeps each bound below the true distance despite float rounding.
-const SHRINK: f64 = 1.0 - 1e-12;
+/// A stored distance: fixed point, [`Landmarks::scale`] units per cell.
+type Fixed = u32;
+
+/// The stored distance of a cell the landmark does not reach.
+const UNREACHED: Fixed = Fixed::MAX;
+
+/// The most fraction bits of a stored distance (finer buys nothing: the bound's own
+/// margin is one unit).
+const MAX_FRACTION_BITS: i32 = 20;
 
 /// Exact distances from a few landmark cells to every cell of one map, under one rule.
 #[derive(Clone, Debug, PartialEq)]
@@ -38,9 +55,14 @@ pub struct Landmarks {
     height: u32,
     rule: Rule,
     cells: Vec<u32>,
-    /// `dist[c * count + l]`: the distance from landmark `l` to cell `c`, infinite when
-    /// there is no path.
-    dist: Vec<f64>,
+    /// `dist[c * count + l]`: the distance from landmark `l` to cell `c` in fixed point
+    /// ([`UNREACHED`] when there is no path).
+    dist: Vec<Fixed>,
+    /// Units of a stored distance per cell (a power of two).
+    scale: f64,
+    /// What turns a difference of stored distances, less one unit, into a bound in
+    /// cells: `(1 - 1 / scale) / scale`.
+    to_bound: f64,
 }
 
 impl Landmarks {
@@ -60,12 +82,23 @@ impl Landmarks {
     /// assert_eq!(r.length, 8.0);
     /// ```
     pub fn build(grid: &Grid, rule: Rule, count: usize) -> Result<Landmarks, String> {
+        Self::build_with_fraction(grid, rule, count, MAX_FRACTION_BITS)
+    }
+
+    /// [`Landmarks::build`] with at most `fraction_bits` bits of fraction per stored
+    /// distance (the tests use coarse ones to check that rounding keeps the bounds).
+    fn build_with_fraction(
+        grid: &Grid,
+        rule: Rule,
+        count: usize,
+        fraction_bits: i32,
+    ) -> Result<Landmarks, String> {
         if !(1..=MAX_LANDMARKS).contains(&count) {
             return Err(format!(
                 "landmarks: {count} is not allowed, expected 1 to {MAX_LANDMARKS}"
             ));
         }
-        let bytes = grid.len() * count * std::mem::size_of::<f64>();
+        let bytes = grid.len() * count * std::mem::size_of::<Fixed>();
         if bytes > MAX_BYTES {
             return Err(format!(
                 "landmarks: {count} on {}x{} would take {} MiB, more than the {} MiB allowed; use at most {}",
@@ -73,7 +106,7 @@ impl Landmarks {
                 grid.height(),
                 bytes >> 20,
                 MAX_BYTES >> 20,
-                MAX_BYTES / (grid.len() * std::mem::size_of::<f64>())
+                MAX_BYTES / (grid.len() * std::mem::size_of::<Fixed>())
             ));
         }
         let first = (0..grid.len() as u32)
@@ -96,11 +129,23 @@ impl Landmarks {
             // Once every reachable cell is a landmark, the farthest is one of them.
             next = farthest(&nearest);
         }
+        // As many fraction bits as the longest distance leaves room for.
+        let longest = fields
+            .iter()
+            .flatten()
+            .copied()
+            .filter(|d| d.is_finite())
+            .fold(1.0, f64::max);
+        let whole_bits = longest.log2().floor() as i32 + 1;
+        let fraction_bits = (Fixed::BITS as i32 - 1 - whole_bits).min(fraction_bits);
+        let scale = 2f64.powi(fraction_bits);
         let k = cells.len();
-        let mut dist = vec![0.0; grid.len() * k];
+        let mut dist = vec![UNREACHED; grid.len() * k];
         for (l, f) in fields.iter().enumerate() {
             for (c, d) in f.iter().enumerate() {
-                dist[c * k + l] = *d;
+                if d.is_finite() {
+                    dist[c * k + l] = (d * scale).floor() as Fixed;
+                }
             }
         }
         Ok(Landmarks {
@@ -109,6 +154,8 @@ impl Landmarks {
             rule,
             cells,
             dist,
+            scale,
+            to_bound: (1.0 - 1.0 / scale) / scale,
         })
     }
 
@@ -134,9 +181,14 @@ impl Landmarks {
         self.rule == Rule::Cut || rule == Rule::Strict
     }
 
-    /// The distances from every landmark to `cell`.
+    /// Units of a stored distance per cell.
+    pub fn scale(&self) -> f64 {
+        self.scale
+    }
+
+    /// The stored distances from every landmark to `cell`.
     #[inline]
-    pub(crate) fn row(&self, cell: u32) -> &[f64] {
+    pub(crate) fn row(&self, cell: u32) -> &[Fixed] {
         let k = self.cells.len();
         &self.dist[cell as usize * k..(cell as usize + 1) * k]
     }
@@ -145,15 +197,17 @@ impl Landmarks {
     /// `goal`; landmarks that reach only one of the two (another connected area) are
     /// left out.
     #[inline]
-    pub(crate) fn bound(&self, cell: u32, goal: &[f64]) -> f64 {
-        let mut h: f64 = 0.0;
-        for (a, b) in self.row(cell).iter().zip(goal) {
-            let d = (a - b).abs();
-            if d.is_finite() {
-                h = h.max(d);
-            }
+    pub(crate) fn bound(&self, cell: u32, goal: &[Fixed]) -> f64 {
+        let mut most: Fixed = 0;
+        for (&a, &b) in self.row(cell).iter().zip(goal) {
+            let d = if a == UNREACHED || b == UNREACHED {
+                0
+            } else {
+                a.abs_diff(b)
+            };
+            most = most.max(d);
         }
-        h * SHRINK
+        most.saturating_sub(1) as f64 * self.to_bound
     }
 }
 
@@ -200,6 +254,54 @@ mod tests {
     }
 
     #[test]
+    fn coarse_fixed_point_bounds_stay_admissible_and_consistent() {
+        // Few bits of fraction: the rounding is as large as it gets relative to a
+        // move, and every bound must still be below the true distance and change by at
+        // most a move's cost from a cell to its neighbour.
+        let grid = parse_map(
+            "000000
+010110
+000010
+110000
+000100
+010000
+",
+        )
+        .unwrap();
+        for rule in [Rule::Strict, Rule::Cut] {
+            for bits in (1..=8).chain([MAX_FRACTION_BITS]) {
+                let lm = Landmarks::build_with_fraction(&grid, rule, 4, bits).unwrap();
+                assert_eq!(lm.scale(), 2f64.powi(bits));
+                let free: Vec<u32> = (0..grid.len() as u32)
+                    .filter(|&c| grid.free_index(c))
+                    .collect();
+                for &t in &free {
+                    let truth = lengths(&grid, t, rule);
+                    let goal = lm.row(t).to_vec();
+                    for &n in &free {
+                        let h = lm.bound(n, &goal);
+                        assert!(h <= truth[n as usize], "{bits} bits: {n} -> {t}");
+                        let (x, y) = grid.coords(n);
+                        for d in 0..8u8 {
+                            if grid.can_step(x as i32, y as i32, d, rule) {
+                                let m = grid.index(
+                                    (x as i32 + crate::grid::DX[d as usize]) as u32,
+                                    (y as i32 + crate::grid::DY[d as usize]) as u32,
+                                );
+                                let step = crate::grid::step_cost(d);
+                                assert!(
+                                    h <= step + lm.bound(m, &goal),
+                                    "{bits} bits: bound from {n} to {t} drops more than a move"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn a_bad_count_or_an_empty_map_is_refused() {
         let grid = parse_map("00\n00\n").unwrap();
         let e = Landmarks::build(&grid, Rule::Cut, 0).unwrap_err();
@@ -208,8 +310,8 @@ mod tests {
         let walls = parse_map("11\n11\n").unwrap();
         assert!(Landmarks::build(&walls, Rule::Cut, 2).is_err());
         let big = Grid::new(4096, 4096).unwrap();
-        let e = Landmarks::build(&big, Rule::Cut, 3).unwrap_err();
-        assert!(e.contains("use at most 2"), "{e}");
+        let e = Landmarks::build(&big, Rule::Cut, 5).unwrap_err();
+        assert!(e.contains("use at most 4"), "{e}");
         // More landmarks than cells: as many as there are.
         assert_eq!(
             Landmarks::build(&grid, Rule::Cut, 8).unwrap().cells().len(),
