@@ -21,9 +21,30 @@ pub const DX: [i32; 8] = [1, 1, 0, -1, -1, -1, 0, 1];
 pub const DY: [i32; 8] = [0, 1, 1, 1, 0, -1, -1, -1];
 
 /// Direction index of a unit step `(dx, dy)`, each component in -1..=1, not both zero.
+#[inline]
 pub fn dir_of(dx: i32, dy: i32) -> Option<u8> {
-    (0..8u8).find(|&d| DX[d as usize] == dx && DY[d as usize] == dy)
+    // A table lookup: the path builder asks once per waypoint, and a search over the
+    // eight directions mispredicted its exit each time (`perf` on maze512).
+    if !(-1..=1).contains(&dx) || !(-1..=1).contains(&dy) {
+        return None;
+    }
+    let d = DIR_BY_STEP[((dy + 1) * 3 + dx + 1) as usize];
+    (d != NO_STEP).then_some(d)
 }
+
+/// No direction: the (0, 0) entry of [`DIR_BY_STEP`].
+const NO_STEP: u8 = u8::MAX;
+
+/// Direction index by `(dy + 1) * 3 + (dx + 1)`, from [`DX`] and [`DY`].
+const DIR_BY_STEP: [u8; 9] = {
+    let mut t = [NO_STEP; 9];
+    let mut d = 0;
+    while d < 8 {
+        t[((DY[d] + 1) * 3 + DX[d] + 1) as usize] = d as u8;
+        d += 1;
+    }
+    t
+};
 
 /// Whether direction `d` is diagonal (odd indices).
 #[inline]
@@ -713,6 +734,16 @@ mod tests {
         assert_eq!(g.index(0, 0), 0);
         assert_eq!(paper_number(g.index(9, 9)), 100);
         assert_eq!(g.coords(23), (3, 2));
+    }
+
+    #[test]
+    fn dir_of_inverts_the_direction_steps() {
+        for d in 0..8u8 {
+            assert_eq!(dir_of(DX[d as usize], DY[d as usize]), Some(d));
+        }
+        for (dx, dy) in [(0, 0), (2, 0), (0, -2), (5, 5)] {
+            assert_eq!(dir_of(dx, dy), None);
+        }
     }
 
     #[test]
