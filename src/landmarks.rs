@@ -194,18 +194,16 @@ impl Landmarks {
     }
 
     /// A lower bound on the distance from `cell` to the cell whose [`Landmarks::row`] is
-    /// `goal`; landmarks that reach only one of the two (another connected area) are
-    /// left out.
+    /// `goal`. Unreached cells need no test: a landmark in another connected area reaches
+    /// neither cell of a pair that has a path (both [`UNREACHED`], a difference of 0), and
+    /// where it reaches only one there is no path, for which any finite bound is sound
+    /// (the search then closes every cell it can reach and reports none). The test cost a
+    /// few percent of a query on random512 and losttemple with 16 landmarks.
     #[inline]
     pub(crate) fn bound(&self, cell: u32, goal: &[Fixed]) -> f64 {
         let mut most: Fixed = 0;
         for (&a, &b) in self.row(cell).iter().zip(goal) {
-            let d = if a == UNREACHED || b == UNREACHED {
-                0
-            } else {
-                a.abs_diff(b)
-            };
-            most = most.max(d);
+            most = most.max(a.abs_diff(b));
         }
         most.saturating_sub(1) as f64 * self.to_bound
     }
