@@ -13,7 +13,7 @@
 //! one cache line per node it generates. They are stored in fixed point, four bytes
 //! each, so a row of 8 landmarks is half a line and the bound is integer arithmetic. A
 //! stored distance is the true one times `2^s`, rounded down, with `s` as large as the
-//! map's longest distance allows (20 on the benchmark maps, at least 6 on any map); two
+//! map's longest distance allows (at least 5 on any map, 20 at most); two
 //! stored distances then differ from `2^s` times the true difference by less than one
 //! unit. The bound scales their difference by `1 - 2^-s`: since two cells are at least
 //! one cell apart, and a move costs at least one, that takes off more than the rounding
@@ -39,7 +39,7 @@ pub const MAX_LANDMARKS: usize = 16;
 pub const MAX_BYTES: usize = 256 << 20;
 
 /// A stored distance: fixed point, [`Landmarks::scale`] units per cell.
-type Fixed = u32;
+type Fixed = i32;
 
 /// The stored distance of a cell the landmark does not reach.
 const UNREACHED: Fixed = Fixed::MAX;
@@ -137,7 +137,7 @@ impl Landmarks {
             .filter(|d| d.is_finite())
             .fold(1.0, f64::max);
         let whole_bits = longest.log2().floor() as i32 + 1;
-        let fraction_bits = (Fixed::BITS as i32 - 1 - whole_bits).min(fraction_bits);
+        let fraction_bits = (Fixed::BITS as i32 - 2 - whole_bits).min(fraction_bits);
         let scale = 2f64.powi(fraction_bits);
         let k = cells.len();
         let mut dist = vec![UNREACHED; grid.len() * k];
@@ -203,9 +203,9 @@ impl Landmarks {
     pub(crate) fn bound(&self, cell: u32, goal: &[Fixed]) -> f64 {
         let mut most: Fixed = 0;
         for (&a, &b) in self.row(cell).iter().zip(goal) {
-            most = most.max(a.abs_diff(b));
+            most = most.max((a - b).abs());
         }
-        most.saturating_sub(1) as f64 * self.to_bound
+        (most - 1).max(0) as f64 * self.to_bound
     }
 }
 

@@ -571,7 +571,7 @@ pub struct Searcher {
     /// Landmark distances that strengthen the heuristic (see [`Searcher::set_landmarks`]).
     landmarks: Option<Landmarks>,
     /// The goal's landmark distances while a query uses them; empty otherwise.
-    goal_row: Vec<u32>,
+    goal_row: Vec<i32>,
 }
 
 /// The last generation before the marks (`2 * generation + 1`) would overflow.
