@@ -366,7 +366,7 @@ impl Searcher {
 }
 
 /// Whether a search's parent chain needs the corners of its edges put back: JPS2's edges
-/// go diagonally, then straight ([`Searcher::chain_with_corners`]).
+/// go diagonally, then straight ([`Searcher::put_back_corners`]).
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Corners {
     None,
@@ -396,12 +396,25 @@ impl Searcher {
         while let Some(c) = self.pop_open() {
             expanded += 1;
             if c.idx == goal {
-                let waypoints = match corners {
-                    Corners::None => self.chain(start, goal),
-                    Corners::PutBack => self.chain_with_corners(grid, start, goal),
-                };
+                let mut waypoints = std::mem::take(&mut self.waypoints);
+                self.chain_into(start, goal, &mut waypoints);
+                if corners == Corners::PutBack {
+                    let mut cornered = std::mem::take(&mut self.cornered);
+                    self.put_back_corners(grid, &waypoints, &mut cornered);
+                    std::mem::swap(&mut waypoints, &mut cornered);
+                    self.cornered = cornered;
+                }
                 let generated = self.take_generated();
-                return SearchResult::from_waypoints(grid, &waypoints, generated, expanded);
+                let mut segments = std::mem::take(&mut self.segments);
+                let r = SearchResult::from_waypoints(
+                    grid,
+                    &waypoints,
+                    &mut segments,
+                    generated,
+                    expanded,
+                );
+                (self.waypoints, self.segments) = (waypoints, segments);
+                return r;
             }
             let (x, y) = grid.coords(c.idx);
             expand(self, c, x as i32, y as i32);
@@ -471,11 +484,11 @@ impl Searcher {
         })
     }
 
-    /// The parent chain from `start` to `goal` with the corner of every diagonal-then-
-    /// straight edge of JPS2 put back, so each consecutive pair lies on one line.
-    pub(crate) fn chain_with_corners(&self, grid: &Grid, start: u32, goal: u32) -> Vec<u32> {
-        let chain = self.chain(start, goal);
-        let mut out = Vec::with_capacity(chain.len() * 2);
+    /// A parent chain (`chain`, from start to goal) with the corner of every diagonal-then-
+    /// straight edge of JPS2 put back, so each consecutive pair lies on one line; into
+    /// `out`, which it empties first.
+    pub(crate) fn put_back_corners(&self, grid: &Grid, chain: &[u32], out: &mut Vec<u32>) {
+        out.clear();
         out.extend(chain.first());
         for w in chain.windows(2) {
             let (px, py) = grid.coords(w[0]);
@@ -492,7 +505,6 @@ impl Searcher {
             }
             out.push(w[1]);
         }
-        out
     }
 }
 

@@ -46,20 +46,22 @@ impl SearchResult {
     /// [`SearchResult::finish`] for a path given by its waypoints (each consecutive pair on
     /// one straight or diagonal line, as JPS returns them): the metrics and turning points
     /// come from the segments, not cell by cell, and equal those of the full path.
+    /// `segments` is scratch space, reused across queries (its contents are replaced).
     pub(crate) fn from_waypoints(
         grid: &Grid,
         waypoints: &[u32],
+        segments: &mut Vec<Segment>,
         generated: Vec<u32>,
         expanded: u32,
     ) -> Self {
         // One pass over the segments: their metrics, turning points, and where each one's
         // cells lie in the path (first cell, index step, length). Each waypoint's
-        // coordinates are computed once (a division each).
+        // coordinates are computed once.
         let width = grid.width() as i32;
         let mut m = PathMetrics::default();
         let mut jump_points = Vec::with_capacity(waypoints.len());
         jump_points.extend(waypoints.first());
-        let mut segments = Vec::with_capacity(waypoints.len().saturating_sub(1));
+        segments.clear();
         let mut last: Option<u8> = None;
         let mut from_xy = waypoints.first().map(|&c| grid.coords(c));
         for (k, w) in waypoints.windows(2).enumerate() {
@@ -86,7 +88,7 @@ impl SearchResult {
             path = vec![0u32; 1 + cells + PATH_BLOCK];
             path[0] = first;
             let mut at = 1;
-            for &(from, step, n) in &segments {
+            for &(from, step, n) in segments.iter() {
                 let mut done = 0;
                 let mut c = from;
                 while done < n {
@@ -116,6 +118,10 @@ impl SearchResult {
         }
     }
 }
+
+/// A segment of a path between two waypoints: its first cell, the index step along it
+/// and its number of steps.
+pub(crate) type Segment = (u32, i32, usize);
 
 /// Cells [`SearchResult::from_waypoints`] writes per block.
 const PATH_BLOCK: usize = 8;
@@ -572,6 +578,12 @@ pub struct Searcher {
     landmarks: Option<Landmarks>,
     /// The goal's landmark distances while a query uses them; empty otherwise.
     goal_row: Vec<i32>,
+    /// Scratch space of the jump searches' results, kept so a query allocates only what
+    /// it returns: the jump points of the parent chain, the same with JPS2's corners put
+    /// back, and the segments between them.
+    pub(crate) waypoints: Vec<u32>,
+    pub(crate) cornered: Vec<u32>,
+    pub(crate) segments: Vec<Segment>,
 }
 
 /// The last generation before the marks (`2 * generation + 1`) would overflow.
@@ -719,14 +731,21 @@ impl Searcher {
 
     /// The chain of parents from `goal` back to `start`, in start-to-goal order.
     pub(crate) fn chain(&self, start: u32, goal: u32) -> Vec<u32> {
-        let mut out = vec![goal];
+        let mut out = Vec::new();
+        self.chain_into(start, goal, &mut out);
+        out
+    }
+
+    /// [`Searcher::chain`] into `out`, which it empties first.
+    pub(crate) fn chain_into(&self, start: u32, goal: u32, out: &mut Vec<u32>) {
+        out.clear();
+        out.push(goal);
         let mut c = goal;
         while c != start {
             c = self.nodes[c as usize].parent();
             out.push(c);
         }
         out.reverse();
-        out
     }
 }
 
