@@ -300,6 +300,25 @@ mod tests {
     }
 
     #[test]
+    fn a_goal_behind_a_wall_is_reported_unreachable_in_either_direction() {
+        // The landmarks all lie in the first free cell's area (the top); a query from the
+        // top to the bottom sees finite distances at its cells and none at its goal, one
+        // from the bottom the reverse: the bound is then meaningless but finite, and every
+        // search must still close what it reaches and report no path.
+        let grid = parse_map("00000\n01000\n11111\n00010\n00000\n").unwrap();
+        let (top, bottom) = (grid.index(0, 0), grid.index(4, 4));
+        for rule in [Rule::Strict, Rule::Cut] {
+            let mut s = crate::Searcher::new();
+            s.set_landmarks(Some(Landmarks::build(&grid, rule, 3).unwrap()));
+            for (a, b) in [(top, bottom), (bottom, top)] {
+                assert!(!s.jps(&grid, a, b, rule).found);
+                assert!(!s.astar(&grid, a, b, rule).found);
+            }
+            assert!(s.jps(&grid, top, grid.index(4, 1), rule).found);
+        }
+    }
+
+    #[test]
     fn a_bad_count_or_an_empty_map_is_refused() {
         let grid = parse_map("00\n00\n").unwrap();
         let e = Landmarks::build(&grid, Rule::Cut, 0).unwrap_err();
