@@ -198,7 +198,8 @@ impl Landmarks {
     /// neither cell of a pair that has a path (both [`UNREACHED`], a difference of 0), and
     /// where it reaches only one there is no path, for which any finite bound is sound
     /// (the search then closes every cell it can reach and reports none). The test cost a
-    /// few percent of a query on random512 and losttemple with 16 landmarks.
+    /// few percent of a query on random512 and losttemple with 16 landmarks (`jpiaco scen
+    /// --landmarks 16` of both builds, alternating).
     #[inline]
     pub(crate) fn bound(&self, cell: u32, goal: &[Fixed]) -> f64 {
         let mut most: Fixed = 0;
