@@ -7,6 +7,8 @@
 # run_scenarios gets the same untimed first pass as today's, so both sides measure the same.
 # With LANDMARKS=K in the environment, today's CLI runs with `--landmarks K` (its heuristic
 # bounded by K landmarks, built before the queries) and the old one as it was.
+# After the table, the spread of each side's JPS rounds (slowest / fastest) shows how much the
+# host moved them.
 # Usage: [LANDMARKS=K] scripts/exact-before-after.sh [ROUNDS] [RULE] [REV]   (about 2 minutes per round)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -82,6 +84,20 @@ awk '
         m, jb, jn, e[m " new jps"], jb / jn, t[m " new jps2"], e[m " new jps2"],
         t[m " new jpsplus"], e[m " new jpsplus"], t[m " new jps2plus"], e[m " new jps2plus"],
         jb / best, t[m " old astar"], t[m " new astar"]
+    }
+  }' "$runs"
+
+# How much the host moved the rounds: a ratio near a target means little when one side's
+# rounds spread as widely as this.
+echo
+echo "JPS per round, slowest / fastest: before, now"
+awk '
+  $3 == "jps" { k = $1 " " $2; if (!(k in lo) || $4 < lo[k]) lo[k] = $4; if ($4 > hi[k]) hi[k] = $4 }
+  END {
+    n = split("random512 rooms512 maze512 losttemple", maps, " ")
+    for (i = 1; i <= n; i++) {
+      m = maps[i]
+      printf "%s: %.2f, %.2f\n", m, hi[m " old"] / lo[m " old"], hi[m " new"] / lo[m " new"]
     }
   }' "$runs"
 rm -f "$runs"
