@@ -396,24 +396,24 @@ impl Searcher {
         while let Some(c) = self.pop_open() {
             expanded += 1;
             if c.idx == goal {
-                let mut waypoints = std::mem::take(&mut self.waypoints);
-                self.chain_into(start, goal, &mut waypoints);
-                if corners == Corners::PutBack {
-                    let mut cornered = std::mem::take(&mut self.cornered);
-                    self.put_back_corners(grid, &waypoints, &mut cornered);
-                    std::mem::swap(&mut waypoints, &mut cornered);
-                    self.cornered = cornered;
-                }
+                let mut t = std::mem::take(&mut self.scratch);
+                self.chain_into(start, goal, &mut t.waypoints);
+                let waypoints = match corners {
+                    Corners::None => &t.waypoints,
+                    Corners::PutBack => {
+                        self.put_back_corners(grid, &t.waypoints, &mut t.cornered);
+                        &t.cornered
+                    }
+                };
                 let generated = self.take_generated();
-                let mut segments = std::mem::take(&mut self.segments);
                 let r = SearchResult::from_waypoints(
                     grid,
-                    &waypoints,
-                    &mut segments,
+                    waypoints,
+                    &mut t.segments,
                     generated,
                     expanded,
                 );
-                (self.waypoints, self.segments) = (waypoints, segments);
+                self.scratch = t;
                 return r;
             }
             let (x, y) = grid.coords(c.idx);

@@ -63,11 +63,11 @@ impl SearchResult {
         jump_points.extend(waypoints.first());
         segments.clear();
         let mut last: Option<u8> = None;
-        let mut from_xy = waypoints.first().map(|&c| grid.coords(c));
+        let mut from_xy = waypoints.first().map_or((0, 0), |&c| grid.coords(c));
         for (k, w) in waypoints.windows(2).enumerate() {
-            let (x0, y0) = from_xy.expect("a first waypoint");
+            let (x0, y0) = from_xy;
             let (x1, y1) = grid.coords(w[1]);
-            from_xy = Some((x1, y1));
+            from_xy = (x1, y1);
             let (dx, dy) = (x1 as i32 - x0 as i32, y1 as i32 - y0 as i32);
             let steps = dx.unsigned_abs().max(dy.unsigned_abs());
             let d = dir_of(dx.signum(), dy.signum()).expect("waypoints differ");
@@ -579,11 +579,17 @@ pub struct Searcher {
     /// The goal's landmark distances while a query uses them; empty otherwise.
     goal_row: Vec<i32>,
     /// Scratch space of the jump searches' results, kept so a query allocates only what
-    /// it returns: the jump points of the parent chain, the same with JPS2's corners put
-    /// back, and the segments between them.
-    pub(crate) waypoints: Vec<u32>,
-    pub(crate) cornered: Vec<u32>,
-    pub(crate) segments: Vec<Segment>,
+    /// it returns.
+    pub(crate) scratch: PathScratch,
+}
+
+/// What a jump search builds its result from: the jump points of the parent chain, the
+/// same with JPS2's corners put back, and the segments between them.
+#[derive(Default)]
+pub(crate) struct PathScratch {
+    pub waypoints: Vec<u32>,
+    pub cornered: Vec<u32>,
+    pub segments: Vec<Segment>,
 }
 
 /// The last generation before the marks (`2 * generation + 1`) would overflow.

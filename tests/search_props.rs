@@ -61,6 +61,33 @@ fn segment_meets_cell(grid: &Grid, a: u32, b: u32, c: u32, closed: bool) -> bool
     }
 }
 
+/// Search `name`'s result `r` from `s` to `g` against Dijkstra's `truth`: found alike, the
+/// same length and a legal path when found, no path when not.
+fn agrees_with(
+    truth: &SearchResult,
+    name: &str,
+    r: &SearchResult,
+    grid: &Grid,
+    s: u32,
+    g: u32,
+    rule: Rule,
+) -> Result<(), TestCaseError> {
+    prop_assert_eq!(r.found, truth.found, "{}", name);
+    if truth.found {
+        prop_assert!(
+            (r.length - truth.length).abs() < 1e-9,
+            "{} {} vs dijkstra {}",
+            name,
+            r.length,
+            truth.length
+        );
+        validate_path(grid, &r.path, s, g, rule).map_err(TestCaseError::fail)?;
+    } else {
+        prop_assert!(r.path.is_empty(), "{}", name);
+    }
+    Ok(())
+}
+
 /// A jump point search builds its result from the waypoints; its metrics and turning
 /// points must equal those computed cell by cell from its path.
 fn same_as_cell_by_cell(grid: &Grid, r: &SearchResult) -> Result<(), TestCaseError> {
@@ -112,15 +139,11 @@ proptest! {
             ("jps2plus", searcher.jps2_plus(&grid, &table, s, g)),
         ];
         for (name, r) in results {
-            prop_assert_eq!(r.found, truth.found, "{}", name);
+            agrees_with(&truth, name, &r, &grid, s, g, rule)?;
             if truth.found {
-                prop_assert!((r.length - truth.length).abs() < 1e-9, "{} {} vs dijkstra {}", name, r.length, truth.length);
-                validate_path(&grid, &r.path, s, g, rule).map_err(TestCaseError::fail)?;
                 prop_assert_eq!(r.jump_points.first(), Some(&s));
                 prop_assert_eq!(r.jump_points.last(), Some(&g));
                 same_as_cell_by_cell(&grid, &r)?;
-            } else {
-                prop_assert!(r.path.is_empty());
             }
         }
     }
@@ -148,13 +171,7 @@ proptest! {
             ("dijkstra", searcher.dijkstra(&grid, s, g, rule)),
         ];
         for (name, r) in results {
-            prop_assert_eq!(r.found, truth.found, "{}", name);
-            if truth.found {
-                prop_assert!((r.length - truth.length).abs() < 1e-9, "{} {} vs dijkstra {}", name, r.length, truth.length);
-                validate_path(&grid, &r.path, s, g, rule).map_err(TestCaseError::fail)?;
-            } else {
-                prop_assert!(r.path.is_empty());
-            }
+            agrees_with(&truth, name, &r, &grid, s, g, rule)?;
         }
     }
 
