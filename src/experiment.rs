@@ -121,7 +121,7 @@ pub struct ScenSummary {
     /// Mean nodes expanded per query: the work measure that does not depend on the machine.
     pub mean_expanded: f64,
     /// Milliseconds of preprocessing before the queries (the JPS+ table, the landmarks;
-    /// 0 when there is neither).
+    /// 0 when there is neither), each built once per [`ScenarioRun`].
     pub preprocess_ms: f64,
     /// Landmarks that bounded the heuristic ([`crate::landmarks`]; 0: octile alone).
     pub landmarks: usize,
@@ -130,7 +130,8 @@ pub struct ScenSummary {
 /// Solves every scenario row with `algo`, its heuristic bounded by `landmarks` landmarks
 /// when that is not 0 (built before the queries, with the JPS+ table). Rows whose points
 /// fall outside the map or on a wall are an error naming the row, as is a landmark count
-/// out of range.
+/// out of range. To run several searches or passes over one file, build a
+/// [`ScenarioRun`] once: this builds its preprocessing anew on every call.
 pub fn run_scenarios(
     grid: &Grid,
     rows: &[Scenario],
@@ -138,58 +139,105 @@ pub fn run_scenarios(
     rule: Rule,
     landmarks: usize,
 ) -> Result<ScenSummary, String> {
-    let mut queries = Vec::with_capacity(rows.len());
-    for (k, r) in rows.iter().enumerate() {
-        let s = grid
-            .check_endpoint("start", r.sx as i64, r.sy as i64)
-            .map_err(|e| format!("scenario row {}: {e}", k + 1))?;
-        let g = grid
-            .check_endpoint("goal", r.gx as i64, r.gy as i64)
-            .map_err(|e| format!("scenario row {}: {e}", k + 1))?;
-        queries.push((s, g, r.optimal));
+    Ok(ScenarioRun::new(grid, rows, rule, landmarks)?.run(algo))
+}
+
+/// A scenario file on one map under one rule, ready to run with any exact search: the
+/// rows checked, the landmarks built (if asked for) and the JPS+ table built on the first
+/// search that needs one, each once, however many searches and passes follow.
+pub struct ScenarioRun<'a> {
+    grid: &'a Grid,
+    rule: Rule,
+    /// Per row: start, goal and the optimal length.
+    queries: Vec<(u32, u32, f64)>,
+    searcher: Searcher,
+    /// Milliseconds the landmarks took to build (0 without).
+    landmarks_ms: f64,
+    /// The jump table and the milliseconds it took to build, once a search needed it.
+    table: Option<(JumpTable, f64)>,
+}
+
+impl<'a> ScenarioRun<'a> {
+    /// Checks every row (a point outside the map or on a wall is an error naming the
+    /// row) and builds `landmarks` landmarks when that is not 0 (an error for a count out
+    /// of range).
+    pub fn new(
+        grid: &'a Grid,
+        rows: &[Scenario],
+        rule: Rule,
+        landmarks: usize,
+    ) -> Result<ScenarioRun<'a>, String> {
+        let mut queries = Vec::with_capacity(rows.len());
+        for (k, r) in rows.iter().enumerate() {
+            let s = grid
+                .check_endpoint("start", r.sx as i64, r.sy as i64)
+                .map_err(|e| format!("scenario row {}: {e}", k + 1))?;
+            let g = grid
+                .check_endpoint("goal", r.gx as i64, r.gy as i64)
+                .map_err(|e| format!("scenario row {}: {e}", k + 1))?;
+            queries.push((s, g, r.optimal));
+        }
+        let mut searcher = Searcher::new();
+        let mut landmarks_ms = 0.0;
+        if landmarks > 0 {
+            let t0 = Instant::now();
+            searcher.set_landmarks(Some(Landmarks::build(grid, rule, landmarks)?));
+            landmarks_ms = t0.elapsed().as_secs_f64() * 1e3;
+        }
+        Ok(ScenarioRun {
+            grid,
+            rule,
+            queries,
+            searcher,
+            landmarks_ms,
+            table: None,
+        })
     }
-    let t0 = Instant::now();
-    let table = algo.needs_table().then(|| JumpTable::build(grid, rule));
-    let mut searcher = Searcher::new();
-    if landmarks > 0 {
-        searcher.set_landmarks(Some(Landmarks::build(grid, rule, landmarks)?));
-    }
-    let preprocess_ms = if table.is_some() || landmarks > 0 {
-        t0.elapsed().as_secs_f64() * 1e3
-    } else {
-        0.0
-    };
-    // One untimed pass first: the timed pass then measures what a program that queries
-    // one map many times pays per query (a warm node store and open list), not the
-    // first touch of the searcher's memory.
-    for &(s, g, _) in &queries {
-        std::hint::black_box(algo.run(&mut searcher, grid, table.as_ref(), s, g, rule));
-    }
-    let mut solved = 0;
-    let mut max_rel_error: f64 = 0.0;
-    let mut expanded = 0u64;
-    let t0 = Instant::now();
-    for &(s, g, optimal) in &queries {
-        let r = algo.run(&mut searcher, grid, table.as_ref(), s, g, rule);
-        expanded += r.expanded as u64;
-        if r.found {
-            solved += 1;
-            let err = (r.length - optimal).abs() / if optimal > 0.0 { optimal } else { 1.0 };
-            max_rel_error = max_rel_error.max(err);
+
+    /// One pass of `algo` over every row, after an untimed one.
+    pub fn run(&mut self, algo: Exact) -> ScenSummary {
+        let (grid, rule) = (self.grid, self.rule);
+        if algo.needs_table() && self.table.is_none() {
+            let t0 = Instant::now();
+            let table = JumpTable::build(grid, rule);
+            self.table = Some((table, t0.elapsed().as_secs_f64() * 1e3));
+        }
+        let table = self.table.as_ref().filter(|_| algo.needs_table());
+        let preprocess_ms = self.landmarks_ms + table.map_or(0.0, |t| t.1);
+        let table = table.map(|t| &t.0);
+        let searcher = &mut self.searcher;
+        // One untimed pass first: the timed pass then measures what a program that queries
+        // one map many times pays per query (a warm node store and open list), not the
+        // first touch of the searcher's memory.
+        for &(s, g, _) in &self.queries {
+            std::hint::black_box(algo.run(searcher, grid, table, s, g, rule));
+        }
+        let mut solved = 0;
+        let mut max_rel_error: f64 = 0.0;
+        let mut expanded = 0u64;
+        let t0 = Instant::now();
+        for &(s, g, optimal) in &self.queries {
+            let r = algo.run(searcher, grid, table, s, g, rule);
+            expanded += r.expanded as u64;
+            if r.found {
+                solved += 1;
+                let err = (r.length - optimal).abs() / if optimal > 0.0 { optimal } else { 1.0 };
+                max_rel_error = max_rel_error.max(err);
+            }
+        }
+        let elapsed = t0.elapsed().as_secs_f64();
+        let n = self.queries.len().max(1) as f64;
+        ScenSummary {
+            name: algo.name(),
+            rows: self.queries.len(),
+            solved,
+            max_rel_error,
+            us_per_query: elapsed * 1e6 / n,
+            mean_expanded: expanded as f64 / n,
+            preprocess_ms,
+            landmarks: searcher.landmarks().map_or(0, |l| l.cells().len()),
         }
     }
-    let elapsed = t0.elapsed().as_secs_f64();
-    let n = queries.len().max(1) as f64;
-    Ok(ScenSummary {
-        name: algo.name(),
-        rows: queries.len(),
-        solved,
-        max_rel_error,
-        us_per_query: elapsed * 1e6 / n,
-        mean_expanded: expanded as f64 / n,
-        preprocess_ms,
-        landmarks: searcher.landmarks().map_or(0, |l| l.cells().len()),
-    })
 }
 
 /// A row of the comparison: a named variant of the parameters.
@@ -517,4 +565,45 @@ pub fn compare_with_threads(
 
 fn mean(v: &[f64]) -> Option<f64> {
     (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mapfmt::{parse_map, parse_scen};
+
+    #[test]
+    fn one_scenario_run_builds_its_preprocessing_once_for_every_search() {
+        let grid = parse_map(include_str!("../maps/arena.map")).unwrap();
+        let rows = parse_scen(include_str!("../maps/arena.map.scen")).unwrap();
+        let mut run = ScenarioRun::new(&grid, &rows, Rule::Strict, 4).unwrap();
+        let sums: Vec<ScenSummary> = Exact::ALL.iter().map(|&a| run.run(a)).collect();
+        // The landmarks' time is the same in every row, the table's only in the rows of
+        // the searches that read it, and the same in both.
+        let lm = sums[0].preprocess_ms;
+        assert!(lm > 0.0);
+        for s in &sums {
+            if Exact::parse(s.name).unwrap().needs_table() {
+                assert!(s.preprocess_ms > lm, "{s:?}");
+            } else {
+                assert_eq!(s.preprocess_ms, lm, "{s:?}");
+            }
+            assert_eq!(s.landmarks, 4);
+        }
+        assert_eq!(sums[2].preprocess_ms, sums[3].preprocess_ms);
+        // A second pass finds what a fresh run finds.
+        for (&a, s) in Exact::ALL.iter().zip(&sums) {
+            let again = run.run(a);
+            let fresh = run_scenarios(&grid, &rows, a, Rule::Strict, 4).unwrap();
+            for t in [&again, &fresh] {
+                assert_eq!(
+                    (t.solved, t.mean_expanded, t.max_rel_error),
+                    (s.solved, s.mean_expanded, s.max_rel_error),
+                    "{}",
+                    s.name
+                );
+            }
+        }
+        assert!(ScenarioRun::new(&grid, &rows, Rule::Strict, 17).is_err());
+    }
 }

@@ -15,7 +15,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 use jpiaco::dynamic;
 use jpiaco::experiment::{
-    compare, comparison, default_threads, run_scenarios, table2_variants, Exact,
+    compare, comparison, default_threads, table2_variants, Exact, ScenarioRun,
 };
 use jpiaco::generate;
 use jpiaco::grid::{Grid, Rule};
@@ -568,15 +568,12 @@ fn cmd_scen(a: ScenArgs) -> Result<String, Fail> {
     let rows =
         parse_scen(&read_text(&a.scen)?).map_err(|e| Fail::BadInput(format!("{}: {e}", a.scen)))?;
     let mut sums = Vec::new();
+    // The landmarks and the jump table are built once, for every search and pass.
+    let mut run = ScenarioRun::new(&grid, &rows, a.rule.rule, a.landmarks as usize)
+        .map_err(Fail::BadInput)?;
     for search in a.algo.searches() {
         // The median pass (by time) of `repeat` passes over all rows.
-        let mut passes = Vec::new();
-        for _ in 0..a.repeat {
-            passes.push(
-                run_scenarios(&grid, &rows, search, a.rule.rule, a.landmarks as usize)
-                    .map_err(Fail::BadInput)?,
-            );
-        }
+        let mut passes: Vec<_> = (0..a.repeat).map(|_| run.run(search)).collect();
         passes.sort_by(|x, y| x.us_per_query.total_cmp(&y.us_per_query));
         sums.push(passes.swap_remove(passes.len() / 2));
     }
