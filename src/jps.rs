@@ -180,6 +180,19 @@ impl<'a, const STRICT: bool> Jumper<'a, STRICT> {
         }
     }
 
+    /// [`Jumper::jump`] with the cost of the jump.
+    #[inline(always)]
+    fn successor(&self, x: i32, y: i32, d: usize) -> Option<(i32, i32, f64)> {
+        let (nx, ny) = self.jump(x, y, d)?;
+        let steps = (nx - x).abs().max((ny - y).abs()) as f64;
+        let cost = if DX[d] != 0 && DY[d] != 0 {
+            steps * SQRT2
+        } else {
+            steps
+        };
+        Some((nx, ny, cost))
+    }
+
     /// Scans from (x, y) in direction `d` to the next jump point; the first step must be
     /// legal (the successor tables leave out the others). One specialised loop per
     /// direction, so the scans inline with their direction fixed.
@@ -345,24 +358,96 @@ impl Searcher {
         let rule = Rule::of_strict(STRICT);
         let table = successor_table(rule);
         self.jump_search(grid, start, goal, rule, Corners::None, |s, c, x, y| {
-            let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
+            let nb = grid.neighbourhood(x, y);
+            if in_corridor(nb) {
+                let jump = |_: u32, x, y, d| j.successor(x, y, d);
+                return s.follow_corridor(grid, table, goal, (c, x, y, nb), jump, |_| {});
+            }
+            let mut dirs = table[c.dir as usize][nb];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
                 dirs &= dirs - 1;
-                if let Some((nx, ny)) = j.jump(x, y, d) {
-                    let steps = (nx - x).abs().max((ny - y).abs()) as f64;
-                    let cost = if DX[d] != 0 && DY[d] != 0 {
-                        steps * SQRT2
-                    } else {
-                        steps
-                    };
+                if let Some((nx, ny, cost)) = j.successor(x, y, d) {
                     let n = grid.index(nx as u32, ny as u32);
                     let h = octile(nx as u32, ny as u32, gx, gy);
                     s.relax(n, c.g + cost, h, c.idx, d as u8);
                 }
             }
+            0
         })
     }
+
+    /// Expands node `c` at (x, y), a corridor cell (neighbourhood `nb`), and then, as long
+    /// as the jump point it leads to is a corridor cell too with a single way on (and not
+    /// the goal), that one, at once, without the open list; returns how many nodes it
+    /// expanded besides `c`. `jump(cell, x, y, d)` is the search's jump from a node, with
+    /// its cost; `pushed` sees every node offered to the open list.
+    ///
+    /// In a maze nearly every jump point is a corridor corner with one way on, and a
+    /// query walks the open list's buckets for each (maze512: 17,836 expansions per
+    /// query). Expanding a node before its turn keeps every length exact: its successors
+    /// only get the costs of real paths, and if a cheaper path to the node turns up
+    /// later, it is pushed as usual and expanded again. Open areas have next to no
+    /// corridor cells, so elsewhere this costs one test per expansion. Under `cut` a
+    /// maze's jump points lie before its corners, with a diagonal way on beside the
+    /// straight one, so this finds little to follow there.
+    #[inline(never)]
+    pub(crate) fn follow_corridor(
+        &mut self,
+        grid: &Grid,
+        table: &SuccessorTable,
+        goal: u32,
+        node: (Popped, i32, i32, Neighbourhood),
+        mut jump: impl FnMut(u32, i32, i32, usize) -> Option<(i32, i32, f64)>,
+        mut pushed: impl FnMut(u32),
+    ) -> u32 {
+        let (gx, gy) = grid.coords(goal);
+        let (mut c, mut x, mut y, mut nb) = node;
+        let mut followed = 0;
+        loop {
+            let mut dirs = table[c.dir as usize][nb];
+            let mut next = None;
+            while dirs != 0 {
+                let d = dirs.trailing_zeros() as usize;
+                dirs &= dirs - 1;
+                let Some((nx, ny, cost)) = jump(c.idx, x, y, d) else {
+                    continue;
+                };
+                let n = grid.index(nx as u32, ny as u32);
+                let g = c.g + cost;
+                if next.is_none() && n != goal {
+                    let nbn = grid.neighbourhood(nx, ny);
+                    if in_corridor(nbn) && table[d][nbn].count_ones() == 1 {
+                        if self.relax_unqueued(n, g, c.idx, d as u8) {
+                            let p = Popped {
+                                idx: n,
+                                g,
+                                dir: d as u8,
+                            };
+                            next = Some((p, nx, ny, nbn));
+                        }
+                        continue;
+                    }
+                }
+                pushed(n);
+                let h = octile(nx as u32, ny as u32, gx, gy);
+                self.relax(n, g, h, c.idx, d as u8);
+            }
+            let Some(t) = next else {
+                return followed;
+            };
+            (c, x, y, nb) = t;
+            followed += 1;
+        }
+    }
+}
+
+/// Whether a cell with neighbourhood `nb` has at most two free neighbours: a corridor
+/// cell, where a jump search has at most one way on.
+#[inline(always)]
+pub(crate) fn in_corridor(nb: Neighbourhood) -> bool {
+    const CENTRE: Neighbourhood = 1 << 4;
+    (nb | CENTRE).count_ones() >= 7
 }
 
 /// Whether a search's parent chain needs the corners of its edges put back: JPS2's edges
@@ -376,7 +461,9 @@ pub(crate) enum Corners {
 impl Searcher {
     /// The best-first loop every jump point search shares: from `start`, pop the best open
     /// node, stop at `goal`, else hand the node and its coordinates to `expand`, which
-    /// relaxes its successors. The result is built from the jump points of the chain.
+    /// relaxes its successors and returns how many other nodes it expanded on the way
+    /// (0 unless it follows corridors). The result is built from the jump points of the
+    /// chain.
     #[inline(always)]
     pub(crate) fn jump_search(
         &mut self,
@@ -385,7 +472,7 @@ impl Searcher {
         goal: u32,
         rule: Rule,
         corners: Corners,
-        mut expand: impl FnMut(&mut Searcher, Popped, i32, i32),
+        mut expand: impl FnMut(&mut Searcher, Popped, i32, i32) -> u32,
     ) -> SearchResult {
         self.begin(grid.len());
         self.aim(grid, goal, rule);
@@ -417,7 +504,7 @@ impl Searcher {
                 return r;
             }
             let (x, y) = grid.coords(c.idx);
-            expand(self, c, x as i32, y as i32);
+            expanded += expand(self, c, x as i32, y as i32);
         }
         let generated = self.take_generated();
         SearchResult::finish(grid, Vec::new(), generated, expanded)
@@ -481,6 +568,7 @@ impl Searcher {
                     s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, last);
                 }
             }
+            0
         })
     }
 

@@ -19,8 +19,7 @@
 //! values keep changing. The result equals [`JumpTable::build`] on the new map.
 
 use crate::grid::{octile, Grid, Rule, DX, DY, SQRT2};
-use crate::jps::successor_table;
-use crate::jps::Corners;
+use crate::jps::{in_corridor, successor_table, Corners};
 use crate::search::{prefetch, SearchResult, Searcher};
 
 /// Directions per cell.
@@ -259,46 +258,65 @@ impl Searcher {
             table.rule,
             Corners::None,
             |s, c, x, y| {
-                let mut dirs = successors[c.dir as usize][grid.neighbourhood(x, y)];
-                let entries = table.entries(c.idx);
+                let jump = |cell: u32, x: i32, y: i32, d: usize| {
+                    table_jump(table.entries(cell)[d], x, y, d, gxi, gyi)
+                };
+                // Every node offered to the open list has its entries fetched: the pop
+                // would read them a miss at a time.
+                let fetch = |n: u32| prefetch(&table.dist[n as usize * DIRS]);
+                let nb = grid.neighbourhood(x, y);
+                // Corridors are followed only where a push reads a landmark row: without
+                // one, the open list is cheaper than reading each followed node's entries
+                // at once (they are fetched when a node is pushed; maze512, JPS+ 5% slower
+                // following, 1.2x faster with 16 landmarks).
+                if in_corridor(nb) && s.uses_landmarks() {
+                    return s.follow_corridor(grid, successors, goal, (c, x, y, nb), jump, fetch);
+                }
+                let mut dirs = successors[c.dir as usize][nb];
                 while dirs != 0 {
                     let d = dirs.trailing_zeros() as usize;
                     dirs &= dirs - 1;
-                    let (dx, dy) = (DX[d], DY[d]);
-                    let v = entries[d] as i32;
-                    // How far the goal lies along the ray, or along the diagonal to its row or
-                    // column; 0 when it is not ahead.
-                    let ahead = if dx != 0 && dy != 0 {
-                        goal_ahead_diagonal(x, y, dx, dy, gxi, gyi)
-                    } else {
-                        goal_ahead_straight(x, y, dx, dy, gxi, gyi)
-                    };
-                    let steps = if ahead > 0 && ahead <= v.abs() {
-                        ahead
-                    } else if v > 0 {
-                        v
-                    } else {
-                        continue;
-                    };
-                    let (nx, ny) = (x + steps * dx, y + steps * dy);
-                    let cost = if dx != 0 && dy != 0 {
-                        steps as f64 * SQRT2
-                    } else {
-                        steps as f64
-                    };
-                    let n = grid.index(nx as u32, ny as u32);
-                    prefetch(&table.dist[n as usize * DIRS]);
-                    s.relax(
-                        n,
-                        c.g + cost,
-                        octile(nx as u32, ny as u32, gx, gy),
-                        c.idx,
-                        d as u8,
-                    );
+                    if let Some((nx, ny, cost)) = jump(c.idx, x, y, d) {
+                        let n = grid.index(nx as u32, ny as u32);
+                        fetch(n);
+                        let h = octile(nx as u32, ny as u32, gx, gy);
+                        s.relax(n, c.g + cost, h, c.idx, d as u8);
+                    }
                 }
+                0
             },
         )
     }
+}
+
+/// The JPS+ jump from (x, y) in direction `d` whose table entry is `v`, towards the goal
+/// at (gx, gy): the jump point and the cost of the jump, or none. A jump stops short at
+/// the goal, or at the goal's row or column on a diagonal (the JPS+ target), when that
+/// lies within the entry's reach.
+#[inline(always)]
+fn table_jump(v: i16, x: i32, y: i32, d: usize, gx: i32, gy: i32) -> Option<(i32, i32, f64)> {
+    let (dx, dy) = (DX[d], DY[d]);
+    let v = v as i32;
+    // How far the goal lies along the ray, or along the diagonal to its row or column; 0
+    // when it is not ahead.
+    let ahead = if dx != 0 && dy != 0 {
+        goal_ahead_diagonal(x, y, dx, dy, gx, gy)
+    } else {
+        goal_ahead_straight(x, y, dx, dy, gx, gy)
+    };
+    let steps = if ahead > 0 && ahead <= v.abs() {
+        ahead
+    } else if v > 0 {
+        v
+    } else {
+        return None;
+    };
+    let cost = if dx != 0 && dy != 0 {
+        steps as f64 * SQRT2
+    } else {
+        steps as f64
+    };
+    Some((x + steps * dx, y + steps * dy, cost))
 }
 
 impl Searcher {
@@ -393,6 +411,7 @@ impl Searcher {
                         }
                     }
                 }
+                0
             },
         )
     }

@@ -660,6 +660,13 @@ impl Searcher {
         self.landmarks.as_ref()
     }
 
+    /// Whether the query that has begun bounds its heuristic with landmarks, so that every
+    /// node it pushes costs a read of the node's landmark row.
+    #[inline]
+    pub(crate) fn uses_landmarks(&self) -> bool {
+        !self.goal_row.is_empty()
+    }
+
     /// The nodes this query generated, for its result.
     #[inline]
     pub(crate) fn take_generated(&mut self) -> Vec<u32> {
@@ -724,6 +731,25 @@ impl Searcher {
             self.nodes[i as usize] = Node { g, link };
         }
         self.open.push(OpenNode::new(g + h, g, i, dir));
+    }
+
+    /// [`Searcher::relax`] without the push, for a node its caller expands at once
+    /// instead of through the open list: records node `i` if it is new or cheaper, and
+    /// says whether it was.
+    #[inline(always)]
+    pub(crate) fn relax_unqueued(&mut self, i: u32, g: f64, parent: u32, dir: u8) -> bool {
+        let seen = self.seen_mark();
+        let m = self.marks[i as usize];
+        if m > seen || (m == seen && g >= self.nodes[i as usize].g) {
+            return false;
+        }
+        if m != seen {
+            self.marks[i as usize] = seen;
+            self.generated.push(i);
+        }
+        let link = parent | (dir as u32) << PARENT_BITS;
+        self.nodes[i as usize] = Node { g, link };
+        true
     }
 
     /// The heuristic `h` of cell `i`, raised to its landmark bound when the query has one.

@@ -1,6 +1,7 @@
 #![cfg(not(target_arch = "wasm32"))]
-//! Property tests: on random maps under both rules, JPS, JPS2, JPS+ and A* are exactly as
-//! short as Dijkstra, with octile distance or with landmark bounds as their heuristic,
+//! Property tests: on random maps and mazes with loops under both rules, JPS, JPS2, JPS+
+//! and A* are exactly as short as Dijkstra, with octile distance or with landmark bounds
+//! as their heuristic,
 //! every path any algorithm returns is a legal walk, and JPS+ tables kept up to date by
 //! local edits equal tables built from scratch.
 
@@ -172,6 +173,31 @@ proptest! {
         ];
         for (name, r) in results {
             agrees_with(&truth, name, &r, &grid, s, g, rule)?;
+        }
+    }
+
+    #[test]
+    fn jump_searches_following_corridors_equal_dijkstra(
+        (grid, s, g) in strategies::braided_maze(3..=31, 12),
+        rule in strategies::rule(),
+        count in 0usize..=3,
+    ) {
+        // In mazes with loops JPS and JPS+ (the latter with landmarks) expand corridor
+        // corners at once, before their turn: one reached the long way first must be
+        // expanded again when the short way reaches it.
+        let mut searcher = Searcher::new();
+        let truth = dijkstra(&grid, s, g, rule);
+        let table = JumpTable::build(&grid, rule);
+        let landmarks = (count > 0).then(|| Landmarks::build(&grid, rule, count).unwrap());
+        searcher.set_landmarks(landmarks);
+        for (name, r) in [
+            ("jps", searcher.jps(&grid, s, g, rule)),
+            ("jpsplus", searcher.jps_plus(&grid, &table, s, g)),
+        ] {
+            agrees_with(&truth, name, &r, &grid, s, g, rule)?;
+            if truth.found {
+                same_as_cell_by_cell(&grid, &r)?;
+            }
         }
     }
 

@@ -46,6 +46,27 @@ pub mod strategies {
         })
     }
 
+    /// A perfect maze with sides in `sides`, up to `openings` of its walls knocked
+    /// through (loops of corridors, so a corridor can be reached the long way first),
+    /// and a start and goal on free cells.
+    pub fn braided_maze(
+        sides: std::ops::RangeInclusive<u32>,
+        openings: usize,
+    ) -> impl Strategy<Value = (Grid, u32, u32)> {
+        (sides.clone(), sides, any::<u64>()).prop_flat_map(move |(w, h, seed)| {
+            let n = w * h;
+            (prop::collection::vec(0..n, 0..=openings), 0..n, 0..n).prop_map(
+                move |(holes, s, g)| {
+                    let mut grid = jpiaco::generate::maze(w, h, seed).unwrap();
+                    for c in holes.into_iter().chain([s, g]) {
+                        grid.set_blocked(c % w, c / w, false);
+                    }
+                    (grid, s, g)
+                },
+            )
+        })
+    }
+
     /// Either diagonal rule.
     pub fn rule() -> impl Strategy<Value = Rule> {
         prop_oneof![Just(Rule::Strict), Just(Rule::Cut)]
