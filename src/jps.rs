@@ -545,7 +545,14 @@ impl Searcher {
         let table = successor_table(rule);
         let mut found: Vec<Found> = Vec::new();
         self.jump_search(grid, start, goal, rule, Corners::PutBack, |s, c, x, y| {
-            let mut dirs = table[c.dir as usize][grid.neighbourhood(x, y)];
+            let nb = grid.neighbourhood(x, y);
+            // Under `strict` a corridor cell has no diagonal way on (a diagonal needs both
+            // its sides free), so JPS2's successors there are JPS's straight jumps.
+            if STRICT && in_corridor(nb) {
+                let jump = |_: u32, x, y, d| j.successor(x, y, d);
+                return s.follow_corridor(grid, table, goal, (c, x, y, nb), jump, |_| {});
+            }
+            let mut dirs = table[c.dir as usize][nb];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
                 dirs &= dirs - 1;

@@ -258,12 +258,10 @@ impl Searcher {
             table.rule,
             Corners::None,
             |s, c, x, y| {
-                let jump = |cell: u32, x: i32, y: i32, d: usize| {
-                    table_jump(table.entries(cell)[d], x, y, d, gxi, gyi)
-                };
+                let jump = |cell, x, y, d| table.jump(cell, x, y, d, gxi, gyi);
                 // Every node offered to the open list has its entries fetched: the pop
                 // would read them a miss at a time.
-                let fetch = |n: u32| prefetch(&table.dist[n as usize * DIRS]);
+                let fetch = |n| table.fetch(n);
                 let nb = grid.neighbourhood(x, y);
                 // Corridors are followed only where a push reads a landmark row: without
                 // one, the open list is cheaper than reading each followed node's entries
@@ -289,10 +287,33 @@ impl Searcher {
     }
 }
 
-/// The JPS+ jump from (x, y) in direction `d` whose table entry is `v`, towards the goal
-/// at (gx, gy): the jump point and the cost of the jump, or none. A jump stops short at
-/// the goal, or at the goal's row or column on a diagonal (the JPS+ target), when that
-/// lies within the entry's reach.
+impl JumpTable {
+    /// The JPS+ jump from `cell` at (x, y) in direction `d` towards the goal at (gx, gy):
+    /// the jump point and the cost of the jump, or none. A jump stops short at the goal,
+    /// or at the goal's row or column on a diagonal (the JPS+ target), when that lies
+    /// within the entry's reach.
+    #[inline(always)]
+    fn jump(
+        &self,
+        cell: u32,
+        x: i32,
+        y: i32,
+        d: usize,
+        gx: i32,
+        gy: i32,
+    ) -> Option<(i32, i32, f64)> {
+        table_jump(self.entries(cell)[d], x, y, d, gx, gy)
+    }
+
+    /// Fetches the entries of `cell` into the cache, for a node just pushed: its pop would
+    /// read them a miss at a time.
+    #[inline(always)]
+    fn fetch(&self, cell: u32) {
+        prefetch(&self.dist[cell as usize * DIRS]);
+    }
+}
+
+/// [`JumpTable::jump`] with the table entry `v`.
 #[inline(always)]
 fn table_jump(v: i16, x: i32, y: i32, d: usize, gx: i32, gy: i32) -> Option<(i32, i32, f64)> {
     let (dx, dy) = (DX[d], DY[d]);
@@ -364,12 +385,20 @@ impl Searcher {
                     |s: &mut Searcher, px: i32, py: i32, d: usize, steps: i32, diag: i32| {
                         let (nx, ny) = (px + steps * DX[d], py + steps * DY[d]);
                         let n = grid.index(nx as u32, ny as u32);
-                        prefetch(&table.dist[n as usize * DIRS]);
+                        table.fetch(n);
                         let straight = if DX[d] != 0 && DY[d] != 0 { 0 } else { steps };
                         let g = c.g + diag as f64 * SQRT2 + straight as f64;
                         s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, d as u8);
                     };
-                let mut dirs = successors[c.dir as usize][grid.neighbourhood(x, y)];
+                let nb = grid.neighbourhood(x, y);
+                // As in JPS+, with landmarks; under `strict` a corridor cell has only
+                // straight ways on, where JPS2+'s jumps are JPS+'s.
+                if !cut && in_corridor(nb) && s.uses_landmarks() {
+                    let jump = |cell, x, y, d| table.jump(cell, x, y, d, gxi, gyi);
+                    let fetch = |n| table.fetch(n);
+                    return s.follow_corridor(grid, successors, goal, (c, x, y, nb), jump, fetch);
+                }
+                let mut dirs = successors[c.dir as usize][nb];
                 while dirs != 0 {
                     let d = dirs.trailing_zeros() as usize;
                     dirs &= dirs - 1;

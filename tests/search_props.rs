@@ -182,9 +182,9 @@ proptest! {
         rule in strategies::rule(),
         count in 0usize..=3,
     ) {
-        // In mazes with loops JPS and JPS+ (the latter with landmarks) expand corridor
-        // corners at once, before their turn: one reached the long way first must be
-        // expanded again when the short way reaches it.
+        // In mazes with loops the jump searches expand corridor corners at once, before
+        // their turn (JPS2 under `strict`, JPS+ and JPS2+ with landmarks): every length
+        // must stay Dijkstra's.
         let mut searcher = Searcher::new();
         let truth = dijkstra(&grid, s, g, rule);
         let table = JumpTable::build(&grid, rule);
@@ -192,7 +192,9 @@ proptest! {
         searcher.set_landmarks(landmarks);
         for (name, r) in [
             ("jps", searcher.jps(&grid, s, g, rule)),
+            ("jps2", searcher.jps2(&grid, s, g, rule)),
             ("jpsplus", searcher.jps_plus(&grid, &table, s, g)),
+            ("jps2plus", searcher.jps2_plus(&grid, &table, s, g)),
         ] {
             agrees_with(&truth, name, &r, &grid, s, g, rule)?;
             if truth.found {
