@@ -377,6 +377,32 @@ impl Searcher {
         })
     }
 
+    /// [`Searcher::follow_corridor`] under `strict` with JPS's scans, for the searches
+    /// that jump otherwise (JPS2's diagonals, the tables of JPS+ and JPS2+): under
+    /// `strict` a corridor cell has no diagonal way on (a diagonal needs both its sides
+    /// free), and a corridor's straight scans are short and read the small bit rows, where
+    /// a table would make each followed node's entries a cache miss on the critical path
+    /// (a push fetches them ahead of the pop; maze512, JPS+ following with its table:
+    /// 5% slower than not following).
+    pub(crate) fn follow_strict_corridor(
+        &mut self,
+        grid: &Grid,
+        goal: u32,
+        node: (Popped, i32, i32, Neighbourhood),
+        pushed: impl FnMut(u32),
+    ) -> u32 {
+        let j = Jumper::<true>::new(grid, goal);
+        let jump = |_: u32, x, y, d| j.successor(x, y, d);
+        self.follow_corridor(
+            grid,
+            successor_table(Rule::Strict),
+            goal,
+            node,
+            jump,
+            pushed,
+        )
+    }
+
     /// Expands node `c` at (x, y), a corridor cell (neighbourhood `nb`), and then, as long
     /// as the jump point it leads to is a corridor cell too with a single way on (and not
     /// the goal), that one, at once, without the open list; returns how many nodes it
@@ -546,11 +572,8 @@ impl Searcher {
         let mut found: Vec<Found> = Vec::new();
         self.jump_search(grid, start, goal, rule, Corners::PutBack, |s, c, x, y| {
             let nb = grid.neighbourhood(x, y);
-            // Under `strict` a corridor cell has no diagonal way on (a diagonal needs both
-            // its sides free), so JPS2's successors there are JPS's straight jumps.
             if STRICT && in_corridor(nb) {
-                let jump = |_: u32, x, y, d| j.successor(x, y, d);
-                return s.follow_corridor(grid, table, goal, (c, x, y, nb), jump, |_| {});
+                return s.follow_strict_corridor(grid, goal, (c, x, y, nb), |_| {});
             }
             let mut dirs = table[c.dir as usize][nb];
             while dirs != 0 {

@@ -251,6 +251,7 @@ impl Searcher {
         let (gx, gy) = grid.coords(goal);
         let (gxi, gyi) = (gx as i32, gy as i32);
         let successors = successor_table(table.rule);
+        let strict = table.rule == Rule::Strict;
         self.jump_search(
             grid,
             start,
@@ -258,25 +259,18 @@ impl Searcher {
             table.rule,
             Corners::None,
             |s, c, x, y| {
-                let jump = |cell, x, y, d| table.jump(cell, x, y, d, gxi, gyi);
-                // Every node offered to the open list has its entries fetched: the pop
-                // would read them a miss at a time.
-                let fetch = |n| table.fetch(n);
                 let nb = grid.neighbourhood(x, y);
-                // Corridors are followed only where a push reads a landmark row: without
-                // one, the open list is cheaper than reading each followed node's entries
-                // at once (they are fetched when a node is pushed; maze512, JPS+ 5% slower
-                // following, 1.2x faster with 16 landmarks).
-                if in_corridor(nb) && s.uses_landmarks() {
-                    return s.follow_corridor(grid, successors, goal, (c, x, y, nb), jump, fetch);
+                if strict && in_corridor(nb) {
+                    let fetch = |n| table.fetch(n);
+                    return s.follow_strict_corridor(grid, goal, (c, x, y, nb), fetch);
                 }
                 let mut dirs = successors[c.dir as usize][nb];
                 while dirs != 0 {
                     let d = dirs.trailing_zeros() as usize;
                     dirs &= dirs - 1;
-                    if let Some((nx, ny, cost)) = jump(c.idx, x, y, d) {
+                    if let Some((nx, ny, cost)) = table.jump(c.idx, x, y, d, gxi, gyi) {
                         let n = grid.index(nx as u32, ny as u32);
-                        fetch(n);
+                        table.fetch(n);
                         let h = octile(nx as u32, ny as u32, gx, gy);
                         s.relax(n, c.g + cost, h, c.idx, d as u8);
                     }
@@ -391,12 +385,9 @@ impl Searcher {
                         s.relax(n, g, octile(nx as u32, ny as u32, gx, gy), c.idx, d as u8);
                     };
                 let nb = grid.neighbourhood(x, y);
-                // As in JPS+, with landmarks; under `strict` a corridor cell has only
-                // straight ways on, where JPS2+'s jumps are JPS+'s.
-                if !cut && in_corridor(nb) && s.uses_landmarks() {
-                    let jump = |cell, x, y, d| table.jump(cell, x, y, d, gxi, gyi);
+                if !cut && in_corridor(nb) {
                     let fetch = |n| table.fetch(n);
-                    return s.follow_corridor(grid, successors, goal, (c, x, y, nb), jump, fetch);
+                    return s.follow_strict_corridor(grid, goal, (c, x, y, nb), fetch);
                 }
                 let mut dirs = successors[c.dir as usize][nb];
                 while dirs != 0 {

@@ -660,13 +660,6 @@ impl Searcher {
         self.landmarks.as_ref()
     }
 
-    /// Whether the query that has begun bounds its heuristic with landmarks, so that every
-    /// node it pushes costs a read of the node's landmark row.
-    #[inline]
-    pub(crate) fn uses_landmarks(&self) -> bool {
-        !self.goal_row.is_empty()
-    }
-
     /// The nodes this query generated, for its result.
     #[inline]
     pub(crate) fn take_generated(&mut self) -> Vec<u32> {
