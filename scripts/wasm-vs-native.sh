@@ -18,9 +18,9 @@ scripts/bench-maps.sh
 runs=$(mktemp)
 for r in $(seq "$rounds"); do
   cargo bench --quiet --bench core -- --exact-only 2>/dev/null |
-    awk -v r="$r" -F' *\\| *' '$2 ~ /^(losttemple|random512)$/ && $3 ~ /^(jps|jps2|jpsplus|jps2plus|astar)$/ {print r, "native", $2, $3, $4, $6}' >> "$runs"
+    awk -v r="$r" -F' *\\| *' '$2 ~ /^(losttemple|random512|maze512)$/ && $3 ~ /^(jps|jps2|jpsplus|jps2plus|astar)$/ {print r, "native", $2, $3, $4, $6}' >> "$runs"
   wasm-pack test --node --release -- --test wasm_timing -- --nocapture 2>/dev/null |
-    awk -v r="$r" -F' *\\| *' '$2 ~ /^(losttemple|random512)\.map$/ {sub(/\.map$/, "", $2); print r, "wasm", $2, $3, $4, $6}' >> "$runs"
+    awk -v r="$r" -F' *\\| *' '$2 ~ /^(losttemple|random512|maze512)\.map$/ {sub(/\.map$/, "", $2); print r, "wasm", $2, $3, $4, $6}' >> "$runs"
 done
 
 echo "$rounds rounds; us per query, fastest round's median pass; wasm / native of the fastest rounds (range over rounds)"
@@ -33,8 +33,8 @@ awk '
     if ($6 > 0 && (!((k " " $2) in build) || $6 < build[k " " $2])) build[k " " $2] = $6
     keys[k] = 1; if ($1 > n) n = $1 }
   END {
-    split("losttemple random512", maps, " "); split("jps jps2 jpsplus jps2plus astar", algos, " ")
-    for (i = 1; i <= 2; i++) for (j = 1; j <= 5; j++) {
+    split("losttemple random512 maze512", maps, " "); split("jps jps2 jpsplus jps2plus astar", algos, " ")
+    for (i = 1; i <= 3; i++) for (j = 1; j <= 5; j++) {
       k = maps[i] " " algos[j]
       if (!(k in keys)) continue
       lo = 1e9; hi = 0

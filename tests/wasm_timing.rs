@@ -1,7 +1,8 @@
 //! Every exact search timed in wasm, to set beside the native figures of
-//! `cargo bench --bench core -- --exact-only`: the same code, maps and queries (losttemple
-//! and random512 = `jpiaco gen random --size 512x512 --density 0.25 --seed 1`, each with the
-//! 100 rows of `jpiaco queries MAP --n 100 --seed 1`), without the JS API in between, and the
+//! `cargo bench --bench core -- --exact-only`: the same code, maps and queries (losttemple,
+//! random512 = `jpiaco gen random --size 512x512 --density 0.25 --seed 1` and maze512 =
+//! `jpiaco gen maze --size 512x512 --seed 1`, where the searches follow corridors, each with
+//! the 100 rows of `jpiaco queries MAP --n 100 --seed 1`), without the JS API in between, and the
 //! JPS+ table timed apart from its queries. Run by hand (wasm32 only; it prints a table):
 //! `wasm-pack test --node --release -- --test wasm_timing`.
 //!
@@ -14,7 +15,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use jpiaco::experiment::Exact;
-use jpiaco::generate::random_obstacles;
+use jpiaco::generate::{maze, random_obstacles};
 use jpiaco::jps_plus::JumpTable;
 use jpiaco::mapfmt::{parse_map, random_scenarios};
 use jpiaco::{Grid, Rule, Searcher};
@@ -29,7 +30,7 @@ const WARM_MS: f64 = 250.0;
 /// Rows per map and their seed, as in scripts/bench.sh.
 const QUERIES: u32 = 100;
 const SEED: u64 = 1;
-/// random512's generator settings, as in scripts/bench.sh.
+/// random512's (and maze512's) generator settings, as in scripts/bench.sh.
 const SIDE: u32 = 512;
 const DENSITY: f64 = 0.25;
 
@@ -109,4 +110,5 @@ fn every_exact_search_in_wasm() {
     time_map("losttemple.map", &lost);
     let random = random_obstacles(SIDE, SIDE, DENSITY, SEED).unwrap();
     time_map("random512.map", &random);
+    time_map("maze512.map", &maze(SIDE, SIDE, SEED).unwrap());
 }
