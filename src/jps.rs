@@ -382,8 +382,8 @@ impl Searcher {
     /// `strict` a corridor cell has no diagonal way on (a diagonal needs both its sides
     /// free), and a corridor's straight scans are short and read the small bit rows, where
     /// a table would make each followed node's entries a cache miss on the critical path
-    /// (a push fetches them ahead of the pop; maze512, JPS+ following with its table:
-    /// 5% slower than not following).
+    /// (a push fetches them ahead of the pop; on maze512, JPS+ following with its table
+    /// timed slower than JPS+ not following at all).
     pub(crate) fn follow_strict_corridor(
         &mut self,
         grid: &Grid,
