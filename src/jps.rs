@@ -410,10 +410,11 @@ impl Searcher {
     /// its cost; `pushed` sees every node offered to the open list.
     ///
     /// In a maze nearly every jump point is a corridor corner with one way on, and a
-    /// query walks the open list's buckets for each (maze512: 17,836 expansions per
-    /// query). Expanding a node before its turn keeps every length exact: its successors
-    /// only get the costs of real paths, and if a cheaper path to the node turns up
-    /// later, it is pushed as usual and expanded again. Open areas have next to no
+    /// query walked the open list's buckets for each (maze512: about 17,800 expansions
+    /// per query). Expanding a node before its turn keeps every length exact: its
+    /// successors only get the costs of real paths, and if a cheaper path to the node
+    /// turns up later, it is pushed as usual and expanded again. A node followed while
+    /// open keeps its dearer entry, which the pops then skip ([`Searcher::relax_unqueued`]). Open areas have next to no
     /// corridor cells, so elsewhere this costs one test per expansion. Under `cut` a
     /// maze's jump points lie before its corners, with a diagonal way on beside the
     /// straight one, so this finds little to follow there.
@@ -469,7 +470,7 @@ impl Searcher {
 }
 
 /// Whether a cell with neighbourhood `nb` has at most two free neighbours: a corridor
-/// cell, where a jump search has at most one way on.
+/// cell, where a jump search arriving from one side has at most one way on.
 #[inline(always)]
 pub(crate) fn in_corridor(nb: Neighbourhood) -> bool {
     const CENTRE: Neighbourhood = 1 << 4;

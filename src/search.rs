@@ -566,8 +566,9 @@ pub struct Searcher {
     marks: Vec<u16>,
     generation: u16,
     /// Whether this query lowered an open node's cost without lowering its f (the sums
-    /// round to the same float): only then can a superseded entry come off the open list
-    /// before the node's current one, and [`Searcher::pop_open`] must compare costs.
+    /// round to the same float), or without a new entry ([`Searcher::relax_unqueued`]):
+    /// only then can a superseded entry come off the open list before the node's current
+    /// one (or instead of none), and [`Searcher::pop_open`] must compare costs.
     f_collision: bool,
     open: OpenList,
     pub(crate) generated: Vec<u32>,
@@ -736,7 +737,11 @@ impl Searcher {
         if m > seen || (m == seen && g >= self.nodes[i as usize].g) {
             return false;
         }
-        if m != seen {
+        if m == seen {
+            // The node is open with a dearer entry, which now would come off as if
+            // current: let every pop compare costs, so that entry is skipped.
+            self.f_collision = true;
+        } else {
             self.marks[i as usize] = seen;
             self.generated.push(i);
         }
@@ -799,6 +804,25 @@ mod tests {
         s.relax(2, 0.25, 1.0, 0, 1);
         assert_eq!(s.pop_open().map(|p| p.g), Some(0.25));
         assert!(s.pop_open().is_none());
+    }
+
+    #[test]
+    fn an_open_node_expanded_at_once_leaves_no_entry_to_expand_again() {
+        // Corridor following lowers an open node's cost and expands it without a push:
+        // its old entry must then be skipped, not taken for the current one.
+        let mut s = Searcher::new();
+        s.begin(4);
+        s.relax(2, 3.0, 1.0, 0, 1);
+        assert!(s.relax_unqueued(2, 2.0, 1, 3));
+        assert!(
+            !s.relax_unqueued(2, 2.5, 0, 1),
+            "a dearer path changes nothing"
+        );
+        assert_eq!((s.nodes[2].g, s.nodes[2].parent()), (2.0, 1));
+        assert!(s.pop_open().is_none());
+        // A cheaper path found later is pushed as usual.
+        s.relax(2, 1.0, 1.0, 3, 5);
+        assert_eq!(s.pop_open().map(|p| (p.idx, p.g, p.dir)), Some((2, 1.0, 5)));
     }
 
     #[test]

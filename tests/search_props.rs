@@ -178,27 +178,30 @@ proptest! {
 
     #[test]
     fn jump_searches_following_corridors_equal_dijkstra(
-        (grid, s, g) in strategies::braided_maze(3..=31, 12),
+        (grid, s, g) in strategies::braided_maze(3..=95, 48),
         rule in strategies::rule(),
-        count in 0usize..=3,
+        count in 1usize..=3,
     ) {
         // In mazes with loops the jump searches expand corridor corners at once, before
-        // their turn (JPS2 under `strict`, JPS+ and JPS2+ with landmarks): every length
-        // must stay Dijkstra's.
-        let mut searcher = Searcher::new();
+        // their turn (JPS under both rules, JPS2, JPS+ and JPS2+ under `strict`), and a
+        // corner followed the long way round is reached again the short way: every length
+        // must stay Dijkstra's, with octile distance and with landmarks.
         let truth = dijkstra(&grid, s, g, rule);
         let table = JumpTable::build(&grid, rule);
-        let landmarks = (count > 0).then(|| Landmarks::build(&grid, rule, count).unwrap());
-        searcher.set_landmarks(landmarks);
-        for (name, r) in [
-            ("jps", searcher.jps(&grid, s, g, rule)),
-            ("jps2", searcher.jps2(&grid, s, g, rule)),
-            ("jpsplus", searcher.jps_plus(&grid, &table, s, g)),
-            ("jps2plus", searcher.jps2_plus(&grid, &table, s, g)),
-        ] {
-            agrees_with(&truth, name, &r, &grid, s, g, rule)?;
-            if truth.found {
-                same_as_cell_by_cell(&grid, &r)?;
+        let landmarks = Landmarks::build(&grid, rule, count).unwrap();
+        for lm in [None, Some(landmarks)] {
+            let mut searcher = Searcher::new();
+            searcher.set_landmarks(lm);
+            for (name, r) in [
+                ("jps", searcher.jps(&grid, s, g, rule)),
+                ("jps2", searcher.jps2(&grid, s, g, rule)),
+                ("jpsplus", searcher.jps_plus(&grid, &table, s, g)),
+                ("jps2plus", searcher.jps2_plus(&grid, &table, s, g)),
+            ] {
+                agrees_with(&truth, name, &r, &grid, s, g, rule)?;
+                if truth.found {
+                    same_as_cell_by_cell(&grid, &r)?;
+                }
             }
         }
     }

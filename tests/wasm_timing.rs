@@ -30,7 +30,7 @@ const WARM_MS: f64 = 250.0;
 /// Rows per map and their seed, as in scripts/bench.sh.
 const QUERIES: u32 = 100;
 const SEED: u64 = 1;
-/// random512's (and maze512's) generator settings, as in scripts/bench.sh.
+/// The side of random512 and maze512, and random512's density, as in scripts/bench.sh.
 const SIDE: u32 = 512;
 const DENSITY: f64 = 0.25;
 
