@@ -360,7 +360,7 @@ impl Searcher {
         self.jump_search(grid, start, goal, rule, Corners::None, |s, c, x, y| {
             let nb = grid.neighbourhood(x, y);
             if in_corridor(nb) {
-                let jump = |_: u32, x, y, d| j.successor(x, y, d);
+                let jump = |x, y, d| j.successor(x, y, d);
                 return s.follow_corridor(grid, table, goal, (c, x, y, nb), jump, |_| {});
             }
             let mut dirs = table[c.dir as usize][nb];
@@ -392,7 +392,7 @@ impl Searcher {
         pushed: impl FnMut(u32),
     ) -> u32 {
         let j = Jumper::<true>::new(grid, goal);
-        let jump = |_: u32, x, y, d| j.successor(x, y, d);
+        let jump = |x, y, d| j.successor(x, y, d);
         self.follow_corridor(
             grid,
             successor_table(Rule::Strict),
@@ -406,18 +406,18 @@ impl Searcher {
     /// Expands node `c` at (x, y), a corridor cell (neighbourhood `nb`), and then, as long
     /// as the jump point it leads to is a corridor cell too with a single way on (and not
     /// the goal), that one, at once, without the open list; returns how many nodes it
-    /// expanded besides `c`. `jump(cell, x, y, d)` is the search's jump from a node, with
-    /// its cost; `pushed` sees every node offered to the open list.
+    /// expanded besides `c`. `jump(x, y, d)` is the search's jump from a node, with its
+    /// cost; `pushed` sees every node offered to the open list.
     ///
     /// In a maze nearly every jump point is a corridor corner with one way on, and a
     /// query walked the open list's buckets for each (maze512: about 17,800 expansions
     /// per query). Expanding a node before its turn keeps every length exact: its
     /// successors only get the costs of real paths, and if a cheaper path to the node
     /// turns up later, it is pushed as usual and expanded again. A node followed while
-    /// open keeps its dearer entry, which the pops then skip ([`Searcher::relax_unqueued`]). Open areas have next to no
-    /// corridor cells, so elsewhere this costs one test per expansion. Under `cut` a
-    /// maze's jump points lie before its corners, with a diagonal way on beside the
-    /// straight one, so this finds little to follow there.
+    /// open keeps its dearer entry, which the pops then skip ([`Searcher::relax_unqueued`]).
+    /// Open areas have next to no corridor cells, so elsewhere this costs one test per
+    /// expansion. Under `cut` a maze's jump points lie before its corners, with a
+    /// diagonal way on beside the straight one, so this finds little to follow there.
     #[inline(never)]
     pub(crate) fn follow_corridor(
         &mut self,
@@ -425,7 +425,7 @@ impl Searcher {
         table: &SuccessorTable,
         goal: u32,
         node: (Popped, i32, i32, Neighbourhood),
-        mut jump: impl FnMut(u32, i32, i32, usize) -> Option<(i32, i32, f64)>,
+        mut jump: impl FnMut(i32, i32, usize) -> Option<(i32, i32, f64)>,
         mut pushed: impl FnMut(u32),
     ) -> u32 {
         let (gx, gy) = grid.coords(goal);
@@ -437,7 +437,7 @@ impl Searcher {
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
                 dirs &= dirs - 1;
-                let Some((nx, ny, cost)) = jump(c.idx, x, y, d) else {
+                let Some((nx, ny, cost)) = jump(x, y, d) else {
                     continue;
                 };
                 let n = grid.index(nx as u32, ny as u32);

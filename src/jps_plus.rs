@@ -296,7 +296,28 @@ impl JumpTable {
         gx: i32,
         gy: i32,
     ) -> Option<(i32, i32, f64)> {
-        table_jump(self.entries(cell)[d], x, y, d, gx, gy)
+        let (dx, dy) = (DX[d], DY[d]);
+        let v = self.entries(cell)[d] as i32;
+        // How far the goal lies along the ray, or along the diagonal to its row or column;
+        // 0 when it is not ahead.
+        let ahead = if dx != 0 && dy != 0 {
+            goal_ahead_diagonal(x, y, dx, dy, gx, gy)
+        } else {
+            goal_ahead_straight(x, y, dx, dy, gx, gy)
+        };
+        let steps = if ahead > 0 && ahead <= v.abs() {
+            ahead
+        } else if v > 0 {
+            v
+        } else {
+            return None;
+        };
+        let cost = if dx != 0 && dy != 0 {
+            steps as f64 * SQRT2
+        } else {
+            steps as f64
+        };
+        Some((x + steps * dx, y + steps * dy, cost))
     }
 
     /// Fetches the entries of `cell` into the cache, for a node just pushed: its pop would
@@ -305,33 +326,6 @@ impl JumpTable {
     fn fetch(&self, cell: u32) {
         prefetch(&self.dist[cell as usize * DIRS]);
     }
-}
-
-/// [`JumpTable::jump`] with the table entry `v`.
-#[inline(always)]
-fn table_jump(v: i16, x: i32, y: i32, d: usize, gx: i32, gy: i32) -> Option<(i32, i32, f64)> {
-    let (dx, dy) = (DX[d], DY[d]);
-    let v = v as i32;
-    // How far the goal lies along the ray, or along the diagonal to its row or column; 0
-    // when it is not ahead.
-    let ahead = if dx != 0 && dy != 0 {
-        goal_ahead_diagonal(x, y, dx, dy, gx, gy)
-    } else {
-        goal_ahead_straight(x, y, dx, dy, gx, gy)
-    };
-    let steps = if ahead > 0 && ahead <= v.abs() {
-        ahead
-    } else if v > 0 {
-        v
-    } else {
-        return None;
-    };
-    let cost = if dx != 0 && dy != 0 {
-        steps as f64 * SQRT2
-    } else {
-        steps as f64
-    };
-    Some((x + steps * dx, y + steps * dy, cost))
 }
 
 impl Searcher {

@@ -10,7 +10,7 @@
 //! distance, is too.
 //!
 //! Distances are kept per cell, the landmarks of one cell side by side: one query reads
-//! one cache line per node it generates. They are stored in fixed point, four bytes
+//! one cache line per node it pushes. They are stored in fixed point, four bytes
 //! each, so a row of 8 landmarks is half a line and the bound is integer arithmetic. A
 //! stored distance is the true one times `2^s`, rounded down, with `s` as large as the
 //! map's longest distance allows (at least 5 on any map, 20 at most); two

@@ -704,26 +704,15 @@ impl Searcher {
     /// pushes it if it is new or cheaper.
     #[inline(always)]
     pub(crate) fn relax(&mut self, i: u32, g: f64, h: f64, parent: u32, dir: u8) {
-        let seen = self.seen_mark();
-        let m = self.marks[i as usize];
-        let link = parent | (dir as u32) << PARENT_BITS;
-        // Seen in this query and closed, or open at a cost as good: nothing to do (and no
-        // landmark row to read).
-        if m > seen || (m == seen && g >= self.nodes[i as usize].g) {
+        // Closed, or open at a cost as good: nothing to do (and no landmark row to read).
+        let Some(was_open) = self.improves(i, g) else {
             return;
-        }
+        };
         let h = self.bounded(i, h);
-        if m == seen {
-            let n = &mut self.nodes[i as usize];
-            if (n.g + h).to_bits() == (g + h).to_bits() {
-                self.f_collision = true;
-            }
-            *n = Node { g, link };
-        } else {
-            self.marks[i as usize] = seen;
-            self.generated.push(i);
-            self.nodes[i as usize] = Node { g, link };
+        if was_open && (self.nodes[i as usize].g + h).to_bits() == (g + h).to_bits() {
+            self.f_collision = true;
         }
+        self.record(i, g, parent, dir, was_open);
         self.open.push(OpenNode::new(g + h, g, i, dir));
     }
 
@@ -732,22 +721,38 @@ impl Searcher {
     /// says whether it was.
     #[inline(always)]
     pub(crate) fn relax_unqueued(&mut self, i: u32, g: f64, parent: u32, dir: u8) -> bool {
+        let Some(was_open) = self.improves(i, g) else {
+            return false;
+        };
+        // An open node keeps a dearer entry, which now would come off as if current: let
+        // every pop compare costs, so that entry is skipped.
+        self.f_collision |= was_open;
+        self.record(i, g, parent, dir, was_open);
+        true
+    }
+
+    /// Whether cost `g` improves node `i` in this query: `None` when the node is closed
+    /// or open at a cost as good, else whether it is open already.
+    #[inline(always)]
+    fn improves(&self, i: u32, g: f64) -> Option<bool> {
         let seen = self.seen_mark();
         let m = self.marks[i as usize];
         if m > seen || (m == seen && g >= self.nodes[i as usize].g) {
-            return false;
+            return None;
         }
-        if m == seen {
-            // The node is open with a dearer entry, which now would come off as if
-            // current: let every pop compare costs, so that entry is skipped.
-            self.f_collision = true;
-        } else {
-            self.marks[i as usize] = seen;
+        Some(m == seen)
+    }
+
+    /// Writes node `i`'s cost and how it was reached; a node not yet open is marked seen
+    /// and counted as generated.
+    #[inline(always)]
+    fn record(&mut self, i: u32, g: f64, parent: u32, dir: u8, was_open: bool) {
+        if !was_open {
+            self.marks[i as usize] = self.seen_mark();
             self.generated.push(i);
         }
         let link = parent | (dir as u32) << PARENT_BITS;
         self.nodes[i as usize] = Node { g, link };
-        true
     }
 
     /// The heuristic `h` of cell `i`, raised to its landmark bound when the query has one.
