@@ -11,7 +11,9 @@
 
 use std::sync::OnceLock;
 
-use crate::grid::{nb_free, octile, Grid, Neighbourhood, Rule, DX, DY, NEIGHBOURHOODS, SQRT2};
+use crate::grid::{
+    nb_free, nb_narrow, octile, Grid, Neighbourhood, Rule, DX, DY, NEIGHBOURHOODS, SQRT2,
+};
 use crate::search::{Popped, SearchResult, Searcher, NO_DIR};
 
 /// JPS from `start` to `goal` (cell indices, both free).
@@ -357,8 +359,13 @@ impl Searcher {
         let j = Jumper::<STRICT>::new(grid, goal);
         let rule = Rule::of_strict(STRICT);
         let table = successor_table(rule);
+        let follow_single = !STRICT && grid.mostly_narrow();
         self.jump_search(grid, start, goal, rule, Corners::None, |s, c, x, y| {
             let nb = grid.neighbourhood(x, y);
+            if follow_single {
+                let jump = |x, y, d| j.successor(x, y, d);
+                return s.follow_single_cut(grid, goal, (c, x, y, nb), jump, |_| {});
+            }
             if in_corridor(nb) {
                 let jump = |x, y, d| j.successor(x, y, d);
                 return s.follow_corridor(grid, table, goal, (c, x, y, nb), jump, |_| {});
@@ -466,6 +473,166 @@ impl Searcher {
             (c, x, y, nb) = t;
             followed += 1;
         }
+    }
+}
+
+/// A successor an expansion found: its cell and coordinates, its cost from the start, its
+/// octile distance to the goal and the direction of its last move.
+#[derive(Clone, Copy)]
+pub(crate) struct Successor {
+    pub n: u32,
+    pub x: i32,
+    pub y: i32,
+    pub g: f64,
+    pub h: f64,
+    pub d: u8,
+}
+
+/// The successors of one expansion so far, the first held back while it is the only one:
+/// a node's single successor may be followed ([`Searcher::follow_single`]); several are
+/// pushed as they come.
+#[derive(Default)]
+pub(crate) struct Held {
+    first: Option<Successor>,
+    many: bool,
+}
+
+impl Held {
+    /// The successor, if the expansion found exactly one.
+    #[inline(always)]
+    pub(crate) fn single(&self) -> Option<Successor> {
+        self.first
+    }
+}
+
+impl Searcher {
+    /// Offers successor `t` of node `parent`: held back if it is the first, else pushed
+    /// (with the one held back, if any); `pushed` sees every node pushed.
+    #[inline(always)]
+    pub(crate) fn offer(
+        &mut self,
+        held: &mut Held,
+        t: Successor,
+        parent: u32,
+        mut pushed: impl FnMut(u32),
+    ) {
+        if !held.many {
+            let Some(f) = held.first.take() else {
+                held.first = Some(t);
+                return;
+            };
+            held.many = true;
+            pushed(f.n);
+            self.relax(f.n, f.g, f.h, parent, f.d);
+        }
+        pushed(t.n);
+        self.relax(t.n, t.g, t.h, parent, t.d);
+    }
+
+    /// [`Searcher::follow_single`] under `cut` with JPS's scans after the node's own
+    /// jumps, `first_jump` (the search's).
+    pub(crate) fn follow_single_cut(
+        &mut self,
+        grid: &Grid,
+        goal: u32,
+        node: (Popped, i32, i32, Neighbourhood),
+        first_jump: impl FnMut(i32, i32, usize) -> Option<(i32, i32, f64)>,
+        pushed: impl FnMut(u32),
+    ) -> u32 {
+        let j = Jumper::<false>::new(grid, goal);
+        let jump = |x, y, d| j.successor(x, y, d);
+        let table = successor_table(Rule::Cut);
+        self.follow_single(grid, table, goal, node, first_jump, jump, pushed)
+    }
+
+    /// Expands node `c` at (x, y) (neighbourhood `nb`) with `first_jump`, the search's
+    /// jump; if it has a single successor, expands that one at once with `jump`, and so
+    /// on while each node has a single successor; returns how many nodes it expanded
+    /// besides `c`. A single successor is pushed instead, and the chain ends, at the goal,
+    /// at a cell with more than four free neighbours, or at a node already open (which
+    /// keeps [`Searcher::relax_unqueued`]'s stale entries out); `pushed` sees every node
+    /// pushed.
+    ///
+    /// This is [`Searcher::follow_corridor`] for `cut` in a maze, where a corridor's jump
+    /// points lie before its corners with two ways on, straight into the corner, which
+    /// dies there, and diagonally round it: their single successor only shows once both
+    /// are scanned. Expanding it early keeps every length exact, as there.
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn follow_single(
+        &mut self,
+        grid: &Grid,
+        table: &SuccessorTable,
+        goal: u32,
+        node: (Popped, i32, i32, Neighbourhood),
+        mut first_jump: impl FnMut(i32, i32, usize) -> Option<(i32, i32, f64)>,
+        mut jump: impl FnMut(i32, i32, usize) -> Option<(i32, i32, f64)>,
+        mut pushed: impl FnMut(u32),
+    ) -> u32 {
+        let (c, x, y, nb) = node;
+        let here = Successor {
+            n: c.idx,
+            x,
+            y,
+            g: c.g,
+            h: 0.0,
+            d: c.dir,
+        };
+        let dirs = table[c.dir as usize][nb];
+        let Some(mut t) = self.successors(grid, goal, here, dirs, &mut first_jump, &mut pushed)
+        else {
+            return 0;
+        };
+        let mut parent = c.idx;
+        let mut followed = 0;
+        loop {
+            let nb = grid.neighbourhood(t.x, t.y);
+            if t.n == goal || !nb_narrow(nb) || !self.unseen(t.n) {
+                pushed(t.n);
+                self.relax(t.n, t.g, t.h, parent, t.d);
+                return followed;
+            }
+            self.relax_unqueued(t.n, t.g, parent, t.d);
+            followed += 1;
+            let dirs = table[t.d as usize][nb];
+            let Some(next) = self.successors(grid, goal, t, dirs, &mut jump, &mut pushed) else {
+                return followed;
+            };
+            parent = t.n;
+            t = next;
+        }
+    }
+
+    /// The successors of node `from` in directions `dirs`: pushed if there are several
+    /// (`pushed` sees each), returned if there is one.
+    #[inline(always)]
+    fn successors(
+        &mut self,
+        grid: &Grid,
+        goal: u32,
+        from: Successor,
+        mut dirs: u8,
+        jump: &mut impl FnMut(i32, i32, usize) -> Option<(i32, i32, f64)>,
+        pushed: &mut impl FnMut(u32),
+    ) -> Option<Successor> {
+        let (gx, gy) = grid.coords(goal);
+        let mut held = Held::default();
+        while dirs != 0 {
+            let d = dirs.trailing_zeros() as usize;
+            dirs &= dirs - 1;
+            if let Some((nx, ny, cost)) = jump(from.x, from.y, d) {
+                let t = Successor {
+                    n: grid.index(nx as u32, ny as u32),
+                    x: nx,
+                    y: ny,
+                    g: from.g + cost,
+                    h: octile(nx as u32, ny as u32, gx, gy),
+                    d: d as u8,
+                };
+                self.offer(&mut held, t, from.n, &mut *pushed);
+            }
+        }
+        held.single()
     }
 }
 
@@ -695,6 +862,33 @@ mod tests {
                 assert_eq!(r, again);
             }
         }
+    }
+
+    #[test]
+    fn under_cut_a_single_successor_in_a_maze_is_expanded_without_a_push() {
+        // An S-shaped corridor: east along the top row, down the last column, west along
+        // the bottom row. Under `cut`, the start's single successor is (3, 0), which has
+        // two ways on, east into the corner (which dies there) and round it to (4, 1);
+        // (4, 1) has one, to (3, 2), and that one the goal: all three are expanded at
+        // once, and only the start and the goal are pushed.
+        let grid = crate::mapfmt::parse_map("00000\n11110\n00000\n").unwrap();
+        assert!(grid.mostly_narrow());
+        let (start, goal) = (grid.index(0, 0), grid.index(0, 2));
+        let best = dijkstra(&grid, start, goal, Rule::Cut).length;
+        let table = crate::jps_plus::JumpTable::build(&grid, Rule::Cut);
+        let mut s = Searcher::new();
+        for plus in [false, true] {
+            let r = if plus {
+                s.jps_plus(&grid, &table, start, goal)
+            } else {
+                s.jps(&grid, start, goal, Rule::Cut)
+            };
+            assert!((r.length - best).abs() < 1e-9, "JPS+ {plus}");
+            assert_eq!((r.expanded, s.pushes), (5, 2), "JPS+ {plus}");
+        }
+        // Under `strict` the corridor's corners are jump points of their own, pushed.
+        let r = s.jps(&grid, start, goal, Rule::Strict);
+        assert_eq!(r.length, dijkstra(&grid, start, goal, Rule::Strict).length);
     }
 
     #[test]

@@ -252,6 +252,7 @@ impl Searcher {
         let (gxi, gyi) = (gx as i32, gy as i32);
         let successors = successor_table(table.rule);
         let strict = table.rule == Rule::Strict;
+        let follow_single = !strict && grid.mostly_narrow();
         self.jump_search(
             grid,
             start,
@@ -263,6 +264,13 @@ impl Searcher {
                 if strict && in_corridor(nb) {
                     let fetch = |n| table.fetch(n);
                     return s.follow_strict_corridor(grid, goal, (c, x, y, nb), fetch);
+                }
+                if follow_single {
+                    let jump = |x: i32, y: i32, d| {
+                        table.jump(grid.index(x as u32, y as u32), x, y, d, gxi, gyi)
+                    };
+                    let fetch = |n| table.fetch(n);
+                    return s.follow_single_cut(grid, goal, (c, x, y, nb), jump, fetch);
                 }
                 let mut dirs = successors[c.dir as usize][nb];
                 while dirs != 0 {

@@ -582,6 +582,9 @@ pub struct Searcher {
     /// Scratch space of the jump searches' results, kept so a query allocates only what
     /// it returns.
     pub(crate) scratch: PathScratch,
+    /// Entries the query pushed (for the tests of what is expanded without a push).
+    #[cfg(test)]
+    pub(crate) pushes: usize,
 }
 
 /// What a jump search builds its result from: the jump points of the parent chain, the
@@ -629,6 +632,10 @@ impl Searcher {
         self.goal_row.clear();
         self.open.clear();
         self.generated = Vec::with_capacity(self.generated_hint);
+        #[cfg(test)]
+        {
+            self.pushes = 0;
+        }
     }
 
     /// Lets the query that has just begun ([`Searcher::begin`]) towards `goal` under
@@ -714,6 +721,16 @@ impl Searcher {
         }
         self.record(i, g, parent, dir, was_open);
         self.open.push(OpenNode::new(g + h, g, i, dir));
+        #[cfg(test)]
+        {
+            self.pushes += 1;
+        }
+    }
+
+    /// Whether node `i` is not yet seen in this query.
+    #[inline(always)]
+    pub(crate) fn unseen(&self, i: u32) -> bool {
+        self.marks[i as usize] < self.seen_mark()
     }
 
     /// [`Searcher::relax`] without the push, for a node its caller expands at once
