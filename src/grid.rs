@@ -476,8 +476,9 @@ impl Grid {
     }
 
     /// Whether most free cells are narrow ([`nb_narrow`]): a maze, where the searches
-    /// under `cut` expand a node's single successor at once (random512: 12% of the free
-    /// cells narrow, rooms512 2%, losttemple 1%, maze512 97%).
+    /// under `cut` expand a node's single successor at once. In a maze of corridors one
+    /// cell wide nearly every free cell is narrow; on open maps, even with dense random
+    /// walls, a small share.
     #[inline]
     pub fn mostly_narrow(&self) -> bool {
         2 * self.narrow_cells as u64 > self.free_cells as u64

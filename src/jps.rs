@@ -476,59 +476,20 @@ impl Searcher {
     }
 }
 
-/// A successor an expansion found: its cell and coordinates, its cost from the start, its
-/// octile distance to the goal and the direction of its last move.
+/// A node [`Searcher::follow_single`] expands or pushes: its cell and coordinates, its
+/// cost from the start, its octile distance to the goal and the direction of its last
+/// move.
 #[derive(Clone, Copy)]
-pub(crate) struct Successor {
-    pub n: u32,
-    pub x: i32,
-    pub y: i32,
-    pub g: f64,
-    pub h: f64,
-    pub d: u8,
-}
-
-/// The successors of one expansion so far, the first held back while it is the only one:
-/// a node's single successor may be followed ([`Searcher::follow_single`]); several are
-/// pushed as they come.
-#[derive(Default)]
-pub(crate) struct Held {
-    first: Option<Successor>,
-    many: bool,
-}
-
-impl Held {
-    /// The successor, if the expansion found exactly one.
-    #[inline(always)]
-    pub(crate) fn single(&self) -> Option<Successor> {
-        self.first
-    }
+struct Successor {
+    n: u32,
+    x: i32,
+    y: i32,
+    g: f64,
+    h: f64,
+    d: u8,
 }
 
 impl Searcher {
-    /// Offers successor `t` of node `parent`: held back if it is the first, else pushed
-    /// (with the one held back, if any); `pushed` sees every node pushed.
-    #[inline(always)]
-    pub(crate) fn offer(
-        &mut self,
-        held: &mut Held,
-        t: Successor,
-        parent: u32,
-        mut pushed: impl FnMut(u32),
-    ) {
-        if !held.many {
-            let Some(f) = held.first.take() else {
-                held.first = Some(t);
-                return;
-            };
-            held.many = true;
-            pushed(f.n);
-            self.relax(f.n, f.g, f.h, parent, f.d);
-        }
-        pushed(t.n);
-        self.relax(t.n, t.g, t.h, parent, t.d);
-    }
-
     /// [`Searcher::follow_single`] under `cut` with JPS's scans after the node's own
     /// jumps, `first_jump` (the search's).
     pub(crate) fn follow_single_cut(
@@ -604,7 +565,8 @@ impl Searcher {
     }
 
     /// The successors of node `from` in directions `dirs`: pushed if there are several
-    /// (`pushed` sees each), returned if there is one.
+    /// (`pushed` sees each), returned if there is one. The first is held back until a
+    /// second one shows.
     #[inline(always)]
     fn successors(
         &mut self,
@@ -616,23 +578,35 @@ impl Searcher {
         pushed: &mut impl FnMut(u32),
     ) -> Option<Successor> {
         let (gx, gy) = grid.coords(goal);
-        let mut held = Held::default();
+        let mut held: Option<Successor> = None;
+        let mut many = false;
         while dirs != 0 {
             let d = dirs.trailing_zeros() as usize;
             dirs &= dirs - 1;
-            if let Some((nx, ny, cost)) = jump(from.x, from.y, d) {
-                let t = Successor {
-                    n: grid.index(nx as u32, ny as u32),
-                    x: nx,
-                    y: ny,
-                    g: from.g + cost,
-                    h: octile(nx as u32, ny as u32, gx, gy),
-                    d: d as u8,
+            let Some((nx, ny, cost)) = jump(from.x, from.y, d) else {
+                continue;
+            };
+            let t = Successor {
+                n: grid.index(nx as u32, ny as u32),
+                x: nx,
+                y: ny,
+                g: from.g + cost,
+                h: octile(nx as u32, ny as u32, gx, gy),
+                d: d as u8,
+            };
+            if !many {
+                let Some(first) = held.take() else {
+                    held = Some(t);
+                    continue;
                 };
-                self.offer(&mut held, t, from.n, &mut *pushed);
+                many = true;
+                pushed(first.n);
+                self.relax(first.n, first.g, first.h, from.n, first.d);
             }
+            pushed(t.n);
+            self.relax(t.n, t.g, t.h, from.n, t.d);
         }
-        held.single()
+        held
     }
 }
 
