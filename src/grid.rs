@@ -136,7 +136,7 @@ pub struct Grid {
     /// Jump stops along the columns, indexed by [`stop_slot`].
     col_stops: [BitLines; STOP_SLOTS],
     /// Free cells, and among them the narrow ones ([`nb_narrow`]), kept in step by
-    /// [`Grid::set_blocked`]: whether a map is a maze ([`Grid::mostly_narrow`]).
+    /// [`Grid::set_blocked`]: whether a map is maze-like ([`Grid::mostly_narrow`]).
     free_cells: u32,
     narrow_cells: u32,
 }
@@ -177,12 +177,19 @@ pub const NEIGHBOURHOODS: usize = 1 << 9;
 /// Cells on a side of a neighbourhood.
 const NEIGHBOURHOOD_SIDE: usize = 3;
 
-/// Whether a cell with neighbourhood `nb` has at most four free neighbours: a cell of a
-/// corridor, a corner or a junction of corridors one cell wide.
+/// The free neighbours (of eight) of a cell with neighbourhood `nb`.
+#[inline(always)]
+pub fn nb_free_count(nb: Neighbourhood) -> u32 {
+    const CENTRE: Neighbourhood = 1 << 4;
+    8 - (nb | CENTRE).count_ones() + 1
+}
+
+/// Whether a cell with neighbourhood `nb` has at most four free neighbours, as every cell
+/// of a maze of corridors one cell wide has at most but the odd junction (and so do the
+/// corners of rooms, or cells among dense walls).
 #[inline(always)]
 pub fn nb_narrow(nb: Neighbourhood) -> bool {
-    const CENTRE: Neighbourhood = 1 << 4;
-    (nb | CENTRE).count_ones() >= 5
+    nb_free_count(nb) <= 4
 }
 
 /// Whether the neighbour at offset (dx, dy) is free in pattern `nb`.
@@ -475,10 +482,10 @@ impl Grid {
         n
     }
 
-    /// Whether most free cells are narrow ([`nb_narrow`]): a maze, where the searches
-    /// under `cut` expand a node's single successor at once. In a maze of corridors one
-    /// cell wide nearly every free cell is narrow; on open maps, even with dense random
-    /// walls, a small share.
+    /// Whether most free cells are narrow ([`nb_narrow`]), where the searches under `cut`
+    /// expand a node's single successor at once: a maze of corridors one cell wide (where
+    /// nearly every free cell is), or random walls on about half the cells or more. On
+    /// open maps and rooms, and random walls on a quarter of the cells, a small share.
     #[inline]
     pub fn mostly_narrow(&self) -> bool {
         2 * self.narrow_cells as u64 > self.free_cells as u64

@@ -12,7 +12,8 @@
 use std::sync::OnceLock;
 
 use crate::grid::{
-    nb_free, nb_narrow, octile, Grid, Neighbourhood, Rule, DX, DY, NEIGHBOURHOODS, SQRT2,
+    nb_free, nb_free_count, nb_narrow, octile, Grid, Neighbourhood, Rule, DX, DY, NEIGHBOURHOODS,
+    SQRT2,
 };
 use crate::search::{Popped, SearchResult, Searcher, NO_DIR};
 
@@ -362,12 +363,12 @@ impl Searcher {
         let follow_single = !STRICT && grid.mostly_narrow();
         self.jump_search(grid, start, goal, rule, Corners::None, |s, c, x, y| {
             let nb = grid.neighbourhood(x, y);
+            let jump = |x, y, d| j.successor(x, y, d);
             if follow_single {
-                let jump = |x, y, d| j.successor(x, y, d);
-                return s.follow_single_cut(grid, goal, (c, x, y, nb), jump, |_| {});
+                let node = (c, x, y, nb);
+                return s.follow_single(grid, table, goal, node, jump, jump, |_| {});
             }
             if in_corridor(nb) {
-                let jump = |x, y, d| j.successor(x, y, d);
                 return s.follow_corridor(grid, table, goal, (c, x, y, nb), jump, |_| {});
             }
             let mut dirs = table[c.dir as usize][nb];
@@ -424,7 +425,8 @@ impl Searcher {
     /// open keeps its dearer entry, which the pops then skip ([`Searcher::relax_unqueued`]).
     /// Open areas have next to no corridor cells, so elsewhere this costs one test per
     /// expansion. Under `cut` a maze's jump points lie before its corners, with a
-    /// diagonal way on beside the straight one, so this finds little to follow there.
+    /// diagonal way on beside the straight one, so this finds little to follow there:
+    /// on such maps JPS follows single successors instead ([`Searcher::follow_single`]).
     #[inline(never)]
     pub(crate) fn follow_corridor(
         &mut self,
@@ -491,7 +493,7 @@ struct Successor {
 
 impl Searcher {
     /// [`Searcher::follow_single`] under `cut` with JPS's scans after the node's own
-    /// jumps, `first_jump` (the search's).
+    /// jumps, `first_jump` (JPS+'s table).
     pub(crate) fn follow_single_cut(
         &mut self,
         grid: &Grid,
@@ -509,10 +511,11 @@ impl Searcher {
     /// Expands node `c` at (x, y) (neighbourhood `nb`) with `first_jump`, the search's
     /// jump; if it has a single successor, expands that one at once with `jump`, and so
     /// on while each node has a single successor; returns how many nodes it expanded
-    /// besides `c`. A single successor is pushed instead, and the chain ends, at the goal,
-    /// at a cell with more than four free neighbours, or at a node already open (which
-    /// keeps [`Searcher::relax_unqueued`]'s stale entries out); `pushed` sees every node
-    /// pushed.
+    /// besides `c`. A single successor is pushed instead (relaxed: a node it does not
+    /// improve stays as it is), and the chain ends, at the goal, at a cell with more than
+    /// four free neighbours, or at a node already seen in the query (open, closed or
+    /// followed: so a chain never comes round to a node twice, and leaves no stale entry
+    /// behind); `pushed` sees every node pushed.
     ///
     /// This is [`Searcher::follow_corridor`] for `cut` in a maze, where a corridor's jump
     /// points lie before its corners with two ways on, straight into the corner, which
@@ -553,7 +556,9 @@ impl Searcher {
                 self.relax(t.n, t.g, t.h, parent, t.d);
                 return followed;
             }
-            self.relax_unqueued(t.n, t.g, parent, t.d);
+            if !self.relax_unqueued(t.n, t.g, parent, t.d) {
+                return followed;
+            }
             followed += 1;
             let dirs = table[t.d as usize][nb];
             let Some(next) = self.successors(grid, goal, t, dirs, &mut jump, &mut pushed) else {
@@ -614,8 +619,7 @@ impl Searcher {
 /// cell, where a jump search arriving from one side has at most one way on.
 #[inline(always)]
 pub(crate) fn in_corridor(nb: Neighbourhood) -> bool {
-    const CENTRE: Neighbourhood = 1 << 4;
-    (nb | CENTRE).count_ones() >= 7
+    nb_free_count(nb) <= 2
 }
 
 /// Whether a search's parent chain needs the corners of its edges put back: JPS2's edges
@@ -630,8 +634,8 @@ impl Searcher {
     /// The best-first loop every jump point search shares: from `start`, pop the best open
     /// node, stop at `goal`, else hand the node and its coordinates to `expand`, which
     /// relaxes its successors and returns how many other nodes it expanded on the way
-    /// (0 unless it follows corridors). The result is built from the jump points of the
-    /// chain.
+    /// (0 unless it follows corridors or single successors). The result is built from the
+    /// jump points of the chain.
     #[inline(always)]
     pub(crate) fn jump_search(
         &mut self,

@@ -183,9 +183,10 @@ proptest! {
         count in 1usize..=3,
     ) {
         // In mazes with loops the jump searches expand corridor corners at once, before
-        // their turn (JPS under both rules, JPS2, JPS+ and JPS2+ under `strict`), and a
-        // corner followed the long way round is reached again the short way: every length
-        // must stay Dijkstra's, with octile distance and with landmarks.
+        // their turn (JPS2 and JPS2+ under `strict`; JPS and JPS+ under `strict` and,
+        // these mazes being mostly narrow cells, their single successors under `cut`),
+        // and a corner followed the long way round is reached again the short way: every
+        // length must stay Dijkstra's, with octile distance and with landmarks.
         let truth = dijkstra(&grid, s, g, rule);
         let table = JumpTable::build(&grid, rule);
         let landmarks = Landmarks::build(&grid, rule, count).unwrap();
