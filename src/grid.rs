@@ -181,7 +181,8 @@ const NEIGHBOURHOOD_SIDE: usize = 3;
 #[inline(always)]
 pub fn nb_free_count(nb: Neighbourhood) -> u32 {
     const CENTRE: Neighbourhood = 1 << 4;
-    8 - (nb | CENTRE).count_ones() + 1
+    // Nine bits with the centre's set: the blocked neighbours and the centre.
+    9 - (nb | CENTRE).count_ones()
 }
 
 /// Whether a cell with neighbourhood `nb` has at most four free neighbours, as every cell
