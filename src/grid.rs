@@ -434,10 +434,18 @@ impl BitLines {
 impl Grid {
     /// An all-free grid. Sides must be in `1..=MAX_SIDE`.
     pub fn new(width: u32, height: u32) -> Result<Grid, Error> {
+        let mut g = Grid::uncounted(width, height)?;
+        g.count_cells();
+        Ok(g)
+    }
+
+    /// [`Grid::new`] with the free and narrow counts left at 0, for a caller that counts
+    /// once it has set the cells.
+    fn uncounted(width: u32, height: u32) -> Result<Grid, Error> {
         check_size(width, height)?;
         let rows = BitLines::new(height as usize + 2, width as usize + 2);
         let cols = BitLines::new(width as usize + 2, height as usize + 2);
-        let mut g = Grid {
+        Ok(Grid {
             width,
             height,
             width_reciprocal: (1u64 << RECIPROCAL_SHIFT) / width as u64 + 1,
@@ -448,9 +456,7 @@ impl Grid {
             cols,
             free_cells: 0,
             narrow_cells: 0,
-        };
-        g.count_cells();
-        Ok(g)
+        })
     }
 
     /// Counts the free and the narrow cells afresh.
@@ -505,7 +511,7 @@ impl Grid {
                 ),
             ));
         }
-        let mut g = Grid::new(width, height)?;
+        let mut g = Grid::uncounted(width, height)?;
         for (i, c) in cells.into_iter().enumerate() {
             if c != 0 {
                 let (x, y) = g.coords(i as u32);

@@ -556,9 +556,8 @@ impl Searcher {
                 self.relax(t.n, t.g, t.h, parent, t.d);
                 return followed;
             }
-            if !self.relax_unqueued(t.n, t.g, parent, t.d) {
-                return followed;
-            }
+            // Unseen, so recorded whatever its cost.
+            self.relax_unqueued(t.n, t.g, parent, t.d);
             followed += 1;
             let dirs = table[t.d as usize][nb];
             let Some(next) = self.successors(grid, goal, t, dirs, &mut jump, &mut pushed) else {
