@@ -1,4 +1,5 @@
-//! Native benchmark of the core: `cargo bench --bench core [-- --out FILE.json] [-- --quick]`.
+//! Native benchmark of the core: `cargo bench --bench core [-- --out FILE.json] [-- --quick]
+//! [-- --exact-only] [-- --rule cut]` (the exact searches under `strict` unless told).
 //!
 //! Medians of repeated runs: every exact search (JPS, JPS2, JPS+ with its table build, A*)
 //! per query on the MovingAI arena scenarios and on the 512x512 maps of `bench-out/maps`
@@ -159,6 +160,13 @@ fn main() {
     let quick = args.iter().any(|a| a == "--quick");
     // `--exact-only`: the search tables alone, without the colony runs.
     let exact_only = args.iter().any(|a| a == "--exact-only");
+    // `--rule cut`: the exact searches under corner cutting (default `strict`, the rule of
+    // the MovingAI rows' lengths); each row's length to check against is then A*'s.
+    let rule = args
+        .iter()
+        .position(|a| a == "--rule")
+        .map(|i| Rule::parse(args.get(i + 1).map_or("", |s| s.as_str())).unwrap())
+        .unwrap_or(Rule::Strict);
     let shared = root().join("maps");
     let maps_dir = root().join("bench-out/maps");
     let mut sets = vec![load_queries(
@@ -177,6 +185,8 @@ fn main() {
     }
 
     let mut json = String::from("{\n  \"search\": [\n");
+    println!("Exact searches under `{rule}`");
+    println!();
     println!("| map | queries | JPS us/query | A* us/query | A* / JPS | JPS max rel. error |");
     println!("| --- | --- | --- | --- | --- | --- |");
     let mut searcher = Searcher::new();
@@ -190,6 +200,14 @@ fn main() {
             31
         };
         let n = q.rows.len() as f64;
+        let rows: Vec<(u32, u32, f64)> = match rule {
+            Rule::Strict => q.rows.clone(),
+            Rule::Cut => q
+                .rows
+                .iter()
+                .map(|&(s, g, _)| (s, g, searcher.astar(&q.grid, s, g, rule).length))
+                .collect(),
+        };
         // Every exact search: its table (JPS+), median time per query, expansions and
         // largest error, on the same rows.
         let mut us = Vec::new();
@@ -197,16 +215,16 @@ fn main() {
         for algo in Exact::ALL {
             let prep = if algo.needs_table() {
                 median(reps, || {
-                    black_box(JumpTable::build(&q.grid, Rule::Strict));
+                    black_box(JumpTable::build(&q.grid, rule));
                 }) * 1e3
             } else {
                 0.0
             };
-            let table = (algo.needs_table()).then(|| JumpTable::build(&q.grid, Rule::Strict));
+            let table = (algo.needs_table()).then(|| JumpTable::build(&q.grid, rule));
             let mut err: f64 = 0.0;
             let mut expanded = 0u64;
-            for &(s, g, opt) in &q.rows {
-                let r = algo.run(&mut searcher, &q.grid, table.as_ref(), s, g, Rule::Strict);
+            for &(s, g, opt) in &rows {
+                let r = algo.run(&mut searcher, &q.grid, table.as_ref(), s, g, rule);
                 err = err.max((r.length - opt).abs() / opt.max(1.0));
                 expanded += r.expanded as u64;
             }
@@ -214,8 +232,8 @@ fn main() {
                 err_jps = err;
             }
             let t = median(reps, || {
-                for &(s, g, _) in &q.rows {
-                    black_box(algo.run(&mut searcher, &q.grid, table.as_ref(), s, g, Rule::Strict));
+                for &(s, g, _) in &rows {
+                    black_box(algo.run(&mut searcher, &q.grid, table.as_ref(), s, g, rule));
                 }
             }) * 1e6
                 / n;
@@ -248,7 +266,7 @@ fn main() {
             algo.name()
         );
         lines.push(format!(
-            "    {{\"map\": \"{map}\", \"algo\": \"{}\", \"us_per_query\": {t}, \"mean_expanded\": {exp}, \"preprocess_ms\": {prep}, \"max_rel_error\": {err}}}",
+            "    {{\"map\": \"{map}\", \"rule\": \"{rule}\", \"algo\": \"{}\", \"us_per_query\": {t}, \"mean_expanded\": {exp}, \"preprocess_ms\": {prep}, \"max_rel_error\": {err}}}",
             algo.name()
         ));
     }

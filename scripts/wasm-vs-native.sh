@@ -4,12 +4,15 @@
 # `wasm-pack test --node --release -- --test wasm_timing` (wasm, V8 warmed up), back to back.
 # Each round reports its median pass; the table keeps each side's fastest round, which a busy
 # host cannot make faster, and the ratio of those, with the range of the per-round ratios, and
-# the fastest JPS+ table build of each side.
-# Usage: scripts/wasm-vs-native.sh [ROUNDS]   (about 3 minutes per round on 2 cores)
+# the fastest JPS+ table build of each side. RULE is the diagonal rule of every search:
+# strict (the default) or cut.
+# Usage: scripts/wasm-vs-native.sh [ROUNDS] [RULE]   (about 3 minutes per round on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 rounds="${1:-3}"
+rule="${2:-strict}"
+case "$rule" in strict | cut) ;; *) echo "RULE must be strict or cut, got '$rule'" >&2; exit 2 ;; esac
 
 # The maps and queries the native bench reads (the wasm test makes the same ones itself).
 cargo build --release --quiet --bin jpiaco
@@ -17,13 +20,13 @@ scripts/bench-maps.sh
 
 runs=$(mktemp)
 for r in $(seq "$rounds"); do
-  cargo bench --quiet --bench core -- --exact-only 2>/dev/null |
+  cargo bench --quiet --bench core -- --exact-only --rule "$rule" 2>/dev/null |
     awk -v r="$r" -F' *\\| *' '$2 ~ /^(losttemple|random512|maze512)$/ && $3 ~ /^(jps|jps2|jpsplus|jps2plus|astar)$/ {print r, "native", $2, $3, $4, $6}' >> "$runs"
-  wasm-pack test --node --release -- --test wasm_timing -- --nocapture 2>/dev/null |
+  JPIACO_TIMING_RULE="$rule" wasm-pack test --node --release -- --test wasm_timing -- --nocapture 2>/dev/null |
     awk -v r="$r" -F' *\\| *' '$2 ~ /^(losttemple|random512|maze512)\.map$/ {sub(/\.map$/, "", $2); print r, "wasm", $2, $3, $4, $6}' >> "$runs"
 done
 
-echo "$rounds rounds; us per query, fastest round's median pass; wasm / native of the fastest rounds (range over rounds)"
+echo "rule $rule, $rounds rounds; us per query, fastest round's median pass; wasm / native of the fastest rounds (range over rounds)"
 echo
 echo "| map | algo | native | wasm | wasm / native | per round | JPS+ table build ms, native / wasm |"
 echo "| --- | --- | --- | --- | --- | --- | --- |"

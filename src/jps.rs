@@ -689,6 +689,14 @@ impl Searcher {
     /// [`Searcher::jps`] under both rules, with fewer expansions where diagonals meet
     /// many straight jump points (under `cut`, diagonal forced neighbours stay nodes).
     ///
+    /// Under `cut` on a maze ([`Grid::mostly_narrow`]) it is JPS, and JPS2+ is JPS+:
+    /// every node expanded as they expand it there, single successors followed
+    /// ([`Searcher::follow_single`]). A maze's diagonals are a step or two round a
+    /// corner, with little for JPS2 to prune, and following leaves most jump points off
+    /// the open list; with JPS2's own expansion, maze512 took more time per query than JPS,
+    /// and JPS2+ 1.7x more in wasm than natively (its table read on every pop, which no
+    /// prefetch hides there).
+    ///
     /// ```rust
     /// use jpiaco::{mapfmt::parse_map, Rule, Searcher};
     ///
@@ -714,11 +722,18 @@ impl Searcher {
         let j = Jumper::<STRICT>::new(grid, goal);
         let rule = Rule::of_strict(STRICT);
         let table = successor_table(rule);
+        let follow_single = !STRICT && grid.mostly_narrow();
         let mut found: Vec<Found> = Vec::new();
         self.jump_search(grid, start, goal, rule, Corners::PutBack, |s, c, x, y| {
             let nb = grid.neighbourhood(x, y);
             if STRICT && in_corridor(nb) {
                 return s.follow_strict_corridor(grid, goal, (c, x, y, nb), |_| {});
+            }
+            if follow_single {
+                // A maze under `cut`: JPS's expansion ([`Searcher::jps2`]).
+                let jump = |x, y, d| j.successor(x, y, d);
+                let node = (c, x, y, nb);
+                return s.follow_single(grid, table, goal, node, jump, jump, |_| {});
             }
             let mut dirs = table[c.dir as usize][nb];
             while dirs != 0 {
@@ -854,14 +869,16 @@ mod tests {
         let best = dijkstra(&grid, start, goal, Rule::Cut).length;
         let table = crate::jps_plus::JumpTable::build(&grid, Rule::Cut);
         let mut s = Searcher::new();
-        for plus in [false, true] {
-            let r = if plus {
-                s.jps_plus(&grid, &table, start, goal)
-            } else {
-                s.jps(&grid, start, goal, Rule::Cut)
+        // JPS2 and JPS2+ expand as JPS and JPS+ do in a maze under `cut`.
+        for name in ["jps", "jpsplus", "jps2", "jps2plus"] {
+            let r = match name {
+                "jps" => s.jps(&grid, start, goal, Rule::Cut),
+                "jpsplus" => s.jps_plus(&grid, &table, start, goal),
+                "jps2" => s.jps2(&grid, start, goal, Rule::Cut),
+                _ => s.jps2_plus(&grid, &table, start, goal),
             };
-            assert!((r.length - best).abs() < 1e-9, "JPS+ {plus}");
-            assert_eq!((r.expanded, s.pushes), (5, 2), "JPS+ {plus}");
+            assert!((r.length - best).abs() < 1e-9, "{name}");
+            assert_eq!((r.expanded, s.pushes), (5, 2), "{name}");
         }
         // Under `strict` the corridor's corners are jump points of their own, pushed.
         let r = s.jps(&grid, start, goal, Rule::Strict);

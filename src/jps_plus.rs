@@ -368,6 +368,7 @@ impl Searcher {
         let (gx, gy) = grid.coords(goal);
         let (gxi, gyi) = (gx as i32, gy as i32);
         let cut = table.rule == Rule::Cut;
+        let follow_single = cut && grid.mostly_narrow();
         let successors = successor_table(table.rule);
         let width = grid.width();
         self.jump_search(
@@ -392,6 +393,14 @@ impl Searcher {
                 if !cut && in_corridor(nb) {
                     let fetch = |n| table.fetch(n);
                     return s.follow_strict_corridor(grid, goal, (c, x, y, nb), fetch);
+                }
+                if follow_single {
+                    // A maze under `cut`: JPS+'s expansion ([`Searcher::jps2`]).
+                    let jump = |x: i32, y: i32, d| {
+                        table.jump(grid.index(x as u32, y as u32), x, y, d, gxi, gyi)
+                    };
+                    let fetch = |n| table.fetch(n);
+                    return s.follow_single_cut(grid, goal, (c, x, y, nb), jump, fetch);
                 }
                 let mut dirs = successors[c.dir as usize][nb];
                 while dirs != 0 {

@@ -183,8 +183,8 @@ proptest! {
         count in 1usize..=3,
     ) {
         // In mazes with loops the jump searches expand corridor corners at once, before
-        // their turn (JPS2 and JPS2+ under `strict`; JPS and JPS+ under `strict` and,
-        // these mazes being mostly narrow cells, their single successors under `cut`),
+        // their turn (all four under `strict`; under `cut`, these mazes being mostly
+        // narrow cells, their single successors, JPS2 and JPS2+ as JPS and JPS+),
         // and a corner followed the long way round is reached again the short way: every
         // length must stay Dijkstra's, with octile distance and with landmarks.
         let truth = dijkstra(&grid, s, g, rule);

@@ -4,7 +4,9 @@
 //! `jpiaco gen maze --size 512x512 --seed 1`, where the searches follow corridors, each with
 //! the 100 rows of `jpiaco queries MAP --n 100 --seed 1`), without the JS API in between, and the
 //! JPS+ table timed apart from its queries. Run by hand (wasm32 only; it prints a table):
-//! `wasm-pack test --node --release -- --test wasm_timing`.
+//! `wasm-pack test --node --release -- --test wasm_timing`, under corner cutting with
+//! `JPIACO_TIMING_RULE=cut` set for the build (each row's length to check is then A*'s;
+//! the rows' own lengths are `strict` ones).
 //!
 //! V8 runs a wasm function first as baseline (Liftoff) code and swaps in optimized
 //! (TurboFan) code only after the function has run for a while and its background compile
@@ -48,20 +50,32 @@ fn median(mut xs: Vec<f64>) -> f64 {
     xs[xs.len() / 2]
 }
 
+/// The rule timed: `cut` when the build had `JPIACO_TIMING_RULE=cut`, else `strict`.
+fn rule() -> Rule {
+    Rule::parse(option_env!("JPIACO_TIMING_RULE").unwrap_or("strict")).unwrap()
+}
+
 fn time_map(name: &str, grid: &Grid) {
+    let rule = rule();
     let rows = random_scenarios(grid, name, QUERIES, SEED, Rule::Strict).unwrap();
+    let mut searcher = Searcher::new();
     let rows: Vec<(u32, u32, f64)> = rows
         .iter()
-        .map(|r| (grid.index(r.sx, r.sy), grid.index(r.gx, r.gy), r.optimal))
+        .map(|r| {
+            let (s, g) = (grid.index(r.sx, r.sy), grid.index(r.gx, r.gy));
+            match rule {
+                Rule::Strict => (s, g, r.optimal),
+                Rule::Cut => (s, g, searcher.astar(grid, s, g, rule).length),
+            }
+        })
         .collect();
-    let mut searcher = Searcher::new();
     for algo in Exact::ALL {
         let t0 = now_ms();
-        let table = (algo.needs_table()).then(|| JumpTable::build(grid, Rule::Strict));
+        let table = (algo.needs_table()).then(|| JumpTable::build(grid, rule));
         let build_ms = now_ms() - t0;
         let mut expanded = 0u64;
         for &(s, g, optimal) in &rows {
-            let r = algo.run(&mut searcher, grid, table.as_ref(), s, g, Rule::Strict);
+            let r = algo.run(&mut searcher, grid, table.as_ref(), s, g, rule);
             assert!(
                 (r.length - optimal).abs() <= 1e-6 * optimal.max(1.0),
                 "{name} {}",
@@ -71,14 +85,7 @@ fn time_map(name: &str, grid: &Grid) {
         }
         let mut pass = || {
             for &(s, g, _) in &rows {
-                std::hint::black_box(algo.run(
-                    &mut searcher,
-                    grid,
-                    table.as_ref(),
-                    s,
-                    g,
-                    Rule::Strict,
-                ));
+                std::hint::black_box(algo.run(&mut searcher, grid, table.as_ref(), s, g, rule));
             }
         };
         let warm_from = now_ms();
@@ -104,6 +111,7 @@ fn time_map(name: &str, grid: &Grid) {
 
 #[wasm_bindgen_test]
 fn every_exact_search_in_wasm() {
+    console_log!("Exact searches under `{}`", rule());
     console_log!("| map | algo | wasm us/query | mean expanded | table build ms |");
     console_log!("| --- | --- | --- | --- | --- |");
     let lost = parse_map(include_str!("../maps/losttemple.map")).unwrap();
