@@ -690,8 +690,8 @@ impl Searcher {
     /// many straight jump points (under `cut`, diagonal forced neighbours stay nodes).
     ///
     /// Under `cut` on a maze ([`Grid::mostly_narrow`]) it is JPS, and JPS2+ is JPS+:
-    /// every node expanded as they expand it there, single successors followed
-    /// ([`Searcher::follow_single`]). A maze's diagonals are a step or two round a
+    /// every node expanded as they expand it there, where a node's single successor is
+    /// expanded at once, without the open list. A maze's diagonals are a step or two round a
     /// corner, with little for JPS2 to prune, and following leaves most jump points off
     /// the open list; with JPS2's own expansion, maze512 took more time per query than JPS,
     /// and JPS2+ 1.7x more in wasm than natively (its table read on every pop, which no
