@@ -228,6 +228,14 @@ fn main() {
                 err = err.max((r.length - opt).abs() / opt.max(1.0));
                 expanded += r.expanded as u64;
             }
+            // Every search is exact: a bench that times a wrong answer fails (the arena
+            // file rounds its lengths to 5 decimals, a relative error of 3.9e-6).
+            assert!(
+                err <= 1e-5,
+                "{} {}: relative error {err}",
+                q.name,
+                algo.name()
+            );
             if algo == Exact::Jps {
                 err_jps = err;
             }
@@ -250,7 +258,7 @@ fn main() {
             astar / jps
         );
         json += &format!(
-            "    {{\"map\": \"{}\", \"queries\": {}, \"jps_us\": {jps}, \"astar_us\": {astar}, \"jps_max_rel_error\": {err_jps}}}{}\n",
+            "    {{\"map\": \"{}\", \"rule\": \"{rule}\", \"queries\": {}, \"jps_us\": {jps}, \"astar_us\": {astar}, \"jps_max_rel_error\": {err_jps}}}{}\n",
             q.name,
             q.rows.len(),
             if k + 1 < sets.len() { "," } else { "" }

@@ -689,13 +689,14 @@ impl Searcher {
     /// [`Searcher::jps`] under both rules, with fewer expansions where diagonals meet
     /// many straight jump points (under `cut`, diagonal forced neighbours stay nodes).
     ///
-    /// Under `cut` on a maze ([`Grid::mostly_narrow`]) it is JPS, and JPS2+ is JPS+:
-    /// every node expanded as they expand it there, where a node's single successor is
-    /// expanded at once, without the open list. A maze's diagonals are a step or two round a
-    /// corner, with little for JPS2 to prune, and following leaves most jump points off
-    /// the open list; with JPS2's own expansion, maze512 took more time per query than JPS,
-    /// and JPS2+ 1.7x more in wasm than natively (its table read on every pop, which no
-    /// prefetch hides there).
+    /// Under `cut` on a map whose free cells are mostly narrow ([`Grid::mostly_narrow`]:
+    /// a maze, or random walls on about half the cells) it is JPS, and JPS2+ is JPS+: every
+    /// node expanded as they expand it there, where a node's single successor is expanded
+    /// at once, without the open list. JPS2's own expansion prunes a third of a maze's
+    /// expansions but follows none, so each costs a push and a pop: on maze512 it took
+    /// more time per query than JPS, and JPS2+ 1.7x more in wasm than natively (most
+    /// likely its table read on every pop, which natively a prefetch at the push hides,
+    /// and wasm has no prefetch).
     ///
     /// ```rust
     /// use jpiaco::{mapfmt::parse_map, Rule, Searcher};

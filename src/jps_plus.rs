@@ -343,8 +343,9 @@ impl Searcher {
     /// stop at the cells where the table says a straight jump finds a jump point: it
     /// generates those jump points from the node it left (the diagonal cell a corner of
     /// the edge) and reads on along the diagonal, so the intermediate diagonal cells are
-    /// never nodes. Under `cut`, a cell with a diagonal forced neighbour stays a node.
-    /// Same lengths as [`Searcher::jps_plus`] with the same table.
+    /// never nodes. Under `cut`, a cell with a diagonal forced neighbour stays a node,
+    /// and on a mostly narrow map it is JPS+ ([`Searcher::jps2`] says why). Same lengths
+    /// as [`Searcher::jps_plus`] with the same table.
     ///
     /// ```rust
     /// use jpiaco::{jps_plus::JumpTable, mapfmt::parse_map, Rule, Searcher};

@@ -193,16 +193,22 @@ proptest! {
         for lm in [None, Some(landmarks)] {
             let mut searcher = Searcher::new();
             searcher.set_landmarks(lm);
-            for (name, r) in [
+            let results = [
                 ("jps", searcher.jps(&grid, s, g, rule)),
                 ("jps2", searcher.jps2(&grid, s, g, rule)),
                 ("jpsplus", searcher.jps_plus(&grid, &table, s, g)),
                 ("jps2plus", searcher.jps2_plus(&grid, &table, s, g)),
-            ] {
-                agrees_with(&truth, name, &r, &grid, s, g, rule)?;
+            ];
+            for (name, r) in &results {
+                agrees_with(&truth, name, r, &grid, s, g, rule)?;
                 if truth.found {
-                    same_as_cell_by_cell(&grid, &r)?;
+                    same_as_cell_by_cell(&grid, r)?;
                 }
+            }
+            // Under `cut` on a mostly narrow map, JPS2 is JPS and JPS2+ is JPS+.
+            if rule == Rule::Cut && grid.mostly_narrow() {
+                prop_assert_eq!(&results[1].1, &results[0].1);
+                prop_assert_eq!(&results[3].1, &results[2].1);
             }
         }
     }
