@@ -570,6 +570,9 @@ pub struct Searcher {
     /// only then can a superseded entry come off the open list before the node's current
     /// one (or instead of none), and [`Searcher::pop_open`] must compare costs.
     f_collision: bool,
+    /// Steps per unit of the grid f is put on before it orders the open list
+    /// ([`tie_grid`]), for this query's map.
+    f_grid: f64,
     open: OpenList,
     pub(crate) generated: Vec<u32>,
     /// How many nodes the last query generated: the next query's `generated` starts with
@@ -594,6 +597,28 @@ pub(crate) struct PathScratch {
     pub waypoints: Vec<u32>,
     pub cornered: Vec<u32>,
     pub segments: Vec<Segment>,
+}
+
+/// Steps per unit of the grid the searches put f on, for a map of `cells` cells, so that
+/// costs equal in exact arithmetic are equal on the open list, and its tie-break (the
+/// deeper node first) applies to them.
+///
+/// Every length on the map is `a + b√2` for whole numbers of straight and diagonal steps.
+/// As floats, two sums of the same steps can differ in their last bits (a node's g adds
+/// its jumps in path order, octile distance is computed otherwise), and such a split tie
+/// came off in the order of its rounding: under `cut`, where a random map has many
+/// equally short paths, JPS on random512 expanded 3,731 nodes per query, 2,994 with f on
+/// the grid (`jpiaco scen`). Two different lengths of paths of at most `cells` steps
+/// differ by at least `1 / ((1 + √2) cells)` (for whole `p`, `q` not both 0,
+/// `|p + q√2| |p - q√2| = |p² - 2q²| >= 1`), and the grid's step is at most a quarter of
+/// that: the open list then returns a node whose f is within a step of the least, so the
+/// goal comes off at a cost within a step of the optimum, and no other length is that
+/// close; every search stays exact. The float error of a cost (about 1e-11 on 512x512) is
+/// far below the step (2^-22 there), so a tie splits only where the error straddles a
+/// step's edge.
+fn tie_grid(cells: usize) -> f64 {
+    let finest_gap = 1.0 / ((1.0 + std::f64::consts::SQRT_2) * cells.max(1) as f64);
+    2f64.powi((4.0 / finest_gap).log2().ceil() as i32)
 }
 
 /// The last generation before the marks (`2 * generation + 1`) would overflow.
@@ -628,6 +653,7 @@ impl Searcher {
             self.generation = 1;
         }
         self.f_collision = false;
+        self.f_grid = tie_grid(n);
         // No landmark bound unless the query asks for one ([`Searcher::aim`]).
         self.goal_row.clear();
         self.open.clear();
@@ -716,15 +742,24 @@ impl Searcher {
             return;
         };
         let h = self.bounded(i, h);
-        if was_open && (self.nodes[i as usize].g + h).to_bits() == (g + h).to_bits() {
+        let f = self.on_grid(g + h);
+        if was_open && self.on_grid(self.nodes[i as usize].g + h).to_bits() == f.to_bits() {
             self.f_collision = true;
         }
         self.record(i, g, parent, dir, was_open);
-        self.open.push(OpenNode::new(g + h, g, i, dir));
+        self.open.push(OpenNode::new(f, g, i, dir));
         #[cfg(test)]
         {
             self.pushes += 1;
         }
+    }
+
+    /// `f` rounded down to the query's tie grid ([`tie_grid`]).
+    #[inline(always)]
+    fn on_grid(&self, f: f64) -> f64 {
+        // Through i64: one instruction each way on x86-64 (f is finite, non-negative
+        // and far below 2^63 steps of the grid).
+        (f * self.f_grid) as i64 as f64 / self.f_grid
     }
 
     /// Whether node `i` is not yet seen in this query.
@@ -923,6 +958,43 @@ mod tests {
             let popped: Vec<OpenNode> = std::iter::from_fn(|| open.pop()).collect();
             mine.sort_by(|a, b| a.order(b));
             assert_eq!(popped, mine, "round {round}");
+        }
+    }
+
+    #[test]
+    fn costs_equal_but_for_rounding_are_a_tie_broken_by_depth() {
+        use std::f64::consts::SQRT_2;
+        // Seven diagonal steps added one at a time, and the same seven as one jump: equal
+        // in exact arithmetic, not as floats.
+        let one_by_one = (0..7).fold(0.0, |g, _| g + SQRT_2);
+        let (g_b, h_b) = (2.0, 7.0 * SQRT_2 - 2.0);
+        assert!(g_b + h_b < one_by_one, "the floats differ");
+        let mut s = Searcher::new();
+        s.begin(100);
+        // Node 1 at that depth (h = 0), node 2 shallower with the smaller float f: the
+        // deeper one comes off first, as for any tie.
+        s.relax(2, g_b, h_b, 0, 0);
+        s.relax(1, one_by_one, 0.0, 0, 0);
+        assert_eq!(s.pop_open().map(|p| p.idx), Some(1));
+        assert_eq!(s.pop_open().map(|p| p.idx), Some(2));
+    }
+
+    #[test]
+    fn the_tie_grid_keeps_every_two_path_lengths_apart() {
+        // Every length of a path of at most `cells` steps, a + b√2: two different ones lie
+        // at least four steps of the grid apart, so rounding f down to the grid (one step
+        // at most) never orders them otherwise.
+        use std::f64::consts::SQRT_2;
+        for cells in [1usize, 2, 5, 40, 300] {
+            let grid = tie_grid(cells);
+            let mut lengths: Vec<f64> = (0..=cells)
+                .flat_map(|a| (0..=cells - a).map(move |b| a as f64 + b as f64 * SQRT_2))
+                .collect();
+            lengths.sort_by(f64::total_cmp);
+            for w in lengths.windows(2) {
+                let gap = w[1] - w[0];
+                assert!(gap * grid >= 4.0, "{cells}: {w:?}");
+            }
         }
     }
 
