@@ -571,8 +571,10 @@ pub struct Searcher {
     /// one (or instead of none), and [`Searcher::pop_open`] must compare costs.
     f_collision: bool,
     /// Steps per unit of the grid f is put on before it orders the open list
-    /// ([`tie_grid`]), for this query's map.
+    /// ([`tie_grid`]), for this query's map, and one step (a power of two, so multiplying
+    /// by it is exact, and no division is on the push path).
     f_grid: f64,
+    f_step: f64,
     open: OpenList,
     pub(crate) generated: Vec<u32>,
     /// How many nodes the last query generated: the next query's `generated` starts with
@@ -654,6 +656,7 @@ impl Searcher {
         }
         self.f_collision = false;
         self.f_grid = tie_grid(n);
+        self.f_step = 1.0 / self.f_grid;
         // No landmark bound unless the query asks for one ([`Searcher::aim`]).
         self.goal_row.clear();
         self.open.clear();
@@ -759,7 +762,7 @@ impl Searcher {
     fn on_grid(&self, f: f64) -> f64 {
         // Through i64: one instruction each way on x86-64 (f is finite, non-negative
         // and far below 2^63 steps of the grid).
-        (f * self.f_grid) as i64 as f64 / self.f_grid
+        (f * self.f_grid) as i64 as f64 * self.f_step
     }
 
     /// Whether node `i` is not yet seen in this query.
