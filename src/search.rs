@@ -565,15 +565,16 @@ pub struct Searcher {
     /// Two bytes a cell (512 KiB on 512x512), apart from `nodes`, so it stays in cache.
     marks: Vec<u16>,
     generation: u16,
-    /// Whether this query lowered an open node's cost without lowering its f (the sums
-    /// round to the same float), or without a new entry ([`Searcher::relax_unqueued`]):
+    /// Whether this query lowered an open node's cost without lowering its f (both land
+    /// on the same point of the tie grid, [`tie_grid`]), or without a new entry ([`Searcher::relax_unqueued`]):
     /// only then can a superseded entry come off the open list before the node's current
     /// one (or instead of none), and [`Searcher::pop_open`] must compare costs.
     f_collision: bool,
     /// Steps per unit of the grid f is put on before it orders the open list
-    /// ([`tie_grid`]), for this query's map, and one step (a power of two, so multiplying
-    /// by it is exact, and no division is on the push path).
+    /// ([`tie_grid`]), for this query's map.
     f_grid: f64,
+    /// One step of that grid, `1 / f_grid` (a power of two, so multiplying by it is exact,
+    /// and no division is on the push path).
     f_step: f64,
     open: OpenList,
     pub(crate) generated: Vec<u32>,
@@ -613,11 +614,16 @@ pub(crate) struct PathScratch {
 /// the grid (`jpiaco scen`). Two different lengths of paths of at most `cells` steps
 /// differ by at least `1 / ((1 + √2) cells)` (for whole `p`, `q` not both 0,
 /// `|p + q√2| |p - q√2| = |p² - 2q²| >= 1`), and the grid's step is at most a quarter of
-/// that: the open list then returns a node whose f is within a step of the least, so the
-/// goal comes off at a cost within a step of the optimum, and no other length is that
-/// close; every search stays exact. The float error of a cost (about 1e-11 on 512x512) is
-/// far below the step (2^-22 there), so a tie splits only where the error straddles a
-/// step's edge.
+/// that. The open list then returns a node whose f is within a step of the least; for a
+/// node `n` that comes off at a cost above its least, a node `m` on its shortest path is
+/// open at its least cost, and consistency gives `f(m) <= g*(n) + h(n)`, so
+/// `g(n) - g*(n)` is below a step plus the float error: two path lengths closer than four
+/// steps, so equal. Every node closes at its least cost and every search stays exact, as
+/// long as the float error of a cost stays below about three steps: about 1e-11 on 512x512
+/// against a step of 2^-22 (2.4e-7), so a tie splits only where the error straddles a
+/// step's edge. On the largest maps (4096x4096, a step of 2^-28) a path of a million jumps
+/// could gather more, as it could, without the grid, more than the gap between two lengths
+/// (a limit of float costs, not of the grid).
 fn tie_grid(cells: usize) -> f64 {
     let finest_gap = 1.0 / ((1.0 + std::f64::consts::SQRT_2) * cells.max(1) as f64);
     2f64.powi((4.0 / finest_gap).log2().ceil() as i32)
@@ -712,7 +718,8 @@ impl Searcher {
     /// Takes the next node to expand off the open list: skips entries that are closed or
     /// superseded by a cheaper one, and closes the node it returns.
     ///
-    /// A node's entries were pushed with falling costs and so (its h fixed) falling f:
+    /// A node's entries were pushed with falling costs and so (its h fixed) f that never
+    /// rises:
     /// its current entry comes off first, and every later one finds it closed. Only
     /// when two of its f collided ([`Searcher::f_collision`]) can a superseded entry
     /// come first; then the cost is checked against the node store.
@@ -760,8 +767,8 @@ impl Searcher {
     /// `f` rounded down to the query's tie grid ([`tie_grid`]).
     #[inline(always)]
     fn on_grid(&self, f: f64) -> f64 {
-        // Through i64: one instruction each way on x86-64 (f is finite, non-negative
-        // and far below 2^63 steps of the grid).
+        // Through i64: a few branch-free instructions each way (f is finite,
+        // non-negative and far below 2^63 steps of the grid).
         (f * self.f_grid) as i64 as f64 * self.f_step
     }
 
@@ -792,7 +799,10 @@ impl Searcher {
     fn improves(&self, i: u32, g: f64) -> Option<bool> {
         let seen = self.seen_mark();
         let m = self.marks[i as usize];
-        if m > seen || (m == seen && g >= self.nodes[i as usize].g) {
+        // Lower by less than a step of the tie grid is the same length, rounded otherwise
+        // ([`tie_grid`]: different lengths lie four steps apart): no improvement, so no
+        // superseded entry of an equal f, which would make every pop check the node.
+        if m > seen || (m == seen && g >= self.nodes[i as usize].g - self.f_step) {
             return None;
         }
         Some(m == seen)
@@ -980,6 +990,25 @@ mod tests {
         s.relax(1, one_by_one, 0.0, 0, 0);
         assert_eq!(s.pop_open().map(|p| p.idx), Some(1));
         assert_eq!(s.pop_open().map(|p| p.idx), Some(2));
+    }
+
+    #[test]
+    fn a_cost_lower_by_rounding_alone_is_no_improvement() {
+        // The same length reached twice, the second sum a few bits lower: no second entry,
+        // and no collision that would make every pop read the node store.
+        let mut s = Searcher::new();
+        s.begin(100);
+        let g = (0..7).fold(0.0, |g, _| g + std::f64::consts::SQRT_2);
+        s.relax(2, g, 1.0, 0, 0);
+        s.relax(2, 7.0 * std::f64::consts::SQRT_2, 1.0, 1, 0);
+        assert!(7.0 * std::f64::consts::SQRT_2 < g);
+        assert_eq!(
+            (s.pushes, s.f_collision, s.nodes[2].parent()),
+            (1, false, 0)
+        );
+        // A real improvement (here by a diagonal less a straight step) is one.
+        s.relax(2, g - (std::f64::consts::SQRT_2 - 1.0), 1.0, 3, 0);
+        assert_eq!((s.pushes, s.nodes[2].parent()), (2, 3));
     }
 
     #[test]
