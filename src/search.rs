@@ -566,12 +566,13 @@ pub struct Searcher {
     marks: Vec<u16>,
     generation: u16,
     /// Whether this query lowered an open node's cost without lowering its f (both land
-    /// on the same point of the tie grid, [`tie_grid`]), or without a new entry ([`Searcher::relax_unqueued`]):
+    /// on the same point of the tie grid, [`tie_grid`]), or without a new entry
+    /// ([`Searcher::relax_unqueued`]):
     /// only then can a superseded entry come off the open list before the node's current
     /// one (or instead of none), and [`Searcher::pop_open`] must compare costs.
     f_collision: bool,
     /// Steps per unit of the grid f is put on before it orders the open list
-    /// ([`tie_grid`]), for this query's map.
+    /// ([`tie_grid`]), for the map size the buffers were made for (set with them).
     f_grid: f64,
     /// One step of that grid, `1 / f_grid` (a power of two, so multiplying by it is exact,
     /// and no division is on the push path).
@@ -654,6 +655,8 @@ impl Searcher {
             self.nodes = vec![Node::default(); n];
             self.marks = vec![0; n];
             self.generation = 0;
+            self.f_grid = tie_grid(n);
+            self.f_step = 1.0 / self.f_grid;
         }
         self.generation += 1;
         if self.generation > MAX_GENERATION {
@@ -661,8 +664,6 @@ impl Searcher {
             self.generation = 1;
         }
         self.f_collision = false;
-        self.f_grid = tie_grid(n);
-        self.f_step = 1.0 / self.f_grid;
         // No landmark bound unless the query asks for one ([`Searcher::aim`]).
         self.goal_row.clear();
         self.open.clear();
