@@ -120,6 +120,9 @@ pub struct ScenSummary {
     pub us_per_query: f64,
     /// Mean nodes expanded per query: the work measure that does not depend on the machine.
     pub mean_expanded: f64,
+    /// Mean nodes generated (put on the open list, [`crate::SearchResult::generated`]) per
+    /// query: with the expansions, how much of the cost is nodes that never come off.
+    pub mean_generated: f64,
     /// Milliseconds of preprocessing before the queries (the JPS+ table, the landmarks;
     /// 0 when there is neither), each built once per [`ScenarioRun`].
     pub preprocess_ms: f64,
@@ -214,11 +217,12 @@ impl<'a> ScenarioRun<'a> {
         }
         let mut solved = 0;
         let mut max_rel_error: f64 = 0.0;
-        let mut expanded = 0u64;
+        let (mut expanded, mut generated) = (0u64, 0u64);
         let t0 = Instant::now();
         for &(s, g, optimal) in &self.queries {
             let r = algo.run(searcher, grid, table, s, g, rule);
             expanded += r.expanded as u64;
+            generated += r.generated.len() as u64;
             if r.found {
                 solved += 1;
                 let err = (r.length - optimal).abs() / if optimal > 0.0 { optimal } else { 1.0 };
@@ -234,6 +238,7 @@ impl<'a> ScenarioRun<'a> {
             max_rel_error,
             us_per_query: elapsed * 1e6 / n,
             mean_expanded: expanded as f64 / n,
+            mean_generated: generated as f64 / n,
             preprocess_ms,
             landmarks: searcher.landmarks().map_or(0, |l| l.cells().len()),
         }
@@ -570,6 +575,7 @@ fn mean(v: &[f64]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::landmarks::MAX_LANDMARKS;
     use crate::mapfmt::{parse_map, parse_scen};
 
     #[test]
@@ -604,6 +610,6 @@ mod tests {
                 );
             }
         }
-        assert!(ScenarioRun::new(&grid, &rows, Rule::Strict, 17).is_err());
+        assert!(ScenarioRun::new(&grid, &rows, Rule::Strict, MAX_LANDMARKS + 1).is_err());
     }
 }

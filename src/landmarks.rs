@@ -31,8 +31,10 @@
 use crate::field::distance_field;
 use crate::grid::{Grid, Rule};
 
-/// The most landmarks a table holds.
-pub const MAX_LANDMARKS: usize = 16;
+/// The most landmarks a table holds. Past 16 a row spans several cache lines and the
+/// bound costs more than the expansions it saves on the benchmark maps (see the README's
+/// "Landmark bounds"); the cap leaves room to measure that.
+pub const MAX_LANDMARKS: usize = 64;
 
 /// The most memory a table may take (4 bytes per cell and landmark): 16 landmarks on
 /// 2048x2048, 4 on the largest map.
@@ -323,7 +325,7 @@ mod tests {
     fn a_bad_count_or_an_empty_map_is_refused() {
         let grid = parse_map("00\n00\n").unwrap();
         let e = Landmarks::build(&grid, Rule::Cut, 0).unwrap_err();
-        assert!(e.contains("expected 1 to 16"), "{e}");
+        assert!(e.contains("expected 1 to 64"), "{e}");
         assert!(Landmarks::build(&grid, Rule::Cut, MAX_LANDMARKS + 1).is_err());
         let walls = parse_map("11\n11\n").unwrap();
         assert!(Landmarks::build(&walls, Rule::Cut, 2).is_err());

@@ -62,7 +62,15 @@ fn scen_on_arena_is_exact_for_both() {
         assert_eq!(a["solved"], 160, "{a}");
         assert!(a["max_rel_error"].as_f64().unwrap() <= 1e-5, "{a}");
         assert!(a["us_per_query"].as_f64().unwrap() > 0.0);
-        assert!(a["mean_expanded"].as_f64().unwrap() > 0.0);
+        let expanded = a["mean_expanded"].as_f64().unwrap();
+        assert!(expanded > 0.0);
+        // Every expanded node was generated first, each counted once; A* on arena leaves
+        // generated nodes on its open list.
+        let generated = a["mean_generated"].as_f64().unwrap();
+        assert!(generated >= expanded, "{a}");
+        if a["name"] == "astar" {
+            assert!(generated > expanded, "{a}");
+        }
     }
     assert_eq!(algos[0]["name"], "jps");
     assert_eq!(algos[1]["name"], "astar");
@@ -139,10 +147,10 @@ fn scen_with_landmarks_stays_exact_and_expands_fewer_nodes() {
             &map("arena.map"),
             &map("arena.map.scen"),
             "--landmarks",
-            "17",
+            "65",
         ],
         2,
-        "0..=16",
+        "0..=64",
     );
 }
 

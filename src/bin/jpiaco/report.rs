@@ -62,6 +62,7 @@ pub struct ScenAlgoJson {
     us_per_query: f64,
     mean_expanded: f64,
     preprocess_ms: f64,
+    mean_generated: f64,
 }
 
 impl From<&ScenSummary> for ScenAlgoJson {
@@ -74,6 +75,7 @@ impl From<&ScenSummary> for ScenAlgoJson {
             us_per_query: s.us_per_query,
             mean_expanded: s.mean_expanded,
             preprocess_ms: s.preprocess_ms,
+            mean_generated: s.mean_generated,
         }
     }
 }
@@ -95,20 +97,21 @@ pub fn scen_text(map: &str, grid: &Grid, rows: usize, rule: Rule, sums: &[ScenSu
     .unwrap();
     writeln!(
         out,
-        "{:<8} {:>8} {:>14} {:>12} {:>14} {:>10}",
-        "algo", "solved", "max rel error", "us/query", "mean expanded", "prep ms"
+        "{:<8} {:>8} {:>14} {:>12} {:>14} {:>10} {:>15}",
+        "algo", "solved", "max rel error", "us/query", "mean expanded", "prep ms", "mean generated"
     )
     .unwrap();
     for s in sums {
         writeln!(
             out,
-            "{:<8} {:>8} {:>14.3e} {:>12.2} {:>14.1} {:>10.2}",
+            "{:<8} {:>8} {:>14.3e} {:>12.2} {:>14.1} {:>10.2} {:>15.1}",
             s.name,
             format!("{}/{}", s.solved, s.rows),
             s.max_rel_error,
             s.us_per_query,
             s.mean_expanded,
-            s.preprocess_ms
+            s.preprocess_ms,
+            s.mean_generated
         )
         .unwrap();
     }
