@@ -120,8 +120,9 @@ pub struct ScenSummary {
     pub us_per_query: f64,
     /// Mean nodes expanded per query: the work measure that does not depend on the machine.
     pub mean_expanded: f64,
-    /// Mean nodes generated (put on the open list, [`crate::SearchResult::generated`]) per
-    /// query: with the expansions, how much of the cost is nodes that never come off.
+    /// Mean nodes generated per query ([`crate::SearchResult::generated`]: pushed, or
+    /// expanded on the way along a followed corridor, each counted once): beside the
+    /// expansions, how many nodes were paid for and never expanded.
     pub mean_generated: f64,
     /// Milliseconds of preprocessing before the queries (the JPS+ table, the landmarks;
     /// 0 when there is neither), each built once per [`ScenarioRun`].

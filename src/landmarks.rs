@@ -9,8 +9,8 @@
 //! when `n` moves, so it is consistent; the largest over the landmarks, and over octile
 //! distance, is too.
 //!
-//! Distances are kept per cell, the landmarks of one cell side by side: one query reads
-//! one cache line per node it pushes. They are stored in fixed point, four bytes
+//! Distances are kept per cell, the landmarks of one cell side by side: with up to 16
+//! landmarks one query reads one cache line per node it generates. They are stored in fixed point, four bytes
 //! each, so a row of 8 landmarks is half a line and the bound is integer arithmetic. A
 //! stored distance is the true one times `2^s`, rounded down, with `s` as large as the
 //! map's longest distance allows (at least 5 on any map, 20 at most); two
@@ -31,9 +31,10 @@
 use crate::field::distance_field;
 use crate::grid::{Grid, Rule};
 
-/// The most landmarks a table holds. Past 16 a row spans several cache lines and the
-/// bound costs more than the expansions it saves on the benchmark maps (see the README's
-/// "Landmark bounds"); the cap leaves room to measure that.
+/// The most landmarks a table holds. Each 16 beyond the first take a cache line more per
+/// node generated; on random512 under `cut`, 64 leave a third of the expansions of none
+/// at about the same time per query (the README's "Why JPS+ on random512 under `cut`
+/// stays below 5x"). The cap leaves room to measure such trade-offs.
 pub const MAX_LANDMARKS: usize = 64;
 
 /// The most memory a table may take (4 bytes per cell and landmark): 16 landmarks on

@@ -17,7 +17,9 @@ pub struct SearchResult {
     pub path: Vec<u32>,
     /// Start, the cells where the path turns, and goal.
     pub jump_points: Vec<u32>,
-    /// Every node the search put on its open list (for JPS: every jump point it generated).
+    /// Every node the search generated, once each: put on its open list or, by a jump
+    /// search following a corridor or a single successor, expanded on the way (for JPS:
+    /// jump points).
     pub generated: Vec<u32>,
     /// Nodes taken off the open list and expanded.
     pub expanded: u32,

@@ -64,10 +64,10 @@ fn scen_on_arena_is_exact_for_both() {
         assert!(a["us_per_query"].as_f64().unwrap() > 0.0);
         let expanded = a["mean_expanded"].as_f64().unwrap();
         assert!(expanded > 0.0);
-        // Every expanded node was generated first, each counted once; A* on arena leaves
-        // generated nodes on its open list.
         let generated = a["mean_generated"].as_f64().unwrap();
-        assert!(generated >= expanded, "{a}");
+        assert!(generated > 0.0, "{a}");
+        // A* expands a node at most once, after generating it, and ends with nodes still
+        // open (a jump search may expand a followed node again, so it has no such bound).
         if a["name"] == "astar" {
             assert!(generated > expanded, "{a}");
         }
@@ -82,7 +82,9 @@ fn scen_on_arena_is_exact_for_both() {
         "jps",
     ]);
     assert!(text.status.success());
-    assert!(String::from_utf8_lossy(&text.stdout).contains("160/160"));
+    let text = String::from_utf8_lossy(&text.stdout);
+    assert!(text.contains("160/160"));
+    assert!(text.contains("mean generated"), "{text}");
 }
 
 #[test]
@@ -104,6 +106,7 @@ fn scen_all_runs_every_exact_search_exactly() {
         let prep = a["preprocess_ms"].as_f64().unwrap();
         let with_table = a["name"] == "jpsplus" || a["name"] == "jps2plus";
         assert_eq!(prep > 0.0, with_table, "{a}");
+        assert!(a["mean_generated"].as_f64().unwrap() > 0.0, "{a}");
     }
 }
 
