@@ -14,7 +14,7 @@ use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use jpiaco::experiment::Exact;
+use jpiaco::experiment::{reference_rows, Exact};
 use jpiaco::generate::random_obstacles;
 use jpiaco::jps_plus::JumpTable;
 use jpiaco::mapfmt::{parse_map, parse_scen};
@@ -200,14 +200,7 @@ fn main() {
             31
         };
         let n = q.rows.len() as f64;
-        let rows: Vec<(u32, u32, f64)> = match rule {
-            Rule::Strict => q.rows.clone(),
-            Rule::Cut => q
-                .rows
-                .iter()
-                .map(|&(s, g, _)| (s, g, searcher.astar(&q.grid, s, g, rule).length))
-                .collect(),
-        };
+        let rows = reference_rows(&mut searcher, &q.grid, &q.rows, rule);
         // Every exact search: its table (JPS+), median time per query, expansions and
         // largest error, on the same rows.
         let mut us = Vec::new();

@@ -104,6 +104,24 @@ impl Exact {
     }
 }
 
+/// The length each `(start, goal, strict optimal)` row must have under `rule`, for timing
+/// the exact searches under either rule against known answers: the row's own under
+/// `strict` (MovingAI lengths are `strict` ones), A*'s under `cut`.
+pub fn reference_rows(
+    searcher: &mut Searcher,
+    grid: &Grid,
+    rows: &[(u32, u32, f64)],
+    rule: Rule,
+) -> Vec<(u32, u32, f64)> {
+    match rule {
+        Rule::Strict => rows.to_vec(),
+        Rule::Cut => rows
+            .iter()
+            .map(|&(s, g, _)| (s, g, searcher.astar(grid, s, g, rule).length))
+            .collect(),
+    }
+}
+
 /// One algorithm's totals over a scenario file.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ScenSummary {

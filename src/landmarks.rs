@@ -10,9 +10,10 @@
 //! distance, is too.
 //!
 //! Distances are kept per cell, the landmarks of one cell side by side: with up to 16
-//! landmarks one query reads one cache line per node it generates. They are stored in fixed point, four bytes
-//! each, so a row of 8 landmarks is half a line and the bound is integer arithmetic. A
-//! stored distance is the true one times `2^s`, rounded down, with `s` as large as the
+//! landmarks one query reads one cache line per node it generates. They are stored in
+//! fixed point, four bytes each, so a row of 8 landmarks is half a line and the bound is
+//! integer arithmetic.
+//! A stored distance is the true one times `2^s`, rounded down, with `s` as large as the
 //! map's longest distance allows (at least 5 on any map, 20 at most); two
 //! stored distances then differ from `2^s` times the true difference by less than one
 //! unit. The bound scales their difference by `1 - 2^-s`: since two cells are at least

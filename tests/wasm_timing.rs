@@ -16,7 +16,7 @@
 //! 1.6x slower than the optimized code, which is what the native figures compare with.
 #![cfg(target_arch = "wasm32")]
 
-use jpiaco::experiment::Exact;
+use jpiaco::experiment::{reference_rows, Exact};
 use jpiaco::generate::{maze, random_obstacles};
 use jpiaco::jps_plus::JumpTable;
 use jpiaco::mapfmt::{parse_map, random_scenarios};
@@ -61,14 +61,9 @@ fn time_map(name: &str, grid: &Grid) {
     let mut searcher = Searcher::new();
     let rows: Vec<(u32, u32, f64)> = rows
         .iter()
-        .map(|r| {
-            let (s, g) = (grid.index(r.sx, r.sy), grid.index(r.gx, r.gy));
-            match rule {
-                Rule::Strict => (s, g, r.optimal),
-                Rule::Cut => (s, g, searcher.astar(grid, s, g, rule).length),
-            }
-        })
+        .map(|r| (grid.index(r.sx, r.sy), grid.index(r.gx, r.gy), r.optimal))
         .collect();
+    let rows = reference_rows(&mut searcher, grid, &rows, rule);
     for algo in Exact::ALL {
         let t0 = now_ms();
         let table = (algo.needs_table()).then(|| JumpTable::build(grid, rule));
