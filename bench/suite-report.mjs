@@ -12,16 +12,16 @@ const suite = JSON.parse(readFileSync(src, 'utf8'));
 const f = (v, d) => (v == null ? '-' : Number(v).toFixed(d));
 const pct = (v) => `${Math.round(v * 100)}%`;
 
-// The table: one line per map and rule, both colonies side by side.
+// The table: one line per map and rule, the suite's colonies side by side.
 const lines = [
   `${suite.seeds} seeds x ${suite.iterations} iterations per map, rule and colony; default parameters.`,
   '',
-  '| map | rule | L | T | aco best / L | aco found | aco final arrival | aco ms/iter | jpiaco best / L | jpiaco turns | jpiaco final arrival | jpiaco stabilized | jpiaco ms/iter | targets |',
-  '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |',
+  '| map | rule | L | T | aco best / L | aco found | aco ms/iter | jpiaco best / L | jpiaco turns | jpiaco final arrival | jpiaco stabilized | jpiaco ms/iter | no seed best / L | no seed stabilized | paper best / L | oracle best / L | targets |',
+  '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |',
 ];
 for (const r of suite.rows) {
-  const a = r.aco, j = r.jpiaco;
-  lines.push(`| ${r.map} | ${r.rule} | ${f(r.optimal, 2)} | ${r.optimal_turns} | ${f(a.ratio, 3)} | ${a.runs_found}/${a.runs} | ${pct(a.final_arrival_rate)} | ${f(a.ms_per_iter, 2)} | ${f(j.ratio, 4)} | ${f(j.mean_turns, 1)} | ${pct(j.final_arrival_rate)} | ${f(j.mean_stabilized, 1)} | ${f(j.ms_per_iter, 2)} | ${r.misses.length ? `missed: ${r.misses.join('; ')}` : 'met'} |`);
+  const a = r.aco, j = r.jpiaco, n = r.jpiaco_no_seed, p = r.jpiaco_paper, o = r.oracle;
+  lines.push(`| ${r.map} | ${r.rule} | ${f(r.optimal, 2)} | ${r.optimal_turns} | ${f(a.ratio, 3)} | ${a.runs_found}/${a.runs} | ${f(a.ms_per_iter, 2)} | ${f(j.ratio, 4)} | ${f(j.mean_turns, 1)} | ${pct(j.final_arrival_rate)} | ${f(j.mean_stabilized, 1)} | ${f(j.ms_per_iter, 2)} | ${f(n.ratio, 4)} | ${f(n.mean_stabilized, 1)} | ${f(p.ratio, 3)} | ${f(o.ratio, 4)} | ${r.misses.length ? `missed: ${r.misses.join('; ')}` : 'met'} |`);
 }
 const missed = suite.rows.filter((r) => r.misses.length).length;
 lines.push('', missed ? `**${missed} of ${suite.rows.length} rows miss a target.**` : `All ${suite.rows.length} rows meet every target.`);
@@ -39,7 +39,7 @@ writeFileSync(readme, `${text.slice(0, i + begin.length)}\n${table}\n${text.slic
 const gen = suite.rows.filter((r) => /_\d+$/.test(r.map));
 const sides = [...new Set(gen.map((r) => r.side))].sort((a, b) => a - b);
 const series = [];
-for (const colony of ['aco', 'jpiaco']) {
+for (const colony of ['aco', 'jpiaco', 'jpiaco_no_seed']) {
   for (const rule of ['strict', 'cut']) {
     const pts = sides.map((s) => {
       const rs = gen.filter((r) => r.side === s && r.rule === rule && r[colony].ratio != null);
@@ -55,7 +55,7 @@ const X = (s, left) => left + ((lx(s) - x0) / Math.max(x1 - x0, 1e-9)) * pw;
 const maxRatio = Math.max(...series.flatMap((s) => s.pts.map((p) => p.ratio)));
 const Yr = (v) => pad + ph - ((Math.log(v) - 0) / Math.log(maxRatio)) * ph;
 const Ya = (v) => pad + ph - v * ph;
-const colour = { aco: '#c0392b', jpiaco: '#2471a3' };
+const colour = { aco: '#c0392b', jpiaco: '#2471a3', jpiaco_no_seed: '#b9770e' };
 let svg = `<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}" font-family="sans-serif" font-size="12">\n<rect width="100%" height="100%" fill="white"/>\n`;
 const panel = (left, title, Y, ticks, fmt, key) => {
   svg += `<text x="${left + pw / 2}" y="${pad - 20}" text-anchor="middle" font-weight="bold">${title}</text>\n`;
@@ -72,6 +72,6 @@ const rticks = [1, 1.5, 2, 3, 5, 8, 12].filter((t) => t <= maxRatio * 1.01);
 panel(pad, 'mean best / optimum (log scale)', Yr, rticks, (t) => `${t}x`, 'ratio');
 panel(2 * pad + pw, 'ants arriving in the last iteration', Ya, [0, 0.25, 0.5, 0.75, 1], (t) => `${t * 100}%`, 'arrival');
 let ly = H - 8;
-svg += `<text x="${pad}" y="${ly}" fill="${colour.aco}">classic ACO</text><text x="${pad + 90}" y="${ly}" fill="${colour.jpiaco}">JPIACO</text><text x="${pad + 160}" y="${ly}">solid: strict, dashed: cut; mean over the ${new Set(gen.map((r) => r.map.replace(/_\d+$/, ''))).size} generated kinds per side</text>\n</svg>\n`;
+svg += `<text x="${pad}" y="${ly}" fill="${colour.aco}">classic ACO</text><text x="${pad + 90}" y="${ly}" fill="${colour.jpiaco}">JPIACO</text><text x="${pad + 150}" y="${ly}" fill="${colour.jpiaco_no_seed}">JPIACO, seeding off</text><text x="${pad + 290}" y="${ly}">solid: strict, dashed: cut; mean over the ${new Set(gen.map((r) => r.map.replace(/_\d+$/, ''))).size} generated kinds per side</text>\n</svg>\n`;
 writeFileSync(join(root, 'docs', 'suite', 'suite.svg'), svg);
 console.log(`README suite table: ${suite.rows.length} rows (${missed} missing a target); plot docs/suite/suite.svg`);

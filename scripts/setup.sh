@@ -14,6 +14,12 @@ what="${1:-all}"
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 
 log() { printf '[setup] %s\n' "$*" >&2; }
+# timed NAME CMD...: runs CMD and logs how long the step took (the README's setup figures).
+timed() {
+  local name="$1" t0; shift; t0=$(date +%s)
+  "$@"
+  log "step $name: $(( $(date +%s) - t0 )) s"
+}
 
 # The wasm-bindgen CLI must equal the wasm-bindgen crate in Cargo.lock, or trunk and
 # wasm-pack try to download a matching one (which fails on machines without GitHub).
@@ -24,21 +30,21 @@ bindgen_version() {
 install_wasm() {
   if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
     log "adding rust target wasm32-unknown-unknown"
-    rustup target add wasm32-unknown-unknown
+    timed wasm32-target rustup target add wasm32-unknown-unknown
   fi
   want="$(bindgen_version)"
   have="$(wasm-bindgen --version 2>/dev/null | awk '{print $2}' || true)"
   if [ -n "$want" ] && [ "$want" != "$have" ]; then
     log "installing wasm-bindgen-cli $want (have: ${have:-none})"
-    cargo install wasm-bindgen-cli --version "$want" --force
+    timed wasm-bindgen-cli cargo install wasm-bindgen-cli --version "$want" --force
   fi
   if ! command -v wasm-pack >/dev/null 2>&1; then
     log "installing wasm-pack"
-    cargo install wasm-pack --locked
+    timed wasm-pack cargo install wasm-pack --locked
   fi
   if ! command -v trunk >/dev/null 2>&1; then
     log "installing trunk 0.21.14"
-    cargo install trunk --version 0.21.14 --locked
+    timed trunk cargo install trunk --version 0.21.14 --locked
   fi
   missing=""
   command -v chromium >/dev/null 2>&1 || missing="$missing chromium"
@@ -46,14 +52,14 @@ install_wasm() {
   if [ -n "$missing" ]; then
     log "installing apt packages:$missing"
     SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
-    $SUDO apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $missing
+    timed apt-update $SUDO apt-get update -qq
+    timed apt-install env DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $missing
   fi
-  cargo fetch --quiet
+  timed cargo-fetch cargo fetch --quiet
   if [ -f tests/e2e/package.json ] && { [ ! -d tests/e2e/node_modules/playwright-core ] ||
     [ ! -d tests/e2e/node_modules/typescript ]; }; then
     log "installing playwright-core and typescript (npm, no browser download)"
-    (cd tests/e2e && npm install --no-audit --no-fund --silent)
+    timed npm env -C tests/e2e npm install --no-audit --no-fund --silent
   fi
 }
 
@@ -61,7 +67,7 @@ install_wasm() {
 install_native() {
   if ! cargo clippy --version >/dev/null 2>&1; then
     log "adding rust component clippy"
-    rustup component add clippy
+    timed clippy rustup component add clippy
   fi
 }
 

@@ -9,7 +9,7 @@ use std::fmt;
 
 use crate::fewest_turns::fewest_turn_path;
 use crate::field::{distance_field, turns_to_goal};
-use crate::grid::{euclid, is_diagonal, step_cost, turn_units, Grid};
+use crate::grid::{euclid, is_diagonal, octile, step_cost, turn_units, Grid};
 use crate::metrics::{length_of_counts, path_metrics, turning_points, validate_path, PathMetrics};
 use crate::params::{
     DeadEnd, ParamError, Params, SeedMode, MOVE_BUDGET_CAP_PER_CELL, MOVE_BUDGET_FACTOR,
@@ -27,12 +27,26 @@ pub const IMPROVEMENT_EPS: f64 = 1e-9;
 /// run with start = goal (length 0) stays finite.
 pub const MIN_DEPOSIT_LENGTH: f64 = 1.0;
 
+/// Max-Min's `tau_max / tau_min`, per cell of the map's longer side: the span grows with
+/// the map, as the paths that must stay likely grow longer.
+pub const MAX_MIN_SPAN_PER_SIDE: f64 = 2.0;
+
+/// The least mean number of moves per cell the `p_best` bounds use: a path has at least
+/// one way on and one back, and `avg - 1` divides.
+const MIN_MEAN_MOVES: f64 = 2.0;
+
 /// Largest map a colony runs on (2048 x 2048 cells): a colony keeps about 80 bytes per cell,
 /// so this bounds one at about 340 MB, within what a browser gives wasm.
 pub const MAX_COLONY_CELLS: usize = 2048 * 2048;
 
 /// Heading changes a step can make, in units of 45 degrees: 0, 45, 90, 135 and 180 degrees.
 const TURN_CLASSES: usize = 5;
+
+/// The turn term of the regret forms (`FieldScore`): none, the step's own turn, or its own
+/// turn plus the fewest turns left after it (the turn field, an exact search: oracle only).
+const TURNS_NONE: u8 = 0;
+const TURNS_OWN: u8 = 1;
+const TURNS_FIELD: u8 = 2;
 
 /// Why a colony could not be built.
 #[derive(Clone, Debug, PartialEq)]
@@ -150,6 +164,8 @@ pub struct Colony {
     max_steps_cap: u32,
     max_backtracks: u32,
     masks: Vec<u8>,
+    /// Mean allowed moves per free cell (the `avg` of the `p_best` bounds).
+    mean_moves: f64,
     offsets: [i64; 8],
     jps: SearchResult,
     /// The fewest-turn optimal path, when seeding uses it (else JPS's path is seeded).
@@ -170,7 +186,8 @@ pub struct Colony {
     tau_alpha_seen: Vec<f64>,
     eta_beta: Vec<f64>,
     eta_stride: usize,
-    /// Distance from each cell to the goal (field heuristic only; else empty).
+    /// Distance from each cell to the goal that the regret forms read: exact (field
+    /// heuristic) or octile (detour heuristic); empty for the paper's form.
     field: Vec<f64>,
     /// Fewest turns to the goal per cell and arrival heading (`field::turns_to_goal`;
     /// field and turn heuristics both on, else empty).
@@ -223,6 +240,7 @@ impl Colony {
         let offsets = std::array::from_fn(|d| grid.offset(d as u8));
         let mut colony = Colony {
             masks: grid.move_masks(params.rule),
+            mean_moves: 0.0,
             max_steps: 0,
             initial_max_steps: 0,
             max_steps_cap: 0,
@@ -269,6 +287,7 @@ impl Colony {
             goal,
         };
         colony.set_move_budget();
+        colony.mean_moves = mean_moves(&colony.grid, &colony.masks);
         colony.build_heuristic();
         colony.reset();
         Ok(colony)
@@ -308,6 +327,20 @@ impl Colony {
             self.eta_stride = 0;
             return;
         }
+        self.turn_field = Vec::new();
+        if p.detour_heuristic {
+            let (gx, gy) = self.grid.coords(self.goal);
+            self.field = (0..self.grid.len() as u32)
+                .map(|i| {
+                    let (x, y) = self.grid.coords(i);
+                    octile(x, y, gx, gy)
+                })
+                .collect();
+            self.eta_beta = Vec::new();
+            self.eta_stride = 0;
+            return;
+        }
+        self.field = Vec::new();
         let stride = if p.turn_heuristic { TURN_CLASSES } else { 1 };
         let (gx, gy) = self.grid.coords(self.goal);
         let goal_value = pow(p.eta_goal, p.beta);
@@ -344,22 +377,50 @@ impl Colony {
             };
         }
         self.seed_cells = self.seed_cells_now();
-        let p = &self.params;
+        let seeded = self.seed_level();
         for &c in &self.seed_cells {
-            self.base[c as usize] = p.gau * tau_base;
+            self.base[c as usize] = seeded;
         }
         self.settle(None);
     }
 
-    /// The pheromone a free cell starts with: `tau_max` of the optimum under Max-Min with
-    /// seeding, else `tau0`.
+    /// The pheromone a free cell starts with: under Max-Min with seeding, `tau_min` of the
+    /// optimum when seeding at the bounds, else its `tau_max`; without them `tau0`.
     fn tau_base(&self) -> f64 {
         let p = &self.params;
-        if p.jps_seed && p.max_min {
-            tau_max_for(p, self.jps.length)
-        } else {
-            p.tau0
+        match (p.jps_seed && p.max_min, p.seed_at_bounds) {
+            (true, true) => self.bounds_for(&self.jps.metrics).0,
+            (true, false) => tau_max_for(p, self.jps.length),
+            (false, _) => p.tau0,
         }
+    }
+
+    /// The pheromone JPS seeding lays on a seed cell: `tau_max` of the optimum when
+    /// seeding at the Max-Min bounds, else `gau` times the base.
+    fn seed_level(&self) -> f64 {
+        let p = &self.params;
+        if p.jps_seed && p.max_min && p.seed_at_bounds {
+            self.bounds_for(&self.jps.metrics).1
+        } else {
+            p.gau * self.tau_base()
+        }
+    }
+
+    /// The Max-Min bounds `(tau_min, tau_max)` for a best path of `m`'s length and steps.
+    /// With `p_best_bounds`, Stutzle and Hoos's `tau_min = tau_max (1 - p_dec) / ((avg - 1)
+    /// p_dec)`, `p_dec = p_best^(1 / steps)`: an ant with `avg` choices a step picks the best
+    /// one with `p_dec`, so the whole path with `p_best`; the span grows with the path.
+    fn bounds_for(&self, m: &PathMetrics) -> (f64, f64) {
+        let p = &self.params;
+        let hi = tau_max_for(p, m.length);
+        if !p.p_best_bounds {
+            let side = self.grid.width().max(self.grid.height());
+            return (hi / (MAX_MIN_SPAN_PER_SIDE * side as f64), hi);
+        }
+        let steps = (m.straight_steps + m.diagonal_steps).max(1);
+        let p_dec = pow(p.p_best, 1.0 / steps as f64);
+        let avg = self.mean_moves.max(MIN_MEAN_MOVES);
+        (hi * (1.0 - p_dec) / ((avg - 1.0) * p_dec), hi)
     }
 
     /// The cells JPS seeding raises on the current map (none without seeding).
@@ -421,6 +482,7 @@ impl Colony {
         self.start = start;
         self.goal = goal;
         self.masks = self.grid.move_masks(rule);
+        self.mean_moves = mean_moves(&self.grid, &self.masks);
         self.jps = jps;
         let p = &self.params;
         self.seed_path = (p.jps_seed && p.seed_fewest_turns)
@@ -439,7 +501,7 @@ impl Colony {
         }
         if self.params.jps_seed && self.params.reseed_on_edit {
             self.seed_cells = self.seed_cells_now();
-            let seeded = self.params.gau * tau_base;
+            let seeded = self.seed_level();
             for k in 0..self.seed_cells.len() {
                 let c = self.seed_cells[k] as usize;
                 self.set_tau(c, self.tau[c].max(seeded));
@@ -546,34 +608,43 @@ impl Colony {
             backtrack: p.dead_end == DeadEnd::Backtrack,
         };
         macro_rules! field {
-            ($turns:literal) => {
-                FieldScore::<$turns> {
+            ($turns:expr) => {
+                FieldScore::<{ $turns }> {
                     tau_alpha,
                     field: &self.field,
                     turn_field: &self.turn_field,
+                    regret_weight: if p.field_heuristic { 1.0 } else { p.detour_weight },
                     turn_weight: p.turn_weight,
                     beta: p.beta,
                 }
             };
         }
         let eta_beta = &self.eta_beta;
-        match (p.field_heuristic, p.turn_heuristic) {
-            (true, true) => walk_ant(&terrain, &field!(true), ant, path, rng, watch),
-            (true, false) => walk_ant(&terrain, &field!(false), ant, path, rng, watch),
-            (false, true) => {
+        let first = path.len();
+        let length = match (p.field_heuristic, p.detour_heuristic, p.turn_heuristic) {
+            (true, _, true) => walk_ant(&terrain, &field!(TURNS_FIELD), ant, path, rng, watch),
+            (true, _, false) | (false, true, false) => {
+                walk_ant(&terrain, &field!(TURNS_NONE), ant, path, rng, watch)
+            }
+            (false, true, true) => walk_ant(&terrain, &field!(TURNS_OWN), ant, path, rng, watch),
+            (false, false, true) => {
                 let score = TableScore::<TURN_CLASSES> {
                     tau_alpha,
                     eta_beta,
                 };
                 walk_ant(&terrain, &score, ant, path, rng, watch)
             }
-            (false, false) => {
+            (false, false, false) => {
                 let score = TableScore::<1> {
                     tau_alpha,
                     eta_beta,
                 };
                 walk_ant(&terrain, &score, ant, path, rng, watch)
             }
+        };
+        match length {
+            Some(_) if p.loop_erasure => Some(erase_loops(&terrain, ant, path, first)),
+            other => other,
         }
     }
 
@@ -729,11 +800,7 @@ impl Colony {
         }
 
         let bounds = match (p.max_min, self.best_metrics) {
-            (true, Some(m)) => {
-                let hi = tau_max_for(p, m.length);
-                let lo = hi / (2.0 * self.grid.width().max(self.grid.height()) as f64);
-                Some((lo, hi))
-            }
+            (true, Some(m)) => Some(self.bounds_for(&m)),
             _ => None,
         };
         let (tau_min, tau_max) = self.settle(bounds);
@@ -907,6 +974,9 @@ struct AntScratch {
     visited: Vec<u32>,
     stamp: u32,
     dirs: Vec<u8>,
+    /// Where each cell stands in the path loop erasure is building (valid while the cell
+    /// holds that pass's stamp).
+    pos: Vec<u32>,
 }
 
 impl AntScratch {
@@ -915,6 +985,7 @@ impl AntScratch {
             visited: vec![0; cells],
             stamp: 0,
             dirs: Vec::new(),
+            pos: vec![0; cells],
         }
     }
 
@@ -1088,15 +1159,16 @@ impl<const STRIDE: usize> Score for TableScore<'_, STRIDE> {
 /// is the distance a step gives away against the best step from `cur` (0 on an optimal
 /// move) and, when `TURNS`, extra_turns the turns it leaves beyond the candidate leaving
 /// the fewest (its own turn plus the fewest after it, from the turn field).
-struct FieldScore<'a, const TURNS: bool> {
+struct FieldScore<'a, const TURNS: u8> {
     tau_alpha: &'a [f64],
     field: &'a [f64],
     turn_field: &'a [u32],
+    regret_weight: f64,
     turn_weight: f64,
     beta: f64,
 }
 
-impl<const TURNS: bool> Score for FieldScore<'_, TURNS> {
+impl<const TURNS: u8> Score for FieldScore<'_, TURNS> {
     #[inline]
     fn weigh<W: Watch>(
         &self,
@@ -1109,10 +1181,14 @@ impl<const TURNS: bool> Score for FieldScore<'_, TURNS> {
     ) -> f64 {
         let mut turns = [0u32; 8];
         let mut fewest = u32::MAX;
-        if TURNS {
+        if TURNS != TURNS_NONE {
             for ((&j, &d), t) in cells.iter().zip(dirs).zip(turns.iter_mut()) {
                 let own = last.is_some_and(|l| l != d) as u32;
-                *t = own.saturating_add(self.turn_field[j as usize * 8 + d as usize]);
+                *t = if TURNS == TURNS_FIELD {
+                    own.saturating_add(self.turn_field[j as usize * 8 + d as usize])
+                } else {
+                    own
+                };
                 fewest = fewest.min(*t);
             }
         }
@@ -1121,9 +1197,9 @@ impl<const TURNS: bool> Score for FieldScore<'_, TURNS> {
         let lanes = cells.iter().zip(dirs).zip(weights.iter_mut()).zip(&turns);
         for (c, (((&j, &d), w), &t)) in lanes.enumerate() {
             let regret = (step_cost(d) + self.field[j as usize] - here).max(0.0);
-            let mut cost = 1.0 + regret;
+            let mut cost = 1.0 + self.regret_weight * regret;
             let extra = t.saturating_sub(fewest);
-            if TURNS {
+            if TURNS != TURNS_NONE {
                 cost += self.turn_weight * extra as f64;
             }
             let tau_alpha = self.tau_alpha[j as usize];
@@ -1135,7 +1211,7 @@ impl<const TURNS: bool> Score for FieldScore<'_, TURNS> {
                 Factors {
                     tau_alpha,
                     eta_beta,
-                    turn: TURNS.then_some(extra),
+                    turn: (TURNS != TURNS_NONE).then_some(extra),
                     regret: Some(regret),
                 },
             );
@@ -1244,6 +1320,49 @@ fn walk_ant<S: Score, W: Watch>(
     Some(length_of_counts(straight, diagonal))
 }
 
+/// Loop erasure of an arrived ant's path `path[first..]`, in place: each cell is joined to
+/// the earliest kept cell one allowed move away, dropping the cells between (a loop: the
+/// walk came back next to where it had been). Returns the new length. Each dropped stretch
+/// of `k >= 1` cells took `k + 1` moves, now one, so the path only gets shorter.
+fn erase_loops(terrain: &Terrain, ant: &mut AntScratch, path: &mut Vec<u32>, first: usize) -> f64 {
+    let stamp = ant.fresh_stamp();
+    let mut kept = first;
+    for k in first..path.len() {
+        let c = path[k];
+        let mask = terrain.masks[c as usize];
+        let mut join = usize::MAX;
+        for d in 0..8u8 {
+            if (mask >> d) & 1 != 0 {
+                let j = (c as i64 + terrain.offsets[d as usize]) as usize;
+                if ant.visited[j] == stamp {
+                    join = join.min(ant.pos[j] as usize);
+                }
+            }
+        }
+        if join != usize::MAX {
+            // Unmark the dropped cells so that no later cell joins one of them.
+            for &gone in &path[join + 1..kept] {
+                ant.visited[gone as usize] = 0;
+            }
+            kept = join + 1;
+        }
+        path[kept] = c;
+        ant.visited[c as usize] = stamp;
+        ant.pos[c as usize] = kept as u32;
+        kept += 1;
+    }
+    path.truncate(kept);
+    // A straight step moves the index by 1 or by the row width (the offset of heading 2).
+    let row = terrain.offsets[2] as u32;
+    let mut diagonal = 0u32;
+    for w in path[first..].windows(2) {
+        let step = w[0].abs_diff(w[1]);
+        diagonal += (step != 1 && step != row) as u32;
+    }
+    let straight = (path.len() - first - 1) as u32 - diagonal;
+    length_of_counts(straight, diagonal)
+}
+
 /// Start and goal must be cells of `grid` and free.
 fn check_endpoints(grid: &Grid, start: u32, goal: u32) -> Result<(), ColonyError> {
     for (what, c) in [("start", start), ("goal", goal)] {
@@ -1266,6 +1385,18 @@ fn check_endpoints(grid: &Grid, start: u32, goal: u32) -> Result<(), ColonyError
             })?;
     }
     Ok(())
+}
+
+/// Mean number of allowed moves over the free cells of `grid` (0 on a map with none).
+fn mean_moves(grid: &Grid, masks: &[u8]) -> f64 {
+    let (mut moves, mut free) = (0u64, 0u64);
+    for (&m, &c) in masks.iter().zip(grid.cells()) {
+        if c == 0 {
+            moves += m.count_ones() as u64;
+            free += 1;
+        }
+    }
+    moves as f64 / free.max(1) as f64
 }
 
 /// `tau_max = Q / (rho * L)` of the Max-Min bounds.

@@ -10,7 +10,7 @@ use crate::jps_plus::JumpTable;
 use crate::landmarks::Landmarks;
 use crate::mapfmt::Scenario;
 use crate::metrics::path_metrics;
-use crate::params::{Params, SeedMode, PAPER_TURN_WEIGHT};
+use crate::params::{switches, Params, SeedMode, Value, PAPER_SWITCHES, PAPER_TURN_WEIGHT};
 use crate::search::{SearchResult, Searcher};
 
 /// The exact searches a scenario run can use. Every one is exact under both diagonal
@@ -290,17 +290,65 @@ pub fn comparison(base: &Params) -> [Variant; 2] {
     ]
 }
 
+/// The paper's form of JPIACO on `base`'s shared settings: its four improvements
+/// ([`PAPER_SWITCHES`]) as `base` has them, every change of ours off, jump-point seeding,
+/// and the turn weight of the paper's tuning (the Euclidean heuristic's).
+pub fn paper_form(base: &Params) -> Params {
+    let mut p = base.clone();
+    for name in switches().filter(|s| !PAPER_SWITCHES.contains(s)) {
+        p.set_field(name, &Value::Bool(false))
+            .expect("every switch is a boolean parameter");
+    }
+    Params {
+        seed_mode: SeedMode::JumpPoints,
+        turn_weight: PAPER_TURN_WEIGHT,
+        ..p
+    }
+}
+
+/// The colonies of the quality suite, in its column order: classic ACO, JPIACO (`base`
+/// as given), JPIACO with JPS seeding off (what the seed is worth), the paper's form, and
+/// the oracle (JPIACO reading the exact distance-to-goal field, which hands it the answer:
+/// a reference, not JPIACO).
+pub fn suite_variants(base: &Params) -> [Variant; 5] {
+    let [aco, jpiaco] = comparison(base);
+    [
+        aco,
+        jpiaco,
+        Variant {
+            name: "jpiaco_no_seed",
+            params: Params {
+                jps_seed: false,
+                ..base.clone()
+            },
+        },
+        Variant {
+            name: "jpiaco_paper",
+            params: paper_form(base),
+        },
+        Variant {
+            name: "oracle",
+            params: Params {
+                field_heuristic: true,
+                ..base.clone()
+            },
+        },
+    ]
+}
+
 /// The rows of the comparison, all from `base`'s shared settings (ants, iterations,
 /// rule, dead-end policy, move budget):
 /// - `aco`: the classic colony (every switch off);
-/// - `jpiaco`: every switch on, the defaults;
+/// - `jpiaco`: the default switches;
 /// - the paper's four improvements and the field heuristic, each alone on the classic colony;
-/// - `jpiaco_paper`: the paper's form (its four improvements, jump-point seeding of the
-///   JPS path, the Euclidean heuristic with the turn weight of the paper's tuning);
-/// - `jpiaco_no_*`: JPIACO with one change beyond the paper switched off (its ablation).
+/// - `jpiaco_paper`: the paper's form ([`paper_form`]);
+/// - `oracle`: `jpiaco` with the distance-field heuristic, which reads the exact
+///   cost-to-go (a reference, not JPIACO);
+/// - `jpiaco_no_*`: JPIACO with one switch off (its ablation); `jpiaco_no_field` equals
+///   `jpiaco` now that the field is off by default, and stays for the scripts that read it.
 pub fn table2_variants(base: &Params) -> Vec<Variant> {
     let classic = base.with_switches(false);
-    let jpiaco = base.with_switches(true);
+    let jpiaco = base.with_default_switches();
     let alone = |name, f: fn(&mut Params)| {
         let mut p = classic.clone();
         f(&mut p);
@@ -327,21 +375,18 @@ pub fn table2_variants(base: &Params) -> Vec<Variant> {
         alone("field_heuristic", |p| p.field_heuristic = true),
         Variant {
             name: "jpiaco_paper",
-            params: Params {
-                field_heuristic: false,
-                seed_fewest_turns: false,
-                turn_tie_break: false,
-                elite_deposit: false,
-                reseed_on_edit: false,
-                seed_mode: SeedMode::JumpPoints,
-                turn_weight: PAPER_TURN_WEIGHT,
-                ..jpiaco.clone()
-            },
+            params: paper_form(&jpiaco),
         },
         without("jpiaco_no_field", |p| p.field_heuristic = false),
         without("jpiaco_no_fewest_seed", |p| p.seed_fewest_turns = false),
         without("jpiaco_no_tie_break", |p| p.turn_tie_break = false),
         without("jpiaco_no_elite", |p| p.elite_deposit = false),
+        without("oracle", |p| p.field_heuristic = true),
+        without("jpiaco_no_seed", |p| p.jps_seed = false),
+        without("jpiaco_no_detour", |p| p.detour_heuristic = false),
+        without("jpiaco_no_bounds_seed", |p| p.seed_at_bounds = false),
+        without("jpiaco_no_loop_erasure", |p| p.loop_erasure = false),
+        without("jpiaco_no_p_best", |p| p.p_best_bounds = false),
     ]
 }
 

@@ -61,7 +61,8 @@ pub struct Candidate {
     /// `theta_ij / 45deg` (0..=4) with the distance heuristic, the extra turns `extra_ij`
     /// with the field heuristic. `None` when turns do not count.
     pub turn: Option<u32>,
-    /// `regret_ij`, the length the step gives away (field heuristic only).
+    /// `regret_ij` or `detour_ij`, the length the step gives away against the exact
+    /// distance (field heuristic) or the octile distance (detour heuristic); else `None`.
     pub regret: Option<f64>,
     /// The weight `tau_j^alpha * eta_ij^beta`.
     pub weight: f64,
@@ -385,18 +386,26 @@ pub enum Heuristic {
     Distance,
     /// `eta_ij = 1 / (d(j, G) + turnWeight * theta_ij / 45deg)` (improvement 2).
     DistanceTurns,
-    /// `eta_ij = 1 / (1 + regret_ij)` (the field heuristic).
+    /// `eta_ij = 1 / (1 + detourWeight * detour_ij)` (the detour heuristic).
+    Detour,
+    /// `eta_ij = 1 / (1 + detourWeight * detour_ij + turnWeight * extra_ij)` (detour and
+    /// the step's own turn).
+    DetourTurns,
+    /// `eta_ij = 1 / (1 + regret_ij)` (the field heuristic, the oracle).
     Field,
     /// `eta_ij = 1 / (1 + regret_ij + turnWeight * extra_ij)` (field and turns).
     FieldTurns,
 }
 
 impl Heuristic {
-    /// The name JavaScript sees: `distance`, `distanceTurns`, `field`, `fieldTurns`.
+    /// The name JavaScript sees: `distance`, `distanceTurns`, `detour`, `detourTurns`,
+    /// `field`, `fieldTurns`.
     pub fn name(self) -> &'static str {
         match self {
             Heuristic::Distance => "distance",
             Heuristic::DistanceTurns => "distanceTurns",
+            Heuristic::Detour => "detour",
+            Heuristic::DetourTurns => "detourTurns",
             Heuristic::Field => "field",
             Heuristic::FieldTurns => "fieldTurns",
         }
@@ -431,11 +440,13 @@ pub struct Formula {
 /// The choice rule of `colony`'s ants with today's values.
 pub fn formula(colony: &Colony) -> Formula {
     let p = colony.params();
-    let heuristic = match (p.field_heuristic, p.turn_heuristic) {
-        (false, false) => Heuristic::Distance,
-        (false, true) => Heuristic::DistanceTurns,
-        (true, false) => Heuristic::Field,
-        (true, true) => Heuristic::FieldTurns,
+    let heuristic = match (p.field_heuristic, p.detour_heuristic, p.turn_heuristic) {
+        (false, false, false) => Heuristic::Distance,
+        (false, false, true) => Heuristic::DistanceTurns,
+        (false, true, false) => Heuristic::Detour,
+        (false, true, true) => Heuristic::DetourTurns,
+        (true, _, false) => Heuristic::Field,
+        (true, _, true) => Heuristic::FieldTurns,
     };
     let (a, b, w) = (p.alpha, p.beta, p.turn_weight);
     let mut text = format!(
@@ -443,12 +454,19 @@ pub fn formula(colony: &Colony) -> Formula {
     );
     let goal = format!("(eta = {} when j = G)", p.eta_goal);
     let regret = "regret_ij = c(i, j) + D(j) - D(i)";
+    let dw = p.detour_weight;
+    let detour = "detour_ij = c(i, j) + h(j) - h(i), h the octile distance to G";
     // Writing to a String cannot fail.
     let _ = match heuristic {
         Heuristic::Distance => write!(text, "eta_ij = 1 / d(j, G) {goal}"),
         Heuristic::DistanceTurns => write!(
             text,
             "eta_ij = 1 / (d(j, G) + {w} * theta_ij / 45deg) {goal}"
+        ),
+        Heuristic::Detour => write!(text, "eta_ij = 1 / (1 + {dw} * detour_ij), {detour}"),
+        Heuristic::DetourTurns => write!(
+            text,
+            "eta_ij = 1 / (1 + {dw} * detour_ij + {w} * extra_ij), {detour}, extra_ij = 1 for a turn (0 when every step turns)"
         ),
         Heuristic::Field => write!(text, "eta_ij = 1 / (1 + regret_ij), {regret}"),
         Heuristic::FieldTurns => write!(
@@ -522,10 +540,15 @@ mod tests {
         assert!(f.text.contains("tau_j^1 * eta_ij^7"), "{}", f.text);
         assert!(f.text.contains("eta = 100 when j = G"), "{}", f.text);
         let f = formula(&colony(Params::default()));
-        assert_eq!(f.heuristic, Heuristic::FieldTurns);
-        assert!(f.text.contains("0.3 * extra_ij"), "{}", f.text);
+        assert_eq!(f.heuristic, Heuristic::DetourTurns);
+        assert!(f.text.contains("0.25 * detour_ij + 0.3 * extra_ij"), "{}", f.text);
+        let oracle = Params {
+            field_heuristic: true,
+            ..Params::default()
+        };
+        assert_eq!(formula(&colony(oracle)).heuristic, Heuristic::FieldTurns);
         let paper = Params {
-            field_heuristic: false,
+            detour_heuristic: false,
             ..Params::default()
         };
         let f = formula(&colony(paper));

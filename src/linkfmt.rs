@@ -195,7 +195,7 @@ pub fn decode(text: &str) -> Result<LinkState, MapError> {
         };
         fields.push((k, value));
     }
-    let params = Params::default()
+    let params = Params::link_base()
         .with_fields(fields)
         .map_err(|e| err(e.to_string()))?;
     Ok(LinkState {

@@ -131,6 +131,26 @@ pub struct Params {
     /// Beyond the paper: after a map edit during a run (`Colony::edit`), the new seed path
     /// is raised again.
     pub reseed_on_edit: bool,
+    /// Beyond the paper: a step is scored by the detour it adds against the octile
+    /// distance to the goal (`1 + regret`), which tells neighbours apart at any distance
+    /// from the goal and knows no walls, instead of the paper's `1 / d(j, G)`.
+    pub detour_heuristic: bool,
+    /// Cost of one cell of detour in the detour heuristic, in cells: below 1 the
+    /// heuristic leans less on a map it cannot see, and the pheromone (the seed) more.
+    pub detour_weight: f64,
+    /// Beyond the paper: with Max-Min bounds, JPS seeding lays `tau_max` on the seed cells
+    /// and `tau_min` on every other free cell, so the seed keeps its lead after the first
+    /// clamp (which levels `gau x tau_max` down to `tau_max`).
+    pub seed_at_bounds: bool,
+    /// Beyond the paper: an arrived ant's path loses every loop, where it came back next
+    /// to a cell it had passed (one allowed move joins them), before it deposits.
+    pub loop_erasure: bool,
+    /// Beyond the paper (Stutzle and Hoos, 2000): Max-Min's `tau_min` is set so that an ant
+    /// on a field at the bounds walks the best path with probability `p_best`, from that
+    /// path's steps and the map's mean number of moves, instead of `tau_max / (2 max(W, H))`.
+    pub p_best_bounds: bool,
+    /// The probability `p_best_bounds` aims at.
+    pub p_best: f64,
 }
 
 impl Params {
@@ -146,6 +166,30 @@ impl Params {
         for name in switches() {
             p.set_field(name, &Value::Bool(on))
                 .expect("every switch is a boolean parameter");
+        }
+        p
+    }
+
+    /// What a share link or a run report starts from before its own fields are applied:
+    /// the defaults, with every switch added since links began ([`ADDED_SWITCHES`]) off,
+    /// so a link or report written before a switch existed replays as it ran.
+    pub fn link_base() -> Params {
+        let mut p = Params::default();
+        for name in ADDED_SWITCHES {
+            p.set_field(name, &Value::Bool(false))
+                .expect("every added switch is a boolean parameter");
+        }
+        p
+    }
+
+    /// These settings with every switch as the defaults have it (JPIACO), the rest kept.
+    pub fn with_default_switches(&self) -> Params {
+        let mut p = self.clone();
+        for (name, v) in Params::default().fields() {
+            if spec_of(name).is_some_and(|s| s.kind == Kind::Switch) {
+                p.set_field(name, &v)
+                    .expect("every switch is a boolean parameter");
+            }
         }
         p
     }
@@ -215,11 +259,17 @@ impl Default for Params {
             pau_max: DEFAULT_PAU_MAX,
             pau_min: DEFAULT_PAU_MIN,
             max_min: true,
-            field_heuristic: true,
+            field_heuristic: false,
             seed_fewest_turns: true,
             turn_tie_break: true,
             elite_deposit: true,
             reseed_on_edit: true,
+            detour_heuristic: true,
+            detour_weight: DEFAULT_DETOUR_WEIGHT,
+            seed_at_bounds: true,
+            loop_erasure: true,
+            p_best_bounds: true,
+            p_best: DEFAULT_P_BEST,
         }
     }
 }
@@ -236,6 +286,10 @@ pub const DEFAULT_GAU: f64 = 10.0;
 pub const DEFAULT_TURN_WEIGHT: f64 = 0.3;
 /// The turn weight tuned for the paper's form (Euclidean heuristic) on classic20.
 pub const PAPER_TURN_WEIGHT: f64 = 1.0;
+/// Default `detour_weight` (see the README's measurements).
+pub const DEFAULT_DETOUR_WEIGHT: f64 = 0.25;
+/// Default `p_best`, the value Stutzle and Hoos (2000) recommend.
+pub const DEFAULT_P_BEST: f64 = 0.05;
 /// Default `pau_max`, `Pau` in the first iteration (tuned, see above).
 pub const DEFAULT_PAU_MAX: f64 = 30.0;
 /// Default `pau_min`, `Pau` in the last iteration (tuned, see above).
@@ -603,6 +657,12 @@ pub const PARAMS: &[Spec] = &[
     spec("turnTieBreak", "turn-tie-break", "Fewer turns break length ties (ours)", Group::Jpiaco, Kind::Switch, "ours: an equally short path with fewer turns replaces the best"),
     spec("eliteDeposit", "elite-deposit", "Elitist deposit (ours)", Group::Jpiaco, Kind::Switch, "ours: only the iteration's best ant and the best so far deposit"),
     spec("reseedOnEdit", "reseed-on-edit", "Re-seed after an edit (ours)", Group::Jpiaco, Kind::Switch, "ours: after a map edit during a run, JPS seeds its new path again"),
+    spec("detourHeuristic", "detour-heuristic", "Detour heuristic (ours)", Group::Jpiaco, Kind::Switch, "ours: a step is scored by the detour it adds against the octile distance to the goal"),
+    spec("detourWeight", "detour-weight", "detour weight", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "cost of one cell of detour in the detour heuristic, in cells"),
+    spec("seedAtBounds", "seed-at-bounds", "Seed at the Max-Min bounds (ours)", Group::Jpiaco, Kind::Switch, "ours: with Max-Min, seed cells start at tau_max, every other cell at tau_min"),
+    spec("loopErasure", "loop-erasure", "Loop erasure (ours)", Group::Jpiaco, Kind::Switch, "ours: an arrived ant's path loses its loops before it deposits"),
+    spec("pBestBounds", "p-best-bounds", "Max-Min bounds from pBest (ours)", Group::Jpiaco, Kind::Switch, "ours: tau_min from pBest, the best path's steps and the map's moves (Stutzle and Hoos)"),
+    spec("pBest", "p-best", "pBest", Group::Jpiaco, real(0.0, 1.0, true, true), "chance of an ant on a field at the bounds walking the best path"),
 ];
 
 /// The parameter called `name`, if there is one.
@@ -646,6 +706,18 @@ pub fn switches() -> impl Iterator<Item = &'static str> {
         .filter(|s| s.kind == Kind::Switch)
         .map(|s| s.name)
 }
+
+/// The paper's four improvements; every other switch is a change of this project's.
+pub const PAPER_SWITCHES: &[&str] = &["jpsSeed", "turnHeuristic", "rewardPunish", "maxMin"];
+
+/// The switches added after share links and run reports began (with issue 24's colony),
+/// each inert when off: a link or report that does not name one ran without it.
+pub const ADDED_SWITCHES: &[&str] = &[
+    "detourHeuristic",
+    "seedAtBounds",
+    "loopErasure",
+    "pBestBounds",
+];
 
 /// Largest seed a JavaScript number holds exactly.
 pub const MAX_JS_SEED: u64 = (1 << 53) - 1;
@@ -708,6 +780,12 @@ impl Params {
             "turnTieBreak" => self.turn_tie_break = on,
             "eliteDeposit" => self.elite_deposit = on,
             "reseedOnEdit" => self.reseed_on_edit = on,
+            "detourHeuristic" => self.detour_heuristic = on,
+            "detourWeight" => self.detour_weight = num,
+            "seedAtBounds" => self.seed_at_bounds = on,
+            "loopErasure" => self.loop_erasure = on,
+            "pBestBounds" => self.p_best_bounds = on,
+            "pBest" => self.p_best = num,
             _ => unreachable!("every parameter of PARAMS is handled"),
         }
         Ok(())
@@ -758,6 +836,12 @@ impl Params {
             ("turnTieBreak", Value::Bool(self.turn_tie_break)),
             ("eliteDeposit", Value::Bool(self.elite_deposit)),
             ("reseedOnEdit", Value::Bool(self.reseed_on_edit)),
+            ("detourHeuristic", Value::Bool(self.detour_heuristic)),
+            ("detourWeight", n(self.detour_weight)),
+            ("seedAtBounds", Value::Bool(self.seed_at_bounds)),
+            ("loopErasure", Value::Bool(self.loop_erasure)),
+            ("pBestBounds", Value::Bool(self.p_best_bounds)),
+            ("pBest", n(self.p_best)),
         ]
     }
 }

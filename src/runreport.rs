@@ -214,7 +214,14 @@ impl RunReport {
             }
         }
         let want = params_json(&s.params);
-        if let Some((k, v)) = want.iter().find(|(k, v)| self.params.get(*k) != Some(v)) {
+        // A report written before a switch existed does not name it; the link then has
+        // the switch at its link-base value (off), which is how that run went.
+        let base = params_json(&Params::link_base());
+        let differs = |(k, v): &(&String, &serde_json::Value)| match self.params.get(*k) {
+            Some(here) => here != *v,
+            None => base.get(*k) != Some(*v),
+        };
+        if let Some((k, v)) = want.iter().find(differs) {
             return Err(bad(format!(
                 "params.{k} is {}, the link's is {v}",
                 self.params

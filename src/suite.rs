@@ -6,7 +6,7 @@
 //! all kinds and sizes at once, against targets written down in [`Targets`].
 
 use crate::colony::ColonyError;
-use crate::experiment::{compare_with_threads, comparison, CompareRow};
+use crate::experiment::{compare_with_threads, suite_variants, CompareRow};
 use crate::field::distance_field;
 use crate::generate;
 use crate::grid::{Grid, Rule};
@@ -57,6 +57,8 @@ pub const MAP_SEED: u64 = 2026;
 /// One map of the suite with its query.
 #[derive(Clone, Debug)]
 pub struct SuiteMap {
+    /// The generator's kind (`None` for the MovingAI maps).
+    pub kind: Option<Kind>,
     /// The map's name in the report (`rooms_256`, `arena`, ...).
     pub name: String,
     /// Map side (the larger of width and height).
@@ -89,6 +91,7 @@ pub fn generated(kind: Kind, side: u32, seed: u64) -> Result<SuiteMap, crate::Er
     };
     let (s, g, carved) = generate::connect_corners(&mut grid);
     Ok(SuiteMap {
+        kind: Some(kind),
         name: format!("{}_{side}", kind.name()),
         side,
         start: grid.index(s.0, s.1),
@@ -117,6 +120,7 @@ pub fn fixed(name: &str, text: &str) -> Result<SuiteMap, String> {
         })
         .unwrap_or(start as usize) as u32;
     Ok(SuiteMap {
+        kind: None,
         name: name.to_string(),
         side: grid.width().max(grid.height()),
         grid,
@@ -167,6 +171,14 @@ pub struct Targets {
     pub turns_extra: f64,
     /// Share of JPIACO's ants arriving in the last iteration, at least.
     pub final_arrival: f64,
+    /// JPS seeding does the work: on the noise, rooms and blocks maps at least
+    /// `seed_min_side` wide, JPIACO with seeding off has a mean best at least
+    /// `seedless_ratio` x L, or stabilizes at least `seedless_slowdown` x later.
+    pub seed_min_side: u32,
+    /// See `seed_min_side`.
+    pub seedless_ratio: f64,
+    /// See `seed_min_side`.
+    pub seedless_slowdown: f64,
 }
 
 /// The targets the suite checks (`jpiaco suite` reports every miss).
@@ -177,6 +189,9 @@ pub const TARGETS: Targets = Targets {
     turns_factor: 1.1,
     turns_extra: 1.0,
     final_arrival: 0.5,
+    seed_min_side: 50,
+    seedless_ratio: 1.05,
+    seedless_slowdown: 3.0,
 };
 
 /// One map, one rule: the optimum and both colonies' rows.
@@ -198,19 +213,38 @@ pub struct SuiteRow {
     pub aco: CompareRow,
     /// JPIACO's row.
     pub jpiaco: CompareRow,
+    /// JPIACO with JPS seeding off.
+    pub no_seed: CompareRow,
+    /// The paper's form.
+    pub paper: CompareRow,
+    /// JPIACO with the exact distance field (a reference: it is handed the answer).
+    pub oracle: CompareRow,
     /// The targets this row misses, in words (empty when all hold).
     pub misses: Vec<String>,
 }
 
-/// Checks one row against the targets.
-pub fn misses(
-    t: &Targets,
-    side: u32,
-    optimal_turns: u32,
-    aco: &CompareRow,
-    jp: &CompareRow,
-) -> Vec<String> {
+/// The colonies of one suite row, in the order of [`suite_variants`].
+#[derive(Clone, Copy, Debug)]
+pub struct RowColonies<'a> {
+    /// Classic ACO.
+    pub aco: &'a CompareRow,
+    /// JPIACO.
+    pub jpiaco: &'a CompareRow,
+    /// JPIACO with JPS seeding off.
+    pub no_seed: &'a CompareRow,
+}
+
+/// Whether JPS seeding must show its worth on `map` (the seeding target): the noise,
+/// rooms and blocks kinds at least `seed_min_side` wide (a maze has one way through).
+pub fn seeding_applies(t: &Targets, map: &SuiteMap) -> bool {
+    matches!(map.kind, Some(Kind::Noise(_) | Kind::Rooms | Kind::Blocks)) && map.side >= t.seed_min_side
+}
+
+/// Checks one row against the targets; `seeding` says whether the seeding target applies
+/// ([`seeding_applies`]).
+pub fn misses(t: &Targets, side: u32, optimal_turns: u32, seeding: bool, c: RowColonies) -> Vec<String> {
     let mut out = Vec::new();
+    let jp = c.jpiaco;
     let max_ratio = if side > t.large_side {
         t.ratio_large
     } else {
@@ -238,18 +272,44 @@ pub fn misses(
             jp.final_arrival_rate, t.final_arrival
         ));
     }
-    if aco.runs_found < aco.runs {
+    if c.aco.runs_found < c.aco.runs {
         out.push(format!(
             "classic ACO found a path in {}/{} runs, target all",
-            aco.runs_found, aco.runs
+            c.aco.runs_found, c.aco.runs
+        ));
+    }
+    if seeding && !seeding_shows(t, c) {
+        out.push(format!(
+            "with JPS seeding off, mean best / optimum {} and stabilized at {} (seeded: {}), target >= {} or >= {}x later",
+            fmt_opt(c.no_seed.ratio, 4),
+            fmt_opt(c.no_seed.mean_stabilized, 1),
+            fmt_opt(jp.mean_stabilized, 1),
+            t.seedless_ratio,
+            t.seedless_slowdown
         ));
     }
     out
 }
 
-/// Runs both colonies (`aco`: `base` with every switch off; `jpiaco`: `base` as given,
-/// the defaults unless a flag changed them) for seeds `1..=seeds` on every map under
-/// every rule; `progress` hears of each row.
+/// The seeding target: without the seed the colony ends worse, or gets there later.
+fn seeding_shows(t: &Targets, c: RowColonies) -> bool {
+    let worse = c.no_seed.ratio.is_none_or(|r| r >= t.seedless_ratio);
+    let later = match (c.no_seed.mean_stabilized, c.jpiaco.mean_stabilized) {
+        (Some(off), Some(on)) => off >= t.seedless_slowdown * on,
+        (None, _) => true,
+        (Some(_), None) => false,
+    };
+    worse || later
+}
+
+fn fmt_opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or("-".into(), |v| format!("{v:.digits$}"))
+}
+
+/// Runs the suite's colonies ([`suite_variants`] of `base`: classic ACO, JPIACO as `base`
+/// has it, the defaults unless a flag changed them, JPIACO without seeding, the paper's
+/// form and the oracle) for seeds `1..=seeds` on every map under every rule; `progress`
+/// hears of each row.
 pub fn run(
     maps: &[SuiteMap],
     rules: &[Rule],
@@ -265,12 +325,25 @@ pub fn run(
                 rule,
                 ..base.clone()
             };
-            let variants = comparison(&p);
+            let variants = suite_variants(&p);
             let r = compare_with_threads(&m.grid, m.start, m.goal, &variants, seeds, threads)?;
-            let mut it = r.rows.into_iter();
-            let (aco, jpiaco) = (it.next().unwrap(), it.next().unwrap());
+            let [aco, jpiaco, no_seed, paper, oracle]: [CompareRow; 5] = r
+                .rows
+                .try_into()
+                .expect("one row per suite colony");
+            let colonies = RowColonies {
+                aco: &aco,
+                jpiaco: &jpiaco,
+                no_seed: &no_seed,
+            };
             let row = SuiteRow {
-                misses: misses(&TARGETS, m.side, r.optimal_turns, &aco, &jpiaco),
+                misses: misses(
+                    &TARGETS,
+                    m.side,
+                    r.optimal_turns,
+                    seeding_applies(&TARGETS, m),
+                    colonies,
+                ),
                 map: m.name.clone(),
                 side: m.side,
                 rule,
@@ -279,6 +352,9 @@ pub fn run(
                 carved: m.carved,
                 aco,
                 jpiaco,
+                no_seed,
+                paper,
+                oracle,
             };
             progress(&row);
             rows.push(row);

@@ -192,6 +192,12 @@ export interface Params {
     turnTieBreak: boolean;
     eliteDeposit: boolean;
     reseedOnEdit: boolean;
+    detourHeuristic: boolean;
+    detourWeight: number;
+    seedAtBounds: boolean;
+    loopErasure: boolean;
+    pBestBounds: boolean;
+    pBest: number;
 }
 
 /** The name of a switch (a boolean parameter), as `switches()` lists them. */
@@ -331,7 +337,7 @@ export type MoveKind = "step" | "backtrack" | "deadEnd" | "outOfMoves" | "arrive
 /** Why an ant died at a dead end: `deadEnd = die`, its back steps used up, or back at the start. */
 export type DeadEndCause = "policy" | "maxBacktracks" | "atStart";
 /** Which `eta` the ants use (`explainFormula()`). */
-export type Heuristic = "distance" | "distanceTurns" | "field" | "fieldTurns";
+export type Heuristic = "distance" | "distanceTurns" | "detour" | "detourTurns" | "field" | "fieldTurns";
 
 /** One step open to the ant, in the roulette wheel's order (clockwise from east). */
 export interface ExplainCandidate {

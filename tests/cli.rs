@@ -259,7 +259,13 @@ fn compare_jpiaco_beats_classic_on_classic20() {
                 "jpiaco_no_field",
                 "jpiaco_no_fewest_seed",
                 "jpiaco_no_tie_break",
-                "jpiaco_no_elite"
+                "jpiaco_no_elite",
+                "oracle",
+                "jpiaco_no_seed",
+                "jpiaco_no_detour",
+                "jpiaco_no_bounds_seed",
+                "jpiaco_no_loop_erasure",
+                "jpiaco_no_p_best"
             ]
         );
         // The fewest turns of any optimal path (DESIGN 8: 7 under strict).

@@ -366,16 +366,23 @@ fn every_ant_dead_ends_without_hanging() {
 #[test]
 fn jpiaco_beats_classic_on_classic20() {
     // The library-level form of the README's compare claim, on fewer seeds.
+    // Under both rules: within 1% of the optimum, fewer turns, earlier stabilization.
     let (grid, s, g) = classic20();
-    let variants = jpiaco::experiment::table2_variants(&Params::default());
-    let r = jpiaco::experiment::compare(&grid, s, g, &variants, 5).unwrap();
-    let aco = &r.rows[0];
-    let jp = &r.rows[1];
-    assert_eq!((aco.name, jp.name), ("aco", "jpiaco"));
-    assert!(jp.ratio.unwrap() <= 1.01, "jpiaco ratio {:?}", jp.ratio);
-    assert!(jp.mean_turns.unwrap() < aco.mean_turns.unwrap());
-    assert!(jp.mean_stabilized.unwrap() < aco.mean_stabilized.unwrap());
-    assert_eq!(r.rows.len(), 12);
+    for rule in [Rule::Strict, Rule::Cut] {
+        let base = Params {
+            rule,
+            ..Params::default()
+        };
+        let variants = jpiaco::experiment::table2_variants(&base);
+        let r = jpiaco::experiment::compare(&grid, s, g, &variants, 5).unwrap();
+        let aco = &r.rows[0];
+        let jp = &r.rows[1];
+        assert_eq!((aco.name, jp.name), ("aco", "jpiaco"));
+        assert!(jp.ratio.unwrap() <= 1.01, "{rule}: jpiaco ratio {:?}", jp.ratio);
+        assert!(jp.mean_turns.unwrap() < aco.mean_turns.unwrap(), "{rule}");
+        assert!(jp.mean_stabilized.unwrap() < aco.mean_stabilized.unwrap(), "{rule}");
+        assert_eq!(r.rows.len(), 18);
+    }
 }
 
 /// A cup: the start sits inside a wall shaped like a "[" rotated to face away from the
@@ -559,4 +566,63 @@ fn reseeding_after_an_edit_is_a_switch() {
         seeded(true) > seeded(false),
         "re-seeding raises the new path"
     );
+}
+
+/// The default JPIACO reads no exact search beyond its seed: the switch set is pinned here,
+/// and changing a default switch is a decision this test makes visible.
+#[test]
+fn the_default_switch_set_is_pinned() {
+    let p = Params::default();
+    let on: Vec<&str> = p
+        .fields()
+        .into_iter()
+        .filter(|(_, v)| *v == jpiaco::params::Value::Bool(true))
+        .map(|(n, _)| n)
+        .collect();
+    assert_eq!(
+        on,
+        [
+            "jpsSeed",
+            "turnHeuristic",
+            "rewardPunish",
+            "maxMin",
+            "seedFewestTurns",
+            "turnTieBreak",
+            "eliteDeposit",
+            "reseedOnEdit",
+            "detourHeuristic",
+            "seedAtBounds",
+            "loopErasure",
+            "pBestBounds",
+        ]
+    );
+    assert!(!p.field_heuristic, "the distance field is the oracle, off by default");
+}
+
+/// The first move's candidates at the start, with the heuristic factor of each.
+fn start_etas(grid: &Grid, params: &Params) -> Vec<(u32, f64)> {
+    let (start, goal) = (grid.index(1, 1), grid.index(28, 28));
+    let mut c = Colony::new(grid.clone(), start, goal, params.clone()).unwrap();
+    c.step();
+    let m = jpiaco::explain::explain_move(&c, 0, 0).unwrap();
+    m.candidates.iter().map(|k| (k.cell, k.eta_beta)).collect()
+}
+
+/// The default heuristic of a cell knows no walls: painting a wall far from it (here one
+/// across the way to the goal) leaves every factor the ants read there unchanged, where the
+/// oracle's distance field changes.
+#[test]
+fn the_default_heuristic_of_a_cell_ignores_a_far_wall() {
+    let open = Grid::new(30, 30).unwrap();
+    let mut walled = open.clone();
+    for x in 5..30 {
+        walled.set_blocked(x, 15, true);
+    }
+    let p = Params::default();
+    assert_eq!(start_etas(&open, &p), start_etas(&walled, &p));
+    let oracle = Params {
+        field_heuristic: true,
+        ..Params::default()
+    };
+    assert_ne!(start_etas(&open, &oracle), start_etas(&walled, &oracle));
 }

@@ -111,25 +111,30 @@ fn check_iteration(colony: &Colony, seen: &[f64], what: &str) -> HashSet<&'stati
                 assert!(m.next.is_none() && m.candidates.is_empty(), "{what}");
             }
         }
-        assert_eq!(stack, recorded, "{what}: the moves build the recorded path");
-        assert_eq!(
-            moves.last().unwrap().kind == MoveKind::Arrived,
-            colony.ant_arrived()[a] == 1,
-            "{what}"
-        );
+        let arrived = moves.last().unwrap().kind == MoveKind::Arrived;
+        assert_eq!(arrived, colony.ant_arrived()[a] == 1, "{what}");
+        // The moves build the walk; an arrived ant's recorded path is the walk with its
+        // loops erased when loop erasure is on.
+        let walked = stack;
+        let kept = if arrived && p.loop_erasure {
+            erased(grid, p.rule, &walked)
+        } else {
+            walked.clone()
+        };
+        assert_eq!(kept, recorded, "{what}: the moves build the recorded path");
         // Every choice that stayed on the path picked the recorded path's next cell.
         for (depth, by) in pushed_by.iter().enumerate() {
             if let Some(k) = *by {
                 survivors.push(k);
-                assert_eq!(moves[k].next, Some(recorded[depth]), "{what}, move {k}");
+                assert_eq!(moves[k].next, Some(walked[depth]), "{what}, move {k}");
                 assert_eq!(moves[k].path.len(), depth, "{what}, move {k}");
             }
         }
         // A click on a path cell opens the move made there last: on along the path.
-        for (i, &c) in recorded.iter().enumerate() {
+        for (i, &c) in walked.iter().enumerate() {
             let m = explain_at(colony, a as u32, c).unwrap().unwrap();
-            if i + 1 < recorded.len() {
-                assert_eq!(m.next, Some(recorded[i + 1]), "{what}, cell {c}");
+            if i + 1 < walked.len() {
+                assert_eq!(m.next, Some(walked[i + 1]), "{what}, cell {c}");
                 assert_eq!(m.kind, MoveKind::Step, "{what}, cell {c}");
             } else {
                 assert!(m.kind.is_last(), "{what}, cell {c}");
@@ -139,9 +144,26 @@ fn check_iteration(colony: &Colony, seen: &[f64], what: &str) -> HashSet<&'stati
         // One move by its number is the same move.
         let k = moves.len() / 2;
         assert_eq!(explain_move(colony, a as u32, k as u32).unwrap(), moves[k]);
-        assert!(survivors.len() + 1 == recorded.len(), "{what}");
+        assert!(survivors.len() + 1 == walked.len(), "{what}");
     }
     kinds
+}
+
+/// Loop erasure written plainly: each cell of the walk joins the earliest kept cell one
+/// legal move away, dropping the cells between.
+fn erased(grid: &Grid, rule: Rule, walked: &[u32]) -> Vec<u32> {
+    let mut out: Vec<u32> = Vec::new();
+    for &c in walked {
+        let near: Vec<u32> = legal_moves(grid, c, rule, &HashSet::new())
+            .iter()
+            .map(|&(j, _)| j)
+            .collect();
+        if let Some(k) = out.iter().position(|o| near.contains(o)) {
+            out.truncate(k + 1);
+        }
+        out.push(c);
+    }
+    out
 }
 
 /// The cells the ant may step to from `cell` under `rule`, found from the grid alone.
@@ -197,7 +219,7 @@ fn check_choice(m: &Move, p: &Params, seen: &[f64], legal: &[(u32, u8)], what: &
         assert_eq!(c.tau, seen[c.cell as usize], "{what}");
         assert_eq!(c.tau_alpha, pow(c.tau, p.alpha), "{what}");
         assert_eq!(c.turn.is_some(), p.turn_heuristic, "{what}");
-        assert_eq!(c.regret.is_some(), p.field_heuristic, "{what}");
+        assert_eq!(c.regret.is_some(), p.field_heuristic || p.detour_heuristic, "{what}");
         assert!(c.eta_beta > 0.0 && c.eta_beta.is_finite(), "{what}");
     }
 }

@@ -153,3 +153,24 @@ fn bad_reports_are_refused_naming_what_is_wrong() {
     let e = Planner::replay_report(&odd).err().unwrap();
     assert!(e.to_string().contains("a session runs"), "{e}");
 }
+
+/// A report written by the build before issue 24 (`jpiaco run maps/classic20.txt --from 0,0
+/// --to 19,19 --events maps/events/classic20-wall.txt --iters 40` at commit 3c20372, when
+/// the default JPIACO read the distance field): it still opens, its link keeps the
+/// parameters it recorded (the field on, the switches added since off), and it replays
+/// exactly.
+#[test]
+fn a_report_made_before_the_new_defaults_replays_under_its_own_parameters() {
+    let text = include_str!("fixtures/report-before-issue24.json");
+    let report = RunReport::parse(text).unwrap();
+    let link = jpiaco::linkfmt::decode(&report.link).unwrap();
+    let p = &link.params;
+    assert!(p.field_heuristic && p.jps_seed);
+    for name in jpiaco::params::ADDED_SWITCHES {
+        let on = p.fields().into_iter().find(|(n, _)| n == name).unwrap().1;
+        assert_eq!(on, jpiaco::params::Value::Bool(false), "{name}");
+    }
+    assert_ne!(p, &Params::default(), "the defaults have changed since");
+    let replayed = Planner::replay_report(&report).unwrap().run_report().unwrap();
+    assert_eq!(report.first_difference(&replayed), None);
+}

@@ -1185,7 +1185,7 @@ fn explained_moves_are_the_moves_the_colony_made() {
 fn a_comparison_explains_each_board() {
     let mut p = Planner::comparison(n(24.0), n(24.0)).unwrap();
     p.step_many(n(2.0)).unwrap();
-    for (board, heuristic) in [("aco", "distance"), ("jpiaco", "fieldTurns")] {
+    for (board, heuristic) in [("aco", "distance"), ("jpiaco", "detourTurns")] {
         let b = || JsValue::from_str(board);
         let f = p.explain_formula(b()).unwrap();
         assert_eq!(get(&f, "heuristic").as_string().unwrap(), heuristic);

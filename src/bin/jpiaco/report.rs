@@ -376,6 +376,9 @@ struct SuiteRowJson<'a> {
     carved: u32,
     aco: SuiteColonyJson,
     jpiaco: SuiteColonyJson,
+    jpiaco_no_seed: SuiteColonyJson,
+    jpiaco_paper: SuiteColonyJson,
+    oracle: SuiteColonyJson,
     misses: &'a [String],
 }
 
@@ -421,6 +424,9 @@ impl<'a> SuiteJson<'a> {
                 carved: r.carved,
                 aco: SuiteColonyJson::new(&r.aco, timings),
                 jpiaco: SuiteColonyJson::new(&r.jpiaco, timings),
+                jpiaco_no_seed: SuiteColonyJson::new(&r.no_seed, timings),
+                jpiaco_paper: SuiteColonyJson::new(&r.paper, timings),
+                oracle: SuiteColonyJson::new(&r.oracle, timings),
                 misses: &r.misses,
             })
             .collect();
@@ -435,11 +441,14 @@ impl<'a> SuiteJson<'a> {
 /// One progress line of the suite, on stderr while it runs.
 pub fn suite_progress(r: &SuiteRow) -> String {
     format!(
-        "  {:<14} {:<6} aco {} jpiaco {}{}",
+        "  {:<14} {:<6} aco {} jpiaco {} (no seed {}, paper {}, oracle {}){}",
         r.map,
         r.rule.name(),
         fixed(r.aco.ratio, 3),
         fixed(r.jpiaco.ratio, 4),
+        fixed(r.no_seed.ratio, 4),
+        fixed(r.paper.ratio, 3),
+        fixed(r.oracle.ratio, 4),
         if r.misses.is_empty() {
             String::new()
         } else {
@@ -457,7 +466,13 @@ pub fn suite_text(rows: &[SuiteRow], seeds: u32, timings: Timings) -> String {
     )
     .unwrap();
     for r in rows {
-        for (name, c) in [("aco", &r.aco), ("jpiaco", &r.jpiaco)] {
+        for (name, c) in [
+            ("aco", &r.aco),
+            ("jpiaco", &r.jpiaco),
+            ("jpiaco_no_seed", &r.no_seed),
+            ("jpiaco_paper", &r.paper),
+            ("oracle", &r.oracle),
+        ] {
             writeln!(
                 out,
                 "| {} | {} | {:.2} | {} | {name} | {} | {} | {:.0}% | {}/{} | {} | {} |",
