@@ -652,7 +652,7 @@ pub const PARAMS: &[Spec] = &[
     spec("pauMax", "pau-max", "Pau max", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "reward and punishment factor Pau in the first iteration"),
     spec("pauMin", "pau-min", "Pau min", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "Pau in the last iteration (at most pauMax)"),
     spec("maxMin", "max-min", "Max-Min bounds", Group::Jpiaco, Kind::Switch, "improvement 4: Max-Min pheromone bounds"),
-    spec("fieldHeuristic", "field-heuristic", "Distance-field heuristic (ours)", Group::Jpiaco, Kind::Switch, "ours: the heuristic reads the exact distance-to-goal field"),
+    spec("fieldHeuristic", "field-heuristic", "Oracle: exact distance field (not JPIACO)", Group::Jpiaco, Kind::Switch, "oracle, off by default: the heuristic reads the exact distance-to-goal field, which hands the colony the answer (a reference row, not JPIACO)"),
     spec("seedFewestTurns", "seed-fewest-turns", "Seed the fewest-turn optimal path (ours)", Group::Jpiaco, Kind::Switch, "ours: seed the optimal path with the fewest turns"),
     spec("turnTieBreak", "turn-tie-break", "Fewer turns break length ties (ours)", Group::Jpiaco, Kind::Switch, "ours: an equally short path with fewer turns replaces the best"),
     spec("eliteDeposit", "elite-deposit", "Elitist deposit (ours)", Group::Jpiaco, Kind::Switch, "ours: only the iteration's best ant and the best so far deposit"),

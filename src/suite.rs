@@ -278,7 +278,7 @@ pub fn misses(t: &Targets, side: u32, optimal_turns: u32, seeding: bool, c: RowC
             c.aco.runs_found, c.aco.runs
         ));
     }
-    if seeding && !seeding_shows(t, c) {
+    if seeding && !seeding_shows(t, c.jpiaco, c.no_seed) {
         out.push(format!(
             "with JPS seeding off, mean best / optimum {} and stabilized at {} (seeded: {}), target >= {} or >= {}x later",
             fmt_opt(c.no_seed.ratio, 4),
@@ -291,10 +291,11 @@ pub fn misses(t: &Targets, side: u32, optimal_turns: u32, seeding: bool, c: RowC
     out
 }
 
-/// The seeding target: without the seed the colony ends worse, or gets there later.
-fn seeding_shows(t: &Targets, c: RowColonies) -> bool {
-    let worse = c.no_seed.ratio.is_none_or(|r| r >= t.seedless_ratio);
-    let later = match (c.no_seed.mean_stabilized, c.jpiaco.mean_stabilized) {
+/// The seeding target: without the seed (`no_seed`) the colony ends worse than `seeded`'s
+/// target allows, or gets there later.
+pub fn seeding_shows(t: &Targets, seeded: &CompareRow, no_seed: &CompareRow) -> bool {
+    let worse = no_seed.ratio.is_none_or(|r| r >= t.seedless_ratio);
+    let later = match (no_seed.mean_stabilized, seeded.mean_stabilized) {
         (Some(off), Some(on)) => off >= t.seedless_slowdown * on,
         (None, _) => true,
         (Some(_), None) => false,

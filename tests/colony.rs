@@ -8,7 +8,7 @@ use jpiaco::grid::{euclid, Grid, Rule};
 use jpiaco::metrics::path_metrics;
 use jpiaco::power::pow;
 use jpiaco::rng::Rng;
-use jpiaco::{Colony, DeadEnd, Params, SeedMode};
+use jpiaco::{generate, Colony, DeadEnd, Params, SeedMode};
 
 fn classic20() -> (Grid, u32, u32) {
     let g = common::load("classic20.txt");
@@ -625,4 +625,61 @@ fn the_default_heuristic_of_a_cell_ignores_a_far_wall() {
         ..Params::default()
     };
     assert_ne!(start_etas(&open, &oracle), start_etas(&walled, &oracle));
+}
+
+/// JPS seeding is load-bearing on the page's own maps: on the default map (classic20) and
+/// the presets with more than one way through (arena, random, blocks and rooms at the
+/// page's 40x40 and a few seeds), switching seeding off leaves JPIACO worse or slower, by
+/// the quality suite's seeding target. (The empty preset's optimum is the straight
+/// diagonal the heuristic points along, and a maze has one way through: nothing for a
+/// seed to show there.)
+#[test]
+fn switching_seeding_off_shows_on_the_pages_maps() {
+    use jpiaco::experiment::{compare, Variant};
+    use jpiaco::suite::{seeding_shows, TARGETS};
+    let mut maps: Vec<(String, Grid, u32, u32)> = Vec::new();
+    let (grid, s, g) = classic20();
+    maps.push(("classic20".into(), grid, s, g));
+    let arena = jpiaco::suite::movingai_maps().remove(0);
+    maps.push(("arena".into(), arena.grid, arena.start, arena.goal));
+    for seed in [1, 2] {
+        for (kind, mut grid) in [
+            ("random", generate::random_obstacles(40, 40, 0.25, seed).unwrap()),
+            ("blocks", generate::blocks(40, 40, 0.25, seed).unwrap()),
+            (
+                "rooms",
+                generate::rooms(40, 40, generate::ROOM_SIDE, generate::ROOM_EXTRA_DOORS, seed)
+                    .unwrap(),
+            ),
+        ] {
+            let ((sx, sy), (gx, gy), _) = generate::connect_corners(&mut grid);
+            let (s, g) = (grid.index(sx, sy), grid.index(gx, gy));
+            maps.push((format!("{kind} seed {seed}"), grid, s, g));
+        }
+    }
+    for rule in [Rule::Strict, Rule::Cut] {
+        let on = Params {
+            rule,
+            ..Params::default()
+        };
+        let off = Params {
+            jps_seed: false,
+            ..on.clone()
+        };
+        let variants = [
+            Variant { name: "jpiaco", params: on },
+            Variant { name: "no_seed", params: off },
+        ];
+        for (name, grid, s, g) in &maps {
+            let r = compare(grid, *s, *g, &variants, 4).unwrap();
+            assert!(
+                seeding_shows(&TARGETS, &r.rows[0], &r.rows[1]),
+                "{name} {rule}: seeded {:?} at {:?}, seeding off {:?} at {:?}",
+                r.rows[0].ratio,
+                r.rows[0].mean_stabilized,
+                r.rows[1].ratio,
+                r.rows[1].mean_stabilized
+            );
+        }
+    }
 }
