@@ -56,7 +56,13 @@ for (const side of SIDES) {
     };
     requestAnimationFrame(tick);
   }), MEASURE_MS);
-  results.push({ map: `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`, ants: 50, ...m });
+  // Both boards show a best length once the run is past 100 iterations.
+  const best = await page.evaluate(() => ({
+    iterations: jpiacoPage.world.iteration(),
+    aco: document.querySelector('[data-testid=best-length-aco]').textContent,
+    jpiaco: document.querySelector('[data-testid=best-length-jpiaco]').textContent,
+  }));
+  results.push({ map: `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`, ants: 50, ...m, best });
   await page.close();
 }
 await ctx.close();
@@ -66,7 +72,7 @@ const out = { wasm: { file: wasmFile, bytes: wasmBytes, gzip_bytes: wasmGzip }, 
 mkdirSync(join(root, 'bench-out'), { recursive: true });
 writeFileSync(join(root, 'bench-out', 'page.json'), JSON.stringify(out, null, 2));
 console.log(JSON.stringify(out, null, 2));
-console.log('\n| map | fps (both colonies, speed max) | iterations/s per colony | step ms/frame | draw ms/frame |');
-console.log('| --- | --- | --- | --- | --- |');
-for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} |`);
+console.log('\n| map | fps (both colonies, speed max) | iterations/s per colony | step ms/frame | draw ms/frame | best length aco / jpiaco (iteration) |');
+console.log('| --- | --- | --- | --- | --- | --- |');
+for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} | ${r.best.aco} / ${r.best.jpiaco} (${r.best.iterations}) |`);
 console.log(`\nwasm: ${wasmBytes} bytes (${wasmGzip} gzipped)`);
