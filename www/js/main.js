@@ -8,6 +8,7 @@ import { attachPointer } from './pointer.js';
 import { ParamsPanel } from './params.js';
 import { ExplainPanel } from './explain.js';
 import * as storage from './storage.js';
+import { Alerts } from './alerts.js';
 
 /** Largest file the page reads (the parser's own limit is the same). */
 const MAX_FILE_BYTES = 40 * 1024 * 1024;
@@ -32,10 +33,23 @@ function bindings() {
   });
 }
 
+/** Routine text (and the reply to a click that could not be done): the next one replaces it. */
 function setStatus(text, kind = 'info') {
   const el = $('status');
   el.textContent = text;
   el.className = kind;
+}
+
+/**
+ * What the user must act on, by kind (the README's "The page" lists them): storage,
+ * unreachable, paused, file, report, export, restore, error.
+ */
+const alerts = new Alerts($('alerts'));
+const UNREACHABLE = 'Goal unreachable: no path joins S and G. Erase a wall or move a marker.';
+
+/** Counts a finished load (a preset, a map file, a run report; loaded or refused) for tests. */
+function countLoad() {
+  document.body.dataset.loads = String(Number(document.body.dataset.loads || 0) + 1);
 }
 
 const fmt = (v, d = 4) => (v == null || Number.isNaN(v) ? '-' : Number(v).toFixed(d));
@@ -63,24 +77,32 @@ async function main() {
 
   const machine = new Machine((state) => {
     $('state').textContent = state;
+    $('state').dataset.state = state;
     for (const b of ['play', 'pause', 'step', 'reset']) $(b).disabled = !machine.can(b);
     dirty = true;
   });
   machine.onChange('idle');
 
   // ---- saving ----
+  // body[data-save]: "pending" from a change until its save ran, then "saved" or "failed".
   let saveTimer = null;
   let storageWarned = false;
   function persist() {
     clearTimeout(saveTimer);
+    document.body.dataset.save = 'pending';
     saveTimer = setTimeout(() => {
       const link = world.toLink();
       storage.writeHash(link);
       const err = storage.save(link);
-      // Say it once: the map is still in the page and in the link.
-      if (err && !storageWarned) {
+      document.body.dataset.save = err ? 'failed' : 'saved';
+      if (!err) {
+        storageWarned = false;
+        alerts.clear('storage');
+      } else if (!storageWarned) {
+        // Once until storage works again (a dismissed warning stays dismissed): the map is
+        // still in the page and in the link.
         storageWarned = true;
-        setStatus(err, 'error');
+        alerts.raise('storage', err);
       }
     }, SAVE_DELAY_MS);
   }
@@ -114,7 +136,7 @@ async function main() {
     try {
       world.runJps();
     } catch (e) {
-      setStatus(e.message, 'error');
+      alerts.raise('error', e.message);
     }
     showStats();
     layout();
@@ -126,11 +148,38 @@ async function main() {
   function showJpsStatus() {
     const r = world.jps;
     if (!r) return;
-    if (!r.found) setStatus('Goal unreachable: no path joins S and G. Erase a wall or move a marker.', 'error');
-    else setStatus(`${EXACT_NAMES[r.algo] || r.algo} (exact): optimal length ${r.length.toFixed(4)}, fewest turns ${world.fewestTurns}; ${r.jumpPoints.length} jump points on the path, ${r.generated.length} generated, ${r.expanded} expanded.`);
+    const name = EXACT_NAMES[r.algo] || r.algo;
+    if (!r.found) setStatus(`${name} (exact): no path from S to G.`);
+    else setStatus(`${name} (exact): optimal length ${r.length.toFixed(4)}, fewest turns ${world.fewestTurns}; ${r.jumpPoints.length} jump points on the path, ${r.generated.length} generated, ${r.expanded} expanded.`);
+  }
+
+  // The unreachable and paused alerts follow the exact search: raised once per search that
+  // finds no path (so a dismissed one stays dismissed), cleared by one that finds a path.
+  let reachFor = null;
+  function showReach() {
+    const r = world.jps;
+    if (!r) return;
+    if (r.found) {
+      alerts.clear('unreachable');
+      alerts.clear('paused');
+    } else if (r !== reachFor) {
+      alerts.raise('unreachable', UNREACHABLE);
+    }
+    reachFor = r;
+  }
+
+  /** A run that cannot start: no path (world.reset says it in full) or another error. */
+  function cannotRun(e) {
+    if (world.jps && !world.jps.found) {
+      reachFor = world.jps;
+      alerts.raise('unreachable', e.message);
+    } else {
+      alerts.raise('error', e.message);
+    }
   }
 
   function showStats() {
+    showReach();
     const opt = world.optimal();
     $('optimal-length').textContent = opt == null ? '-' : opt.toFixed(4);
     $('fewest-turns').textContent = opt == null || world.fewestTurns == null ? '-' : String(world.fewestTurns);
@@ -159,7 +208,7 @@ async function main() {
     try {
       world.reset();
     } catch (e) {
-      setStatus(e.message, 'error');
+      cannotRun(e);
       return false;
     }
     const r = world.jps;
@@ -174,11 +223,11 @@ async function main() {
       if (world.iteration() > 0 && e.kind === 'unreachable') {
         // An edit cut the goal off mid-run: the run waits, whole, for an edit that joins
         // them again (then Play goes on from the same iteration).
-        setStatus(`The goal is cut off from the start: the run is paused at iteration ${world.iteration()}. Erase a wall to go on.`, 'error');
+        alerts.raise('paused', `The goal is cut off from the start: the run is paused at iteration ${world.iteration()}. Erase a wall to go on.`);
         machine.send('pause');
         return false;
       }
-      setStatus(e.message, 'error');
+      alerts.raise('error', e.message);
       machine.send('fail');
       return false;
     }
@@ -215,11 +264,12 @@ async function main() {
 
   function reset() {
     machine.send('reset');
+    alerts.clear('paused');
     try {
       world.reset();
       showJpsStatus();
     } catch (e) {
-      setStatus(e.message, 'error');
+      cannotRun(e);
     }
     showStats();
     dirty = true;
@@ -324,9 +374,9 @@ async function main() {
         if (r.found) world.applyEdits();
         setStatus(r.found
           ? `${what} at iteration ${world.iteration()}: the optimum is now ${r.length.toFixed(4)}; the run goes on.`
-          : 'The goal is cut off from the start: erase a wall to go on.', r.found ? 'ok' : 'error');
+          : `${what} at iteration ${world.iteration()}: no path from S to G.`, r.found ? 'ok' : 'info');
       } catch (e) {
-        setStatus(e.message, 'error');
+        alerts.raise('error', e.message);
       }
       persist();
       showStats();
@@ -380,7 +430,7 @@ async function main() {
       strokeFrom = null;
       edited('Map changed');
     },
-    error: (e) => setStatus(e.message, 'error'),
+    error: (e) => alerts.raise('error', e.message),
   };
   // ---- explain a move ----
   // When paused (or finished), "Explain a move" opens the panel on JPIACO's first ant; while
@@ -396,7 +446,7 @@ async function main() {
       explain.show('jpiaco', 0, 0);
       setStatus('Explaining ant 1 of JPIACO: "Next move" walks it on; click a cell of any ant\'s path on either board to explain that move.');
     } catch (e) {
-      setStatus(e.message, 'error');
+      alerts.raise('error', e.message);
     }
   });
   const pickOn = (name) => (x, y) => {
@@ -404,7 +454,7 @@ async function main() {
     try {
       if (!explain.showAt(name, x, y)) setStatus(`No ant of the last iteration walked through (${x}, ${y}) on this board.`, 'error');
     } catch (e) {
-      setStatus(e.message, 'error');
+      alerts.raise('error', e.message);
     }
     return true;
   };
@@ -467,10 +517,13 @@ async function main() {
         else if (name === 'maze') world.loadMaze(w, h, seed);
       }
       mapChanged();
+      alerts.clear('file');
       const opt = world.optimal();
-      setStatus(`Loaded preset ${$('preset').selectedOptions[0].textContent} (${world.width()}x${world.height()})${opt == null ? ' — goal unreachable' : `, optimal length ${opt.toFixed(4)}`}${carvedNote(carved)}.`, opt == null ? 'error' : 'ok');
+      setStatus(`Loaded preset ${$('preset').selectedOptions[0].textContent} (${world.width()}x${world.height()})${opt == null ? ' — goal unreachable' : `, optimal length ${opt.toFixed(4)}`}${carvedNote(carved)}.`, 'ok');
     } catch (e) {
-      setStatus(`Preset not loaded: ${e.message}. The current map is kept.`, 'error');
+      alerts.raise('file', `Preset not loaded: ${e.message}. The current map is kept.`);
+    } finally {
+      countLoad();
     }
   }
   $('preset').addEventListener('change', () => loadPreset($('preset').value));
@@ -478,20 +531,23 @@ async function main() {
 
   async function openFile(file) {
     if (!file) return;
-    if (file.size > MAX_FILE_BYTES) {
-      setStatus(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest map file accepted is 40 MB. The current map is kept.`, 'error');
-      return;
-    }
-    let text;
     try {
-      text = await file.text();
-      world.loadText(text);
-    } catch (e) {
-      setStatus(`${file.name} was not loaded: ${e.message}. The current map is kept.`, 'error');
-      return;
+      if (file.size > MAX_FILE_BYTES) {
+        alerts.raise('file', `${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest map file accepted is 40 MB. The current map is kept.`);
+        return;
+      }
+      try {
+        world.loadText(await file.text());
+      } catch (e) {
+        alerts.raise('file', `${file.name} was not loaded: ${e.message}. The current map is kept.`);
+        return;
+      }
+      mapChanged();
+      alerts.clear('file');
+      setStatus(`Opened ${file.name} (${world.width()}x${world.height()}).`, 'ok');
+    } finally {
+      countLoad();
     }
-    mapChanged();
-    setStatus(`Opened ${file.name} (${world.width()}x${world.height()}).`, 'ok');
   }
   $('file').addEventListener('change', (ev) => {
     openFile(ev.target.files[0]);
@@ -523,7 +579,7 @@ async function main() {
     a.click();
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }
-  const savePng = (canvas, name) => canvas.toBlob((b) => (b ? downloadBlob(b, name) : setStatus('The image could not be made.', 'error')), 'image/png');
+  const savePng = (canvas, name) => canvas.toBlob((b) => (b ? downloadBlob(b, name) : alerts.raise('export', `${name} could not be made.`)), 'image/png');
   const on = (id, f) => { const el = $(id); if (el) el.addEventListener('click', f); };
   on('export-chart-svg', () => downloadBlob(new Blob([chart.toSvg()], { type: 'image/svg+xml' }), 'jpiaco-chart.svg'));
   on('export-chart-png', () => savePng($('chart'), 'jpiaco-chart.png'));
@@ -532,23 +588,31 @@ async function main() {
   on('export-report', () => {
     try {
       downloadBlob(new Blob([world.runReport()], { type: 'application/json' }), 'jpiaco-run.json');
+      alerts.clear('export');
       setStatus(`Saved the run report (${world.iteration()} iterations); "Open run report" runs it again exactly.`, 'ok');
     } catch (e) {
-      setStatus(`No run report: ${e.message}`, 'error');
+      alerts.raise('export', `No run report: ${e.message}`);
     }
   });
   async function openReport(file) {
     if (!file) return;
+    try {
+      await reopen(file);
+    } finally {
+      countLoad();
+    }
+  }
+  async function reopen(file) {
     const limit = wasm.Planner.maxReportBytes();
     if (file.size > limit) {
-      setStatus(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest run report accepted is ${limit / 1048576} MB. The current map and run are kept.`, 'error');
+      alerts.raise('report', `${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest run report accepted is ${limit / 1048576} MB. The current map and run are kept.`);
       return;
     }
     let check;
     try {
       check = world.openReport(await file.text());
     } catch (e) {
-      setStatus(`${file.name} was not opened: ${e.message}. The current map and run are kept.`, 'error');
+      alerts.raise('report', `${file.name} was not opened: ${e.message}. The current map and run are kept.`);
       return;
     }
     machine.send('reset');
@@ -562,9 +626,13 @@ async function main() {
     showStats();
     dirty = true;
     const bests = world.names.map((n) => `${n} best ${fmt(world.last[n] && world.last[n].bestLength)}`).join(', ');
-    setStatus(check.reproduced
-      ? `Opened ${file.name}: ${check.iterations} iterations run again, reproduced exactly (${bests}).`
-      : `Opened ${file.name}: run again, but it differs from the report: ${check.difference}.`, check.reproduced ? 'ok' : 'error');
+    if (check.reproduced) {
+      alerts.clear('report');
+      setStatus(`Opened ${file.name}: ${check.iterations} iterations run again, reproduced exactly (${bests}).`, 'ok');
+    } else {
+      alerts.raise('report', `Opened ${file.name}: run again, but it differs from the report: ${check.difference}.`);
+      setStatus(`Opened ${file.name}: ${check.iterations} iterations run again (${bests}).`);
+    }
   }
   const reportInput = $('open-report');
   if (reportInput) {
@@ -588,35 +656,41 @@ async function main() {
   });
 
   // ---- restore ----
-  let restored = null;
+  // A link or saved map that cannot be read raises `restore`, which only a dismiss clears.
+  const unread = [];
+  let fromLink = false;
   const hash = storage.readHash();
   if (hash) {
     try {
       world.loadLink(hash);
-      restored = 'Loaded the map from the link.';
+      fromLink = true;
     } catch (e) {
-      restored = { error: `The link is broken (${e.message}); it was not loaded.` };
+      unread.push(`The link is broken (${e.message}); it was not loaded.`);
     }
   }
-  if (!restored || restored.error) {
+  if (!fromLink) {
     const saved = storage.load();
+    if (saved.error) {
+      // The save that follows fails too: one storage warning.
+      storageWarned = true;
+      alerts.raise('storage', saved.error);
+    }
     if (saved.link) {
       try {
         world.loadLink(saved.link);
       } catch (e) {
         await loadPreset('classic20');
-        restored = { error: `${restored ? restored.error + ' ' : ''}The saved map could not be read (${e.message}); loaded the classic map.` };
+        unread.push(`The saved map could not be read (${e.message}); loaded the classic map.`);
       }
     } else {
       await loadPreset('classic20');
     }
-    if (saved.error && !restored) restored = { error: saved.error };
   }
+  if (unread.length) alerts.raise('restore', unread.join(' '));
   panel.refresh();
   syncSwitches();
   mapChanged();
-  if (restored && restored.error) setStatus(restored.error, 'error');
-  else if (restored) setStatus(restored, 'ok');
+  if (fromLink) setStatus('Loaded the map from the link.', 'ok');
 
   // Hooks for tests and the console.
   window.jpiacoPage = {
@@ -636,4 +710,4 @@ async function main() {
   requestAnimationFrame(frame);
 }
 
-main().catch((e) => setStatus(`The planner could not start: ${e.message}`, 'error'));
+main().catch((e) => alerts.raise('error', `The planner could not start: ${e.message}`));
