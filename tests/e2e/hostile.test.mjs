@@ -7,6 +7,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serve } from './server.mjs';
 import { launch } from './browser.mjs';
+import { afterLoad, afterSave, alertOf, untilState } from './hooks.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..', '..');
@@ -40,6 +41,8 @@ async function open({ init, hash = '' } = {}) {
 
 const status = (page) => page.textContent('[data-testid=status]');
 const cells = (page) => page.evaluate(() => Array.from(jpiacoPage.world.cells()));
+const cellAt = (page, x, y) => page.evaluate(([x, y]) => jpiacoPage.world.cells()[y * jpiacoPage.world.width() + x], [x, y]);
+const alertCount = (page) => page.evaluate(() => document.querySelectorAll('[data-testid=alerts] li').length);
 
 async function paintCell(page, x, y) {
   const box = await page.locator('[data-testid=grid]').boundingBox();
@@ -62,15 +65,18 @@ function dropFile(page, name, size, fill) {
 test('a 50 MB file is refused with a message and the map is kept', async () => {
   const page = await open();
   const before = await cells(page);
-  await dropFile(page, 'huge.map', 50 * 1024 * 1024, '.');
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('huge.map'));
-  assert.match(await status(page), /50\.0 MB; the largest map file accepted is 40 MB/);
+  await afterLoad(page, () => dropFile(page, 'huge.map', 50 * 1024 * 1024, '.'));
+  assert.match(await alertOf(page, 'file'), /huge\.map is 50\.0 MB; the largest map file accepted is 40 MB/);
   assert.deepEqual(await cells(page), before);
-  // Just under the limit but not a map: the parser's error, the map kept.
-  await dropFile(page, 'junk.txt', 1024 * 1024, 'z');
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('junk.txt'));
-  assert.match(await status(page), /line 1: column 1: unexpected 'z'/);
+  // Just under the limit but not a map: the parser's error, in the same alert; the map kept.
+  await afterLoad(page, () => dropFile(page, 'junk.txt', 1024 * 1024, 'z'));
+  assert.match(await alertOf(page, 'file'), /junk\.txt was not loaded: line 1: column 1: unexpected 'z'/);
+  assert.equal(await page.locator('[data-testid=alert-file]').count(), 1, 'one alert per kind');
   assert.deepEqual(await cells(page), before);
+  // A map that loads clears it.
+  await afterLoad(page, () => page.setInputFiles('[data-testid=file]', { name: 'ok.txt', mimeType: 'text/plain', buffer: Buffer.from('000\n010\n000\n') }));
+  assert.equal(await alertOf(page, 'file'), null);
+  assert.match(await status(page), /Opened ok\.txt/);
   assert.deepEqual(page.errors, []);
   await page.close();
 });
@@ -78,10 +84,9 @@ test('a 50 MB file is refused with a message and the map is kept', async () => {
 test('user text is shown as text, never as markup', async () => {
   const page = await open();
   const name = '<img src=x onerror="window.__owned=1">.map';
-  await page.setInputFiles('[data-testid=file]', { name, mimeType: 'text/plain', buffer: Buffer.from('<b>not a map</b>\n') });
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('was not loaded'));
-  assert.ok((await status(page)).includes(name), 'the name appears literally');
-  assert.equal(await page.evaluate(() => document.querySelectorAll('#status *').length), 0);
+  await afterLoad(page, () => page.setInputFiles('[data-testid=file]', { name, mimeType: 'text/plain', buffer: Buffer.from('<b>not a map</b>\n') }));
+  assert.ok((await alertOf(page, 'file')).includes(`${name} was not loaded`), 'the name appears literally');
+  assert.equal(await page.evaluate(() => document.querySelectorAll('#status *, [data-testid=alerts] .alert-text *, img').length), 0);
   assert.equal(await page.evaluate(() => window.__owned), undefined);
   for (const f of readdirSync(join(root, 'www', 'js'))) {
     const src = readFileSync(join(root, 'www', 'js', f), 'utf8');
@@ -111,44 +116,91 @@ test('the Content-Security-Policy allows the page and blocks injected scripts', 
   await page.close();
 });
 
-test('localStorage full: a message, and the map stays in the page', async () => {
-  const page = await open({
-    init: () => {
-      Storage.prototype.setItem = () => { throw new DOMException('quota', 'QuotaExceededError'); };
-    },
-  });
-  await paintCell(page, 10, 2);
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('Could not save'));
-  assert.match(await status(page), /QuotaExceededError/);
-  assert.equal((await cells(page))[2 * 20 + 10], 1);
-  assert.deepEqual(page.errors, []);
-  await page.close();
-});
+// Storage that fails while window.__storageFails is true: full (every write throws) or off
+// (reaching localStorage at all throws, as with storage disabled); false, it works again.
+const STORAGE = {
+  full: () => {
+    window.__storageFails = true;
+    const setItem = Storage.prototype.setItem;
+    Storage.prototype.setItem = function (key, value) {
+      if (window.__storageFails) throw new DOMException('quota', 'QuotaExceededError');
+      return setItem.call(this, key, value);
+    };
+  },
+  off: () => {
+    window.__storageFails = true;
+    const real = window.localStorage;
+    Object.defineProperty(window, 'localStorage', {
+      get() {
+        if (window.__storageFails) throw new DOMException('denied', 'SecurityError');
+        return real;
+      },
+    });
+  },
+};
+/** The run length of the test below: it finishes by itself. */
+const RUN = 10;
 
-test('localStorage disabled: the page starts, says so, and works', async () => {
-  const page = await open({
-    init: () => {
-      Object.defineProperty(window, 'localStorage', { get() { throw new DOMException('denied', 'SecurityError'); } });
-    },
+for (const [mode, says] of [['full', /Could not save the map .*QuotaExceededError/], ['off', /Saved maps are unavailable .*SecurityError/]]) {
+  test(`localStorage ${mode}: the warning stays through a stroke, a preset and a run, and goes once a save works or on Dismiss`, async () => {
+    const page = await open({ init: STORAGE[mode] });
+    // Full: the first save (just after the start) fails; off: reading the saved map already did.
+    await page.waitForSelector('[data-testid=alert-storage]');
+    assert.match(await alertOf(page, 'storage'), says);
+    const stays = async (what) => assert.match(await alertOf(page, 'storage') ?? 'no warning', says, `after ${what}`);
+
+    // A stroke: the map changes in the page, the status line gives the exact search, the save fails.
+    const was = await cellAt(page, 10, 2);
+    assert.equal(await afterSave(page, () => paintCell(page, 10, 2)), 'failed');
+    assert.equal(await cellAt(page, 10, 2), 1 - was, 'the stroke is on the map');
+    assert.match(await status(page), /\(exact\): optimal length/);
+    await stays('a stroke');
+
+    // A preset load.
+    assert.equal(await afterSave(page, () => afterLoad(page, () => page.selectOption('[data-testid=preset]', 'empty'))), 'failed');
+    assert.match(await status(page), /^Loaded preset Empty/);
+    await stays('a preset load');
+
+    // A run of RUN iterations, to its end.
+    await afterSave(page, async () => {
+      await page.fill('#param-iterations', String(RUN));
+      await page.dispatchEvent('#param-iterations', 'change');
+    });
+    await page.evaluate(() => jpiacoPage.setSpeed(61));
+    await page.click('[data-testid=play]');
+    await untilState(page, 'finished');
+    assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), String(RUN));
+    assert.match(await status(page), new RegExp(`^Finished ${RUN} iterations`));
+    await stays(`a run of ${RUN} iterations`);
+
+    // Storage works again: the next save clears the warning.
+    await page.evaluate(() => { window.__storageFails = false; });
+    assert.equal(await afterSave(page, () => paintCell(page, 5, 5)), 'saved');
+    assert.equal(await alertOf(page, 'storage'), null, 'a save that works clears the warning');
+    assert.equal(await page.isHidden('[data-testid=alerts]'), true, 'the empty list is hidden');
+
+    // It fails again: warned again; Dismiss clears it, and it stays dismissed while saves fail.
+    await page.evaluate(() => { window.__storageFails = true; });
+    assert.equal(await afterSave(page, () => paintCell(page, 6, 5)), 'failed');
+    assert.match(await alertOf(page, 'storage'), /Could not save the map/);
+    await page.click('[data-testid=dismiss-storage]');
+    assert.equal(await alertOf(page, 'storage'), null, 'dismissed');
+    assert.equal(await afterSave(page, () => paintCell(page, 7, 5)), 'failed');
+    assert.equal(await alertOf(page, 'storage'), null, 'stays dismissed');
+    assert.equal(await alertCount(page), 0);
+    assert.deepEqual(page.errors, []);
+    await page.close();
   });
-  assert.match(await status(page), /unavailable|Could not save/);
-  await paintCell(page, 10, 2);
-  assert.equal((await cells(page))[2 * 20 + 10], 1);
-  await page.click('[data-testid=step]');
-  assert.equal(await page.textContent('[data-testid=iteration-aco]'), '1');
-  assert.deepEqual(page.errors, []);
-  await page.close();
-});
+}
 
 test('broken and garbled links keep the saved map', async () => {
   const first = await open();
-  await paintCell(first, 12, 3);
-  await first.waitForTimeout(500);
+  assert.equal(await afterSave(first, () => paintCell(first, 12, 3)), 'saved');
   const saved = await cells(first);
   await first.close();
   for (const hash of ['#v1;20x20;s=0,0', '#%E0%A4%A', '#v1;3x3;s=0,0;g=2,2;m=r9;p=;c=0', '#' + 'x'.repeat(100000)]) {
     const page = await open({ hash });
-    assert.match(await status(page), /link is broken/, hash.slice(0, 30));
+    assert.match(await alertOf(page, 'restore'), /link is broken/, hash.slice(0, 30));
     assert.deepEqual(await cells(page), saved, 'kept the saved map');
     assert.deepEqual(page.errors, []);
     await page.close();
@@ -187,11 +239,18 @@ test('an edit that cuts the goal off mid-run pauses it, and erasing lets it go o
   // Wall the goal corner (19,19) in: (18,19), (18,18), (19,18).
   for (const [x, y] of [[18, 19], [18, 18], [19, 18]]) await paintCell(page, x, y);
   assert.equal(await page.textContent('[data-testid=state]'), 'paused');
+  assert.match(await alertOf(page, 'unreachable'), /Goal unreachable/);
   await page.click('[data-testid=step]');
-  assert.match(await page.textContent('[data-testid=status]'), /cut off/);
+  assert.match(await alertOf(page, 'paused'), /cut off from the start: the run is paused at iteration 2/);
   assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), '2', 'nothing lost, nothing run');
-  // Erase one of the walls: the run goes on from iteration 3.
+  // Routine text does not replace them.
+  await page.click('[data-testid=explain]');
+  assert.match(await status(page), /^Explaining ant 1/);
+  await page.click('[data-testid=explain-close]');
+  assert.ok(await alertOf(page, 'unreachable') && await alertOf(page, 'paused'), 'both alerts stay');
+  // Erase one of the walls: both alerts go and the run goes on from iteration 3.
   await paintCell(page, 19, 18);
+  assert.equal(await alertCount(page), 0);
   await page.click('[data-testid=step]');
   assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), '3');
   assert.deepEqual(page.errors, []);

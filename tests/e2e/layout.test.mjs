@@ -121,12 +121,21 @@ test('1280x800: boards, Play, the counters and the stats without scrolling; squa
 
 test('1280x800 during a run on a random 100x100 map: still all in view', async () => {
   const page = await fresh(laptop);
-  // 30 iterations a second: paused mid-run, before the 100th iteration ends it.
+  // 30 iterations a second, paused mid-run from inside the page: a frame runs at most 60
+  // iterations (MAX_STEPS_PER_FRAME in main.js), so the first frame that sees 40 pauses the
+  // run before its 100th iteration ends it, however slow the machine.
   await page.evaluate(() => { jpiacoPage.loadRandom(100, 100, 0.2, 1); jpiacoPage.setSpeed(30); });
   await page.click('[data-testid=play]');
-  await page.waitForFunction(() => jpiacoPage.world.iteration() >= 40, null, { timeout: 60000 });
-  await page.click('[data-testid=pause]');
+  const at = await page.evaluate(() => new Promise((resolve) => {
+    const look = () => {
+      if (jpiacoPage.world.iteration() < 40) { requestAnimationFrame(look); return; }
+      document.querySelector('[data-testid=pause]').click();
+      resolve(jpiacoPage.world.iteration());
+    };
+    look();
+  }));
   assert.equal(await page.textContent('[data-testid=state]'), 'paused');
+  assert.ok(at >= 40 && at < 100, `paused at iteration ${at}`);
   // Long numbers in the stats table wrap inside the sidebar.
   await assertNoHorizontalScroll(page, 'running');
   for (const s of AT_A_GLANCE) await assertInView(page, s);

@@ -7,6 +7,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serve } from './server.mjs';
 import { launch } from './browser.mjs';
+import { afterLoad, afterSave, alertOf, untilState } from './hooks.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const dist = join(here, '..', '..', 'dist');
@@ -61,9 +62,18 @@ const cellsOf = (page, which) => page.evaluate((w) => Array.from(jpiacoPage.worl
 async function loadPreset(page, name, w, h) {
   if (w) await page.fill('#map-w', String(w));
   if (h) await page.fill('#map-h', String(h));
-  await page.selectOption('[data-testid=preset]', name);
-  await page.waitForFunction((n) => document.querySelector('[data-testid=status]').textContent.includes('Loaded preset'), name);
+  await afterLoad(page, () => page.selectOption('[data-testid=preset]', name));
+  assert.match(await text(page, 'status'), /^Loaded preset/, name);
 }
+
+/** Opens a file through the map picker; resolves once the page has loaded or refused it. */
+const openMap = (page, name, body) => afterLoad(page, () => page.setInputFiles('[data-testid=file]', { name, mimeType: 'text/plain', buffer: Buffer.from(body) }));
+
+/**
+ * Iterations of a run that must still be running when a test checks (the default 100 ends
+ * in seconds at the speeds used, sooner than a test on a loaded machine may look).
+ */
+const LONG_RUN = 100000;
 
 test('painting a wall by dragging blocks those cells on both maps', async () => {
   const page = await fresh();
@@ -139,35 +149,36 @@ test('presets, files, reload and bad input', async () => {
 
   // Open a map file through the picker.
   const map = 'type octile\nheight 4\nwidth 6\nmap\n......\n.@@@@.\n......\n@@@@@.\n';
-  await page.setInputFiles('[data-testid=file]', { name: 'small.map', mimeType: 'text/plain', buffer: Buffer.from(map) });
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('Opened small.map'));
+  await openMap(page, 'small.map', map);
+  assert.match(await text(page, 'status'), /^Opened small\.map/);
   const opened = await cellsOf(page, 'jpiaco');
   assert.equal(opened.length, 24);
   assert.deepEqual(opened.slice(6, 12), [0, 1, 1, 1, 1, 0]);
 
   // Drop a file on a board.
-  await page.evaluate(() => {
+  await afterLoad(page, () => page.evaluate(() => {
     const dt = new DataTransfer();
     dt.items.add(new File(['0000000\n0111110\n0000000\n'], 'dropped.txt', { type: 'text/plain' }));
     document.querySelector('[data-testid=grid]').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-  });
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('Opened dropped.txt'));
+  }));
+  assert.match(await text(page, 'status'), /^Opened dropped\.txt/);
   assert.deepEqual(await page.evaluate(() => [jpiacoPage.world.width(), jpiacoPage.world.height()]), [7, 3]);
-  await page.setInputFiles('[data-testid=file]', { name: 'small.map', mimeType: 'text/plain', buffer: Buffer.from(map) });
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('Opened small.map'));
-
-  // Reload: the map is kept.
-  await page.waitForTimeout(600);
+  // Reload once the map is saved: it is kept.
+  assert.equal(await afterSave(page, () => openMap(page, 'small.map', map)), 'saved');
   await page.reload();
   await page.waitForSelector('body[data-ready=true]');
   assert.deepEqual(await cellsOf(page, 'jpiaco'), opened);
 
   // A bad file shows a message and keeps the map.
-  await page.setInputFiles('[data-testid=file]', { name: 'bad.map', mimeType: 'text/plain', buffer: Buffer.from('type octile\nheight 2\nwidth 2\nmap\n..\n.X\n') });
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('bad.map was not loaded'));
-  const status = await text(page, 'status');
-  assert.match(status, /line 6/);
+  await openMap(page, 'bad.map', 'type octile\nheight 2\nwidth 2\nmap\n..\n.X\n');
+  assert.match(await alertOf(page, 'file'), /^bad\.map was not loaded: .*line 6/);
   assert.deepEqual(await cellsOf(page, 'jpiaco'), opened);
+  // It stays through routine messages until dismissed.
+  await page.click('[data-testid=new-seed]');
+  assert.match(await text(page, 'status'), /^New seed/);
+  assert.match(await alertOf(page, 'file'), /^bad\.map/);
+  await page.click('[data-testid=dismiss-file]');
+  assert.equal(await alertOf(page, 'file'), null);
 
   // A bad parameter shows a message next to its field and is not applied.
   await page.fill('#param-alpha', '-1');
@@ -178,12 +189,15 @@ test('presets, files, reload and bad input', async () => {
   await page.dispatchEvent('#param-ants', 'change');
   assert.equal(await page.evaluate(() => jpiacoPage.world.views.aco.params().ants), 12);
 
-  // An unreachable goal is reported in the status line.
-  await page.setInputFiles('[data-testid=file]', { name: 'walled.txt', mimeType: 'text/plain', buffer: Buffer.from('00100\n00100\n00100\n') });
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('Opened walled.txt'));
+  // An unreachable goal is an alert, and Play says why it cannot start; a map that joins
+  // S and G clears it.
+  await openMap(page, 'walled.txt', '00100\n00100\n00100\n');
+  assert.match(await alertOf(page, 'unreachable'), /unreachable/i);
   await page.click('[data-testid=play]');
-  assert.match(await text(page, 'status'), /unreachable/i);
+  assert.match(await alertOf(page, 'unreachable'), /^Goal unreachable: no path from start \(0,0\) to goal \(4,2\)/);
   assert.equal(await page.textContent('[data-testid=state]'), 'idle');
+  await openMap(page, 'open.txt', '00000\n00100\n00100\n');
+  assert.equal(await alertOf(page, 'unreachable'), null);
   assert.deepEqual(page.errors, []);
   await page.close();
 });
@@ -197,7 +211,7 @@ test('a shared link opens the same map; a broken link keeps the current one', as
   assert.deepEqual(await cellsOf(other, 'jpiaco'), cells);
   await other.close();
   const broken = await open('#' + encodeURIComponent(link.slice(0, link.length / 2)));
-  assert.match(await text(broken, 'status'), /link is broken/);
+  assert.match(await alertOf(broken, 'restore'), /link is broken/);
   assert.equal((await cellsOf(broken, 'jpiaco')).length, cells.length, 'kept the saved map');
   assert.deepEqual(broken.errors, []);
   await broken.close();
@@ -210,12 +224,8 @@ test('generated presets always join S and G; a carved passage is reported', asyn
   assert.equal(await page.inputValue('#density'), '25');
   await loadPreset(page, 'random', 100, 100);
   for (let i = 0; i < 4; i++) {
-    if (i > 0) {
-      // Again, with another random seed.
-      await page.evaluate(() => { document.querySelector('[data-testid=status]').textContent = ''; });
-      await page.click('#apply-preset');
-      await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('Loaded preset'));
-    }
+    // Again, with another random seed.
+    if (i > 0) await afterLoad(page, () => page.click('#apply-preset'));
     const status = await text(page, 'status');
     assert.match(status, /^Loaded preset Random obstacles \(100x100\), optimal length \d+\.\d{4}/);
     assert.doesNotMatch(status, /unreachable/i);
@@ -228,8 +238,7 @@ test('generated presets always join S and G; a carved passage is reported', asyn
   });
   assert.notEqual(seed, null, 'no seed in 0..200 needed a passage');
   await page.evaluate((s) => { Math.random = () => s / 2 ** 31; }, seed);
-  await page.click('#apply-preset');
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.includes('carved'));
+  await afterLoad(page, () => page.click('#apply-preset'));
   assert.match(await text(page, 'status'), /optimal length \d+\.\d{4} — carved a passage through \d+ walls? to connect S and G\.$/);
   const cells = await cellsOf(page, 'jpiaco');
   assert.deepEqual(await cellsOf(page, 'aco'), cells, 'both boards carved alike');
@@ -270,7 +279,8 @@ test('the random preset at 256 and 512: both colonies show a best length after 1
     await page.evaluate(() => jpiacoPage.setSpeed(61));
     await page.click('[data-testid=play]');
     // The run stops by itself after its 100 iterations (the default K).
-    await page.waitForFunction(() => jpiacoPage.world.iteration() >= 100 && jpiacoPage.machine.state === 'finished', null, { timeout: 100000 });
+    await untilState(page, 'finished', 100000);
+    assert.equal(await num(page, 'iteration-jpiaco'), 100);
     for (const c of ['aco', 'jpiaco']) {
       const best = Number(await text(page, `best-length-${c}`));
       assert.ok(best >= (await num(page, 'optimal-length')) - 1e-6, `${side} ${c}: best length ${best}`);
@@ -410,7 +420,7 @@ test('the curves export as CSV: a header and one line per iteration', async () =
 
 test('a wall across the JPIACO best path while it runs: both runs go on around it, the chart moves the optimum, undo brings the old map back', async () => {
   const page = await fresh();
-  await page.evaluate(() => jpiacoPage.setSpeed(15));
+  await page.evaluate((k) => { jpiacoPage.world.setParams({ iterations: k }); jpiacoPage.setSpeed(15); }, LONG_RUN);
   await page.click('[data-testid=play]');
   await page.waitForFunction(() => Number(document.querySelector('[data-testid=iteration-jpiaco]').textContent) >= 5);
   const before = await page.evaluate(() => ({
@@ -517,8 +527,8 @@ test('a saved run report reopens to the same run, matches the CLI replay, and ba
   // Another page, another map: opening the report brings the run back, exactly.
   const other = await fresh();
   await other.evaluate(() => jpiacoPage.loadRandom(30, 30, 0.2, 5));
-  await openReportFile(other, 'run.json', bytes.toString('utf8'));
-  await other.waitForFunction(() => /reproduced exactly/.test(document.querySelector('[data-testid=status]').textContent));
+  await afterLoad(other, () => openReportFile(other, 'run.json', bytes.toString('utf8')));
+  assert.match(await text(other, 'status'), /^Opened run\.json: 18 iterations run again, reproduced exactly/);
   assert.equal(await text(other, 'iteration-jpiaco'), '18');
   assert.equal(await text(other, 'iteration-aco'), '18');
   const after = await other.evaluate(() => ({
@@ -538,23 +548,26 @@ test('a saved run report reopens to the same run, matches the CLI replay, and ba
     ['other.json', '{"hello": "<b>world</b>"}', /not a run report/],
   ];
   for (const [fname, body, says] of hostile) {
-    await openReportFile(other, fname, body);
-    await other.waitForFunction((f) => document.querySelector('[data-testid=status]').textContent.includes(f), fname);
-    const status = await text(other, 'status');
-    assert.match(status, says, fname);
-    assert.match(status, /kept/, fname);
+    await afterLoad(other, () => openReportFile(other, fname, body));
+    const refused = await alertOf(other, 'report');
+    assert.ok(refused.startsWith(`${fname} was not opened`), refused);
+    assert.match(refused, says, fname);
+    assert.match(refused, /kept/, fname);
     assert.equal(await text(other, 'iteration-jpiaco'), '18', fname);
   }
   assert.equal(await other.evaluate(() => document.querySelectorAll('img').length), 0, 'markup stays text');
   // A 50 MB file is refused before it is read.
-  await other.evaluate(() => {
+  await afterLoad(other, () => other.evaluate(() => {
     const dt = new DataTransfer();
     dt.items.add(new File([new Uint8Array(50 * 1024 * 1024).fill(32)], 'big.json'));
     const input = document.querySelector('[data-testid=open-report]');
     input.files = dt.files;
     input.dispatchEvent(new Event('change'));
-  });
-  await other.waitForFunction(() => /big\.json is 50\.0 MB/.test(document.querySelector('[data-testid=status]').textContent));
+  }));
+  assert.match(await alertOf(other, 'report'), /^big\.json is 50\.0 MB/);
+  // The good report again: reproduced, and the refusal goes.
+  await afterLoad(other, () => openReportFile(other, 'run.json', good));
+  assert.equal(await alertOf(other, 'report'), null);
   assert.deepEqual(page.errors, []);
   assert.deepEqual(other.errors, []);
   await page.close();
@@ -643,8 +656,7 @@ test('explain a move: the candidates of the chosen cell, probabilities summing t
 
 test('painting cell after cell during a run: the optimum (JPS+, updated in place) always equals A*', async () => {
   const page = await fresh();
-  await page.evaluate(() => jpiacoPage.loadRandom(40, 40, 0.2, 3));
-  await page.evaluate(() => jpiacoPage.setSpeed(20));
+  await page.evaluate((k) => { jpiacoPage.loadRandom(40, 40, 0.2, 3); jpiacoPage.world.setParams({ iterations: k }); jpiacoPage.setSpeed(20); }, LONG_RUN);
   await page.click('[data-testid=play]');
   await page.waitForFunction(() => Number(document.querySelector('[data-testid=iteration-jpiaco]').textContent) >= 2);
   const cells = [[10, 10], [11, 10], [12, 11], [20, 5], [20, 6], [20, 7], [30, 30], [5, 35], [35, 5], [25, 25]];

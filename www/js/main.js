@@ -84,7 +84,8 @@ async function main() {
   machine.onChange('idle');
 
   // ---- saving ----
-  // body[data-save]: "pending" from a change until its save ran, then "saved" or "failed".
+  // For tests: body[data-save] is "pending" from a change until its save ran, then "saved"
+  // or "failed"; body[data-saves] counts the saves run.
   let saveTimer = null;
   let storageWarned = false;
   function persist() {
@@ -95,6 +96,7 @@ async function main() {
       storage.writeHash(link);
       const err = storage.save(link);
       document.body.dataset.save = err ? 'failed' : 'saved';
+      document.body.dataset.saves = String(Number(document.body.dataset.saves || 0) + 1);
       if (!err) {
         storageWarned = false;
         alerts.clear('storage');
@@ -133,6 +135,8 @@ async function main() {
   // ---- state changes ----
   function mapChanged(message) {
     if (machine.state !== 'editing') machine.send('reset');
+    // The run is gone: so is the pause it waited in.
+    alerts.clear('paused');
     try {
       world.runJps();
     } catch (e) {
