@@ -144,52 +144,57 @@ const RUN = 10;
 for (const [mode, says] of [['full', /Could not save the map .*QuotaExceededError/], ['off', /Saved maps are unavailable .*SecurityError/]]) {
   test(`localStorage ${mode}: the warning stays through a stroke, a preset and a run, and goes once a save works or on Dismiss`, async () => {
     const page = await open({ init: STORAGE[mode] });
-    // Full: the first save (just after the start) fails; off: reading the saved map already did.
-    await page.waitForSelector('[data-testid=alert-storage]');
-    assert.match(await alertOf(page, 'storage'), says);
-    const stays = async (what) => assert.match(await alertOf(page, 'storage') ?? 'no warning', says, `after ${what}`);
+    try {
+      // Full: the first save (just after the start) fails; off: reading the saved map already did.
+      await page.waitForSelector('[data-testid=alert-storage]');
+      assert.match(await alertOf(page, 'storage'), says);
+      const stays = async (what) => assert.match(await alertOf(page, 'storage') ?? 'no warning', says, `after ${what}`);
 
-    // A stroke: the map changes in the page, the status line gives the exact search, the save fails.
-    const was = await cellAt(page, 10, 2);
-    assert.equal(await afterSave(page, () => paintCell(page, 10, 2)), 'failed');
-    assert.equal(await cellAt(page, 10, 2), 1 - was, 'the stroke is on the map');
-    assert.match(await status(page), /\(exact\): optimal length/);
-    await stays('a stroke');
+      // A stroke: the map changes in the page, the status line gives the exact search, the save fails.
+      const was = await cellAt(page, 10, 2);
+      assert.equal(await afterSave(page, () => paintCell(page, 10, 2)), 'failed');
+      assert.equal(await cellAt(page, 10, 2), 1 - was, 'the stroke is on the map');
+      assert.match(await status(page), /\(exact\): optimal length/);
+      await stays('a stroke');
 
-    // A preset load.
-    assert.equal(await afterSave(page, () => afterLoad(page, () => page.selectOption('[data-testid=preset]', 'empty'))), 'failed');
-    assert.match(await status(page), /^Loaded preset Empty/);
-    await stays('a preset load');
+      // A preset load.
+      assert.equal(await afterSave(page, () => afterLoad(page, () => page.selectOption('[data-testid=preset]', 'empty'))), 'failed');
+      assert.match(await status(page), /^Loaded preset Empty/);
+      await stays('a preset load');
 
-    // A run of RUN iterations, to its end.
-    await afterSave(page, async () => {
-      await page.fill('#param-iterations', String(RUN));
-      await page.dispatchEvent('#param-iterations', 'change');
-    });
-    await page.evaluate(() => jpiacoPage.setSpeed(61));
-    await page.click('[data-testid=play]');
-    await untilState(page, 'finished');
-    assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), String(RUN));
-    assert.match(await status(page), new RegExp(`^Finished ${RUN} iterations`));
-    await stays(`a run of ${RUN} iterations`);
+      // A run of RUN iterations, to its end.
+      await afterSave(page, async () => {
+        await page.fill('#param-iterations', String(RUN));
+        await page.dispatchEvent('#param-iterations', 'change');
+      });
+      await page.evaluate(() => jpiacoPage.setSpeed(61));
+      await page.click('[data-testid=play]');
+      await untilState(page, 'finished');
+      assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), String(RUN));
+      assert.match(await status(page), new RegExp(`^Finished ${RUN} iterations`));
+      await stays(`a run of ${RUN} iterations`);
 
-    // Storage works again: the next save clears the warning.
-    await page.evaluate(() => { window.__storageFails = false; });
-    assert.equal(await afterSave(page, () => paintCell(page, 5, 5)), 'saved');
-    assert.equal(await alertOf(page, 'storage'), null, 'a save that works clears the warning');
-    assert.equal(await page.isHidden('[data-testid=alerts]'), true, 'the empty list is hidden');
+      // Storage works again: the next save clears the warning.
+      await page.evaluate(() => { window.__storageFails = false; });
+      assert.equal(await afterSave(page, () => paintCell(page, 5, 5)), 'saved');
+      assert.equal(await alertOf(page, 'storage'), null, 'a save that works clears the warning');
+      assert.equal(await page.isHidden('[data-testid=alerts]'), true, 'the empty list is hidden');
 
-    // It fails again: warned again; Dismiss clears it, and it stays dismissed while saves fail.
-    await page.evaluate(() => { window.__storageFails = true; });
-    assert.equal(await afterSave(page, () => paintCell(page, 6, 5)), 'failed');
-    assert.match(await alertOf(page, 'storage'), /Could not save the map/);
-    await page.click('[data-testid=dismiss-storage]');
-    assert.equal(await alertOf(page, 'storage'), null, 'dismissed');
-    assert.equal(await afterSave(page, () => paintCell(page, 7, 5)), 'failed');
-    assert.equal(await alertOf(page, 'storage'), null, 'stays dismissed');
-    assert.equal(await alertCount(page), 0);
-    assert.deepEqual(page.errors, []);
-    await page.close();
+      // It fails again: warned again; Dismiss clears it, and it stays dismissed while saves fail.
+      await page.evaluate(() => { window.__storageFails = true; });
+      assert.equal(await afterSave(page, () => paintCell(page, 6, 5)), 'failed');
+      assert.match(await alertOf(page, 'storage'), /Could not save the map/);
+      await page.click('[data-testid=dismiss-storage]');
+      assert.equal(await alertOf(page, 'storage'), null, 'dismissed');
+      assert.equal(await afterSave(page, () => paintCell(page, 7, 5)), 'failed');
+      assert.equal(await alertOf(page, 'storage'), null, 'stays dismissed');
+      assert.equal(await alertCount(page), 0);
+      assert.deepEqual(page.errors, []);
+    } finally {
+      // The other tests share this context's storage: leave it empty (they start on the classic map).
+      await page.evaluate(() => { window.__storageFails = false; localStorage.clear(); });
+      await page.close();
+    }
   });
 }
 
