@@ -249,9 +249,8 @@ test('an edit that cuts the goal off mid-run pauses it, and erasing lets it go o
   assert.match(await alertOf(page, 'paused'), /cut off from the start: the run is paused at iteration 2/);
   assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), '2', 'nothing lost, nothing run');
   // Routine text does not replace them.
-  await page.click('[data-testid=explain]');
-  assert.match(await status(page), /^Explaining ant 1/);
-  await page.click('[data-testid=explain-close]');
+  await page.click('#share');
+  await page.waitForFunction(() => /share link/i.test(document.querySelector('[data-testid=status]').textContent));
   assert.ok(await alertOf(page, 'unreachable') && await alertOf(page, 'paused'), 'both alerts stay');
   // Erase one of the walls: both alerts go and the run goes on from iteration 3.
   await paintCell(page, 19, 18);
