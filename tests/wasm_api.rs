@@ -78,9 +78,13 @@ fn stepping_advances_and_views_change() {
     assert_eq!((p.width(), p.height()), (20, 20));
     assert_eq!(p.cells().length(), 400);
     p.reset().unwrap();
+    assert!(p.seed_cells(JsValue::UNDEFINED).unwrap().length() > 0);
+    // JPIACO's seed path is already the best on classic20 and sits at tau_max, every other
+    // cell at tau_min: its first update changes no cell. JPS seeding off, the field moves.
+    p.set_params(obj(&[("jpsSeed", JsValue::FALSE)])).unwrap();
+    p.reset().unwrap();
     let before: Vec<f32> = p.pheromone(JsValue::UNDEFINED).unwrap().to_vec();
     assert_eq!(before.len(), 400);
-    assert!(p.seed_cells(JsValue::UNDEFINED).unwrap().length() > 0);
     let s1 = p.step().unwrap();
     assert_eq!(get(&s1, "iteration").as_f64(), Some(1.0));
     let after: Vec<f32> = p.pheromone(JsValue::UNDEFINED).unwrap().to_vec();
@@ -318,14 +322,22 @@ fn same_seed_same_run_as_native() {
                 .unwrap(),
             other => panic!("unknown map {other}"),
         }
-        // classic20 loads with start (0,0) and goal (19,19), as natively.
-        let on = case.variant != "aco";
+        // classic20 loads with start (0,0) and goal (19,19), as natively. JPIACO runs with
+        // the default switches (as the native half's `Params::default()`), the classic
+        // colony with every switch off.
         let fields = vec![
             ("rule".to_string(), JsValue::from_str(&case.rule)),
             ("seed".to_string(), n(case.seed as f64)),
             ("deadEnd".to_string(), JsValue::from_str(&case.dead_end)),
         ];
-        set_with_switches(&mut p, fields, on);
+        if case.variant == "aco" {
+            set_with_switches(&mut p, fields, false);
+        } else {
+            p.set_params(jpiaco_defaults()).unwrap();
+            let refs: Vec<(&str, JsValue)> =
+                fields.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
+            p.set_params(obj(&refs)).unwrap();
+        }
         let bi = if comparison {
             let names: Vec<String> = p.boards().iter().filter_map(|v| v.as_string()).collect();
             names.iter().position(|b| *b == case.variant).unwrap()
@@ -520,6 +532,7 @@ fn every_function_refuses_bad_arguments() {
                     "turnWeight",
                     "pauMax",
                     "pauMin",
+                    "detourWeight",
                 ];
                 let switches: Vec<String> = Planner::switches()
                     .iter()
