@@ -42,6 +42,8 @@ async function fresh(ctx) {
   page.on('pageerror', (e) => page.errors.push(e.message));
   await page.goto(url);
   await page.waitForSelector('body[data-ready=true]', { timeout: 15000 });
+  // The start saves the map it loaded: a save after the clear would bring it back.
+  await page.waitForFunction(() => document.body.dataset.save !== 'pending');
   await page.evaluate(() => localStorage.clear());
   await page.goto(url);
   await page.waitForSelector('body[data-ready=true]', { timeout: 15000 });

@@ -41,6 +41,8 @@ async function open(path = '') {
 /** Fresh page with storage cleared. */
 async function fresh() {
   const page = await open();
+  // The start saves the map it loaded: a save after the clear would bring it back.
+  await page.waitForFunction(() => document.body.dataset.save !== 'pending');
   await page.evaluate(() => localStorage.clear());
   await page.goto(url);
   await page.waitForSelector('body[data-ready=true]', { timeout: 15000 });
