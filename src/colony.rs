@@ -613,7 +613,11 @@ impl Colony {
                     tau_alpha,
                     field: &self.field,
                     turn_field: &self.turn_field,
-                    regret_weight: if p.field_heuristic { 1.0 } else { p.detour_weight },
+                    regret_weight: if p.field_heuristic {
+                        1.0
+                    } else {
+                        p.detour_weight
+                    },
                     turn_weight: p.turn_weight,
                     beta: p.beta,
                 }

@@ -541,7 +541,11 @@ mod tests {
         assert!(f.text.contains("eta = 100 when j = G"), "{}", f.text);
         let f = formula(&colony(Params::default()));
         assert_eq!(f.heuristic, Heuristic::DetourTurns);
-        assert!(f.text.contains("0.25 * detour_ij + 0.3 * extra_ij"), "{}", f.text);
+        assert!(
+            f.text.contains("0.25 * detour_ij + 0.3 * extra_ij"),
+            "{}",
+            f.text
+        );
         let oracle = Params {
             field_heuristic: true,
             ..Params::default()

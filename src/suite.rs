@@ -237,12 +237,19 @@ pub struct RowColonies<'a> {
 /// Whether JPS seeding must show its worth on `map` (the seeding target): the noise,
 /// rooms and blocks kinds at least `seed_min_side` wide (a maze has one way through).
 pub fn seeding_applies(t: &Targets, map: &SuiteMap) -> bool {
-    matches!(map.kind, Some(Kind::Noise(_) | Kind::Rooms | Kind::Blocks)) && map.side >= t.seed_min_side
+    matches!(map.kind, Some(Kind::Noise(_) | Kind::Rooms | Kind::Blocks))
+        && map.side >= t.seed_min_side
 }
 
 /// Checks one row against the targets; `seeding` says whether the seeding target applies
 /// ([`seeding_applies`]).
-pub fn misses(t: &Targets, side: u32, optimal_turns: u32, seeding: bool, c: RowColonies) -> Vec<String> {
+pub fn misses(
+    t: &Targets,
+    side: u32,
+    optimal_turns: u32,
+    seeding: bool,
+    c: RowColonies,
+) -> Vec<String> {
     let mut out = Vec::new();
     let jp = c.jpiaco;
     let max_ratio = if side > t.large_side {
@@ -328,10 +335,8 @@ pub fn run(
             };
             let variants = suite_variants(&p);
             let r = compare_with_threads(&m.grid, m.start, m.goal, &variants, seeds, threads)?;
-            let [aco, jpiaco, no_seed, paper, oracle]: [CompareRow; 5] = r
-                .rows
-                .try_into()
-                .expect("one row per suite colony");
+            let [aco, jpiaco, no_seed, paper, oracle]: [CompareRow; 5] =
+                r.rows.try_into().expect("one row per suite colony");
             let colonies = RowColonies {
                 aco: &aco,
                 jpiaco: &jpiaco,

@@ -378,9 +378,16 @@ fn jpiaco_beats_classic_on_classic20() {
         let aco = &r.rows[0];
         let jp = &r.rows[1];
         assert_eq!((aco.name, jp.name), ("aco", "jpiaco"));
-        assert!(jp.ratio.unwrap() <= 1.01, "{rule}: jpiaco ratio {:?}", jp.ratio);
+        assert!(
+            jp.ratio.unwrap() <= 1.01,
+            "{rule}: jpiaco ratio {:?}",
+            jp.ratio
+        );
         assert!(jp.mean_turns.unwrap() < aco.mean_turns.unwrap(), "{rule}");
-        assert!(jp.mean_stabilized.unwrap() < aco.mean_stabilized.unwrap(), "{rule}");
+        assert!(
+            jp.mean_stabilized.unwrap() < aco.mean_stabilized.unwrap(),
+            "{rule}"
+        );
         assert_eq!(r.rows.len(), 18);
     }
 }
@@ -596,7 +603,10 @@ fn the_default_switch_set_is_pinned() {
             "pBestBounds",
         ]
     );
-    assert!(!p.field_heuristic, "the distance field is the oracle, off by default");
+    assert!(
+        !p.field_heuristic,
+        "the distance field is the oracle, off by default"
+    );
 }
 
 /// The first move's candidates at the start, with the heuristic factor of each.
@@ -644,12 +654,21 @@ fn switching_seeding_off_shows_on_the_pages_maps() {
     maps.push(("arena".into(), arena.grid, arena.start, arena.goal));
     for seed in [1, 2] {
         for (kind, mut grid) in [
-            ("random", generate::random_obstacles(40, 40, 0.25, seed).unwrap()),
+            (
+                "random",
+                generate::random_obstacles(40, 40, 0.25, seed).unwrap(),
+            ),
             ("blocks", generate::blocks(40, 40, 0.25, seed).unwrap()),
             (
                 "rooms",
-                generate::rooms(40, 40, generate::ROOM_SIDE, generate::ROOM_EXTRA_DOORS, seed)
-                    .unwrap(),
+                generate::rooms(
+                    40,
+                    40,
+                    generate::ROOM_SIDE,
+                    generate::ROOM_EXTRA_DOORS,
+                    seed,
+                )
+                .unwrap(),
             ),
         ] {
             let ((sx, sy), (gx, gy), _) = generate::connect_corners(&mut grid);
@@ -667,8 +686,14 @@ fn switching_seeding_off_shows_on_the_pages_maps() {
             ..on.clone()
         };
         let variants = [
-            Variant { name: "jpiaco", params: on },
-            Variant { name: "no_seed", params: off },
+            Variant {
+                name: "jpiaco",
+                params: on,
+            },
+            Variant {
+                name: "no_seed",
+                params: off,
+            },
         ];
         for (name, grid, s, g) in &maps {
             let r = compare(grid, *s, *g, &variants, 4).unwrap();

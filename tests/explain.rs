@@ -219,7 +219,11 @@ fn check_choice(m: &Move, p: &Params, seen: &[f64], legal: &[(u32, u8)], what: &
         assert_eq!(c.tau, seen[c.cell as usize], "{what}");
         assert_eq!(c.tau_alpha, pow(c.tau, p.alpha), "{what}");
         assert_eq!(c.turn.is_some(), p.turn_heuristic, "{what}");
-        assert_eq!(c.regret.is_some(), p.field_heuristic || p.detour_heuristic, "{what}");
+        assert_eq!(
+            c.regret.is_some(),
+            p.field_heuristic || p.detour_heuristic,
+            "{what}"
+        );
         assert!(c.eta_beta > 0.0 && c.eta_beta.is_finite(), "{what}");
     }
 }

@@ -171,6 +171,9 @@ fn a_report_made_before_the_new_defaults_replays_under_its_own_parameters() {
         assert_eq!(on, jpiaco::params::Value::Bool(false), "{name}");
     }
     assert_ne!(p, &Params::default(), "the defaults have changed since");
-    let replayed = Planner::replay_report(&report).unwrap().run_report().unwrap();
+    let replayed = Planner::replay_report(&report)
+        .unwrap()
+        .run_report()
+        .unwrap();
     assert_eq!(report.first_difference(&replayed), None);
 }

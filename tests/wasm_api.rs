@@ -334,8 +334,10 @@ fn same_seed_same_run_as_native() {
             set_with_switches(&mut p, fields, false);
         } else {
             p.set_params(jpiaco_defaults()).unwrap();
-            let refs: Vec<(&str, JsValue)> =
-                fields.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
+            let refs: Vec<(&str, JsValue)> = fields
+                .iter()
+                .map(|(k, v)| (k.as_str(), v.clone()))
+                .collect();
             p.set_params(obj(&refs)).unwrap();
         }
         let bi = if comparison {
