@@ -10,7 +10,9 @@ use crate::jps_plus::JumpTable;
 use crate::landmarks::Landmarks;
 use crate::mapfmt::Scenario;
 use crate::metrics::path_metrics;
-use crate::params::{switches, Params, SeedMode, Value, PAPER_SWITCHES, PAPER_TURN_WEIGHT};
+use crate::params::{
+    switches, Params, SeedMode, Value, MMAS_UPDATE, PAPER_SWITCHES, PAPER_TURN_WEIGHT,
+};
 use crate::search::{SearchResult, Searcher};
 
 /// The exact searches a scenario run can use. Every one is exact under both diagonal
@@ -291,12 +293,14 @@ pub fn comparison(base: &Params) -> [Variant; 2] {
 }
 
 /// The paper's form of JPIACO on `base`'s shared settings: its four improvements
-/// ([`PAPER_SWITCHES`]) as `base` has them, every change of ours off, jump-point seeding,
-/// and the turn weight of the paper's tuning (the Euclidean heuristic's).
+/// ([`PAPER_SWITCHES`]) as `base` has them, Max-Min with the Max-Min ant system's update
+/// ([`MMAS_UPDATE`]), every change of ours off, jump-point seeding, and the turn weight of
+/// the paper's tuning (the Euclidean heuristic's).
 pub fn paper_form(base: &Params) -> Params {
     let mut p = base.clone();
     for name in switches().filter(|s| !PAPER_SWITCHES.contains(s)) {
-        p.set_field(name, &Value::Bool(false))
+        let on = name == MMAS_UPDATE && base.max_min;
+        p.set_field(name, &Value::Bool(on))
             .expect("every switch is a boolean parameter");
     }
     Params {
@@ -388,6 +392,73 @@ pub fn table2_variants(base: &Params) -> Vec<Variant> {
         without("jpiaco_no_loop_erasure", |p| p.loop_erasure = false),
         without("jpiaco_no_p_best", |p| p.p_best_bounds = false),
     ]
+}
+
+/// One colony of the suite's ablation: JPIACO with JPS seeding on or off and at most one
+/// other switch turned off.
+#[derive(Clone, Debug)]
+pub struct Ablation {
+    /// The switch turned off (its parameter name), `None` for the defaults.
+    pub off: Option<&'static str>,
+    /// Whether JPS seeding is on.
+    pub seeded: bool,
+    /// The colony's parameters.
+    pub params: Params,
+}
+
+impl Ablation {
+    /// The colony's label: `defaults`, `-detourHeuristic`, `no seed -loopErasure`, ...
+    pub fn label(&self) -> String {
+        let off = self.off.map_or("defaults".to_string(), |s| format!("-{s}"));
+        if self.seeded {
+            off
+        } else {
+            format!("no seed {off}")
+        }
+    }
+}
+
+/// The suite's ablation on `base`'s shared settings: JPIACO's default switches, then
+/// each switch the defaults turn on switched off alone; then the same with JPS seeding off,
+/// which shows what each change does when the colony must search on its own (seeded, the
+/// seed may decide the result before a change can). Switches that act only on map edits
+/// ([`EDIT_SWITCHES`](crate::params::EDIT_SWITCHES)) are left out, and so are, without
+/// seeding, those that act only on it ([`SEED_SWITCHES`](crate::params::SEED_SWITCHES)).
+pub fn ablation_variants(base: &Params) -> Vec<Ablation> {
+    let jpiaco = base.with_default_switches();
+    let defaults = Params::default().fields();
+    let on: Vec<&'static str> = switches()
+        .filter(|s| !crate::params::EDIT_SWITCHES.contains(s))
+        .filter(|s| {
+            defaults
+                .iter()
+                .any(|(n, v)| n == s && *v == Value::Bool(true))
+        })
+        .collect();
+    let mut out = Vec::new();
+    for seeded in [true, false] {
+        let mut root = jpiaco.clone();
+        root.jps_seed = seeded;
+        out.push(Ablation {
+            off: None,
+            seeded,
+            params: root.clone(),
+        });
+        for &name in on
+            .iter()
+            .filter(|&s| seeded || !crate::params::SEED_SWITCHES.contains(s))
+        {
+            let mut p = root.clone();
+            p.set_field(name, &Value::Bool(false))
+                .expect("every switch is a boolean parameter");
+            out.push(Ablation {
+                off: Some(name),
+                seeded,
+                params: p,
+            });
+        }
+    }
+    out
 }
 
 /// One row of the comparison, over all seeds.
@@ -675,5 +746,61 @@ mod tests {
             }
         }
         assert!(ScenarioRun::new(&grid, &rows, Rule::Strict, MAX_LANDMARKS + 1).is_err());
+    }
+
+    /// The switches on in `p` among those the defaults turn on.
+    fn on_switches(p: &Params) -> Vec<&'static str> {
+        let fields = p.fields();
+        switches()
+            .filter(|s| {
+                fields
+                    .iter()
+                    .any(|(n, v)| n == s && *v == Value::Bool(true))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_ablation_switches_off_each_default_switch_once_seeded_and_seedless() {
+        let defaults = on_switches(&Params::default());
+        let all = ablation_variants(&Params::default());
+        for seeded in [true, false] {
+            let group: Vec<&Ablation> = all.iter().filter(|a| a.seeded == seeded).collect();
+            assert_eq!(group[0].off, None);
+            let root = on_switches(&group[0].params);
+            assert_eq!(root.contains(&"jpsSeed"), seeded);
+            let expect: Vec<&str> = defaults
+                .iter()
+                .copied()
+                .filter(|s| !crate::params::EDIT_SWITCHES.contains(s))
+                .filter(|s| seeded || !crate::params::SEED_SWITCHES.contains(s))
+                .collect();
+            let offs: Vec<&str> = group[1..].iter().map(|a| a.off.unwrap()).collect();
+            assert_eq!(offs, expect);
+            for a in &group[1..] {
+                // Exactly the named switch differs from the group's defaults.
+                let mut want = root.clone();
+                want.retain(|s| Some(*s) != a.off);
+                assert_eq!(on_switches(&a.params), want, "{}", a.label());
+            }
+        }
+        assert_eq!(all[0].label(), "defaults");
+        assert_eq!(all.last().unwrap().label(), "no seed -pBestBounds");
+    }
+
+    #[test]
+    fn the_papers_form_runs_max_min_as_the_max_min_ant_system() {
+        let p = paper_form(&Params::default());
+        let mut want: Vec<&str> = PAPER_SWITCHES.to_vec();
+        want.push(MMAS_UPDATE);
+        let mut got = on_switches(&p);
+        got.sort();
+        want.sort();
+        assert_eq!(got, want);
+        let no_mm = paper_form(&Params {
+            max_min: false,
+            ..Params::default()
+        });
+        assert!(!no_mm.max_min && !no_mm.elite_deposit);
     }
 }

@@ -710,6 +710,13 @@ pub fn switches() -> impl Iterator<Item = &'static str> {
 /// The paper's four improvements; every other switch is a change of this project's.
 pub const PAPER_SWITCHES: &[&str] = &["jpsSeed", "turnHeuristic", "rewardPunish", "maxMin"];
 
+/// The Max-Min ant system's own update rule (Stutzle and Hoos, 2000): only the
+/// iteration's best ant and the best path so far deposit. The paper's improvement 4 takes
+/// the Max-Min ant system; its form runs the bounds with this update, as that system
+/// does. With every ant depositing, each cell many ants cross reaches `tau_max` and the
+/// bounds flatten the field (measured in the README, "The paper's form").
+pub const MMAS_UPDATE: &str = "eliteDeposit";
+
 /// The switches added after share links and run reports began (with issue 24's colony),
 /// each inert when off: a link or report that does not name one ran without it.
 pub const ADDED_SWITCHES: &[&str] = &[
@@ -718,6 +725,14 @@ pub const ADDED_SWITCHES: &[&str] = &[
     "loopErasure",
     "pBestBounds",
 ];
+
+/// The switches that act only when the map changes during a run: on a fixed map their
+/// ablation is the defaults, so the suite's ablation leaves them out.
+pub const EDIT_SWITCHES: &[&str] = &["reseedOnEdit"];
+
+/// The switches that change how JPS seeds and nothing else: with seeding off their
+/// ablation is the seedless defaults.
+pub const SEED_SWITCHES: &[&str] = &["jpsSeed", "seedFewestTurns", "seedAtBounds"];
 
 /// Largest seed a JavaScript number holds exactly.
 pub const MAX_JS_SEED: u64 = (1 << 53) - 1;

@@ -6,7 +6,9 @@
 //! all kinds and sizes at once, against targets written down in [`Targets`].
 
 use crate::colony::ColonyError;
-use crate::experiment::{compare_with_threads, suite_variants, CompareRow};
+use crate::experiment::{
+    ablation_variants, compare_with_threads, suite_variants, Ablation, CompareRow, Variant,
+};
 use crate::field::distance_field;
 use crate::generate;
 use crate::grid::{Grid, Rule};
@@ -179,6 +181,9 @@ pub struct Targets {
     pub seedless_ratio: f64,
     /// See `seed_min_side`.
     pub seedless_slowdown: f64,
+    /// On maps up to this wide (the paper's sizes), the paper's form has a mean best at or
+    /// below classic ACO's.
+    pub paper_max_side: u32,
 }
 
 /// The targets the suite checks (`jpiaco suite` reports every miss).
@@ -192,6 +197,7 @@ pub const TARGETS: Targets = Targets {
     seed_min_side: 50,
     seedless_ratio: 1.05,
     seedless_slowdown: 3.0,
+    paper_max_side: 50,
 };
 
 /// One map, one rule: the optimum and both colonies' rows.
@@ -232,6 +238,8 @@ pub struct RowColonies<'a> {
     pub jpiaco: &'a CompareRow,
     /// JPIACO with JPS seeding off.
     pub no_seed: &'a CompareRow,
+    /// The paper's form.
+    pub paper: &'a CompareRow,
 }
 
 /// Whether JPS seeding must show its worth on `map` (the seeding target): the noise,
@@ -295,6 +303,22 @@ pub fn misses(
             t.seedless_slowdown
         ));
     }
+    if side <= t.paper_max_side {
+        let at_most_classic = match (c.paper.ratio, c.aco.ratio) {
+            (Some(p), Some(a)) => p <= a + crate::colony::IMPROVEMENT_EPS,
+            (Some(_), None) => true,
+            (None, _) => false,
+        };
+        if !at_most_classic || c.paper.runs_found < c.paper.runs {
+            out.push(format!(
+                "the paper's form mean best / optimum {} (found {}/{}), target <= classic ACO's {}",
+                fmt_opt(c.paper.ratio, 4),
+                c.paper.runs_found,
+                c.paper.runs,
+                fmt_opt(c.aco.ratio, 4)
+            ));
+        }
+    }
     out
 }
 
@@ -341,6 +365,7 @@ pub fn run(
                 aco: &aco,
                 jpiaco: &jpiaco,
                 no_seed: &no_seed,
+                paper: &paper,
             };
             let row = SuiteRow {
                 misses: misses(
@@ -369,9 +394,178 @@ pub fn run(
     Ok(rows)
 }
 
+/// One map, one rule of the ablation: every colony of [`ablation_variants`].
+#[derive(Clone, Debug)]
+pub struct AblationRow {
+    /// The map's name.
+    pub map: String,
+    /// The map's side, which picks the ratio target.
+    pub side: u32,
+    /// The diagonal rule of this row.
+    pub rule: Rule,
+    /// The JPS optimum.
+    pub optimal: f64,
+    /// The fewest turns of any optimal path.
+    pub optimal_turns: u32,
+    /// One result per colony, in the order of [`ablation_variants`].
+    pub colonies: Vec<CompareRow>,
+}
+
+/// Runs the ablation ([`ablation_variants`] of `base`) for seeds `1..=seeds` on every map
+/// under every rule; returns the colonies and the rows in their order.
+pub fn ablate(
+    maps: &[SuiteMap],
+    rules: &[Rule],
+    base: &Params,
+    seeds: u32,
+    threads: usize,
+    mut progress: impl FnMut(&[Ablation], &AblationRow),
+) -> Result<(Vec<Ablation>, Vec<AblationRow>), ColonyError> {
+    let colonies = ablation_variants(base);
+    let mut rows = Vec::new();
+    for m in maps {
+        for &rule in rules {
+            let variants: Vec<Variant> = colonies
+                .iter()
+                .map(|a| Variant {
+                    name: "jpiaco",
+                    params: Params {
+                        rule,
+                        ..a.params.clone()
+                    },
+                })
+                .collect();
+            let r = compare_with_threads(&m.grid, m.start, m.goal, &variants, seeds, threads)?;
+            let row = AblationRow {
+                map: m.name.clone(),
+                side: m.side,
+                rule,
+                optimal: r.optimal,
+                optimal_turns: r.optimal_turns,
+                colonies: r.rows,
+            };
+            progress(&colonies, &row);
+            rows.push(row);
+        }
+    }
+    Ok((colonies, rows))
+}
+
+/// One ablation colony over all rows of a run: what the README's ablation table shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AblationSummary {
+    /// Rows (map and rule) summed over.
+    pub rows: usize,
+    /// Mean over rows of mean best / L (rows where a run found no path count as missing
+    /// the target and are left out of the means).
+    pub mean_ratio: f64,
+    /// The worst row's mean best / L.
+    pub worst_ratio: f64,
+    /// Rows meeting the suite's ratio target ([`TARGETS`]: 1.01, 1.02 above 256 wide) with
+    /// every run finding a path.
+    pub within_target: usize,
+    /// Mean over rows of the mean stabilized-at iteration.
+    pub mean_stabilized: f64,
+    /// Mean over rows of the last iteration's arrival share.
+    pub final_arrival: f64,
+    /// Mean over rows of the milliseconds per iteration.
+    pub ms_per_iter: f64,
+}
+
+/// The summary of colony `k` (an index into the colonies of [`ablate`]) over `rows`.
+pub fn ablation_summary(rows: &[AblationRow], k: usize) -> AblationSummary {
+    let t = &TARGETS;
+    let mut s = AblationSummary {
+        rows: rows.len(),
+        mean_ratio: 0.0,
+        worst_ratio: 0.0,
+        within_target: 0,
+        mean_stabilized: 0.0,
+        final_arrival: 0.0,
+        ms_per_iter: 0.0,
+    };
+    let mut found = 0usize;
+    for r in rows {
+        let c = &r.colonies[k];
+        let max_ratio = if r.side > t.large_side {
+            t.ratio_large
+        } else {
+            t.ratio
+        };
+        if let (Some(ratio), Some(stab)) = (c.ratio, c.mean_stabilized) {
+            found += 1;
+            s.mean_ratio += ratio;
+            s.worst_ratio = s.worst_ratio.max(ratio);
+            s.mean_stabilized += stab;
+            if ratio <= max_ratio && c.runs_found == c.runs {
+                s.within_target += 1;
+            }
+        }
+        s.final_arrival += c.final_arrival_rate;
+        s.ms_per_iter += c.ms_per_iter;
+    }
+    let n = rows.len().max(1) as f64;
+    let f = found.max(1) as f64;
+    s.mean_ratio /= f;
+    s.mean_stabilized /= f;
+    s.final_arrival /= n;
+    s.ms_per_iter /= n;
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn row(ratio: f64, stabilized: f64) -> CompareRow {
+        CompareRow {
+            name: "row",
+            runs_found: 4,
+            runs: 4,
+            mean_best: Some(ratio),
+            best: Some(ratio),
+            ratio: Some(ratio),
+            mean_turns: Some(1.0),
+            mean_max_turn_deg: Some(45.0),
+            mean_total_turn_deg: Some(45.0),
+            mean_stabilized: Some(stabilized),
+            arrival_rate: 1.0,
+            final_arrival_rate: 1.0,
+            ms_per_iter: 1.0,
+            curve: Vec::new(),
+        }
+    }
+
+    fn paper_misses(side: u32, paper: f64, aco: f64) -> usize {
+        let (aco, jp, no_seed, paper) = (
+            row(aco, 50.0),
+            row(1.0, 1.0),
+            row(1.1, 1.0),
+            row(paper, 9.0),
+        );
+        let c = RowColonies {
+            aco: &aco,
+            jpiaco: &jp,
+            no_seed: &no_seed,
+            paper: &paper,
+        };
+        misses(&TARGETS, side, 1, true, c)
+            .iter()
+            .filter(|m| m.contains("paper's form"))
+            .count()
+    }
+
+    #[test]
+    fn the_paper_target_holds_the_papers_sizes_only() {
+        assert_eq!(paper_misses(20, 1.2, 1.1), 1);
+        assert_eq!(paper_misses(50, 1.1, 1.1), 0);
+        assert_eq!(paper_misses(50, 1.05, 1.1), 0);
+        assert_eq!(
+            paper_misses(100, 1.2, 1.1),
+            0,
+            "reported as it comes out above 50"
+        );
+    }
 
     #[test]
     fn every_suite_map_is_connected() {

@@ -458,6 +458,10 @@ struct SuiteArgs {
     /// Exit 1 when a row misses its targets.
     #[arg(long)]
     check: bool,
+    /// Run the ablation instead: JPIACO with each switch the defaults turn on switched off
+    /// in turn, with JPS seeding on and off, summed over the maps.
+    #[arg(long, conflicts_with = "check")]
+    ablate: bool,
     #[command(flatten)]
     timings: TimingsArg,
     #[command(flatten)]
@@ -803,11 +807,29 @@ fn cmd_suite(a: SuiteArgs) -> Result<String, Fail> {
     }
     let seeds = a.seeds;
     let threads = default_threads();
+    let timings = a.timings.timings();
+    if a.ablate {
+        let (colonies, rows) = suite::ablate(&maps, &a.rules, &base, seeds, threads, |c, r| {
+            eprintln!("{}", report::ablation_progress(c, r))
+        })?;
+        return Ok(if a.json {
+            json_pretty(&report::AblationJson::new(
+                &colonies,
+                &rows,
+                seeds,
+                base.iterations,
+                timings,
+            ))
+        } else {
+            report::ablation_text(&colonies, &rows, seeds, timings)
+        });
+    }
     if !a.json {
         eprintln!(
-            "suite: {} maps x {} rules x {seeds} seeds x 2 colonies, {} iterations, {threads} threads",
+            "suite: {} maps x {} rules x {seeds} seeds x {} colonies, {} iterations, {threads} threads",
             maps.len(),
             a.rules.len(),
+            jpiaco::experiment::suite_variants(&base).len(),
             base.iterations
         );
     }
@@ -815,7 +837,6 @@ fn cmd_suite(a: SuiteArgs) -> Result<String, Fail> {
         eprintln!("{}", report::suite_progress(r))
     })?;
     let missed = rows.iter().filter(|r| !r.misses.is_empty()).count();
-    let timings = a.timings.timings();
     let out = if a.json {
         json_pretty(&report::SuiteJson::new(
             &rows,

@@ -3,10 +3,11 @@
 
 use std::fmt::Write as _;
 
+use jpiaco::experiment::Ablation;
 use jpiaco::experiment::{CompareReport, CompareRow, ScenSummary};
 use jpiaco::grid::{paper_number, Grid, Rule};
 use jpiaco::metrics::PathMetrics;
-use jpiaco::suite::SuiteRow;
+use jpiaco::suite::{ablation_summary, AblationRow, SuiteRow};
 use serde::Serialize;
 
 /// Whether wall-clock fields are printed; `Hidden` makes two runs comparable byte for byte.
@@ -512,6 +513,134 @@ pub fn suite_text(rows: &[SuiteRow], seeds: u32, timings: Timings) -> String {
             .unwrap();
         }
     }
+    out
+}
+
+/// `jpiaco suite --ablate --json`: the colonies, their summaries and every row.
+#[derive(Serialize)]
+pub struct AblationJson<'a> {
+    seeds: u32,
+    iterations: u32,
+    colonies: Vec<AblationColonyJson>,
+    rows: Vec<AblationRowJson<'a>>,
+}
+
+#[derive(Serialize)]
+struct AblationColonyJson {
+    label: String,
+    off: Option<&'static str>,
+    jps_seed: bool,
+    rows: usize,
+    mean_ratio: f64,
+    worst_ratio: f64,
+    within_target: usize,
+    mean_stabilized: f64,
+    final_arrival: f64,
+    ms_per_iter: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct AblationRowJson<'a> {
+    map: &'a str,
+    side: u32,
+    rule: &'static str,
+    optimal: f64,
+    optimal_turns: u32,
+    colonies: Vec<SuiteColonyJson>,
+}
+
+impl<'a> AblationJson<'a> {
+    pub fn new(
+        colonies: &[Ablation],
+        rows: &'a [AblationRow],
+        seeds: u32,
+        iterations: u32,
+        timings: Timings,
+    ) -> Self {
+        AblationJson {
+            seeds,
+            iterations,
+            colonies: colonies
+                .iter()
+                .enumerate()
+                .map(|(k, a)| {
+                    let s = ablation_summary(rows, k);
+                    AblationColonyJson {
+                        label: a.label(),
+                        off: a.off,
+                        jps_seed: a.seeded,
+                        rows: s.rows,
+                        mean_ratio: s.mean_ratio,
+                        worst_ratio: s.worst_ratio,
+                        within_target: s.within_target,
+                        mean_stabilized: s.mean_stabilized,
+                        final_arrival: s.final_arrival,
+                        ms_per_iter: timings.ms(s.ms_per_iter),
+                    }
+                })
+                .collect(),
+            rows: rows
+                .iter()
+                .map(|r| AblationRowJson {
+                    map: &r.map,
+                    side: r.side,
+                    rule: r.rule.name(),
+                    optimal: r.optimal,
+                    optimal_turns: r.optimal_turns,
+                    colonies: r
+                        .colonies
+                        .iter()
+                        .map(|c| SuiteColonyJson::new(c, timings))
+                        .collect(),
+                })
+                .collect(),
+        }
+    }
+}
+
+/// One progress line of the ablation: each colony's mean best / L on the row.
+pub fn ablation_progress(colonies: &[Ablation], r: &AblationRow) -> String {
+    let cells: Vec<String> = colonies
+        .iter()
+        .zip(&r.colonies)
+        .map(|(a, c)| format!("{} {}", a.label(), fixed(c.ratio, 4)))
+        .collect();
+    format!("  {:<14} {:<6} {}", r.map, r.rule.name(), cells.join(", "))
+}
+
+/// The ablation's summary table (Markdown): one line per colony over every row.
+pub fn ablation_text(
+    colonies: &[Ablation],
+    rows: &[AblationRow],
+    seeds: u32,
+    timings: Timings,
+) -> String {
+    let mut out = String::new();
+    writeln!(out, "| JPIACO | mean best / L | worst row | rows within target | stabilized at | final arrival | ms / iter |").unwrap();
+    writeln!(out, "| --- | --- | --- | --- | --- | --- | --- |").unwrap();
+    for (k, a) in colonies.iter().enumerate() {
+        let s = ablation_summary(rows, k);
+        writeln!(
+            out,
+            "| {} | {:.4} | {:.4} | {}/{} | {:.1} | {:.0}% | {} |",
+            a.label(),
+            s.mean_ratio,
+            s.worst_ratio,
+            s.within_target,
+            s.rows,
+            s.mean_stabilized,
+            s.final_arrival * 100.0,
+            fixed(timings.ms(s.ms_per_iter), 2)
+        )
+        .unwrap();
+    }
+    writeln!(out).unwrap();
+    writeln!(
+        out,
+        "{} rows (maps x rules), {seeds} seeds each",
+        rows.len()
+    )
+    .unwrap();
     out
 }
 
