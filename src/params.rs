@@ -281,8 +281,8 @@ impl Default for Params {
 pub const DEFAULT_SEED_MODE: SeedMode = SeedMode::Path;
 /// Default `gau`: seed cells start with ten times the base pheromone (tuned, see above).
 pub const DEFAULT_GAU: f64 = 10.0;
-/// Default `turn_weight`, tuned for the distance-field heuristic the defaults use (see
-/// `PAPER_TURN_WEIGHT` for the paper's form).
+/// Default `turn_weight`, the cost of the step's own turn beside the detour heuristic's
+/// (see `PAPER_TURN_WEIGHT` for the paper's form).
 pub const DEFAULT_TURN_WEIGHT: f64 = 0.3;
 /// The turn weight tuned for the paper's form (Euclidean heuristic) on classic20.
 pub const PAPER_TURN_WEIGHT: f64 = 1.0;
@@ -655,7 +655,7 @@ pub const PARAMS: &[Spec] = &[
     spec("fieldHeuristic", "field-heuristic", "Oracle: exact distance field (not JPIACO)", Group::Jpiaco, Kind::Switch, "oracle, off by default: the heuristic reads the exact distance-to-goal field, which hands the colony the answer (a reference row, not JPIACO)"),
     spec("seedFewestTurns", "seed-fewest-turns", "Seed the fewest-turn optimal path (ours)", Group::Jpiaco, Kind::Switch, "ours: seed the optimal path with the fewest turns"),
     spec("turnTieBreak", "turn-tie-break", "Fewer turns break length ties (ours)", Group::Jpiaco, Kind::Switch, "ours: an equally short path with fewer turns replaces the best"),
-    spec("eliteDeposit", "elite-deposit", "Elitist deposit (ours)", Group::Jpiaco, Kind::Switch, "ours: only the iteration's best ant and the best so far deposit"),
+    spec("eliteDeposit", "elite-deposit", "Elitist deposit (Max-Min ant system)", Group::Jpiaco, Kind::Switch, "the Max-Min ant system's update: only the iteration's best ant and the best so far deposit (the paper's form runs it with maxMin)"),
     spec("reseedOnEdit", "reseed-on-edit", "Re-seed after an edit (ours)", Group::Jpiaco, Kind::Switch, "ours: after a map edit during a run, JPS seeds its new path again"),
     spec("detourHeuristic", "detour-heuristic", "Detour heuristic (ours)", Group::Jpiaco, Kind::Switch, "ours: a step is scored by the detour it adds against the octile distance to the goal"),
     spec("detourWeight", "detour-weight", "detour weight", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "cost of one cell of detour in the detour heuristic, in cells"),
