@@ -1,4 +1,4 @@
-// Turns `jpiaco suite --json` output (docs/suite/suite.json) into the README's suite table
+// Turns `jpiaco suite --json` output (docs/suite/suite.json) into docs/colony-quality.md's suite table
 // (between the markers <!-- suite:begin --> and <!-- suite:end -->) and the plot
 // docs/suite/suite.svg (mean best / optimum and final arrival against map side).
 // Usage: node bench/suite-report.mjs [docs/suite/suite.json]
@@ -27,11 +27,11 @@ const missed = suite.rows.filter((r) => r.misses.length).length;
 lines.push('', missed ? `**${missed} of ${suite.rows.length} rows miss a target.**` : `All ${suite.rows.length} rows meet every target.`);
 const table = lines.join('\n');
 
-const readme = join(root, 'README.md');
+const readme = join(root, 'docs', 'colony-quality.md');
 const text = readFileSync(readme, 'utf8');
 const begin = '<!-- suite:begin -->', end = '<!-- suite:end -->';
 const i = text.indexOf(begin), k = text.indexOf(end);
-if (i < 0 || k < i) throw new Error(`README.md has no ${begin} ... ${end} section`);
+if (i < 0 || k < i) throw new Error(`docs/colony-quality.md has no ${begin} ... ${end} section`);
 writeFileSync(readme, `${text.slice(0, i + begin.length)}\n${table}\n${text.slice(k)}`);
 
 // The plot: two panels over log2(side); per colony and rule, the mean over the maps of
@@ -74,4 +74,4 @@ panel(2 * pad + pw, 'ants arriving in the last iteration', Ya, [0, 0.25, 0.5, 0.
 let ly = H - 8;
 svg += `<text x="${pad}" y="${ly}" fill="${colour.aco}">classic ACO</text><text x="${pad + 90}" y="${ly}" fill="${colour.jpiaco}">JPIACO</text><text x="${pad + 150}" y="${ly}" fill="${colour.jpiaco_no_seed}">JPIACO, seeding off</text><text x="${pad + 290}" y="${ly}">solid: strict, dashed: cut; mean over the ${new Set(gen.map((r) => r.map.replace(/_\d+$/, ''))).size} generated kinds per side</text>\n</svg>\n`;
 writeFileSync(join(root, 'docs', 'suite', 'suite.svg'), svg);
-console.log(`README suite table: ${suite.rows.length} rows (${missed} missing a target); plot docs/suite/suite.svg`);
+console.log(`docs/colony-quality.md suite table: ${suite.rows.length} rows (${missed} missing a target); plot docs/suite/suite.svg`);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The benchmark: every figure of the README's performance section, measured in one run.
+# The benchmark: every figure of docs/bench/performance.md, measured in one run.
 #   1. generated 512x512 maps (random, rooms, maze) and queries for them and losttemple
 #   2. native: cargo bench --bench core (JPS, A*, colony)     -> bench-out/native.json
 #   2b. compare on one thread and on every core (rayon)       -> bench-out/threads.json

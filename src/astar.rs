@@ -1,5 +1,5 @@
 //! Plain A* with the octile heuristic: the reference and the baseline JPS is measured
-//! against (DESIGN 3). Dijkstra is the same search with a zero heuristic.
+//! against. Dijkstra is the same search with a zero heuristic.
 
 use std::sync::OnceLock;
 

@@ -1,5 +1,5 @@
-//! One engine for the classic ant colony (DESIGN 4) and JPIACO (DESIGN 5), stepped one
-//! iteration at a time (DESIGN 6).
+//! One engine for the classic ant colony and JPIACO (docs/algorithm.md), stepped one
+//! iteration at a time.
 //!
 //! The hot loop (one ant step) reads three precomputed tables and allocates nothing:
 //! the allowed-move mask of each cell, `tau^alpha` per cell (refreshed once per iteration,
@@ -107,7 +107,7 @@ impl fmt::Display for ColonyError {
 
 impl std::error::Error for ColonyError {}
 
-/// What one iteration reports (DESIGN 6).
+/// What one iteration reports.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StepStats {
     /// 1-based number of the iteration just run.

@@ -379,7 +379,7 @@ pub fn explain_ant(colony: &Colony, ant: u32) -> Result<Vec<Move>, Error> {
     Ok(replay(colony, ant, Want::All)?.0)
 }
 
-/// Which `eta` the ants use (README, "The planner in a page").
+/// Which `eta` the ants use (docs/algorithm.md).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Heuristic {
     /// `eta_ij = 1 / d(j, G)` (classic).

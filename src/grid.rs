@@ -1,4 +1,4 @@
-//! The grid: free and blocked cells, the eight moves and the diagonal rule (DESIGN 1).
+//! The grid: free and blocked cells, the eight moves and the diagonal rule.
 //!
 //! Cells are stored row-major, `i = y * W + x`, (0,0) top-left, `y` downwards (MovingAI).
 //! Users see the paper's 1-based number `n = i + 1`.
@@ -69,7 +69,7 @@ pub fn step_cost(d: u8) -> f64 {
     }
 }
 
-/// The diagonal rule shared by every algorithm (DESIGN 1).
+/// The diagonal rule shared by every algorithm.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Rule {
     /// A diagonal step needs both orthogonal cells beside it free (no corner cutting).

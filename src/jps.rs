@@ -1,4 +1,4 @@
-//! Jump point search (DESIGN 3): A* over jump points only.
+//! Jump point search: A* over jump points only.
 //!
 //! `cut` follows Harabor and Grastien (AAAI 2011). `strict` (no corner cutting) follows
 //! the JPS+ rules: forced neighbours arise on straight moves only, and a diagonal jump

@@ -34,7 +34,7 @@ use crate::grid::{Grid, Rule};
 
 /// The most landmarks a table holds. Each 16 beyond the first take a cache line more per
 /// node generated; on random512 under `cut`, 64 leave a third of the expansions of none
-/// at about the same time per query (the README's "Why JPS+ on random512 under `cut`
+/// at about the same time per query (docs/bench/performance.md, "Why JPS+ on random512 under `cut`
 /// stays below 5x"). The cap leaves room to measure such trade-offs.
 pub const MAX_LANDMARKS: usize = 64;
 

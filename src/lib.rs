@@ -1,7 +1,7 @@
 //! jpiaco: jump point search seeding an improved ant colony on grid maps.
 //!
-//! The core is pure Rust with no web dependencies. `DESIGN.md` (in the shared folder)
-//! defines every step; the README gives the formulas in a page.
+//! The core is pure Rust with no web dependencies. `docs/algorithm.md` defines every step,
+//! with the formulas in a page.
 //!
 //! - [`grid`]: cells, the eight moves, the `strict` and `cut` diagonal rules;
 //! - [`mapfmt`]: MovingAI `.map` / `.scen` and matrix text;

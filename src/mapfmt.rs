@@ -1,4 +1,4 @@
-//! Map formats (DESIGN 2): MovingAI `.map` and `.scen`, and matrix text.
+//! Map formats: MovingAI `.map` and `.scen`, and matrix text.
 //!
 //! Every parser returns the whole map or an error naming the line and what was expected;
 //! it never panics and never returns half a map.

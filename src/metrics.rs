@@ -1,4 +1,4 @@
-//! Path metrics (DESIGN 1): length, turns, total and largest turn angle, and a checker
+//! Path metrics: length, turns, total and largest turn angle, and a checker
 //! that a path is a legal walk on the grid.
 
 use crate::grid::{dir_of, is_diagonal, turn_units, Grid, Rule, SQRT2};

@@ -1,4 +1,4 @@
-//! The colony's parameters (DESIGN 4-5) as one validated struct.
+//! The colony's parameters as one validated struct.
 
 use std::fmt;
 
@@ -64,7 +64,7 @@ impl SeedMode {
 }
 
 /// Every setting of a run. `Params::default()` is JPIACO with all four improvements on;
-/// `Params::classic()` is the classic ACO of DESIGN 4.
+/// `Params::classic()` is the classic ACO of docs/algorithm.md.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
     /// Ants per iteration, `m`.
@@ -275,7 +275,7 @@ impl Default for Params {
 }
 
 /// Defaults of the improvements, chosen with `scripts/tune.sh` (a grid of `jpiaco compare`
-/// runs; see the README). Seeding the whole JPS path is this project's change to the paper's
+/// runs; see docs/colony-quality.md). Seeding the whole JPS path is this project's change to the paper's
 /// jump-point seeding: on classic20 it brings the mean best length from about 3% above the
 /// optimum to within 0.3%.
 pub const DEFAULT_SEED_MODE: SeedMode = SeedMode::Path;
@@ -286,7 +286,7 @@ pub const DEFAULT_GAU: f64 = 10.0;
 pub const DEFAULT_TURN_WEIGHT: f64 = 0.3;
 /// The turn weight tuned for the paper's form (Euclidean heuristic) on classic20.
 pub const PAPER_TURN_WEIGHT: f64 = 1.0;
-/// Default `detour_weight` (see the README's measurements).
+/// Default `detour_weight` (see docs/algorithm.md, item 10).
 pub const DEFAULT_DETOUR_WEIGHT: f64 = 0.25;
 /// Default `p_best`, the value Stutzle and Hoos (2000) recommend.
 pub const DEFAULT_P_BEST: f64 = 0.05;
@@ -576,7 +576,7 @@ impl Kind {
 
 /// One parameter: its names, what it takes, where it belongs and what it means. `PARAMS`
 /// lists them all; the setters by name, the CLI's flags, the page's form
-/// (`Planner.paramSchema()`) and the README's table all come from it.
+/// (`Planner.paramSchema()`) and the table in docs/algorithm.md all come from it.
 #[derive(Clone, Copy, Debug)]
 pub struct Spec {
     /// The name in `setParams`, links and JSON.
@@ -670,8 +670,8 @@ pub fn spec_of(name: &str) -> Option<&'static Spec> {
     PARAMS.iter().find(|s| s.name == name)
 }
 
-/// The parameter table as Markdown, for the README (`jpiaco params` prints it; a test
-/// checks that the README carries exactly this).
+/// The parameter table as Markdown, for docs/algorithm.md (`jpiaco params` prints it; a
+/// test checks that the file carries exactly this).
 pub fn markdown_table() -> String {
     let mut out = String::from(
         "| name (JS / CLI) | group | default | allowed | meaning |\n| --- | --- | --- | --- | --- |\n",
@@ -714,7 +714,7 @@ pub const PAPER_SWITCHES: &[&str] = &["jpsSeed", "turnHeuristic", "rewardPunish"
 /// iteration's best ant and the best path so far deposit. The paper's improvement 4 takes
 /// the Max-Min ant system; its form runs the bounds with this update, as that system
 /// does. With every ant depositing, each cell many ants cross reaches `tau_max` and the
-/// bounds flatten the field (measured in the README, "The paper's form").
+/// bounds flatten the field (docs/algorithm.md, item 8).
 pub const MMAS_UPDATE: &str = "eliteDeposit";
 
 /// The switches added after share links and run reports began (with issue 24's colony),

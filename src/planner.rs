@@ -27,7 +27,7 @@ use crate::search::{SearchResult, Searcher};
 /// table updated locally after each painted cell (about 0.1 ms per cell against a 26-34 ms
 /// rebuild on 512x512), exact under both diagonal rules and the fastest variant per query
 /// on the random and maze benchmark maps under both rules (JPS2+, on the same table, wins on
-/// rooms: README, "Exact search"). The colonies are still seeded by online JPS, whose
+/// rooms: docs/bench/performance.md, "Exact search"). The colonies are still seeded by online JPS, whose
 /// tie-breaking the determinism fixtures record.
 pub const SESSION_EXACT: Exact = Exact::JpsPlus;
 

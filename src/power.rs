@@ -1,4 +1,4 @@
-//! Powers that give the same bits on every platform (DESIGN 7): repeated squaring for
+//! Powers that give the same bits on every platform: repeated squaring for
 //! whole exponents (the common alpha = 1, beta = 7), the pure-Rust `libm` otherwise,
 //! never the system library's `powf`.
 

@@ -1,5 +1,5 @@
 //! A random generator with a fixed algorithm, xoshiro256** seeded by SplitMix64, so a seed
-//! gives the same run natively and in WebAssembly (DESIGN 7). The generator is
+//! gives the same run natively and in WebAssembly. The generator is
 //! `rand_xoshiro`'s, behind `rand_core`'s traits (`SeedableRng`, and `Rng`, the name
 //! rand_core 0.10 gives what was `RngCore`); a test checks it bit for bit against a plain
 //! implementation, so the recorded runs (the determinism fixtures) stay as they were.

@@ -451,7 +451,7 @@ pub fn ablate(
     Ok((colonies, rows))
 }
 
-/// One ablation colony over all rows of a run: what the README's ablation table shows.
+/// One ablation colony over all rows of a run: what docs/colony-quality.md's ablation table shows.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AblationSummary {
     /// Rows (map and rule) summed over.

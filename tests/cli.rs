@@ -268,7 +268,7 @@ fn compare_jpiaco_beats_classic_on_classic20() {
                 "jpiaco_no_p_best"
             ]
         );
-        // The fewest turns of any optimal path (DESIGN 8: 7 under strict).
+        // The fewest turns of any optimal path (7 under strict).
         if rule == "strict" {
             assert_eq!(v["optimal_turns"], 7, "{v}");
         }
@@ -725,15 +725,15 @@ fn the_readme_parameter_table_is_the_schema() {
     let table = String::from_utf8(out.stdout).unwrap();
     assert_eq!(table, jpiaco::params::markdown_table());
     let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/algorithm.md")).unwrap();
     let begin = readme
         .find("<!-- params:begin")
-        .expect("README has the params block");
+        .expect("docs/algorithm.md has the params block");
     let body = &readme[begin..];
     let body = &body[body.find('\n').unwrap() + 1..body.find("<!-- params:end -->").unwrap()];
     assert_eq!(
         body, table,
-        "README's parameter table differs from `jpiaco params`: paste its output"
+        "docs/algorithm.md's parameter table differs from `jpiaco params`: paste its output"
     );
     // Every parameter is in it, by its setParams name and its flag.
     for spec in jpiaco::params::PARAMS {

@@ -17,7 +17,7 @@ fn classic20() -> (Grid, u32, u32) {
     (g, s, t)
 }
 
-/// The classic ACO of DESIGN 4 written plainly (no tables, no reuse), drawing one random
+/// The classic ACO of docs/algorithm.md written plainly (no tables, no reuse), drawing one random
 /// number per move like the engine. Returns the best length so far after each iteration
 /// and the final pheromone.
 fn classic_reference(
@@ -365,7 +365,7 @@ fn every_ant_dead_ends_without_hanging() {
 
 #[test]
 fn jpiaco_beats_classic_on_classic20() {
-    // The library-level form of the README's compare claim, on fewer seeds.
+    // The library-level form of docs/colony-quality.md's compare claim, on fewer seeds.
     // Under both rules: within 1% of the optimum, fewer turns, earlier stabilization.
     let (grid, s, g) = classic20();
     for rule in [Rule::Strict, Rule::Cut] {

@@ -1,5 +1,5 @@
 //! Degenerate maps and runs: each finishes or reports within a second, with the behaviour
-//! the README documents.
+//! docs/limits.md documents.
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::time::{Duration, Instant};

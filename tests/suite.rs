@@ -1,7 +1,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 //! Colony quality over the suite, as a test: every generated kind at 20, 50 and 100 cells
 //! wide and the 256x256 random preset of the page, both rules, default parameters. The
-//! full suite (to 512 and the MovingAI maps, 10 seeds) is `jpiaco suite`, in the README.
+//! full suite (to 512 and the MovingAI maps, 10 seeds) is `jpiaco suite`, in docs/colony-quality.md.
 
 use jpiaco::experiment::default_threads;
 use jpiaco::suite::{self, Kind};

@@ -105,7 +105,7 @@ enum Cmd {
     #[command(args_override_self = true)]
     Replay(ReplayArgs),
     /// Prints the colony's parameter table (names, flags, defaults, ranges, meanings) as
-    /// Markdown, the table of the README.
+    /// Markdown, the table of docs/algorithm.md.
     Params,
 }
 

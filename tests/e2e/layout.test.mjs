@@ -1,7 +1,7 @@
 // The page's layout at a laptop's size (1280x800) and a phone's (390x844): what is seen
 // without scrolling, square cells at any map size, touch painting, the keyboard focus, the
-// pheromone legend. Takes the README's screenshots: into tests/e2e/screenshots/ (not kept),
-// or, with UPDATE_SCREENSHOTS=1, into docs/screenshots/ where the README shows them.
+// pheromone legend. Takes the documents' screenshots: into tests/e2e/screenshots/ (not kept),
+// or, with UPDATE_SCREENSHOTS=1, into docs/screenshots/ where README.md and docs/page.md show them.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';

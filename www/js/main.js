@@ -41,7 +41,7 @@ function setStatus(text, kind = 'info') {
 }
 
 /**
- * What the user must act on, by kind (the README's "The page" lists them): storage,
+ * What the user must act on, by kind (the README's "Messages" lists them): storage,
  * unreachable, paused, file, report, export, restore, error.
  */
 const alerts = new Alerts($('alerts'));
