@@ -446,19 +446,27 @@ fn bad_input_exits_2_with_a_message() {
 
 #[test]
 fn help_exits_0_for_every_subcommand() {
-    for args in [
-        vec!["--help"],
-        vec!["help"],
-        vec!["help", "compare"],
-        vec!["scen", "--help"],
-        vec!["gen", "--help"],
-        vec!["queries", "--help"],
-        vec!["path", "--help"],
-        vec!["compare", "--help"],
-        vec!["suite", "-h"],
-        vec!["run", "--help"],
-        vec!["replay", "--help"],
+    // The subcommands as clap lists them under "Commands:" in the top-level help, so a new
+    // one is covered without editing this test.
+    let top = jpiaco(&["--help"]);
+    assert_eq!(top.status.code(), Some(0));
+    let top = String::from_utf8_lossy(&top.stdout).into_owned();
+    let commands: Vec<&str> = top
+        .lines()
+        .skip_while(|l| !l.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| l.starts_with("  "))
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|&c| c != "help")
+        .collect();
+    for c in [
+        "scen", "gen", "queries", "path", "compare", "suite", "dynamic", "run", "replay", "params",
     ] {
+        assert!(commands.contains(&c), "{c} missing from {commands:?}");
+    }
+    let mut calls = vec![vec!["help"], vec!["help", "compare"], vec!["suite", "-h"]];
+    calls.extend(commands.iter().map(|&c| vec![c, "--help"]));
+    for args in calls {
         let out = jpiaco(&args);
         assert_eq!(out.status.code(), Some(0), "{args:?}");
         let help = String::from_utf8_lossy(&out.stdout);
