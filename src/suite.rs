@@ -466,6 +466,8 @@ pub struct AblationSummary {
     pub within_target: usize,
     /// Mean over rows of the mean stabilized-at iteration.
     pub mean_stabilized: f64,
+    /// Mean over rows of the mean turns beyond the fewest of any optimal path (`T`).
+    pub extra_turns: f64,
     /// Mean over rows of the last iteration's arrival share.
     pub final_arrival: f64,
     /// Mean over rows of the milliseconds per iteration.
@@ -481,6 +483,7 @@ pub fn ablation_summary(rows: &[AblationRow], k: usize) -> AblationSummary {
         worst_ratio: 0.0,
         within_target: 0,
         mean_stabilized: 0.0,
+        extra_turns: 0.0,
         final_arrival: 0.0,
         ms_per_iter: 0.0,
     };
@@ -497,6 +500,7 @@ pub fn ablation_summary(rows: &[AblationRow], k: usize) -> AblationSummary {
             s.mean_ratio += ratio;
             s.worst_ratio = s.worst_ratio.max(ratio);
             s.mean_stabilized += stab;
+            s.extra_turns += c.mean_turns.unwrap_or(0.0) - r.optimal_turns as f64;
             if ratio <= max_ratio && c.runs_found == c.runs {
                 s.within_target += 1;
             }
@@ -508,6 +512,7 @@ pub fn ablation_summary(rows: &[AblationRow], k: usize) -> AblationSummary {
     let f = found.max(1) as f64;
     s.mean_ratio /= f;
     s.mean_stabilized /= f;
+    s.extra_turns /= f;
     s.final_arrival /= n;
     s.ms_per_iter /= n;
     s

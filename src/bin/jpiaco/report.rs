@@ -535,6 +535,7 @@ struct AblationColonyJson {
     worst_ratio: f64,
     within_target: usize,
     mean_stabilized: f64,
+    extra_turns: f64,
     final_arrival: f64,
     ms_per_iter: Option<f64>,
 }
@@ -574,6 +575,7 @@ impl<'a> AblationJson<'a> {
                         worst_ratio: s.worst_ratio,
                         within_target: s.within_target,
                         mean_stabilized: s.mean_stabilized,
+                        extra_turns: s.extra_turns,
                         final_arrival: s.final_arrival,
                         ms_per_iter: timings.ms(s.ms_per_iter),
                     }
@@ -598,14 +600,31 @@ impl<'a> AblationJson<'a> {
     }
 }
 
-/// One progress line of the ablation: each colony's mean best / L on the row.
+/// One progress line of the ablation: per colony, mean best / L, mean turns, stabilized at
+/// and ms per iteration on the row.
 pub fn ablation_progress(colonies: &[Ablation], r: &AblationRow) -> String {
     let cells: Vec<String> = colonies
         .iter()
         .zip(&r.colonies)
-        .map(|(a, c)| format!("{} {}", a.label(), fixed(c.ratio, 4)))
+        .map(|(a, c)| {
+            format!(
+                "{} {} t{} s{} {:.2}ms",
+                a.label(),
+                fixed(c.ratio, 4),
+                fixed(c.mean_turns, 1),
+                fixed(c.mean_stabilized, 1),
+                c.ms_per_iter
+            )
+        })
         .collect();
-    format!("  {:<14} {:<6} {}", r.map, r.rule.name(), cells.join(", "))
+    format!(
+        "  {:<14} {:<6} L {:.2} T {}: {}",
+        r.map,
+        r.rule.name(),
+        r.optimal,
+        r.optimal_turns,
+        cells.join(", ")
+    )
 }
 
 /// The ablation's summary table (Markdown): one line per colony over every row.
@@ -616,18 +635,19 @@ pub fn ablation_text(
     timings: Timings,
 ) -> String {
     let mut out = String::new();
-    writeln!(out, "| JPIACO | mean best / L | worst row | rows within target | stabilized at | final arrival | ms / iter |").unwrap();
-    writeln!(out, "| --- | --- | --- | --- | --- | --- | --- |").unwrap();
+    writeln!(out, "| JPIACO | mean best / L | worst row | rows within target | turns beyond T | stabilized at | final arrival | ms / iter |").unwrap();
+    writeln!(out, "| --- | --- | --- | --- | --- | --- | --- | --- |").unwrap();
     for (k, a) in colonies.iter().enumerate() {
         let s = ablation_summary(rows, k);
         writeln!(
             out,
-            "| {} | {:.4} | {:.4} | {}/{} | {:.1} | {:.0}% | {} |",
+            "| {} | {:.4} | {:.4} | {}/{} | {:.1} | {:.1} | {:.0}% | {} |",
             a.label(),
             s.mean_ratio,
             s.worst_ratio,
             s.within_target,
             s.rows,
+            s.extra_turns,
             s.mean_stabilized,
             s.final_arrival * 100.0,
             fixed(timings.ms(s.ms_per_iter), 2)

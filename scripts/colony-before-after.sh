@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The colony before and after: the colony rows of `cargo bench --bench core` (one iteration,
+# 50 ants: classic20, random maps of 100, 256 and 512 a side, the quality suite's
+# noise20_256) natively, and the same runs in wasm under Node (`bench/node-bench.mjs
+# --colony-only`), for an older commit (default 3c20372, the defaults before issue 24, whose
+# JPIACO read the exact distance field) and for the working tree, one after the other.
+# Prints one table: per run, ms per iteration natively and in wasm, before and after.
+# Usage: scripts/colony-before-after.sh [REV] [--quick]   (about 15 minutes on 2 cores)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
+rev="${1:-3c20372}"
+quick="${2:-}"
+old_src="target/before-$rev"
+[ -d bench/node_modules/pathfinding ] || (cd bench && npm install --no-audit --no-fund --silent)
+if [ ! -d "$old_src" ]; then
+  git worktree prune
+  git worktree add --detach "$old_src" "$rev" > /dev/null
+fi
+ln -sfn "$PWD/bench/node_modules" "$old_src/bench/node_modules"
+
+# One tree's native and wasm rows: bench-out/native.json and bench-out/node.json in it.
+measure() {
+  (
+    cd "$1"
+    mkdir -p bench-out
+    CARGO_TARGET_DIR=target cargo bench --quiet --bench core -- --out bench-out/native.json $quick > /dev/null
+    CARGO_TARGET_DIR=target wasm-pack --quiet build --target nodejs --release --out-dir target/pkg-node \
+      --no-typescript --no-pack -- --no-default-features > /dev/null 2>&1
+    node bench/node-bench.mjs bench-out/node.json --colony-only $quick 2> /dev/null
+  )
+}
+echo "measuring $rev (before) in $old_src ..." >&2
+measure "$old_src"
+echo "measuring the working tree (after) ..." >&2
+measure .
+node -e '
+  const fs = require("fs");
+  const [oldDir, rev] = process.argv.slice(1);
+  const read = (d) => JSON.parse(fs.readFileSync(d + "/bench-out/node.json", "utf8")).colony;
+  const before = new Map(read(oldDir).map((r) => [r.run, r]));
+  const f = (v) => (v == null ? "-" : v.toFixed(3));
+  console.log(`| run (50 ants) | native before (${rev}) | native after | wasm before | wasm after |`);
+  console.log("| --- | --- | --- | --- | --- |");
+  for (const r of read(".")) {
+    const b = before.get(r.run) || {};
+    console.log(`| ${r.run} | ${f(b.native_ms_per_iter)} | ${f(r.native_ms_per_iter)} | ${f(b.wasm_ms_per_iter)} | ${f(r.wasm_ms_per_iter)} |`);
+  }' "$old_src" "$rev"
