@@ -52,7 +52,7 @@ function loadSet(name, mapPath, scenPath) {
   return { name, planner, matrix, w, h, rows };
 }
 
-const shared = join(root, '..', 'shared', 'maps');
+const shared = join(root, 'maps');
 const mapsDir = join(root, 'bench-out', 'maps');
 const sets = [loadSet('arena', join(shared, 'arena.map'), join(shared, 'arena.map.scen'))];
 for (const name of ['losttemple', 'random512', 'rooms512', 'maze512']) {

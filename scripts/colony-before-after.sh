@@ -18,6 +18,10 @@ if [ ! -d "$old_src" ]; then
   git worktree add --detach "$old_src" "$rev" > /dev/null
 fi
 ln -sfn "$PWD/bench/node_modules" "$old_src/bench/node_modules"
+# Old trees' bench/node-bench.mjs read their maps from ../shared/maps, outside the
+# repository; for the old tree that is target/shared/maps, given the repository's maps/.
+mkdir -p target/shared
+ln -sfn "$PWD/maps" target/shared/maps
 
 # One tree's native and wasm rows: bench-out/native.json and bench-out/node.json in it.
 measure() {
