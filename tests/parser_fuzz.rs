@@ -25,6 +25,7 @@ proptest! {
     fn arbitrary_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..4096)) {
         let text = String::from_utf8_lossy(&bytes);
         let _ = parse_map(&text);
+        let _ = parse_movingai(&text);
         let _ = parse_matrix(&text);
         let _ = parse_scen(&text);
         let _ = linkfmt::decode(&text);

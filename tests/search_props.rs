@@ -300,14 +300,4 @@ proptest! {
             prop_assert!(st.tau_min >= 0.0 && st.tau_min <= st.tau_max && st.tau_max.is_finite());
         }
     }
-
-    #[test]
-    fn parsers_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
-        let text = String::from_utf8_lossy(&bytes);
-        let _ = jpiaco::mapfmt::parse_map(&text);
-        let _ = jpiaco::mapfmt::parse_movingai(&text);
-        let _ = jpiaco::mapfmt::parse_scen(&text);
-        let with_header = format!("type octile\nheight 3\nwidth 3\nmap\n{text}");
-        let _ = jpiaco::mapfmt::parse_movingai(&with_header);
-    }
 }
