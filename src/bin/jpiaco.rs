@@ -598,13 +598,8 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     let grid = load_map(&a.map)?;
     let (start, goal) = a.ends.cells(&grid)?;
     let rule = a.rule.rule;
-    let (found, path, metrics, work) = match a.algo {
-        PathAlgo::Jps
-        | PathAlgo::Astar
-        | PathAlgo::Jps2
-        | PathAlgo::Jpsplus
-        | PathAlgo::Jps2plus => {
-            let exact = a.algo.exact().expect("an exact search");
+    let (found, path, metrics, work) = match a.algo.exact() {
+        Some(exact) => {
             let table = (exact.needs_table()).then(|| JumpTable::build(&grid, rule));
             let r: SearchResult = exact.run(
                 &mut Searcher::new(),
@@ -621,7 +616,7 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
             };
             (r.found, r.path, r.metrics, work)
         }
-        PathAlgo::Aco | PathAlgo::Jpiaco => {
+        None => {
             let base = if a.algo == PathAlgo::Aco {
                 Params::classic()
             } else {
@@ -647,16 +642,12 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     };
     let algo = a.algo.name();
     if !found {
-        let why = match a.algo {
-            PathAlgo::Jps
-            | PathAlgo::Astar
-            | PathAlgo::Jps2
-            | PathAlgo::Jpsplus
-            | PathAlgo::Jps2plus => format!(
+        let why = match a.algo.exact() {
+            Some(_) => format!(
                 "{} under rule {rule}",
                 ColonyError::Unreachable { start, goal }
             ),
-            PathAlgo::Aco | PathAlgo::Jpiaco => {
+            None => {
                 "no ant reached the goal; try more iterations or --dead-end backtrack".to_string()
             }
         };
