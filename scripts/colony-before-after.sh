@@ -18,10 +18,9 @@ if [ ! -d "$old_src" ]; then
   git worktree add --detach "$old_src" "$rev" > /dev/null
 fi
 ln -sfn "$PWD/bench/node_modules" "$old_src/bench/node_modules"
-# Old trees' bench/node-bench.mjs read their maps from ../shared/maps, outside the
-# repository; for the old tree that is target/shared/maps, given the repository's maps/.
-mkdir -p target/shared
-ln -sfn "$PWD/maps" target/shared/maps
+# Old trees' bench/node-bench.mjs looked for its maps outside the repository; point it at
+# the old tree's own maps/ (every tree carries arena and classic20 there).
+sed -i "s#^const shared = .*#const shared = join(root, 'maps');#" "$old_src/bench/node-bench.mjs"
 
 # One tree's native and wasm rows: bench-out/native.json and bench-out/node.json in it.
 measure() {
