@@ -426,15 +426,8 @@ impl Ablation {
 /// seeding, those that act only on it ([`SEED_SWITCHES`](crate::params::SEED_SWITCHES)).
 pub fn ablation_variants(base: &Params) -> Vec<Ablation> {
     let jpiaco = base.with_default_switches();
-    let defaults = Params::default().fields();
-    let on: Vec<&'static str> = switches()
-        .filter(|s| !crate::params::EDIT_SWITCHES.contains(s))
-        .filter(|s| {
-            defaults
-                .iter()
-                .any(|(n, v)| n == s && *v == Value::Bool(true))
-        })
-        .collect();
+    let mut on = Params::default().switches_on();
+    on.retain(|s| !crate::params::EDIT_SWITCHES.contains(s));
     let mut out = Vec::new();
     for seeded in [true, false] {
         let mut root = jpiaco.clone();
@@ -748,26 +741,14 @@ mod tests {
         assert!(ScenarioRun::new(&grid, &rows, Rule::Strict, MAX_LANDMARKS + 1).is_err());
     }
 
-    /// The switches on in `p` among those the defaults turn on.
-    fn on_switches(p: &Params) -> Vec<&'static str> {
-        let fields = p.fields();
-        switches()
-            .filter(|s| {
-                fields
-                    .iter()
-                    .any(|(n, v)| n == s && *v == Value::Bool(true))
-            })
-            .collect()
-    }
-
     #[test]
     fn the_ablation_switches_off_each_default_switch_once_seeded_and_seedless() {
-        let defaults = on_switches(&Params::default());
+        let defaults = Params::default().switches_on();
         let all = ablation_variants(&Params::default());
         for seeded in [true, false] {
             let group: Vec<&Ablation> = all.iter().filter(|a| a.seeded == seeded).collect();
             assert_eq!(group[0].off, None);
-            let root = on_switches(&group[0].params);
+            let root = group[0].params.switches_on();
             assert_eq!(root.contains(&"jpsSeed"), seeded);
             let expect: Vec<&str> = defaults
                 .iter()
@@ -781,7 +762,7 @@ mod tests {
                 // Exactly the named switch differs from the group's defaults.
                 let mut want = root.clone();
                 want.retain(|s| Some(*s) != a.off);
-                assert_eq!(on_switches(&a.params), want, "{}", a.label());
+                assert_eq!(a.params.switches_on(), want, "{}", a.label());
             }
         }
         assert_eq!(all[0].label(), "defaults");
@@ -793,7 +774,7 @@ mod tests {
         let p = paper_form(&Params::default());
         let mut want: Vec<&str> = PAPER_SWITCHES.to_vec();
         want.push(MMAS_UPDATE);
-        let mut got = on_switches(&p);
+        let mut got = p.switches_on();
         got.sort();
         want.sort();
         assert_eq!(got, want);

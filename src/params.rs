@@ -194,6 +194,15 @@ impl Params {
         p
     }
 
+    /// The switches these settings turn on, in table order.
+    pub fn switches_on(&self) -> Vec<&'static str> {
+        self.fields()
+            .into_iter()
+            .filter(|(_, v)| *v == Value::Bool(true))
+            .map(|(n, _)| n)
+            .collect()
+    }
+
     /// Whether every switch is off (the run is then the classic ACO).
     pub fn is_classic(&self) -> bool {
         *self == self.with_switches(false)

@@ -186,6 +186,17 @@ pub struct Targets {
     pub paper_max_side: u32,
 }
 
+impl Targets {
+    /// JPIACO's largest mean best / optimum allowed on a map `side` cells wide.
+    pub fn max_ratio(&self, side: u32) -> f64 {
+        if side > self.large_side {
+            self.ratio_large
+        } else {
+            self.ratio
+        }
+    }
+}
+
 /// The targets the suite checks (`jpiaco suite` reports every miss).
 pub const TARGETS: Targets = Targets {
     ratio: 1.01,
@@ -260,11 +271,7 @@ pub fn misses(
 ) -> Vec<String> {
     let mut out = Vec::new();
     let jp = c.jpiaco;
-    let max_ratio = if side > t.large_side {
-        t.ratio_large
-    } else {
-        t.ratio
-    };
+    let max_ratio = t.max_ratio(side);
     match jp.ratio {
         Some(r) if r <= max_ratio && jp.runs_found == jp.runs => {}
         r => out.push(format!(
@@ -490,11 +497,7 @@ pub fn ablation_summary(rows: &[AblationRow], k: usize) -> AblationSummary {
     let mut found = 0usize;
     for r in rows {
         let c = &r.colonies[k];
-        let max_ratio = if r.side > t.large_side {
-            t.ratio_large
-        } else {
-            t.ratio
-        };
+        let max_ratio = t.max_ratio(r.side);
         if let (Some(ratio), Some(stab)) = (c.ratio, c.mean_stabilized) {
             found += 1;
             s.mean_ratio += ratio;

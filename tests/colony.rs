@@ -580,12 +580,7 @@ fn reseeding_after_an_edit_is_a_switch() {
 #[test]
 fn the_default_switch_set_is_pinned() {
     let p = Params::default();
-    let on: Vec<&str> = p
-        .fields()
-        .into_iter()
-        .filter(|(_, v)| *v == jpiaco::params::Value::Bool(true))
-        .map(|(n, _)| n)
-        .collect();
+    let on = p.switches_on();
     assert_eq!(
         on,
         [
