@@ -5,15 +5,14 @@
 //! the allowed-move mask of each cell, `tau^alpha` per cell (refreshed once per iteration,
 //! since pheromone only changes between iterations), and `eta^beta` per cell and turn.
 
-use std::fmt;
-
+use crate::error::Error;
+pub use crate::error::MAX_COLONY_CELLS;
 use crate::fewest_turns::fewest_turn_path;
 use crate::field::{distance_field, turns_to_goal};
 use crate::grid::{euclid, is_diagonal, octile, step_cost, turn_units, Grid};
 use crate::metrics::{length_of_counts, path_metrics, turning_points, validate_path, PathMetrics};
 use crate::params::{
-    DeadEnd, ParamError, Params, SeedMode, MOVE_BUDGET_CAP_PER_CELL, MOVE_BUDGET_FACTOR,
-    MOVE_BUDGET_GROWTH,
+    DeadEnd, Params, SeedMode, MOVE_BUDGET_CAP_PER_CELL, MOVE_BUDGET_FACTOR, MOVE_BUDGET_GROWTH,
 };
 use crate::power::pow;
 use crate::rng::Rng;
@@ -37,7 +36,6 @@ const MIN_MEAN_MOVES: f64 = 2.0;
 
 /// Largest map a colony runs on (2048 x 2048 cells): a colony keeps about 80 bytes per cell,
 /// so this bounds one at about 340 MB, within what a browser gives wasm.
-pub const MAX_COLONY_CELLS: usize = 2048 * 2048;
 
 /// Heading changes a step can make, in units of 45 degrees: 0, 45, 90, 135 and 180 degrees.
 const TURN_CLASSES: usize = 5;
@@ -47,65 +45,6 @@ const TURN_CLASSES: usize = 5;
 const TURNS_NONE: u8 = 0;
 const TURNS_OWN: u8 = 1;
 const TURNS_FIELD: u8 = 2;
-
-/// Why a colony could not be built.
-#[derive(Clone, Debug, PartialEq)]
-pub enum ColonyError {
-    /// A parameter is out of range.
-    Params(ParamError),
-    /// Start or goal is outside the map or on a wall.
-    Endpoint {
-        /// `start` or `goal`.
-        which: &'static str,
-        /// What was wrong, with the cell.
-        message: String,
-    },
-    /// The map has more cells than a colony runs on.
-    TooLarge {
-        /// Cells of the refused map.
-        cells: usize,
-    },
-    /// No path joins start and goal under the diagonal rule.
-    Unreachable {
-        /// Start cell index.
-        start: u32,
-        /// Goal cell index.
-        goal: u32,
-    },
-    /// An edit gave a map of another size (a run keeps its map's size).
-    Resized {
-        /// The run's map size.
-        from: (u32, u32),
-        /// The edited map's size.
-        to: (u32, u32),
-    },
-}
-
-impl fmt::Display for ColonyError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ColonyError::Params(e) => write!(f, "{e}"),
-            ColonyError::Endpoint { message, .. } => f.write_str(message),
-            ColonyError::TooLarge { cells } => write!(
-                f,
-                "the map has {cells} cells; a colony runs on at most {MAX_COLONY_CELLS} (2048 x 2048)"
-            ),
-            ColonyError::Unreachable { start, goal } => write!(
-                f,
-                "goal (cell {}) is unreachable from start (cell {})",
-                goal + 1,
-                start + 1
-            ),
-            ColonyError::Resized { from, to } => write!(
-                f,
-                "an edit cannot change the map's size ({}x{} to {}x{}): start a new run",
-                from.0, from.1, to.0, to.1
-            ),
-        }
-    }
-}
-
-impl std::error::Error for ColonyError {}
 
 /// What one iteration reports.
 #[derive(Clone, Debug, PartialEq)]
@@ -212,8 +151,8 @@ pub struct Colony {
 impl Colony {
     /// Validates everything, runs JPS once (for seeding and as the optimal reference)
     /// and lays the initial pheromone. Start and goal are cell indices.
-    pub fn new(grid: Grid, start: u32, goal: u32, params: Params) -> Result<Colony, ColonyError> {
-        params.validate().map_err(ColonyError::Params)?;
+    pub fn new(grid: Grid, start: u32, goal: u32, params: Params) -> Result<Colony, Error> {
+        params.validate().map_err(Error::Param)?;
         check_endpoints(&grid, start, goal)?;
         let jps = Searcher::new().jps(&grid, start, goal, params.rule);
         Colony::with_search(grid, start, goal, params, jps)
@@ -227,14 +166,14 @@ impl Colony {
         goal: u32,
         params: Params,
         jps: SearchResult,
-    ) -> Result<Colony, ColonyError> {
-        params.validate().map_err(ColonyError::Params)?;
+    ) -> Result<Colony, Error> {
+        params.validate().map_err(Error::Param)?;
         if grid.len() > MAX_COLONY_CELLS {
-            return Err(ColonyError::TooLarge { cells: grid.len() });
+            return Err(Error::TooLarge { cells: grid.len() });
         }
         check_endpoints(&grid, start, goal)?;
         if !jps.found {
-            return Err(ColonyError::Unreachable { start, goal });
+            return Err(Error::Unreachable { start, goal });
         }
         let n = grid.len();
         let offsets = std::array::from_fn(|d| grid.offset(d as u8));
@@ -445,19 +384,25 @@ impl Colony {
     /// new seed path is raised again, to at least `gau` times the starting level. The move
     /// budget starts again from its first value. On error (an endpoint outside the map or
     /// on a wall, an unreachable goal, another size) nothing changes.
-    pub fn edit(&mut self, grid: Grid, start: u32, goal: u32) -> Result<(), ColonyError> {
+    pub fn edit(&mut self, grid: Grid, start: u32, goal: u32) -> Result<(), Error> {
         self.check_same_size(&grid)?;
         check_endpoints(&grid, start, goal)?;
         let jps = Searcher::new().jps(&grid, start, goal, self.params.rule);
         self.edit_with_search(grid, start, goal, jps)
     }
 
-    fn check_same_size(&self, grid: &Grid) -> Result<(), ColonyError> {
+    fn check_same_size(&self, grid: &Grid) -> Result<(), Error> {
         if (grid.width(), grid.height()) != (self.grid.width(), self.grid.height()) {
-            return Err(ColonyError::Resized {
-                from: (self.grid.width(), self.grid.height()),
-                to: (grid.width(), grid.height()),
-            });
+            return Err(Error::argument(
+                "map",
+                format!(
+                    "an edit cannot change the map's size ({}x{} to {}x{}): start a new run",
+                    self.grid.width(),
+                    self.grid.height(),
+                    grid.width(),
+                    grid.height()
+                ),
+            ));
         }
         Ok(())
     }
@@ -470,12 +415,12 @@ impl Colony {
         start: u32,
         goal: u32,
         jps: SearchResult,
-    ) -> Result<(), ColonyError> {
+    ) -> Result<(), Error> {
         self.check_same_size(&grid)?;
         check_endpoints(&grid, start, goal)?;
         let rule = self.params.rule;
         if !jps.found {
-            return Err(ColonyError::Unreachable { start, goal });
+            return Err(Error::Unreachable { start, goal });
         }
         let moved = (start, goal) != (self.start, self.goal);
         let old = std::mem::replace(&mut self.grid, grid);
@@ -1368,10 +1313,10 @@ fn erase_loops(terrain: &Terrain, ant: &mut AntScratch, path: &mut Vec<u32>, fir
 }
 
 /// Start and goal must be cells of `grid` and free.
-fn check_endpoints(grid: &Grid, start: u32, goal: u32) -> Result<(), ColonyError> {
+fn check_endpoints(grid: &Grid, start: u32, goal: u32) -> Result<(), Error> {
     for (what, c) in [("start", start), ("goal", goal)] {
         if c as usize >= grid.len() {
-            return Err(ColonyError::Endpoint {
+            return Err(Error::Endpoint {
                 which: what,
                 message: format!(
                     "{what} cell {} is outside the {}x{} map",
@@ -1382,11 +1327,7 @@ fn check_endpoints(grid: &Grid, start: u32, goal: u32) -> Result<(), ColonyError
             });
         }
         let (x, y) = grid.coords(c);
-        grid.check_endpoint(what, x as i64, y as i64)
-            .map_err(|message| ColonyError::Endpoint {
-                which: what,
-                message,
-            })?;
+        grid.check_endpoint(what, x as i64, y as i64)?;
     }
     Ok(())
 }
@@ -1494,15 +1435,12 @@ mod tests {
         let e = Colony::new(g.clone(), 0, 4, Params::default())
             .err()
             .unwrap();
-        assert!(matches!(e, ColonyError::Unreachable { .. }));
+        assert!(matches!(e, Error::Unreachable { .. }));
         assert!(e.to_string().contains("unreachable"));
         let e = Colony::new(g.clone(), 2, 0, Params::default())
             .err()
             .unwrap();
-        assert!(
-            matches!(e, ColonyError::Endpoint { which: "start", .. }),
-            "{e}"
-        );
+        assert!(matches!(e, Error::Endpoint { which: "start", .. }), "{e}");
         let e = Colony::new(g, 0, 99, Params::default()).err().unwrap();
         assert!(e.to_string().contains("outside"), "{e}");
     }

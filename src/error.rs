@@ -5,9 +5,73 @@
 
 use std::fmt;
 
-use crate::colony::ColonyError;
-use crate::mapfmt::MapError;
-use crate::params::ParamError;
+/// The most cells a colony runs on: its per-cell tables (pheromone, heuristic, visits) grow
+/// with the map, and past this size one iteration no longer fits a frame.
+pub const MAX_COLONY_CELLS: usize = 2048 * 2048;
+
+/// A rejected parameter: which field, and what is allowed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParamError {
+    /// The field's user-facing name (as in `PARAMS`), or `params` for an unknown name,
+    /// so a form can mark the input at fault.
+    pub field: &'static str,
+    /// What is allowed, and what was given.
+    pub message: String,
+}
+
+impl ParamError {
+    /// An error on `field` (a user-facing name).
+    pub fn new(field: &'static str, message: String) -> Self {
+        ParamError { field, message }
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.field, self.message)
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// A parse error: the 1-based line it was found on (if any) and what was wrong.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MapError {
+    /// The 1-based line, or `None` when the error concerns the whole text (a missing
+    /// header, a wrong row count).
+    pub line: Option<usize>,
+    /// What was wrong and what was expected, for the user to read.
+    pub message: String,
+}
+
+impl MapError {
+    /// An error on the 1-based `line`.
+    pub fn at(line: usize, message: impl Into<String>) -> Self {
+        MapError {
+            line: Some(line),
+            message: message.into(),
+        }
+    }
+
+    /// An error about the whole text.
+    pub fn whole(message: impl Into<String>) -> Self {
+        MapError {
+            line: None,
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for MapError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(l) => write!(f, "line {l}: {}", self.message),
+            None => f.write_str(&self.message),
+        }
+    }
+}
+
+impl std::error::Error for MapError {}
 
 /// Why a call was refused. Every variant leaves the state it was called on unchanged.
 #[derive(Clone, Debug, PartialEq)]
@@ -52,6 +116,14 @@ pub enum Error {
 }
 
 impl Error {
+    /// An endpoint error on `which` (`start` or `goal`).
+    pub fn endpoint(which: &'static str, message: impl Into<String>) -> Error {
+        Error::Endpoint {
+            which,
+            message: message.into(),
+        }
+    }
+
     /// An argument error.
     pub fn argument(name: &'static str, message: impl Into<String>) -> Error {
         Error::Argument {
@@ -104,17 +176,18 @@ impl fmt::Display for Error {
             }
             Error::Unreachable { start, goal } => write!(
                 f,
-                "{}",
-                ColonyError::Unreachable {
-                    start: *start,
-                    goal: *goal
-                }
+                "goal (cell {}) is unreachable from start (cell {})",
+                goal + 1,
+                start + 1
             ),
             Error::Report { line, message } => match line {
                 Some(l) => write!(f, "run report, line {l}: {message}"),
                 None => write!(f, "run report: {message}"),
             },
-            Error::TooLarge { cells } => write!(f, "{}", ColonyError::TooLarge { cells: *cells }),
+            Error::TooLarge { cells } => write!(
+                f,
+                "the map has {cells} cells; a colony runs on at most {MAX_COLONY_CELLS} (2048 x 2048)"
+            ),
         }
     }
 }
@@ -130,18 +203,6 @@ impl From<ParamError> for Error {
 impl From<MapError> for Error {
     fn from(e: MapError) -> Error {
         Error::Map(e)
-    }
-}
-
-impl From<ColonyError> for Error {
-    fn from(e: ColonyError) -> Error {
-        match e {
-            ColonyError::Params(p) => Error::Param(p),
-            ColonyError::Endpoint { which, message } => Error::Endpoint { which, message },
-            ColonyError::TooLarge { cells } => Error::TooLarge { cells },
-            ColonyError::Unreachable { start, goal } => Error::Unreachable { start, goal },
-            resized @ ColonyError::Resized { .. } => Error::argument("map", resized.to_string()),
-        }
     }
 }
 

@@ -3,7 +3,8 @@
 
 use std::time::Instant;
 
-use crate::colony::{Colony, ColonyError};
+use crate::colony::Colony;
+use crate::error::Error;
 use crate::fewest_turns::fewest_turn_path;
 use crate::grid::{Grid, Rule};
 use crate::jps_plus::JumpTable;
@@ -514,7 +515,7 @@ struct RunResult {
     curve: Vec<Option<f64>>,
 }
 
-fn run_one(grid: &Grid, start: u32, goal: u32, params: Params) -> Result<RunResult, ColonyError> {
+fn run_one(grid: &Grid, start: u32, goal: u32, params: Params) -> Result<RunResult, Error> {
     let k = params.iterations;
     let ants = params.ants;
     let mut colony = Colony::new(grid.clone(), start, goal, params)?;
@@ -590,7 +591,7 @@ pub fn compare(
     goal: u32,
     variants: &[Variant],
     seeds: u32,
-) -> Result<CompareReport, ColonyError> {
+) -> Result<CompareReport, Error> {
     compare_with_threads(grid, start, goal, variants, seeds, default_threads())
 }
 
@@ -602,9 +603,9 @@ pub fn compare_with_threads(
     variants: &[Variant],
     seeds: u32,
     threads: usize,
-) -> Result<CompareReport, ColonyError> {
+) -> Result<CompareReport, Error> {
     let Some(first) = variants.first() else {
-        return Err(ColonyError::Params(crate::params::ParamError::new(
+        return Err(Error::Param(crate::params::ParamError::new(
             "variants",
             "no variant to run".into(),
         )));

@@ -741,21 +741,28 @@ impl Grid {
         DY[d as usize] as i64 * self.width as i64 + DX[d as usize] as i64
     }
 
-    /// Checks that (x, y) is inside and free; `what` names the point in the message.
-    pub fn check_endpoint(&self, what: &str, x: i64, y: i64) -> Result<u32, String> {
+    /// Checks that (x, y) is inside and free: the cell's index, or an endpoint error on
+    /// `what` (`start` or `goal`), which also names the point in the message.
+    pub fn check_endpoint(&self, what: &'static str, x: i64, y: i64) -> Result<u32, Error> {
         if x < 0 || y < 0 || x >= self.width as i64 || y >= self.height as i64 {
-            return Err(format!(
-                "{what} ({x},{y}) is outside the {}x{} map (x in 0..{}, y in 0..{})",
-                self.width,
-                self.height,
-                self.width - 1,
-                self.height - 1
+            return Err(Error::endpoint(
+                what,
+                format!(
+                    "{what} ({x},{y}) is outside the {}x{} map (x in 0..{}, y in 0..{})",
+                    self.width,
+                    self.height,
+                    self.width - 1,
+                    self.height - 1
+                ),
             ));
         }
         if !self.free(x as i32, y as i32) {
-            return Err(format!(
-                "{what} ({x},{y}) (cell {}) is on a wall",
-                paper_number(self.index(x as u32, y as u32))
+            return Err(Error::endpoint(
+                what,
+                format!(
+                    "{what} ({x},{y}) (cell {}) is on a wall",
+                    paper_number(self.index(x as u32, y as u32))
+                ),
             ));
         }
         Ok(self.index(x as u32, y as u32))
@@ -948,8 +955,10 @@ mod tests {
         let g = Grid::from_cells(2, 1, vec![0, 1]).unwrap();
         assert!(g.check_endpoint("start", 0, 0).is_ok());
         let e = g.check_endpoint("start", 1, 0).unwrap_err();
-        assert!(e.contains("wall"), "{e}");
+        assert!(e.to_string().contains("wall"), "{e}");
+        assert_eq!((e.kind(), e.field()), ("endpoint", Some("start")), "{e}");
         let e = g.check_endpoint("goal", 2, 0).unwrap_err();
-        assert!(e.contains("outside"), "{e}");
+        assert!(e.to_string().contains("outside"), "{e}");
+        assert_eq!(e.field(), Some("goal"), "{e}");
     }
 }

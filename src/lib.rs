@@ -78,7 +78,7 @@ pub mod search;
 pub mod smooth;
 pub mod suite;
 
-pub use colony::{Colony, ColonyError, StepStats};
+pub use colony::{Colony, StepStats};
 pub use error::Error;
 pub use grid::{Grid, Rule};
 pub use params::{DeadEnd, ParamError, Params, SeedMode};

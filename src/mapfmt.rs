@@ -5,48 +5,13 @@
 
 use std::fmt;
 
+pub use crate::error::MapError;
 use crate::grid::{Grid, Rule, MAX_SIDE};
 use crate::rng::Rng;
 use crate::search::Searcher;
 
 /// Largest map text accepted (a 4096x4096 matrix with separators fits).
 pub const MAX_TEXT_BYTES: usize = 40 * 1024 * 1024;
-
-/// A parse error: the 1-based line it was found on (if any) and what was wrong.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct MapError {
-    /// The 1-based line, or `None` when the error concerns the whole text (a missing
-    /// header, a wrong row count).
-    pub line: Option<usize>,
-    /// What was wrong and what was expected, for the user to read.
-    pub message: String,
-}
-
-impl MapError {
-    fn at(line: usize, message: impl Into<String>) -> Self {
-        MapError {
-            line: Some(line),
-            message: message.into(),
-        }
-    }
-    fn whole(message: impl Into<String>) -> Self {
-        MapError {
-            line: None,
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for MapError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.line {
-            Some(l) => write!(f, "line {l}: {}", self.message),
-            None => f.write_str(&self.message),
-        }
-    }
-}
-
-impl std::error::Error for MapError {}
 
 /// The map formats a user can read and write.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

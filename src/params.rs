@@ -2,7 +2,9 @@
 
 use std::fmt;
 
+pub use crate::error::ParamError;
 use crate::grid::Rule;
+pub use crate::rng::MAX_JS_SEED;
 
 /// What an ant does when it has no allowed neighbour.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -331,31 +333,6 @@ pub const MAX_EXPONENT: f64 = 20.0;
 /// The largest constant (`q`, `tau0`, `eta_goal`, `gau`, `turn_weight`, `Pau`), so
 /// products of them stay finite.
 pub const MAX_SCALE: f64 = 1e6;
-
-/// A rejected parameter: which field, and what is allowed.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ParamError {
-    /// The field's user-facing name (as in `PARAMS`), or `params` for an unknown name,
-    /// so a form can mark the input at fault.
-    pub field: &'static str,
-    /// What is allowed, and what was given.
-    pub message: String,
-}
-
-impl ParamError {
-    /// An error on `field` (a user-facing name).
-    pub fn new(field: &'static str, message: String) -> Self {
-        ParamError { field, message }
-    }
-}
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.field, self.message)
-    }
-}
-
-impl std::error::Error for ParamError {}
 
 #[cfg(test)]
 mod tests {
@@ -742,9 +719,6 @@ pub const EDIT_SWITCHES: &[&str] = &["reseedOnEdit"];
 /// The switches that change how JPS seeds and nothing else: with seeding off their
 /// ablation is the seedless defaults.
 pub const SEED_SWITCHES: &[&str] = &["jpsSeed", "seedFewestTurns", "seedAtBounds"];
-
-/// Largest seed a JavaScript number holds exactly.
-pub const MAX_JS_SEED: u64 = (1 << 53) - 1;
 
 impl Params {
     /// Sets one field by its user-facing name, checking it against its `Spec` (type and

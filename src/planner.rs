@@ -120,7 +120,6 @@ pub struct Planner {
 /// The cell index of endpoint `which` at `(x, y)`, or why it cannot be one.
 fn endpoint(grid: &Grid, which: &'static str, (x, y): (u32, u32)) -> Result<u32, Error> {
     grid.check_endpoint(which, x as i64, y as i64)
-        .map_err(|message| Error::Endpoint { which, message })
 }
 
 impl Planner {
@@ -266,10 +265,7 @@ impl Planner {
         for (what, (x, y)) in [("start", s.start), ("goal", s.goal)] {
             s.grid
                 .check_endpoint(what, x as i64, y as i64)
-                .map_err(|m| MapError {
-                    line: None,
-                    message: format!("link: {m}"),
-                })?;
+                .map_err(|m| MapError::whole(format!("link: {m}")))?;
         }
         self.grid = s.grid;
         self.start = s.start;

@@ -9,7 +9,8 @@ use std::convert::Infallible;
 use rand_core::{Rng as _, SeedableRng, TryRng};
 use rand_xoshiro::Xoshiro256StarStar;
 
-use crate::params::MAX_JS_SEED;
+/// Largest seed a JavaScript number holds exactly.
+pub const MAX_JS_SEED: u64 = (1 << 53) - 1;
 
 /// The colony's and the generators' random stream.
 #[derive(Clone, Debug, PartialEq, Eq)]

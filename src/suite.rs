@@ -5,7 +5,7 @@
 //! fail on every map bigger than a textbook figure. Colony quality is judged here, over
 //! all kinds and sizes at once, against targets written down in [`Targets`].
 
-use crate::colony::ColonyError;
+use crate::error::Error;
 use crate::experiment::{
     ablation_variants, compare_with_threads, suite_variants, Ablation, CompareRow, Variant,
 };
@@ -356,7 +356,7 @@ pub fn run(
     seeds: u32,
     threads: usize,
     mut progress: impl FnMut(&SuiteRow),
-) -> Result<Vec<SuiteRow>, ColonyError> {
+) -> Result<Vec<SuiteRow>, Error> {
     let mut rows = Vec::new();
     for m in maps {
         for &rule in rules {
@@ -427,7 +427,7 @@ pub fn ablate(
     seeds: u32,
     threads: usize,
     mut progress: impl FnMut(&[Ablation], &AblationRow),
-) -> Result<(Vec<Ablation>, Vec<AblationRow>), ColonyError> {
+) -> Result<(Vec<Ablation>, Vec<AblationRow>), Error> {
     let colonies = ablation_variants(base);
     let mut rows = Vec::new();
     for m in maps {

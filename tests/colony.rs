@@ -536,7 +536,7 @@ fn a_refused_edit_changes_nothing() {
         cut.set_blocked(10, y, true);
     }
     let e = c.edit(cut, s, t).unwrap_err();
-    assert!(matches!(e, jpiaco::ColonyError::Unreachable { .. }), "{e}");
+    assert!(matches!(e, jpiaco::Error::Unreachable { .. }), "{e}");
     let e = c.edit(Grid::new(21, 20).unwrap(), s, t).unwrap_err();
     assert!(e.to_string().contains("size"), "{e}");
     let mut walled = g.clone();

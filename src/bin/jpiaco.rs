@@ -24,7 +24,7 @@ use jpiaco::mapfmt::{parse_map, parse_scen, random_scenarios, write_map, write_s
 use jpiaco::planner::{Boards, Planner};
 use jpiaco::runreport::{RunReport, MAX_REPORT_BYTES};
 use jpiaco::suite;
-use jpiaco::{Colony, ColonyError, Params, SearchResult, Searcher};
+use jpiaco::{Colony, Params, SearchResult, Searcher};
 
 use colony_opts::ColonyArgs;
 use report::{json_line, json_pretty, Timings, Work};
@@ -282,7 +282,7 @@ struct Endpoints {
 
 impl Endpoints {
     fn cells(&self, grid: &Grid) -> Result<(u32, u32), Fail> {
-        let cell = |what, (x, y)| grid.check_endpoint(what, x, y).map_err(Fail::BadInput);
+        let cell = |what, (x, y)| grid.check_endpoint(what, x, y).map_err(Fail::from);
         Ok((cell("start", self.from)?, cell("goal", self.to)?))
     }
 }
@@ -516,15 +516,6 @@ impl From<jpiaco::Error> for Fail {
     }
 }
 
-impl From<ColonyError> for Fail {
-    fn from(e: ColonyError) -> Fail {
-        match e {
-            ColonyError::Unreachable { .. } => Fail::NoPath(e.to_string()),
-            _ => Fail::BadInput(e.to_string()),
-        }
-    }
-}
-
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -645,7 +636,7 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
         let why = match a.algo.exact() {
             Some(_) => format!(
                 "{} under rule {rule}",
-                ColonyError::Unreachable { start, goal }
+                jpiaco::Error::Unreachable { start, goal }
             ),
             None => {
                 "no ant reached the goal; try more iterations or --dead-end backtrack".to_string()
@@ -738,7 +729,7 @@ fn experiment_inputs(
         .params(Params::default(), rule)
         .map_err(Fail::BadInput)?;
     if !Searcher::new().jps(&grid, start, goal, rule).found {
-        return Err(Fail::from(ColonyError::Unreachable { start, goal }));
+        return Err(Fail::from(jpiaco::Error::Unreachable { start, goal }));
     }
     Ok((grid, start, goal, base))
 }

@@ -1,0 +1,234 @@
+#!/usr/bin/env node
+// The library's modules import only downward: this reads src/ (test modules and comments
+// left out), finds every `crate::` / `super::` path, and fails on a cycle between modules
+// or between the folders (layers). A folder's mod.rs (and lib.rs) only re-exports, so a path
+// through it counts as a use of the module the item comes from.
+//   node scripts/check-modules.mjs           check; print the layers in order
+//   node scripts/check-modules.mjs --graph   also print every module's imports
+import { readFileSync, readdirSync, statSync } from 'node:fs';
+import { join, relative, sep } from 'node:path';
+
+const root = join(new URL('.', import.meta.url).pathname, '..', 'src');
+const showGraph = process.argv.includes('--graph');
+
+/** Every library source file (src/bin is the CLI, outside the library's layers). */
+function files(dir) {
+  return readdirSync(dir).flatMap((name) => {
+    const path = join(dir, name);
+    if (statSync(path).isDirectory()) return name === 'bin' ? [] : files(path);
+    return name.endsWith('.rs') ? [path] : [];
+  });
+}
+
+/** `grid/bits.rs` -> `grid::bits`, `grid/mod.rs` -> `grid`, `lib.rs` -> `` (the crate). */
+function moduleOf(path) {
+  const parts = relative(root, path).replace(/\.rs$/, '').split(sep);
+  if (parts.at(-1) === 'mod' || parts.at(-1) === 'lib') parts.pop();
+  return parts.join('::');
+}
+
+/** The code without comments, string literals and `#[cfg(test)]` items. */
+function code(text) {
+  let out = '';
+  for (let i = 0; i < text.length; ) {
+    if (text.startsWith('//', i)) {
+      i = text.indexOf('\n', i);
+      if (i < 0) break;
+    } else if (text.startsWith('/*', i)) {
+      i = text.indexOf('*/', i) + 2;
+    } else if (text[i] === '"') {
+      for (i++; i < text.length && text[i] !== '"'; i++) if (text[i] === '\\') i++;
+      i++;
+      out += '""';
+    } else if (/r#*"/y.test(text.slice(i, i + 8)) && !/\w/.test(text[i - 1] ?? '')) {
+      const hashes = text.slice(i + 1).match(/^#*/)[0];
+      const end = text.indexOf('"' + hashes, i + 2 + hashes.length);
+      i = end + 1 + hashes.length;
+      out += '""';
+    } else if (text[i] === "'" && /^'(\\.|[^\\'])'/.test(text.slice(i, i + 12))) {
+      i += text.slice(i).match(/^'(\\.|[^\\'])+'/)[0].length;
+    } else {
+      out += text[i++];
+    }
+  }
+  // Drop each #[cfg(test)] item: up to the end of its braces, or its `;`.
+  for (;;) {
+    const at = out.indexOf('#[cfg(test)]');
+    if (at < 0) return out;
+    let j = at + '#[cfg(test)]'.length;
+    while (j < out.length && out[j] !== '{' && out[j] !== ';') j++;
+    if (out[j] === '{') {
+      for (let depth = 0; j < out.length; j++) {
+        if (out[j] === '{') depth++;
+        else if (out[j] === '}' && --depth === 0) break;
+      }
+    }
+    out = out.slice(0, at) + out.slice(j + 1);
+  }
+}
+
+/** Every path written in `code`, each as a list of segments, `crate` or `super` first. */
+function paths(code) {
+  const found = [];
+  // `use` trees, with groups: `use crate::{a::{b, c}, d};`
+  for (const m of code.matchAll(/\buse\s+((?:crate|super|self)\b[^;]*);/g)) {
+    expand(m[1].replace(/\s+/g, ''), found);
+  }
+  // Paths in expressions and types: `crate::grid::Grid`, `super::Thing`.
+  for (const m of code.replace(/\buse\s+[^;]*;/g, '').matchAll(/\b(crate|super)((?:::\w+)+)/g)) {
+    found.push([m[1], ...m[2].split('::').filter(Boolean)]);
+  }
+  return found;
+}
+
+function expand(tree, out, prefix = []) {
+  const brace = tree.indexOf('{');
+  if (brace < 0) {
+    const segs = tree.split(' as ')[0].split('::').filter(Boolean);
+    out.push([...prefix, ...segs]);
+    return;
+  }
+  const head = tree.slice(0, brace).split('::').filter(Boolean);
+  const body = tree.slice(brace + 1, tree.lastIndexOf('}'));
+  let depth = 0;
+  let start = 0;
+  for (let i = 0; i <= body.length; i++) {
+    const c = body[i];
+    if (c === '{') depth++;
+    else if (c === '}') depth--;
+    else if ((c === ',' || i === body.length) && depth === 0) {
+      const part = body.slice(start, i);
+      if (part) expand(part, out, [...prefix, ...head]);
+      start = i + 1;
+    }
+  }
+}
+
+const modules = new Map(); // module path -> { file, code, facade }
+for (const file of files(root)) {
+  const name = moduleOf(file);
+  const isFacade = file.endsWith(`${sep}mod.rs`) || file.endsWith(`${sep}lib.rs`);
+  modules.set(name, { file, code: code(readFileSync(file, 'utf8')), facade: isFacade });
+}
+
+/** `pub use` re-exports of a facade: item name -> the path it comes from. */
+function reexports(name) {
+  const map = new Map();
+  const { code: text } = modules.get(name);
+  for (const m of text.matchAll(/\bpub(?:\([^)]*\))?\s+use\s+([^;]*);/g)) {
+    const found = [];
+    expand(m[1].replace(/\s+/g, ''), found);
+    for (const p of found) {
+      const alias = m[1].match(new RegExp(`\\b${p.at(-1)}\\s+as\\s+(\\w+)`));
+      map.set(alias ? alias[1] : p.at(-1), p);
+    }
+  }
+  return map;
+}
+
+/** The module a path names an item of, after `super`, `self` and facade re-exports. */
+function resolve(from, segs, seen = 0) {
+  let base = from.split('::').filter(Boolean);
+  const isFacade = modules.get(from)?.facade;
+  let rest = [...segs];
+  if (rest[0] === 'crate') {
+    base = [];
+    rest.shift();
+  } else {
+    // In a.rs or a/mod.rs, `self` is a and `super` its parent.
+    while (rest[0] === 'super' || rest[0] === 'self') {
+      if (rest.shift() === 'super') base.pop();
+    }
+    if (isFacade && segs[0] !== 'super' && segs[0] !== 'self') return null;
+  }
+  // The longest prefix that is a module.
+  let mod = base.join('::');
+  let i = 0;
+  while (i < rest.length && modules.has([...base, ...rest.slice(0, i + 1)].join('::'))) i++;
+  mod = [...base, ...rest.slice(0, i)].join('::');
+  const item = rest[i];
+  if (modules.get(mod)?.facade && item && seen < 8) {
+    const via = reexports(mod).get(item);
+    if (via) {
+      const next = resolve(mod, via, seen + 1);
+      if (next !== null) return next;
+    }
+  }
+  return mod;
+}
+
+// Module -> the modules it imports (facades are not nodes: they only re-export).
+const graph = new Map();
+for (const [name, m] of modules) {
+  if (m.facade) continue;
+  const deps = new Set();
+  for (const p of paths(m.code)) {
+    const to = resolve(name, p);
+    if (to !== null && to !== name && !modules.get(to)?.facade) deps.add(to);
+  }
+  graph.set(name, deps);
+}
+
+function cycle(g) {
+  const state = new Map();
+  const stack = [];
+  const visit = (n) => {
+    state.set(n, 1);
+    stack.push(n);
+    for (const d of g.get(n) ?? []) {
+      if (state.get(d) === 1) return [...stack.slice(stack.indexOf(d)), d];
+      if (!state.has(d)) {
+        const c = visit(d);
+        if (c) return c;
+      }
+    }
+    stack.pop();
+    state.set(n, 2);
+    return null;
+  };
+  for (const n of g.keys()) {
+    if (!state.has(n)) {
+      const c = visit(n);
+      if (c) return c;
+    }
+  }
+  return null;
+}
+
+const layerOf = (name) => (name.includes('::') ? name.split('::')[0] : name);
+const layers = new Map();
+for (const [name, deps] of graph) {
+  const from = layerOf(name);
+  if (!layers.has(from)) layers.set(from, new Set());
+  for (const d of deps) if (layerOf(d) !== from) layers.get(from).add(layerOf(d));
+}
+
+if (showGraph) {
+  for (const [name, deps] of [...graph].sort()) console.log(`${name}: ${[...deps].sort().join(' ')}`);
+}
+let failed = false;
+for (const [what, g] of [
+  ['modules', graph],
+  ['layers (folders)', layers],
+]) {
+  const c = cycle(g);
+  if (c) {
+    console.error(`check-modules: an import cycle between ${what}: ${c.join(' -> ')}`);
+    failed = true;
+  }
+}
+if (failed) process.exit(1);
+
+// The layers bottom-up, each after everything it imports.
+const order = [];
+const placed = new Set();
+while (order.length < layers.size) {
+  for (const [l, deps] of [...layers].sort()) {
+    if (!placed.has(l) && [...deps].every((d) => placed.has(d))) {
+      order.push(l);
+      placed.add(l);
+    }
+  }
+}
+console.log(`check-modules: ${graph.size} modules, no import cycle; layers bottom-up:`);
+for (const l of order) console.log(`  ${l}${layers.get(l).size ? ` <- ${[...layers.get(l)].sort().join(', ')}` : ''}`);
