@@ -1,9 +1,8 @@
 // The parameters panel: one field per parameter of Rust's table (`Planner.paramSchema()`;
 // the switches have their own checkboxes), in one collapsible group per schema `group`
 // (colony, jpiaco, limits). A value the planner refuses shows its message next to the
-// field and is not applied.
-
-import { SWITCHES, SCHEMA } from './world.js';
+// field and is not applied. It builds and reads the fields; the page binds their changes
+// (`bind`).
 
 /** The groups in panel order, with their headings; a group not listed here comes last. */
 const GROUPS = [
@@ -13,10 +12,9 @@ const GROUPS = [
 ];
 
 export class ParamsPanel {
-  constructor(form, world, onApplied) {
+  constructor(form, world) {
     this.form = form;
     this.world = world;
-    this.onApplied = onApplied;
     this.inputs = {};
     this.errors = {};
     this.specs = {};
@@ -28,10 +26,11 @@ export class ParamsPanel {
    * need), in GROUPS order; returns the fields' container per group name.
    */
   buildGroups() {
+    const { schema, switches } = this.world;
     const groups = {};
-    const names = new Set([...GROUPS.map(([g]) => g), ...SCHEMA.map((s) => s.group)]);
+    const names = new Set([...GROUPS.map(([g]) => g), ...schema.map((s) => s.group)]);
     for (const g of names) {
-      if (!SCHEMA.some((s) => s.group === g && !SWITCHES.includes(s.name))) continue;
+      if (!schema.some((s) => s.group === g && !switches.includes(s.name))) continue;
       const details = document.createElement('details');
       details.className = 'param-group';
       details.id = `params-${g}`;
@@ -51,9 +50,9 @@ export class ParamsPanel {
   /** One field per parameter of the schema, in its order, in its group's section. */
   build() {
     const groups = this.buildGroups();
-    for (const spec of SCHEMA) {
+    for (const spec of this.world.schema) {
       const { name } = spec;
-      if (SWITCHES.includes(name)) continue;
+      if (this.world.switches.includes(name)) continue;
       const label = document.createElement('label');
       label.htmlFor = `param-${name}`;
       label.textContent = spec.label;
@@ -78,7 +77,6 @@ export class ParamsPanel {
       input.dataset.param = name;
       input.dataset.group = spec.group;
       input.title = `${spec.meaning}; ${spec.allowed}`;
-      input.addEventListener('change', () => this.apply(name));
       const error = document.createElement('div');
       error.className = 'field-error';
       error.id = `param-${name}-error`;
@@ -89,6 +87,13 @@ export class ParamsPanel {
       this.specs[name] = spec;
     }
     this.refresh();
+  }
+
+  /** Calls `onApplied(name)` after each field's change the planner took. */
+  bind(onApplied) {
+    for (const [name, input] of Object.entries(this.inputs)) {
+      input.addEventListener('change', () => { if (this.apply(name)) onApplied(name); });
+    }
   }
 
   /** Shows the planner's current values. */
@@ -102,6 +107,7 @@ export class ParamsPanel {
     }
   }
 
+  /** Sets the field's value in the planner; returns whether it was taken. */
   apply(name) {
     const input = this.inputs[name];
     let value;
@@ -113,10 +119,11 @@ export class ParamsPanel {
       this.world.setParams({ [name]: value });
       input.classList.remove('invalid');
       this.errors[name].textContent = '';
-      this.onApplied(name);
+      return true;
     } catch (e) {
       input.classList.add('invalid');
       this.errors[name].textContent = `${e.message} (not applied)`;
+      return false;
     }
   }
 }

@@ -1,6 +1,9 @@
-// Keeps the page state (a share link) in localStorage and in the URL hash.
+// Keeps the page state (a share link) in localStorage and in the URL hash: the raw reads
+// and writes, and `Saver`, which saves a moment after each change and warns once when
+// storage fails.
 
 const KEY = 'jpiaco.state.v1';
+const SAVE_DELAY_MS = 300;
 
 /** Saves the link; returns an error message when storage is full or disabled. */
 export function save(link) {
@@ -34,4 +37,49 @@ export function readHash() {
 export function writeHash(link) {
   const url = `${window.location.pathname}${window.location.search}#${link}`;
   window.history.replaceState(null, '', url);
+}
+
+/**
+ * Saves the world's link (hash and storage) `SAVE_DELAY_MS` after the last change. For
+ * tests: body[data-save] is "pending" from a change until its save ran, then "saved" or
+ * "failed"; body[data-saves] counts the saves run.
+ */
+export class Saver {
+  #world;
+  #alerts;
+  #timer = null;
+  /** A storage warning is up (or was dismissed) and storage has not worked since. */
+  #warned = false;
+
+  constructor(world, alerts) {
+    this.#world = world;
+    this.#alerts = alerts;
+  }
+
+  persist() {
+    clearTimeout(this.#timer);
+    document.body.dataset.save = 'pending';
+    this.#timer = setTimeout(() => {
+      const link = this.#world.toLink();
+      writeHash(link);
+      const err = save(link);
+      document.body.dataset.save = err ? 'failed' : 'saved';
+      document.body.dataset.saves = String(Number(document.body.dataset.saves || 0) + 1);
+      if (!err) {
+        this.#warned = false;
+        this.#alerts.clear('storage');
+      } else {
+        // Once until storage works again (a dismissed warning stays dismissed): the map is
+        // still in the page and in the link.
+        this.warn(err);
+      }
+    }, SAVE_DELAY_MS);
+  }
+
+  /** Raises the storage alert, unless it was raised since storage last worked. */
+  warn(message) {
+    if (this.#warned) return;
+    this.#warned = true;
+    this.#alerts.raise('storage', message);
+  }
 }

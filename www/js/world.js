@@ -2,16 +2,6 @@
 // (which board runs which colony is Rust's rule, `experiment::comparison`). This module
 // keeps only what the page shows over time: the curves, the timings, the smoothed paths.
 
-/**
- * The switches that make JPIACO of the classic colony, from Rust (`params::SWITCHES`),
- * filled in when the first World is built.
- */
-export let SWITCHES = [];
-/**
- * Every parameter from Rust's one table (`params::PARAMS`, through `Planner.paramSchema()`):
- * name, label, group, kind, range or choices, default, meaning. Filled in with `SWITCHES`.
- */
-export let SCHEMA = [];
 /** Recovery not reached yet since the last edit. */
 export const RECOVERY_PENDING = 'pending';
 /** Iterations averaged for "time per iteration". */
@@ -37,17 +27,29 @@ class BoardView {
 }
 
 export class World {
+  #switches;
+  #schema;
+
   constructor(wasm) {
     this.wasm = wasm;
     this.planner = wasm.Planner.comparison(20, 20);
-    SWITCHES = Array.from(wasm.Planner.switches());
-    SCHEMA = Array.from(wasm.Planner.paramSchema());
+    this.#switches = Object.freeze(Array.from(wasm.Planner.switches()));
+    this.#schema = Object.freeze(Array.from(wasm.Planner.paramSchema()));
     /** The boards' names from Rust, in order: `aco` (classic) and `jpiaco`. */
     this.names = Array.from(this.planner.boards());
     /** A drawing view per board, by name. */
     this.views = Object.fromEntries(this.names.map((n) => [n, new BoardView(this.planner, n)]));
     this.clearRun();
   }
+
+  /** The switches that make JPIACO of the classic colony, from Rust (`params::SWITCHES`). */
+  get switches() { return this.#switches; }
+
+  /**
+   * Every parameter from Rust's one table (`params::PARAMS`, through `Planner.paramSchema()`):
+   * name, label, group, kind, range or choices, default, meaning.
+   */
+  get schema() { return this.#schema; }
 
   /** A record per board name. */
   perBoard(f) {

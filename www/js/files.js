@@ -1,0 +1,199 @@
+// Where maps and runs come from and go to: the presets, map files (the picker or a drop),
+// the downloads (map, matrix, curves, chart and board images, the run report), opening a
+// run report, the share link, and the map restored at the start from the link or storage.
+
+import * as storage from './storage.js';
+import { $, fmt } from './view.js';
+
+/** Largest file the page reads (the parser's own limit is the same). */
+const MAX_FILE_BYTES = 40 * 1024 * 1024;
+
+/** Counts a finished load (a preset, a map file, a run report; loaded or refused) for tests. */
+function countLoad() {
+  document.body.dataset.loads = String(Number(document.body.dataset.loads || 0) + 1);
+}
+
+/** The status line's note on a passage carved to join S and G ('' when none was). */
+const carvedNote = (n) => (n > 0 ? ` — carved a passage through ${n} wall${n === 1 ? '' : 's'} to connect S and G` : '');
+
+function downloadBlob(blob, name) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+export const downloadText = (text, name) => downloadBlob(new Blob([text], { type: 'text/plain' }), name);
+
+export class Files {
+  /** `controller`: told of every map loaded (`mapChanged`) and run report opened (`reportOpened`). */
+  constructor({ world, view, controller, saver }) {
+    this.world = world;
+    this.view = view;
+    this.alerts = view.alerts;
+    this.controller = controller;
+    this.saver = saver;
+  }
+
+  /** The map size fields' values. */
+  size() { return [Number($('map-w').value), Number($('map-h').value)]; }
+
+  async loadPreset(name) {
+    const world = this.world;
+    let carved = 0;
+    try {
+      if (name === 'classic20' || name === 'arena') {
+        const file = name === 'classic20' ? 'maps/classic20.txt' : 'maps/arena.map';
+        const res = await fetch(file);
+        if (!res.ok) throw new Error(`could not fetch ${file} (${res.status})`);
+        world.loadText(await res.text());
+      } else {
+        const [w, h] = this.size();
+        const seed = Math.floor(Math.random() * 2 ** 31);
+        const density = Number($('density').value) / 100;
+        if (name === 'empty') world.loadEmpty(w, h);
+        else if (name === 'random') carved = world.loadRandom(w, h, density, seed);
+        else if (name === 'blocks') carved = world.loadBlocks(w, h, density, seed);
+        else if (name === 'rooms') carved = world.loadRooms(w, h, seed);
+        else if (name === 'maze') world.loadMaze(w, h, seed);
+      }
+      this.controller.mapChanged();
+      this.alerts.clear('file');
+      const opt = world.optimal();
+      this.view.setStatus(`Loaded preset ${$('preset').selectedOptions[0].textContent} (${world.width()}x${world.height()})${opt == null ? ' — goal unreachable' : `, optimal length ${opt.toFixed(4)}`}${carvedNote(carved)}.`, 'ok');
+    } catch (e) {
+      this.alerts.raise('file', `Preset not loaded: ${e.message}. The current map is kept.`);
+    } finally {
+      countLoad();
+    }
+  }
+
+  /** A `.map` or matrix file (picked or dropped); a bad one is refused and the map kept. */
+  async openFile(file) {
+    if (!file) return;
+    try {
+      if (file.size > MAX_FILE_BYTES) {
+        this.alerts.raise('file', `${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest map file accepted is 40 MB. The current map is kept.`);
+        return;
+      }
+      try {
+        this.world.loadText(await file.text());
+      } catch (e) {
+        this.alerts.raise('file', `${file.name} was not loaded: ${e.message}. The current map is kept.`);
+        return;
+      }
+      this.controller.mapChanged();
+      this.alerts.clear('file');
+      this.view.setStatus(`Opened ${file.name} (${this.world.width()}x${this.world.height()}).`, 'ok');
+    } finally {
+      countLoad();
+    }
+  }
+
+  downloadMap() { downloadText(this.world.toMapText('movingai'), 'jpiaco.map'); }
+
+  downloadMatrix() { downloadText(this.world.toMapText('matrix'), 'jpiaco.txt'); }
+
+  exportCsv() { downloadText(this.world.curveCsv(), 'jpiaco-curves.csv'); }
+
+  exportChartSvg() { downloadBlob(new Blob([this.view.chart.toSvg()], { type: 'image/svg+xml' }), 'jpiaco-chart.svg'); }
+
+  /** A canvas (the chart, a board) as a PNG file. */
+  savePng(canvas, name) {
+    canvas.toBlob((b) => (b ? downloadBlob(b, name) : this.alerts.raise('export', `${name} could not be made.`)), 'image/png');
+  }
+
+  exportReport() {
+    try {
+      downloadBlob(new Blob([this.world.runReport()], { type: 'application/json' }), 'jpiaco-run.json');
+      this.alerts.clear('export');
+      this.view.setStatus(`Saved the run report (${this.world.iteration()} iterations); "Open run report" runs it again exactly.`, 'ok');
+    } catch (e) {
+      this.alerts.raise('export', `No run report: ${e.message}`);
+    }
+  }
+
+  async openReport(file) {
+    if (!file) return;
+    try {
+      await this.reopen(file);
+    } finally {
+      countLoad();
+    }
+  }
+
+  async reopen(file) {
+    const world = this.world;
+    const limit = world.wasm.Planner.maxReportBytes();
+    if (file.size > limit) {
+      this.alerts.raise('report', `${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest run report accepted is ${limit / 1048576} MB. The current map and run are kept.`);
+      return;
+    }
+    let check;
+    try {
+      check = world.openReport(await file.text());
+    } catch (e) {
+      this.alerts.raise('report', `${file.name} was not opened: ${e.message}. The current map and run are kept.`);
+      return;
+    }
+    this.controller.reportOpened();
+    const bests = world.names.map((n) => `${n} best ${fmt(world.last[n] && world.last[n].bestLength)}`).join(', ');
+    if (check.reproduced) {
+      this.alerts.clear('report');
+      this.view.setStatus(`Opened ${file.name}: ${check.iterations} iterations run again, reproduced exactly (${bests}).`, 'ok');
+    } else {
+      this.alerts.raise('report', `Opened ${file.name}: run again, but it differs from the report: ${check.difference}.`);
+      this.view.setStatus(`Opened ${file.name}: ${check.iterations} iterations run again (${bests}).`);
+    }
+  }
+
+  /** "Copy share link": the link goes in the address bar and, where allowed, the clipboard. */
+  async share() {
+    const url = `${location.origin}${location.pathname}#${this.world.toLink()}`;
+    storage.writeHash(this.world.toLink());
+    try {
+      await navigator.clipboard.writeText(url);
+      this.view.setStatus('Share link copied to the clipboard.', 'ok');
+    } catch {
+      this.view.setStatus('The share link is in the address bar (the clipboard is not available here).', 'ok');
+    }
+  }
+
+  /**
+   * At the start: the map from the link, else the saved one, else the classic map. A link or
+   * saved map that cannot be read raises `restore`, which only a dismiss clears.
+   */
+  async restore() {
+    const unread = [];
+    let fromLink = false;
+    const hash = storage.readHash();
+    if (hash) {
+      try {
+        this.world.loadLink(hash);
+        fromLink = true;
+      } catch (e) {
+        unread.push(`The link is broken (${e.message}); it was not loaded.`);
+      }
+    }
+    if (!fromLink) {
+      const saved = storage.load();
+      // The save that follows fails too: one storage warning.
+      if (saved.error) this.saver.warn(saved.error);
+      if (saved.link) {
+        try {
+          this.world.loadLink(saved.link);
+        } catch (e) {
+          await this.loadPreset('classic20');
+          unread.push(`The saved map could not be read (${e.message}); loaded the classic map.`);
+        }
+      } else {
+        await this.loadPreset('classic20');
+      }
+    }
+    if (unread.length) this.alerts.raise('restore', unread.join(' '));
+    this.view.showParams();
+    this.controller.mapChanged();
+    if (fromLink) this.view.setStatus('Loaded the map from the link.', 'ok');
+  }
+}

@@ -1,0 +1,100 @@
+// The page's inputs bound to what they do: the run controls and keys to the controller, the
+// map and export buttons and file pickers to files, the layers and speed to the view, the
+// pointer on each board to strokes (or to "Explain a move" picks). It binds only and keeps
+// no state; the one document `keydown` listener is here.
+
+import { attachPointer } from './pointer.js';
+import { $ } from './view.js';
+
+/** Where Space, S, → and R are the field's own keys, not the run's. */
+const TYPING = new Set(['INPUT', 'SELECT', 'TEXTAREA']);
+
+export function bindPanel({ world, view, controller, files }) {
+  const click = (id, f) => { const el = $(id); if (el) el.addEventListener('click', f); };
+
+  // ---- run controls and keys ----
+  for (const event of ['play', 'pause', 'step', 'reset']) click(event, () => controller.send(event));
+  click('explain', () => controller.explainMove());
+  click('undo', () => controller.send('undo'));
+  click('redo', () => controller.send('redo'));
+  document.addEventListener('keydown', (ev) => {
+    // Undo and redo (Ctrl+Z; Ctrl+Shift+Z or Ctrl+Y), in any field too.
+    if ((ev.ctrlKey || ev.metaKey) && (ev.key === 'z' || ev.key === 'Z' || ev.key === 'y')) {
+      ev.preventDefault();
+      controller.send(ev.key === 'y' || ev.shiftKey ? 'redo' : 'undo');
+      return;
+    }
+    if (ev.target && TYPING.has(ev.target.tagName)) return;
+    const event = { ' ': 'toggle', s: 'step', S: 'step', ArrowRight: 'step', r: 'reset', R: 'reset' }[ev.key];
+    if (!event) return;
+    ev.preventDefault();
+    controller.send(event);
+  });
+  $('speed').addEventListener('input', () => view.showSpeed());
+  for (const id of ['layer-pheromone', 'layer-jps', 'layer-ants', 'layer-best', 'layer-smooth']) {
+    $(id).addEventListener('change', () => view.invalidate());
+  }
+
+  // ---- the boards: strokes, marker drags, explain picks ----
+  const hooks = (name) => ({
+    tool: () => $('tool').value,
+    begin: () => controller.send('edit'),
+    changed: () => controller.strokeChanged(),
+    end: () => controller.strokeEnded(),
+    error: (e) => view.alerts.raise('error', e.message),
+    pick: (x, y) => controller.send('pick', name, x, y),
+  });
+  for (const name of world.names) attachPointer(view.boards[name], world, hooks(name));
+
+  // ---- parameters and switches ----
+  view.params.bind(() => controller.mapChanged());
+  click('new-seed', () => {
+    const seed = world.wasm.Planner.freshSeed();
+    world.setParams({ seed });
+    view.params.refresh();
+    controller.mapChanged(`New seed ${seed} for both colonies.`);
+  });
+  for (const k of world.switches) {
+    $(`sw-${k}`).addEventListener('change', (ev) => {
+      world.setParams({ [k]: ev.target.checked });
+      controller.mapChanged(`${ev.target.parentElement.textContent.trim()} ${ev.target.checked ? 'on' : 'off'} for JPIACO.`);
+    });
+  }
+
+  // ---- maps ----
+  $('density').addEventListener('input', () => { $('density-out').textContent = `${$('density').value}%`; });
+  $('preset').addEventListener('change', () => files.loadPreset($('preset').value));
+  click('apply-preset', () => files.loadPreset($('preset').value));
+  $('file').addEventListener('change', (ev) => {
+    files.openFile(ev.target.files[0]);
+    ev.target.value = '';
+  });
+  for (const el of [$('grid'), $('grid-aco'), $('drop')]) {
+    el.addEventListener('dragover', (ev) => { ev.preventDefault(); el.classList.add('drag-over'); });
+    el.addEventListener('dragleave', () => el.classList.remove('drag-over'));
+    el.addEventListener('drop', (ev) => {
+      ev.preventDefault();
+      el.classList.remove('drag-over');
+      files.openFile(ev.dataTransfer.files[0]);
+    });
+  }
+  click('clear', () => { world.clear(); controller.mapChanged('Walls cleared.'); });
+  click('download-map', () => files.downloadMap());
+  click('download-matrix', () => files.downloadMatrix());
+  click('share', () => files.share());
+
+  // ---- exports for a lab report, and reopening a run ----
+  click('export-csv', () => files.exportCsv());
+  click('export-chart-svg', () => files.exportChartSvg());
+  click('export-chart-png', () => files.savePng($('chart'), 'jpiaco-chart.png'));
+  click('export-board-aco', () => files.savePng($('grid-aco'), 'jpiaco-board-aco.png'));
+  click('export-board-jpiaco', () => files.savePng($('grid'), 'jpiaco-board-jpiaco.png'));
+  click('export-report', () => files.exportReport());
+  const reportInput = $('open-report');
+  if (reportInput) {
+    reportInput.addEventListener('change', (ev) => {
+      files.openReport(ev.target.files[0]);
+      ev.target.value = '';
+    });
+  }
+}

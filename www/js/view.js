@@ -1,0 +1,194 @@
+// What the page shows, read from the world: the status line and the alerts, the stats, the
+// controls' state, the boards' size, the parameters and switches, and the drawing of the
+// boards and the chart. It writes the DOM only; it never changes the session or the run.
+
+import { RECOVERY_PENDING } from './world.js';
+import { Board, drawLegend } from './render.js';
+import { Chart } from './chart.js';
+import { ParamsPanel } from './params.js';
+
+export const $ = (id) => document.getElementById(id);
+/** How the status line names the exact search Rust ran (`exact().algo`). */
+export const EXACT_NAMES = Object.freeze({ jps: 'JPS', jps2: 'JPS2', jpsplus: 'JPS+', jps2plus: 'JPS2+', astar: 'A*' });
+export const exactName = (r) => EXACT_NAMES[r.algo] || r.algo;
+export const fmt = (v, d = 4) => (v == null || Number.isNaN(v) ? '-' : Number(v).toFixed(d));
+
+/** The speed slider's top position means "as fast as the machine allows". */
+const SPEED_MAX_POSITION = 61;
+const UNREACHABLE = 'Goal unreachable: no path joins S and G. Erase a wall or move a marker.';
+/** The run controls whose `disabled` follows the state machine. */
+const RUN_BUTTONS = ['play', 'pause', 'step', 'reset'];
+const LAYERS = { pheromone: 'layer-pheromone', jps: 'layer-jps', ants: 'layer-ants', best: 'layer-best', smooth: 'layer-smooth' };
+
+export class View {
+  /**
+   * `alerts`: the page's Alerts (what the user must act on, by kind: storage, unreachable,
+   * paused, file, report, export, restore, error).
+   */
+  constructor(world, alerts) {
+    this.world = world;
+    this.alerts = alerts;
+    this.boards = { aco: new Board($('grid-aco')), jpiaco: new Board($('grid')) };
+    this.chart = new Chart($('chart'));
+    this.params = new ParamsPanel($('params-form'), world);
+    this.buildSwitches();
+    /** Something changed since the last draw. */
+    this.dirty = true;
+    /** Time the last draw took, in ms. */
+    this.drawMs = 0;
+    /** The exact search the unreachable alert was last raised for (see showReach). */
+    this.reachFor = null;
+    window.addEventListener('resize', () => this.layout());
+    // The header grows when a long status line wraps: the boards move down and shrink to fit.
+    new ResizeObserver(() => this.layout()).observe(document.querySelector('header'));
+  }
+
+  /** Asks for a draw at the next frame. */
+  invalidate() { this.dirty = true; }
+
+  /** Routine text (and the reply to a click that could not be done): the next one replaces it. */
+  setStatus(text, kind = 'info') {
+    const el = $('status');
+    el.textContent = text;
+    el.className = kind;
+  }
+
+  /** The controls' state, and which run controls it allows (`allowed(button)`). */
+  showState(state, allowed) {
+    $('state').textContent = state;
+    $('state').dataset.state = state;
+    for (const b of RUN_BUTTONS) $(b).disabled = !allowed(b);
+    this.invalidate();
+  }
+
+  showHistory(canUndo, canRedo) {
+    $('undo').disabled = !canUndo;
+    $('redo').disabled = !canRedo;
+  }
+
+  /** Iterations per second from the slider; Infinity at its top ("max"). */
+  speed() {
+    const v = Number($('speed').value);
+    return v >= SPEED_MAX_POSITION ? Infinity : v;
+  }
+
+  showSpeed() {
+    $('speed-out').textContent = this.speed() === Infinity ? 'max' : `${this.speed()} it/s`;
+  }
+
+  layers() {
+    return Object.fromEntries(Object.entries(LAYERS).map(([k, id]) => [k, $(id).checked]));
+  }
+
+  /** One checkbox per switch, labelled from the schema. */
+  buildSwitches() {
+    const { schema, switches } = this.world;
+    for (const spec of schema.filter((s) => switches.includes(s.name))) {
+      const label = document.createElement('label');
+      const box = document.createElement('input');
+      box.type = 'checkbox';
+      box.id = `sw-${spec.name}`;
+      box.dataset.param = spec.name;
+      label.title = spec.meaning;
+      label.append(box, ` ${spec.label}`);
+      $('improvements').append(label);
+    }
+  }
+
+  /** The parameters form and the switches show the planner's current values. */
+  showParams() {
+    this.params.refresh();
+    const p = this.world.params();
+    for (const k of this.world.switches) $(`sw-${k}`).checked = p[k];
+  }
+
+  // Each board gets its figure's width; beside each other (laptop, tablet) the boards also
+  // end at the window's bottom edge, legend included, so they are seen whole without
+  // scrolling; one above the other (phone), each takes at most 70% of the window's height.
+  layout() {
+    const row = $('boards').querySelector('.board-row');
+    const canvas = this.boards.jpiaco.canvas;
+    const stacked = getComputedStyle(row).flexDirection === 'column';
+    const maxW = Math.max(100, canvas.parentElement.clientWidth);
+    let maxH = window.innerHeight * 0.7;
+    if (!stacked) {
+      const top = canvas.getBoundingClientRect().top + window.scrollY;
+      const below = $('boards').getBoundingClientRect().bottom - row.getBoundingClientRect().bottom;
+      maxH = window.innerHeight - top - below - 12; // 12: main's bottom padding
+    }
+    for (const b of Object.values(this.boards)) b.layout(this.world.width(), this.world.height(), maxW, Math.max(160, maxH));
+    drawLegend($('pheromone-legend'));
+    this.invalidate();
+  }
+
+  /** The exact search's line in the status. */
+  showJpsStatus() {
+    const r = this.world.jps;
+    if (!r) return;
+    if (!r.found) this.setStatus(`${exactName(r)} (exact): no path from S to G.`);
+    else this.setStatus(`${exactName(r)} (exact): optimal length ${r.length.toFixed(4)}, fewest turns ${this.world.fewestTurns}; ${r.jumpPoints.length} jump points on the path, ${r.generated.length} generated, ${r.expanded} expanded.`);
+  }
+
+  // The unreachable and paused alerts follow the exact search: raised once per search that
+  // finds no path (so a dismissed one stays dismissed), cleared by one that finds a path.
+  showReach() {
+    const r = this.world.jps;
+    if (!r) return;
+    if (r.found) {
+      this.alerts.clear('unreachable');
+      this.alerts.clear('paused');
+    } else if (r !== this.reachFor) {
+      this.alerts.raise('unreachable', UNREACHABLE);
+    }
+    this.reachFor = r;
+  }
+
+  /** A run that cannot start: no path (world.reset says it in full) or another error. */
+  cannotRun(e) {
+    if (this.world.jps && !this.world.jps.found) {
+      this.reachFor = this.world.jps;
+      this.alerts.raise('unreachable', e.message);
+    } else {
+      this.alerts.raise('error', e.message);
+    }
+  }
+
+  showStats() {
+    this.showReach();
+    const world = this.world;
+    const opt = world.optimal();
+    $('optimal-length').textContent = opt == null ? '-' : opt.toFixed(4);
+    $('fewest-turns').textContent = opt == null || world.fewestTurns == null ? '-' : String(world.fewestTurns);
+    const r = world.jps;
+    $('jps-info').textContent = r && r.found ? `(the ${exactName(r)} path has ${r.turns} turns; ${r.expanded} nodes expanded)` : '';
+    const recovery = world.recovery;
+    for (const name of world.names) {
+      const s = world.last[name];
+      $(`iteration-${name}`).textContent = String(s ? s.iteration : 0);
+      $(`best-length-${name}`).textContent = s && s.bestLength != null ? s.bestLength.toFixed(4) : '-';
+      const rec = recovery[name];
+      $(`recovery-${name}`).textContent = rec == null ? '-' : (rec === RECOVERY_PENDING ? 'not yet' : `${rec} iterations`);
+      const sm = world.smoothed[name];
+      $(`smoothed-length-${name}`).textContent = sm ? sm.length.toFixed(4) : '-';
+      $(`turns-${name}`).textContent = s && s.bestTurns != null ? String(s.bestTurns) : '-';
+      $(`angles-${name}`).textContent = s && s.bestTurns != null ? `${s.bestTotalTurnDeg}° / ${s.bestMaxTurnDeg}°` : '-';
+      $(`stabilized-${name}`).textContent = s && s.stabilizedAt != null ? String(s.stabilizedAt) : '-';
+      $(`ants-${name}`).textContent = s ? `${s.arrived} / ${s.lost}` : '-';
+      const ms = world.msPerIteration(name);
+      $(`ms-${name}`).textContent = ms == null ? '-' : `${ms.toFixed(2)} ms`;
+    }
+  }
+
+  /** Draws both boards, the explained ant over its board (when `explain` is open), and the chart. */
+  draw(explain) {
+    const t0 = performance.now();
+    const world = this.world;
+    const l = this.layers();
+    this.boards.aco.draw(world.views.aco, { ...l, jps: false }, null, world.smoothed.aco);
+    this.boards.jpiaco.draw(world.views.jpiaco, l, l.jps ? world.jps : null, world.smoothed.jpiaco || world.jpsSmoothed);
+    if (explain.open) explain.overlay(this.boards[explain.board]);
+    this.chart.draw(world.history, world.optimal(), world.iterations(), world.edits, world.optimumPoints);
+    this.drawMs = performance.now() - t0;
+    this.dirty = false;
+  }
+}
