@@ -14,11 +14,12 @@ use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use jpiaco::experiment::{reference_rows, Exact};
-use jpiaco::generate::random_obstacles;
-use jpiaco::jps_plus::JumpTable;
-use jpiaco::mapfmt::{parse_map, parse_scen};
-use jpiaco::suite;
+use jpiaco::experiment::reference_rows;
+use jpiaco::experiment::suite;
+use jpiaco::formats::map::{parse_map, parse_scen};
+use jpiaco::grid::generate::random_obstacles;
+use jpiaco::search::jps_plus::JumpTable;
+use jpiaco::search::Exact;
 use jpiaco::{Colony, Grid, Params, Rule, Searcher};
 
 /// Colony protocol shared with bench/node-bench.mjs: iterations run untimed first, then

@@ -72,7 +72,7 @@ function paths(code) {
   const found = [];
   // `use` trees, with groups: `use crate::{a::{b, c}, d};`
   for (const m of code.matchAll(/\buse\s+((?:crate|super|self)\b[^;]*);/g)) {
-    expand(m[1].replace(/\s+/g, ''), found);
+    expand(m[1].replace(/\s+as\s+/g, ' as ').replace(/\s+(?!as )/g, ''), found);
   }
   // Paths in expressions and types: `crate::grid::Grid`, `super::Thing`.
   for (const m of code.replace(/\buse\s+[^;]*;/g, '').matchAll(/\b(crate|super)((?:::\w+)+)/g)) {
@@ -81,11 +81,13 @@ function paths(code) {
   return found;
 }
 
-function expand(tree, out, prefix = []) {
+function expand(tree, out, prefix = [], withAlias = false) {
   const brace = tree.indexOf('{');
   if (brace < 0) {
-    const segs = tree.split(' as ')[0].split('::').filter(Boolean);
-    out.push([...prefix, ...segs]);
+    const [path, alias] = tree.split(' as ');
+    const segs = [...prefix, ...path.split('::').filter(Boolean)];
+    if (segs.at(-1) === 'self') segs.pop();
+    out.push(withAlias ? { segs, alias } : segs);
     return;
   }
   const head = tree.slice(0, brace).split('::').filter(Boolean);
@@ -98,62 +100,81 @@ function expand(tree, out, prefix = []) {
     else if (c === '}') depth--;
     else if ((c === ',' || i === body.length) && depth === 0) {
       const part = body.slice(start, i);
-      if (part) expand(part, out, [...prefix, ...head]);
+      if (part) expand(part, out, [...prefix, ...head], withAlias);
       start = i + 1;
     }
   }
 }
 
-const modules = new Map(); // module path -> { file, code, facade }
+const modules = new Map(); // module path -> { code, facade, items }
 for (const file of files(root)) {
-  const name = moduleOf(file);
-  const isFacade = file.endsWith(`${sep}mod.rs`) || file.endsWith(`${sep}lib.rs`);
-  modules.set(name, { file, code: code(readFileSync(file, 'utf8')), facade: isFacade });
+  const text = code(readFileSync(file, 'utf8'));
+  const isModFile = file.endsWith(`${sep}mod.rs`) || file.endsWith(`${sep}lib.rs`);
+  // A facade declares its children and re-exports them, nothing else.
+  const rest = text
+    .replace(/#!?\[[^\]]*\]/g, '')
+    .replace(/\b(pub(\([^)]*\))?\s+)?(mod\s+\w+|use\s+[^;]*);/g, '')
+    .trim();
+  const items = new Set(
+    [...text.matchAll(/\bpub(?:\([^)]*\))?\s+(?:unsafe\s+)?(?:const|static|fn|struct|enum|type|trait|mod)\s+(\w+)/g)].map(
+      (m) => m[1],
+    ),
+  );
+  modules.set(moduleOf(file), { code: text, facade: isModFile && rest === '', items });
 }
 
-/** `pub use` re-exports of a facade: item name -> the path it comes from. */
+/** A module's `pub use` re-exports: item name -> path, and the paths re-exported whole. */
 function reexports(name) {
-  const map = new Map();
-  const { code: text } = modules.get(name);
-  for (const m of text.matchAll(/\bpub(?:\([^)]*\))?\s+use\s+([^;]*);/g)) {
+  const named = new Map();
+  const globs = [];
+  for (const m of modules.get(name).code.matchAll(/\bpub(?:\([^)]*\))?\s+use\s+([^;]*);/g)) {
     const found = [];
-    expand(m[1].replace(/\s+/g, ''), found);
-    for (const p of found) {
-      const alias = m[1].match(new RegExp(`\\b${p.at(-1)}\\s+as\\s+(\\w+)`));
-      map.set(alias ? alias[1] : p.at(-1), p);
+    expand(m[1].replace(/\s+as\s+/g, ' as ').replace(/\s+(?!as )/g, ''), found, [], true);
+    for (const { segs, alias } of found) {
+      if (segs.at(-1) === '*') globs.push(segs.slice(0, -1));
+      else named.set(alias ?? segs.at(-1), segs);
     }
   }
-  return map;
+  return { named, globs };
 }
 
-/** The module a path names an item of, after `super`, `self` and facade re-exports. */
-function resolve(from, segs, seen = 0) {
+const unresolved = new Set();
+
+/** The module that defines what `segs` names, seen from module `from`. */
+function resolve(from, segs, depth = 0) {
   let base = from.split('::').filter(Boolean);
-  const isFacade = modules.get(from)?.facade;
-  let rest = [...segs];
+  const rest = [...segs];
   if (rest[0] === 'crate') {
     base = [];
     rest.shift();
-  } else {
+  } else if (rest[0] === 'super' || rest[0] === 'self') {
     // In a.rs or a/mod.rs, `self` is a and `super` its parent.
-    while (rest[0] === 'super' || rest[0] === 'self') {
-      if (rest.shift() === 'super') base.pop();
-    }
-    if (isFacade && segs[0] !== 'super' && segs[0] !== 'self') return null;
+    while (rest[0] === 'super' || rest[0] === 'self') if (rest.shift() === 'super') base.pop();
+  } else if (!modules.has([...base, rest[0]].join('::'))) {
+    return null; // a path into another crate
   }
-  // The longest prefix that is a module.
-  let mod = base.join('::');
   let i = 0;
   while (i < rest.length && modules.has([...base, ...rest.slice(0, i + 1)].join('::'))) i++;
-  mod = [...base, ...rest.slice(0, i)].join('::');
+  const mod = [...base, ...rest.slice(0, i)].join('::');
   const item = rest[i];
-  if (modules.get(mod)?.facade && item && seen < 8) {
-    const via = reexports(mod).get(item);
-    if (via) {
-      const next = resolve(mod, via, seen + 1);
-      if (next !== null) return next;
+  return item === undefined ? mod : through(mod, item, depth);
+}
+
+/** The module `item` of module `mod` comes from, following re-exports. */
+function through(mod, item, depth) {
+  const m = modules.get(mod);
+  if (m.items.has(item) || depth > 16) return mod;
+  const { named, globs } = reexports(mod);
+  if (named.has(item)) return resolve(mod, named.get(item), depth + 1) ?? mod;
+  for (const g of globs) {
+    const source = resolve(mod, g, depth + 1);
+    if (source === null || !modules.has(source)) continue;
+    const found = through(source, item, depth + 1);
+    if (found !== source || modules.get(source).items.has(item) || reexports(source).named.has(item)) {
+      return found;
     }
   }
+  if (m.facade) unresolved.add(`${mod}::${item}`);
   return mod;
 }
 
@@ -203,6 +224,10 @@ for (const [name, deps] of graph) {
   for (const d of deps) if (layerOf(d) !== from) layers.get(from).add(layerOf(d));
 }
 
+if (unresolved.size) {
+  console.error(`check-modules: cannot tell where these come from: ${[...unresolved].sort().join(', ')}`);
+  process.exit(1);
+}
 if (showGraph) {
   for (const [name, deps] of [...graph].sort()) console.log(`${name}: ${[...deps].sort().join(' ')}`);
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The one command that runs every test; it installs what is missing first.
-#   0. docs:    README.md at most 300 lines, every link in it and in docs/ resolves
+#   0. docs:    README.md at most 300 lines, every link in it and in docs/ resolves;
+#      modules: no import cycle between the library's modules or its layers (folders)
 #   1. native:  cargo test --release (unit, property, CLI, determinism fixture, doc examples),
 #               cargo doc with warnings as errors, cargo clippy with warnings as errors
 #               (natively, and for wasm32, where src/wasm.rs and the JS API tests live)
@@ -15,6 +16,9 @@ scripts/setup.sh all
 
 echo "== docs: README length and every link of README.md and docs/ (scripts/check-docs.mjs)"
 node scripts/check-docs.mjs
+
+echo "== modules: no import cycle in src/ (scripts/check-modules.mjs)"
+node scripts/check-modules.mjs
 
 echo "== native: cargo test --release"
 cargo test --release

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every exact search in WebAssembly against native, the same code, maps and rows: ROUNDS
 # rounds of `cargo bench --bench core -- --exact-only` (native) then
-# `wasm-pack test --node --release -- --test wasm_timing` (wasm, V8 warmed up), back to back.
+# `wasm-pack test --node --release -- --bench wasm_timing` (wasm, V8 warmed up), back to back.
 # Each round reports its median pass; the table keeps each side's fastest round, which a busy
 # host cannot make faster, and the ratio of those, with the range of the per-round ratios, and
 # the fastest JPS+ table build of each side. RULE is the diagonal rule of every search:
@@ -22,7 +22,7 @@ runs=$(mktemp)
 for r in $(seq "$rounds"); do
   cargo bench --quiet --bench core -- --exact-only --rule "$rule" 2>/dev/null |
     awk -v r="$r" -F' *\\| *' '$2 ~ /^(losttemple|random512|maze512)$/ && $3 ~ /^(jps|jps2|jpsplus|jps2plus|astar)$/ {print r, "native", $2, $3, $4, $6}' >> "$runs"
-  JPIACO_TIMING_RULE="$rule" wasm-pack test --node --release -- --test wasm_timing -- --nocapture 2>/dev/null |
+  JPIACO_TIMING_RULE="$rule" wasm-pack test --node --release -- --bench wasm_timing -- --nocapture 2>/dev/null |
     awk -v r="$r" -F' *\\| *' '$2 ~ /^(losttemple|random512|maze512)\.map$/ {sub(/\.map$/, "", $2); print r, "wasm", $2, $3, $4, $6}' >> "$runs"
 done
 

@@ -5,8 +5,8 @@
 
 use std::fmt;
 
-/// The most cells a colony runs on: its per-cell tables (pheromone, heuristic, visits) grow
-/// with the map, and past this size one iteration no longer fits a frame.
+/// Largest map a colony runs on (2048 x 2048 cells): a colony keeps about 80 bytes per cell,
+/// so this bounds one at about 340 MB, within what a browser gives wasm.
 pub const MAX_COLONY_CELLS: usize = 2048 * 2048;
 
 /// A rejected parameter: which field, and what is allowed.
@@ -208,13 +208,13 @@ impl From<MapError> for Error {
 
 #[cfg(test)]
 mod tests {
+    use crate::colony::params::Params;
     use crate::grid::Grid;
-    use crate::params::Params;
-    use crate::planner::Planner;
+    use crate::session::Session;
 
     #[test]
     fn each_refusal_names_its_kind_and_field() {
-        let mut p = Planner::new(10, 10).unwrap();
+        let mut p = Session::new(10, 10).unwrap();
         let e = p.set_cell(12, 3, true).unwrap_err();
         assert_eq!((e.kind(), e.field()), ("argument", Some("x")), "{e}");
         let e = p.set_cell(3, 10, true).unwrap_err();
@@ -235,10 +235,10 @@ mod tests {
             .unwrap_err();
         assert_eq!(e.kind(), "map", "{e}");
         assert!(e.line().is_some(), "{e}");
-        let e = Planner::new(0, 5).err().unwrap();
+        let e = Session::new(0, 5).err().unwrap();
         assert_eq!((e.kind(), e.field()), ("argument", Some("width")), "{e}");
         // A wall between start and goal.
-        let mut walled = Planner::from_grid(Grid::new(3, 3).unwrap(), Params::default());
+        let mut walled = Session::from_grid(Grid::new(3, 3).unwrap(), Params::default());
         for y in 0..3 {
             walled.set_cell(1, y, true).unwrap();
         }

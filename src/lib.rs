@@ -3,29 +3,25 @@
 //! The core is pure Rust with no web dependencies. `docs/algorithm.md` defines every step,
 //! with the formulas in a page.
 //!
-//! - [`grid`]: cells, the eight moves, the `strict` and `cut` diagonal rules;
-//! - [`mapfmt`]: MovingAI `.map` / `.scen` and matrix text;
-//! - [`jps`], [`astar`]: the exact searches (JPS and its A* / Dijkstra reference);
-//! - [`jps_plus`]: JPS+ jump tables, built once and updated locally after an edit;
-//! - [`fewest_turns`]: the exact shortest path with the fewest turns;
-//! - [`colony`]: classic ACO and JPIACO behind one `step()`;
-//! - [`explain`]: one ant's moves replayed, each candidate's factors and chance, the draw;
-//! - [`dynamic`]: change scripts replayed on both colonies (`jpiaco dynamic`);
+//! The modules, in layers: each imports only from those above it in this list
+//! (`scripts/check-modules.mjs` fails on a cycle).
+//!
 //! - [`error`]: the crate's error, by concern (`kind()`, `field()`), as JavaScript sees it;
-//! - [`planner`]: an editing session (map, endpoints, parameters, colony), wrapped by the wasm API;
-//! - [`smooth`]: any-angle shortcuts of a grid path (string pulling with line of sight);
-//! - [`params`]: the validated parameter struct;
-//! - [`linkfmt`]: the share-link format (map, start, goal, parameters);
-//! - [`metrics`]: path length, turns and turn angles;
-//! - [`generate`]: random and maze maps;
-//! - [`experiment`]: the scenario run and the ACO / JPIACO comparison the CLI prints.
+//! - [`rng`]: the random stream every seeded run draws from, the same on every platform;
+//! - [`grid`]: cells, moves and diagonal rules; path measures, distance fields, generators;
+//! - [`search`]: the exact searches (JPS, JPS2, JPS+, A*, Dijkstra), fewest turns, smoothing;
+//! - [`colony`]: classic ACO and JPIACO behind one `step()`, their parameters, a move explained;
+//! - [`formats`]: map, scenario and share-link text;
+//! - [`session`]: an editing session and its run, change scripts, run reports;
+//! - [`experiment`]: the comparisons and the quality suite the CLI prints;
+//! - `wasm` (wasm32 only): the JavaScript class over a session.
 //!
 //! # Quick start
 //!
 //! A map from text, its optimum by JPS, and a colony run until it finds that optimum:
 //!
 //! ```rust
-//! use jpiaco::{mapfmt::parse_map, Colony, Params, Rule, Searcher};
+//! use jpiaco::{formats::map::parse_map, Colony, Params, Rule, Searcher};
 //!
 //! // Matrix text, 0 free and 1 blocked (MovingAI `.map` text is read as well).
 //! let grid = parse_map(
@@ -53,35 +49,20 @@
 
 #![warn(missing_docs)]
 
-pub mod astar;
 pub mod colony;
-pub mod dynamic;
 pub mod error;
 pub mod experiment;
-pub mod explain;
-pub mod fewest_turns;
-pub mod field;
-pub mod generate;
+pub mod formats;
 pub mod grid;
-pub mod jps;
-pub mod jps_plus;
-pub mod landmarks;
-pub mod linkfmt;
-pub mod mapfmt;
-pub mod metrics;
-pub mod params;
-pub mod planner;
-pub mod power;
 pub mod rng;
-pub mod runreport;
 pub mod search;
-pub mod smooth;
-pub mod suite;
+pub mod session;
 
+pub use colony::params::{DeadEnd, Params, SeedMode};
 pub use colony::{Colony, StepStats};
 pub use error::Error;
+pub use error::ParamError;
 pub use grid::{Grid, Rule};
-pub use params::{DeadEnd, ParamError, Params, SeedMode};
 pub use search::{SearchResult, Searcher};
 
 #[cfg(target_arch = "wasm32")]

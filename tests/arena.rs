@@ -3,7 +3,7 @@
 
 mod common;
 
-use jpiaco::mapfmt::parse_scen;
+use jpiaco::formats::map::parse_scen;
 use jpiaco::{Rule, Searcher};
 
 #[test]

@@ -674,7 +674,7 @@ fn queries_make_a_scen_that_scen_solves() {
     let out = jpiaco(&["queries", &m, "--n", "25", "--seed", "3"]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    let rows = jpiaco::mapfmt::parse_scen(&text).unwrap();
+    let rows = jpiaco::formats::map::parse_scen(&text).unwrap();
     assert_eq!(rows.len(), 25);
     let scen = tmp_file("queries.scen", &text);
     let v = json(&jpiaco(&["scen", &m, &scen, "--json"]));
@@ -705,7 +705,7 @@ fn gen_blocks_with_connect_joins_the_corners() {
     assert!(note.contains("unblocked"), "{note}");
     let route = |text: &[u8]| {
         let f = tmp_file("blocks.map", &String::from_utf8_lossy(text));
-        let g = jpiaco::mapfmt::parse_map(&std::fs::read_to_string(&f).unwrap()).unwrap();
+        let g = jpiaco::formats::map::parse_map(&std::fs::read_to_string(&f).unwrap()).unwrap();
         let s = g.nearest_free(0, 0).unwrap();
         let t = g.nearest_free(59, 59).unwrap();
         jpiaco::Searcher::new()
@@ -731,7 +731,7 @@ fn the_readme_parameter_table_is_the_schema() {
     let out = jpiaco(&["params"]);
     assert!(out.status.success());
     let table = String::from_utf8(out.stdout).unwrap();
-    assert_eq!(table, jpiaco::params::markdown_table());
+    assert_eq!(table, jpiaco::colony::params::markdown_table());
     let readme =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/algorithm.md")).unwrap();
     let begin = readme
@@ -744,7 +744,7 @@ fn the_readme_parameter_table_is_the_schema() {
         "docs/algorithm.md's parameter table differs from `jpiaco params`: paste its output"
     );
     // Every parameter is in it, by its setParams name and its flag.
-    for spec in jpiaco::params::PARAMS {
+    for spec in jpiaco::colony::params::PARAMS {
         assert!(table.contains(&format!("`{}` / `--{}`", spec.name, spec.flag)));
     }
 }
@@ -779,7 +779,7 @@ fn seed_random_says_the_seed_it_drew_and_that_seed_repeats_the_run() {
         .next()
         .and_then(|s| s.trim().parse::<u64>().ok())
         .unwrap_or_else(|| panic!("no seed in {note:?}"));
-    assert!(seed <= jpiaco::params::MAX_JS_SEED);
+    assert!(seed <= jpiaco::colony::params::MAX_JS_SEED);
     let again = Command::new(env!("CARGO_BIN_EXE_jpiaco"))
         .args(args(&seed.to_string()))
         .output()

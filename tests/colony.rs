@@ -4,11 +4,12 @@
 
 mod common;
 
+use jpiaco::colony::power::pow;
+use jpiaco::grid::generate;
+use jpiaco::grid::metrics::path_metrics;
 use jpiaco::grid::{euclid, Grid, Rule};
-use jpiaco::metrics::path_metrics;
-use jpiaco::power::pow;
 use jpiaco::rng::Rng;
-use jpiaco::{generate, Colony, DeadEnd, Params, SeedMode};
+use jpiaco::{Colony, DeadEnd, Params, SeedMode};
 
 fn classic20() -> (Grid, u32, u32) {
     let g = common::load("classic20.txt");
@@ -37,10 +38,10 @@ fn classic_reference(
     // counts, as sqrt(2) is irrational).
     let opt = path_metrics(
         grid,
-        &jpiaco::astar::dijkstra(grid, start, goal, p.rule).path,
+        &jpiaco::search::astar::dijkstra(grid, start, goal, p.rule).path,
     );
     let mut budget = p.max_steps.unwrap_or(
-        ((opt.straight_steps + opt.diagonal_steps) * jpiaco::params::MOVE_BUDGET_FACTOR)
+        ((opt.straight_steps + opt.diagonal_steps) * jpiaco::colony::params::MOVE_BUDGET_FACTOR)
             .max(grid.width() + grid.height()),
     );
     // The default budget grows after each iteration until the first ant arrives, up to
@@ -48,7 +49,7 @@ fn classic_reference(
     let free = (0..n as u32).filter(|&i| grid.free_index(i)).count() as u32;
     let cap = match p.max_steps {
         Some(b) => b,
-        None => budget.max(free * jpiaco::params::MOVE_BUDGET_CAP_PER_CELL),
+        None => budget.max(free * jpiaco::colony::params::MOVE_BUDGET_CAP_PER_CELL),
     };
     let max_back = p.max_backtracks.unwrap_or(u32::MAX);
     let mut best: Option<(f64, Vec<u32>)> = None;
@@ -124,7 +125,7 @@ fn classic_reference(
             }
         }
         if best.is_none() && arrived.is_empty() {
-            budget = (budget * jpiaco::params::MOVE_BUDGET_GROWTH).min(cap);
+            budget = (budget * jpiaco::colony::params::MOVE_BUDGET_GROWTH).min(cap);
         }
         for t in tau.iter_mut() {
             *t *= 1.0 - p.rho;
@@ -349,7 +350,7 @@ fn every_ant_dead_ends_without_hanging() {
     // A one-wide corridor with a dead-end side pocket next to the start: with beta large,
     // ants head for the pocket; whatever they do, every iteration reports and ends.
     let text = "0000000000\n0111111110\n0000000010\n1111111010\n0000000000\n";
-    let grid = jpiaco::mapfmt::parse_matrix(text).unwrap();
+    let grid = jpiaco::formats::map::parse_matrix(text).unwrap();
     let p = Params {
         ants: 20,
         ..Params::classic()
@@ -437,7 +438,7 @@ fn the_default_budget_grows_until_an_ant_arrives_and_the_reference_agrees() {
     );
     for k in 1..budgets.len() {
         let want = if k < first {
-            (budgets[k - 1] * jpiaco::params::MOVE_BUDGET_GROWTH).min(2 * free)
+            (budgets[k - 1] * jpiaco::colony::params::MOVE_BUDGET_GROWTH).min(2 * free)
         } else {
             budgets[k - 1]
         };
@@ -489,7 +490,7 @@ fn an_edit_keeps_the_run_going_on_the_new_map() {
             }
         }
         let optimal = c.jps().length;
-        let dijkstra = jpiaco::astar::dijkstra(&edited, s, t, p.rule).length;
+        let dijkstra = jpiaco::search::astar::dijkstra(&edited, s, t, p.rule).length;
         assert!(
             (optimal - dijkstra).abs() < 1e-9,
             "the optimum moved with the map"
@@ -507,7 +508,7 @@ fn an_edit_keeps_the_run_going_on_the_new_map() {
                 );
             }
             if let Some(b) = st.best {
-                jpiaco::metrics::validate_path(&edited, c.best_path(), s, t, p.rule).unwrap();
+                jpiaco::grid::metrics::validate_path(&edited, c.best_path(), s, t, p.rule).unwrap();
                 if recovered.is_none() && b.length <= optimal * 1.01 {
                     recovered = Some(k);
                 }
@@ -609,7 +610,7 @@ fn start_etas(grid: &Grid, params: &Params) -> Vec<(u32, f64)> {
     let (start, goal) = (grid.index(1, 1), grid.index(28, 28));
     let mut c = Colony::new(grid.clone(), start, goal, params.clone()).unwrap();
     c.step();
-    let m = jpiaco::explain::explain_move(&c, 0, 0).unwrap();
+    let m = jpiaco::colony::explain::explain_move(&c, 0, 0).unwrap();
     m.candidates.iter().map(|k| (k.cell, k.eta_beta)).collect()
 }
 
@@ -640,12 +641,13 @@ fn the_default_heuristic_of_a_cell_ignores_a_far_wall() {
 /// seed to show there.)
 #[test]
 fn switching_seeding_off_shows_on_the_pages_maps() {
-    use jpiaco::experiment::{compare, Variant};
-    use jpiaco::suite::{seeding_shows, TARGETS};
+    use jpiaco::colony::Variant;
+    use jpiaco::experiment::compare;
+    use jpiaco::experiment::suite::{seeding_shows, TARGETS};
     let mut maps: Vec<(String, Grid, u32, u32)> = Vec::new();
     let (grid, s, g) = classic20();
     maps.push(("classic20".into(), grid, s, g));
-    let arena = jpiaco::suite::movingai_maps().remove(0);
+    let arena = jpiaco::experiment::suite::movingai_maps().remove(0);
     maps.push(("arena".into(), arena.grid, arena.start, arena.goal));
     for seed in [1, 2] {
         for (kind, mut grid) in [

@@ -5,9 +5,9 @@
 use std::time::{Duration, Instant};
 
 use jpiaco::colony::MAX_COLONY_CELLS;
+use jpiaco::grid::metrics::validate_path;
 use jpiaco::grid::Grid;
-use jpiaco::metrics::validate_path;
-use jpiaco::planner::Planner;
+use jpiaco::session::Session;
 use jpiaco::{Params, Rule};
 
 /// Runs `f` and checks it took under a second.
@@ -28,7 +28,7 @@ fn walls(w: u32, h: u32) -> Grid {
 
 #[test]
 fn one_cell_map_is_start_and_goal() {
-    let mut p = Planner::new(1, 1).unwrap();
+    let mut p = Session::new(1, 1).unwrap();
     assert_eq!((p.start(), p.goal()), ((0, 0), (0, 0)));
     let st = quick("1x1", || p.step_many(20).unwrap());
     assert_eq!(st.arrived, 50);
@@ -39,7 +39,7 @@ fn one_cell_map_is_start_and_goal() {
 
 #[test]
 fn start_equal_to_goal_on_a_big_map() {
-    let mut p = Planner::new(300, 300).unwrap();
+    let mut p = Session::new(300, 300).unwrap();
     p.set_goal(0, 0).unwrap();
     let st = quick("start = goal", || p.step_many(5).unwrap());
     assert_eq!(st.best.unwrap().length, 0.0);
@@ -49,7 +49,7 @@ fn start_equal_to_goal_on_a_big_map() {
 #[test]
 fn corridors_one_cell_wide() {
     for (w, h) in [(40, 1), (1, 40)] {
-        let mut p = Planner::new(w, h).unwrap();
+        let mut p = Session::new(w, h).unwrap();
         let st = quick("corridor", || p.step_many(10).unwrap());
         assert_eq!(st.best.unwrap().length, 39.0, "{w}x{h}");
         assert_eq!(st.best.unwrap().turns, 0);
@@ -59,7 +59,7 @@ fn corridors_one_cell_wide() {
 
 #[test]
 fn all_walls_is_refused_with_a_message() {
-    let mut p = Planner::from_grid(walls(10, 10), Params::default());
+    let mut p = Session::from_grid(walls(10, 10), Params::default());
     let e = quick("all walls", || p.step().unwrap_err());
     assert!(
         e.to_string().contains("start (0,0)") && e.to_string().contains("wall"),
@@ -71,7 +71,7 @@ fn all_walls_is_refused_with_a_message() {
 #[test]
 fn walled_in_goal_and_start_are_unreachable() {
     for (block_around, what) in [((250u32, 250u32), "goal"), ((1, 1), "start")] {
-        let mut p = Planner::new(256, 256).unwrap();
+        let mut p = Session::new(256, 256).unwrap();
         let (cx, cy) = block_around;
         for dy in -1i32..=1 {
             for dx in -1i32..=1 {
@@ -106,7 +106,7 @@ fn walled_in_goal_and_start_are_unreachable() {
 #[test]
 fn every_ant_lost_still_reports() {
     // The goal is 30 steps away but every ant gives up after 5: no ant ever arrives.
-    let mut p = Planner::new(31, 5).unwrap();
+    let mut p = Session::new(31, 5).unwrap();
     p.set_params(Params {
         max_steps: Some(5),
         ..Params::default()
@@ -119,7 +119,7 @@ fn every_ant_lost_still_reports() {
     assert_eq!(st.stabilized_at, None);
     assert!(st.tau_min >= 0.0 && st.tau_max.is_finite());
     // Classic ants dying in dead ends: a comb of pockets along the way.
-    let mut q = Planner::new(41, 9).unwrap();
+    let mut q = Session::new(41, 9).unwrap();
     for x in (2..40).step_by(2) {
         q.paint_line(x, 1, x, 7, true).unwrap();
     }
@@ -130,7 +130,7 @@ fn every_ant_lost_still_reports() {
 
 #[test]
 fn editing_during_a_run_goes_on_on_the_new_map() {
-    let mut p = Planner::new(30, 30).unwrap();
+    let mut p = Session::new(30, 30).unwrap();
     p.step_many(10).unwrap();
     p.paint_line(0, 15, 28, 15, true).unwrap();
     let st = p.step().unwrap();
@@ -147,9 +147,9 @@ fn editing_during_a_run_goes_on_on_the_new_map() {
 
 #[test]
 fn big_maps_step_promptly_and_too_big_is_refused() {
-    let mut p = Planner::new(512, 512).unwrap();
+    let mut p = Session::new(512, 512).unwrap();
     quick("512x512 iteration", || p.step().unwrap());
-    let mut huge = Planner::new(2049, 2048).unwrap();
+    let mut huge = Session::new(2049, 2048).unwrap();
     let e = quick("too big", || huge.step().unwrap_err());
     assert!(
         matches!(e, jpiaco::Error::TooLarge { cells } if cells > MAX_COLONY_CELLS),

@@ -5,10 +5,10 @@
 #[path = "common/fixture.rs"]
 mod fixture;
 
-use jpiaco::generate;
-use jpiaco::mapfmt::parse_map;
-use jpiaco::params::Value;
-use jpiaco::planner::{Boards, Planner};
+use jpiaco::colony::params::Value;
+use jpiaco::formats::map::parse_map;
+use jpiaco::grid::generate;
+use jpiaco::session::{Boards, Session};
 use jpiaco::Params;
 
 const PATH: &str = concat!(
@@ -44,7 +44,7 @@ fn run(case: &fixture::Case, boards: Boards) -> String {
     };
     // As the wasm half does: start from classic20, then load the case's map (which keeps
     // start and goal on the free cells nearest their old places).
-    let mut p = Planner::from_grid(parse_map(fixture::CLASSIC20).unwrap(), base.clone());
+    let mut p = Session::from_grid(parse_map(fixture::CLASSIC20).unwrap(), base.clone());
     p.load_grid(grid);
     let params = base
         .with_fields([

@@ -9,12 +9,13 @@ mod common;
 
 use std::collections::HashSet;
 
-use jpiaco::explain::{
+use jpiaco::colony::explain::{
     explain_ant, explain_at, explain_move, formula, DeadEndCause, Move, MoveKind,
 };
+use jpiaco::colony::power::pow;
+use jpiaco::grid::generate;
 use jpiaco::grid::{Grid, Rule, DX, DY};
-use jpiaco::power::pow;
-use jpiaco::{generate, Colony, DeadEnd, Params};
+use jpiaco::{Colony, DeadEnd, Params};
 
 /// Probabilities must sum to 1 within this.
 const SUM_TOLERANCE: f64 = 1e-6;

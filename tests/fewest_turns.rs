@@ -6,11 +6,11 @@
 
 use std::time::Instant;
 
-use jpiaco::astar::dijkstra;
-use jpiaco::fewest_turns::fewest_turn_path;
-use jpiaco::generate::random_obstacles;
+use jpiaco::grid::generate::random_obstacles;
+use jpiaco::grid::metrics::{path_metrics, validate_path};
 use jpiaco::grid::{turn_units, Grid, Rule, DX, DY};
-use jpiaco::metrics::{path_metrics, validate_path};
+use jpiaco::search::astar::dijkstra;
+use jpiaco::search::fewest_turns::fewest_turn_path;
 use jpiaco::Searcher;
 use proptest::prelude::*;
 

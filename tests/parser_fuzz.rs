@@ -3,13 +3,13 @@
 //! and the size limits are errors, not memory exhaustion.
 #![cfg(not(target_arch = "wasm32"))]
 
-use jpiaco::generate::random_obstacles;
-use jpiaco::grid::Grid;
-use jpiaco::linkfmt::{self, LinkState, MAX_LINK_BYTES};
-use jpiaco::mapfmt::{
+use jpiaco::formats::link::{self, LinkState, MAX_LINK_BYTES};
+use jpiaco::formats::map::{
     parse_map, parse_matrix, parse_movingai, parse_scen, write_matrix, write_movingai,
     MAX_TEXT_BYTES,
 };
+use jpiaco::grid::generate::random_obstacles;
+use jpiaco::grid::Grid;
 use jpiaco::Params;
 use proptest::prelude::*;
 
@@ -28,7 +28,7 @@ proptest! {
         let _ = parse_movingai(&text);
         let _ = parse_matrix(&text);
         let _ = parse_scen(&text);
-        let _ = linkfmt::decode(&text);
+        let _ = link::decode(&text);
         let _ = parse_movingai(&format!("type octile\nheight 4\nwidth 4\nmap\n{text}"));
         let _ = parse_scen(&format!("version 1\n{text}"));
     }
@@ -120,16 +120,16 @@ proptest! {
     ) {
         let goal = (g.width() - 1, g.height() - 1);
         let state = LinkState { grid: g, start: (0, 0), goal, params: Params { seed, ..Params::default() } };
-        let link = linkfmt::encode(&state);
-        prop_assert_eq!(linkfmt::decode(&link).unwrap(), state);
+        let link = link::encode(&state);
+        prop_assert_eq!(link::decode(&link).unwrap(), state);
         let at = cut.index(link.len());
-        prop_assert!(linkfmt::decode(&link[..at]).is_err());
+        prop_assert!(link::decode(&link[..at]).is_err());
         let i = flip.index(link.len());
         let mut bytes = link.clone().into_bytes();
         bytes[i] = if bytes[i] == b'0' { b'1' } else { b'0' };
         let changed = String::from_utf8(bytes).unwrap();
         if changed != link {
-            prop_assert!(linkfmt::decode(&changed).is_err(), "changed byte {} accepted", i);
+            prop_assert!(link::decode(&changed).is_err(), "changed byte {} accepted", i);
         }
     }
 }
@@ -145,7 +145,7 @@ fn size_limits_are_errors() {
         .unwrap_err()
         .message
         .contains("largest accepted"));
-    let e = linkfmt::decode(&"v".repeat(MAX_LINK_BYTES + 1)).unwrap_err();
+    let e = link::decode(&"v".repeat(MAX_LINK_BYTES + 1)).unwrap_err();
     assert!(e.message.contains("largest accepted"), "{e}");
     // A header promising a huge map is refused before any allocation.
     let e = parse_movingai("type octile\nheight 5000\nwidth 5000\nmap\n").unwrap_err();

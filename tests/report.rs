@@ -1,15 +1,15 @@
 //! Run reports (`src/runreport.rs`): a run with changes during it, written, read back and
 //! replayed, gives the same run; bad reports are refused with a message naming the part.
 
-use jpiaco::generate;
-use jpiaco::planner::{Boards, Planner};
-use jpiaco::runreport::{RunReport, MAX_REPORT_BYTES};
+use jpiaco::grid::generate;
+use jpiaco::session::report::{RunReport, MAX_REPORT_BYTES};
+use jpiaco::session::{Boards, Session};
 use jpiaco::Params;
 
 /// A comparison run on a random 40x40 map with two changes during it (a wall, then a moved
 /// goal), 40 iterations.
-fn edited_run() -> Planner {
-    let mut p = Planner::comparison(40, 40).unwrap();
+fn edited_run() -> Session {
+    let mut p = Session::comparison(40, 40).unwrap();
     p.load_connected(generate::random_obstacles(40, 40, 0.2, 3).unwrap());
     p.set_params(Params {
         ants: 15,
@@ -49,7 +49,7 @@ fn a_report_read_back_and_replayed_is_the_same_run() {
         "JSON round trip, every number bit for bit: {:?}",
         report.first_difference(&read)
     );
-    let again = Planner::replay_report(&read).unwrap();
+    let again = Session::replay_report(&read).unwrap();
     let replayed = again.run_report().unwrap();
     assert_eq!(report.first_difference(&replayed), None);
     assert!(replayed == report);
@@ -63,18 +63,18 @@ fn a_report_read_back_and_replayed_is_the_same_run() {
         "{diff}"
     );
     // A lone planner's run round-trips too.
-    let mut lone = Planner::new(12, 12).unwrap();
+    let mut lone = Session::new(12, 12).unwrap();
     lone.step_many(5).unwrap();
     let r = lone.run_report().unwrap();
     assert_eq!(r.boards, ["colony"]);
-    let back = Planner::replay_report(&RunReport::parse(&r.to_json()).unwrap()).unwrap();
+    let back = Session::replay_report(&RunReport::parse(&r.to_json()).unwrap()).unwrap();
     assert_eq!(back.boards(), Boards::Single);
     assert!(back.run_report().unwrap() == r);
 }
 
 #[test]
 fn no_report_without_a_run_or_past_its_iterations() {
-    let mut p = Planner::comparison(10, 10).unwrap();
+    let mut p = Session::comparison(10, 10).unwrap();
     assert_eq!(p.run_report().unwrap_err().kind(), "report");
     p.set_params(Params {
         iterations: 3,
@@ -150,7 +150,7 @@ fn bad_reports_are_refused_naming_what_is_wrong() {
     let mut odd = r.clone();
     odd.boards = vec!["pso".into(), "jpiaco".into()];
     odd.best[0].board = "pso".into();
-    let e = Planner::replay_report(&odd).err().unwrap();
+    let e = Session::replay_report(&odd).err().unwrap();
     assert!(e.to_string().contains("a session runs"), "{e}");
 }
 
@@ -163,15 +163,15 @@ fn bad_reports_are_refused_naming_what_is_wrong() {
 fn a_report_made_before_the_new_defaults_replays_under_its_own_parameters() {
     let text = include_str!("fixtures/report-before-issue24.json");
     let report = RunReport::parse(text).unwrap();
-    let link = jpiaco::linkfmt::decode(&report.link).unwrap();
+    let link = jpiaco::formats::link::decode(&report.link).unwrap();
     let p = &link.params;
     assert!(p.field_heuristic && p.jps_seed);
-    for name in jpiaco::params::ADDED_SWITCHES {
+    for name in jpiaco::colony::params::ADDED_SWITCHES {
         let on = p.fields().into_iter().find(|(n, _)| n == name).unwrap().1;
-        assert_eq!(on, jpiaco::params::Value::Bool(false), "{name}");
+        assert_eq!(on, jpiaco::colony::params::Value::Bool(false), "{name}");
     }
     assert_ne!(p, &Params::default(), "the defaults have changed since");
-    let replayed = Planner::replay_report(&report)
+    let replayed = Session::replay_report(&report)
         .unwrap()
         .run_report()
         .unwrap();

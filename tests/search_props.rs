@@ -5,12 +5,12 @@
 //! every path any algorithm returns is a legal walk, and JPS+ tables kept up to date by
 //! local edits equal tables built from scratch.
 
-use jpiaco::astar::dijkstra;
+use jpiaco::grid::metrics::validate_path;
 use jpiaco::grid::{Grid, Rule};
-use jpiaco::jps_plus::JumpTable;
-use jpiaco::landmarks::Landmarks;
-use jpiaco::metrics::validate_path;
-use jpiaco::smooth::{smooth, waypoint_length};
+use jpiaco::search::astar::dijkstra;
+use jpiaco::search::jps_plus::JumpTable;
+use jpiaco::search::landmarks::Landmarks;
+use jpiaco::search::smooth::{smooth, waypoint_length};
 use jpiaco::{Colony, DeadEnd, Params, SearchResult, Searcher};
 use proptest::prelude::*;
 
@@ -265,7 +265,7 @@ proptest! {
         rule in strategies::rule(),
         backtrack in any::<bool>(),
         classic in any::<bool>(),
-        seed in 0..=jpiaco::params::MAX_JS_SEED,
+        seed in 0..=jpiaco::colony::params::MAX_JS_SEED,
     ) {
         let base = if classic { Params::classic() } else { Params::default() };
         let params = Params {

@@ -4,7 +4,7 @@
 //! full suite (to 512 and the MovingAI maps, 10 seeds) is `jpiaco suite`, in docs/colony-quality.md.
 
 use jpiaco::experiment::default_threads;
-use jpiaco::suite::{self, Kind};
+use jpiaco::experiment::suite::{self, Kind};
 use jpiaco::{Params, Rule};
 
 fn check(maps: &[suite::SuiteMap], seeds: u32) {

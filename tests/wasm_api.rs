@@ -226,7 +226,7 @@ fn generated_maps_always_reach_the_goal() {
             .unwrap();
         carved_any |= carved > 0;
         // The generator's map, with exactly `carved` walls unblocked.
-        let raw = jpiaco::generate::random_obstacles(100, 100, 0.25, seed).unwrap();
+        let raw = jpiaco::grid::generate::random_obstacles(100, 100, 0.25, seed).unwrap();
         let cells = copy_u8(|| p.cells());
         let opened = raw.cells().iter().zip(&cells).filter(|(a, b)| a != b);
         assert!(opened.clone().all(|(&a, &b)| (a, b) == (1, 0)));
@@ -517,7 +517,7 @@ fn every_function_refuses_bad_arguments() {
             );
         }
         // Every parameter, with every bad value.
-        for (name, _) in jpiaco::params::Params::default().fields() {
+        for (name, _) in jpiaco::colony::params::Params::default().fields() {
             if (name == "maxSteps" || name == "maxBacktracks") && bad.is_null() {
                 continue; // null means "auto" there
             }
@@ -596,12 +596,12 @@ fn every_function_refuses_bad_arguments() {
 
 fn jpiaco_defaults() -> JsValue {
     let o = Object::new();
-    for (k, v) in jpiaco::params::Params::default().fields() {
+    for (k, v) in jpiaco::colony::params::Params::default().fields() {
         let js = match v {
-            jpiaco::params::Value::Num(x) => JsValue::from_f64(x),
-            jpiaco::params::Value::Str(s) => JsValue::from_str(&s),
-            jpiaco::params::Value::Bool(b) => JsValue::from_bool(b),
-            jpiaco::params::Value::Null => JsValue::NULL,
+            jpiaco::colony::params::Value::Num(x) => JsValue::from_f64(x),
+            jpiaco::colony::params::Value::Str(s) => JsValue::from_str(&s),
+            jpiaco::colony::params::Value::Bool(b) => JsValue::from_bool(b),
+            jpiaco::colony::params::Value::Null => JsValue::NULL,
         };
         Reflect::set(&o, &JsValue::from_str(k), &js).unwrap();
     }
@@ -741,7 +741,9 @@ fn fewest_turns_is_t_and_switches_come_from_rust() {
         .iter()
         .map(|s| s.as_string().unwrap())
         .collect();
-    let from_table: Vec<String> = jpiaco::params::switches().map(String::from).collect();
+    let from_table: Vec<String> = jpiaco::colony::params::switches()
+        .map(String::from)
+        .collect();
     assert_eq!(
         names, from_table,
         "the switch list is the parameter table's"
@@ -1037,7 +1039,7 @@ fn explained_moves_are_the_moves_the_colony_made() {
 
     const SUM_TOLERANCE: f64 = 1e-6;
     const ANTS: f64 = 8.0;
-    let grid = jpiaco::mapfmt::parse_map(fixture::CLASSIC20).unwrap();
+    let grid = jpiaco::formats::map::parse_map(fixture::CLASSIC20).unwrap();
     let mut p = classic20();
     let (kind, field) = kind_field(p.explain_move(n(0.0), n(0.0), JsValue::UNDEFINED));
     assert_eq!((kind.as_str(), field.as_str()), ("argument", "ant"));
@@ -1232,7 +1234,7 @@ fn find_path_takes_every_exact_search_by_name_and_they_agree() {
         get(&r, "length").as_f64().unwrap()
     };
     let default = length(&mut p, JsValue::UNDEFINED);
-    for algo in jpiaco::experiment::Exact::ALL {
+    for algo in jpiaco::search::Exact::ALL {
         let l = length(&mut p, JsValue::from_str(algo.name()));
         assert!(
             (l - default).abs() < 1e-9,

@@ -3,8 +3,8 @@
 
 use std::path::PathBuf;
 
+use jpiaco::formats::map::parse_map;
 use jpiaco::grid::Grid;
-use jpiaco::mapfmt::parse_map;
 
 /// The test maps live in the repository, in `maps/`.
 pub fn map_path(name: &str) -> PathBuf {
@@ -57,7 +57,7 @@ pub mod strategies {
             let n = w * h;
             (prop::collection::vec(0..n, 0..=openings), 0..n, 0..n).prop_map(
                 move |(holes, s, g)| {
-                    let mut grid = jpiaco::generate::maze(w, h, seed).unwrap();
+                    let mut grid = jpiaco::grid::generate::maze(w, h, seed).unwrap();
                     for c in holes.into_iter().chain([s, g]) {
                         grid.set_blocked(c % w, c / w, false);
                     }

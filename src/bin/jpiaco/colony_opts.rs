@@ -1,10 +1,10 @@
 //! The colony options of `path`, `compare` and `suite`, built at run time from the
-//! parameter table `jpiaco::params::PARAMS`: one flag per parameter, its
+//! parameter table `jpiaco::colony::params::PARAMS`: one flag per parameter, its
 //! default and allowed range read from there, so the CLI cannot drift from the library.
 
 use clap::builder::{PossibleValue, PossibleValuesParser, StringValueParser, TypedValueParser};
 use clap::{Arg, ArgAction, ArgMatches, Args, Command, FromArgMatches};
-use jpiaco::params::{spec_of, Kind, Value};
+use jpiaco::colony::params::{spec_of, Kind, Value};
 use jpiaco::Params;
 
 /// Parameters the subcommands take as their own flags (`--rule`, suite's `--rules`).

@@ -3,11 +3,11 @@
 
 use std::fmt::Write as _;
 
+use jpiaco::experiment::suite::{ablation_summary, AblationRow, SuiteRow};
 use jpiaco::experiment::Ablation;
 use jpiaco::experiment::{CompareReport, CompareRow, ScenSummary};
+use jpiaco::grid::metrics::PathMetrics;
 use jpiaco::grid::{paper_number, Grid, Rule};
-use jpiaco::metrics::PathMetrics;
-use jpiaco::suite::{ablation_summary, AblationRow, SuiteRow};
 use serde::Serialize;
 
 /// Whether wall-clock fields are printed; `Hidden` makes two runs comparable byte for byte.
@@ -688,7 +688,7 @@ struct DynamicRowJson<'a> {
 
 impl<'a> DynamicJson<'a> {
     /// The document of `reports`.
-    pub fn new(reports: &'a [jpiaco::dynamic::EventReport]) -> Self {
+    pub fn new(reports: &'a [jpiaco::experiment::dynamic::EventReport]) -> Self {
         DynamicJson {
             events: reports
                 .iter()
@@ -713,13 +713,17 @@ impl<'a> DynamicJson<'a> {
 }
 
 /// `dynamic`'s table: one line per change and colony.
-pub fn dynamic_text(reports: &[jpiaco::dynamic::EventReport], map: &str, seeds: u32) -> String {
+pub fn dynamic_text(
+    reports: &[jpiaco::experiment::dynamic::EventReport],
+    map: &str,
+    seeds: u32,
+) -> String {
     let mut out = format!(
         "{map}: {} change(s), {seeds} seeds; recovered = best within {:.0}% of the new optimum\n\
          | before iteration | new optimum | colony | recovered | mean iterations to recover | mean best at the next change |\n\
          | --- | --- | --- | --- | --- | --- |\n",
         reports.len(),
-        (jpiaco::dynamic::RECOVERY_FACTOR - 1.0) * 100.0
+        (jpiaco::session::RECOVERY_FACTOR - 1.0) * 100.0
     );
     for r in reports {
         for row in &r.rows {
@@ -757,7 +761,7 @@ pub struct RunBoardJson<'a> {
 }
 
 impl<'a> RunJson<'a> {
-    pub fn new(path: &'a str, r: &'a jpiaco::runreport::RunReport) -> Self {
+    pub fn new(path: &'a str, r: &'a jpiaco::session::report::RunReport) -> Self {
         RunJson {
             report: path,
             iterations: r.iterations.len(),

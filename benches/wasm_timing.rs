@@ -4,7 +4,8 @@
 //! `jpiaco gen maze --size 512x512 --seed 1`, where the searches follow corridors, each with
 //! the 100 rows of `jpiaco queries MAP --n 100 --seed 1`), without the JS API in between, and the
 //! JPS+ table timed apart from its queries. Run by hand (wasm32 only; it prints a table):
-//! `wasm-pack test --node --release -- --test wasm_timing`, under corner cutting with
+//! `wasm-pack test --node --release -- --bench wasm_timing` (a bench: wasm-bindgen-test
+//! runs it as a test target, natively it is empty), under corner cutting with
 //! `JPIACO_TIMING_RULE=cut` set for the build (each row's length to check is then A*'s;
 //! the rows' own lengths are `strict` ones).
 //!
@@ -16,10 +17,11 @@
 //! 1.6x slower than the optimized code, which is what the native figures compare with.
 #![cfg(target_arch = "wasm32")]
 
-use jpiaco::experiment::{reference_rows, Exact};
-use jpiaco::generate::{maze, random_obstacles};
-use jpiaco::jps_plus::JumpTable;
-use jpiaco::mapfmt::{parse_map, random_scenarios};
+use jpiaco::experiment::{random_scenarios, reference_rows};
+use jpiaco::formats::map::parse_map;
+use jpiaco::grid::generate::{maze, random_obstacles};
+use jpiaco::search::jps_plus::JumpTable;
+use jpiaco::search::Exact;
 use jpiaco::{Grid, Rule, Searcher};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::{console_log, wasm_bindgen_test};

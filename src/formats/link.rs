@@ -7,9 +7,9 @@
 //! `SUM` (FNV-1a of everything before `;c=`, base 36) makes a link cut short an error
 //! instead of a different map.
 
+use crate::colony::params::{Params, Value};
+use crate::formats::map::MapError;
 use crate::grid::{Grid, MAX_SIDE};
-use crate::mapfmt::MapError;
-use crate::params::{Params, Value};
 
 /// Everything a link carries.
 #[derive(Clone, Debug, PartialEq)]
@@ -263,7 +263,7 @@ fn clip(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::generate::random_obstacles;
+    use crate::grid::generate::random_obstacles;
 
     fn state(grid: Grid) -> LinkState {
         let goal = (grid.width() - 1, grid.height() - 1);

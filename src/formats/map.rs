@@ -3,12 +3,8 @@
 //! Every parser returns the whole map or an error naming the line and what was expected;
 //! it never panics and never returns half a map.
 
-use std::fmt;
-
 pub use crate::error::MapError;
-use crate::grid::{Grid, Rule, MAX_SIDE};
-use crate::rng::Rng;
-use crate::search::Searcher;
+use crate::grid::{Grid, MAX_SIDE};
 
 /// Largest map text accepted (a 4096x4096 matrix with separators fits).
 pub const MAX_TEXT_BYTES: usize = 40 * 1024 * 1024;
@@ -49,7 +45,7 @@ fn check_text_size(text: &str) -> Result<(), MapError> {
 /// matrix text otherwise.
 ///
 /// ```rust
-/// use jpiaco::mapfmt::parse_map;
+/// use jpiaco::formats::map::parse_map;
 ///
 /// let matrix = parse_map("0 1 0\n0 0 0\n").unwrap();
 /// let movingai = parse_map("type octile\nheight 2\nwidth 3\nmap\n.@.\n...\n").unwrap();
@@ -423,96 +419,6 @@ pub fn write_scen(rows: &[Scenario]) -> String {
     out
 }
 
-/// Random draws allowed per wanted pair (and at least `MIN_QUERY_TRIES` in all) before
-/// `random_scenarios` gives up: on a map of mostly disconnected pockets it would
-/// otherwise draw forever.
-pub const QUERY_TRIES_PER_PAIR: u32 = 100;
-/// The fewest draws `random_scenarios` allows in all, so a small `n` on a patchy map
-/// still gets a fair chance.
-pub const MIN_QUERY_TRIES: u32 = 1000;
-
-/// Why `random_scenarios` made fewer rows than asked.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum ScenarioError {
-    /// A pair needs two distinct free cells.
-    TooFewFreeCells,
-    /// The draws ran out (see `QUERY_TRIES_PER_PAIR`) with only `found` connected pairs.
-    TooFewPairs {
-        /// Connected pairs found before the draws ran out.
-        found: u32,
-        /// Draws made.
-        tries: u32,
-    },
-}
-
-impl fmt::Display for ScenarioError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ScenarioError::TooFewFreeCells => f.write_str("fewer than two free cells"),
-            ScenarioError::TooFewPairs { found, tries } => {
-                write!(f, "found only {found} connected pairs in {tries} tries")
-            }
-        }
-    }
-}
-
-impl std::error::Error for ScenarioError {}
-
-/// `n` scenario rows on `grid` (named `map` in the rows): start and goal drawn uniformly
-/// from the free cells with the seeded stream, kept when distinct and connected under
-/// `rule`, with the Dijkstra length as the optimum. The same seed gives the same rows.
-pub fn random_scenarios(
-    grid: &Grid,
-    map: &str,
-    n: u32,
-    seed: u64,
-    rule: Rule,
-) -> Result<Vec<Scenario>, ScenarioError> {
-    let free: Vec<u32> = (0..grid.len() as u32)
-        .filter(|&i| grid.free_index(i))
-        .collect();
-    if free.len() < 2 {
-        return Err(ScenarioError::TooFewFreeCells);
-    }
-    let max_tries = n.saturating_mul(QUERY_TRIES_PER_PAIR).max(MIN_QUERY_TRIES);
-    let mut rng = Rng::new(seed);
-    let mut searcher = Searcher::new();
-    let mut rows = Vec::with_capacity(n as usize);
-    let mut tries = 0u32;
-    while rows.len() < n as usize {
-        if tries == max_tries {
-            return Err(ScenarioError::TooFewPairs {
-                found: rows.len() as u32,
-                tries,
-            });
-        }
-        tries += 1;
-        let s = free[rng.below(free.len() as u32) as usize];
-        let g = free[rng.below(free.len() as u32) as usize];
-        if s == g {
-            continue;
-        }
-        let r = searcher.dijkstra(grid, s, g, rule);
-        if !r.found {
-            continue;
-        }
-        let (sx, sy) = grid.coords(s);
-        let (gx, gy) = grid.coords(g);
-        rows.push(Scenario {
-            bucket: (r.length / SCEN_BUCKET_LENGTH) as u32,
-            map: map.to_string(),
-            width: grid.width(),
-            height: grid.height(),
-            sx,
-            sy,
-            gx,
-            gy,
-            optimal: r.length,
-        });
-    }
-    Ok(rows)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -612,60 +518,5 @@ mod tests {
         ];
         assert_eq!(parse_scen(&write_scen(&rows)).unwrap(), rows);
         assert_eq!(parse_scen(&write_scen(&[])).unwrap(), vec![]);
-    }
-
-    #[test]
-    fn random_scenarios_are_connected_and_round_trip() {
-        let g = parse_matrix("00000\n01110\n00010\n11010\n00000\n").unwrap();
-        let rows = random_scenarios(&g, "maps/my map.txt", 30, 7, Rule::Strict).unwrap();
-        assert_eq!(rows.len(), 30);
-        assert_eq!(
-            rows,
-            random_scenarios(&g, "maps/my map.txt", 30, 7, Rule::Strict).unwrap()
-        );
-        for r in &rows {
-            let (s, goal) = (g.index(r.sx, r.sy), g.index(r.gx, r.gy));
-            assert!(s != goal && g.free_index(s) && g.free_index(goal), "{r:?}");
-            let d = Searcher::new().dijkstra(&g, s, goal, Rule::Strict);
-            assert_eq!(d.length, r.optimal, "{r:?}");
-            assert_eq!(r.bucket, (r.optimal / SCEN_BUCKET_LENGTH) as u32);
-        }
-        // The written lengths keep `SCEN_LENGTH_DECIMALS` decimals; everything else is exact.
-        let half_ulp_of_text = 0.5 * 10f64.powi(-(SCEN_LENGTH_DECIMALS as i32));
-        let back = parse_scen(&write_scen(&rows)).unwrap();
-        assert_eq!(back.len(), rows.len());
-        for (b, r) in back.iter().zip(&rows) {
-            assert!(
-                (b.optimal - r.optimal).abs() <= half_ulp_of_text,
-                "{b:?} vs {r:?}"
-            );
-            let exact = Scenario {
-                optimal: r.optimal,
-                ..b.clone()
-            };
-            assert_eq!(&exact, r);
-        }
-    }
-
-    #[test]
-    fn random_scenarios_report_why_they_fall_short() {
-        let one_free = parse_matrix("01\n11\n").unwrap();
-        assert_eq!(
-            random_scenarios(&one_free, "m", 1, 1, Rule::Strict),
-            Err(ScenarioError::TooFewFreeCells)
-        );
-        // Two free cells in different corners: never connected.
-        let split = parse_matrix("01\n10\n").unwrap();
-        assert_eq!(
-            random_scenarios(&split, "m", 1, 1, Rule::Strict),
-            Err(ScenarioError::TooFewPairs {
-                found: 0,
-                tries: MIN_QUERY_TRIES
-            })
-        );
-        assert_eq!(
-            random_scenarios(&split, "m", 0, 1, Rule::Strict),
-            Ok(vec![])
-        );
     }
 }

@@ -259,8 +259,8 @@ pub fn carve_passage(grid: &mut Grid, start: (u32, u32), goal: (u32, u32)) -> u3
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::astar::dijkstra;
     use crate::grid::Rule;
+    use crate::search::astar::dijkstra;
 
     #[test]
     fn maze_is_connected() {

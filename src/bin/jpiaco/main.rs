@@ -3,27 +3,25 @@
 //! Exit codes: 0 success, 1 no path exists (or no ant found one), 2 bad input (clap's
 //! code for a usage error, so a bad flag and a bad map read the same to a script).
 
-// Beside this file, not in `src/bin/` (where cargo would take them for binaries).
-#[path = "jpiaco/colony_opts.rs"]
 mod colony_opts;
-#[path = "jpiaco/report.rs"]
 mod report;
 
 use std::ops::RangeInclusive;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use jpiaco::dynamic;
-use jpiaco::experiment::{
-    compare, comparison, default_threads, table2_variants, Exact, ScenarioRun,
-};
-use jpiaco::generate;
+use jpiaco::experiment::dynamic;
+use jpiaco::experiment::random_scenarios;
+use jpiaco::experiment::suite;
+use jpiaco::experiment::{compare, default_threads, table2_variants, ScenarioRun};
+use jpiaco::formats::map::{parse_map, parse_scen, write_map, write_scen, MapFormat};
+use jpiaco::formats::script::parse_events;
+use jpiaco::grid::generate;
 use jpiaco::grid::{Grid, Rule};
-use jpiaco::jps_plus::JumpTable;
-use jpiaco::mapfmt::{parse_map, parse_scen, random_scenarios, write_map, write_scen, MapFormat};
-use jpiaco::planner::{Boards, Planner};
-use jpiaco::runreport::{RunReport, MAX_REPORT_BYTES};
-use jpiaco::suite;
+use jpiaco::search::jps_plus::JumpTable;
+use jpiaco::search::Exact;
+use jpiaco::session::report::{RunReport, MAX_REPORT_BYTES};
+use jpiaco::session::{Boards, Session};
 use jpiaco::{Colony, Params, SearchResult, Searcher};
 
 use colony_opts::ColonyArgs;
@@ -167,7 +165,7 @@ struct ScenArgs {
     /// Landmarks (ALT) that bound every search's heuristic, built before the queries
     /// (their time is in "prep ms"); 0: octile distance alone. Every length stays exact.
     #[arg(long, value_name = "K", default_value_t = 0,
-          value_parser = clap::value_parser!(u32).range(0..=jpiaco::landmarks::MAX_LANDMARKS as i64))]
+          value_parser = clap::value_parser!(u32).range(0..=jpiaco::search::landmarks::MAX_LANDMARKS as i64))]
     landmarks: u32,
     /// Print JSON instead of a table.
     #[arg(long)]
@@ -528,7 +526,7 @@ fn main() -> ExitCode {
         Cmd::Dynamic(a) => cmd_dynamic(a),
         Cmd::Run(a) => cmd_run(a),
         Cmd::Replay(a) => cmd_replay(a),
-        Cmd::Params => Ok(jpiaco::params::markdown_table()),
+        Cmd::Params => Ok(jpiaco::colony::params::markdown_table()),
     };
     match result {
         Ok(out) => {
@@ -656,9 +654,9 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
         return Err(Fail::NoPath(why));
     }
     let smoothed = a.smooth.then(|| {
-        let waypoints = jpiaco::smooth::smooth(&grid, &path, rule);
+        let waypoints = jpiaco::search::smooth::smooth(&grid, &path, rule);
         report::SmoothedJson {
-            length: jpiaco::smooth::waypoint_length(&grid, &waypoints),
+            length: jpiaco::search::smooth::waypoint_length(&grid, &waypoints),
             waypoints: report::xy(&grid, &waypoints),
         }
     });
@@ -752,15 +750,14 @@ fn cmd_compare(a: CompareArgs) -> Result<String, Fail> {
 
 fn cmd_dynamic(a: DynamicArgs) -> Result<String, Fail> {
     let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, a.rule.rule, &a.colony)?;
-    let events = dynamic::parse_events(&read_text(&a.events)?)
+    let events = parse_events(&read_text(&a.events)?)
         .map_err(|e| Fail::BadInput(format!("{}: {e}", a.events)))?;
-    let variants = comparison(&base);
     let reports = dynamic::replay(
         &grid,
         grid.coords(start),
         grid.coords(goal),
         &events,
-        &variants,
+        &base,
         a.seeds,
         default_threads(),
     )
@@ -841,38 +838,23 @@ fn cmd_suite(a: SuiteArgs) -> Result<String, Fail> {
 fn cmd_run(a: RunArgs) -> Result<String, Fail> {
     let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, a.rule.rule, &a.colony)?;
     let events = match &a.events {
-        Some(path) => dynamic::parse_events(&read_text(path)?)
-            .map_err(|e| Fail::BadInput(format!("{path}: {e}")))?,
+        Some(path) => {
+            parse_events(&read_text(path)?).map_err(|e| Fail::BadInput(format!("{path}: {e}")))?
+        }
         None => Vec::new(),
     };
-    let mut p = Planner::from_grid(grid, base);
+    let mut p = Session::from_grid(grid, base);
     p.set_boards(Boards::Comparison);
     let (s, g) = (p.grid().coords(start), p.grid().coords(goal));
     p.set_start(s.0, s.1)?;
     p.set_goal(g.0, g.1)?;
     p.reset()?;
     let iterations = p.params().iterations;
-    if let Some(e) = events.iter().find(|e| e.iteration > iterations) {
-        return Err(Fail::BadInput(format!(
-            "events line {}: iteration {} is after the run's last ({iterations})",
-            e.line, e.iteration
-        )));
-    }
-    for k in 1..=iterations {
-        let group: Vec<&dynamic::Event> = events.iter().filter(|e| e.iteration == k).collect();
-        for e in &group {
-            dynamic::apply_to_planner(&mut p, e).map_err(|err| match err {
-                // A cell outside the map: the message names the line already.
-                jpiaco::Error::Argument { .. } => Fail::BadInput(format!("events {err}")),
-                _ => Fail::BadInput(format!("events line {}: {err}", e.line)),
-            })?;
-        }
-        if let Some(e) = group.first() {
-            p.apply_edits()
-                .map_err(|err| Fail::NoPath(format!("events line {}: {err}", e.line)))?;
-        }
-        p.step_boards()?;
-    }
+    p.run_script(&events, iterations)
+        .map_err(|e| match e.error {
+            jpiaco::Error::Unreachable { .. } => Fail::NoPath(format!("events {e}")),
+            _ => Fail::BadInput(format!("events {e}")),
+        })?;
     let report = p.run_report()?;
     std::fs::write(&a.report, report.to_json())
         .map_err(|e| Fail::BadInput(format!("cannot write {}: {e}", a.report)))?;
@@ -899,10 +881,7 @@ fn cmd_replay(a: ReplayArgs) -> Result<String, Fail> {
     }
     let bad = |e: jpiaco::Error| Fail::BadInput(format!("{}: {e}", a.report));
     let report = RunReport::parse(&read_text(&a.report)?).map_err(bad)?;
-    let again = Planner::replay_report(&report)
-        .and_then(|p| p.run_report())
-        .map_err(bad)?;
-    let difference = report.first_difference(&again);
+    let (_, difference) = report.verify().map_err(bad)?;
     let check = report::ReplayJson {
         report: &a.report,
         iterations: report.iterations.len(),

@@ -326,7 +326,7 @@ impl Searcher {
     /// many times.
     ///
     /// ```rust
-    /// use jpiaco::{mapfmt::parse_map, Rule, Searcher};
+    /// use jpiaco::{formats::map::parse_map, Rule, Searcher};
     ///
     /// let grid = parse_map("000\n010\n000\n").unwrap();
     /// let (start, goal) = (grid.index(0, 0), grid.index(2, 2));
@@ -699,7 +699,7 @@ impl Searcher {
     /// and wasm has no prefetch).
     ///
     /// ```rust
-    /// use jpiaco::{mapfmt::parse_map, Rule, Searcher};
+    /// use jpiaco::{formats::map::parse_map, Rule, Searcher};
     ///
     /// let grid = parse_map("0000\n0100\n0000\n").unwrap();
     /// let r = Searcher::new().jps2(&grid, grid.index(0, 0), grid.index(3, 2), Rule::Strict);
@@ -790,7 +790,7 @@ impl Searcher {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::astar::dijkstra;
+    use crate::search::astar::dijkstra;
 
     #[test]
     fn bit_scans_match_the_scalar_scan() {
@@ -864,11 +864,11 @@ mod tests {
         // two ways on, east into the corner (which dies there) and round it to (4, 1);
         // (4, 1) has one, to (3, 2), and that one the goal: all three are expanded at
         // once, and only the start and the goal are pushed.
-        let grid = crate::mapfmt::parse_map("00000\n11110\n00000\n").unwrap();
+        let grid = crate::formats::map::parse_map("00000\n11110\n00000\n").unwrap();
         assert!(grid.mostly_narrow());
         let (start, goal) = (grid.index(0, 0), grid.index(0, 2));
         let best = dijkstra(&grid, start, goal, Rule::Cut).length;
-        let table = crate::jps_plus::JumpTable::build(&grid, Rule::Cut);
+        let table = crate::search::jps_plus::JumpTable::build(&grid, Rule::Cut);
         let mut s = Searcher::new();
         // JPS2 and JPS2+ expand as JPS and JPS+ do in a maze under `cut`.
         for name in ["jps", "jpsplus", "jps2", "jps2plus"] {
@@ -906,7 +906,7 @@ mod tests {
             let b = dijkstra(&g, 0, g.index(11, 0), rule);
             assert!(a.found);
             assert!((a.length - b.length).abs() < 1e-9, "{rule}");
-            crate::metrics::validate_path(&g, &a.path, 0, g.index(11, 0), rule).unwrap();
+            crate::grid::metrics::validate_path(&g, &a.path, 0, g.index(11, 0), rule).unwrap();
             // Jump points are a subset of generated nodes and fewer than A*'s.
             assert!(a.generated.len() < b.generated.len());
         }

@@ -872,7 +872,9 @@ mod tests {
 
     #[test]
     fn a_maze_is_mostly_narrow_and_open_maps_are_not() {
-        assert!(crate::generate::maze(41, 41, 1).unwrap().mostly_narrow());
+        assert!(crate::grid::generate::maze(41, 41, 1)
+            .unwrap()
+            .mostly_narrow());
         let mut g = Grid::new(41, 41).unwrap();
         assert!(!g.mostly_narrow());
         // Walls on every other row leave corridors one cell wide.

@@ -1,9 +1,9 @@
 //! What the exact searches (JPS, A*, Dijkstra) share: their result, the open list and
 //! per-cell state that is reused across queries, so one query costs its work, not the map size.
 
+use crate::grid::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
 use crate::grid::{dir_of, Grid, Rule};
-use crate::landmarks::Landmarks;
-use crate::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
+use crate::search::landmarks::Landmarks;
 
 /// The answer of one exact search.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -695,7 +695,7 @@ impl Searcher {
     }
 
     /// Sets the landmark table the exact searches (not Dijkstra) bound their heuristic
-    /// with, or none; see [`crate::landmarks`]. The table must be of the map queried and
+    /// with, or none; see [`crate::search::landmarks`]. The table must be of the map queried and
     /// is used only for queries under a rule it bounds ([`Landmarks::bounds`]).
     pub fn set_landmarks(&mut self, landmarks: Option<Landmarks>) {
         self.landmarks = landmarks;

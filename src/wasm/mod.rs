@@ -1,4 +1,4 @@
-//! The JavaScript API: a thin layer over [`crate::planner::Planner`].
+//! The JavaScript API: a thin layer over [`crate::session::Session`].
 //!
 //! It checks every argument's type and range (a wrong one throws an `Error` naming it and
 //! changes nothing), calls the core, and hands out typed-array views into wasm memory
@@ -7,18 +7,18 @@
 use js_sys::{Array, Float32Array, Object, Reflect, Uint32Array, Uint8Array};
 use wasm_bindgen::prelude::*;
 
+use crate::colony::explain;
+use crate::colony::params::{Kind, ParamError, Value};
 use crate::colony::{Colony, StepStats};
 use crate::error::Error;
-use crate::experiment::Exact;
-use crate::explain;
-use crate::generate;
+use crate::formats::map::MapFormat;
+use crate::grid::generate;
+use crate::grid::metrics::PathMetrics;
 use crate::grid::{Grid, MAX_SIDE};
-use crate::mapfmt::MapFormat;
-use crate::metrics::PathMetrics;
-use crate::params::{Kind, ParamError, Value};
-use crate::planner::{Boards, EditRecord, Planner as Session};
-use crate::runreport::RunReport;
+use crate::search::Exact;
 use crate::search::SearchResult;
+use crate::session::report::RunReport;
+use crate::session::{Boards, EditRecord, Session};
 
 /// Most iterations one `stepMany` call runs, so a call always returns promptly.
 const MAX_STEP_MANY: u32 = 100_000;
@@ -786,7 +786,7 @@ impl Planner {
                 Value::Null
             } else {
                 // A known parameter is the field at fault; an unknown one is named in words.
-                let (field, which) = match crate::params::spec_of(&key) {
+                let (field, which) = match crate::colony::params::spec_of(&key) {
                     Some(spec) => (spec.name, String::new()),
                     None => ("params", format!("{key:?} ")),
                 };
@@ -821,8 +821,8 @@ impl Planner {
     /// The page builds its parameter form from it.
     #[wasm_bindgen(js_name = paramSchema, unchecked_return_type = "ParamSpec[]")]
     pub fn param_schema() -> Array {
-        let defaults = crate::params::Params::default().fields();
-        crate::params::PARAMS
+        let defaults = crate::colony::params::Params::default().fields();
+        crate::colony::params::PARAMS
             .iter()
             .zip(defaults)
             .map(|(spec, (_, default))| {
@@ -879,7 +879,7 @@ impl Planner {
     #[wasm_bindgen(unchecked_return_type = "ExactResult")]
     pub fn exact(&mut self) -> Result<Object, JsValue> {
         let o = search_object(&self.s.exact().map_err(throw)?);
-        set(&o, "algo", crate::planner::SESSION_EXACT.name());
+        set(&o, "algo", crate::session::SESSION_EXACT.name());
         Ok(o)
     }
 
@@ -901,7 +901,9 @@ impl Planner {
     /// names, in order): the classic board runs with all of them off.
     #[wasm_bindgen(unchecked_return_type = "SwitchName[]")]
     pub fn switches() -> Array {
-        crate::params::switches().map(JsValue::from_str).collect()
+        crate::colony::params::switches()
+            .map(JsValue::from_str)
+            .collect()
     }
 
     /// A fresh seed from the system (`crypto.getRandomValues` in a browser), at most
@@ -997,7 +999,7 @@ impl Planner {
     /// The largest run report `openReport` reads, in bytes (`runreport::MAX_REPORT_BYTES`).
     #[wasm_bindgen(js_name = maxReportBytes)]
     pub fn max_report_bytes() -> u32 {
-        crate::runreport::MAX_REPORT_BYTES as u32
+        crate::session::report::MAX_REPORT_BYTES as u32
     }
 
     /// Opens a run report: reads it, runs it again from its first state with its changes,
@@ -1013,9 +1015,7 @@ impl Planner {
     ) -> Result<Object, JsValue> {
         let text = str_arg(&text, "text")?;
         let report = RunReport::parse(&text).map_err(throw)?;
-        let replayed = Session::replay_report(&report).map_err(throw)?;
-        let again = replayed.run_report().map_err(throw)?;
-        let difference = report.first_difference(&again);
+        let (replayed, difference) = report.verify().map_err(throw)?;
         self.s = replayed;
         let o = Object::new();
         set(&o, "iterations", report.iterations.len() as u32);
@@ -1104,9 +1104,13 @@ impl Planner {
                 ),
             ));
         }
-        let w = crate::smooth::smooth(grid, &cells, self.s.params().rule);
+        let w = crate::search::smooth::smooth(grid, &cells, self.s.params().rule);
         let o = Object::new();
-        set(&o, "length", crate::smooth::waypoint_length(grid, &w));
+        set(
+            &o,
+            "length",
+            crate::search::smooth::waypoint_length(grid, &w),
+        );
         set(&o, "waypoints", Uint32Array::from(&w[..]));
         Ok(o)
     }
@@ -1154,7 +1158,7 @@ impl Planner {
     }
 }
 
-fn params_object(p: &crate::params::Params) -> Object {
+fn params_object(p: &crate::colony::params::Params) -> Object {
     let o = Object::new();
     for (k, v) in p.fields() {
         set(&o, k, js_value(v));
@@ -1163,7 +1167,7 @@ fn params_object(p: &crate::params::Params) -> Object {
 }
 
 /// Explain a move (issue 11): the last iteration's ants replayed move by move through the
-/// colony's own walk (`crate::explain`). The page's explain panel calls these.
+/// colony's own walk (`crate::colony::explain`). The page's explain panel calls these.
 #[wasm_bindgen]
 impl Planner {
     /// Move `move` (from 0) of ant `ant` of the last iteration: the cell, every candidate

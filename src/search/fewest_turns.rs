@@ -3,14 +3,14 @@
 //!
 //! Why this way: a move `i -> j` in direction `d` lies on some shortest path exactly when
 //! `g(i) + step(d) + D(j) == g(goal)`, with `g` the distance from start and `D` the
-//! distance to goal. Kept as exact step counts ([`Counts`](crate::field::Counts)), that
+//! distance to goal. Kept as exact step counts ([`Counts`](crate::grid::field::Counts)), that
 //! test has no tolerance.
 //! Those moves form a DAG ordered by `g`, so one pass over its cells in increasing `g`
 //! minimises turns over the states (cell, incoming direction): staying on the heading
 //! costs 0, changing it costs 1. The work is two distance fields plus a sort of the cells
 //! that lie on some shortest path, then eight relaxations per such cell.
 
-use crate::field::distance_field;
+use crate::grid::field::distance_field;
 use crate::grid::{Grid, Rule};
 
 /// Number of move directions, and so of incoming-direction states per cell.
@@ -147,9 +147,9 @@ pub fn fewest_turn_path(grid: &Grid, start: u32, goal: u32, rule: Rule) -> Optio
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::astar::dijkstra;
-    use crate::field::Counts;
-    use crate::metrics::{path_metrics, validate_path};
+    use crate::grid::field::Counts;
+    use crate::grid::metrics::{path_metrics, validate_path};
+    use crate::search::astar::dijkstra;
 
     /// Length in exact counts of a path of unit steps.
     fn counts_of(grid: &Grid, path: &[u32]) -> Counts {
@@ -265,7 +265,7 @@ mod tests {
 
     #[test]
     fn deterministic_and_never_worse_than_dijkstra() {
-        let g = crate::generate::random_obstacles(40, 30, 0.25, 11).unwrap();
+        let g = crate::grid::generate::random_obstacles(40, 30, 0.25, 11).unwrap();
         let free: Vec<u32> = (0..g.len() as u32).filter(|&i| g.free_index(i)).collect();
         for rule in [Rule::Strict, Rule::Cut] {
             for k in 0..20 {

@@ -1,29 +1,35 @@
 //! An editing session: a map being painted, its start and goal, the parameters, and the
-//! colonies run on them. The WebAssembly `Planner` is a thin wrapper over this, so every rule
+//! colonies run on them. The WebAssembly `Planner` class is a thin wrapper over this, so every rule
 //! of editing (what is refused, what restarts a run) is plain Rust, tested natively.
 //!
 //! A session runs one board (the colony its parameters describe) or the comparison the
 //! page shows ([`Boards::Comparison`]: classic ACO and JPIACO side by side, from
-//! [`crate::experiment::comparison`]). The boards share the map, the endpoints, the
+//! [`crate::colony::comparison`]). The boards share the map, the endpoints, the
 //! parameters and one exact search per change.
 
+use std::fmt;
+
+use crate::colony::params::Params;
+use crate::colony::{comparison, Variant};
 use crate::colony::{Colony, StepStats};
-use crate::dynamic::RECOVERY_FACTOR;
 use crate::error::Error;
-use crate::experiment::Exact;
-use crate::experiment::{comparison, Variant};
+use crate::formats::link::{self, LinkState};
+use crate::formats::map::{self, MapError, MapFormat};
+use crate::formats::script::{Change, Event};
 use crate::grid::Grid;
-use crate::jps_plus::JumpTable;
-use crate::linkfmt::{self, LinkState};
-use crate::mapfmt::{self, MapError, MapFormat};
-use crate::params::Params;
-use crate::runreport::{
+use crate::search::jps_plus::JumpTable;
+use crate::search::Exact;
+use crate::search::{SearchResult, Searcher};
+use crate::session::report::{
     params_json, BoardBest, BoardStats, IterationRow, ReportEvent, RunReport, REPORT_FORMAT,
     REPORT_VERSION,
 };
-use crate::search::{SearchResult, Searcher};
 
-/// The exact search the session shows the optimum with ([`Planner::exact`]): JPS+, over a
+/// A colony has recovered from a change when its best is within this factor of the new
+/// optimum.
+pub const RECOVERY_FACTOR: f64 = 1.01;
+
+/// The exact search the session shows the optimum with ([`Session::exact`]): JPS+, over a
 /// table updated locally after each painted cell (about 0.1 ms per cell against a 26-34 ms
 /// rebuild on 512x512), exact under both diagonal rules and the fastest variant per query
 /// on the random and maze benchmark maps under both rules (JPS2+, on the same table, wins on
@@ -36,7 +42,7 @@ pub const SESSION_EXACT: Exact = Exact::JpsPlus;
 pub enum Boards {
     /// One board, named [`SINGLE_BOARD`], running the parameters as set.
     Single,
-    /// The classic colony and JPIACO on one map, as [`crate::experiment::comparison`] says.
+    /// The classic colony and JPIACO on one map, as [`crate::colony::comparison`] says.
     Comparison,
 }
 
@@ -93,9 +99,9 @@ struct RunLog {
 
 /// One editing session: what the page shows and edits. Painting and moving the endpoints
 /// during a run keep the run going: the colonies take the changed map at their next step
-/// (`Colony::edit`), or at once with [`Planner::apply_edits`]. Loading another map or
+/// (`Colony::edit`), or at once with [`Session::apply_edits`]. Loading another map or
 /// changing the parameters drops the run.
-pub struct Planner {
+pub struct Session {
     grid: Grid,
     start: (u32, u32),
     goal: (u32, u32),
@@ -109,7 +115,7 @@ pub struct Planner {
     log: Option<RunLog>,
     /// Every board's stats of the run's last iteration (empty before the first).
     last: Vec<StepStats>,
-    /// The JPS+ table of the map under the current rule, for [`Planner::exact`]: built at
+    /// The JPS+ table of the map under the current rule, for [`Session::exact`]: built at
     /// the first query, then kept in step cell by cell while the map is painted.
     jump_table: Option<JumpTable>,
     /// The map or the endpoints changed since the colonies last took them.
@@ -122,20 +128,20 @@ fn endpoint(grid: &Grid, which: &'static str, (x, y): (u32, u32)) -> Result<u32,
     grid.check_endpoint(which, x as i64, y as i64)
 }
 
-impl Planner {
+impl Session {
     /// An empty map with start top-left and goal bottom-right.
-    pub fn new(width: u32, height: u32) -> Result<Planner, Error> {
+    pub fn new(width: u32, height: u32) -> Result<Session, Error> {
         let grid = Grid::new(width, height)?;
-        Ok(Planner::from_grid(grid, Params::default()))
+        Ok(Session::from_grid(grid, Params::default()))
     }
 
     /// A map with start and goal on the free cells nearest its top-left and bottom-right
     /// corners (a map with no free cell keeps them at the corners; running then reports it).
-    pub fn from_grid(grid: Grid, params: Params) -> Planner {
+    pub fn from_grid(grid: Grid, params: Params) -> Session {
         let start = grid.nearest_free(0, 0).unwrap_or((0, 0));
         let corner = (grid.width() - 1, grid.height() - 1);
         let goal = grid.nearest_free(corner.0, corner.1).unwrap_or(corner);
-        Planner {
+        Session {
             grid,
             start,
             goal,
@@ -151,9 +157,9 @@ impl Planner {
         }
     }
 
-    /// An empty map, as [`Planner::new`], running the comparison's two boards.
-    pub fn comparison(width: u32, height: u32) -> Result<Planner, Error> {
-        let mut p = Planner::new(width, height)?;
+    /// An empty map, as [`Session::new`], running the comparison's two boards.
+    pub fn comparison(width: u32, height: u32) -> Result<Session, Error> {
+        let mut p = Session::new(width, height)?;
         p.set_boards(Boards::Comparison);
         Ok(p)
     }
@@ -199,16 +205,13 @@ impl Planner {
     }
 
     /// Parses map text (MovingAI or matrix); on error nothing changes.
-    pub fn from_map_text(text: &str) -> Result<Planner, Error> {
-        Ok(Planner::from_grid(
-            mapfmt::parse_map(text)?,
-            Params::default(),
-        ))
+    pub fn from_map_text(text: &str) -> Result<Session, Error> {
+        Ok(Session::from_grid(map::parse_map(text)?, Params::default()))
     }
 
     /// Puts start and goal on the free cells nearest the top-left and bottom-right corners.
     pub fn reset_endpoints(&mut self) {
-        let fresh = Planner::from_grid(self.grid.clone(), Params::default());
+        let fresh = Session::from_grid(self.grid.clone(), Params::default());
         self.start = fresh.start;
         self.goal = fresh.goal;
         self.drop_run();
@@ -228,30 +231,30 @@ impl Planner {
         self.drop_run();
     }
 
-    /// Loads a generated map as [`Planner::load_grid`] does, then unblocks the fewest walls
-    /// that join start and goal ([`crate::generate::carve_passage`]), so the goal is
+    /// Loads a generated map as [`Session::load_grid`] does, then unblocks the fewest walls
+    /// that join start and goal ([`crate::grid::generate::carve_passage`]), so the goal is
     /// reachable under either diagonal rule. Returns the number of walls unblocked (0 when
     /// the map already joined them).
     pub fn load_connected(&mut self, grid: Grid) -> u32 {
         self.load_grid(grid);
-        crate::generate::carve_passage(&mut self.grid, self.start, self.goal)
+        crate::grid::generate::carve_passage(&mut self.grid, self.start, self.goal)
     }
 
     /// Parses and loads map text; on error the current map stays.
     pub fn load_map_text(&mut self, text: &str) -> Result<(), Error> {
-        let grid = mapfmt::parse_map(text)?;
+        let grid = map::parse_map(text)?;
         self.load_grid(grid);
         Ok(())
     }
 
     /// The map as text in `format`, for saving or copying.
     pub fn to_map_text(&self, format: MapFormat) -> String {
-        mapfmt::write_map(&self.grid, format)
+        map::write_map(&self.grid, format)
     }
 
     /// The state as a share link (see `linkfmt`).
     pub fn to_link(&self) -> String {
-        linkfmt::encode(&LinkState {
+        link::encode(&LinkState {
             grid: self.grid.clone(),
             start: self.start,
             goal: self.goal,
@@ -261,7 +264,7 @@ impl Planner {
 
     /// Loads a share link; on error nothing changes. Start or goal on a wall is refused.
     pub fn load_link(&mut self, text: &str) -> Result<(), Error> {
-        let s = linkfmt::decode(text)?;
+        let s = link::decode(text)?;
         for (what, (x, y)) in [("start", s.start), ("goal", s.goal)] {
             s.grid
                 .check_endpoint(what, x as i64, y as i64)
@@ -463,8 +466,9 @@ impl Planner {
     /// fewest turns T". Not found when the goal is unreachable.
     pub fn fewest_turns(&self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
-        let path = crate::fewest_turns::fewest_turn_path(&self.grid, s, g, self.params.rule)
-            .unwrap_or_default();
+        let path =
+            crate::search::fewest_turns::fewest_turn_path(&self.grid, s, g, self.params.rule)
+                .unwrap_or_default();
         Ok(SearchResult::finish(&self.grid, path, Vec::new(), 0))
     }
 
@@ -472,7 +476,7 @@ impl Planner {
     /// planner's own start and goal alone.
     pub fn query(
         &mut self,
-        algo: crate::experiment::Exact,
+        algo: crate::search::Exact,
         from: (u32, u32),
         to: (u32, u32),
     ) -> Result<SearchResult, Error> {
@@ -482,8 +486,8 @@ impl Planner {
         // The JPS+ table is built per query here (about 20 ms on 512x512): the planner
         // keeps none between queries yet; a caller that queries one map often holds a
         // `jps_plus::JpsPlus` and updates it per edit instead.
-        let table =
-            (algo.needs_table()).then(|| crate::jps_plus::JumpTable::build(&self.grid, rule));
+        let table = (algo.needs_table())
+            .then(|| crate::search::jps_plus::JumpTable::build(&self.grid, rule));
         Ok(algo.run(&mut self.searcher, &self.grid, table.as_ref(), s, g, rule))
     }
 
@@ -551,7 +555,7 @@ impl Planner {
 
     /// One iteration of every board, in board order (a run starts if none is on). After
     /// painting or moving an endpoint, the run goes on on the changed map
-    /// ([`Planner::apply_edits`]); if the change leaves the goal unreachable the step is
+    /// ([`Session::apply_edits`]); if the change leaves the goal unreachable the step is
     /// refused and the run waits, whole. After a new map or new parameters the run starts
     /// from iteration 1.
     pub fn step_boards(&mut self) -> Result<Vec<StepStats>, Error> {
@@ -559,7 +563,7 @@ impl Planner {
         Ok(timed.into_iter().map(|(st, _)| st).collect())
     }
 
-    /// As [`Planner::step_boards`], with the time each board's iteration took on `clock`
+    /// As [`Session::step_boards`], with the time each board's iteration took on `clock`
     /// (milliseconds; the core has no clock of its own, as wasm has none without the host).
     pub fn step_boards_timed(
         &mut self,
@@ -600,7 +604,7 @@ impl Planner {
         Ok(out)
     }
 
-    /// One iteration of every board; the stats of the last (see [`Planner::colony`]).
+    /// One iteration of every board; the stats of the last (see [`Session::colony`]).
     pub fn step(&mut self) -> Result<StepStats, Error> {
         Ok(self
             .step_boards()?
@@ -618,7 +622,7 @@ impl Planner {
     }
 }
 
-impl Planner {
+impl Session {
     /// The current run as a report (`runreport`): its first state, its changes, every
     /// iteration's stats and each board's best. Refused without a run, or once the run has
     /// gone past its `iterations` (the report covers those).
@@ -642,7 +646,7 @@ impl Planner {
             let (x, y) = g.coords(i);
             [x, y]
         };
-        let first = linkfmt::decode(&log.start_link).expect("the planner wrote this link");
+        let first = link::decode(&log.start_link).expect("the planner wrote this link");
         Ok(RunReport {
             format: REPORT_FORMAT.to_string(),
             version: REPORT_VERSION,
@@ -685,8 +689,8 @@ impl Planner {
     /// Runs `report`'s run again from its first state, with its changes at their
     /// iterations: the session as it ends, for comparing (`RunReport::first_difference`)
     /// and showing. Boards named other than a session's are refused.
-    pub fn replay_report(report: &RunReport) -> Result<Planner, Error> {
-        let mut p = Planner::new(1, 1)?;
+    pub fn replay_report(report: &RunReport) -> Result<Session, Error> {
+        let mut p = Session::new(1, 1)?;
         p.load_link(&report.link)?;
         let boards = [Boards::Single, Boards::Comparison]
             .into_iter()
@@ -700,32 +704,139 @@ impl Planner {
             })?;
         p.set_boards(boards);
         p.reset()?;
-        let mut events = report.events.iter().peekable();
-        let n = report.iterations.len() as u32;
-        for k in 0..=n {
-            while let Some(e) = events.next_if(|e| e.iteration == k) {
-                p.apply_event(e)?;
-            }
-            if k < n {
-                p.step_boards()?;
-            }
+        // Each recorded change is taken whole, at the iteration it was made at.
+        let mut done = 0;
+        for (n, change) in report.events.iter().enumerate() {
+            let steps = change.iteration.saturating_sub(done);
+            p.run_script(&[], steps).map_err(|e| e.error)?;
+            done = done.max(change.iteration);
+            p.run_script(&script_of(n, change), 0)
+                .map_err(|e| e.error)?;
         }
+        let left = (report.iterations.len() as u32).saturating_sub(done);
+        p.run_script(&[], left).map_err(|e| e.error)?;
         Ok(p)
     }
+}
 
-    /// One recorded change, as the page restores a snapshot: free, move the endpoints,
-    /// block; then the run takes it.
-    fn apply_event(&mut self, e: &ReportEvent) -> Result<(), Error> {
-        for &[x, y] in &e.freed {
-            self.set_cell(x, y, false)?;
+impl RunReport {
+    /// Runs the report again from its first state ([`Session::replay_report`]) and
+    /// compares the two: the session as the replay ends, and where the runs first differ
+    /// (`None` when the run is reproduced). `jpiaco replay` and the page's "Open run
+    /// report" both check a report here.
+    pub fn verify(&self) -> Result<(Session, Option<String>), Error> {
+        let session = Session::replay_report(self)?;
+        let difference = self.first_difference(&session.run_report()?);
+        Ok((session, difference))
+    }
+}
+
+/// Recorded change `n` of a report as change script events, as the page restores a
+/// snapshot: free, move the endpoints, block, taken before the iteration after the one it
+/// was made at. Each event's line is the change's 1-based number.
+fn script_of(n: usize, e: &ReportEvent) -> Vec<Event> {
+    let event = |change| Event {
+        iteration: e.iteration + 1,
+        change,
+        line: n + 1,
+    };
+    let freed = e
+        .freed
+        .iter()
+        .map(|&[x, y]| event(Change::Free((x, y), (x, y))));
+    let ends = [
+        event(Change::Start(e.start[0], e.start[1])),
+        event(Change::Goal(e.goal[0], e.goal[1])),
+    ];
+    let blocked = e
+        .blocked
+        .iter()
+        .map(|&[x, y]| event(Change::Block((x, y), (x, y))));
+    freed.chain(ends).chain(blocked).collect()
+}
+
+/// An event of a change script that a session refused: its line in the script (none for a
+/// failure not tied to one event), and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScriptError {
+    /// The event's 1-based line in the script.
+    pub line: Option<usize>,
+    /// Why it was refused.
+    pub error: Error,
+}
+
+impl fmt::Display for ScriptError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(l) => write!(f, "line {l}: {}", self.error),
+            None => write!(f, "{}", self.error),
         }
-        self.set_start(e.start[0], e.start[1])?;
-        self.set_goal(e.goal[0], e.goal[1])?;
-        for &[x, y] in &e.blocked {
-            self.set_cell(x, y, true)?;
+    }
+}
+
+impl std::error::Error for ScriptError {}
+
+impl Session {
+    /// Runs the current run (started with `reset`) `iterations` more, taking each event
+    /// before the iteration it names, as a painter would: a rectangle cell by cell (start
+    /// and goal stay free), an endpoint moved (refused on a wall); the boards take one
+    /// iteration's changes at once ([`Session::apply_edits`]). An event at `iterations + 1`
+    /// comes after the last iteration; a later one is refused before anything runs, as is
+    /// a change that leaves the goal unreachable, each naming its line. `jpiaco run`,
+    /// `jpiaco dynamic` and a run report's replay all run through here.
+    pub fn run_script(&mut self, events: &[Event], iterations: u32) -> Result<(), ScriptError> {
+        let first = self.iteration();
+        if let Some(e) = events.iter().find(|e| e.iteration > first + iterations + 1) {
+            return Err(ScriptError {
+                line: Some(e.line),
+                error: Error::argument(
+                    "events",
+                    format!(
+                        "iteration {} is after the run's last ({})",
+                        e.iteration,
+                        first + iterations
+                    ),
+                ),
+            });
         }
-        self.apply_edits()?;
+        let mut events = events.iter().peekable();
+        for k in first + 1..=first + iterations + 1 {
+            let mut line = None;
+            while let Some(e) = events.next_if(|e| e.iteration <= k) {
+                let at = |error| ScriptError {
+                    line: Some(e.line),
+                    error,
+                };
+                self.take_event(e).map_err(at)?;
+                line = line.or(Some(e.line));
+            }
+            if let Some(line) = line {
+                self.apply_edits().map_err(|error| ScriptError {
+                    line: Some(line),
+                    error,
+                })?;
+            }
+            if k <= first + iterations {
+                self.step_boards()
+                    .map_err(|error| ScriptError { line: None, error })?;
+            }
+        }
         Ok(())
+    }
+
+    /// One event's change, on the map and endpoints the run takes at its next step.
+    fn take_event(&mut self, e: &Event) -> Result<(), Error> {
+        e.check_inside(self.grid().width(), self.grid().height())?;
+        if let Some((cells, blocked)) = e.rectangle() {
+            for (x, y) in cells {
+                self.set_cell(x, y, blocked)?;
+            }
+        }
+        match e.change {
+            Change::Start(x, y) => self.set_start(x, y),
+            Change::Goal(x, y) => self.set_goal(x, y),
+            _ => Ok(()),
+        }
     }
 }
 
@@ -735,7 +846,7 @@ mod tests {
 
     #[test]
     fn painting_refuses_endpoints_and_keeps_runs_going() {
-        let mut p = Planner::new(10, 10).unwrap();
+        let mut p = Session::new(10, 10).unwrap();
         assert_eq!(p.start(), (0, 0));
         assert_eq!(p.goal(), (9, 9));
         assert!(!p.set_cell(0, 0, true).unwrap());
@@ -762,9 +873,9 @@ mod tests {
     }
 
     /// A map with a wall of random gaps, for the session tests.
-    fn comparison_on_noise() -> Planner {
-        let g = crate::generate::random_obstacles(30, 30, 0.2, 7).unwrap();
-        let mut p = Planner::comparison(30, 30).unwrap();
+    fn comparison_on_noise() -> Session {
+        let g = crate::grid::generate::random_obstacles(30, 30, 0.2, 7).unwrap();
+        let mut p = Session::comparison(30, 30).unwrap();
         p.load_connected(g);
         p.set_params(Params {
             ants: 12,
@@ -865,8 +976,8 @@ mod tests {
     fn the_session_optimum_stays_exact_while_the_map_is_painted() {
         let mut rng = crate::rng::Rng::new(5);
         for rule in [crate::Rule::Strict, crate::Rule::Cut] {
-            let mut p = Planner::comparison(40, 30).unwrap();
-            p.load_connected(crate::generate::random_obstacles(40, 30, 0.25, 9).unwrap());
+            let mut p = Session::comparison(40, 30).unwrap();
+            p.load_connected(crate::grid::generate::random_obstacles(40, 30, 0.25, 9).unwrap());
             p.set_params(Params {
                 rule,
                 ..Params::default()
@@ -892,7 +1003,7 @@ mod tests {
 
     #[test]
     fn an_edit_that_cuts_the_goal_off_pauses_the_run_and_loses_nothing() {
-        let mut p = Planner::new(12, 12).unwrap();
+        let mut p = Session::new(12, 12).unwrap();
         p.step_many(4).unwrap();
         let best = p.colony().unwrap().best_path().to_vec();
         p.paint_line(6, 0, 6, 11, true).unwrap();
@@ -911,7 +1022,7 @@ mod tests {
 
     #[test]
     fn paint_line_is_four_connected() {
-        let mut p = Planner::new(12, 12).unwrap();
+        let mut p = Session::new(12, 12).unwrap();
         let n = p.paint_line(1, 1, 9, 6, true).unwrap();
         let g = p.grid();
         let blocked: Vec<(u32, u32)> = (0..g.len() as u32)
@@ -923,7 +1034,7 @@ mod tests {
         // 4-connected: |dx| + |dy| = cells - 1.
         assert_eq!(n, 8 + 5 + 1);
         // No diagonal gap: under the cut rule a wall from edge to edge blocks.
-        let mut q = Planner::new(8, 8).unwrap();
+        let mut q = Session::new(8, 8).unwrap();
         q.paint_line(0, 7, 7, 0, true).unwrap();
         q.set_params(Params {
             rule: crate::Rule::Cut,
@@ -934,7 +1045,7 @@ mod tests {
         q.set_goal(7, 7).unwrap();
         assert!(!q.jps().unwrap().found);
         for (a, b) in [((3, 3), (3, 3)), ((0, 5), (6, 5)), ((4, 0), (4, 7))] {
-            let mut r = Planner::new(8, 8).unwrap();
+            let mut r = Session::new(8, 8).unwrap();
             let n = r.paint_line(a.0, a.1, b.0, b.1, true).unwrap();
             let expect = a.0.abs_diff(b.0) + a.1.abs_diff(b.1) + 1;
             let ends = [(0, 0), (7, 7)];
@@ -951,7 +1062,7 @@ mod tests {
 
     #[test]
     fn endpoints_on_walls_are_refused() {
-        let mut p = Planner::new(5, 5).unwrap();
+        let mut p = Session::new(5, 5).unwrap();
         p.set_cell(2, 2, true).unwrap();
         let e = p.set_start(2, 2).unwrap_err();
         assert!(e.to_string().contains("wall"), "{e}");
@@ -965,7 +1076,7 @@ mod tests {
 
     #[test]
     fn bad_map_text_keeps_the_map() {
-        let mut p = Planner::new(5, 5).unwrap();
+        let mut p = Session::new(5, 5).unwrap();
         p.set_cell(1, 1, true).unwrap();
         let before = p.grid().clone();
         assert!(p.load_map_text("00\n0x\n").is_err());
@@ -977,11 +1088,11 @@ mod tests {
 
     #[test]
     fn links_round_trip_and_bad_links_change_nothing() {
-        let mut p = Planner::new(9, 7).unwrap();
+        let mut p = Session::new(9, 7).unwrap();
         p.paint_line(0, 3, 6, 3, true).unwrap();
         p.set_goal(8, 6).unwrap();
         let link = p.to_link();
-        let mut q = Planner::new(3, 3).unwrap();
+        let mut q = Session::new(3, 3).unwrap();
         q.load_link(&link).unwrap();
         assert_eq!(q.grid(), p.grid());
         assert_eq!((q.start(), q.goal()), (p.start(), p.goal()));
@@ -1000,7 +1111,7 @@ mod tests {
         for y in 15..20 {
             g.set_blocked(25, y, true);
         }
-        let mut p = Planner::new(30, 20).unwrap();
+        let mut p = Session::new(30, 20).unwrap();
         p.step().unwrap();
         assert_eq!(p.load_connected(g.clone()), 1);
         assert!(p.colony().is_none());
@@ -1019,8 +1130,8 @@ mod tests {
         assert_eq!(p.goal(), (10, 10));
         // A random map at a density that often cuts the corners off: always joined.
         for seed in 0..30 {
-            let g = crate::generate::random_obstacles(100, 100, 0.3, seed).unwrap();
-            let mut p = Planner::new(100, 100).unwrap();
+            let g = crate::grid::generate::random_obstacles(100, 100, 0.3, seed).unwrap();
+            let mut p = Session::new(100, 100).unwrap();
             p.load_connected(g);
             assert!(p.jps().unwrap().found, "seed {seed}");
             p.reset().unwrap();
@@ -1029,7 +1140,7 @@ mod tests {
 
     #[test]
     fn unreachable_goal_is_reported() {
-        let mut p = Planner::new(5, 5).unwrap();
+        let mut p = Session::new(5, 5).unwrap();
         p.paint_line(0, 2, 4, 2, true).unwrap();
         let e = p.step().unwrap_err();
         assert!(e.to_string().contains("unreachable"), "{e}");

@@ -5,17 +5,19 @@
 //! the allowed-move mask of each cell, `tau^alpha` per cell (refreshed once per iteration,
 //! since pheromone only changes between iterations), and `eta^beta` per cell and turn.
 
-use crate::error::Error;
-pub use crate::error::MAX_COLONY_CELLS;
-use crate::fewest_turns::fewest_turn_path;
-use crate::field::{distance_field, turns_to_goal};
-use crate::grid::{euclid, is_diagonal, octile, step_cost, turn_units, Grid};
-use crate::metrics::{length_of_counts, path_metrics, turning_points, validate_path, PathMetrics};
-use crate::params::{
+use crate::colony::params::{
     DeadEnd, Params, SeedMode, MOVE_BUDGET_CAP_PER_CELL, MOVE_BUDGET_FACTOR, MOVE_BUDGET_GROWTH,
 };
-use crate::power::pow;
+use crate::colony::power::pow;
+use crate::error::Error;
+pub use crate::error::MAX_COLONY_CELLS;
+use crate::grid::field::{distance_field, turns_to_goal};
+use crate::grid::metrics::{
+    length_of_counts, path_metrics, turning_points, validate_path, PathMetrics,
+};
+use crate::grid::{euclid, is_diagonal, octile, step_cost, turn_units, Grid};
 use crate::rng::Rng;
+use crate::search::fewest_turns::fewest_turn_path;
 use crate::search::{SearchResult, Searcher};
 
 /// A new best path must be shorter by more than this to count as an improvement,
@@ -33,9 +35,6 @@ pub const MAX_MIN_SPAN_PER_SIDE: f64 = 2.0;
 /// The least mean number of moves per cell the `p_best` bounds use: a path has at least
 /// one way on and one back, and `avg - 1` divides.
 const MIN_MEAN_MOVES: f64 = 2.0;
-
-/// Largest map a colony runs on (2048 x 2048 cells): a colony keeps about 80 bytes per cell,
-/// so this bounds one at about 340 MB, within what a browser gives wasm.
 
 /// Heading changes a step can make, in units of 45 degrees: 0, 45, 90, 135 and 180 degrees.
 const TURN_CLASSES: usize = 5;
@@ -79,7 +78,7 @@ pub struct StepStats {
 /// A colony on one map, from one start to one goal, with one set of parameters.
 ///
 /// ```rust
-/// use jpiaco::{generate, Colony, Params};
+/// use jpiaco::{grid::generate, Colony, Params};
 ///
 /// let mut grid = generate::random_obstacles(20, 20, 0.25, 3).unwrap();
 /// let ((sx, sy), (gx, gy), _) = generate::connect_corners(&mut grid);
@@ -119,7 +118,7 @@ pub struct Colony {
     /// `tau^alpha`, kept only when alpha is not 1 (else the ants read `tau`).
     tau_alpha: Vec<f64>,
     /// `tau` and `tau_alpha` as the last iteration's ants saw them, for a replay of those
-    /// ants (`crate::explain`). Each update swaps buffers instead of copying, so keeping
+    /// ants (`crate::colony::explain`). Each update swaps buffers instead of copying, so keeping
     /// them costs memory, not time.
     tau_seen: Vec<f64>,
     tau_alpha_seen: Vec<f64>,

@@ -10,8 +10,8 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use crate::grid::metrics::length_of_counts;
 use crate::grid::{is_diagonal, Grid, Rule};
-use crate::metrics::length_of_counts;
 
 /// A distance in step counts. `UNREACHED` marks cells with no path to the source.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -170,11 +170,11 @@ pub fn turns_to_goal(grid: &Grid, dist: &[Counts], goal: u32, rule: Rule) -> Vec
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::astar::dijkstra;
+    use crate::search::astar::dijkstra;
 
     #[test]
     fn field_matches_dijkstra_lengths() {
-        let g = crate::generate::random_obstacles(30, 20, 0.3, 7).unwrap();
+        let g = crate::grid::generate::random_obstacles(30, 20, 0.3, 7).unwrap();
         for rule in [Rule::Strict, Rule::Cut] {
             let src = (0..g.len() as u32).find(|&i| g.free_index(i)).unwrap();
             let f = distance_field(&g, src, rule);

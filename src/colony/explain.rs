@@ -14,7 +14,7 @@
 //! [`MoveKind::DeadEnd`]).
 //!
 //! ```rust
-//! use jpiaco::{explain, Colony, Grid, Params};
+//! use jpiaco::{colony::explain, Colony, Grid, Params};
 //!
 //! let grid = Grid::new(5, 5).unwrap();
 //! let mut colony = Colony::new(grid, 0, 24, Params::default()).unwrap();
@@ -33,10 +33,10 @@ use std::fmt::Write as _;
 
 pub use crate::colony::DeadEndCause;
 
+use crate::colony::params::DeadEnd;
 use crate::colony::{chance, At, Choice, Factors, Outcome, Watch};
 use crate::error::Error;
 use crate::grid::Rule;
-use crate::params::DeadEnd;
 use crate::Colony;
 
 /// One step open to the ant, in the order the roulette wheel lays them out (clockwise

@@ -1,7 +1,7 @@
 //! The run report: one JSON file that says everything about a run of a session (its first
 //! map, endpoints and parameters as a share link, the changes made during it, each board's
 //! stats per iteration and its best path), written by the page and by `jpiaco run`, and read
-//! back by both to reproduce the run exactly (`Planner::replay_report`).
+//! back by both to reproduce the run exactly (`Session::replay_report`).
 //!
 //! Reading is all or nothing: text that is too large, malformed, cut short, from another
 //! format version, or whose parts disagree (a cell outside the map, an iteration out of
@@ -9,11 +9,11 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::colony::params::{Params, Value};
 use crate::colony::StepStats;
 use crate::error::Error;
+use crate::formats::link;
 use crate::grid::Grid;
-use crate::linkfmt;
-use crate::params::{Params, Value};
 
 /// The `format` field of every report.
 pub const REPORT_FORMAT: &str = "jpiaco-run-report";
@@ -196,7 +196,7 @@ impl RunReport {
 
     /// The parts agree with each other and with the link.
     fn check(&self) -> Result<(), Error> {
-        let s = linkfmt::decode(&self.link).map_err(|e| bad(format!("link: {}", e.message)))?;
+        let s = link::decode(&self.link).map_err(|e| bad(format!("link: {}", e.message)))?;
         let g = &s.grid;
         let (w, h) = (g.width(), g.height());
         if (self.width, self.height) != (w, h) {

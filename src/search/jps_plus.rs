@@ -4,7 +4,7 @@
 //! covers).
 //!
 //! A [`JumpTable`] holds, per cell and direction, the distance to the jump point that
-//! online JPS ([`crate::jps`]) would stop at when it jumps from that cell in that
+//! online JPS ([`crate::search::jps`]) would stop at when it jumps from that cell in that
 //! direction with no goal on the way, or, when the jump runs into a wall, how many legal
 //! steps there are before it. The query then finds the goal geometrically: on a straight
 //! ray, when the goal lies within reach; on a diagonal, when the goal's row or column lies
@@ -21,7 +21,7 @@
 //! values keep changing. The result equals [`JumpTable::build`] on the new map.
 
 use crate::grid::{octile, Grid, Rule, DX, DY, SQRT2};
-use crate::jps::{in_corridor, successor_table, Corners};
+use crate::search::jps::{in_corridor, successor_table, Corners};
 use crate::search::{prefetch, SearchResult, Searcher};
 
 /// Directions per cell.
@@ -52,7 +52,7 @@ impl JumpTable {
     /// The table of `grid` under `rule`, from scratch: eight sweeps over the cells.
     ///
     /// ```rust
-    /// use jpiaco::{jps_plus::JumpTable, mapfmt::parse_map, Rule, Searcher};
+    /// use jpiaco::{search::jps_plus::JumpTable, formats::map::parse_map, Rule, Searcher};
     ///
     /// let grid = parse_map("000\n010\n000\n").unwrap();
     /// let table = JumpTable::build(&grid, Rule::Strict);
@@ -215,7 +215,7 @@ impl JumpTable {
 }
 
 /// Whether (x, y), entered by a straight move (dx, dy), has a forced neighbour (the rules
-/// of [`crate::jps`]).
+/// of [`crate::search::jps`]).
 fn straight_forced(grid: &Grid, x: i32, y: i32, dx: i32, dy: i32, strict: bool) -> bool {
     let (sx, sy) = (dy, dx);
     let free = |x: i32, y: i32| grid.free(x, y);
@@ -348,7 +348,7 @@ impl Searcher {
     /// as [`Searcher::jps_plus`] with the same table.
     ///
     /// ```rust
-    /// use jpiaco::{jps_plus::JumpTable, mapfmt::parse_map, Rule, Searcher};
+    /// use jpiaco::{search::jps_plus::JumpTable, formats::map::parse_map, Rule, Searcher};
     ///
     /// let grid = parse_map("0000\n0100\n0000\n").unwrap();
     /// let table = JumpTable::build(&grid, Rule::Strict);
@@ -484,7 +484,7 @@ fn goal_ahead_diagonal(x: i32, y: i32, dx: i32, dy: i32, gx: i32, gy: i32) -> i3
 /// queries while the map is edited (the page while the user paints).
 ///
 /// ```rust
-/// use jpiaco::{jps_plus::JpsPlus, Grid, Rule};
+/// use jpiaco::{search::jps_plus::JpsPlus, Grid, Rule};
 ///
 /// let mut grid = Grid::new(5, 5).unwrap();
 /// let mut planner = JpsPlus::build(&grid, Rule::Strict);
@@ -537,8 +537,8 @@ impl JpsPlus {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::astar::dijkstra;
     use crate::rng::Rng;
+    use crate::search::astar::dijkstra;
 
     fn random_grid(rng: &mut Rng, w: u32, h: u32, density: f64) -> Grid {
         let mut g = Grid::new(w, h).unwrap();
@@ -574,7 +574,7 @@ mod tests {
                         assert_eq!(a.found, b.found);
                         assert!((a.length - b.length).abs() < 1e-9, "{rule}");
                         if a.found {
-                            crate::metrics::validate_path(&g, &a.path, s, e, rule).unwrap();
+                            crate::grid::metrics::validate_path(&g, &a.path, s, e, rule).unwrap();
                         }
                     }
                 }

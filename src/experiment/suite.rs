@@ -5,15 +5,16 @@
 //! fail on every map bigger than a textbook figure. Colony quality is judged here, over
 //! all kinds and sizes at once, against targets written down in [`Targets`].
 
+use crate::colony::params::Params;
+use crate::colony::Variant;
 use crate::error::Error;
 use crate::experiment::{
-    ablation_variants, compare_with_threads, suite_variants, Ablation, CompareRow, Variant,
+    ablation_variants, compare_with_threads, suite_variants, Ablation, CompareRow,
 };
-use crate::field::distance_field;
-use crate::generate;
+use crate::formats::map::parse_map;
+use crate::grid::field::distance_field;
+use crate::grid::generate;
 use crate::grid::{Grid, Rule};
-use crate::mapfmt::parse_map;
-use crate::params::Params;
 
 /// The map kinds of the page's presets.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -135,8 +136,8 @@ pub fn fixed(name: &str, text: &str) -> Result<SuiteMap, String> {
 /// The MovingAI maps the repository carries.
 pub fn movingai_maps() -> Vec<SuiteMap> {
     [
-        ("arena", include_str!("../maps/arena.map")),
-        ("losttemple", include_str!("../maps/losttemple.map")),
+        ("arena", include_str!("../../maps/arena.map")),
+        ("losttemple", include_str!("../../maps/losttemple.map")),
     ]
     .iter()
     .map(|(n, t)| fixed(n, t).expect("the repository's maps parse"))

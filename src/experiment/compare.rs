@@ -3,295 +3,14 @@
 
 use std::time::Instant;
 
-use crate::colony::Colony;
-use crate::error::Error;
-use crate::fewest_turns::fewest_turn_path;
-use crate::grid::{Grid, Rule};
-use crate::jps_plus::JumpTable;
-use crate::landmarks::Landmarks;
-use crate::mapfmt::Scenario;
-use crate::metrics::path_metrics;
-use crate::params::{
+use crate::colony::params::{
     switches, Params, SeedMode, Value, MMAS_UPDATE, PAPER_SWITCHES, PAPER_TURN_WEIGHT,
 };
-use crate::search::{SearchResult, Searcher};
-
-/// The exact searches a scenario run can use. Every one is exact under both diagonal
-/// rules.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Exact {
-    /// Online jump point search, the fast one without preprocessing.
-    Jps,
-    /// Plain A*, the baseline JPS is timed against.
-    Astar,
-    /// JPS with JPS2's pruning of intermediate nodes: a diagonal jump generates the jump
-    /// points its straight scans find instead of the diagonal cell they start from.
-    Jps2,
-    /// JPS+: jumps read from a table built once per map ([`crate::jps_plus`]).
-    JpsPlus,
-    /// JPS2+: JPS2's pruning on JPS+'s table ([`Searcher::jps2_plus`]).
-    Jps2Plus,
-}
-
-impl Exact {
-    /// Every exact search, in the order the CLI and the benchmarks list them.
-    pub const ALL: [Exact; 5] = [
-        Exact::Jps,
-        Exact::Jps2,
-        Exact::JpsPlus,
-        Exact::Jps2Plus,
-        Exact::Astar,
-    ];
-
-    /// The name the CLI takes and prints (`jps`, `astar`, `jps2`, `jpsplus` or
-    /// `jps2plus`), also the `algo` of the JS API's `findPath`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Exact::Jps => "jps",
-            Exact::Astar => "astar",
-            Exact::Jps2 => "jps2",
-            Exact::JpsPlus => "jpsplus",
-            Exact::Jps2Plus => "jps2plus",
-        }
-    }
-
-    /// Whether the search reads a [`JumpTable`] of the map (built once, then kept up to
-    /// date while the map is edited).
-    pub fn needs_table(self) -> bool {
-        matches!(self, Exact::JpsPlus | Exact::Jps2Plus)
-    }
-
-    /// Reads a name written by [`Exact::name`]; the error lists the accepted names.
-    pub fn parse(s: &str) -> Result<Exact, String> {
-        Exact::ALL
-            .into_iter()
-            .find(|a| a.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<String> = Exact::ALL
-                    .iter()
-                    .map(|a| format!("{:?}", a.name()))
-                    .collect();
-                format!("algo must be one of {}, got {s:?}", names.join(", "))
-            })
-    }
-
-    /// One query with `searcher`; `table` must be the map's jump table under `rule` for
-    /// the searches that [need one](Exact::needs_table) (the others ignore it).
-    ///
-    /// # Panics
-    /// For JPS+ or JPS2+ without a table.
-    pub fn run(
-        self,
-        searcher: &mut Searcher,
-        grid: &Grid,
-        table: Option<&JumpTable>,
-        start: u32,
-        goal: u32,
-        rule: Rule,
-    ) -> SearchResult {
-        match self {
-            Exact::Jps => searcher.jps(grid, start, goal, rule),
-            Exact::Astar => searcher.astar(grid, start, goal, rule),
-            Exact::Jps2 => searcher.jps2(grid, start, goal, rule),
-            Exact::JpsPlus => {
-                let t = table.expect("JPS+ needs its jump table");
-                debug_assert_eq!(t.rule(), rule);
-                searcher.jps_plus(grid, t, start, goal)
-            }
-            Exact::Jps2Plus => {
-                let t = table.expect("JPS2+ needs its jump table");
-                debug_assert_eq!(t.rule(), rule);
-                searcher.jps2_plus(grid, t, start, goal)
-            }
-        }
-    }
-}
-
-/// The length each `(start, goal, strict optimal)` row must have under `rule`, for timing
-/// the exact searches under either rule against known answers: the row's own under
-/// `strict` (MovingAI lengths are `strict` ones), A*'s under `cut`.
-pub fn reference_rows(
-    searcher: &mut Searcher,
-    grid: &Grid,
-    rows: &[(u32, u32, f64)],
-    rule: Rule,
-) -> Vec<(u32, u32, f64)> {
-    match rule {
-        Rule::Strict => rows.to_vec(),
-        Rule::Cut => rows
-            .iter()
-            .map(|&(s, g, _)| (s, g, searcher.astar(grid, s, g, rule).length))
-            .collect(),
-    }
-}
-
-/// One algorithm's totals over a scenario file.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ScenSummary {
-    /// The algorithm, as [`Exact::name`].
-    pub name: &'static str,
-    /// Scenario rows run.
-    pub rows: usize,
-    /// Rows where a path was found.
-    pub solved: usize,
-    /// Largest `|length - optimal| / optimal` over solved rows (absolute when optimal is 0).
-    pub max_rel_error: f64,
-    /// Mean wall time of one query in microseconds on a warm searcher (after one untimed
-    /// pass over the rows; endpoint checks excluded).
-    pub us_per_query: f64,
-    /// Mean nodes expanded per query: the work measure that does not depend on the machine.
-    pub mean_expanded: f64,
-    /// Mean nodes generated per query ([`crate::SearchResult::generated`]: pushed, or
-    /// expanded on the way along a followed corridor, each counted once): beside the
-    /// expansions, how many nodes were paid for and never expanded.
-    pub mean_generated: f64,
-    /// Milliseconds of preprocessing before the queries (the JPS+ table, the landmarks;
-    /// 0 when there is neither), each built once per [`ScenarioRun`].
-    pub preprocess_ms: f64,
-    /// Landmarks that bounded the heuristic ([`crate::landmarks`]; 0: octile alone).
-    pub landmarks: usize,
-}
-
-/// Solves every scenario row with `algo`, its heuristic bounded by `landmarks` landmarks
-/// when that is not 0 (built before the queries, with the JPS+ table). Rows whose points
-/// fall outside the map or on a wall are an error naming the row, as is a landmark count
-/// out of range. To run several searches or passes over one file, build a
-/// [`ScenarioRun`] once: this builds its preprocessing anew on every call.
-pub fn run_scenarios(
-    grid: &Grid,
-    rows: &[Scenario],
-    algo: Exact,
-    rule: Rule,
-    landmarks: usize,
-) -> Result<ScenSummary, String> {
-    Ok(ScenarioRun::new(grid, rows, rule, landmarks)?.run(algo))
-}
-
-/// A scenario file on one map under one rule, ready to run with any exact search: the
-/// rows checked, the landmarks built (if asked for) and the JPS+ table built on the first
-/// search that needs one, each once, however many searches and passes follow.
-pub struct ScenarioRun<'a> {
-    grid: &'a Grid,
-    rule: Rule,
-    /// Per row: start, goal and the optimal length.
-    queries: Vec<(u32, u32, f64)>,
-    searcher: Searcher,
-    /// Milliseconds the landmarks took to build (0 without).
-    landmarks_ms: f64,
-    /// The jump table and the milliseconds it took to build, once a search needed it.
-    table: Option<(JumpTable, f64)>,
-}
-
-impl<'a> ScenarioRun<'a> {
-    /// Checks every row (a point outside the map or on a wall is an error naming the
-    /// row) and builds `landmarks` landmarks when that is not 0 (an error for a count out
-    /// of range).
-    pub fn new(
-        grid: &'a Grid,
-        rows: &[Scenario],
-        rule: Rule,
-        landmarks: usize,
-    ) -> Result<ScenarioRun<'a>, String> {
-        let mut queries = Vec::with_capacity(rows.len());
-        for (k, r) in rows.iter().enumerate() {
-            let s = grid
-                .check_endpoint("start", r.sx as i64, r.sy as i64)
-                .map_err(|e| format!("scenario row {}: {e}", k + 1))?;
-            let g = grid
-                .check_endpoint("goal", r.gx as i64, r.gy as i64)
-                .map_err(|e| format!("scenario row {}: {e}", k + 1))?;
-            queries.push((s, g, r.optimal));
-        }
-        let mut searcher = Searcher::new();
-        let mut landmarks_ms = 0.0;
-        if landmarks > 0 {
-            let t0 = Instant::now();
-            searcher.set_landmarks(Some(Landmarks::build(grid, rule, landmarks)?));
-            landmarks_ms = t0.elapsed().as_secs_f64() * 1e3;
-        }
-        Ok(ScenarioRun {
-            grid,
-            rule,
-            queries,
-            searcher,
-            landmarks_ms,
-            table: None,
-        })
-    }
-
-    /// One pass of `algo` over every row, after an untimed one.
-    pub fn run(&mut self, algo: Exact) -> ScenSummary {
-        let (grid, rule) = (self.grid, self.rule);
-        if algo.needs_table() && self.table.is_none() {
-            let t0 = Instant::now();
-            let table = JumpTable::build(grid, rule);
-            self.table = Some((table, t0.elapsed().as_secs_f64() * 1e3));
-        }
-        let table = self.table.as_ref().filter(|_| algo.needs_table());
-        let preprocess_ms = self.landmarks_ms + table.map_or(0.0, |t| t.1);
-        let table = table.map(|t| &t.0);
-        let searcher = &mut self.searcher;
-        // One untimed pass first: the timed pass then measures what a program that queries
-        // one map many times pays per query (a warm node store and open list), not the
-        // first touch of the searcher's memory.
-        for &(s, g, _) in &self.queries {
-            std::hint::black_box(algo.run(searcher, grid, table, s, g, rule));
-        }
-        let mut solved = 0;
-        let mut max_rel_error: f64 = 0.0;
-        let (mut expanded, mut generated) = (0u64, 0u64);
-        let t0 = Instant::now();
-        for &(s, g, optimal) in &self.queries {
-            let r = algo.run(searcher, grid, table, s, g, rule);
-            expanded += r.expanded as u64;
-            generated += r.generated.len() as u64;
-            if r.found {
-                solved += 1;
-                let err = (r.length - optimal).abs() / if optimal > 0.0 { optimal } else { 1.0 };
-                max_rel_error = max_rel_error.max(err);
-            }
-        }
-        let elapsed = t0.elapsed().as_secs_f64();
-        let n = self.queries.len().max(1) as f64;
-        ScenSummary {
-            name: algo.name(),
-            rows: self.queries.len(),
-            solved,
-            max_rel_error,
-            us_per_query: elapsed * 1e6 / n,
-            mean_expanded: expanded as f64 / n,
-            mean_generated: generated as f64 / n,
-            preprocess_ms,
-            landmarks: searcher.landmarks().map_or(0, |l| l.cells().len()),
-        }
-    }
-}
-
-/// A row of the comparison: a named variant of the parameters.
-#[derive(Clone, Debug)]
-pub struct Variant {
-    /// The row's label in the report (`aco`, `jpiaco`, `jpiaco_no_field`, ...).
-    pub name: &'static str,
-    /// The parameters every seed of the row runs with (the seed itself is replaced).
-    pub params: Params,
-}
-
-/// The two colonies every side-by-side comparison runs (the page's two boards, `jpiaco
-/// dynamic`, the quality suite), in the order they are shown: the classic colony (`aco`,
-/// every switch off) and JPIACO (`jpiaco`) with `base`'s switches as set. The one place
-/// that says which board runs which colony.
-pub fn comparison(base: &Params) -> [Variant; 2] {
-    [
-        Variant {
-            name: "aco",
-            params: base.with_switches(false),
-        },
-        Variant {
-            name: "jpiaco",
-            params: base.clone(),
-        },
-    ]
-}
+use crate::colony::{comparison, Colony, Variant};
+use crate::error::Error;
+use crate::grid::metrics::path_metrics;
+use crate::grid::Grid;
+use crate::search::fewest_turns::fewest_turn_path;
 
 /// The paper's form of JPIACO on `base`'s shared settings: its four improvements
 /// ([`PAPER_SWITCHES`]) as `base` has them, Max-Min with the Max-Min ant system's update
@@ -423,12 +142,12 @@ impl Ablation {
 /// each switch the defaults turn on switched off alone; then the same with JPS seeding off,
 /// which shows what each change does when the colony must search on its own (seeded, the
 /// seed may decide the result before a change can). Switches that act only on map edits
-/// ([`EDIT_SWITCHES`](crate::params::EDIT_SWITCHES)) are left out, and so are, without
-/// seeding, those that act only on it ([`SEED_SWITCHES`](crate::params::SEED_SWITCHES)).
+/// ([`EDIT_SWITCHES`](crate::colony::params::EDIT_SWITCHES)) are left out, and so are, without
+/// seeding, those that act only on it ([`SEED_SWITCHES`](crate::colony::params::SEED_SWITCHES)).
 pub fn ablation_variants(base: &Params) -> Vec<Ablation> {
     let jpiaco = base.with_default_switches();
     let mut on = Params::default().switches_on();
-    on.retain(|s| !crate::params::EDIT_SWITCHES.contains(s));
+    on.retain(|s| !crate::colony::params::EDIT_SWITCHES.contains(s));
     let mut out = Vec::new();
     for seeded in [true, false] {
         let mut root = jpiaco.clone();
@@ -440,7 +159,7 @@ pub fn ablation_variants(base: &Params) -> Vec<Ablation> {
         });
         for &name in on
             .iter()
-            .filter(|&s| seeded || !crate::params::SEED_SWITCHES.contains(s))
+            .filter(|&s| seeded || !crate::colony::params::SEED_SWITCHES.contains(s))
         {
             let mut p = root.clone();
             p.set_field(name, &Value::Bool(false))
@@ -507,7 +226,7 @@ pub struct CompareReport {
 
 /// What one run (one variant, one seed) leaves for its row.
 struct RunResult {
-    best: Option<crate::metrics::PathMetrics>,
+    best: Option<crate::grid::metrics::PathMetrics>,
     stabilized: u32,
     arrived: u64,
     final_arrival: f64,
@@ -605,7 +324,7 @@ pub fn compare_with_threads(
     threads: usize,
 ) -> Result<CompareReport, Error> {
     let Some(first) = variants.first() else {
-        return Err(Error::Param(crate::params::ParamError::new(
+        return Err(Error::Param(crate::colony::params::ParamError::new(
             "variants",
             "no variant to run".into(),
         )));
@@ -704,43 +423,6 @@ fn mean(v: &[f64]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::landmarks::MAX_LANDMARKS;
-    use crate::mapfmt::{parse_map, parse_scen};
-
-    #[test]
-    fn one_scenario_run_builds_its_preprocessing_once_for_every_search() {
-        let grid = parse_map(include_str!("../maps/arena.map")).unwrap();
-        let rows = parse_scen(include_str!("../maps/arena.map.scen")).unwrap();
-        let mut run = ScenarioRun::new(&grid, &rows, Rule::Strict, 4).unwrap();
-        let sums: Vec<ScenSummary> = Exact::ALL.iter().map(|&a| run.run(a)).collect();
-        // The landmarks' time is the same in every row, the table's only in the rows of
-        // the searches that read it, and the same in both.
-        let lm = sums[0].preprocess_ms;
-        assert!(lm > 0.0);
-        for s in &sums {
-            if Exact::parse(s.name).unwrap().needs_table() {
-                assert!(s.preprocess_ms > lm, "{s:?}");
-            } else {
-                assert_eq!(s.preprocess_ms, lm, "{s:?}");
-            }
-            assert_eq!(s.landmarks, 4);
-        }
-        assert_eq!(sums[2].preprocess_ms, sums[3].preprocess_ms);
-        // A second pass finds what a fresh run finds.
-        for (&a, s) in Exact::ALL.iter().zip(&sums) {
-            let again = run.run(a);
-            let fresh = run_scenarios(&grid, &rows, a, Rule::Strict, 4).unwrap();
-            for t in [&again, &fresh] {
-                assert_eq!(
-                    (t.solved, t.mean_expanded, t.max_rel_error),
-                    (s.solved, s.mean_expanded, s.max_rel_error),
-                    "{}",
-                    s.name
-                );
-            }
-        }
-        assert!(ScenarioRun::new(&grid, &rows, Rule::Strict, MAX_LANDMARKS + 1).is_err());
-    }
 
     #[test]
     fn the_ablation_switches_off_each_default_switch_once_seeded_and_seedless() {
@@ -754,8 +436,8 @@ mod tests {
             let expect: Vec<&str> = defaults
                 .iter()
                 .copied()
-                .filter(|s| !crate::params::EDIT_SWITCHES.contains(s))
-                .filter(|s| seeded || !crate::params::SEED_SWITCHES.contains(s))
+                .filter(|s| !crate::colony::params::EDIT_SWITCHES.contains(s))
+                .filter(|s| seeded || !crate::colony::params::SEED_SWITCHES.contains(s))
                 .collect();
             let offs: Vec<&str> = group[1..].iter().map(|a| a.off.unwrap()).collect();
             assert_eq!(offs, expect);

@@ -29,7 +29,7 @@
 //! per landmark on 512x512), which is why the page, whose map changes while the user
 //! paints, does not use one.
 
-use crate::field::distance_field;
+use crate::grid::field::distance_field;
 use crate::grid::{Grid, Rule};
 
 /// The most landmarks a table holds. Each 16 beyond the first take a cache line more per
@@ -75,7 +75,7 @@ impl Landmarks {
     /// `1..=MAX_LANDMARKS`, a table over [`MAX_BYTES`] or a map with no free cell.
     ///
     /// ```rust
-    /// use jpiaco::{landmarks::Landmarks, mapfmt::parse_map, Rule, Searcher};
+    /// use jpiaco::{search::landmarks::Landmarks, formats::map::parse_map, Rule, Searcher};
     ///
     /// let grid = parse_map("0000\n1110\n0000\n").unwrap();
     /// let lm = Landmarks::build(&grid, Rule::Strict, 2).unwrap();
@@ -236,7 +236,7 @@ fn farthest(dist: &[f64]) -> Option<u32> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mapfmt::parse_map;
+    use crate::formats::map::parse_map;
     use crate::Grid;
 
     #[test]

@@ -1,0 +1,11 @@
+//! The ant colonies: one engine for classic ACO and JPIACO, its parameters and their table,
+//! the two boards' variants, one move explained, and platform-exact powers.
+
+pub mod engine;
+pub mod explain;
+pub mod params;
+pub mod power;
+pub mod variant;
+
+pub use engine::*;
+pub use variant::{comparison, Variant};

@@ -1,0 +1,10 @@
+//! What the CLI measures: exact search over scenarios, the colony comparison (the paper's
+//! Table 2), change scripts over seeds, and the quality suite.
+
+pub mod compare;
+pub mod dynamic;
+pub mod scen;
+pub mod suite;
+
+pub use compare::*;
+pub use scen::*;

@@ -1,0 +1,6 @@
+//! Text formats: maps and scenarios (MovingAI and matrix text), the share link, change
+//! scripts.
+
+pub mod link;
+pub mod map;
+pub mod script;

@@ -1,0 +1,14 @@
+//! The exact searches: one reusable searcher and open list, A* and Dijkstra, JPS and its
+//! variants, landmark bounds, the fewest-turn optimum, any-angle smoothing.
+
+pub mod astar;
+pub mod exact;
+pub mod fewest_turns;
+pub mod jps;
+pub mod jps_plus;
+pub mod landmarks;
+pub mod searcher;
+pub mod smooth;
+
+pub use exact::Exact;
+pub use searcher::*;
