@@ -196,7 +196,7 @@ for (const row of native.colony) {
   if (mapName === 'classic20') {
     planner = wasm.Planner.fromMapText(readFileSync(join(shared, 'classic20.txt'), 'utf8'));
   } else if (noise) {
-    // The suite's map: the same generator, seed and carved passage as src/suite.rs.
+    // The suite's map: the same generator, seed and carved passage as src/experiment/suite.rs.
     planner = new wasm.Planner(+noiseSide, +noiseSide);
     planner.loadRandom(+noiseSide, +noiseSide, +noise / 100, row.map_seed);
     planner.resetEndpoints();

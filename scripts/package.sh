@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the npm package of the JavaScript API (src/wasm.rs): jpiaco.js, jpiaco_bg.wasm,
+# Builds the npm package of the JavaScript API (src/wasm/mod.rs): jpiaco.js, jpiaco_bg.wasm,
 # jpiaco.d.ts and package.json, for Node (CommonJS, loads the wasm synchronously) and/or
 # for the web (an ES module whose default export, init(), fetches the wasm).
 #   pkg/nodejs   wasm-pack --target nodejs   (require('./pkg/nodejs/jpiaco.js'))

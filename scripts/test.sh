@@ -4,7 +4,7 @@
 #      modules: no import cycle between the library's modules or its layers (folders)
 #   1. native:  cargo test --release (unit, property, CLI, determinism fixture, doc examples),
 #               cargo doc with warnings as errors, cargo clippy with warnings as errors
-#               (natively, and for wasm32, where src/wasm.rs and the JS API tests live)
+#               (natively, and for wasm32, where src/wasm/mod.rs and the JS API tests live)
 #   2. wasm:    the JS API tests (tests/wasm_api.rs) in Node and in headless Chrome
 #   2b. node:   the npm package (scripts/package.sh nodejs) and its quickstart example
 #   2c. types:  the package's .d.ts has no `any`, and tests/ts/example.ts type-checks (tsc)
@@ -28,7 +28,7 @@ RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 
 echo "== native: cargo clippy --release --all-targets (warnings are errors)"
 cargo clippy --release --all-targets -- -D warnings
-# src/wasm.rs and tests/wasm_api.rs compile for wasm32 only: the native pass never sees them.
+# src/wasm/mod.rs and tests/wasm_api.rs compile for wasm32 only: the native pass never sees them.
 echo "== wasm: cargo clippy --release --target wasm32-unknown-unknown --lib --tests (warnings are errors)"
 cargo clippy --release --target wasm32-unknown-unknown --lib --tests -- -D warnings
 

@@ -1,4 +1,4 @@
-//! Run reports (`src/runreport.rs`): a run with changes during it, written, read back and
+//! Run reports (`src/session/report.rs`): a run with changes during it, written, read back and
 //! replayed, gives the same run; bad reports are refused with a message naming the part.
 
 use jpiaco::grid::generate;
