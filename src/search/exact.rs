@@ -45,6 +45,17 @@ impl Exact {
         }
     }
 
+    /// What the search is, in a few words (the CLI's help for its name).
+    pub fn summary(self) -> &'static str {
+        match self {
+            Exact::Jps => "Online jump point search",
+            Exact::Astar => "Plain A*",
+            Exact::Jps2 => "JPS with JPS2's pruning of intermediate nodes",
+            Exact::JpsPlus => "JPS+ (its jump table built first and timed apart)",
+            Exact::Jps2Plus => "JPS2+ (JPS2's pruning on the JPS+ table)",
+        }
+    }
+
     /// Whether the search reads a [`JumpTable`] of the map (built once, then kept up to
     /// date while the map is edited).
     pub fn needs_table(self) -> bool {

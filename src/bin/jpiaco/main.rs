@@ -8,7 +8,9 @@ mod report;
 
 use std::ops::RangeInclusive;
 use std::process::ExitCode;
+use std::sync::OnceLock;
 
+use clap::builder::PossibleValue;
 use clap::{Parser, Subcommand, ValueEnum};
 use jpiaco::experiment::dynamic;
 use jpiaco::experiment::random_scenarios;
@@ -172,32 +174,38 @@ struct ScenArgs {
     json: bool,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
+/// `scen --algo`: one exact search by its name ([`Exact::ALL`]), `both` or `all`.
+#[derive(Clone, Copy)]
 enum ScenAlgo {
-    /// Online jump point search.
-    Jps,
-    /// Plain A*.
-    Astar,
-    /// JPS with JPS2's pruning of intermediate nodes.
-    Jps2,
-    /// JPS+ (jump tables built before the queries; the build time is reported).
-    Jpsplus,
-    /// JPS2+ (JPS2's pruning on the JPS+ tables).
-    Jps2plus,
+    One(Exact),
     /// jps, then astar.
     Both,
-    /// Every exact search: jps, jps2, jpsplus, jps2plus, astar.
+    /// Every exact search.
     All,
+}
+
+impl ValueEnum for ScenAlgo {
+    fn value_variants<'a>() -> &'a [Self] {
+        static ALL: OnceLock<Vec<ScenAlgo>> = OnceLock::new();
+        ALL.get_or_init(|| {
+            let one = Exact::ALL.into_iter().map(ScenAlgo::One);
+            one.chain([ScenAlgo::Both, ScenAlgo::All]).collect()
+        })
+    }
+
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(match self {
+            ScenAlgo::One(e) => PossibleValue::new(e.name()).help(e.summary()),
+            ScenAlgo::Both => PossibleValue::new("both").help("jps, then astar"),
+            ScenAlgo::All => PossibleValue::new("all").help("Every exact search, in this order"),
+        })
+    }
 }
 
 impl ScenAlgo {
     fn searches(self) -> Vec<Exact> {
         match self {
-            ScenAlgo::Jps => vec![Exact::Jps],
-            ScenAlgo::Astar => vec![Exact::Astar],
-            ScenAlgo::Jps2 => vec![Exact::Jps2],
-            ScenAlgo::Jpsplus => vec![Exact::JpsPlus],
-            ScenAlgo::Jps2plus => vec![Exact::Jps2Plus],
+            ScenAlgo::One(e) => vec![e],
             ScenAlgo::Both => vec![Exact::Jps, Exact::Astar],
             ScenAlgo::All => Exact::ALL.to_vec(),
         }
@@ -298,7 +306,7 @@ struct PathArgs {
     #[command(flatten)]
     ends: Endpoints,
     /// The exact searches, the classic colony (aco) or JPIACO.
-    #[arg(long, value_enum, default_value_t = PathAlgo::Jps)]
+    #[arg(long, value_enum, default_value_t = PathAlgo::Exact(Exact::Jps))]
     algo: PathAlgo,
     #[command(flatten)]
     rule: RuleArg,
@@ -313,41 +321,47 @@ struct PathArgs {
     colony: ColonyArgs,
 }
 
-#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+/// `path --algo`: an exact search by its name ([`Exact::ALL`]) or one of the colonies.
+#[derive(Clone, Copy, PartialEq, Eq)]
 enum PathAlgo {
-    /// Online jump point search.
-    Jps,
-    /// Plain A*.
-    Astar,
-    /// JPS with JPS2's pruning of intermediate nodes.
-    Jps2,
-    /// JPS+ (builds the jump table first).
-    Jpsplus,
-    /// JPS2+ (builds the jump table first).
-    Jps2plus,
+    Exact(Exact),
     /// The classic colony.
     Aco,
     /// JPIACO.
     Jpiaco,
 }
 
+impl ValueEnum for PathAlgo {
+    fn value_variants<'a>() -> &'a [Self] {
+        static ALL: OnceLock<Vec<PathAlgo>> = OnceLock::new();
+        ALL.get_or_init(|| {
+            let exact = Exact::ALL.into_iter().map(PathAlgo::Exact);
+            exact.chain([PathAlgo::Aco, PathAlgo::Jpiaco]).collect()
+        })
+    }
+
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(self.name()).help(match self {
+            PathAlgo::Exact(e) => e.summary(),
+            PathAlgo::Aco => "The classic colony",
+            PathAlgo::Jpiaco => "JPIACO",
+        }))
+    }
+}
+
 impl PathAlgo {
     fn name(self) -> &'static str {
-        match self.exact() {
-            Some(e) => e.name(),
-            None if self == PathAlgo::Aco => "aco",
-            None => "jpiaco",
+        match self {
+            PathAlgo::Exact(e) => e.name(),
+            PathAlgo::Aco => "aco",
+            PathAlgo::Jpiaco => "jpiaco",
         }
     }
 
     /// The exact search this is, if it is one.
     fn exact(self) -> Option<Exact> {
         match self {
-            PathAlgo::Jps => Some(Exact::Jps),
-            PathAlgo::Astar => Some(Exact::Astar),
-            PathAlgo::Jps2 => Some(Exact::Jps2),
-            PathAlgo::Jpsplus => Some(Exact::JpsPlus),
-            PathAlgo::Jps2plus => Some(Exact::Jps2Plus),
+            PathAlgo::Exact(e) => Some(e),
             PathAlgo::Aco | PathAlgo::Jpiaco => None,
         }
     }
@@ -430,7 +444,7 @@ struct ReplayArgs {
 }
 
 /// The lists are fully qualified `Vec`s: to clap that is one value holding the whole
-/// comma-separated list (as before), not a flag that repeats.
+/// comma-separated list (`--sides 20,50`), not a flag that repeats.
 #[derive(clap::Args)]
 struct SuiteArgs {
     /// Sides of the generated maps, comma-separated.
