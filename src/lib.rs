@@ -7,14 +7,32 @@
 //! (`scripts/check-modules.mjs` fails on a cycle).
 //!
 //! - [`error`]: the crate's error, by concern (`kind()`, `field()`), as JavaScript sees it;
-//! - [`rng`]: the random stream every seeded run draws from, the same on every platform;
-//! - [`grid`]: cells, moves and diagonal rules; path measures, distance fields, generators;
-//! - [`search`]: the exact searches (JPS, JPS2, JPS+, A*, Dijkstra), fewest turns, smoothing;
-//! - [`colony`]: classic ACO and JPIACO behind one `step()`, their parameters, a move explained;
-//! - [`formats`]: map, scenario and share-link text;
-//! - [`session`]: an editing session and its run, change scripts, run reports;
-//! - [`experiment`]: the comparisons and the quality suite the CLI prints;
-//! - `wasm` (wasm32 only): the JavaScript class over a session.
+//! - [`rng`]: the seeded random stream, the same natively and in wasm;
+//! - [`grid`]: the map alone:
+//!   [`cells`](grid::cells) (cells, moves, diagonal rules),
+//!   [`metrics`](grid::metrics) (path length, turns),
+//!   [`field`](grid::field) (exact distance and turn fields),
+//!   [`generate`](grid::generate) (random, block, room and maze maps);
+//! - [`search`]: the exact searches:
+//!   [`searcher`](search::searcher) (result, open list, reused state),
+//!   [`astar`](search::astar) (A*, Dijkstra), [`jps`](search::jps) (JPS, JPS2),
+//!   [`jps_plus`](search::jps_plus) (JPS+ tables), [`landmarks`](search::landmarks) (ALT bounds),
+//!   [`fewest_turns`](search::fewest_turns) (the fewest-turn optimum),
+//!   [`smooth`](search::smooth) (any-angle shortcuts), [`exact`](search::exact) (all by name);
+//! - [`colony`]: the ant colonies:
+//!   [`engine`](colony::engine) (classic ACO and JPIACO behind one `step()`),
+//!   [`params`](colony::params) (the validated parameters and their table),
+//!   [`variant`](colony::variant) (which board runs which colony),
+//!   [`explain`](colony::explain) (one ant's moves replayed), [`power`](colony::power) (exact powers);
+//! - [`formats`]: text: [`map`](formats::map) (MovingAI, matrix, scenarios),
+//!   [`link`](formats::link) (share links), [`script`](formats::script) (change scripts);
+//! - [`session`]: [`state`](session::state) (the editing session and its run),
+//!   [`report`](session::report) (run reports);
+//! - [`experiment`]: what the CLI measures: [`compare`](mod@experiment::compare) (Table 2),
+//!   [`scen`](experiment::scen) (scenario files), [`dynamic`](experiment::dynamic) (change
+//!   scripts over seeds), [`suite`](experiment::suite) (the quality suite and its ablation);
+//! - `wasm` (wasm32 only): the JavaScript class over a session, its argument checks, the
+//!   objects it returns and their TypeScript types.
 //!
 //! # Quick start
 //!
