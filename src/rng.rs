@@ -2,7 +2,7 @@
 //! gives the same run natively and in WebAssembly. The generator is
 //! `rand_xoshiro`'s, behind `rand_core`'s traits (`SeedableRng`, and `Rng`, the name
 //! rand_core 0.10 gives what was `RngCore`); a test checks it bit for bit against a plain
-//! implementation, so the recorded runs (the determinism fixtures) stay as they were.
+//! implementation, so the recorded runs (the determinism fixtures) stay reproducible.
 
 use std::convert::Infallible;
 

@@ -1,6 +1,6 @@
 //! Explain a move: an ant of the colony's last iteration walked again, move by move, with
 //! every candidate step's factors, its chance, the random number drawn and the step it
-//! picked (issue 11, "Explain a move").
+//! picked (the page's "Explain a move").
 //!
 //! The numbers are not computed again here: `Colony::replay` (crate-private) runs the
 //! colony's own walk (the same scoring and the same roulette) from the random stream and
@@ -437,7 +437,7 @@ pub struct Formula {
     pub text: String,
 }
 
-/// The choice rule of `colony`'s ants with today's values.
+/// The choice rule of `colony`'s ants with its current values.
 pub fn formula(colony: &Colony) -> Formula {
     let p = colony.params();
     let heuristic = match (p.field_heuristic, p.detour_heuristic, p.turn_heuristic) {

@@ -286,9 +286,9 @@ impl Default for Params {
 }
 
 /// Defaults of the improvements, chosen with `scripts/tune.sh` (a grid of `jpiaco compare`
-/// runs; see docs/colony-quality.md). Seeding the whole JPS path is this project's change to the paper's
-/// jump-point seeding: on classic20 it brings the mean best length from about 3% above the
-/// optimum to within 0.3%.
+/// runs; see docs/colony-quality.md). Seeding the whole JPS path is this project's change
+/// to the paper's jump-point seeding: it brings the colony's mean best length closer to the
+/// optimum (docs/colony-quality.md, Table 2 on classic20).
 pub const DEFAULT_SEED_MODE: SeedMode = SeedMode::Path;
 /// Default `gau`: seed cells start with ten times the base pheromone (tuned, see above).
 pub const DEFAULT_GAU: f64 = 10.0;
@@ -703,8 +703,8 @@ pub const PAPER_SWITCHES: &[&str] = &["jpsSeed", "turnHeuristic", "rewardPunish"
 /// bounds flatten the field (docs/algorithm.md, item 8).
 pub const MMAS_UPDATE: &str = "eliteDeposit";
 
-/// The switches added after share links and run reports began (with issue 24's colony),
-/// each inert when off: a link or report that does not name one ran without it.
+/// The switches newer than the share link and run report formats, each inert when off: a
+/// link or report that does not name one ran without it.
 pub const ADDED_SWITCHES: &[&str] = &[
     "detourHeuristic",
     "seedAtBounds",

@@ -69,7 +69,7 @@ pub fn suite_variants(base: &Params) -> [Variant; 5] {
 /// - `oracle`: `jpiaco` with the distance-field heuristic, which reads the exact
 ///   cost-to-go (a reference, not JPIACO);
 /// - `jpiaco_no_*`: JPIACO with one switch off (its ablation); `jpiaco_no_field` equals
-///   `jpiaco` now that the field is off by default, and stays for the scripts that read it.
+///   `jpiaco`, whose field is off by default, and stays for the scripts that read it.
 pub fn table2_variants(base: &Params) -> Vec<Variant> {
     let classic = base.with_switches(false);
     let jpiaco = base.with_default_switches();

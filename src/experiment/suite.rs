@@ -159,7 +159,7 @@ pub fn maps(sides: &[u32], movingai: bool) -> Vec<SuiteMap> {
     out
 }
 
-/// What the suite holds each colony to (issue "colonies at scale").
+/// What the suite holds each colony to (docs/colony-quality.md, the quality suite).
 #[derive(Clone, Copy, Debug)]
 pub struct Targets {
     /// JPIACO's mean best / optimum allowed on maps up to `large_side` wide.

@@ -98,7 +98,8 @@ pub fn rooms(
     seen[0] = true;
     let door = |g: &mut Grid, rng: &mut Rng, a: (u32, u32), b: (u32, u32)| {
         // The door lies within the part of the wall the two rooms share: rooms cut short
-        // by the map's edge share less than `room` cells (full rooms draw as before).
+        // by the map's edge share less than `room` cells (a full room draws among all
+        // `room`).
         let (x, y) = if a.0 != b.0 {
             let span = room.min(g.height() - a.1 * pitch);
             (a.0.max(b.0) * pitch - 1, a.1 * pitch + rng.below(span))

@@ -390,8 +390,8 @@ impl Searcher {
     /// `strict` a corridor cell has no diagonal way on (a diagonal needs both its sides
     /// free), and a corridor's straight scans are short and read the small bit rows, where
     /// a table would make each followed node's entries a cache miss on the critical path
-    /// (a push fetches them ahead of the pop; on maze512, JPS+ following with its table
-    /// timed slower than JPS+ not following at all).
+    /// (a push fetches them ahead of the pop; JPS+ following with its own table measured
+    /// slower than not following at all).
     pub(crate) fn follow_strict_corridor(
         &mut self,
         grid: &Grid,
@@ -417,9 +417,9 @@ impl Searcher {
     /// expanded besides `c`. `jump(x, y, d)` is the search's jump from a node, with its
     /// cost; `pushed` sees every node offered to the open list.
     ///
-    /// In a maze nearly every jump point is a corridor corner with one way on, and a
-    /// query walked the open list's buckets for each (maze512: about 17,800 expansions
-    /// per query). Expanding a node before its turn keeps every length exact: its
+    /// In a maze nearly every jump point is a corridor corner with one way on, and each
+    /// would cost a push, a walk to the next bucket of the open list and a pop. Expanding
+    /// a node before its turn keeps every length exact: its
     /// successors only get the costs of real paths, and if a cheaper path to the node
     /// turns up later, it is pushed as usual and expanded again. A node followed while
     /// open keeps its dearer entry, which the pops then skip ([`Searcher::relax_unqueued`]).
@@ -692,11 +692,11 @@ impl Searcher {
     /// Under `cut` on a map whose free cells are mostly narrow ([`Grid::mostly_narrow`]:
     /// a maze, or random walls on about half the cells) it is JPS, and JPS2+ is JPS+: every
     /// node expanded as they expand it there, where a node's single successor is expanded
-    /// at once, without the open list. JPS2's own expansion prunes a third of a maze's
-    /// expansions but follows none, so each costs a push and a pop: on maze512 it took
-    /// more time per query than JPS, and JPS2+ 1.7x more in wasm than natively (most
-    /// likely its table read on every pop, which natively a prefetch at the push hides,
-    /// and wasm has no prefetch).
+    /// at once, without the open list. JPS2's own expansion prunes more of a maze's
+    /// expansions but follows none, so each costs a push and a pop: it measured slower
+    /// than JPS there, and JPS2+ far slower in wasm than natively, most likely its table
+    /// read on every pop, which natively a prefetch at the push hides and wasm has no
+    /// prefetch for (docs/bench/performance.md, "Single successors followed").
     ///
     /// ```rust
     /// use jpiaco::{formats::map::parse_map, Rule, Searcher};

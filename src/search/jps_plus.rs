@@ -503,7 +503,8 @@ pub struct JpsPlus {
 }
 
 impl JpsPlus {
-    /// Builds the table of `grid` under `rule` (about 20 ms on 512x512 natively).
+    /// Builds the table of `grid` under `rule`: sweeps over the whole map, so it is built
+    /// once and then kept in step with [`JpsPlus::update_cell`], a few rows per edit.
     pub fn build(grid: &Grid, rule: Rule) -> JpsPlus {
         JpsPlus {
             table: JumpTable::build(grid, rule),

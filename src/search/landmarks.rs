@@ -25,17 +25,17 @@
 //! The landmarks are picked farthest first: the first is the cell farthest from the
 //! first free cell, each next one the cell farthest from those picked (the usual choice
 //! for ALT; landmarks on the edge of the map bound the most queries). A table is only
-//! valid for the map it was built on: after an edit, build it again (tens of milliseconds
-//! per landmark on 512x512), which is why the page, whose map changes while the user
-//! paints, does not use one.
+//! valid for the map it was built on: after an edit, build it again (an exact Dijkstra
+//! pass per landmark), which is why the page, whose map changes while the user paints,
+//! does not use one.
 
 use crate::grid::field::distance_field;
 use crate::grid::{Grid, Rule};
 
 /// The most landmarks a table holds. Each 16 beyond the first take a cache line more per
-/// node generated; on random512 under `cut`, 64 leave a third of the expansions of none
-/// at about the same time per query (docs/bench/performance.md, "Why JPS+ on random512 under `cut`
-/// stays below 5x"). The cap leaves room to measure such trade-offs.
+/// node generated, so more landmarks save expansions but not always time
+/// (docs/bench/performance.md, "Why JPS+ on random512 under `cut` stays below 5x"). The
+/// cap leaves room to measure such trade-offs.
 pub const MAX_LANDMARKS: usize = 64;
 
 /// The most memory a table may take (4 bytes per cell and landmark): 16 landmarks on
@@ -201,9 +201,9 @@ impl Landmarks {
     /// `goal`. Unreached cells need no test: a landmark in another connected area reaches
     /// neither cell of a pair that has a path (both [`UNREACHED`], a difference of 0), and
     /// where it reaches only one there is no path, for which any finite bound is sound
-    /// (the search then closes every cell it can reach and reports none). The test cost a
-    /// few percent of a query on random512 and losttemple with 16 landmarks (`jpiaco scen
-    /// --landmarks 16` of both builds, alternating).
+    /// (the search then closes every cell it can reach and reports none). Without the
+    /// test the bound is branch-free integer code, which measured faster
+    /// (docs/bench/performance.md, "Landmark bounds").
     #[inline]
     pub(crate) fn bound(&self, cell: u32, goal: &[Fixed]) -> f64 {
         let mut most: Fixed = 0;

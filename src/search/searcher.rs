@@ -248,21 +248,17 @@ impl Node {
 /// node, measured slower: every move must also write the node's position).
 ///
 /// `now` is a vector sorted largest first (a pop takes the last, a push is a binary search
-/// and an insert) while it holds at most [`SORTED_MAX`] entries, and a binary heap beyond.
-/// Against a heap alone (`scripts/exact-before-after.sh 3 strict 46f84de`): the sorted
-/// form, whose pops and pushes have no unpredictable branches, made JPS 1.24x and A* 1.40x
-/// faster on random512 and A* 1.37x on rooms512. Sorted alone made A* on losttemple slower
-/// (its buckets grow to thousands, each insert moving half), which the heap beyond the
-/// limit avoids.
+/// and an insert) while it holds at most [`SORTED_MAX`] entries, and a binary heap beyond:
+/// sorted, its pops and pushes have no unpredictable branches, which measured faster than
+/// a heap alone; the heap beyond the limit keeps a bucket of thousands (A* on losttemple)
+/// from moving half of itself on every insert (docs/bench/performance.md, "The open list").
 ///
 /// The later buckets share one pool, appended to in push order, each entry linked to the
-/// previous one of its bucket; a slot holds only the index of its last entry. Against a
-/// vector per slot, whose header and buffer were both cold on most pushes (a maze query
-/// walks through thousands of buckets of an entry or two), the pool made maze512 JPS 1.15x
-/// and A* 1.03-1.10x faster on every map, JPS elsewhere level
-/// (`scripts/exact-before-after.sh 5 strict 12cfb3d`). The pool holds what a
-/// query pushed and is emptied, not freed, by the next one, so its memory is that of
-/// the largest query, never more.
+/// previous one of its bucket; a slot holds only the index of its last entry. A maze query
+/// walks through thousands of buckets of an entry or two, and a vector per slot would make
+/// each of them a cold header and a cold buffer. The pool holds what a query pushed and is
+/// emptied, not freed, by the next one, so its memory is that of the largest query, never
+/// more.
 pub(crate) struct OpenList {
     now: Vec<OpenNode>,
     /// Whether `now` is sorted largest first (else it is a binary heap).
@@ -283,8 +279,9 @@ pub(crate) struct OpenList {
     top: u64,
 }
 
-/// The most entries `now` holds sorted; a bigger bucket is a heap. 512 measured best of
-/// 64, 512 and 4096 (64 gave back half the gain on random512).
+/// The most entries `now` holds sorted; a bigger bucket is a heap. Too small a limit gives
+/// back the sorted form's gain, too large one makes each insert move too much; 512 measured
+/// best (docs/bench/performance.md, "The open list").
 const SORTED_MAX: usize = 512;
 
 /// Buckets per unit of f: fine enough that a bucket holds a few dozen entries on the
@@ -612,10 +609,10 @@ pub(crate) struct PathScratch {
 /// Every length on the map is `a + b√2` for whole numbers of straight and diagonal steps.
 /// As floats, two sums of the same steps can differ in their last bits (a node's g adds
 /// its jumps in path order, octile distance is computed otherwise), and such a split tie
-/// came off in the order of its rounding: under `cut`, where a random map has many
-/// equally short paths, JPS on random512 expanded 3,731 nodes per query, 2,994 with f on
-/// the grid (`jpiaco scen`). Two different lengths of paths of at most `cells` steps
-/// differ by at least `1 / ((1 + √2) cells)` (for whole `p`, `q` not both 0,
+/// would come off in the order of its rounding instead of deepest first, which costs
+/// expansions where a map has many equally short paths (random walls under `cut`:
+/// docs/bench/performance.md, "f on a tie grid"). Two different lengths of paths of at
+/// most `cells` steps differ by at least `1 / ((1 + √2) cells)` (for whole `p`, `q` not both 0,
 /// `|p + q√2| |p - q√2| = |p² - 2q²| >= 1`), and the grid's step is at most a quarter of
 /// that. The open list then returns a node whose f is within a step of the least; for a
 /// node `n` that comes off at a cost above its least, a node `m` on its shortest path is

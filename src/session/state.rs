@@ -30,11 +30,12 @@ use crate::session::report::{
 pub const RECOVERY_FACTOR: f64 = 1.01;
 
 /// The exact search the session shows the optimum with ([`Session::exact`]): JPS+, over a
-/// table updated locally after each painted cell (about 0.1 ms per cell against a 26-34 ms
-/// rebuild on 512x512), exact under both diagonal rules and the fastest variant per query
-/// on the random and maze benchmark maps under both rules (JPS2+, on the same table, wins on
-/// rooms: docs/bench/performance.md, "Exact search"). The colonies are still seeded by online JPS, whose
-/// tie-breaking the determinism fixtures record.
+/// table updated locally after each painted cell, far cheaper than a rebuild; exact under
+/// both diagonal rules, the fastest variant per query on random maps and level with the
+/// fastest on mazes (JPS2+, on the same table, wins on rooms: docs/bench/performance.md,
+/// "Exact search").
+/// The colonies are seeded by online JPS, whose tie-breaking the determinism fixtures
+/// record.
 pub const SESSION_EXACT: Exact = Exact::JpsPlus;
 
 /// Which colonies a session runs.
@@ -483,9 +484,9 @@ impl Session {
         let s = endpoint(&self.grid, "start", from)?;
         let g = endpoint(&self.grid, "goal", to)?;
         let rule = self.params.rule;
-        // The JPS+ table is built per query here (about 20 ms on 512x512): the planner
-        // keeps none between queries yet; a caller that queries one map often holds a
-        // `jps_plus::JpsPlus` and updates it per edit instead.
+        // The JPS+ table is built per query here (a pass over the whole map): the
+        // session keeps none for these queries; a caller that queries one map often holds
+        // a `jps_plus::JpsPlus` and updates it per edit instead.
         let table = (algo.needs_table())
             .then(|| crate::search::jps_plus::JumpTable::build(&self.grid, rule));
         Ok(algo.run(&mut self.searcher, &self.grid, table.as_ref(), s, g, rule))
