@@ -1,5 +1,7 @@
-//! The crate's error, one enum by concern, so a caller can tell a bad parameter from a bad
-//! map or an unreachable goal without reading the message: `kind()` names the concern for
+//! The crate's error, one enum by concern, and the payloads it carries.
+//!
+//! A caller can tell a bad parameter from a bad map or an unreachable goal without reading
+//! the message: `kind()` names the concern for
 //! machines and `field()` the parameter or argument at fault, where there is one. The wasm
 //! layer turns it into a JavaScript `Error` carrying both as properties.
 

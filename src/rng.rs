@@ -1,5 +1,6 @@
-//! A random generator with a fixed algorithm, xoshiro256** seeded by SplitMix64, so a seed
-//! gives the same run natively and in WebAssembly. The generator is
+//! The seeded random stream: the same run for a seed natively and in WebAssembly.
+//!
+//! The algorithm is fixed, xoshiro256** seeded by SplitMix64. The generator is
 //! `rand_xoshiro`'s, behind `rand_core`'s traits (`SeedableRng`, and `Rng`, the name
 //! rand_core 0.10 gives what was `RngCore`); a test checks it bit for bit against a plain
 //! implementation, so the recorded runs (the determinism fixtures) stay reproducible.

@@ -1,6 +1,7 @@
-//! Explain a move: an ant of the colony's last iteration walked again, move by move, with
-//! every candidate step's factors, its chance, the random number drawn and the step it
-//! picked (the page's "Explain a move").
+//! Explain a move: one ant of the last iteration walked again, move by move.
+//!
+//! Each move gives every candidate step's factors, its chance, the random number drawn and
+//! the step it picked (the page's "Explain a move").
 //!
 //! The numbers are not computed again here: `Colony::replay` (crate-private) runs the
 //! colony's own walk (the same scoring and the same roulette) from the random stream and

@@ -1,6 +1,7 @@
-//! Powers that give the same bits on every platform: repeated squaring for
-//! whole exponents (the common alpha = 1, beta = 7), the pure-Rust `libm` otherwise,
-//! never the system library's `powf`.
+//! Powers that give the same bits on every platform.
+//!
+//! Repeated squaring for whole exponents (the common alpha = 1, beta = 7), the pure-Rust
+//! `libm` otherwise, never the system library's `powf`.
 
 /// `base^exp` for `base >= 0`.
 #[inline]

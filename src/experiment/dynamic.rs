@@ -1,6 +1,7 @@
-//! Maps that change while the colonies run: a change script replayed on both boards of a
-//! session over seeds, with how many iterations each took to get back within
-//! [`RECOVERY_FACTOR`] of the new optimum (`jpiaco dynamic`).
+//! Maps that change while the colonies run, over seeds (`jpiaco dynamic`).
+//!
+//! A change script replayed on both boards of a session for each seed, with how many
+//! iterations each took to get back within [`RECOVERY_FACTOR`] of the new optimum.
 
 use crate::colony::params::Params;
 use crate::error::Error;

@@ -1,5 +1,6 @@
-//! Change scripts: the map edits and endpoint moves of a run, one per line
-//! (`ITER block X0,Y0 X1,Y1`, `ITER free ...`, `ITER start X,Y`, `ITER goal X,Y`), as
+//! Change scripts: the map edits and endpoint moves of a run, one per line.
+//!
+//! Lines are `ITER block X0,Y0 X1,Y1`, `ITER free ...`, `ITER start X,Y`, `ITER goal X,Y`, as
 //! `jpiaco run` and `jpiaco dynamic` read them, and a session runs them
 //! ([`crate::session::Session::run_script`]).
 

@@ -1,7 +1,7 @@
-//! JPS+ (Harabor and Grastien, ICAPS 2014): the jump of every cell in every direction,
-//! precomputed, so a query reads each jump instead of scanning for it (but along the
-//! corridors it follows, where JPS's short scans beat a table read that no prefetch
-//! covers).
+//! JPS+ (Harabor and Grastien, ICAPS 2014): every cell's jump in every direction, precomputed.
+//!
+//! A query reads each jump instead of scanning for it (but along the corridors it follows,
+//! where JPS's short scans beat a table read that no prefetch covers).
 //!
 //! A [`JumpTable`] holds, per cell and direction, the distance to the jump point that
 //! online JPS ([`crate::search::jps`]) would stop at when it jumps from that cell in that

@@ -1,5 +1,7 @@
-//! Landmark lower bounds (ALT: A*, landmarks and the triangle inequality; Goldberg and
-//! Harrelson, SODA 2005): the exact distance from a few landmark cells to every cell,
+//! Landmark lower bounds (ALT), a stronger heuristic that keeps every search exact.
+//!
+//! ALT (A*, landmarks and the triangle inequality; Goldberg and Harrelson, SODA 2005): the
+//! exact distance from a few landmark cells to every cell,
 //! computed once per map, give every exact search a heuristic at least as strong as
 //! octile distance and still consistent, so the searches stay exact and expand fewer
 //! nodes where walls make octile distance weak (mazes, rooms).

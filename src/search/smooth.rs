@@ -1,6 +1,7 @@
-//! Any-angle smoothing of a grid path: straight shortcuts between path cells where the
-//! line between their centres stays clear of walls, under the diagonal rule (the Theta*
-//! request of grid planners, as a post-pass on the exact path or a colony's best).
+//! Any-angle smoothing of a grid path, as a post-pass on the exact path or a colony's best.
+//!
+//! Straight shortcuts between path cells where the line between their centres stays clear
+//! of walls, under the diagonal rule (the Theta* request of grid planners).
 
 use crate::grid::{euclid, Grid, Rule};
 

@@ -1,7 +1,9 @@
-//! The run report: one JSON file that says everything about a run of a session (its first
+//! The run report: one JSON file from which a run is reproduced exactly.
+//!
+//! It says everything about a run of a session (its first
 //! map, endpoints and parameters as a share link, the changes made during it, each board's
 //! stats per iteration and its best path), written by the page and by `jpiaco run`, and read
-//! back by both to reproduce the run exactly (`Session::replay_report`).
+//! back by both to reproduce the run exactly ([`crate::session::Session::replay_report`]).
 //!
 //! Reading is all or nothing: text that is too large, malformed, cut short, from another
 //! format version, or whose parts disagree (a cell outside the map, an iteration out of

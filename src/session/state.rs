@@ -1,6 +1,7 @@
-//! An editing session: a map being painted, its start and goal, the parameters, and the
-//! colonies run on them. The WebAssembly `Planner` class is a thin wrapper over this, so every rule
-//! of editing (what is refused, what restarts a run) is plain Rust, tested natively.
+//! The editing session: a map being painted, its endpoints, parameters and the run on them.
+//!
+//! The WebAssembly `Planner` class is a thin wrapper over this, so every rule of editing
+//! (what is refused, what restarts a run) is plain Rust, tested natively.
 //!
 //! A session runs one board (the colony its parameters describe) or the comparison the
 //! page shows ([`Boards::Comparison`]: classic ACO and JPIACO side by side, from

@@ -756,7 +756,7 @@ impl Planner {
     }
 }
 
-/// Explain a move (issue 11): the last iteration's ants replayed move by move through the
+/// Explain a move: the last iteration's ants replayed move by move through the
 /// colony's own walk (`crate::colony::explain`). The page's explain panel calls these.
 #[wasm_bindgen]
 impl Planner {

@@ -1,6 +1,6 @@
-//! The plain JavaScript objects the API returns (stats, search results, explained moves,
-//! edit records, parameters), built field by field as the TypeScript types in
-//! [`super::types`] declare them.
+//! The plain JavaScript objects the API returns, as [`super::types`] declares them.
+//!
+//! Stats, search results, explained moves, edit records and parameters, built field by field.
 
 use js_sys::{Array, Object, Reflect, Uint32Array};
 use wasm_bindgen::prelude::*;
