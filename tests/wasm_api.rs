@@ -1254,3 +1254,65 @@ fn find_path_takes_every_exact_search_by_name_and_they_agree() {
         "{err}"
     );
 }
+
+#[wasm_bindgen_test]
+fn switch_presets_lessons_and_scripted_events_come_from_rust() {
+    // The presets by name, each a whole parameter set on the current shared settings.
+    let names: Vec<String> = Planner::switch_presets()
+        .iter()
+        .map(|o| get(o.unchecked_ref(), "name").as_string().unwrap())
+        .collect();
+    assert_eq!(names, ["classic", "paper", "jpiaco", "oracle"]);
+    let mut p = Planner::new(n(20.0), n(20.0)).unwrap();
+    p.set_params(obj(&[("ants", n(7.0))])).unwrap();
+    let classic = p.preset_params(JsValue::from_str("classic")).unwrap();
+    assert_eq!(get(&classic, "jpsSeed"), JsValue::FALSE);
+    assert_eq!(get(&classic, "ants"), n(7.0), "shared settings stay");
+    let oracle = p.preset_params(JsValue::from_str("oracle")).unwrap();
+    assert_eq!(get(&oracle, "fieldHeuristic"), JsValue::TRUE);
+    p.set_params(oracle.into()).unwrap();
+    assert_eq!(
+        kind_field(p.preset_params(JsValue::from_str("fast"))),
+        ("argument".to_string(), "name".to_string())
+    );
+
+    // The repository's lesson reads; a bad field is refused naming the step and field.
+    let lesson =
+        Planner::parse_lesson(JsValue::from_str(include_str!("../www/lessons/paper.json")))
+            .unwrap();
+    let steps: Array = get(&lesson, "steps").unchecked_into();
+    assert!(steps.length() >= 6);
+    let first: Object = steps.get(0).unchecked_into();
+    let params: Object = get(&first, "params").unchecked_into();
+    assert_eq!(
+        get(&params, "jpsSeed"),
+        JsValue::FALSE,
+        "step 1 is the classic colony"
+    );
+    let bad = include_str!("../www/lessons/paper.json").replacen(
+        "\"preset\": \"classic\"",
+        "\"preset\": \"classic\", \"params\": {\"rho\": 2}",
+        1,
+    );
+    let e = Planner::parse_lesson(JsValue::from_str(&bad));
+    let m = message(Planner::parse_lesson(JsValue::from_str(&bad)));
+    assert!(m.starts_with("step 1 (") && m.contains("params.rho"), "{m}");
+    assert_eq!(
+        kind_field(e),
+        ("argument".to_string(), "lesson".to_string())
+    );
+
+    // A script's events for one iteration are taken as `jpiaco run` takes them.
+    let mut q = Planner::new(n(20.0), n(20.0)).unwrap();
+    q.step().unwrap();
+    let script = JsValue::from_str("2 block 5,0 5,3\n3 free 5,0 5,0\n");
+    assert_eq!(q.take_events(script.clone(), n(2.0)).unwrap(), 1);
+    let cells = q.cells().to_vec();
+    assert!(
+        (0..4).all(|y| cells[y * 20 + 5] == 1),
+        "the rectangle is walled"
+    );
+    q.step().unwrap();
+    assert_eq!(q.edits().length(), 1, "the run took the change as an edit");
+    assert!(message(q.take_events(JsValue::from_str("2 fly"), n(2.0))).contains("line 1"));
+}

@@ -8,4 +8,4 @@ pub mod power;
 pub mod variant;
 
 pub use engine::*;
-pub use variant::{comparison, Variant};
+pub use variant::{comparison, oracle, paper_form, preset, Preset, Variant, PRESETS};

@@ -196,6 +196,20 @@ impl Params {
         p
     }
 
+    /// These settings with every field of `group` as the defaults have it, the rest kept
+    /// (`Group::Jpiaco`: the switches and the settings only they read, so what makes the
+    /// colony JPIACO is the defaults' and the shared settings are these).
+    pub fn with_defaults_of(&self, group: Group) -> Params {
+        let mut p = self.clone();
+        for (name, v) in Params::default().fields() {
+            if spec_of(name).is_some_and(|s| s.group == group) {
+                p.set_field(name, &v)
+                    .expect("a default value is valid for its own field");
+            }
+        }
+        p
+    }
+
     /// The switches these settings turn on, in table order.
     pub fn switches_on(&self) -> Vec<&'static str> {
         self.fields()

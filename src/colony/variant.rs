@@ -1,7 +1,9 @@
 //! The colonies side by side: a named parameter set, and the one rule for which board runs
 //! which colony.
 
-use crate::colony::params::Params;
+use crate::colony::params::{
+    switches, Group, Params, SeedMode, Value, MMAS_UPDATE, PAPER_SWITCHES, PAPER_TURN_WEIGHT,
+};
 
 /// A row of the comparison: a named variant of the parameters.
 #[derive(Clone, Debug)]
@@ -27,4 +29,110 @@ pub fn comparison(base: &Params) -> [Variant; 2] {
             params: base.clone(),
         },
     ]
+}
+
+/// The paper's form of JPIACO on `base`'s shared settings: its four improvements
+/// ([`PAPER_SWITCHES`]) as `base` has them, Max-Min with the Max-Min ant system's update
+/// ([`MMAS_UPDATE`]), every change of ours off, jump-point seeding, and the turn weight of
+/// the paper's tuning (the Euclidean heuristic's).
+pub fn paper_form(base: &Params) -> Params {
+    let mut p = base.clone();
+    for name in switches().filter(|s| !PAPER_SWITCHES.contains(s)) {
+        let on = name == MMAS_UPDATE && base.max_min;
+        p.set_field(name, &Value::Bool(on))
+            .expect("every switch is a boolean parameter");
+    }
+    Params {
+        seed_mode: SeedMode::JumpPoints,
+        turn_weight: PAPER_TURN_WEIGHT,
+        ..p
+    }
+}
+
+/// JPIACO reading the exact distance-to-goal field (`fieldHeuristic`) on `base`: the
+/// heuristic then knows the walls and hands the colony the answer, a reference to compare
+/// with, not JPIACO.
+pub fn oracle(base: &Params) -> Params {
+    Params {
+        field_heuristic: true,
+        ..base.clone()
+    }
+}
+
+/// The switch sets a user picks by name (the page's presets, a lesson's steps): the
+/// classic colony, the paper's JPIACO, JPIACO as the defaults set it, and the oracle.
+/// Each keeps `base`'s shared settings (ants, iterations, rule, seed); only what makes
+/// the colony what it is changes.
+pub const PRESETS: [Preset; 4] = [
+    Preset {
+        name: "classic",
+        short: "Classic",
+        label: "Classic ACO (every improvement off)",
+    },
+    Preset {
+        name: "paper",
+        short: "Paper's JPIACO",
+        label: "The paper's JPIACO (its four improvements)",
+    },
+    Preset {
+        name: "jpiaco",
+        short: "JPIACO (default)",
+        label: "JPIACO (the defaults)",
+    },
+    Preset {
+        name: "oracle",
+        short: "Oracle",
+        label: "Oracle (reads the exact cost-to-go: a reference, not JPIACO)",
+    },
+];
+
+/// A switch preset's names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Preset {
+    /// The name a lesson and `presetParams` take.
+    pub name: &'static str,
+    /// A button's text.
+    pub short: &'static str,
+    /// What it is, in words.
+    pub label: &'static str,
+}
+
+/// The parameters of preset `name` ([`PRESETS`]) on `base`'s shared settings, or `None`
+/// for a name that is not one.
+pub fn preset(name: &str, base: &Params) -> Option<Params> {
+    let defaults = base.with_defaults_of(Group::Jpiaco);
+    Some(match name {
+        "classic" => defaults.with_switches(false),
+        "paper" => paper_form(&defaults),
+        "jpiaco" => defaults,
+        "oracle" => oracle(&defaults),
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_set_the_colony_and_keep_the_shared_settings() {
+        let base = Params {
+            ants: 7,
+            seed: 9,
+            turn_weight: 3.0,
+            ..Params::classic()
+        };
+        let got = |name| preset(name, &base).unwrap();
+        assert!(got("classic").is_classic());
+        assert_eq!(got("jpiaco").switches_on(), Params::default().switches_on());
+        assert_eq!(got("jpiaco").turn_weight, Params::default().turn_weight);
+        assert_eq!(got("paper"), paper_form(&got("jpiaco")));
+        assert!(got("oracle").field_heuristic && !got("jpiaco").field_heuristic);
+        for name in PRESETS.map(|p| p.name) {
+            let p = got(name);
+            p.validate().unwrap();
+            assert_eq!((p.ants, p.seed, p.rule), (7, 9, base.rule), "{name}");
+        }
+        assert!(preset("nope", &base).is_none());
+    }
 }

@@ -3,32 +3,12 @@
 
 use std::time::Instant;
 
-use crate::colony::params::{
-    switches, Params, SeedMode, Value, MMAS_UPDATE, PAPER_SWITCHES, PAPER_TURN_WEIGHT,
-};
-use crate::colony::{comparison, Colony, Variant};
+use crate::colony::params::{Params, Value};
+use crate::colony::{comparison, oracle, paper_form, Colony, Variant};
 use crate::error::Error;
 use crate::grid::metrics::path_metrics;
 use crate::grid::Grid;
 use crate::search::fewest_turns::fewest_turn_path;
-
-/// The paper's form of JPIACO on `base`'s shared settings: its four improvements
-/// ([`PAPER_SWITCHES`]) as `base` has them, Max-Min with the Max-Min ant system's update
-/// ([`MMAS_UPDATE`]), every change of ours off, jump-point seeding, and the turn weight of
-/// the paper's tuning (the Euclidean heuristic's).
-pub fn paper_form(base: &Params) -> Params {
-    let mut p = base.clone();
-    for name in switches().filter(|s| !PAPER_SWITCHES.contains(s)) {
-        let on = name == MMAS_UPDATE && base.max_min;
-        p.set_field(name, &Value::Bool(on))
-            .expect("every switch is a boolean parameter");
-    }
-    Params {
-        seed_mode: SeedMode::JumpPoints,
-        turn_weight: PAPER_TURN_WEIGHT,
-        ..p
-    }
-}
 
 /// The colonies of the quality suite, in its column order: classic ACO, JPIACO (`base`
 /// as given), JPIACO with JPS seeding off (what the seed is worth), the paper's form, and
@@ -52,10 +32,7 @@ pub fn suite_variants(base: &Params) -> [Variant; 5] {
         },
         Variant {
             name: "oracle",
-            params: Params {
-                field_heuristic: true,
-                ..base.clone()
-            },
+            params: oracle(base),
         },
     ]
 }
@@ -423,6 +400,7 @@ fn mean(v: &[f64]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::colony::params::{MMAS_UPDATE, PAPER_SWITCHES};
 
     #[test]
     fn the_ablation_switches_off_each_default_switch_once_seeded_and_seedless() {

@@ -826,6 +826,21 @@ impl Session {
         Ok(())
     }
 
+    /// Takes the events of `events` that come before iteration `k` (those naming `k`), as
+    /// [`Session::run_script`] takes them; the run takes the changes at its next step.
+    /// Returns how many were taken; the first refused one stops, naming its line.
+    pub fn take_events_at(&mut self, events: &[Event], k: u32) -> Result<u32, ScriptError> {
+        let mut taken = 0;
+        for e in events.iter().filter(|e| e.iteration == k) {
+            self.take_event(e).map_err(|error| ScriptError {
+                line: Some(e.line),
+                error,
+            })?;
+            taken += 1;
+        }
+        Ok(taken)
+    }
+
     /// One event's change, on the map and endpoints the run takes at its next step.
     fn take_event(&mut self, e: &Event) -> Result<(), Error> {
         e.check_inside(self.grid().width(), self.grid().height())?;

@@ -13,8 +13,8 @@ use wasm_bindgen::prelude::*;
 
 use args::{bad_arg, bool_arg, describe, int_arg, size_density_seed, str_arg, throw};
 use objects::{
-    edit_object, formula_object, js_value, move_object, params_object, search_object, set,
-    stats_object,
+    edit_object, formula_object, js_value, lesson_object, move_object, params_object,
+    search_object, set, stats_object,
 };
 
 use crate::colony::explain;
@@ -410,6 +410,74 @@ impl Planner {
     #[wasm_bindgen(unchecked_return_type = "Params")]
     pub fn params(&self) -> Object {
         params_object(self.s.params())
+    }
+
+    /// The switch presets a user picks by name (`colony::PRESETS`): `{name, short, label}` for
+    /// `classic`, `paper` (the paper's JPIACO), `jpiaco` (the defaults) and `oracle`.
+    #[wasm_bindgen(js_name = switchPresets, unchecked_return_type = "SwitchPreset[]")]
+    pub fn switch_presets() -> Array {
+        crate::colony::PRESETS
+            .iter()
+            .map(|p| {
+                let o = Object::new();
+                set(&o, "name", p.name);
+                set(&o, "short", p.short);
+                set(&o, "label", p.label);
+                JsValue::from(o)
+            })
+            .collect()
+    }
+
+    /// The parameters of switch preset `name` on the current ones: what makes the colony
+    /// (the JPIACO switches and their settings) is the preset's, the shared settings (ants,
+    /// iterations, rule, seed, ...) stay. Pass the result to `setParams`.
+    #[wasm_bindgen(js_name = presetParams, unchecked_return_type = "Params")]
+    pub fn preset_params(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> Result<Object, JsValue> {
+        let name = str_arg(&name, "name")?;
+        let p = crate::colony::preset(&name, self.s.params()).ok_or_else(|| {
+            let names: Vec<&str> = crate::colony::PRESETS.iter().map(|p| p.name).collect();
+            bad_arg(
+                "name",
+                format!(
+                    "a switch preset is one of {}, got {name:?}",
+                    names.join(", ")
+                ),
+            )
+        })?;
+        Ok(params_object(&p))
+    }
+
+    /// Reads a lesson (`formats::lesson`): `{title, steps}`, each step `{title, text, map,
+    /// preset, params, events, eventCount}` with every parameter filled in. A bad lesson
+    /// throws (`field` `"lesson"`), naming the step and the field.
+    #[wasm_bindgen(js_name = parseLesson, unchecked_return_type = "Lesson")]
+    pub fn parse_lesson(
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+    ) -> Result<Object, JsValue> {
+        let text = str_arg(&text, "text")?;
+        let lesson = crate::formats::lesson::parse_lesson(&text).map_err(throw)?;
+        Ok(lesson_object(&lesson))
+    }
+
+    /// Takes the events of change script `script` that come before iteration `iteration`
+    /// (a rectangle cell by cell, an endpoint moved), as `jpiaco run` does; the run takes
+    /// them at its next step. Returns how many events were taken. A bad script or event
+    /// throws, naming its line, and takes nothing of that event.
+    #[wasm_bindgen(js_name = takeEvents)]
+    pub fn take_events(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] script: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] iteration: JsValue,
+    ) -> Result<u32, JsValue> {
+        let script = str_arg(&script, "script")?;
+        let k = int_arg(&iteration, "iteration", 1, u32::MAX)?;
+        let events = crate::formats::script::parse_events(&script).map_err(throw)?;
+        self.s
+            .take_events_at(&events, k)
+            .map_err(|e| bad_arg("script", e.to_string()))
     }
 
     /// Every parameter, in display order, from the one table in Rust (`params::PARAMS`):

@@ -8,6 +8,7 @@ use wasm_bindgen::prelude::*;
 use crate::colony::explain;
 use crate::colony::params::{Params, Value};
 use crate::colony::StepStats;
+use crate::formats::lesson::Lesson;
 use crate::grid::metrics::PathMetrics;
 use crate::search::SearchResult;
 use crate::session::EditRecord;
@@ -173,5 +174,34 @@ pub(super) fn stats_object(s: &StepStats) -> Object {
         "stabilizedAt",
         opt_num(s.stabilized_at.map(|k| k as f64)),
     );
+    o
+}
+
+/// A `Lesson`.
+pub(super) fn lesson_object(l: &Lesson) -> Object {
+    let o = Object::new();
+    set(&o, "title", l.title.as_str());
+    let steps: Array = l
+        .steps
+        .iter()
+        .map(|s| {
+            let step = Object::new();
+            set(&step, "title", s.title.as_str());
+            set(&step, "text", s.text.as_str());
+            let map = Object::new();
+            set(&map, "preset", s.map.preset.as_str());
+            set(&map, "width", opt_num(s.map.width.map(f64::from)));
+            set(&map, "height", opt_num(s.map.height.map(f64::from)));
+            set(&map, "density", opt_num(s.map.density));
+            set(&map, "seed", opt_num(s.map.seed.map(|v| v as f64)));
+            set(&step, "map", map);
+            set(&step, "preset", s.preset.as_str());
+            set(&step, "params", params_object(&s.params));
+            set(&step, "events", s.events_text.as_str());
+            set(&step, "eventCount", s.events.len() as u32);
+            JsValue::from(step)
+        })
+        .collect();
+    set(&o, "steps", steps);
     o
 }

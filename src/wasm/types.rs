@@ -275,4 +275,42 @@ export interface ExplainFormula {
     /** The formulas with the values filled in, one a line. */
     text: string;
 }
+/** A switch preset (`Planner.switchPresets()`). */
+export interface SwitchPreset {
+    /** `"classic"`, `"paper"`, `"jpiaco"` or `"oracle"`. */
+    name: string;
+    /** A button's text. */
+    short: string;
+    /** What it is, in words. */
+    label: string;
+}
+/** The map a lesson step loads, as the page's map form does. */
+export interface LessonMap {
+    /** A preset of the page: `classic20`, `arena`, `empty`, `random`, `blocks`, `rooms`, `maze`. */
+    preset: string;
+    width: number | null;
+    height: number | null;
+    /** Wall share of the random and block presets, in [0, 0.6]. */
+    density: number | null;
+    seed: number | null;
+}
+/** One step of a lesson, checked. */
+export interface LessonStep {
+    title: string;
+    /** What to watch and why. */
+    text: string;
+    map: LessonMap;
+    /** The switch preset the step starts from. */
+    preset: string;
+    /** Every parameter of the step's run. */
+    params: Params;
+    /** The change script run during the step (may be empty). */
+    events: string;
+    eventCount: number;
+}
+/** A lesson (`Planner.parseLesson`). */
+export interface Lesson {
+    title: string;
+    steps: LessonStep[];
+}
 "#;

@@ -677,3 +677,88 @@ test('painting cell after cell during a run: the optimum (JPS+, updated in place
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('the lesson: each step sets its map, switches and text, runs, and adds its measured row; a bad lesson is refused naming the field; a lesson link opens its step', { timeout: 240000 }, async () => {
+  const page = await fresh();
+  await page.click('[data-testid=lesson-start]');
+  await page.waitForFunction(() => document.body.dataset.lessonStep === '1');
+  const steps = await page.evaluate(async () => {
+    const text = await (await fetch('lessons/paper.json')).text();
+    return jpiacoPage.world.wasm.Planner.parseLesson(text).steps;
+  });
+  assert.ok(steps.length >= 6, `${steps.length} steps`);
+  await page.evaluate(() => jpiacoPage.setSpeed(61));
+  for (let k = 0; k < steps.length; k++) {
+    const step = steps[k];
+    await page.waitForFunction((n) => document.body.dataset.lessonStep === String(n), k + 1);
+    assert.equal(await text(page, 'lesson-step-title'), step.title);
+    assert.equal(await text(page, 'lesson-text'), step.text);
+    assert.equal(await text(page, 'lesson-count'), `step ${k + 1} of ${steps.length}`);
+    // The step's parameters are the planner's, and the switches on the page show them.
+    assert.deepEqual(await page.evaluate(() => jpiacoPage.world.params()), step.params, `step ${k + 1}`);
+    const boxes = await page.evaluate(() => Object.fromEntries(jpiacoPage.world.switches.map((s) => [s, document.getElementById(`sw-${s}`).checked])));
+    for (const [name, on] of Object.entries(boxes)) assert.equal(on, step.params[name], `step ${k + 1}: ${name}`);
+    assert.equal(await page.evaluate(() => jpiacoPage.world.width()), 20, 'classic20');
+    await page.click('[data-testid=lesson-run]');
+    await untilState(page, 'finished', 60000);
+    // Its row: the JPIACO board's best length, turns and stabilized-at, against the step before.
+    const row = await page.locator(`[data-testid=lesson-rows] tr[data-step="${k + 1}"] td`).allTextContents();
+    const last = await page.evaluate(() => jpiacoPage.world.last.jpiaco);
+    assert.equal(row[0], step.title);
+    assert.equal(row[1], last.bestLength.toFixed(4));
+    assert.equal(row[2], String(last.bestTurns));
+    assert.equal(row[3], String(last.stabilizedAt));
+    if (k === 0) assert.equal(row[4], '-');
+    else assert.match(row[4], /^length (±0|[+−]\d+\.\d{4}), turns (±0|[+−]\d+), stabilized (±0|[+−]\d+)$/, row[4]);
+    if (step.eventCount > 0) {
+      // The wall the step drops is on the map, and the run took it as an edit.
+      const edits = await page.evaluate(() => jpiacoPage.world.edits.length);
+      assert.ok(edits >= 1, 'the scripted wall was an edit of the run');
+      const wall = await page.evaluate(() => [2, 5, 9].map((y) => jpiacoPage.world.cells()[y * 20 + 10]));
+      assert.deepEqual(wall, [1, 1, 1]);
+    }
+    if (k < steps.length - 1) await page.click('[data-testid=lesson-next]');
+  }
+  // The classic colony (step 1) against the paper's JPIACO (step 5): the table shows both rows.
+  assert.equal(await page.locator('[data-testid=lesson-rows] tr').count(), steps.length);
+
+  // A lesson file with a bad field is refused, naming the step and the field; nothing changes.
+  const bad = (await (await fetch(`${url}lessons/paper.json`)).text()).replace('"preset": "classic"', '"preset": "classic", "params": { "rho": 2 }');
+  await page.setInputFiles('[data-testid=lesson-file]', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from(bad) });
+  await page.waitForFunction(() => document.querySelector('[data-testid=alert-lesson]'));
+  const alert = await alertOf(page, 'lesson');
+  assert.match(alert, /^bad\.json was not opened: step 1 \(.*\): params\.rho: must be/, alert);
+  assert.equal(await page.evaluate(() => document.body.dataset.lessonStep), String(steps.length));
+
+  // "Copy lesson link" names the lesson and the step; the link opens that step.
+  await page.click('[data-testid=lesson-link]');
+  assert.equal(await page.evaluate(() => location.hash), `#lesson=paper&step=${steps.length}`);
+  const linked = await open('#lesson=paper&step=3');
+  await linked.waitForFunction(() => document.body.dataset.lessonStep === '3');
+  assert.equal(await text(linked, 'lesson-step-title'), steps[2].title);
+  assert.deepEqual(page.errors, []);
+  assert.deepEqual(linked.errors, []);
+  await linked.close();
+  await page.close();
+});
+
+test('switch presets set the JPIACO board from Rust; "Reset to defaults" brings every parameter back', async () => {
+  const page = await fresh();
+  const presets = await page.evaluate(() => jpiacoPage.world.wasm.Planner.switchPresets().map((p) => p.name));
+  for (const name of presets) {
+    await page.click(`[data-testid=switch-preset-${name}]`);
+    const [got, want] = await page.evaluate((n) => {
+      const w = jpiacoPage.world;
+      return [w.params(), w.planner.presetParams(n)];
+    }, name);
+    assert.deepEqual(got, want, name);
+    const boxes = await page.evaluate(() => Object.fromEntries(jpiacoPage.world.switches.map((s) => [s, document.getElementById(`sw-${s}`).checked])));
+    for (const [s, on] of Object.entries(boxes)) assert.equal(on, want[s], `${name}: ${s}`);
+  }
+  assert.equal(await page.evaluate(() => jpiacoPage.world.params().fieldHeuristic), true, 'the oracle preset, last, reads the field');
+  await page.click('[data-testid=switch-preset-defaults]');
+  const [params, defaults] = await page.evaluate(() => [jpiacoPage.world.params(), Object.fromEntries(jpiacoPage.world.schema.map((s) => [s.name, s.default]))]);
+  assert.deepEqual(params, defaults);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -63,6 +63,10 @@ export class Controller {
     this.frameTimes = [];
     /** Time the last running frame spent stepping the colonies, in ms. */
     this.stepMs = 0;
+    /** Called with the iteration about to run, before it runs (a lesson's scripted changes). */
+    this.beforeStep = null;
+    /** Called when a run has finished its iterations (a lesson records its row). */
+    this.onFinish = null;
     this.frame = this.frame.bind(this);
     this.machine = new Machine((state) => this.view.showState(state, (b) => this.machine.can(b)));
     this.machine.onChange(this.machine.state);
@@ -157,6 +161,7 @@ export class Controller {
   stepOnce() {
     const world = this.world;
     try {
+      if (this.beforeStep) this.beforeStep(world.iteration() + 1);
       world.step();
     } catch (e) {
       if (world.iteration() > 0 && e.kind === 'unreachable') {
@@ -175,6 +180,7 @@ export class Controller {
       const a = world.last.aco;
       const j = world.last.jpiaco;
       this.view.setStatus(`Finished ${world.iteration()} iterations: classic ACO best ${fmt(a.bestLength)}, JPIACO best ${fmt(j.bestLength)}, optimal ${fmt(world.optimal())}.`, 'ok');
+      if (this.onFinish) this.onFinish();
       return false;
     }
     return true;

@@ -39,10 +39,22 @@ export class Files {
   /** The map size fields' values. */
   size() { return [Number($('map-w').value), Number($('map-h').value)]; }
 
-  async loadPreset(name) {
+  /** The presets the page offers (the options of the preset menu). */
+  presetNames() { return Array.from($('preset').options, (o) => o.value); }
+
+  /**
+   * Loads preset `name`; `opts` (a lesson's map) may set `width`, `height`, `density` and
+   * `seed` of a generated map, which else come from the map form and a fresh seed.
+   */
+  async loadPreset(name, opts = {}) {
     const world = this.world;
     let carved = 0;
     try {
+      if (!this.presetNames().includes(name)) throw new Error(`no preset "${name}"; the presets are ${this.presetNames().join(', ')}`);
+      if (opts.width != null) $('map-w').value = String(opts.width);
+      if (opts.height != null) $('map-h').value = String(opts.height);
+      if (opts.density != null) $('density').value = String(Math.round(opts.density * 100));
+      $('preset').value = name;
       if (name === 'classic20' || name === 'arena') {
         const file = name === 'classic20' ? 'maps/classic20.txt' : 'maps/arena.map';
         const res = await fetch(file);
@@ -50,7 +62,7 @@ export class Files {
         world.loadText(await res.text());
       } else {
         const [w, h] = this.size();
-        const seed = Math.floor(Math.random() * 2 ** 31);
+        const seed = opts.seed ?? Math.floor(Math.random() * 2 ** 31);
         const density = Number($('density').value) / 100;
         if (name === 'empty') world.loadEmpty(w, h);
         else if (name === 'random') carved = world.loadRandom(w, h, density, seed);
@@ -62,8 +74,10 @@ export class Files {
       this.alerts.clear('file');
       const opt = world.optimal();
       this.view.setStatus(`Loaded preset ${$('preset').selectedOptions[0].textContent} (${world.width()}x${world.height()})${opt == null ? ' — goal unreachable' : `, optimal length ${opt.toFixed(4)}`}${carvedNote(carved)}.`, 'ok');
+      return true;
     } catch (e) {
       this.alerts.raise('file', `Preset not loaded: ${e.message}. The current map is kept.`);
+      return false;
     } finally {
       countLoad();
     }
@@ -168,7 +182,8 @@ export class Files {
     const unread = [];
     let fromLink = false;
     const hash = storage.readHash();
-    if (hash) {
+    // A lesson link opens its lesson after the map is restored (lesson.js).
+    if (hash && !/^(lesson|lessondata)=/.test(hash)) {
       try {
         this.world.loadLink(hash);
         fromLink = true;

@@ -11,6 +11,7 @@ import { Saver } from './storage.js';
 import { Controller } from './controller.js';
 import { Files } from './files.js';
 import { bindPanel } from './panel.js';
+import { Lesson } from './lesson.js';
 
 function bindings() {
   return new Promise((resolve) => {
@@ -31,13 +32,16 @@ async function main() {
   const explain = new ExplainPanel(world, $('explain-panel'), () => view.invalidate());
   const controller = new Controller({ world, view, history, saver, explain });
   const files = new Files({ world, view, controller, saver });
-  bindPanel({ world, view, controller, files });
+  const lesson = new Lesson({ world, view, controller, files });
+  bindPanel({ world, view, controller, files, lesson });
   await files.restore();
+  if (Lesson.linked()) await lesson.openLinked();
 
   // Hooks for tests and the console.
   const loaded = (n) => { controller.mapChanged(); return n; };
   window.jpiacoPage = {
     world,
+    lesson,
     machine: controller.machine,
     fps: () => controller.fps(),
     drawMs: () => view.drawMs,

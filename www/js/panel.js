@@ -9,7 +9,7 @@ import { $ } from './view.js';
 /** Where Space, S, → and R are the field's own keys, not the run's. */
 const TYPING = new Set(['INPUT', 'SELECT', 'TEXTAREA']);
 
-export function bindPanel({ world, view, controller, files }) {
+export function bindPanel({ world, view, controller, files, lesson }) {
   const click = (id, f) => { const el = $(id); if (el) el.addEventListener('click', f); };
 
   // ---- run controls and keys ----
@@ -60,6 +60,31 @@ export function bindPanel({ world, view, controller, files }) {
       controller.mapChanged(`${ev.target.parentElement.textContent.trim()} ${ev.target.checked ? 'on' : 'off'} for JPIACO.`);
     });
   }
+
+  // ---- switch presets, every parameter back to its default ----
+  for (const b of $('switch-presets').querySelectorAll('button')) {
+    b.addEventListener('click', () => {
+      const name = b.dataset.preset;
+      const p = name === 'defaults'
+        ? Object.fromEntries(world.schema.map((s) => [s.name, s.default]))
+        : world.planner.presetParams(name);
+      world.setParams(p);
+      view.showParams();
+      controller.mapChanged(name === 'defaults' ? 'Every parameter is back to its default.' : `${b.title}: set for JPIACO.`);
+    });
+  }
+
+  // ---- the lesson ----
+  click('lesson-start', () => lesson.startBuiltIn());
+  $('lesson-file').addEventListener('change', (ev) => {
+    lesson.openFile(ev.target.files[0]);
+    ev.target.value = '';
+  });
+  click('lesson-run', () => lesson.run());
+  click('lesson-next', () => lesson.next());
+  click('lesson-prev', () => lesson.prev());
+  click('lesson-close', () => lesson.close());
+  click('lesson-link', () => lesson.share());
 
   // ---- maps ----
   $('density').addEventListener('input', () => { $('density-out').textContent = `${$('density').value}%`; });

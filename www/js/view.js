@@ -31,6 +31,7 @@ export class View {
     this.boards = { aco: new Board($('grid-aco')), jpiaco: new Board($('grid')) };
     this.chart = new Chart($('chart'));
     this.params = new ParamsPanel($('params-form'), world);
+    this.buildPresets();
     this.buildSwitches();
     /** Something changed since the last draw. */
     this.dirty = true;
@@ -78,6 +79,23 @@ export class View {
 
   layers() {
     return Object.fromEntries(Object.entries(LAYERS).map(([k, id]) => [k, $(id).checked]));
+  }
+
+  /** One button per switch preset (from Rust) and one that sets every parameter back to its default. */
+  buildPresets() {
+    const box = $('switch-presets');
+    const presets = [...this.world.wasm.Planner.switchPresets(), { name: 'defaults', short: 'Reset to defaults', label: 'Every parameter back to its default' }];
+    for (const { name, short, label } of presets) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.className = 'small';
+      b.id = `switch-preset-${name}`;
+      b.dataset.testid = `switch-preset-${name}`;
+      b.dataset.preset = name;
+      b.title = label;
+      b.textContent = short;
+      box.append(b);
+    }
   }
 
   /** One checkbox per switch, labelled from the schema. */

@@ -166,6 +166,8 @@ export class World {
   // next step, or at `applyEdits`); the page clears its history itself when no run is on.
   paintLine(x0, y0, x1, y1, blocked) { return this.planner.paintLine(x0, y0, x1, y1, blocked); }
   setStart(x, y) { this.planner.setStart(x, y); }
+  /** A change script's events before iteration `k` (a lesson's wall), taken like painting; returns how many. */
+  takeEvents(script, k) { return this.planner.takeEvents(script, k); }
   setGoal(x, y) { this.planner.setGoal(x, y); }
   clear() { this.replaced(this.planner.clear()); }
 
