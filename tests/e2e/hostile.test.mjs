@@ -231,7 +231,7 @@ test('editing during a run keeps it going on the new map, marks the chart and me
     return Object.values(w.views).some((p) => Array.from(p.antPaths().cells).includes(wall) || Array.from(p.bestPath()).includes(wall));
   });
   assert.equal(crossed, false);
-  await page.waitForFunction(() => /iterations/.test(document.querySelector('[data-testid=recovery-jpiaco]').textContent));
+  await page.waitForFunction(() => /^\d+ iterations?$/.test(document.querySelector('[data-testid=recovery-jpiaco]').textContent));
   assert.deepEqual(page.errors, []);
   await page.close();
 });

@@ -762,3 +762,76 @@ test('switch presets set the JPIACO board from Rust; "Reset to defaults" brings 
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('the text says what is true now: Press Play first, paused, painting while paused, the loaded size, plurals', { timeout: 120000 }, async () => {
+  const page = await fresh();
+  assert.match(await text(page, 'status'), /^Press Play to run both colonies\. The dashed path is the optimum by JPS\+ \(exact\): optimal length \d+\.\d{4}, fewest turns \d+/);
+  // The size fields show the loaded map; a label that has the size already gets it once.
+  assert.deepEqual([await page.inputValue('#map-w'), await page.inputValue('#map-h')], ['20', '20']);
+  await loadPreset(page, 'arena');
+  assert.match(await text(page, 'status'), /^Loaded preset MovingAI arena \(49x49\), optimal/);
+  assert.deepEqual([await page.inputValue('#map-w'), await page.inputValue('#map-h')], ['49', '49']);
+  await loadPreset(page, 'classic20');
+
+  // Paused: the status says so, and what Play and Step do; painting keeps the run, and says Play goes on.
+  await page.evaluate((n) => jpiacoPage.world.setParams({ iterations: n }), LONG_RUN);
+  await page.evaluate(() => jpiacoPage.setSpeed(20));
+  await page.click('[data-testid=play]');
+  await page.waitForFunction(() => jpiacoPage.world.iteration() >= 3);
+  await page.click('[data-testid=pause]');
+  await untilState(page, 'paused');
+  assert.match(await text(page, 'status'), /^Paused at iteration \d+: Play goes on, Step runs one iteration/);
+  const free = await page.evaluate(() => { const c = jpiacoPage.world.cells(); for (let i = 0; i < c.length; i++) if (!c[i] && i > 0 && i < c.length - 1) return i; return -1; });
+  const [px, py] = await cellPoint(page, 'grid', free % 20, Math.floor(free / 20));
+  await page.mouse.click(px, py);
+  await page.waitForFunction(() => /Play goes on from here/.test(document.querySelector('[data-testid=status]').textContent));
+  assert.equal(await page.textContent('[data-testid=state]'), 'paused');
+
+  // A run of one iteration: "1 iteration", not "1 iterations".
+  await page.click('[data-testid=reset]');
+  await page.evaluate(() => { jpiacoPage.world.setParams({ iterations: 1 }); });
+  await page.click('[data-testid=step]');
+  await untilState(page, 'finished');
+  assert.match(await text(page, 'status'), /^Finished 1 iteration: /);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('the chart: a y-axis label, round ticks, the legend above the curves with the edit mark once the map changed', { timeout: 120000 }, async () => {
+  const page = await fresh();
+  const chartSvg = async () => String((await downloaded(page, 'export-chart-svg'))[1]);
+  await page.evaluate(() => jpiacoPage.setSpeed(61));
+  await page.click('[data-testid=play]');
+  await untilState(page, 'finished', 60000);
+  let svg = await chartSvg();
+  assert.match(svg, />best length \(cells\)</);
+  assert.doesNotMatch(svg, />map edited</, 'no edit mark in the legend before an edit');
+  // The y ticks (right-aligned texts) are round: one step of 1, 2 or 5 times a power of ten.
+  const ends = [...svg.matchAll(/<text x="([\d.]+)"[^>]*text-anchor="end"[^>]*>([-\d.]+)</g)];
+  const ticks = ends.filter((m) => m[1] === ends[0][1]).map((m) => Number(m[2]));
+  assert.ok(ticks.length >= 3, `${ticks.length} ticks`);
+  const step = ticks[1] - ticks[0];
+  const m = step / 10 ** Math.floor(Math.log10(step));
+  assert.ok([1, 2, 5].some((r) => Math.abs(m - r) < 1e-6), `tick step ${step}`);
+  for (let k = 1; k < ticks.length; k++) assert.ok(Math.abs(ticks[k] - ticks[k - 1] - step) < 1e-6, `ticks ${ticks}`);
+  // The legend sits above the plot: every legend text is above the plot's frame.
+  const frameTop = Number(svg.match(/<rect x="[\d.]+" y="([\d.]+)" width="[\d.]+" height="[\d.]+" fill="none"/)[1]);
+  const legendY = [...svg.matchAll(/<text x="[\d.]+" y="([\d.]+)"[^>]*>(classic ACO|JPIACO|optimal \(exact\))</g)].map((m) => Number(m[1]));
+  assert.equal(legendY.length, 3);
+  for (const y of legendY) assert.ok(y < frameTop, `legend at y ${y}, the plot starts at ${frameTop}`);
+  // After an edit during a run, the edit mark is in the legend.
+  await page.click('[data-testid=reset]');
+  await page.evaluate((n) => jpiacoPage.world.setParams({ iterations: n }), LONG_RUN);
+  await page.click('[data-testid=play]');
+  await page.waitForFunction(() => jpiacoPage.world.iteration() >= 3);
+  await page.click('[data-testid=pause]');
+  await untilState(page, 'paused');
+  const free = await page.evaluate(() => { const c = jpiacoPage.world.cells(); for (let i = 1; i < c.length - 1; i++) if (!c[i]) return i; return -1; });
+  const [px, py] = await cellPoint(page, 'grid', free % 20, Math.floor(free / 20));
+  await page.mouse.click(px, py);
+  await page.waitForFunction(() => document.querySelector('[data-testid=chart]').dataset.edits === '1');
+  svg = await chartSvg();
+  assert.match(svg, />map edited</);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -5,7 +5,8 @@
 
 const COLOURS = { aco: '#d9822b', jpiaco: '#1f5fd6', optimal: '#1b8a3a', edit: '#8a5a9e', frame: '#c8cdd5', axis: '#5d6675', text: '#1d2330' };
 const FONT = '11px system-ui, sans-serif';
-const PAD = { l: 44, r: 8, t: 8, b: 22 };
+/** Room round the plot: the y-axis label and ticks left, the legend above, the x-axis below. */
+const PAD = { l: 52, r: 10, t: 22, b: 24 };
 /** The boards in the chart, with their legend labels. */
 const SERIES = [['aco', 'classic ACO'], ['jpiaco', 'JPIACO']];
 
@@ -46,6 +47,13 @@ export class Chart {
   }
 }
 
+/** A round step near `raw`: 1, 2 or 5 times a power of ten. */
+function niceStep(raw) {
+  const p = 10 ** Math.floor(Math.log10(raw));
+  const m = raw / p;
+  return (m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10) * p;
+}
+
 /** The figure as shapes: lines (`pts`, `colour`, `width`, `dash`), rects, texts. */
 function layout({ history, optimal, iterations, edits, optimumPoints }, cssW, cssH, measure) {
   const shapes = [];
@@ -71,18 +79,18 @@ function layout({ history, optimal, iterations, edits, optimumPoints }, cssW, cs
   let lo = Math.min(...values);
   let hi = Math.max(...values);
   if (hi - lo < 1e-9) { lo -= 1; hi += 1; }
-  const span = hi - lo;
-  lo -= span * 0.05;
-  hi += span * 0.05;
+  // Round ticks: a step of 1, 2 or 5 times a power of ten, about four of them.
+  const step = niceStep((hi - lo) / 4);
+  lo = Math.floor(lo / step) * step;
+  hi = Math.ceil(hi / step) * step;
   const xmax = Math.max(n, iterations || 1, 2);
   const X = (k) => PAD.l + ((k - 1) / (xmax - 1)) * W;
   const Y = (v) => PAD.t + (1 - (v - lo) / (hi - lo)) * H;
-  for (let t = 0; t <= 4; t++) {
-    const v = lo + ((hi - lo) * t) / 4;
-    text(PAD.l - 4, Y(v), v.toFixed(1), 'right', 'middle');
-  }
-  text(X(1), PAD.t + H + 4, '1', 'center', 'top');
-  text(X(xmax), PAD.t + H + 4, String(xmax), 'center', 'top');
+  const digits = step < 1 ? Math.ceil(-Math.log10(step)) : 0;
+  for (let v = lo; v <= hi + step / 2; v += step) text(PAD.l - 4, Y(v), v.toFixed(digits), 'right', 'middle');
+  shapes.push({ kind: 'text', x: 10, y: PAD.t + H / 2, s: 'best length (cells)', align: 'center', baseline: 'middle', colour: COLOURS.axis, rotate: -90 });
+  text(X(1), PAD.t + H + 4, '1', 'left', 'top');
+  text(X(xmax), PAD.t + H + 4, String(xmax), 'right', 'top');
   text(PAD.l + W / 2, PAD.t + H + 4, 'iteration', 'center', 'top');
   if (optima.length) {
     const pts = [];
@@ -107,11 +115,13 @@ function layout({ history, optimal, iterations, edits, optimumPoints }, cssW, cs
     pts.push([X(Math.max(last, points[points.length - 1][0])), Y(points[points.length - 1][1])]);
     shapes.push({ kind: 'line', pts, colour: COLOURS[name], width: 2, dash: [] });
   }
-  const legend = [...SERIES.map(([k, label]) => [label, COLOURS[k]]), ['optimal (JPS)', COLOURS.optimal]];
-  let lx = PAD.l + 6;
+  // The legend above the plot, clear of the curves; the edit mark only once there is one.
+  const legend = [...SERIES.map(([k, label]) => [label, COLOURS[k]]), ['optimal (exact)', COLOURS.optimal]];
+  if (edits.length) legend.push(['map edited', COLOURS.edit]);
+  let lx = PAD.l;
   for (const [label, colour] of legend) {
-    shapes.push({ kind: 'rect', x: lx, y: PAD.t + 5, w: 10, h: 3, colour, fill: true });
-    text(lx + 13, PAD.t + 1, label, 'left', 'top', COLOURS.text);
+    shapes.push({ kind: 'rect', x: lx, y: 7, w: 10, h: 3, colour, fill: true });
+    text(lx + 13, 3, label, 'left', 'top', COLOURS.text);
     lx += measure(label) + 26;
   }
   return { shapes, data, width: cssW, height: cssH };
@@ -132,7 +142,15 @@ function paintCanvas(ctx, shapes) {
       ctx.fillStyle = s.colour;
       ctx.textAlign = s.align;
       ctx.textBaseline = s.baseline;
-      ctx.fillText(s.s, s.x, s.y);
+      if (s.rotate) {
+        ctx.save();
+        ctx.translate(s.x, s.y);
+        ctx.rotate((s.rotate * Math.PI) / 180);
+        ctx.fillText(s.s, 0, 0);
+        ctx.restore();
+      } else {
+        ctx.fillText(s.s, s.x, s.y);
+      }
     } else {
       ctx.strokeStyle = s.colour;
       ctx.lineWidth = s.width;
@@ -157,7 +175,8 @@ function svgOf(shapes, w, h) {
     if (s.kind === 'rect') {
       out.push(`<rect x="${r2(s.x)}" y="${r2(s.y)}" width="${r2(s.w)}" height="${r2(s.h)}" ${s.fill ? `fill="${s.colour}"` : `fill="none" stroke="${s.colour}"`}/>`);
     } else if (s.kind === 'text') {
-      out.push(`<text x="${r2(s.x)}" y="${r2(s.y)}" fill="${s.colour}" text-anchor="${ANCHOR[s.align]}" dominant-baseline="${BASELINE[s.baseline]}">${esc(s.s)}</text>`);
+      const turn = s.rotate ? ` transform="rotate(${s.rotate} ${r2(s.x)} ${r2(s.y)})"` : '';
+      out.push(`<text x="${r2(s.x)}" y="${r2(s.y)}" fill="${s.colour}" text-anchor="${ANCHOR[s.align]}" dominant-baseline="${BASELINE[s.baseline]}"${turn}>${esc(s.s)}</text>`);
     } else {
       const dash = s.dash.length ? ` stroke-dasharray="${s.dash.join(' ')}"` : '';
       out.push(`<polyline fill="none" stroke="${s.colour}" stroke-width="${s.width}"${dash} points="${s.pts.map(([x, y]) => `${r2(x)},${r2(y)}`).join(' ')}"/>`);

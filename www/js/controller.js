@@ -4,7 +4,7 @@
 // that looks at the state; the handlers change the world and ask the view to show it.
 
 import { Machine } from './machine.js';
-import { exactName, fmt } from './view.js';
+import { exactName, fmt, plural } from './view.js';
 
 /** How long the JPS phase is shown before the colonies start, in ms. */
 const JPS_PHASE_MS = 700;
@@ -122,6 +122,7 @@ export class Controller {
     } catch (e) {
       this.view.alerts.raise('error', e.message);
     }
+    this.view.showMapSize();
     this.view.showStats();
     this.view.layout();
     this.saver.persist();
@@ -179,7 +180,7 @@ export class Controller {
       this.machine.send('finish');
       const a = world.last.aco;
       const j = world.last.jpiaco;
-      this.view.setStatus(`Finished ${world.iteration()} iterations: classic ACO best ${fmt(a.bestLength)}, JPIACO best ${fmt(j.bestLength)}, optimal ${fmt(world.optimal())}.`, 'ok');
+      this.view.setStatus(`Finished ${plural(world.iteration(), 'iteration')}: classic ACO best ${fmt(a.bestLength)}, JPIACO best ${fmt(j.bestLength)}, optimal ${fmt(world.optimal())}.`, 'ok');
       if (this.onFinish) this.onFinish();
       return false;
     }
@@ -201,7 +202,10 @@ export class Controller {
     if (this.machine.send('play')) this.carry = 0;
   }
 
-  pause() { this.machine.send('pause'); }
+  pause() {
+    this.machine.send('pause');
+    this.view.setStatus(`Paused at iteration ${this.world.iteration()}: Play goes on, Step runs one iteration, "Explain a move" shows why an ant moved.`);
+  }
 
   /** Step when idle: a fresh run, then its first iteration. */
   startStepping() {
@@ -298,8 +302,9 @@ export class Controller {
       const r = world.runJps();
       // The colonies take the change now: the chart marks it with the new optimum.
       if (r.found) world.applyEdits();
+      const next = this.machine.state === 'paused' ? 'Play goes on from here on the changed map.' : 'the run goes on.';
       this.view.setStatus(r.found
-        ? `${what} at iteration ${world.iteration()}: the optimum is now ${r.length.toFixed(4)}; the run goes on.`
+        ? `${what} at iteration ${world.iteration()}: the optimum is now ${r.length.toFixed(4)}; ${next}`
         : `${what} at iteration ${world.iteration()}: no path from S to G.`, r.found ? 'ok' : 'info');
     } catch (e) {
       this.view.alerts.raise('error', e.message);

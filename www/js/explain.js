@@ -5,7 +5,18 @@
 // formula with today's values, and walks the ant on with "Next move"; the board shows the
 // ant's path so far and its candidates.
 
-const fmt = (v, d = 4) => (v == null ? '–' : Number(v).toPrecision(d));
+const SUPERSCRIPT = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+
+/** A number for people: `d` significant digits, and `2.65 × 10⁻¹⁰` rather than `2.646e-10`. */
+const fmt = (v, d = 4) => {
+  if (v == null) return '–';
+  const x = Number(v);
+  if (x !== 0 && (Math.abs(x) < 1e-3 || Math.abs(x) >= 1e6)) {
+    const [m, e] = x.toExponential(Math.min(d, 3) - 1).split('e');
+    return `${m} × 10${String(Number(e)).replace(/[-\d]/g, (c) => SUPERSCRIPT[c])}`;
+  }
+  return x.toPrecision(d);
+};
 const KIND_TEXT = {
   step: 'a roulette-wheel choice among its allowed neighbours',
   backtrack: 'a dead end: no allowed neighbour, so it steps back one cell (the dead cell stays taboo)',
@@ -42,7 +53,7 @@ export class ExplainPanel {
     this.formula = el('pre', { id: 'explain-formula', className: 'formula' });
     this.rows = el('tbody', { id: 'explain-rows' });
     this.rows.dataset.testid = 'explain-rows';
-    const head = el('tr', {}, ...['cell', 'τ^α', 'η^β', 'turn term', 'τ^α·η^β', 'p(i→j)'].map((t) => el('th', { scope: 'col' }, t)));
+    const head = el('tr', {}, ...['Cell (x, y)', 'Pheromone τ^α', 'Heuristic η^β', 'Turn term', 'Weight τ^α·η^β', 'Chance p(i→j)'].map((t) => el('th', { scope: 'col' }, t)));
     this.table = el('table', { className: 'explain-table' }, el('thead', {}, head), this.rows);
     this.wheel = el('div', { id: 'explain-wheel', className: 'wheel', role: 'img' });
     this.wheel.dataset.testid = 'explain-wheel';

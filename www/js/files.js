@@ -3,7 +3,7 @@
 // run report, the share link, and the map restored at the start from the link or storage.
 
 import * as storage from './storage.js';
-import { $, fmt } from './view.js';
+import { $, fmt, plural } from './view.js';
 
 /** Largest file the page reads (the parser's own limit is the same). */
 const MAX_FILE_BYTES = 40 * 1024 * 1024;
@@ -73,7 +73,8 @@ export class Files {
       this.controller.mapChanged();
       this.alerts.clear('file');
       const opt = world.optimal();
-      this.view.setStatus(`Loaded preset ${$('preset').selectedOptions[0].textContent} (${world.width()}x${world.height()})${opt == null ? ' — goal unreachable' : `, optimal length ${opt.toFixed(4)}`}${carvedNote(carved)}.`, 'ok');
+      const label = $('preset').selectedOptions[0].textContent.replace(/\s*\(\d+x\d+\)$/, '');
+      this.view.setStatus(`Loaded preset ${label} (${world.width()}x${world.height()})${opt == null ? ' — goal unreachable' : `, optimal length ${opt.toFixed(4)}`}${carvedNote(carved)}.`, 'ok');
       return true;
     } catch (e) {
       this.alerts.raise('file', `Preset not loaded: ${e.message}. The current map is kept.`);
@@ -122,7 +123,7 @@ export class Files {
     try {
       downloadBlob(new Blob([this.world.runReport()], { type: 'application/json' }), 'jpiaco-run.json');
       this.alerts.clear('export');
-      this.view.setStatus(`Saved the run report (${this.world.iteration()} iterations); "Open run report" runs it again exactly.`, 'ok');
+      this.view.setStatus(`Saved the run report (${plural(this.world.iteration(), 'iteration')}); "Open run report" runs it again exactly.`, 'ok');
     } catch (e) {
       this.alerts.raise('export', `No run report: ${e.message}`);
     }
@@ -155,10 +156,10 @@ export class Files {
     const bests = world.names.map((n) => `${n} best ${fmt(world.last[n] && world.last[n].bestLength)}`).join(', ');
     if (check.reproduced) {
       this.alerts.clear('report');
-      this.view.setStatus(`Opened ${file.name}: ${check.iterations} iterations run again, reproduced exactly (${bests}).`, 'ok');
+      this.view.setStatus(`Opened ${file.name}: ${plural(check.iterations, 'iteration')} run again, reproduced exactly (${bests}).`, 'ok');
     } else {
       this.alerts.raise('report', `Opened ${file.name}: run again, but it differs from the report: ${check.difference}.`);
-      this.view.setStatus(`Opened ${file.name}: ${check.iterations} iterations run again (${bests}).`);
+      this.view.setStatus(`Opened ${file.name}: ${plural(check.iterations, 'iteration')} run again (${bests}).`);
     }
   }
 

@@ -36,6 +36,9 @@ function tint(data, i, rgb, a) {
  * colour vision and in grey; stopping at blue keeps the strongest trails apart from the
  * walls (dark grey) and the start (green) and goal (red) markers.
  */
+/** The smallest radius of the S and G markers, in CSS px. */
+const MARKER_MIN_RADIUS = 7;
+
 export const PHEROMONE_STOPS = [
   [255, 255, 255], [253, 231, 37], [170, 220, 50], [94, 201, 98], [40, 174, 128],
   [33, 145, 140], [44, 114, 142], [59, 82, 139],
@@ -250,16 +253,21 @@ export class Board {
     this.ctx.setLineDash([]);
   }
 
+  // A marker is drawn last and at least MARKER_MIN_RADIUS CSS px, ringed in white, so S
+  // and G stay visible and labelled on any map size (a 512 map has sub-pixel cells).
   marker(x, y, colour, label) {
     const ctx = this.ctx;
     const c = this.cell;
-    const r = Math.max(4, c * 0.55);
+    const r = Math.max(MARKER_MIN_RADIUS, c * 0.55);
     const cx = (x + 0.5) * c;
     const cy = (y + 0.5) * c;
     ctx.fillStyle = colour;
+    ctx.strokeStyle = '#fff';
+    ctx.lineWidth = 2;
     ctx.beginPath();
     ctx.arc(cx, cy, r, 0, 2 * Math.PI);
     ctx.fill();
+    ctx.stroke();
     if (r >= 6) {
       ctx.fillStyle = '#fff';
       ctx.font = `bold ${Math.round(r * 1.2)}px system-ui, sans-serif`;

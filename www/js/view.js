@@ -13,6 +13,9 @@ export const EXACT_NAMES = Object.freeze({ jps: 'JPS', jps2: 'JPS2', jpsplus: 'J
 export const exactName = (r) => EXACT_NAMES[r.algo] || r.algo;
 export const fmt = (v, d = 4) => (v == null || Number.isNaN(v) ? '-' : Number(v).toFixed(d));
 
+/** `n` and its noun, plural when n is not 1 (`1 iteration`, `2 iterations`). */
+export const plural = (n, noun) => `${n} ${noun}${n === 1 ? '' : 's'}`;
+
 /** The speed slider's top position means "as fast as the machine allows". */
 const SPEED_MAX_POSITION = 61;
 const UNREACHABLE = 'Goal unreachable: no path joins S and G. Erase a wall or move a marker.';
@@ -139,12 +142,18 @@ export class View {
     this.invalidate();
   }
 
+  /** The size fields show the map loaded (they are also the size of the next generated one). */
+  showMapSize() {
+    $('map-w').value = String(this.world.width());
+    $('map-h').value = String(this.world.height());
+  }
+
   /** The exact search's line in the status. */
   showJpsStatus() {
     const r = this.world.jps;
     if (!r) return;
     if (!r.found) this.setStatus(`${exactName(r)} (exact): no path from S to G.`);
-    else this.setStatus(`${exactName(r)} (exact): optimal length ${r.length.toFixed(4)}, fewest turns ${this.world.fewestTurns}; ${r.jumpPoints.length} jump points on the path, ${r.generated.length} generated, ${r.expanded} expanded.`);
+    else this.setStatus(`Press Play to run both colonies. The dashed path is the optimum by ${exactName(r)} (exact): optimal length ${r.length.toFixed(4)}, fewest turns ${this.world.fewestTurns} (${r.jumpPoints.length} jump points, ${r.expanded} cells expanded).`);
   }
 
   // The unreachable and paused alerts follow the exact search: raised once per search that
@@ -185,7 +194,7 @@ export class View {
       $(`iteration-${name}`).textContent = String(s ? s.iteration : 0);
       $(`best-length-${name}`).textContent = s && s.bestLength != null ? s.bestLength.toFixed(4) : '-';
       const rec = recovery[name];
-      $(`recovery-${name}`).textContent = rec == null ? '-' : (rec === RECOVERY_PENDING ? 'not yet' : `${rec} iterations`);
+      $(`recovery-${name}`).textContent = rec == null ? '-' : (rec === RECOVERY_PENDING ? 'not yet' : plural(rec, 'iteration'));
       const sm = world.smoothed[name];
       $(`smoothed-length-${name}`).textContent = sm ? sm.length.toFixed(4) : '-';
       $(`turns-${name}`).textContent = s && s.bestTurns != null ? String(s.bestTurns) : '-';

@@ -139,8 +139,15 @@ export class World {
     if (rec) {
       this.edits.push(rec.iteration);
       this.optimumPoints.push([rec.iteration, rec.optimal]);
-      // A best on the old map may be gone; its smoothed form comes back with the next best.
+      // A best on the old map may be gone; its smoothed form comes back with the next best,
+      // and a board whose best is gone shows none until it finds one.
       this.smoothed = this.perBoard(() => null);
+      for (const name of this.names) {
+        const s = this.last[name];
+        if (s && s.bestLength != null && this.views[name].bestPath().length === 0) {
+          this.last[name] = { ...s, bestLength: null, bestTurns: null, bestTotalTurnDeg: null, bestMaxTurnDeg: null };
+        }
+      }
     }
     return rec;
   }
