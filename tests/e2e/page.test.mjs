@@ -835,3 +835,31 @@ test('the chart: a y-axis label, round ticks, the legend above the curves with t
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('the boards from the keyboard: Tab to a board, arrows move a cursor, Enter toggles a wall (one undoable stroke); the cell readout names the cell', async () => {
+  const page = await fresh();
+  await page.focus('[data-testid=grid]');
+  assert.match(await text(page, 'cell-info'), /^JPIACO board, cell \(0, 0\): the start S\./);
+  // Find a free cell right of the start, reached with arrow keys.
+  const target = await page.evaluate(() => { const c = jpiacoPage.world.cells(); for (let x = 1; x < 20; x++) if (!c[20 + x]) return x; return -1; });
+  assert.ok(target > 0);
+  await page.keyboard.press('ArrowDown');
+  for (let k = 0; k < target; k++) await page.keyboard.press('ArrowRight');
+  assert.match(await text(page, 'cell-info'), new RegExp(`cell \\(${target}, 1\\): free\\.`));
+  assert.equal(await page.textContent('[data-testid=state]'), 'idle', 'the arrow keys did not step the run');
+  await page.keyboard.press('Enter');
+  const at = 20 + target;
+  assert.equal(await page.evaluate((i) => jpiacoPage.world.cells()[i], at), 1, 'Enter walls the cell');
+  assert.match(await text(page, 'cell-info'), /: a wall\./);
+  await page.keyboard.press(' ');
+  assert.equal(await page.evaluate((i) => jpiacoPage.world.cells()[i], at), 0, 'Space on the board toggles it back');
+  assert.equal(await page.textContent('[data-testid=state]'), 'idle', 'Space on a board does not play');
+  await page.click('[data-testid=undo]');
+  assert.equal(await page.evaluate((i) => jpiacoPage.world.cells()[i], at), 1, 'each toggle is one stroke for undo');
+  // The pointer reads a cell too.
+  const [px, py] = await cellPoint(page, 'grid-aco', 19, 19);
+  await page.mouse.move(px, py);
+  assert.match(await text(page, 'cell-info'), /^Classic ACO board, cell \(19, 19\): the goal G\./);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

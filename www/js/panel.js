@@ -43,6 +43,8 @@ export function bindPanel({ world, view, controller, files, lesson }) {
     end: () => controller.strokeEnded(),
     error: (e) => view.alerts.raise('error', e.message),
     pick: (x, y) => controller.send('pick', name, x, y),
+    hover: (x, y) => view.showCell(name, x, y),
+    redraw: () => view.invalidate(),
   });
   for (const name of world.names) attachPointer(view.boards[name], world, hooks(name));
 

@@ -2,7 +2,8 @@
 // starts on a free cell paints walls, one that starts on a wall erases; starting on S or G
 // drags that marker. Consecutive pointer positions are joined by paintLine, so a fast drag
 // leaves no gaps. While `hooks.pick` takes a click (the "Explain a move" panel is open), a
-// press picks the cell instead of painting.
+// press picks the cell instead of painting. From the keyboard, a focused board has a cursor
+// cell: the arrow keys move it, Enter (or Space) toggles its wall as a one-cell stroke.
 
 export function attachPointer(board, world, hooks) {
   const canvas = board.canvas;
@@ -28,6 +29,8 @@ export function attachPointer(board, world, hooks) {
   });
 
   canvas.addEventListener('pointermove', (ev) => {
+    const hover = board.cellAt(ev);
+    if (hover && hooks.hover) hooks.hover(hover[0], hover[1]);
     if (!mode) return;
     const cell = board.cellAt(ev);
     if (!cell || (last && cell[0] === last[0] && cell[1] === last[1])) return;
@@ -45,6 +48,46 @@ export function attachPointer(board, world, hooks) {
   };
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
+
+  // ---- the keyboard cursor ----
+  canvas.tabIndex = 0;
+  canvas.addEventListener('focus', () => {
+    if (!board.cursor) board.cursor = world.start();
+    hooks.hover(...board.cursor);
+    hooks.redraw();
+  });
+  canvas.addEventListener('blur', () => {
+    board.cursor = null;
+    hooks.redraw();
+  });
+  const MOVES = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+  canvas.addEventListener('keydown', (ev) => {
+    const move = MOVES[ev.key];
+    if (!move && ev.key !== 'Enter' && ev.key !== ' ') return;
+    // The board's own keys: not the page's (→ steps the run, Space plays) while it has focus.
+    ev.preventDefault();
+    ev.stopPropagation();
+    const [x, y] = board.cursor || world.start();
+    if (move) {
+      const step = ev.shiftKey ? 5 : 1;
+      board.cursor = [Math.min(Math.max(x + move[0] * step, 0), world.width() - 1), Math.min(Math.max(y + move[1] * step, 0), world.height() - 1)];
+      hooks.hover(...board.cursor);
+      hooks.redraw();
+      return;
+    }
+    if (hooks.pick && hooks.pick(x, y)) return;
+    const [sx, sy] = world.start();
+    const [gx, gy] = world.goal();
+    if ((x === sx && y === sy) || (x === gx && y === gy)) return;
+    mode = world.cells()[y * world.width() + x] ? 'erase' : 'paint';
+    hooks.begin(mode);
+    last = null;
+    apply([x, y]);
+    const was = mode;
+    mode = null;
+    hooks.end(was);
+    hooks.hover(x, y);
+  });
 
   function apply(cell) {
     const [x, y] = cell;

@@ -88,6 +88,8 @@ export class Board {
     this.cell = 1;
     this.w = 0;
     this.h = 0;
+    /** The keyboard cursor's cell ([x, y]) while the board has focus, else null. */
+    this.cursor = null;
   }
 
   /**
@@ -217,6 +219,20 @@ export class Board {
     const [gx, gy] = planner.goal();
     this.marker(sx, sy, '#1b8a3a', 'S');
     this.marker(gx, gy, '#c0392b', 'G');
+    if (this.cursor) {
+      // The keyboard cursor: a dark frame with a white casing, at least 8 CSS px.
+      const c = this.cell;
+      const side = Math.max(8, c);
+      const [x, y] = this.cursor;
+      const left = (x + 0.5) * c - side / 2;
+      const top = (y + 0.5) * c - side / 2;
+      ctx.lineWidth = 3;
+      ctx.strokeStyle = '#fff';
+      ctx.strokeRect(left, top, side, side);
+      ctx.lineWidth = 1.5;
+      ctx.strokeStyle = '#1d2330';
+      ctx.strokeRect(left, top, side, side);
+    }
   }
 
   centre(i) {

@@ -142,6 +142,15 @@ export class View {
     this.invalidate();
   }
 
+  /** The cell under the pointer or the keyboard cursor, in words: its coordinates and what it is. */
+  showCell(name, x, y) {
+    const w = this.world;
+    const [sx, sy] = w.start();
+    const [gx, gy] = w.goal();
+    const what = x === sx && y === sy ? 'the start S' : x === gx && y === gy ? 'the goal G' : w.cells()[y * w.width() + x] ? 'a wall' : 'free';
+    $('cell-info').textContent = `${name === 'aco' ? 'Classic ACO' : 'JPIACO'} board, cell (${x}, ${y}): ${what}. x runs 0 to ${w.width() - 1} left to right, y 0 to ${w.height() - 1} top to bottom.`;
+  }
+
   /** The size fields show the map loaded (they are also the size of the next generated one). */
   showMapSize() {
     $('map-w').value = String(this.world.width());
