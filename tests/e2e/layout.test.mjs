@@ -147,14 +147,21 @@ test('1280x800 during a run on a random 100x100 map: still all in view', async (
   await page.close();
 });
 
-test('390x844: everything below the boards, no horizontal scroll, a tap paints a wall', async () => {
+test('390x844: both boards side by side and Play on the first screen, the rest below, no horizontal scroll, a tap paints a wall', async () => {
   const page = await fresh(phone);
   await assertNoHorizontalScroll(page, 'classic20');
   await assertSquareCells(page, 'classic20');
+  for (const s of ['[data-testid=grid-aco]', '[data-testid=grid]', '[data-testid=play]']) await assertInView(page, s);
   const order = await page.evaluate(() => ['grid-aco', 'grid', 'play', 'stats', 'exports', 'params'].map((id) => document.getElementById(id).getBoundingClientRect().toJSON()));
-  for (let k = 1; k < order.length; k++) assert.ok(order[k].top >= order[k - 1].bottom - 1, `item ${k} of the phone order is not below item ${k - 1}`);
-  const board = order[1];
-  assert.ok(board.width >= PHONE.width - 40, `the JPIACO board is ${board.width}px wide on a ${PHONE.width}px phone`);
+  const [aco, board] = order;
+  assert.ok(Math.abs(aco.top - board.top) <= 1 && board.left >= aco.right - 1, 'the boards side by side');
+  for (let k = 3; k < order.length; k++) assert.ok(order[k].top >= order[k - 1].bottom - 1, `item ${k} of the phone order is not below item ${k - 1}`);
+  assert.ok(order[2].top >= board.bottom - 1, 'Play under the boards');
+  assert.ok(board.width >= (PHONE.width - 40) / 2, `the JPIACO board is ${board.width}px wide on a ${PHONE.width}px phone`);
+  // Touch targets of at least 44 px, no keyboard hint on a touch screen.
+  const small = await page.evaluate(() => [...document.querySelectorAll('button')].filter((b) => b.offsetParent && b.getBoundingClientRect().height < 44).map((b) => b.id || b.textContent));
+  assert.deepEqual(small, []);
+  assert.equal(await page.evaluate(() => getComputedStyle(document.querySelector('.keys')).display), 'none');
   await page.screenshot({ path: join(shots, 'phone-390x844.png') });
 
   // A tap on a free cell of the JPIACO board paints it, on both boards.
@@ -207,6 +214,11 @@ test('390x844: everything below the boards, no horizontal scroll, a tap paints a
     await assertSquareCells(page, `phone ${w}x${h}`);
     await assertNoHorizontalScroll(page, `phone ${w}x${h}`);
   }
+  // The explain panel open: its table scrolls inside the panel, the page does not.
+  await page.click('[data-testid=step]');
+  await page.click('[data-testid=explain]');
+  await page.waitForSelector('[data-testid=explain-panel]:not([hidden])');
+  await assertNoHorizontalScroll(page, 'the explain panel open');
   assert.deepEqual(page.errors, []);
   await page.close();
 });

@@ -97,12 +97,22 @@ export class Board {
    * a cell when the map is larger than the space: the board never overflows or stretches).
    */
   layout(w, h, maxW, maxH) {
-    const cell = Math.min(maxW / w, maxH / h);
+    const fit = Math.min(maxW / w, maxH / h);
+    // Whole CSS pixels, the shorter side first and the longer one from it, so the cells stay
+    // square to under a pixel over the whole board (small boards of long maps included).
+    let cssW;
+    let cssH;
+    if (w >= h) {
+      cssH = Math.floor(h * fit);
+      cssW = Math.floor((cssH * w) / h);
+    } else {
+      cssW = Math.floor(w * fit);
+      cssH = Math.floor((cssW * h) / w);
+    }
+    const cell = cssW / w;
     this.cell = cell;
     this.w = w;
     this.h = h;
-    const cssW = Math.floor(w * cell);
-    const cssH = Math.floor(h * cell);
     const dpr = window.devicePixelRatio || 1;
     this.canvas.style.width = `${cssW}px`;
     this.canvas.style.height = `${cssH}px`;
