@@ -3,7 +3,7 @@
 # Usage: scripts/setup.sh [native|wasm|all]   (default: all)
 #   native: nothing beyond cargo (the core and the CLI)
 #   wasm:   wasm32 target, wasm-bindgen-cli (pinned to Cargo.lock), wasm-pack, trunk,
-#           chromium + chromedriver (apt), playwright-core (npm, in tests/e2e), and the
+#           chromium + chromedriver (apt), playwright-core and axe-core (npm, in tests/e2e), and the
 #           crates of every target (cargo fetch), so later builds need no network.
 # wasm-opt is not used: Debian's binaryen (108) breaks the externref table that
 # wasm-bindgen 0.2.130 emits (the page fails with "WebAssembly.Table.set(): Argument 1 is
@@ -78,8 +78,8 @@ install_wasm() {
     background apt apt_packages $missing
   fi
   if [ -f tests/e2e/package.json ] && { [ ! -d tests/e2e/node_modules/playwright-core ] ||
-    [ ! -d tests/e2e/node_modules/typescript ]; }; then
-    log "installing playwright-core and typescript (npm, no browser download; in the background)"
+    [ ! -d tests/e2e/node_modules/typescript ] || [ ! -d tests/e2e/node_modules/axe-core ]; }; then
+    log "installing playwright-core, typescript and axe-core (npm, no browser download; in the background)"
     background npm timed npm env -C tests/e2e npm install --no-audit --no-fund --silent
   fi
   background cargo-fetch timed cargo-fetch cargo fetch --quiet

@@ -863,3 +863,33 @@ test('the boards from the keyboard: Tab to a board, arrows move a cursor, Enter 
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+/** axe-core's WCAG 2.1 A/AA and best-practice violations on the page as it is now. */
+async function axeViolations(page) {
+  const { readFileSync } = await import('node:fs');
+  if (!(await page.evaluate(() => typeof window.axe === 'object'))) {
+    // Through the devtools protocol, which the page's Content-Security-Policy does not cover.
+    await page.evaluate(readFileSync(join(here, 'node_modules', 'axe-core', 'axe.min.js'), 'utf8'));
+  }
+  return page.evaluate(async () => {
+    const r = await window.axe.run(document, { runOnly: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'] });
+    return r.violations.map((v) => `${v.id} (${v.impact}): ${v.help} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+  });
+}
+
+test('axe-core finds no violation on the page, with the explain panel open, and in the lesson', { timeout: 120000 }, async () => {
+  const page = await fresh();
+  assert.deepEqual(await axeViolations(page), [], 'the page');
+  await page.click('[data-testid=step]');
+  await page.click('[data-testid=explain]');
+  await page.waitForSelector('[data-testid=explain-panel]:not([hidden])');
+  assert.deepEqual(await axeViolations(page), [], 'the explain panel open');
+  await page.click('[data-testid=lesson-start]');
+  await page.waitForFunction(() => document.body.dataset.lessonStep === '1');
+  await page.evaluate(() => jpiacoPage.setSpeed(61));
+  await page.click('[data-testid=lesson-run]');
+  await untilState(page, 'finished', 60000);
+  assert.deepEqual(await axeViolations(page), [], 'the lesson with a measured row');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
