@@ -294,3 +294,22 @@ test('the pheromone legend: a light low end, a dark high end, next to the boards
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('1280x800: the lesson under the boards, a step run with its row (screenshot)', { timeout: 120000 }, async () => {
+  const page = await fresh(laptop);
+  await page.click('[data-testid=lesson-start]');
+  await page.waitForFunction(() => document.body.dataset.lessonStep === '1');
+  await page.evaluate(() => jpiacoPage.setSpeed(61));
+  for (let k = 1; k <= 2; k++) {
+    await page.click('[data-testid=lesson-run]');
+    await page.waitForSelector(`[data-testid=lesson-rows] tr[data-step="${k}"]`, { timeout: 60000 });
+    if (k < 2) {
+      await page.click('[data-testid=lesson-next]');
+      await page.waitForFunction(() => document.body.dataset.lessonStep === '2');
+    }
+  }
+  await assertNoHorizontalScroll(page, 'the lesson open');
+  await page.screenshot({ path: join(shots, 'lesson-1280x800.png'), fullPage: true });
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
