@@ -45,6 +45,8 @@ const cellAt = (page, x, y) => page.evaluate(([x, y]) => jpiacoPage.world.cells(
 const alertCount = (page) => page.evaluate(() => document.querySelectorAll('[data-testid=alerts] li').length);
 
 async function paintCell(page, x, y) {
+  // In view first: a click on a control further down may have scrolled the board away.
+  await page.locator('[data-testid=grid]').scrollIntoViewIfNeeded();
   const box = await page.locator('[data-testid=grid]').boundingBox();
   const { w, h } = await page.evaluate(() => ({ w: jpiacoPage.world.width(), h: jpiacoPage.world.height() }));
   await page.mouse.click(box.x + ((x + 0.5) / w) * box.width, box.y + ((y + 0.5) / h) * box.height);

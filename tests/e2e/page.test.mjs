@@ -54,6 +54,8 @@ const num = async (page, id) => Number(await text(page, id));
 
 /** Page coordinates of the centre of cell (x, y) on a board canvas. */
 async function cellPoint(page, testid, x, y) {
+  // In view first: a click on a control further down may have scrolled the board away.
+  await page.locator(`[data-testid=${testid}]`).scrollIntoViewIfNeeded();
   const box = await page.locator(`[data-testid=${testid}]`).boundingBox();
   const { w, h } = await page.evaluate(() => ({ w: jpiacoPage.world.width(), h: jpiacoPage.world.height() }));
   return [box.x + ((x + 0.5) / w) * box.width, box.y + ((y + 0.5) / h) * box.height];
@@ -890,6 +892,19 @@ test('axe-core finds no violation on the page, with the explain panel open, and 
   await page.click('[data-testid=lesson-run]');
   await untilState(page, 'finished', 60000);
   assert.deepEqual(await axeViolations(page), [], 'the lesson with a measured row');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('every stats row explains itself: a tooltip on its header and an entry in "What the rows mean"', async () => {
+  const page = await fresh();
+  const rows = await page.evaluate(() => [...document.querySelectorAll('#stats tbody th')].map((th) => [th.textContent, th.title]));
+  assert.ok(rows.length >= 9);
+  const terms = await page.evaluate(() => [...document.querySelectorAll('[data-testid=glossary] dt')].map((dt) => dt.textContent));
+  for (const [name, title] of rows) {
+    assert.ok(title.length > 20, `${name}: no tooltip`);
+    assert.ok(terms.includes(name), `${name}: not in the glossary`);
+  }
   assert.deepEqual(page.errors, []);
   await page.close();
 });

@@ -347,6 +347,7 @@ export class Controller {
     if (!this.explain.open || !this.explainable()) return false;
     try {
       if (!this.explain.showAt(name, x, y)) this.view.setStatus(`No ant of the last iteration walked through (${x}, ${y}) on this board.`, 'error');
+      else this.view.setStatus(`Explaining ant ${this.explain.move.ant + 1} of ${name === 'aco' ? 'classic ACO' : 'JPIACO'} at (${x}, ${y}): "Next move" walks it on.`);
     } catch (e) {
       this.view.alerts.raise('error', e.message);
     }
