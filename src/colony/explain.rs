@@ -436,6 +436,8 @@ pub struct Formula {
     pub max_backtracks: Option<u32>,
     /// The rule in words with the values filled in, one formula a line.
     pub text: String,
+    /// Every term of `text`, with what it means (in the order the text first uses them).
+    pub terms: Vec<(&'static str, &'static str)>,
 }
 
 /// The choice rule of `colony`'s ants with its current values.
@@ -485,8 +487,36 @@ pub fn formula(colony: &Colony) -> Formula {
         dead_end: p.dead_end,
         move_budget: colony.seen_move_budget(),
         max_backtracks: p.max_backtracks,
+        terms: terms_of(&text),
         text,
     }
+}
+
+/// The terms the formulas use, each with what it means, for a reader who has not seen them.
+const TERMS: [(&str, &str); 13] = [
+    ("p(i->j)", "the chance that the ant on cell i steps to cell j"),
+    ("tau_j", "the pheromone on cell j (raised to alpha, the pheromone exponent)"),
+    ("eta_ij", "the heuristic of the step from i to j: how good it looks before any pheromone (raised to beta)"),
+    ("A(i)", "the cells the ant on i may step to: free, not yet on its path, allowed by the diagonal rule"),
+    ("d(j, G)", "the straight-line distance from j to the goal G"),
+    ("G", "the goal cell"),
+    ("theta_ij", "the turn the step makes against the ant's heading, in degrees"),
+    ("detour_ij", "what the step adds to the way to G against the octile distance (0 on a straight way there)"),
+    ("c(i, j)", "the step's length: 1 straight, sqrt 2 diagonal"),
+    ("h(j)", "the octile distance from j to G, which ignores walls"),
+    ("extra_ij", "1 when the step turns, else 0"),
+    ("regret_ij", "what the step gives away against a shortest path, read from the exact distance field (the oracle)"),
+    ("D(j)", "the exact distance from j to G round the walls: an exact search's result (the oracle)"),
+];
+
+/// The terms of [`TERMS`] that `text` uses, in the order it first uses them.
+fn terms_of(text: &str) -> Vec<(&'static str, &'static str)> {
+    let mut found: Vec<(usize, (&str, &str))> = TERMS
+        .iter()
+        .filter_map(|&(t, m)| text.find(t).map(|at| (at, (t, m))))
+        .collect();
+    found.sort_by_key(|&(at, _)| at);
+    found.into_iter().map(|(_, t)| t).collect()
 }
 
 #[cfg(test)]
@@ -539,6 +569,10 @@ mod tests {
         let f = formula(&colony(Params::classic()));
         assert_eq!(f.heuristic, Heuristic::Distance);
         assert!(f.text.contains("tau_j^1 * eta_ij^7"), "{}", f.text);
+        let named: Vec<&str> = f.terms.iter().map(|t| t.0).collect();
+        for t in ["p(i->j)", "tau_j", "eta_ij", "A(i)"] {
+            assert!(named.contains(&t), "{t} undefined: {named:?}");
+        }
         assert!(f.text.contains("eta = 100 when j = G"), "{}", f.text);
         let f = formula(&colony(Params::default()));
         assert_eq!(f.heuristic, Heuristic::DetourTurns);

@@ -124,6 +124,17 @@ pub(super) fn formula_object(f: &explain::Formula) -> Object {
     set(&o, "moveBudget", f.move_budget);
     set(&o, "maxBacktracks", opt_u32(f.max_backtracks));
     set(&o, "text", f.text.as_str());
+    let terms: Array = f
+        .terms
+        .iter()
+        .map(|(term, meaning)| {
+            let t = Object::new();
+            set(&t, "term", *term);
+            set(&t, "meaning", *meaning);
+            JsValue::from(t)
+        })
+        .collect();
+    set(&o, "terms", terms);
     o
 }
 

@@ -274,6 +274,8 @@ export interface ExplainFormula {
     maxBacktracks: number | null;
     /** The formulas with the values filled in, one a line. */
     text: string;
+    /** Every term of `text` with what it means, in the order the text first uses them. */
+    terms: { term: string; meaning: string }[];
 }
 /** A switch preset (`Planner.switchPresets()`). */
 export interface SwitchPreset {

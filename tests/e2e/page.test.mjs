@@ -632,6 +632,8 @@ test('explain a move: the candidates of the chosen cell, probabilities summing t
     await page.click('[data-testid=explain-next]');
   }
   assert.ok((await page.textContent('#explain-formula')).includes('p(i'), 'the formula with its values');
+  const terms = await page.locator('#explain-terms dt').allTextContents();
+  for (const t of ['p(i->j)', 'tau_j', 'eta_ij']) assert.ok(terms.includes(t), `the formula's term ${t} is defined under it: ${terms}`);
   // A click on a cell of an ant's path on the classic board explains that ant's move there.
   const aco = await antPath('aco', 0);
   const cell = aco[Math.min(3, aco.length - 2)];

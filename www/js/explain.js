@@ -51,6 +51,7 @@ export class ExplainPanel {
     this.title = el('h2', { id: 'explain-title' }, 'Explain a move');
     this.what = el('p', { id: 'explain-what' });
     this.formula = el('pre', { id: 'explain-formula', className: 'formula' });
+    this.terms = el('dl', { id: 'explain-terms', className: 'terms' });
     this.rows = el('tbody', { id: 'explain-rows' });
     this.rows.dataset.testid = 'explain-rows';
     const head = el('tr', {}, ...['Cell (x, y)', 'Pheromone τ^α', 'Heuristic η^β', 'Turn term', 'Weight τ^α·η^β', 'Chance p(i→j)'].map((t) => el('th', { scope: 'col' }, t)));
@@ -64,7 +65,7 @@ export class ExplainPanel {
     this.close.dataset.testid = 'explain-close';
     this.next.addEventListener('click', () => this.step());
     this.close.addEventListener('click', () => this.hide());
-    p.append(this.title, this.what, this.table, this.wheel, this.drawText, this.formula, el('div', { className: 'buttons' }, this.next, this.close));
+    p.append(this.title, this.what, this.table, this.wheel, this.drawText, this.formula, el('p', { className: 'muted' }, 'where'), this.terms, el('div', { className: 'buttons' }, this.next, this.close));
   }
 
   get open() { return !this.panel.hidden; }
@@ -126,6 +127,14 @@ export class ExplainPanel {
     this.title.textContent = `Explain a move: ${this.board === 'aco' ? 'classic ACO' : 'JPIACO'}, ant ${m.ant + 1}, move ${m.index + 1}`;
     this.what.textContent = `At cell (${m.x}, ${m.y}): ${KIND_TEXT[m.kind] || m.kind}.`;
     this.formula.textContent = f.text;
+    // Where: every term of the formula in words (from Rust, with the formula).
+    this.terms.replaceChildren(...f.terms.flatMap(({ term, meaning }) => {
+      const dt = document.createElement('dt');
+      dt.textContent = term;
+      const dd = document.createElement('dd');
+      dd.textContent = meaning;
+      return [dt, dd];
+    }));
     const rows = (m.candidates || []).map((c) => {
       const tr = document.createElement('tr');
       tr.dataset.testid = 'explain-candidate';
