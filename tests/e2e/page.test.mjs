@@ -712,6 +712,7 @@ test('the lesson: each step sets its map, switches and text, runs, and adds its 
     assert.equal(row[1], last.bestLength.toFixed(4));
     assert.equal(row[2], String(last.bestTurns));
     assert.equal(row[3], String(last.stabilizedAt));
+    assert.equal(row[5], (await page.evaluate(() => jpiacoPage.world.last.aco.bestLength)).toFixed(4), 'the classic board, the control');
     if (k === 0) assert.equal(row[4], '-');
     else assert.match(row[4], /^length (±0|[+−]\d+\.\d{4}), turns (±0|[+−]\d+), stabilized (±0|[+−]\d+)$/, row[4]);
     if (step.eventCount > 0) {

@@ -172,10 +172,12 @@ export class Lesson {
   finished() {
     if (this.running < 0 || !this.lesson) return;
     const s = this.world.last.jpiaco;
+    const control = this.world.last.aco;
     this.rows[this.running] = {
       best: s ? s.bestLength : null,
       turns: s ? s.bestTurns : null,
       stabilized: s ? s.stabilizedAt : null,
+      classic: control ? control.bestLength : null,
     };
     this.running = -1;
     this.showRows();
@@ -193,7 +195,7 @@ export class Lesson {
       const against = !before || before.best == null || r.best == null
         ? '-'
         : `length ${signed(r.best - before.best)}, turns ${signed(r.turns - before.turns, 0)}, stabilized ${signed(r.stabilized - before.stabilized, 0)}`;
-      for (const v of [this.lesson.steps[k].title, fmt(r.best), r.turns ?? '-', r.stabilized ?? '-', against]) {
+      for (const v of [this.lesson.steps[k].title, fmt(r.best), r.turns ?? '-', r.stabilized ?? '-', against, fmt(r.classic)]) {
         const td = document.createElement('td');
         td.textContent = String(v);
         tr.append(td);
