@@ -186,23 +186,21 @@ impl Params {
 
     /// These settings with every switch as the defaults have it (JPIACO), the rest kept.
     pub fn with_default_switches(&self) -> Params {
-        let mut p = self.clone();
-        for (name, v) in Params::default().fields() {
-            if spec_of(name).is_some_and(|s| s.kind == Kind::Switch) {
-                p.set_field(name, &v)
-                    .expect("every switch is a boolean parameter");
-            }
-        }
-        p
+        self.with_defaults_where(|s| s.kind == Kind::Switch)
     }
 
     /// These settings with every field of `group` as the defaults have it, the rest kept
     /// (`Group::Jpiaco`: the switches and the settings only they read, so what makes the
     /// colony JPIACO is the defaults' and the shared settings are these).
     pub fn with_defaults_of(&self, group: Group) -> Params {
+        self.with_defaults_where(|s| s.group == group)
+    }
+
+    /// These settings with the fields whose spec `take` picks as the defaults have them.
+    fn with_defaults_where(&self, take: impl Fn(&Spec) -> bool) -> Params {
         let mut p = self.clone();
         for (name, v) in Params::default().fields() {
-            if spec_of(name).is_some_and(|s| s.group == group) {
+            if spec_of(name).is_some_and(&take) {
                 p.set_field(name, &v)
                     .expect("a default value is valid for its own field");
             }
