@@ -162,6 +162,12 @@ test('390x844: both boards side by side and Play on the first screen, the rest b
   const small = await page.evaluate(() => [...document.querySelectorAll('button')].filter((b) => b.offsetParent && b.getBoundingClientRect().height < 44).map((b) => b.id || b.textContent));
   assert.deepEqual(small, []);
   assert.equal(await page.evaluate(() => getComputedStyle(document.querySelector('.keys')).display), 'none');
+  // Play, Step and Undo in the bar that stays at the bottom while the page scrolls.
+  const bar = await page.evaluate(() => {
+    const c = document.getElementById('controls');
+    return { sticky: getComputedStyle(c).position, has: ['play', 'step', 'undo'].every((id) => c.contains(document.getElementById(id))) };
+  });
+  assert.deepEqual(bar, { sticky: 'sticky', has: true });
   await page.screenshot({ path: join(shots, 'phone-390x844.png') });
 
   // A tap on a free cell of the JPIACO board paints it, on both boards.
