@@ -123,8 +123,15 @@ for (const file of files(root)) {
   modules.set(moduleOf(file), { code: text, facade: isModFile && rest === '', items });
 }
 
+const reexported = new Map();
+
 /** A module's `pub use` re-exports: item name -> path, and the paths re-exported whole. */
 function reexports(name) {
+  if (!reexported.has(name)) reexported.set(name, readReexports(name));
+  return reexported.get(name);
+}
+
+function readReexports(name) {
   const named = new Map();
   const globs = [];
   for (const m of modules.get(name).code.matchAll(/\bpub(?:\([^)]*\))?\s+use\s+([^;]*);/g)) {

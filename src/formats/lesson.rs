@@ -53,7 +53,11 @@ pub struct LessonMap {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct LessonFile {
+    // Checked on the raw JSON first (a lesson of another version is named as such); kept
+    // here so `deny_unknown_fields` admits them.
+    #[allow(dead_code)]
     format: String,
+    #[allow(dead_code)]
     version: u32,
     title: String,
     steps: Vec<StepFile>,
@@ -163,8 +167,6 @@ pub fn parse_lesson(text: &str) -> Result<Lesson, Error> {
         }
     }
     let file: LessonFile = serde_json::from_value(head).map_err(|e| bad(e.to_string()))?;
-    let _ = file.format;
-    let _ = file.version;
     if file.steps.is_empty() || file.steps.len() > MAX_STEPS {
         return Err(bad(format!(
             "\"steps\" must hold 1 to {MAX_STEPS} steps, got {}",

@@ -210,6 +210,9 @@ pub(super) fn lesson_object(l: &Lesson) -> Object {
             set(&step, "params", params_object(&s.params));
             set(&step, "events", s.events_text.as_str());
             set(&step, "eventCount", s.events.len() as u32);
+            let mut at: Vec<u32> = s.events.iter().map(|e| e.iteration).collect();
+            at.dedup();
+            set(&step, "eventIterations", Uint32Array::from(&at[..]));
             JsValue::from(step)
         })
         .collect();

@@ -309,6 +309,8 @@ export interface LessonStep {
     /** The change script run during the step (may be empty). */
     events: string;
     eventCount: number;
+    /** The iterations the script's events come before, ascending. */
+    eventIterations: Uint32Array;
 }
 /** A lesson (`Planner.parseLesson`). */
 export interface Lesson {

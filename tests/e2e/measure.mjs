@@ -1,6 +1,7 @@
 // Measures the built page in headless Chromium: frames per second while both colonies run
 // (50 ants each, speed "max") on random maps, the time to draw one frame, and the wasm size.
-// Usage: node tests/e2e/measure.mjs [SIDE ...]   (default 100 256). Prints JSON and a table.
+// Usage: node tests/e2e/measure.mjs [SIDE | mazeSIDE ...]   (default 100 256): a random map of
+// that side, or (`maze256`) a maze. Prints JSON and a table, with the longest frame seen.
 import { readdirSync, statSync, readFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { dirname, join } from 'node:path';
@@ -11,8 +12,8 @@ import { launch } from './browser.mjs';
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..', '..');
 const dist = join(root, 'dist');
-const sides = process.argv.slice(2).map(Number).filter((n) => n > 0);
-const SIDES = sides.length ? sides : [100, 256];
+const args = process.argv.slice(2).filter((a) => /^(maze)?\d+$/.test(a));
+const MAPS = (args.length ? args : ['100', '256']).map((a) => ({ maze: a.startsWith('maze'), side: Number(a.replace('maze', '')) }));
 const WARM_MS = 1500;
 const MEASURE_MS = 5000;
 const DENSITY = 0.2;
@@ -24,18 +25,27 @@ const wasmGzip = gzipSync(readFileSync(join(dist, wasmFile))).length;
 const { server, url } = await serve(dist);
 const ctx = await launch();
 const results = [];
-for (const side of SIDES) {
+for (const { maze, side } of MAPS) {
   const page = await ctx.newPage();
   await page.goto(url);
   await page.waitForSelector('body[data-ready=true]');
-  // A seed whose random map joins the corners.
-  const seed = await page.evaluate(({ side, d }) => {
-    for (let s = 1; s < 200; s++) {
-      jpiacoPage.loadRandom(side, side, d, s);
-      if (jpiacoPage.world.optimal() != null) return s;
-    }
-    throw new Error('no connected random map');
-  }, { side, d: DENSITY });
+  let seed = null;
+  if (maze) {
+    // The maze preset (a fresh seed; every maze joins its corners).
+    await page.fill('#map-w', String(side));
+    await page.fill('#map-h', String(side));
+    await page.selectOption('[data-testid=preset]', 'maze');
+    await page.waitForFunction((n) => jpiacoPage.world.width() === n, side);
+  } else {
+    // A seed whose random map joins the corners.
+    seed = await page.evaluate(({ side, d }) => {
+      for (let s = 1; s < 200; s++) {
+        jpiacoPage.loadRandom(side, side, d, s);
+        if (jpiacoPage.world.optimal() != null) return s;
+      }
+      throw new Error('no connected random map');
+    }, { side, d: DENSITY });
+  }
   await page.evaluate(() => jpiacoPage.setSpeed(61));
   await page.fill('#param-iterations', '1000000');
   await page.dispatchEvent('#param-iterations', 'change');
@@ -46,13 +56,17 @@ for (const side of SIDES) {
     let frames = 0;
     let draw = 0;
     let step = 0;
+    let worst = 0;
     const t0 = performance.now();
+    let last = t0;
     const tick = (now) => {
       frames++;
+      worst = Math.max(worst, now - last);
+      last = now;
       draw += jpiacoPage.drawMs();
       step += jpiacoPage.stepMs();
       if (now - t0 < ms) requestAnimationFrame(tick);
-      else resolve({ fps: (frames * 1000) / (now - t0), itPerS: ((jpiacoPage.world.iteration() - it0) * 1000) / (now - t0), drawMs: draw / frames, stepMs: step / frames, state: jpiacoPage.machine.state });
+      else resolve({ fps: (frames * 1000) / (now - t0), itPerS: ((jpiacoPage.world.iteration() - it0) * 1000) / (now - t0), drawMs: draw / frames, stepMs: step / frames, worstFrameMs: worst, state: jpiacoPage.machine.state });
     };
     requestAnimationFrame(tick);
   }), MEASURE_MS);
@@ -62,7 +76,8 @@ for (const side of SIDES) {
     aco: document.querySelector('[data-testid=best-length-aco]').textContent,
     jpiaco: document.querySelector('[data-testid=best-length-jpiaco]').textContent,
   }));
-  results.push({ map: `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`, ants: 50, ...m, best });
+  const map = maze ? `${side}x${side} maze` : `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`;
+  results.push({ map, ants: 50, ...m, best });
   await page.close();
 }
 await ctx.close();
@@ -72,7 +87,7 @@ const out = { wasm: { file: wasmFile, bytes: wasmBytes, gzip_bytes: wasmGzip }, 
 mkdirSync(join(root, 'bench-out'), { recursive: true });
 writeFileSync(join(root, 'bench-out', 'page.json'), JSON.stringify(out, null, 2));
 console.log(JSON.stringify(out, null, 2));
-console.log('\n| map | fps (both colonies, speed max) | iterations/s per colony | step ms/frame | draw ms/frame | best length aco / jpiaco (iteration) |');
-console.log('| --- | --- | --- | --- | --- | --- |');
-for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} | ${r.best.aco} / ${r.best.jpiaco} (${r.best.iterations}) |`);
+console.log('\n| map | fps (both colonies, speed max) | iterations/s per colony | step ms/frame | draw ms/frame | longest frame ms | best length aco / jpiaco (iteration) |');
+console.log('| --- | --- | --- | --- | --- | --- | --- |');
+for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} | ${r.worstFrameMs.toFixed(0)} | ${r.best.aco} / ${r.best.jpiaco} (${r.best.iterations}) |`);
 console.log(`\nwasm: ${wasmBytes} bytes (${wasmGzip} gzipped)`);

@@ -789,7 +789,9 @@ test('the text says what is true now: Press Play first, paused, painting while p
   const free = await page.evaluate(() => { const c = jpiacoPage.world.cells(); for (let i = 0; i < c.length; i++) if (!c[i] && i > 0 && i < c.length - 1) return i; return -1; });
   const [px, py] = await cellPoint(page, 'grid', free % 20, Math.floor(free / 20));
   await page.mouse.click(px, py);
-  await page.waitForFunction(() => /Play goes on from here/.test(document.querySelector('[data-testid=status]').textContent));
+  // The run took the edit (the chart's hook), then the status says what Play does now.
+  await page.waitForFunction(() => document.querySelector('[data-testid=chart]').dataset.edits === '1');
+  assert.match(await text(page, 'status'), /Play goes on from here on the changed map\.$/);
   assert.equal(await page.textContent('[data-testid=state]'), 'paused');
 
   // A run of one iteration: "1 iteration", not "1 iterations".

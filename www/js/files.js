@@ -165,14 +165,8 @@ export class Files {
 
   /** "Copy share link": the link goes in the address bar and, where allowed, the clipboard. */
   async share() {
-    const url = `${location.origin}${location.pathname}#${this.world.toLink()}`;
-    storage.writeHash(this.world.toLink());
-    try {
-      await navigator.clipboard.writeText(url);
-      this.view.setStatus('Share link copied to the clipboard.', 'ok');
-    } catch {
-      this.view.setStatus('The share link is in the address bar (the clipboard is not available here).', 'ok');
-    }
+    if (await storage.shareHash(this.world.toLink())) this.view.setStatus('Share link copied to the clipboard.', 'ok');
+    else this.view.setStatus('The share link is in the address bar (the clipboard is not available here).', 'ok');
   }
 
   /**

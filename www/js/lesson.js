@@ -120,14 +120,8 @@ export class Lesson {
     const what = this.source.name
       ? `lesson=${this.source.name}`
       : `lessondata=${btoa(unescape(encodeURIComponent(this.source.text)))}`;
-    const hash = `${what}&step=${this.index + 1}`;
-    storage.writeHash(hash);
-    try {
-      await navigator.clipboard.writeText(`${location.origin}${location.pathname}#${hash}`);
-      this.view.setStatus('Lesson link copied to the clipboard.', 'ok');
-    } catch {
-      this.view.setStatus('The lesson link is in the address bar (the clipboard is not available here).', 'ok');
-    }
+    if (await storage.shareHash(`${what}&step=${this.index + 1}`)) this.view.setStatus('Lesson link copied to the clipboard.', 'ok');
+    else this.view.setStatus('The lesson link is in the address bar (the clipboard is not available here).', 'ok');
   }
 
   /** Whether the page was opened on a lesson link (`#lesson=NAME&step=K` or `#lessondata=...`). */
@@ -160,7 +154,8 @@ export class Lesson {
   beforeStep(k) {
     if (this.running < 0 || !this.lesson) return;
     const step = this.lesson.steps[this.running];
-    if (!step.eventCount) return;
+    // Only the iterations the script names: the script is not read again every iteration.
+    if (!step.eventIterations.includes(k)) return;
     try {
       if (this.world.takeEvents(step.events, k) > 0) this.controller.send('edited', `The lesson changed the map`);
     } catch (e) {

@@ -29,10 +29,9 @@ export function attachPointer(board, world, hooks) {
   });
 
   canvas.addEventListener('pointermove', (ev) => {
-    const hover = board.cellAt(ev);
-    if (hover && hooks.hover) hooks.hover(hover[0], hover[1]);
-    if (!mode) return;
     const cell = board.cellAt(ev);
+    if (cell && hooks.hover) hooks.hover(cell[0], cell[1]);
+    if (!mode) return;
     if (!cell || (last && cell[0] === last[0] && cell[1] === last[1])) return;
     apply(cell);
     last = cell;

@@ -34,6 +34,20 @@ export function readHash() {
   }
 }
 
+/**
+ * Puts `hash` in the address bar and, where allowed, the page's URL with it on the clipboard;
+ * resolves to whether the clipboard took it.
+ */
+export async function shareHash(hash) {
+  writeHash(hash);
+  try {
+    await navigator.clipboard.writeText(`${location.origin}${location.pathname}#${hash}`);
+    return true;
+  } catch {
+    return false;
+  }
+}
+
 export function writeHash(link) {
   const url = `${window.location.pathname}${window.location.search}#${link}`;
   window.history.replaceState(null, '', url);
