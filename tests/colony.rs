@@ -705,3 +705,51 @@ fn switching_seeding_off_shows_on_the_pages_maps() {
         }
     }
 }
+
+/// An iteration walked in parts (`walk_until` stopping after every few ants, as the page
+/// spreads a big map's iteration over frames) gives the colony exactly what `step` gives:
+/// the same stats, pheromone and ants, for the classic colony and JPIACO; an edit in the
+/// middle of a walk drops the ants under way and changes nothing else.
+#[test]
+fn an_iteration_walked_in_parts_equals_a_whole_step() {
+    let (g, s, t) = classic20();
+    for params in [Params::classic(), Params::default()] {
+        let mut whole = Colony::new(g.clone(), s, t, params.clone()).unwrap();
+        let mut parts = Colony::new(g.clone(), s, t, params.clone()).unwrap();
+        for k in 1..=12u32 {
+            let a = whole.step();
+            let mut calls = 0;
+            // Stop after every k-th ant (k = 1: after each).
+            while !parts.walk_until(|| {
+                calls += 1;
+                calls % k == 0
+            }) {
+                assert!(parts.ants_walked() < params.ants);
+                assert_eq!(parts.iteration(), k - 1, "nothing moves before the walk ends");
+            }
+            let b = parts.finish_walk();
+            assert_eq!(format!("{a:?}"), format!("{b:?}"));
+            assert_eq!(whole.pheromone_f64(), parts.pheromone_f64());
+            assert_eq!(whole.ant_cells(), parts.ant_cells());
+            assert_eq!(whole.ant_offsets(), parts.ant_offsets());
+        }
+        // A walk under way, then an edit: the ants under way are gone, the last
+        // iteration's too (they walked the old map), and the next step walks afresh.
+        let mut n = 0;
+        assert!(!parts.walk_until(|| {
+            n += 1;
+            n == 3
+        }));
+        assert_eq!(parts.ants_walked(), 3);
+        let mut g2 = g.clone();
+        let (x, y) = (10u32, 0u32);
+        if g2.free(x as i32, y as i32) && g2.index(x, y) != s && g2.index(x, y) != t {
+            g2.set_blocked(x, y, true);
+        }
+        whole.edit(g2.clone(), s, t).unwrap();
+        parts.edit(g2, s, t).unwrap();
+        assert_eq!(parts.ants_walked(), 0);
+        assert_eq!(format!("{:?}", whole.step()), format!("{:?}", parts.step()));
+        assert_eq!(whole.pheromone_f64(), parts.pheromone_f64());
+    }
+}

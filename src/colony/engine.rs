@@ -137,14 +137,55 @@ pub struct Colony {
     stabilized_at: Option<u32>,
     // Buffers reused across ants and iterations.
     ant: AntScratch,
-    ant_cells: Vec<u32>,
-    ant_offsets: Vec<u32>,
-    ant_lengths: Vec<f64>,
-    ant_arrived: Vec<u8>,
-    /// The random stream at the start of each of the last iteration's ants, and the move
-    /// budget they had: with `tau_seen`, all a replay of one ant needs.
-    ant_rngs: Vec<Rng>,
+    /// The last iteration's ants (what the views show and a replay walks again).
+    ants: AntLog,
+    /// The move budget the last iteration's ants had: with `tau_seen` and each ant's
+    /// random stream, all a replay of one ant needs.
     ants_budget: u32,
+    /// The ants of an iteration under way ([`Colony::walk_until`]): they walk in parts, so a
+    /// page can spread one iteration over frames, and nothing of the colony changes until
+    /// the last ant has walked ([`Colony::finish_walk`]).
+    walking: AntLog,
+    /// The random stream after the ants in `walking` (`None`: no iteration is under way).
+    walk_rng: Option<Rng>,
+}
+
+/// The ants of one iteration, flat: ant `a` walked `cells[offsets[a]..offsets[a + 1]]`.
+#[derive(Clone, Default)]
+struct AntLog {
+    cells: Vec<u32>,
+    offsets: Vec<u32>,
+    lengths: Vec<f64>,
+    arrived: Vec<u8>,
+    /// The random stream at each ant's start.
+    rngs: Vec<Rng>,
+}
+
+impl AntLog {
+    fn new() -> AntLog {
+        AntLog {
+            offsets: vec![0],
+            ..AntLog::default()
+        }
+    }
+
+    fn clear(&mut self) {
+        self.cells.clear();
+        self.offsets.clear();
+        self.offsets.push(0);
+        self.lengths.clear();
+        self.arrived.clear();
+        self.rngs.clear();
+    }
+
+    /// Ants logged.
+    fn len(&self) -> usize {
+        self.lengths.len()
+    }
+
+    fn path(&self, a: usize) -> &[u32] {
+        &self.cells[self.offsets[a] as usize..self.offsets[a + 1] as usize]
+    }
 }
 
 impl Colony {
@@ -212,12 +253,10 @@ impl Colony {
             best_metrics: None,
             stabilized_at: None,
             ant: AntScratch::new(n),
-            ant_cells: Vec::new(),
-            ant_offsets: vec![0],
-            ant_lengths: Vec::new(),
-            ant_arrived: Vec::new(),
-            ant_rngs: Vec::new(),
+            ants: AntLog::new(),
             ants_budget: 0,
+            walking: AntLog::new(),
+            walk_rng: None,
             jps,
             grid,
             params,
@@ -467,14 +506,11 @@ impl Colony {
         self.stabilized_at = None;
     }
 
-    /// No ants of a last iteration.
+    /// No ants of a last iteration, and none under way.
     fn clear_ants(&mut self) {
-        self.ant_cells.clear();
-        self.ant_offsets.clear();
-        self.ant_offsets.push(0);
-        self.ant_lengths.clear();
-        self.ant_arrived.clear();
-        self.ant_rngs.clear();
+        self.ants.clear();
+        self.walking.clear();
+        self.walk_rng = None;
     }
 
     /// Sets the pheromone of cell `i` as the next iteration's ants see it (and its
@@ -490,33 +526,73 @@ impl Colony {
 
     /// Runs one iteration: every ant walks, then the pheromone is updated.
     pub fn step(&mut self) -> StepStats {
-        self.iteration += 1;
-        let k = self.iteration;
-        self.clear_ants();
-        self.ants_budget = self.max_steps;
+        self.walk_until(|| false);
+        self.finish_walk()
+    }
+
+    /// Walks the ants of the next iteration, one after another, until all have walked
+    /// (returns true) or `out_of_time` says to stop after an ant (returns false; the next
+    /// call goes on from the next ant). At least one ant walks per call. The walk reads the
+    /// colony and changes nothing of it, so the ants walk exactly as in [`Colony::step`],
+    /// however the iteration is cut; [`Colony::finish_walk`] then updates the pheromone. A
+    /// change of map or a reset drops the ants under way.
+    pub fn walk_until(&mut self, mut out_of_time: impl FnMut() -> bool) -> bool {
+        let mut rng = match self.walk_rng.take() {
+            Some(rng) => rng,
+            None => {
+                self.walking.clear();
+                self.rng.clone()
+            }
+        };
         // Out of `self` while the ants walk, so that the walk can borrow the rest.
         let mut ant = std::mem::take(&mut self.ant);
-        let mut cells = std::mem::take(&mut self.ant_cells);
-        let mut rng = self.rng.clone();
+        let mut log = std::mem::take(&mut self.walking);
         let tau_alpha = tau_alpha_of(&self.params, &self.tau, &self.tau_alpha);
-        for _ in 0..self.params.ants {
-            self.ant_rngs.push(rng.clone());
+        let ants = self.params.ants as usize;
+        while log.len() < ants {
+            log.rngs.push(rng.clone());
             let length = self.walk(
                 &mut ant,
-                &mut cells,
+                &mut log.cells,
                 &mut rng,
                 tau_alpha,
                 self.max_steps,
                 &mut Unwatched,
             );
-            self.ant_offsets.push(cells.len() as u32);
-            self.ant_arrived.push(length.is_some() as u8);
-            self.ant_lengths.push(length.unwrap_or(f64::NAN));
+            log.offsets.push(log.cells.len() as u32);
+            log.arrived.push(length.is_some() as u8);
+            log.lengths.push(length.unwrap_or(f64::NAN));
+            if log.len() < ants && out_of_time() {
+                break;
+            }
         }
-        self.rng = rng;
+        let done = log.len() == ants;
         self.ant = ant;
-        self.ant_cells = cells;
-        self.update(k)
+        self.walking = log;
+        self.walk_rng = Some(rng);
+        done
+    }
+
+    /// Ants of the iteration under way that have walked (0 when none is under way).
+    pub fn ants_walked(&self) -> u32 {
+        if self.walk_rng.is_some() {
+            self.walking.len() as u32
+        } else {
+            0
+        }
+    }
+
+    /// Ends the iteration whose ants [`Colony::walk_until`] walked (walking the rest first):
+    /// they become the last iteration's ants, and the pheromone is updated.
+    pub fn finish_walk(&mut self) -> StepStats {
+        if self.ants_walked() < self.params.ants {
+            self.walk_until(|| false);
+        }
+        self.rng = self.walk_rng.take().expect("walk_until left the stream");
+        std::mem::swap(&mut self.ants, &mut self.walking);
+        self.ants_budget = self.max_steps;
+        self.iteration += 1;
+        self.update(self.iteration)
     }
 
     /// Runs `n` iterations and returns the stats of the last (None when `n` is 0).
@@ -605,7 +681,7 @@ impl Colony {
         a: usize,
         watch: &mut W,
     ) -> Option<(Vec<u32>, Option<f64>)> {
-        let mut rng = self.ant_rngs.get(a)?.clone();
+        let mut rng = self.ants.rngs.get(a)?.clone();
         let tau_alpha = tau_alpha_of(&self.params, &self.tau_seen, &self.tau_alpha_seen);
         let mut ant = AntScratch::new(self.grid.len());
         let mut path = Vec::new();
@@ -641,20 +717,20 @@ impl Colony {
         // Turns of `best_ant`, once a tie has asked for them.
         let mut best_turns: Option<u32> = None;
         let mut worst_ant: Option<usize> = None;
-        for a in 0..self.ant_lengths.len() {
-            if self.ant_arrived[a] == 0 {
+        for a in 0..self.ants.len() {
+            if self.ants.arrived[a] == 0 {
                 continue;
             }
-            let len = self.ant_lengths[a];
+            let len = self.ants.lengths[a];
             arrived += 1;
             sum += len;
             let better = match best_ant {
                 None => true,
-                Some(b) if len < self.ant_lengths[b] => {
+                Some(b) if len < self.ants.lengths[b] => {
                     best_turns = None;
                     true
                 }
-                Some(b) if p.turn_tie_break && len == self.ant_lengths[b] => {
+                Some(b) if p.turn_tie_break && len == self.ants.lengths[b] => {
                     let bt = *best_turns.get_or_insert_with(|| self.ant_turns(b));
                     let at = self.ant_turns(a);
                     best_turns = Some(at.min(bt));
@@ -665,25 +741,21 @@ impl Colony {
             if better {
                 best_ant = Some(a);
             }
-            if worst_ant.is_none_or(|w| len > self.ant_lengths[w]) {
+            if worst_ant.is_none_or(|w| len > self.ants.lengths[w]) {
                 worst_ant = Some(a);
             }
             if p.elite_deposit {
                 continue;
             }
             let deposit = p.q / len.max(MIN_DEPOSIT_LENGTH);
-            let (lo, hi) = (
-                self.ant_offsets[a] as usize,
-                self.ant_offsets[a + 1] as usize,
-            );
-            for &c in &self.ant_cells[lo..hi] {
+            for &c in self.ants.path(a) {
                 self.base[c as usize] += deposit;
             }
         }
 
         let mut improved = false;
         if let Some(b) = best_ant {
-            let len = self.ant_lengths[b];
+            let len = self.ants.lengths[b];
             let metrics = path_metrics(&self.grid, self.ant_path(b));
             let better = self.best_metrics.is_none_or(|m| {
                 len < m.length - IMPROVEMENT_EPS
@@ -704,12 +776,8 @@ impl Colony {
         if let (true, Some(b)) = (p.elite_deposit, best_ant) {
             // The Max-Min ant system's rule: only the iteration's best ant and the best
             // path so far lay pheromone, so the field keeps a shape when every ant arrives.
-            let ib = p.q / self.ant_lengths[b].max(MIN_DEPOSIT_LENGTH);
-            let (lo, hi) = (
-                self.ant_offsets[b] as usize,
-                self.ant_offsets[b + 1] as usize,
-            );
-            for &c in &self.ant_cells[lo..hi] {
+            let ib = p.q / self.ants.lengths[b].max(MIN_DEPOSIT_LENGTH);
+            for &c in self.ants.path(b) {
                 self.base[c as usize] += ib;
             }
             if let Some(m) = self.best_metrics {
@@ -721,24 +789,16 @@ impl Colony {
         }
         let pau = if p.reward_punish { p.pau(k) } else { 0.0 };
         if let (true, Some(b), Some(w)) = (p.reward_punish, best_ant, worst_ant) {
-            let reward = pau * p.q / self.ant_lengths[b].max(MIN_DEPOSIT_LENGTH);
-            let punish = pau * p.q / self.ant_lengths[w].max(MIN_DEPOSIT_LENGTH);
+            let reward = pau * p.q / self.ants.lengths[b].max(MIN_DEPOSIT_LENGTH);
+            let punish = pau * p.q / self.ants.lengths[w].max(MIN_DEPOSIT_LENGTH);
             // Mark the best path with a fresh visit stamp to test "not on the best path".
             let mark = self.ant.fresh_stamp();
-            let (lo, hi) = (
-                self.ant_offsets[b] as usize,
-                self.ant_offsets[b + 1] as usize,
-            );
-            for &c in &self.ant_cells[lo..hi] {
+            for &c in self.ants.path(b) {
                 self.base[c as usize] += reward;
                 self.ant.visited[c as usize] = mark;
             }
             if w != b {
-                let (lo, hi) = (
-                    self.ant_offsets[w] as usize,
-                    self.ant_offsets[w + 1] as usize,
-                );
-                for &c in &self.ant_cells[lo..hi] {
+                for &c in self.ants.path(w) {
                     if self.ant.visited[c as usize] != mark {
                         let t = &mut self.base[c as usize];
                         *t = (*t - punish).max(0.0);
@@ -764,9 +824,9 @@ impl Colony {
             iteration: k,
             arrived,
             lost,
-            iter_best: best_ant.map(|b| self.ant_lengths[b]),
+            iter_best: best_ant.map(|b| self.ants.lengths[b]),
             iter_mean: (arrived > 0).then(|| sum / arrived as f64),
-            iter_worst: worst_ant.map(|w| self.ant_lengths[w]),
+            iter_worst: worst_ant.map(|w| self.ants.lengths[w]),
             best: self.best_metrics,
             improved,
             pau,
@@ -826,7 +886,7 @@ impl Colony {
     }
 
     fn ant_path(&self, a: usize) -> &[u32] {
-        &self.ant_cells[self.ant_offsets[a] as usize..self.ant_offsets[a + 1] as usize]
+        self.ants.path(a)
     }
 
     /// The map the colony runs on (owned: edits need a new colony).
@@ -892,15 +952,15 @@ impl Colony {
     }
     /// The last iteration's ant paths, flat; ant `a` is `ant_cells[offsets[a]..offsets[a+1]]`.
     pub fn ant_cells(&self) -> &[u32] {
-        &self.ant_cells
+        &self.ants.cells
     }
     /// Where each ant's path starts in [`Colony::ant_cells`]; one more entry than ants.
     pub fn ant_offsets(&self) -> &[u32] {
-        &self.ant_offsets
+        &self.ants.offsets
     }
     /// 1 for each ant of the last iteration that reached the goal, 0 for a lost one.
     pub fn ant_arrived(&self) -> &[u8] {
-        &self.ant_arrived
+        &self.ants.arrived
     }
 }
 
