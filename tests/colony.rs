@@ -725,7 +725,11 @@ fn an_iteration_walked_in_parts_equals_a_whole_step() {
                 calls % k == 0
             }) {
                 assert!(parts.ants_walked() < params.ants);
-                assert_eq!(parts.iteration(), k - 1, "nothing moves before the walk ends");
+                assert_eq!(
+                    parts.iteration(),
+                    k - 1,
+                    "nothing moves before the walk ends"
+                );
             }
             let b = parts.finish_walk();
             assert_eq!(format!("{a:?}"), format!("{b:?}"));

@@ -57,7 +57,7 @@ fn run(case: &fixture::Case, boards: Boards) -> String {
     p.set_boards(boards);
     let b = match boards {
         Boards::Single => 0,
-        Boards::Comparison => p.board_index(&case.variant).unwrap(),
+        _ => p.board_index(&case.variant).unwrap(),
     };
     let mut last = None;
     for k in 1..=case.iters {

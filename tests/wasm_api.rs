@@ -907,6 +907,60 @@ fn a_run_with_an_edit_is_the_same_through_the_js_api_as_natively() {
     );
 }
 
+/// `stepBoardsFor` with no time to spare walks one ant per board per call, returns null
+/// until the round ends, and then the stats `stepBoards` gives; a bad budget is refused.
+#[wasm_bindgen_test]
+fn rounds_spread_over_calls_are_the_rounds_of_whole_steps() {
+    let mut whole = Planner::comparison(n(24.0), n(24.0)).unwrap();
+    let mut parts = Planner::comparison(n(24.0), n(24.0)).unwrap();
+    let fields = [
+        "iteration",
+        "arrived",
+        "iterBest",
+        "iterMean",
+        "bestLength",
+        "tauMax",
+    ];
+    let mut calls = 0;
+    for k in 1..=5 {
+        let a = whole.step_boards().unwrap();
+        let b: Array = loop {
+            calls += 1;
+            let r = parts.step_boards_for(n(0.0)).unwrap();
+            if !r.is_null() {
+                break r.unchecked_into();
+            }
+            assert_eq!(
+                parts.iteration(),
+                k - 1,
+                "nothing moves before the round ends"
+            );
+        };
+        for i in 0..2 {
+            let (sa, sb): (Object, Object) = (a.get(i).unchecked_into(), b.get(i).unchecked_into());
+            for f in fields {
+                assert_eq!(get(&sa, f), get(&sb, f), "round {k}, board {i}: {f}");
+            }
+            assert!(get(&sb, "ms").as_f64().unwrap() >= 0.0);
+        }
+    }
+    let ants = get(&parts.params(), "ants").as_f64().unwrap() as i32;
+    assert!(
+        calls >= 5 * ants,
+        "{calls} calls for 5 rounds of {ants} ants"
+    );
+    for bad in [
+        n(-1.0),
+        n(f64::NAN),
+        JsValue::from_str("5"),
+        JsValue::UNDEFINED,
+    ] {
+        let (kind, field) = kind_field(parts.step_boards_for(bad));
+        assert_eq!((kind.as_str(), field.as_str()), ("argument", "budgetMs"));
+    }
+    assert_eq!(parts.iteration(), 5, "a refused budget walks nothing");
+}
+
 #[wasm_bindgen_test]
 fn a_comparison_session_runs_both_colonies_and_takes_edits_during_the_run() {
     let mut p = Planner::comparison(n(24.0), n(24.0)).unwrap();

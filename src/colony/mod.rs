@@ -8,4 +8,6 @@ pub mod power;
 pub mod variant;
 
 pub use engine::*;
-pub use variant::{comparison, oracle, paper_form, preset, Preset, Variant, PRESETS};
+pub use variant::{
+    comparison, oracle, paper_form, preset, preset_variants, Preset, Variant, PRESETS,
+};

@@ -110,6 +110,35 @@ pub fn preset(name: &str, base: &Params) -> Option<Params> {
     })
 }
 
+/// The presets named in `names` as variants on `base` (the variants view's boards,
+/// `compare --variants`), in [`PRESETS`] order, each named by its preset; an unknown or
+/// repeated name, or none at all, is refused with the names there are.
+pub fn preset_variants<S: AsRef<str>>(names: &[S], base: &Params) -> Result<Vec<Variant>, String> {
+    let known = || PRESETS.map(|p| p.name).join(", ");
+    if names.is_empty() {
+        return Err(format!("name at least one preset of {}", known()));
+    }
+    let mut chosen = [false; PRESETS.len()];
+    for n in names {
+        let n = n.as_ref();
+        let Some(i) = PRESETS.iter().position(|p| p.name == n) else {
+            return Err(format!("no preset \"{n}\"; the presets are {}", known()));
+        };
+        if std::mem::replace(&mut chosen[i], true) {
+            return Err(format!("preset \"{n}\" is named twice"));
+        }
+    }
+    Ok(PRESETS
+        .iter()
+        .zip(chosen)
+        .filter(|(_, on)| *on)
+        .map(|(p, _)| Variant {
+            name: p.name,
+            params: preset(p.name, base).expect("a preset of PRESETS"),
+        })
+        .collect())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -134,5 +163,24 @@ mod tests {
             assert_eq!((p.ants, p.seed, p.rule), (7, 9, base.rule), "{name}");
         }
         assert!(preset("nope", &base).is_none());
+    }
+
+    #[test]
+    fn preset_variants_come_in_preset_order_and_refuse_bad_names() {
+        let base = Params::default();
+        let v = preset_variants(&["oracle", "classic"], &base).unwrap();
+        let names: Vec<_> = v.iter().map(|v| v.name).collect();
+        assert_eq!(names, ["classic", "oracle"]);
+        assert!(v[0].params.is_classic());
+        assert_eq!(v[1].params, preset("oracle", &base).unwrap());
+        let none: [&str; 0] = [];
+        for (bad, says) in [
+            (&["pso"][..], "no preset \"pso\""),
+            (&["paper", "paper"][..], "named twice"),
+            (&none[..], "at least one"),
+        ] {
+            let e = preset_variants(bad, &base).unwrap_err();
+            assert!(e.contains(says), "{e}");
+        }
     }
 }

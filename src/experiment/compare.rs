@@ -1,13 +1,13 @@
 //! The experiments the CLI prints: exact search over a scenario file, and the paper's
 //! Table 2 (classic ACO, JPIACO and each improvement alone) on one map.
 
-use std::time::Instant;
+use serde::Serialize;
 
 use crate::colony::params::{Params, Value};
 use crate::colony::{comparison, oracle, paper_form, Colony, Variant};
 use crate::error::Error;
 use crate::grid::metrics::path_metrics;
-use crate::grid::Grid;
+use crate::grid::{Grid, Rule};
 use crate::search::fewest_turns::fewest_turn_path;
 
 /// The colonies of the quality suite, in its column order: classic ACO, JPIACO (`base`
@@ -211,6 +211,26 @@ struct RunResult {
     curve: Vec<Option<f64>>,
 }
 
+/// Wall time of a run natively; in WebAssembly, where `std::time::Instant` panics and the
+/// core has no host clock, always 0 (the page reports no timings of its Table 2).
+struct Stopwatch(#[cfg(not(target_arch = "wasm32"))] std::time::Instant);
+
+impl Stopwatch {
+    fn start() -> Stopwatch {
+        Stopwatch(
+            #[cfg(not(target_arch = "wasm32"))]
+            std::time::Instant::now(),
+        )
+    }
+
+    fn seconds(&self) -> f64 {
+        #[cfg(not(target_arch = "wasm32"))]
+        return self.0.elapsed().as_secs_f64();
+        #[cfg(target_arch = "wasm32")]
+        return 0.0;
+    }
+}
+
 fn run_one(grid: &Grid, start: u32, goal: u32, params: Params) -> Result<RunResult, Error> {
     let k = params.iterations;
     let ants = params.ants;
@@ -218,7 +238,7 @@ fn run_one(grid: &Grid, start: u32, goal: u32, params: Params) -> Result<RunResu
     let mut arrived = 0u64;
     let mut final_arrival = 0.0;
     let mut curve = Vec::with_capacity(k as usize);
-    let t0 = Instant::now();
+    let t0 = Stopwatch::start();
     for _ in 0..k {
         let st = colony.step();
         arrived += st.arrived as u64;
@@ -230,7 +250,7 @@ fn run_one(grid: &Grid, start: u32, goal: u32, params: Params) -> Result<RunResu
         stabilized: colony.stabilized_at().unwrap_or(0),
         arrived,
         final_arrival,
-        seconds: t0.elapsed().as_secs_f64(),
+        seconds: t0.seconds(),
         curve,
     })
 }
@@ -444,5 +464,83 @@ mod tests {
             ..Params::default()
         });
         assert!(!no_mm.max_min && !no_mm.elite_deposit);
+    }
+}
+
+/// Whether wall-clock fields are printed (the `--no-timings` of the experiments); `Hidden` makes two runs comparable byte for byte.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Timings {
+    /// Measured times are printed.
+    Shown,
+    /// Printed as `null` (JSON) or `-` (text).
+    Hidden,
+}
+
+impl Timings {
+    /// `v`, or `None` when timings are hidden.
+    pub fn ms(self, v: f64) -> Option<f64> {
+        (self == Timings::Shown).then_some(v)
+    }
+}
+
+/// `jpiaco compare --json`, and the page's Table 2 (`Planner.compareBoards`): one
+/// document for both, so that they can be compared field for field.
+#[derive(Serialize)]
+pub struct CompareJson {
+    optimal: f64,
+    optimal_turns: u32,
+    rule: &'static str,
+    seeds: u32,
+    iterations: u32,
+    rows: Vec<CompareRowJson>,
+}
+
+#[derive(Serialize)]
+struct CompareRowJson {
+    name: &'static str,
+    mean_best: Option<f64>,
+    best: Option<f64>,
+    ratio: Option<f64>,
+    mean_turns: Option<f64>,
+    mean_max_turn_deg: Option<f64>,
+    mean_total_turn_deg: Option<f64>,
+    mean_stabilized: Option<f64>,
+    ms_per_iter: Option<f64>,
+    arrival_rate: f64,
+    final_arrival_rate: f64,
+    runs_found: u32,
+    runs: u32,
+}
+
+impl CompareJson {
+    /// The document of report `r`, run under `rule`.
+    pub fn new(r: &CompareReport, rule: Rule, timings: Timings) -> Self {
+        let rows = r
+            .rows
+            .iter()
+            .map(|row| CompareRowJson {
+                name: row.name,
+                mean_best: row.mean_best,
+                best: row.best,
+                ratio: row.ratio,
+                mean_turns: row.mean_turns,
+                mean_max_turn_deg: row.mean_max_turn_deg,
+                mean_total_turn_deg: row.mean_total_turn_deg,
+                mean_stabilized: row.mean_stabilized,
+                ms_per_iter: timings.ms(row.ms_per_iter),
+                arrival_rate: row.arrival_rate,
+                final_arrival_rate: row.final_arrival_rate,
+                runs_found: row.runs_found,
+                runs: row.runs,
+            })
+            .collect();
+        CompareJson {
+            optimal: r.optimal,
+            optimal_turns: r.optimal_turns,
+            rule: rule.name(),
+            seeds: r.seeds,
+            iterations: r.iterations,
+            rows,
+        }
     }
 }

@@ -11,7 +11,7 @@
 use std::fmt;
 
 use crate::colony::params::Params;
-use crate::colony::{comparison, Variant};
+use crate::colony::{comparison, preset_variants, Variant, PRESETS};
 use crate::colony::{Colony, StepStats};
 use crate::error::Error;
 use crate::formats::link::{self, LinkState};
@@ -46,6 +46,10 @@ pub enum Boards {
     Single,
     /// The classic colony and JPIACO on one map, as [`crate::colony::comparison`] says.
     Comparison,
+    /// Switch presets side by side (the page's variants view): one board per preset of
+    /// [`PRESETS`] whose bit is set (bit `i` for `PRESETS[i]`), in that order, each named by
+    /// its preset and run on the session's shared settings. Made by [`Boards::presets`].
+    Presets(u8),
 }
 
 /// The name of the one board of a [`Boards::Single`] session.
@@ -60,7 +64,31 @@ impl Boards {
                 params: base.clone(),
             }],
             Boards::Comparison => comparison(base).to_vec(),
+            Boards::Presets(set) => {
+                let names: Vec<&str> = PRESETS
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| set & (1 << i) != 0)
+                    .map(|(_, p)| p.name)
+                    .collect();
+                preset_variants(&names, base).unwrap_or_default()
+            }
         }
+    }
+
+    /// The boards of the presets called `names` (at most one board each, shown in
+    /// [`PRESETS`] order), or an error naming the presets there are.
+    pub fn presets<S: AsRef<str>>(names: &[S]) -> Result<Boards, Error> {
+        let variants =
+            preset_variants(names, &Params::default()).map_err(|m| Error::argument("boards", m))?;
+        let set = variants.iter().fold(0u8, |set, v| {
+            let i = PRESETS
+                .iter()
+                .position(|p| p.name == v.name)
+                .expect("a preset");
+            set | 1 << i
+        });
+        Ok(Boards::Presets(set))
     }
 
     /// The boards' names, in order.
@@ -122,6 +150,9 @@ pub struct Session {
     jump_table: Option<JumpTable>,
     /// The map or the endpoints changed since the colonies last took them.
     edited: bool,
+    /// The milliseconds each board has spent on the round under way
+    /// ([`Session::step_boards_until`]); empty when no round is under way.
+    round_ms: Vec<f64>,
     searcher: Searcher,
 }
 
@@ -150,6 +181,7 @@ impl Session {
             params,
             boards: Boards::Single,
             colonies: Vec::new(),
+            round_ms: Vec::new(),
             edits: Vec::new(),
             log: None,
             last: Vec::new(),
@@ -201,6 +233,7 @@ impl Session {
     /// No run: the next step starts one.
     fn drop_run(&mut self) {
         self.colonies.clear();
+        self.round_ms.clear();
         self.edits.clear();
         self.log = None;
         self.last.clear();
@@ -428,7 +461,8 @@ impl Session {
         Ok(())
     }
 
-    fn endpoints(&self) -> Result<(u32, u32), Error> {
+    /// The start and goal cells, or why one cannot be an endpoint.
+    pub fn endpoints(&self) -> Result<(u32, u32), Error> {
         Ok((
             endpoint(&self.grid, "start", self.start)?,
             endpoint(&self.grid, "goal", self.goal)?,
@@ -550,6 +584,8 @@ impl Session {
         for c in &mut self.colonies {
             c.edit_with_search(self.grid.clone(), s, g, jps.clone())?;
         }
+        // The colonies dropped the ants under way: they walked the old map.
+        self.round_ms.clear();
         self.edited = false;
         self.edits.push(record);
         Ok(self.edits.last())
@@ -569,21 +605,68 @@ impl Session {
     /// (milliseconds; the core has no clock of its own, as wasm has none without the host).
     pub fn step_boards_timed(
         &mut self,
-        mut clock: impl FnMut() -> f64,
+        clock: impl FnMut() -> f64,
     ) -> Result<Vec<(StepStats, f64)>, Error> {
+        Ok(self
+            .step_boards_until(clock, f64::INFINITY)?
+            .expect("a round without a deadline ends"))
+    }
+
+    /// One round of [`Session::step_boards_timed`], walked until `clock` reaches
+    /// `deadline`: every board's ants walk on (at least one ant per board per call), and
+    /// when the last board's last ant has walked, every board ends its iteration and the
+    /// stats come back, with the time each board spent over all the calls. Until then
+    /// `None`, and nothing of the run has changed: a page spreads a big map's iteration over
+    /// frames this way and stays responsive, with the same run as whole steps give. An edit
+    /// is taken at the start of a round; an edit applied now ([`Session::apply_edits`]), a
+    /// reset or new parameters drop the round under way.
+    pub fn step_boards_until(
+        &mut self,
+        mut clock: impl FnMut() -> f64,
+        deadline: f64,
+    ) -> Result<Option<Vec<(StepStats, f64)>>, Error> {
         if self.colonies.is_empty() {
             self.reset()?;
         }
-        self.apply_edits()?;
+        if self.round_ms.is_empty() {
+            self.apply_edits()?;
+            self.round_ms = vec![0.0; self.colonies.len()];
+        }
+        let mut walked = true;
+        for (c, ms) in self.colonies.iter_mut().zip(&mut self.round_ms) {
+            if c.ants_walked() == c.params().ants {
+                continue;
+            }
+            let t0 = clock();
+            walked &= c.walk_until(|| clock() >= deadline);
+            *ms += clock() - t0;
+        }
+        if !walked {
+            return Ok(None);
+        }
         let out: Vec<(StepStats, f64)> = self
             .colonies
             .iter_mut()
-            .map(|c| {
+            .zip(std::mem::take(&mut self.round_ms))
+            .map(|(c, ms)| {
                 let t0 = clock();
-                let st = c.step();
-                (st, clock() - t0)
+                let st = c.finish_walk();
+                (st, ms + clock() - t0)
             })
             .collect();
+        self.record_round(&out);
+        Ok(Some(out))
+    }
+
+    /// Whether a round is under way: some ants of the next iteration have walked
+    /// ([`Session::step_boards_until`]) and the iteration has not ended.
+    pub fn round_under_way(&self) -> bool {
+        !self.round_ms.is_empty()
+    }
+
+    /// The bookkeeping of a round that ended: the last stats, the run log's row, and the
+    /// recovery of each board after the last edit.
+    fn record_round(&mut self, out: &[(StepStats, f64)]) {
         self.last = out.iter().map(|(st, _)| st.clone()).collect();
         if let Some(log) = &mut self.log {
             if log.rows.len() < self.params.iterations as usize {
@@ -594,7 +677,7 @@ impl Session {
             }
         }
         if let Some(last) = self.edits.last_mut() {
-            for (rec, (st, _)) in last.recovery.iter_mut().zip(&out) {
+            for (rec, (st, _)) in last.recovery.iter_mut().zip(out) {
                 let back = st
                     .best
                     .is_some_and(|b| b.length <= last.optimal * RECOVERY_FACTOR);
@@ -603,7 +686,6 @@ impl Session {
                 }
             }
         }
-        Ok(out)
     }
 
     /// One iteration of every board; the stats of the last (see [`Session::colony`]).
@@ -696,12 +778,14 @@ impl Session {
         p.load_link(&report.link)?;
         let boards = [Boards::Single, Boards::Comparison]
             .into_iter()
+            .chain(Boards::presets(&report.boards).ok())
             .find(|b| b.names() == report.boards)
             .ok_or_else(|| Error::Report {
                 line: None,
                 message: format!(
-                    "boards {:?}: a session runs [\"{SINGLE_BOARD}\"] or [\"aco\", \"jpiaco\"]",
-                    report.boards
+                    "boards {:?}: a session runs [\"{SINGLE_BOARD}\"], [\"aco\", \"jpiaco\"] or presets in the order {:?}",
+                    report.boards,
+                    PRESETS.map(|p| p.name)
                 ),
             })?;
         p.set_boards(boards);
@@ -940,6 +1024,82 @@ mod tests {
         let e = p.board_index("pso").unwrap_err();
         assert_eq!(e.field(), Some("board"));
         assert!(e.to_string().contains("aco, jpiaco"), "{e}");
+    }
+
+    /// A variants session runs one board per preset, in preset order, each as a lone
+    /// colony with that preset's parameters would.
+    #[test]
+    fn presets_side_by_side_run_as_lone_colonies_would() {
+        let mut p = comparison_on_noise();
+        p.set_boards(Boards::presets(&["oracle", "classic", "paper"]).unwrap());
+        assert_eq!(p.boards().names(), ["classic", "paper", "oracle"]);
+        let (s, g) = p.endpoints().unwrap();
+        let mut lone: Vec<Colony> = ["classic", "paper", "oracle"]
+            .iter()
+            .map(|n| {
+                let params = crate::colony::preset(n, p.params()).unwrap();
+                Colony::new(p.grid().clone(), s, g, params).unwrap()
+            })
+            .collect();
+        for _ in 0..8 {
+            for (st, c) in p.step_boards().unwrap().iter().zip(&mut lone) {
+                assert_eq!(st, &c.step());
+            }
+        }
+        let e = Boards::presets(&["classic", "pso"]).unwrap_err();
+        assert_eq!(e.field(), Some("boards"));
+        assert!(
+            e.to_string().contains("classic, paper, jpiaco, oracle"),
+            "{e}"
+        );
+    }
+
+    /// Rounds walked against a deadline (a clock that runs out after every few ants) give
+    /// the run that whole steps give, row for row; an edit between rounds is taken at the
+    /// next round's start, and an edit applied in the middle of a round drops it.
+    #[test]
+    fn rounds_walked_in_parts_are_the_rounds_of_whole_steps() {
+        let mut whole = comparison_on_noise();
+        let mut parts = comparison_on_noise();
+        let mut t = 0.0;
+        let mut calls = 0;
+        for k in 1..=10u32 {
+            let a = whole.step_boards().unwrap();
+            // Each call of the clock is one ms; a deadline 5 ms on stops after a few ants.
+            let b = loop {
+                calls += 1;
+                let deadline = t + 5.0;
+                let mut clock = || {
+                    t += 1.0;
+                    t
+                };
+                if let Some(b) = parts.step_boards_until(&mut clock, deadline).unwrap() {
+                    break b;
+                }
+                assert_eq!(
+                    parts.iteration(),
+                    k - 1,
+                    "nothing moves before the round ends"
+                );
+            };
+            let a: Vec<_> = a.into_iter().collect();
+            let b: Vec<_> = b.into_iter().map(|(st, _)| st).collect();
+            assert_eq!(a, b, "round {k}");
+        }
+        assert!(calls > 20, "the rounds were cut ({calls} calls)");
+        // A round under way, then an edit applied now: the round is dropped, and both runs go
+        // on alike on the new map.
+        assert!(parts.step_boards_until(|| 1.0, 0.0).unwrap().is_none());
+        for p in [&mut whole, &mut parts] {
+            p.set_cell(15, 3, !p.grid().free(15, 3)).ok();
+            p.apply_edits().unwrap();
+        }
+        assert_eq!(
+            whole.step_boards().unwrap(),
+            parts.step_boards().unwrap(),
+            "the round under way was dropped"
+        );
+        assert_eq!(whole.run_report().unwrap(), parts.run_report().unwrap());
     }
 
     #[test]

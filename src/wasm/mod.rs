@@ -11,7 +11,7 @@ mod types;
 use js_sys::{Array, Float32Array, Object, Reflect, Uint32Array, Uint8Array};
 use wasm_bindgen::prelude::*;
 
-use args::{bad_arg, bool_arg, describe, int_arg, size_density_seed, str_arg, throw};
+use args::{bad_arg, bool_arg, describe, int_arg, num_arg, size_density_seed, str_arg, throw};
 use objects::{
     edit_object, formula_object, js_value, lesson_object, move_object, params_object,
     search_object, set, stats_object,
@@ -19,7 +19,8 @@ use objects::{
 
 use crate::colony::explain;
 use crate::colony::params::{Kind, ParamError, Value};
-use crate::colony::Colony;
+use crate::colony::{Colony, StepStats};
+use crate::experiment::{compare, CompareJson, Timings};
 use crate::formats::map::MapFormat;
 use crate::grid::generate;
 use crate::grid::{Grid, MAX_SIDE};
@@ -29,6 +30,8 @@ use crate::session::{Boards, Session};
 
 /// Most iterations one `stepMany` call runs, so a call always returns promptly.
 const MAX_STEP_MANY: u32 = 100_000;
+/// Most seeds per row of `compareBoards` (a page's Table 2 is a few seeds; the CLI runs more).
+const MAX_TABLE_SEEDS: u32 = 100;
 
 /// A map, its start and goal, the colony parameters, and the colonies run on them: one
 /// board (`new Planner`) or the classic colony and JPIACO side by side
@@ -40,6 +43,18 @@ pub struct Planner {
 
 /// The host's `performance.now()` in ms (0 where the host has none): wasm has no clock of
 /// its own, and this one call is all the API needs of the host.
+/// Stats objects of a round, each with `ms`, the time its board's iteration took.
+fn timed_stats(stats: &[(StepStats, f64)]) -> Array {
+    stats
+        .iter()
+        .map(|(st, ms)| {
+            let o = stats_object(st);
+            set(&o, "ms", *ms);
+            o
+        })
+        .collect()
+}
+
 fn now_ms() -> f64 {
     let global = js_sys::global();
     let Ok(perf) = Reflect::get(&global, &JsValue::from_str("performance")) else {
@@ -95,6 +110,54 @@ impl Planner {
         let mut p = Planner::new(width, height)?;
         p.s.set_boards(Boards::Comparison);
         Ok(p)
+    }
+
+    /// Runs the switch presets named in `names` side by side (the page's variants view):
+    /// one board each, named by its preset and shown in the order of `switchPresets()`,
+    /// all on this map with the current shared settings; a change drops the run. Throws
+    /// (`field` `"boards"`), changing nothing, on a name that is not a preset, a repeated
+    /// one or none.
+    #[wasm_bindgen(js_name = setVariants)]
+    pub fn set_variants(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "SwitchPresetName[]")] names: JsValue,
+    ) -> Result<(), JsValue> {
+        let list: Vec<String> = match names.dyn_ref::<Array>() {
+            Some(a) => a
+                .iter()
+                .map(|v| str_arg(&v, "boards"))
+                .collect::<Result<_, _>>()?,
+            None => {
+                return Err(bad_arg(
+                    "boards",
+                    format!(
+                        "boards must be an array of preset names, got {}",
+                        describe(&names)
+                    ),
+                ))
+            }
+        };
+        self.s.set_boards(Boards::presets(&list).map_err(throw)?);
+        Ok(())
+    }
+
+    /// The paper's Table 2 for the boards of this planner, as `jpiaco compare --json
+    /// --no-timings` prints it for the same map, endpoints, rule, switch sets and shared
+    /// settings: every board's colony run for seeds `1..=seeds` from iteration 0, and each
+    /// row's means. JSON text, so a worker hands it on as it is. Runs for a while (no
+    /// timings: wasm has no clock of its own): call it in a worker. Throws on seeds outside
+    /// 1..=100, an endpoint on a wall or an unreachable goal.
+    #[wasm_bindgen(js_name = compareBoards)]
+    pub fn compare_boards(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] seeds: JsValue,
+    ) -> Result<String, JsValue> {
+        let seeds = int_arg(&seeds, "seeds", 1, MAX_TABLE_SEEDS)?;
+        let (s, g) = self.s.endpoints().map_err(throw)?;
+        let report =
+            compare(self.s.grid(), s, g, &self.s.board_variants(), seeds).map_err(throw)?;
+        let doc = CompareJson::new(&report, self.s.params().rule, Timings::Hidden);
+        serde_json::to_string(&doc).map_err(|e| bad_arg("seeds", e.to_string()))
     }
 
     /// The boards' names, in the order `stepBoards()` reports them.
@@ -627,14 +690,40 @@ impl Planner {
     #[wasm_bindgen(js_name = stepBoards, unchecked_return_type = "StepStats[]")]
     pub fn step_boards(&mut self) -> Result<Array, JsValue> {
         let stats = self.s.step_boards_timed(now_ms).map_err(throw)?;
-        Ok(stats
-            .iter()
-            .map(|(st, ms)| {
-                let o = stats_object(st);
-                set(&o, "ms", *ms);
-                o
-            })
-            .collect())
+        Ok(timed_stats(&stats))
+    }
+
+    /// `stepBoards()` spread over calls: the boards' ants walk for about `budgetMs`
+    /// milliseconds (at least one ant per board), and once every ant of the round has
+    /// walked, the stats come back as from `stepBoards()` (`ms` summed over the calls);
+    /// until then `null`, with nothing of the run changed. The same run as whole steps, so
+    /// a page keeps its frames short on big maps. Throws on a budget that is not a finite
+    /// number of 0 or more.
+    #[wasm_bindgen(
+        js_name = stepBoardsFor,
+        unchecked_return_type = "StepStats[] | null"
+    )]
+    pub fn step_boards_for(
+        &mut self,
+        #[wasm_bindgen(js_name = budgetMs, unchecked_param_type = "number")] budget_ms: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        let budget = num_arg(&budget_ms, "budgetMs")?;
+        if budget < 0.0 {
+            return Err(bad_arg(
+                "budgetMs",
+                format!("budgetMs must be 0 or more, got {budget}"),
+            ));
+        }
+        let deadline = now_ms() + budget;
+        let stats = self.s.step_boards_until(now_ms, deadline).map_err(throw)?;
+        Ok(stats.map_or(JsValue::NULL, |s| timed_stats(&s).into()))
+    }
+
+    /// Whether a round of `stepBoardsFor()` is under way: some ants of the next iteration
+    /// have walked, and the iteration has not ended (an edit applied now drops the round).
+    #[wasm_bindgen(js_name = roundUnderWay)]
+    pub fn round_under_way(&self) -> bool {
+        self.s.round_under_way()
     }
 
     /// Hands the edits since the last step to the run now (one exact search; the colonies

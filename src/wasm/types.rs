@@ -151,7 +151,7 @@ export interface StepStats {
     tauMin: number;
     tauMax: number;
     stabilizedAt: number | null;
-    /** `stepBoards()` only: the time this board's iteration took, in ms. */
+    /** `stepBoards()` and `stepBoardsFor()` only: the time this board's iteration took, in ms. */
     ms?: number;
 }
 
@@ -162,8 +162,12 @@ export interface AntPaths {
     arrived: Uint8Array;
 }
 
-/** A board of a session: `"colony"` alone, or `"aco"` and `"jpiaco"` in a comparison. */
-export type BoardName = "colony" | "aco" | "jpiaco";
+/** A board of a session: `"colony"` alone, `"aco"` and `"jpiaco"` in a comparison, or
+ * switch presets side by side (`setVariants()`). */
+export type BoardName = "colony" | "aco" | SwitchPresetName;
+
+/** A switch preset's name (`switchPresets()`). */
+export type SwitchPresetName = "classic" | "paper" | "jpiaco" | "oracle";
 
 /** A change of map or endpoints a run took on (`applyEdits()`, `edits()`). */
 export interface EditRecord {
@@ -279,8 +283,7 @@ export interface ExplainFormula {
 }
 /** A switch preset (`Planner.switchPresets()`). */
 export interface SwitchPreset {
-    /** `"classic"`, `"paper"`, `"jpiaco"` or `"oracle"`. */
-    name: string;
+    name: SwitchPresetName;
     /** A button's text. */
     short: string;
     /** What it is, in words. */

@@ -131,6 +131,12 @@ const session = Planner.comparison(30, 30);
 const names: BoardName[] = session.boards();
 const both: StepStats[] = session.stepBoards();
 const acoMs: number | undefined = both[0].ms;
+const round: StepStats[] | null = session.stepBoardsFor(8);
+const under: boolean = session.roundUnderWay();
+session.setVariants(['classic', 'paper', 'jpiaco', 'oracle']);
+const table: string = session.compareBoards(3);
+// @ts-expect-error: no preset "pso"
+session.setVariants(['pso']);
 const acoTau: Float32Array = session.pheromone('aco');
 const jpBest: Uint32Array = session.bestPath('jpiaco');
 const firstBoard: AntPaths = session.antPaths(0);

@@ -8,10 +8,14 @@ import { exactName, fmt, plural } from './view.js';
 
 /** How long the JPS phase is shown before the colonies start, in ms. */
 const JPS_PHASE_MS = 700;
-/** At "max" speed, the share of a 60 Hz frame spent stepping, in ms. */
-const MAX_SPEED_BUDGET_MS = 10;
-/** Most iterations one frame runs at a set speed (after a long pause, say). */
+/** The share of a 60 Hz frame spent stepping, in ms (at any speed). */
+const STEP_BUDGET_MS = 10;
+/** Most iterations a set speed may be behind (after a long pause, say). */
 const MAX_STEPS_PER_FRAME = 60;
+/** What `stepOnce` did: an iteration ended, its ants walk on next frame, the run stopped. */
+const STEPPED = 'stepped';
+const WALKING = 'walking';
+const STOPPED = 'stopped';
 
 /**
  * Per state, the controller's method for each event; an event a state does not list does
@@ -158,23 +162,28 @@ export class Controller {
     return true;
   }
 
-  /** One iteration of both colonies; returns whether the run goes on (not paused, failed or finished). */
-  stepOnce() {
+  /**
+   * One iteration of both colonies, or with `budgetMs` as much of it as fits in that time.
+   * Returns STEPPED (an iteration ended), WALKING (its ants walk on at the next call) or
+   * STOPPED (the run paused, failed or finished).
+   */
+  stepOnce(budgetMs) {
     const world = this.world;
     try {
-      if (this.beforeStep) this.beforeStep(world.iteration() + 1);
-      world.step();
+      // A script's changes at iteration k come before k's first ant walks.
+      if (this.beforeStep && !world.roundUnderWay()) this.beforeStep(world.iteration() + 1);
+      if (!world.step(budgetMs)) return WALKING;
     } catch (e) {
       if (world.iteration() > 0 && e.kind === 'unreachable') {
         // An edit cut the goal off mid-run: the run waits, whole, for an edit that joins
         // them again (then Play goes on from the same iteration).
         this.view.alerts.raise('paused', `The goal is cut off from the start: the run is paused at iteration ${world.iteration()}. Erase a wall to go on.`);
         this.machine.send('pause');
-        return false;
+        return STOPPED;
       }
       this.view.alerts.raise('error', e.message);
       this.machine.send('fail');
-      return false;
+      return STOPPED;
     }
     if (world.iteration() >= world.iterations()) {
       this.machine.send('finish');
@@ -182,9 +191,9 @@ export class Controller {
       const j = world.last.jpiaco;
       this.view.setStatus(`Finished ${plural(world.iteration(), 'iteration')}: classic ACO best ${fmt(a.bestLength)}, JPIACO best ${fmt(j.bestLength)}, optimal ${fmt(world.optimal())}.`, 'ok');
       if (this.onFinish) this.onFinish();
-      return false;
+      return STOPPED;
     }
-    return true;
+    return STEPPED;
   }
 
   // ---- handlers (HANDLERS names them per state) ----
@@ -242,15 +251,22 @@ export class Controller {
     }
     const s = this.view.speed();
     const t0 = performance.now();
-    if (s === Infinity) {
-      while (this.stepOnce() && performance.now() - t0 < MAX_SPEED_BUDGET_MS);
-    } else {
-      this.carry += (dt * s) / 1000;
-      let n = Math.min(Math.floor(this.carry), MAX_STEPS_PER_FRAME);
-      this.carry -= Math.floor(this.carry);
-      while (n-- > 0 && this.stepOnce());
+    const left = () => STEP_BUDGET_MS - (performance.now() - t0);
+    // At a set speed, the iterations due (at most MAX_STEPS_PER_FRAME behind); at max,
+    // as many as fit. Either way the frame steps for STEP_BUDGET_MS at most (one ant per
+    // board more), so a big map's iteration spreads over frames and keys stay answered.
+    const max = s === Infinity;
+    if (!max) this.carry = Math.min(this.carry + (dt * s) / 1000, MAX_STEPS_PER_FRAME);
+    let changed = false;
+    while ((max || this.carry >= 1) && left() > 0) {
+      const r = this.stepOnce(left());
+      if (r !== WALKING) changed = true;
+      if (r !== STEPPED) break;
+      if (!max) this.carry -= 1;
     }
     this.stepMs = performance.now() - t0;
+    // A frame whose ants are still walking has nothing new to show: no draw.
+    if (!changed) return;
     this.view.showStats();
     this.view.invalidate();
   }

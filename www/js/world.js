@@ -266,9 +266,14 @@ export class World {
     this.planner.reset();
   }
 
-  /** One iteration of each colony (one call into Rust). */
-  step() {
-    const stats = this.planner.stepBoards();
+  /**
+   * One iteration of each colony (one call into Rust), or, given `budgetMs`, the ants of
+   * that iteration walked for about that long: returns whether the iteration ended (a big
+   * map's iteration then takes a few frames, each one short; the run is the same).
+   */
+  step(budgetMs) {
+    const stats = budgetMs === undefined ? this.planner.stepBoards() : this.planner.stepBoardsFor(budgetMs);
+    if (stats === null) return false;
     stats.forEach((s, k) => {
       const name = this.names[k];
       const times = this.times[name];
@@ -279,7 +284,11 @@ export class World {
       if (s.improved) this.smoothed[name] = this.planner.smoothPath(this.planner.bestPath(name));
       this.record(name, s.iteration, s.bestLength);
     });
+    return true;
   }
+
+  /** Some ants of the next iteration have walked (`step(budgetMs)`), and it has not ended. */
+  roundUnderWay() { return this.planner.roundUnderWay(); }
 
   /** Board `name` ran `iteration` with this best so far: a point where the best changed. */
   record(name, iteration, bestLength) {

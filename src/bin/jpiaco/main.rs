@@ -12,6 +12,7 @@ use std::sync::OnceLock;
 
 use clap::builder::PossibleValue;
 use clap::{Parser, Subcommand, ValueEnum};
+use jpiaco::colony::preset_variants;
 use jpiaco::experiment::dynamic;
 use jpiaco::experiment::random_scenarios;
 use jpiaco::experiment::suite;
@@ -385,6 +386,11 @@ struct CompareArgs {
     /// Also write every row's mean best-so-far length per iteration to this CSV file.
     #[arg(long, value_name = "FILE.csv")]
     curve: Option<String>,
+    /// Only these switch presets, one row each named by its preset, in the order classic,
+    /// paper, jpiaco, oracle (the page's variants view and its Table 2); default: the Table
+    /// 2 rows.
+    #[arg(long, value_delimiter = ',', value_name = "PRESET,...")]
+    variants: Vec<String>,
     #[command(flatten)]
     timings: TimingsArg,
     #[command(flatten)]
@@ -749,7 +755,13 @@ fn experiment_inputs(
 fn cmd_compare(a: CompareArgs) -> Result<String, Fail> {
     let rule = a.rule.rule;
     let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, rule, &a.colony)?;
-    let report = compare(&grid, start, goal, &table2_variants(&base), a.seeds)?;
+    let variants = if a.variants.is_empty() {
+        table2_variants(&base)
+    } else {
+        preset_variants(&a.variants, &base)
+            .map_err(|m| Fail::BadInput(format!("--variants: {m}")))?
+    };
+    let report = compare(&grid, start, goal, &variants, a.seeds)?;
     if let Some(path) = &a.curve {
         std::fs::write(path, report::curve_csv(&report))
             .map_err(|e| Fail::BadInput(format!("cannot write {path}: {e}")))?;

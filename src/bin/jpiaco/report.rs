@@ -5,23 +5,11 @@ use std::fmt::Write as _;
 
 use jpiaco::experiment::suite::{ablation_summary, AblationRow, SuiteRow};
 use jpiaco::experiment::Ablation;
+pub use jpiaco::experiment::{CompareJson, Timings};
 use jpiaco::experiment::{CompareReport, CompareRow, ScenSummary};
 use jpiaco::grid::metrics::PathMetrics;
 use jpiaco::grid::{paper_number, Grid, Rule};
 use serde::Serialize;
-
-/// Whether wall-clock fields are printed; `Hidden` makes two runs comparable byte for byte.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Timings {
-    Shown,
-    Hidden,
-}
-
-impl Timings {
-    fn ms(self, v: f64) -> Option<f64> {
-        (self == Timings::Shown).then_some(v)
-    }
-}
 
 /// One JSON document and a newline. Non-finite numbers become `null`.
 pub fn json_line<T: Serialize>(doc: &T) -> String {
@@ -233,66 +221,6 @@ pub fn path_text(
     let nums: Vec<String> = path.iter().map(|&c| paper_number(c).to_string()).collect();
     writeln!(out, "cells (paper numbers): {}", nums.join(" ")).unwrap();
     out
-}
-
-/// `jpiaco compare --json`.
-#[derive(Serialize)]
-pub struct CompareJson {
-    optimal: f64,
-    optimal_turns: u32,
-    rule: &'static str,
-    seeds: u32,
-    iterations: u32,
-    rows: Vec<CompareRowJson>,
-}
-
-#[derive(Serialize)]
-struct CompareRowJson {
-    name: &'static str,
-    mean_best: Option<f64>,
-    best: Option<f64>,
-    ratio: Option<f64>,
-    mean_turns: Option<f64>,
-    mean_max_turn_deg: Option<f64>,
-    mean_total_turn_deg: Option<f64>,
-    mean_stabilized: Option<f64>,
-    ms_per_iter: Option<f64>,
-    arrival_rate: f64,
-    final_arrival_rate: f64,
-    runs_found: u32,
-    runs: u32,
-}
-
-impl CompareJson {
-    pub fn new(r: &CompareReport, rule: Rule, timings: Timings) -> Self {
-        let rows = r
-            .rows
-            .iter()
-            .map(|row| CompareRowJson {
-                name: row.name,
-                mean_best: row.mean_best,
-                best: row.best,
-                ratio: row.ratio,
-                mean_turns: row.mean_turns,
-                mean_max_turn_deg: row.mean_max_turn_deg,
-                mean_total_turn_deg: row.mean_total_turn_deg,
-                mean_stabilized: row.mean_stabilized,
-                ms_per_iter: timings.ms(row.ms_per_iter),
-                arrival_rate: row.arrival_rate,
-                final_arrival_rate: row.final_arrival_rate,
-                runs_found: row.runs_found,
-                runs: row.runs,
-            })
-            .collect();
-        CompareJson {
-            optimal: r.optimal,
-            optimal_turns: r.optimal_turns,
-            rule: rule.name(),
-            seeds: r.seeds,
-            iterations: r.iterations,
-            rows,
-        }
-    }
 }
 
 pub fn compare_text(r: &CompareReport, rule: Rule, map: &str, timings: Timings) -> String {
