@@ -1,7 +1,8 @@
 // Measures the built page in headless Chromium: frames per second while both colonies run
 // (50 ants each, speed "max") on random maps, the time to draw one frame, and the wasm size.
 // Usage: node tests/e2e/measure.mjs [SIDE | mazeSIDE ...]   (default 100 256): a random map of
-// that side, or (`maze256`) a maze. Prints JSON and a table, with the longest frame seen.
+// that side, or (`maze256`) a maze. Prints JSON and a table, with the longest frame seen and
+// the longest time a key press (Space) took to show its answer.
 import { readdirSync, statSync, readFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { dirname, join } from 'node:path';
@@ -17,6 +18,8 @@ const MAPS = (args.length ? args : ['100', '256']).map((a) => ({ maze: a.startsW
 const WARM_MS = 1500;
 const MEASURE_MS = 5000;
 const DENSITY = 0.2;
+/** Space presses timed per map (pause, play, ...: an even count leaves the run going). */
+const KEY_PRESSES = 6;
 
 const wasmFile = readdirSync(dist).find((f) => f.endsWith('.wasm'));
 const wasmBytes = statSync(join(dist, wasmFile)).size;
@@ -70,6 +73,31 @@ for (const { maze, side } of MAPS) {
     };
     requestAnimationFrame(tick);
   }), MEASURE_MS);
+  // Key presses while running: Space pauses, Space again plays on. Each press is timed from
+  // the key event's time stamp to the first frame drawn with the new state (the answer a
+  // user sees); the longest of KEY_PRESSES presses is reported.
+  await page.focus('body');
+  let keyMs = 0;
+  for (let k = 0; k < KEY_PRESSES; k++) {
+    const want = k % 2 === 0 ? 'paused' : 'running';
+    await page.evaluate((want) => {
+      window.__keyAnswer = new Promise((resolve) => {
+        document.addEventListener('keydown', (ev) => {
+          const t0 = ev.timeStamp;
+          const poll = () => {
+            if (jpiacoPage.machine.state === want) requestAnimationFrame(() => resolve(performance.now() - t0));
+            else requestAnimationFrame(poll);
+          };
+          poll();
+        }, { once: true, capture: true });
+      });
+    }, want);
+    await page.keyboard.press('Space');
+    keyMs = Math.max(keyMs, await page.evaluate(() => window.__keyAnswer));
+    await page.waitForTimeout(150 + 50 * k);
+  }
+  m.keyMs = keyMs;
+  if (m.state === 'running' && (await page.evaluate(() => jpiacoPage.machine.state)) !== 'running') throw new Error('the key presses left the run paused');
   // Both boards show a best length once the run is past 100 iterations.
   const best = await page.evaluate(() => ({
     iterations: jpiacoPage.world.iteration(),
@@ -87,7 +115,7 @@ const out = { wasm: { file: wasmFile, bytes: wasmBytes, gzip_bytes: wasmGzip }, 
 mkdirSync(join(root, 'bench-out'), { recursive: true });
 writeFileSync(join(root, 'bench-out', 'page.json'), JSON.stringify(out, null, 2));
 console.log(JSON.stringify(out, null, 2));
-console.log('\n| map | fps (both colonies, speed max) | iterations/s per colony | step ms/frame | draw ms/frame | longest frame ms | best length aco / jpiaco (iteration) |');
-console.log('| --- | --- | --- | --- | --- | --- | --- |');
-for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} | ${r.worstFrameMs.toFixed(0)} | ${r.best.aco} / ${r.best.jpiaco} (${r.best.iterations}) |`);
+console.log('\n| map | fps (both colonies, speed max) | iterations/s per colony | step ms/frame | draw ms/frame | longest frame ms | longest key answer ms | best length aco / jpiaco (iteration) |');
+console.log('| --- | --- | --- | --- | --- | --- | --- | --- |');
+for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} | ${r.worstFrameMs.toFixed(0)} | ${r.keyMs.toFixed(0)} | ${r.best.aco} / ${r.best.jpiaco} (${r.best.iterations}) |`);
 console.log(`\nwasm: ${wasmBytes} bytes (${wasmGzip} gzipped)`);
