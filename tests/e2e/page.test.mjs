@@ -913,3 +913,39 @@ test('every stats row explains itself: a tooltip on its header and an entry in "
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('four variants run side by side, and their Table 2 from the worker equals `jpiaco compare --variants`', { timeout: 180000 }, async () => {
+  const page = await fresh();
+  await page.evaluate(() => jpiacoPage.loadRandom(30, 30, 0.2, 3));
+  await page.evaluate(() => jpiacoPage.world.setParams({ ants: 20, iterations: 40 }));
+  await page.click('[data-testid=variants-run]');
+  await page.waitForSelector('[data-testid=variants][data-state=finished]', { timeout: 60000 });
+  // One board per preset, in preset order, and one curve each on the chart.
+  const boards = await page.evaluate(() => [...document.querySelectorAll('#variant-boards canvas')].map((c) => c.dataset.testid));
+  assert.deepEqual(boards, ['variant-board-classic', 'variant-board-paper', 'variant-board-jpiaco', 'variant-board-oracle']);
+  assert.equal(await page.getAttribute('[data-testid=variants-chart]', 'data-points'), String(4 * 40));
+  for (const name of ['classic', 'paper', 'jpiaco', 'oracle']) assert.match(await text(page, `variant-best-${name}`), /^best \d+\.\d{4}$/);
+  // The main run is untouched: the variants ran on a copy.
+  assert.equal(await page.evaluate(() => jpiacoPage.world.iteration()), 0);
+  // Table 2 in the worker, while the page keeps answering.
+  await page.fill('[data-testid=variant-seeds]', '3');
+  await page.click('[data-testid=variants-table]');
+  await page.waitForSelector('[data-testid=variants-table2][data-state=done]', { timeout: 120000 });
+  const table = await page.evaluate(() => jpiacoPage.variants.table);
+  assert.equal((await page.$$('[data-testid=variants-table2-rows] tr')).length, 4);
+  // The CLI on the same map, endpoints and shared settings, for the same presets and seeds.
+  const { writeFileSync, mkdtempSync } = await import('node:fs');
+  const { tmpdir } = await import('node:os');
+  const { execFileSync } = await import('node:child_process');
+  const map = await page.evaluate(() => jpiacoPage.world.toMapText('movingai'));
+  const [[sx, sy], [gx, gy]] = await page.evaluate(() => [jpiacoPage.world.start(), jpiacoPage.world.goal()]);
+  const file = join(mkdtempSync(join(tmpdir(), 'jpiaco-variants-')), 'map.map');
+  writeFileSync(file, map);
+  const root = join(here, '..', '..');
+  const cli = execFileSync('cargo', ['run', '--release', '--quiet', '--bin', 'jpiaco', '--', 'compare', file,
+    '--from', `${sx},${sy}`, '--to', `${gx},${gy}`, '--variants', 'classic,paper,jpiaco,oracle',
+    '--seeds', '3', '--ants', '20', '--iters', '40', '--no-timings', '--json'], { cwd: root, encoding: 'utf8' });
+  assert.deepEqual(table, JSON.parse(cli));
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

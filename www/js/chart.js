@@ -3,18 +3,26 @@
 // shapes (`scene`), then drawn on the canvas or written as SVG (the "Chart as SVG"
 // export): both show the same figure.
 
-const COLOURS = { aco: '#d9822b', jpiaco: '#1f5fd6', optimal: '#1b8a3a', edit: '#8a5a9e', frame: '#c8cdd5', axis: '#5d6675', text: '#1d2330' };
+const COLOURS = { optimal: '#1b8a3a', edit: '#8a5a9e', frame: '#c8cdd5', axis: '#5d6675', text: '#1d2330' };
+/** A curve's colour per board name: the comparison's two boards and the switch presets. */
+export const SERIES_COLOURS = Object.freeze({ aco: '#d9822b', classic: '#d9822b', jpiaco: '#1f5fd6', paper: '#c81e6e', oracle: '#7a7f8a' });
+/** Dashed curves: the oracle's, so that a curve it lies on (JPIACO's, often) shows through. */
+const SERIES_DASH = Object.freeze({ oracle: [6, 4] });
 const FONT = '11px system-ui, sans-serif';
 /** Room round the plot: the y-axis label and ticks left, the legend above, the x-axis below. */
 const PAD = { l: 52, r: 10, t: 22, b: 24 };
-/** The boards in the chart, with their legend labels. */
-const SERIES = [['aco', 'classic ACO'], ['jpiaco', 'JPIACO']];
+/** Height of a legend row, when the legend takes more than one. */
+const LEGEND_ROW = 15;
+/** The page's two boards, with their legend labels. */
+const COMPARISON = [['aco', 'classic ACO'], ['jpiaco', 'JPIACO']];
 
 export class Chart {
-  constructor(canvas) {
+  /** `series`: the boards drawn, `[name, legend label]` each, coloured by SERIES_COLOURS. */
+  constructor(canvas, series = COMPARISON) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
     this.last = null;
+    this.series = series;
   }
 
   /**
@@ -33,7 +41,7 @@ export class Chart {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, cssW, cssH);
     ctx.font = FONT;
-    const scene = layout({ history, optimal, iterations, edits, optimumPoints }, cssW, cssH, (s) => ctx.measureText(s).width);
+    const scene = layout({ series: this.series, history, optimal, iterations, edits, optimumPoints }, cssW, cssH, (s) => ctx.measureText(s).width);
     Object.assign(c.dataset, scene.data);
     this.last = scene;
     paintCanvas(ctx, scene.shapes);
@@ -55,8 +63,22 @@ function niceStep(raw) {
 }
 
 /** The figure as shapes: lines (`pts`, `colour`, `width`, `dash`), rects, texts. */
-function layout({ history, optimal, iterations, edits, optimumPoints }, cssW, cssH, measure) {
+function layout({ series: SERIES, history, optimal, iterations, edits, optimumPoints }, cssW, cssH, measure) {
   const shapes = [];
+  // The legend above the plot, clear of the curves, in rows as wide as the chart; the edit
+  // mark only once there is one.
+  const legend = [...SERIES.map(([k, label]) => [label, SERIES_COLOURS[k]]), ['optimal (exact)', COLOURS.optimal]];
+  if (edits.length) legend.push(['map edited', COLOURS.edit]);
+  const legendAt = [];
+  let lx = PAD.l;
+  let row = 0;
+  for (const [label] of legend) {
+    const w = measure(label) + 26;
+    if (lx > PAD.l && lx + w - 13 > cssW - PAD.r) { row++; lx = PAD.l; }
+    legendAt.push([lx, row]);
+    lx += w;
+  }
+  const pad = { ...PAD, t: PAD.t + row * LEGEND_ROW };
   const n = Math.max(...SERIES.map(([k]) => history[k].n));
   const values = SERIES.flatMap(([k]) => history[k].points.map((p) => p[1]));
   // Without a run, the current optimum is the whole line.
@@ -68,12 +90,12 @@ function layout({ history, optimal, iterations, edits, optimumPoints }, cssW, cs
     optima: String(optima.length),
     edits: String(edits.length),
   };
-  const W = cssW - PAD.l - PAD.r;
-  const H = cssH - PAD.t - PAD.b;
+  const W = cssW - pad.l - pad.r;
+  const H = cssH - pad.t - pad.b;
   const text = (x, y, s, align, baseline, colour = COLOURS.axis) => shapes.push({ kind: 'text', x, y, s, align, baseline, colour });
-  shapes.push({ kind: 'rect', x: PAD.l, y: PAD.t, w: W, h: H, colour: COLOURS.frame, fill: false });
+  shapes.push({ kind: 'rect', x: pad.l, y: pad.t, w: W, h: H, colour: COLOURS.frame, fill: false });
   if (!values.length) {
-    text(PAD.l + 8, PAD.t + 16, 'best length per iteration appears here', 'left', 'alphabetic');
+    text(pad.l + 8, pad.t + 16, 'best length per iteration appears here', 'left', 'alphabetic');
     return { shapes, data, width: cssW, height: cssH };
   }
   let lo = Math.min(...values);
@@ -84,25 +106,25 @@ function layout({ history, optimal, iterations, edits, optimumPoints }, cssW, cs
   lo = Math.floor(lo / step) * step;
   hi = Math.ceil(hi / step) * step;
   const xmax = Math.max(n, iterations || 1, 2);
-  const X = (k) => PAD.l + ((k - 1) / (xmax - 1)) * W;
-  const Y = (v) => PAD.t + (1 - (v - lo) / (hi - lo)) * H;
+  const X = (k) => pad.l + ((k - 1) / (xmax - 1)) * W;
+  const Y = (v) => pad.t + (1 - (v - lo) / (hi - lo)) * H;
   const digits = step < 1 ? Math.ceil(-Math.log10(step)) : 0;
-  for (let v = lo; v <= hi + step / 2; v += step) text(PAD.l - 4, Y(v), v.toFixed(digits), 'right', 'middle');
-  shapes.push({ kind: 'text', x: 10, y: PAD.t + H / 2, s: 'best length (cells)', align: 'center', baseline: 'middle', colour: COLOURS.axis, rotate: -90 });
-  text(X(1), PAD.t + H + 4, '1', 'left', 'top');
-  text(X(xmax), PAD.t + H + 4, String(xmax), 'right', 'top');
-  text(PAD.l + W / 2, PAD.t + H + 4, 'iteration', 'center', 'top');
+  for (let v = lo; v <= hi + step / 2; v += step) text(pad.l - 4, Y(v), v.toFixed(digits), 'right', 'middle');
+  shapes.push({ kind: 'text', x: 10, y: pad.t + H / 2, s: 'best length (cells)', align: 'center', baseline: 'middle', colour: COLOURS.axis, rotate: -90 });
+  text(X(1), pad.t + H + 4, '1', 'left', 'top');
+  text(X(xmax), pad.t + H + 4, String(xmax), 'right', 'top');
+  text(pad.l + W / 2, pad.t + H + 4, 'iteration', 'center', 'top');
   if (optima.length) {
     const pts = [];
     optima.forEach(([k, v], j) => {
-      const x1 = j + 1 < optima.length ? X(Math.max(optima[j + 1][0], 1)) : PAD.l + W;
+      const x1 = j + 1 < optima.length ? X(Math.max(optima[j + 1][0], 1)) : pad.l + W;
       pts.push([X(Math.max(k, 1)), Y(v)], [x1, Y(v)]);
     });
     shapes.push({ kind: 'line', pts, colour: COLOURS.optimal, width: 1, dash: [5, 4] });
   }
   for (const k of edits) {
     const x = X(Math.max(k, 1));
-    shapes.push({ kind: 'line', pts: [[x, PAD.t], [x, PAD.t + H]], colour: COLOURS.edit, width: 1, dash: [2, 3] });
+    shapes.push({ kind: 'line', pts: [[x, pad.t], [x, pad.t + H]], colour: COLOURS.edit, width: 1, dash: [2, 3] });
   }
   for (const [name] of SERIES) {
     // Best-so-far is a step function: drawn from its change points to the last iteration.
@@ -113,17 +135,14 @@ function layout({ history, optimal, iterations, edits, optimumPoints }, cssW, cs
       pts.push([X(points[k][0]), Y(points[k - 1][1])], [X(points[k][0]), Y(points[k][1])]);
     }
     pts.push([X(Math.max(last, points[points.length - 1][0])), Y(points[points.length - 1][1])]);
-    shapes.push({ kind: 'line', pts, colour: COLOURS[name], width: 2, dash: [] });
+    shapes.push({ kind: 'line', pts, colour: SERIES_COLOURS[name], width: 2, dash: SERIES_DASH[name] || [] });
   }
-  // The legend above the plot, clear of the curves; the edit mark only once there is one.
-  const legend = [...SERIES.map(([k, label]) => [label, COLOURS[k]]), ['optimal (exact)', COLOURS.optimal]];
-  if (edits.length) legend.push(['map edited', COLOURS.edit]);
-  let lx = PAD.l;
-  for (const [label, colour] of legend) {
-    shapes.push({ kind: 'rect', x: lx, y: 7, w: 10, h: 3, colour, fill: true });
-    text(lx + 13, 3, label, 'left', 'top', COLOURS.text);
-    lx += measure(label) + 26;
-  }
+  legend.forEach(([label, colour], k) => {
+    const [x, r] = legendAt[k];
+    const y = 3 + r * LEGEND_ROW;
+    shapes.push({ kind: 'rect', x, y: y + 4, w: 10, h: 3, colour, fill: true });
+    text(x + 13, y, label, 'left', 'top', COLOURS.text);
+  });
   return { shapes, data, width: cssW, height: cssH };
 }
 

@@ -9,7 +9,7 @@ import { exactName, fmt, plural } from './view.js';
 /** How long the JPS phase is shown before the colonies start, in ms. */
 const JPS_PHASE_MS = 700;
 /** The share of a 60 Hz frame spent stepping, in ms (at any speed). */
-const STEP_BUDGET_MS = 10;
+export const STEP_BUDGET_MS = 10;
 /** Most iterations a set speed may be behind (after a long pause, say). */
 const MAX_STEPS_PER_FRAME = 60;
 /** What `stepOnce` did: an iteration ended, its ants walk on next frame, the run stopped. */

@@ -12,6 +12,7 @@ import { Controller } from './controller.js';
 import { Files } from './files.js';
 import { bindPanel } from './panel.js';
 import { Lesson } from './lesson.js';
+import { Variants } from './variants.js';
 
 function bindings() {
   return new Promise((resolve) => {
@@ -33,7 +34,9 @@ async function main() {
   const controller = new Controller({ world, view, history, saver, explain });
   const files = new Files({ world, view, controller, saver });
   const lesson = new Lesson({ world, view, controller, files });
-  bindPanel({ world, view, controller, files, lesson });
+  const pauseMain = () => { if (controller.machine.state === 'running') controller.send('pause'); };
+  const variants = new Variants({ world, wasm, layers: () => view.layers(), pauseMain });
+  bindPanel({ world, view, controller, files, lesson, variants });
   await files.restore();
   if (Lesson.linked()) await lesson.openLinked();
 
@@ -42,6 +45,7 @@ async function main() {
   window.jpiacoPage = {
     world,
     lesson,
+    variants,
     machine: controller.machine,
     fps: () => controller.fps(),
     drawMs: () => view.drawMs,

@@ -9,7 +9,7 @@ import { $ } from './view.js';
 /** Where Space, S, → and R are the field's own keys, not the run's. */
 const TYPING = new Set(['INPUT', 'SELECT', 'TEXTAREA']);
 
-export function bindPanel({ world, view, controller, files, lesson }) {
+export function bindPanel({ world, view, controller, files, lesson, variants }) {
   const click = (id, f) => { const el = $(id); if (el) el.addEventListener('click', f); };
 
   // ---- run controls and keys ----
@@ -74,6 +74,15 @@ export function bindPanel({ world, view, controller, files, lesson }) {
       view.showParams();
       controller.mapChanged(name === 'defaults' ? 'Every parameter is back to its default.' : `${b.title}: set for JPIACO.`);
     });
+  }
+
+  // ---- variants side by side ----
+  click('variants-run', () => variants.start());
+  click('variants-stop', () => variants.stop());
+  click('variants-table', () => variants.computeTable());
+  window.addEventListener('resize', () => { variants.layout(); variants.draw(); });
+  for (const id of ['layer-pheromone', 'layer-jps', 'layer-ants', 'layer-best', 'layer-smooth']) {
+    $(id).addEventListener('change', () => variants.draw());
   }
 
   // ---- the lesson ----

@@ -11,7 +11,7 @@ const TIMING_WINDOW = 20;
  * One board's views for drawing (`Board.draw`): the session's map and endpoints, this
  * board's pheromone, paths and seed cells.
  */
-class BoardView {
+export class BoardView {
   constructor(planner, name) {
     this.planner = planner;
     this.name = name;

@@ -1,0 +1,270 @@
+// Variants side by side: up to four switch presets run together on a copy of the page's
+// map, endpoints and parameters, from the same seed, each on a small board of its own,
+// their best lengths as curves on one chart, and the paper's Table 2 for them (means over
+// seeds 1..N) computed in a worker (table2-worker.js) so the page stays responsive. Which
+// preset runs with which parameters is Rust's (`setVariants`, `colony::preset`); this
+// module steps, draws and lists.
+
+import { Board } from './render.js';
+import { Chart } from './chart.js';
+import { BoardView } from './world.js';
+import { STEP_BUDGET_MS } from './controller.js';
+import { $, fmt, plural } from './view.js';
+
+/** Tallest a variant's board is drawn, in CSS pixels. */
+const BOARD_MAX_PX = 240;
+/** Seeds per row of Table 2 unless the field says otherwise. */
+export const TABLE_SEEDS = 5;
+
+/** The URLs of the page's wasm glue and module, as trunk's loader names them. */
+function wasmFiles() {
+  const glue = document.querySelector('link[rel=modulepreload][href*=".js"]');
+  const wasm = document.querySelector('link[rel=preload][href$=".wasm"]');
+  if (!glue || !wasm) throw new Error('the page does not name its wasm files');
+  return { glue: glue.href, wasm: wasm.href };
+}
+
+export class Variants {
+  constructor({ world, wasm, layers, pauseMain }) {
+    this.world = world;
+    this.wasm = wasm;
+    this.layers = layers;
+    this.pauseMain = pauseMain;
+    this.presets = Array.from(wasm.Planner.switchPresets());
+    this.label = Object.fromEntries(this.presets.map((p) => [p.name, p.short]));
+    /** The planner of the run shown (null before the first). */
+    this.planner = null;
+    this.running = false;
+    this.names = [];
+    this.boards = {};
+    this.history = {};
+    /** The last Table 2, as `compareBoards` returned it (parsed), or null. */
+    this.table = null;
+    this.worker = null;
+    this.tableId = 0;
+    this.chart = null;
+    this.frame = this.frame.bind(this);
+    this.buildChoice();
+  }
+
+  /** One checkbox per switch preset (from Rust), all on. */
+  buildChoice() {
+    const box = $('variant-choice');
+    for (const p of this.presets) {
+      const label = document.createElement('label');
+      const input = document.createElement('input');
+      input.type = 'checkbox';
+      input.value = p.name;
+      input.checked = true;
+      input.dataset.testid = `variant-${p.name}`;
+      label.title = p.label;
+      label.append(input, ` ${p.short}`);
+      box.append(label);
+    }
+  }
+
+  /** The presets ticked, in preset order. */
+  chosen() {
+    return Array.from($('variant-choice').querySelectorAll('input:checked'), (i) => i.value);
+  }
+
+  seeds() {
+    const n = Number($('variant-seeds').value);
+    return Number.isInteger(n) && n >= 1 && n <= 20 ? n : null;
+  }
+
+  status(text, kind = 'info') {
+    const el = $('variants-status');
+    el.textContent = text;
+    el.className = kind;
+  }
+
+  /** A fresh run of the ticked presets on the page's map, endpoints and parameters. */
+  start() {
+    const names = this.chosen();
+    if (!names.length) {
+      this.status('Tick at least one preset to run.', 'error');
+      return false;
+    }
+    const p = new this.wasm.Planner(1, 1);
+    try {
+      p.loadLink(this.world.planner.toLink());
+      p.setVariants(names);
+      p.reset();
+    } catch (e) {
+      p.free();
+      this.status(`Cannot run the variants: ${e.message}`, 'error');
+      return false;
+    }
+    this.stop();
+    if (this.planner) this.planner.free();
+    this.planner = p;
+    this.names = Array.from(p.boards());
+    this.jps = p.jps();
+    this.history = Object.fromEntries(this.names.map((n) => [n, { n: 0, points: [] }]));
+    this.buildBoards();
+    this.chart = new Chart($('variants-chart'), this.names.map((n) => [n, this.label[n]]));
+    if (this.pauseMain) this.pauseMain();
+    this.running = true;
+    $('variants').dataset.state = 'running';
+    this.status(`${plural(this.names.length, 'variant')} running on a copy of the map (${p.width}x${p.height}), seed ${p.params().seed}.`);
+    this.draw();
+    requestAnimationFrame(this.frame);
+    return true;
+  }
+
+  stop() {
+    if (!this.running) return;
+    this.running = false;
+    $('variants').dataset.state = 'stopped';
+  }
+
+  /** A figure per board, sized to the grid's columns. */
+  buildBoards() {
+    const grid = $('variant-boards');
+    grid.replaceChildren();
+    this.boards = {};
+    for (const name of this.names) {
+      const fig = document.createElement('figure');
+      fig.className = 'board variant-board';
+      const cap = document.createElement('figcaption');
+      const title = document.createElement('span');
+      title.textContent = this.label[name];
+      const best = document.createElement('span');
+      best.className = 'muted';
+      best.dataset.testid = `variant-best-${name}`;
+      cap.append(title, best);
+      const canvas = document.createElement('canvas');
+      canvas.dataset.testid = `variant-board-${name}`;
+      canvas.setAttribute('role', 'img');
+      canvas.setAttribute('aria-label', `${this.label[name]} board`);
+      fig.append(cap, canvas);
+      grid.append(fig);
+      this.boards[name] = { board: new Board(canvas), view: new BoardView(this.planner, name), best, fig };
+    }
+    this.layout();
+  }
+
+  layout() {
+    if (!this.planner) return;
+    const { width: w, height: h } = this.planner;
+    for (const { board, fig } of Object.values(this.boards)) {
+      board.layout(w, h, Math.max(80, fig.clientWidth - 4), BOARD_MAX_PX);
+    }
+  }
+
+  /** A frame of the run: the rounds that fit in the frame's step budget, then a draw. */
+  frame() {
+    if (!this.running) return;
+    const t0 = performance.now();
+    let changed = false;
+    try {
+      while (this.running && performance.now() - t0 < STEP_BUDGET_MS) {
+        const stats = this.planner.stepBoardsFor(STEP_BUDGET_MS - (performance.now() - t0));
+        if (stats === null) break;
+        changed = true;
+        stats.forEach((s, k) => this.record(this.names[k], s));
+        if (stats[0].iteration >= this.planner.params().iterations) this.finish();
+      }
+    } catch (e) {
+      this.stop();
+      this.status(`The variants stopped: ${e.message}`, 'error');
+    }
+    if (changed) this.draw();
+    if (this.running) requestAnimationFrame(this.frame);
+  }
+
+  record(name, s) {
+    const h = this.history[name];
+    h.n = s.iteration;
+    const prev = h.points.length ? h.points[h.points.length - 1][1] : null;
+    if (s.bestLength != null && s.bestLength !== prev) h.points.push([s.iteration, s.bestLength]);
+    this.boards[name].best.textContent = `best ${fmt(s.bestLength)}`;
+  }
+
+  finish() {
+    this.stop();
+    $('variants').dataset.state = 'finished';
+    const rows = this.names.map((n) => {
+      const pts = this.history[n].points;
+      return `${this.label[n]} ${fmt(pts.length ? pts[pts.length - 1][1] : null)}`;
+    });
+    this.status(`Finished ${plural(this.planner.iteration, 'iteration')}: ${rows.join(', ')}; optimal ${fmt(this.jps.length)}.`, 'ok');
+  }
+
+  draw() {
+    if (!this.planner) return;
+    const layers = this.layers();
+    for (const { board, view } of Object.values(this.boards)) board.draw(view, layers, this.jps);
+    this.chart.draw(this.history, this.jps.length, this.planner.params().iterations);
+  }
+
+  /**
+   * Table 2 for the ticked presets on the page's map, in the worker; the rows replace the
+   * table when they come. A new request drops the one under way.
+   */
+  computeTable() {
+    const names = this.chosen();
+    const seeds = this.seeds();
+    if (!names.length || seeds === null) {
+      this.status(!names.length ? 'Tick at least one preset for Table 2.' : 'Seeds for Table 2: a whole number from 1 to 20.', 'error');
+      return;
+    }
+    let files;
+    try {
+      files = wasmFiles();
+    } catch (e) {
+      this.status(`Table 2 cannot run: ${e.message}.`, 'error');
+      return;
+    }
+    if (this.worker) this.worker.terminate();
+    this.worker = new Worker(new URL('./table2-worker.js', import.meta.url), { type: 'module' });
+    const id = ++this.tableId;
+    const table = $('variants-table2');
+    table.dataset.state = 'computing';
+    this.worker.onmessage = (ev) => {
+      if (ev.data.id !== this.tableId) return;
+      if (ev.data.error) {
+        table.dataset.state = 'failed';
+        this.status(`Table 2 failed: ${ev.data.error}`, 'error');
+        return;
+      }
+      this.table = JSON.parse(ev.data.json);
+      this.showTable();
+      table.dataset.state = 'done';
+      this.status(`Table 2: ${plural(this.table.seeds, 'seed')} per row, ${plural(this.table.iterations, 'iteration')} each.`, 'ok');
+    };
+    this.worker.onerror = (ev) => {
+      table.dataset.state = 'failed';
+      this.status(`Table 2 failed: ${ev.message || 'the worker did not start'}`, 'error');
+    };
+    this.worker.postMessage({ id, ...files, link: this.world.planner.toLink(), names, seeds });
+    this.status(`Computing Table 2 (${plural(names.length, 'variant')}, ${plural(seeds, 'seed')} each) in the background…`);
+  }
+
+  showTable() {
+    const t = this.table;
+    const body = $('variants-table2-rows');
+    body.replaceChildren();
+    for (const r of t.rows) {
+      const tr = document.createElement('tr');
+      const cells = [
+        this.label[r.name] || r.name,
+        fmt(r.mean_best),
+        r.ratio == null ? '-' : `${r.ratio.toFixed(3)} x`,
+        fmt(r.mean_turns, 1),
+        fmt(r.mean_stabilized, 1),
+        r.final_arrival_rate == null ? '-' : `${Math.round(r.final_arrival_rate * 100)}%`,
+        `${r.runs_found} / ${r.runs}`,
+      ];
+      cells.forEach((c, k) => {
+        const td = document.createElement(k ? 'td' : 'th');
+        if (!k) td.scope = 'row';
+        td.textContent = c;
+        tr.append(td);
+      });
+      body.append(tr);
+    }
+    $('variants-table2-optimum').textContent = `optimal length L ${fmt(t.optimal)}, fewest turns T ${t.optimal_turns}, rule ${t.rule}`;
+  }
+}
