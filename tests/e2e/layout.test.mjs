@@ -319,3 +319,33 @@ test('1280x800: the lesson under the boards, a step run with its row (screenshot
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('the four variants side by side fit the panels at 1280x800 and at 390x844 (screenshot)', { timeout: 120000 }, async () => {
+  for (const [ctx, name] of [[laptop, 'laptop'], [phone, 'phone']]) {
+    const page = await fresh(ctx);
+    await page.evaluate(() => jpiacoPage.world.setParams({ iterations: 60 }));
+    await page.click('[data-testid=variants-run]');
+    await page.waitForSelector('[data-testid=variants][data-state=finished]', { timeout: 60000 });
+    await assertNoHorizontalScroll(page, `${name}: the variants run`);
+    // Every board inside the section, square cells, none overlapping the next.
+    const boxes = await page.evaluate(() => {
+      const s = document.getElementById('variants').getBoundingClientRect();
+      return { section: [s.left, s.right], boards: [...document.querySelectorAll('#variant-boards canvas')].map((c) => { const r = c.getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; }) };
+    });
+    assert.equal(boxes.boards.length, 4);
+    for (const [l, , w, h] of boxes.boards) {
+      assert.ok(l >= boxes.section[0] && l + w <= boxes.section[1], `${name}: a board leaves the section`);
+      assert.ok(w >= 100 && Math.abs(w - h) <= 1, `${name}: board ${w}x${h}`);
+    }
+    if (name === 'laptop') {
+      // All four in one row at a laptop's width.
+      assert.equal(new Set(boxes.boards.map((b) => Math.round(b[1]))).size, 1, 'one row of boards');
+      await page.fill('[data-testid=variant-seeds]', '3');
+      await page.click('[data-testid=variants-table]');
+      await page.waitForSelector('[data-testid=variants-table2][data-state=done]', { timeout: 120000 });
+      await page.locator('[data-testid=variants]').screenshot({ path: join(shots, 'variants-1280x800.png') });
+    }
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  }
+});

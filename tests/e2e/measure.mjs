@@ -1,7 +1,8 @@
 // Measures the built page in headless Chromium: frames per second while both colonies run
 // (50 ants each, speed "max") on random maps, the time to draw one frame, and the wasm size.
-// Usage: node tests/e2e/measure.mjs [SIDE | mazeSIDE ...]   (default 100 256): a random map of
-// that side, or (`maze256`) a maze. Prints JSON and a table, with the longest frame seen and
+// Usage: node tests/e2e/measure.mjs [SIDE | mazeSIDE | variantsSIDE ...]   (default 100 256): a random map of
+// that side, (`maze256`) a maze, or (`variants100`) the four switch presets side by side
+// on a random map of that side. Prints JSON and a table, with the longest frame seen and
 // the longest time a key press (Space) took to show its answer.
 import { readdirSync, statSync, readFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
@@ -13,8 +14,12 @@ import { launch } from './browser.mjs';
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..', '..');
 const dist = join(root, 'dist');
-const args = process.argv.slice(2).filter((a) => /^(maze)?\d+$/.test(a));
-const MAPS = (args.length ? args : ['100', '256']).map((a) => ({ maze: a.startsWith('maze'), side: Number(a.replace('maze', '')) }));
+const args = process.argv.slice(2).filter((a) => /^(maze|variants)?\d+$/.test(a));
+const MAPS = (args.length ? args : ['100', '256']).map((a) => ({
+  maze: a.startsWith('maze'),
+  variants: a.startsWith('variants'),
+  side: Number(a.replace(/^(maze|variants)/, '')),
+}));
 const WARM_MS = 1500;
 const MEASURE_MS = 5000;
 const DENSITY = 0.2;
@@ -28,7 +33,7 @@ const wasmGzip = gzipSync(readFileSync(join(dist, wasmFile))).length;
 const { server, url } = await serve(dist);
 const ctx = await launch();
 const results = [];
-for (const { maze, side } of MAPS) {
+for (const { maze, variants, side } of MAPS) {
   const page = await ctx.newPage();
   await page.goto(url);
   await page.waitForSelector('body[data-ready=true]');
@@ -52,10 +57,19 @@ for (const { maze, side } of MAPS) {
   await page.evaluate(() => jpiacoPage.setSpeed(61));
   await page.fill('#param-iterations', '1000000');
   await page.dispatchEvent('#param-iterations', 'change');
-  await page.click('[data-testid=play]');
+  // The main run, or (`variantsSIDE`) the four switch presets side by side.
+  await page.click(variants ? '[data-testid=variants-run]' : '[data-testid=play]');
+  await page.evaluate((variants) => {
+    const v = jpiacoPage.variants;
+    window.__measured = variants
+      ? { iteration: () => v.planner.iteration, drawMs: () => v.drawMs, stepMs: () => v.stepMs, state: () => $state(v) }
+      : { iteration: () => jpiacoPage.world.iteration(), drawMs: jpiacoPage.drawMs, stepMs: jpiacoPage.stepMs, state: () => jpiacoPage.machine.state };
+    function $state(v) { return document.getElementById('variants').dataset.state; }
+  }, variants);
   await page.waitForTimeout(WARM_MS);
   const m = await page.evaluate((ms) => new Promise((resolve) => {
-    const it0 = jpiacoPage.world.iteration();
+    const M = window.__measured;
+    const it0 = M.iteration();
     let frames = 0;
     let draw = 0;
     let step = 0;
@@ -66,10 +80,10 @@ for (const { maze, side } of MAPS) {
       frames++;
       worst = Math.max(worst, now - last);
       last = now;
-      draw += jpiacoPage.drawMs();
-      step += jpiacoPage.stepMs();
+      draw += M.drawMs();
+      step += M.stepMs();
       if (now - t0 < ms) requestAnimationFrame(tick);
-      else resolve({ fps: (frames * 1000) / (now - t0), itPerS: ((jpiacoPage.world.iteration() - it0) * 1000) / (now - t0), drawMs: draw / frames, stepMs: step / frames, worstFrameMs: worst, state: jpiacoPage.machine.state });
+      else resolve({ fps: (frames * 1000) / (now - t0), itPerS: ((M.iteration() - it0) * 1000) / (now - t0), drawMs: draw / frames, stepMs: step / frames, worstFrameMs: worst, state: M.state() });
     };
     requestAnimationFrame(tick);
   }), MEASURE_MS);
@@ -78,7 +92,7 @@ for (const { maze, side } of MAPS) {
   // user sees); the longest of KEY_PRESSES presses is reported.
   await page.focus('body');
   let keyMs = 0;
-  for (let k = 0; k < KEY_PRESSES; k++) {
+  for (let k = 0; k < (variants ? 0 : KEY_PRESSES); k++) {
     const want = k % 2 === 0 ? 'paused' : 'running';
     await page.evaluate((want) => {
       window.__keyAnswer = new Promise((resolve) => {
@@ -96,15 +110,21 @@ for (const { maze, side } of MAPS) {
     keyMs = Math.max(keyMs, await page.evaluate(() => window.__keyAnswer));
     await page.waitForTimeout(150 + 50 * k);
   }
-  m.keyMs = keyMs;
-  if (m.state === 'running' && (await page.evaluate(() => jpiacoPage.machine.state)) !== 'running') throw new Error('the key presses left the run paused');
+  m.keyMs = variants ? null : keyMs;
+  if (!variants && m.state === 'running' && (await page.evaluate(() => jpiacoPage.machine.state)) !== 'running') throw new Error('the key presses left the run paused');
   // Both boards show a best length once the run is past 100 iterations.
-  const best = await page.evaluate(() => ({
-    iterations: jpiacoPage.world.iteration(),
-    aco: document.querySelector('[data-testid=best-length-aco]').textContent,
-    jpiaco: document.querySelector('[data-testid=best-length-jpiaco]').textContent,
-  }));
-  const map = maze ? `${side}x${side} maze` : `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`;
+  const best = await page.evaluate((variants) => (variants
+    ? {
+      iterations: jpiacoPage.variants.planner.iteration,
+      ...Object.fromEntries(jpiacoPage.variants.names.map((n) => [n, document.querySelector(`[data-testid=variant-best-${n}]`).textContent.replace('best ', '')])),
+    }
+    : {
+      iterations: jpiacoPage.world.iteration(),
+      aco: document.querySelector('[data-testid=best-length-aco]').textContent,
+      jpiaco: document.querySelector('[data-testid=best-length-jpiaco]').textContent,
+    }), variants);
+  const ground = maze ? `${side}x${side} maze` : `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`;
+  const map = variants ? `${ground}, four variants side by side` : ground;
   results.push({ map, ants: 50, ...m, best });
   await page.close();
 }
@@ -115,7 +135,7 @@ const out = { wasm: { file: wasmFile, bytes: wasmBytes, gzip_bytes: wasmGzip }, 
 mkdirSync(join(root, 'bench-out'), { recursive: true });
 writeFileSync(join(root, 'bench-out', 'page.json'), JSON.stringify(out, null, 2));
 console.log(JSON.stringify(out, null, 2));
-console.log('\n| map | fps (both colonies, speed max) | iterations/s per colony | step ms/frame | draw ms/frame | longest frame ms | longest key answer ms | best length aco / jpiaco (iteration) |');
+console.log('\n| map | fps (speed max) | iterations/s per colony | step ms/frame | draw ms/frame | longest frame ms | longest key answer ms | best lengths (iteration) |');
 console.log('| --- | --- | --- | --- | --- | --- | --- | --- |');
-for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} | ${r.worstFrameMs.toFixed(0)} | ${r.keyMs.toFixed(0)} | ${r.best.aco} / ${r.best.jpiaco} (${r.best.iterations}) |`);
+for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} | ${r.worstFrameMs.toFixed(0)} | ${r.keyMs == null ? '-' : r.keyMs.toFixed(0)} | ${Object.entries(r.best).filter(([k]) => k !== 'iterations').map(([k, v]) => `${k} ${v}`).join(', ')} (${r.best.iterations}) |`);
 console.log(`\nwasm: ${wasmBytes} bytes (${wasmGzip} gzipped)`);

@@ -43,6 +43,9 @@ export class Variants {
     this.worker = null;
     this.tableId = 0;
     this.chart = null;
+    /** The last frame's time stepping and drawing, in ms (the page benchmark reads them). */
+    this.stepMs = 0;
+    this.drawMs = 0;
     this.frame = this.frame.bind(this);
     this.buildChoice();
   }
@@ -170,6 +173,7 @@ export class Variants {
       this.stop();
       this.status(`The variants stopped: ${e.message}`, 'error');
     }
+    this.stepMs = performance.now() - t0;
     if (changed) this.draw();
     if (this.running) requestAnimationFrame(this.frame);
   }
@@ -194,9 +198,11 @@ export class Variants {
 
   draw() {
     if (!this.planner) return;
+    const t0 = performance.now();
     const layers = this.layers();
     for (const { board, view } of Object.values(this.boards)) board.draw(view, layers, this.jps);
     this.chart.draw(this.history, this.jps.length, this.planner.params().iterations);
+    this.drawMs = performance.now() - t0;
   }
 
   /**
