@@ -961,6 +961,53 @@ fn rounds_spread_over_calls_are_the_rounds_of_whole_steps() {
     assert_eq!(parts.iteration(), 5, "a refused budget walks nothing");
 }
 
+/// `setVariants` makes the boards switch presets, in preset order, and refuses names that
+/// are not presets, changing nothing; `compareBoards` gives one row per board.
+#[wasm_bindgen_test]
+fn switch_presets_run_side_by_side_and_compare_by_board() {
+    let mut p = classic20();
+    let names =
+        |p: &Planner| -> Vec<String> { p.boards().iter().filter_map(|v| v.as_string()).collect() };
+    let before = names(&p);
+    for bad in [
+        Array::of1(&JsValue::from_str("pso")).into(),
+        Array::of2(&JsValue::from_str("paper"), &JsValue::from_str("paper")).into(),
+        Array::new().into(),
+        JsValue::from_str("classic"),
+        Array::of1(&n(1.0)).into(),
+    ] {
+        let (kind, field) = kind_field(p.set_variants(bad));
+        assert_eq!((kind.as_str(), field.as_str()), ("argument", "boards"));
+        assert_eq!(names(&p), before, "a refused list changes nothing");
+    }
+    let list = Array::of2(&JsValue::from_str("oracle"), &JsValue::from_str("classic"));
+    p.set_variants(list.into()).unwrap();
+    assert_eq!(names(&p), ["classic", "oracle"]);
+    assert_eq!(p.step_boards().unwrap().length(), 2);
+    p.set_params(obj(&[("iterations", n(5.0)), ("ants", n(8.0))]))
+        .unwrap();
+    let doc = js_sys::JSON::parse(&p.compare_boards(n(2.0)).unwrap()).unwrap();
+    let rows: Array = Reflect::get(&doc, &"rows".into()).unwrap().unchecked_into();
+    let row_names: Vec<String> = rows
+        .iter()
+        .map(|r| {
+            Reflect::get(&r, &"name".into())
+                .unwrap()
+                .as_string()
+                .unwrap()
+        })
+        .collect();
+    assert_eq!(row_names, ["classic", "oracle"]);
+    assert_eq!(
+        Reflect::get(&doc, &"seeds".into()).unwrap().as_f64(),
+        Some(2.0)
+    );
+    for bad in [n(0.0), n(101.0), n(1.5), JsValue::UNDEFINED] {
+        let (kind, field) = kind_field(p.compare_boards(bad));
+        assert_eq!((kind.as_str(), field.as_str()), ("argument", "seeds"));
+    }
+}
+
 #[wasm_bindgen_test]
 fn a_comparison_session_runs_both_colonies_and_takes_edits_during_the_run() {
     let mut p = Planner::comparison(n(24.0), n(24.0)).unwrap();

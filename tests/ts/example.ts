@@ -191,5 +191,5 @@ export const used = [
   described, first, arrivedFirst, best, bestOrOptimal, stable, tau, improved, pheromone,
   firstAnt, arrived, bestPath, seeds, cells, iteration, ready, changed, painted, sure, z,
   notASwitch, asArray, names, both, acoMs, acoTau, jpBest, firstBoard, classicParams, record,
-  recovered, fastestName,
+  recovered, fastestName, round, under, table,
 ];
