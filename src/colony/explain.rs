@@ -424,6 +424,8 @@ pub struct Formula {
     pub beta: f64,
     /// The weight of a turn in `eta` (used by the turn-aware forms only).
     pub turn_weight: f64,
+    /// The weight of a cell of detour in `eta` (the detour forms only).
+    pub detour_weight: f64,
     /// `eta` of a step onto the goal (distance forms only).
     pub eta_goal: f64,
     /// The diagonal rule that decides which neighbours are candidates.
@@ -482,6 +484,7 @@ pub fn formula(colony: &Colony) -> Formula {
         alpha: a,
         beta: b,
         turn_weight: w,
+        detour_weight: dw,
         eta_goal: p.eta_goal,
         rule: p.rule,
         dead_end: p.dead_end,

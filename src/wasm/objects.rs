@@ -124,12 +124,18 @@ pub(super) fn formula_object(f: &explain::Formula) -> Object {
     set(&o, "moveBudget", f.move_budget);
     set(&o, "maxBacktracks", opt_u32(f.max_backtracks));
     set(&o, "text", f.text.as_str());
+    set(&o, "mathml", crate::colony::mathml::formula(f));
     let terms: Array = f
         .terms
         .iter()
         .map(|(term, meaning)| {
             let t = Object::new();
             set(&t, "term", *term);
+            set(
+                &t,
+                "mathml",
+                crate::colony::mathml::term(term).unwrap_or_default(),
+            );
             set(&t, "meaning", *meaning);
             JsValue::from(t)
         })

@@ -278,8 +278,11 @@ export interface ExplainFormula {
     maxBacktracks: number | null;
     /** The formulas with the values filled in, one a line. */
     text: string;
-    /** Every term of `text` with what it means, in the order the text first uses them. */
-    terms: { term: string; meaning: string }[];
+    /** The same formulas typeset: MathML Core, one `<math display="block">` each. */
+    mathml: string;
+    /** Every term of `text` with its MathML (`<math>`) and what it means, in the order the
+     * text first uses them. */
+    terms: { term: string; mathml: string; meaning: string }[];
 }
 /** A switch preset (`Planner.switchPresets()`). */
 export interface SwitchPreset {

@@ -135,8 +135,8 @@ test('play advances both colonies and the chart; pause and step', async () => {
   assert.equal(await num(page, 'iteration-aco'), a + 1);
   await page.keyboard.press('ArrowRight');
   assert.equal(await num(page, 'iteration-jpiaco'), a + 2);
-  const later = Number(await page.getAttribute('[data-testid=chart]', 'data-points'));
-  assert.ok(later > points);
+  // The chart is drawn at the next frame after the steps: wait for it, not for a sleep.
+  await page.waitForFunction((p) => Number(document.querySelector('[data-testid=chart]').dataset.points) > p, points, { timeout: 5000 });
   await page.click('[data-testid=reset]');
   assert.equal(await num(page, 'iteration-jpiaco'), 0);
   assert.deepEqual(page.errors, []);
@@ -632,8 +632,12 @@ test('explain a move: the candidates of the chosen cell, probabilities summing t
     await page.click('[data-testid=explain-next]');
   }
   assert.ok((await page.textContent('#explain-formula')).includes('p(i'), 'the formula with its values');
-  const terms = await page.locator('#explain-terms dt').allTextContents();
-  for (const t of ['p(i->j)', 'tau_j', 'eta_ij']) assert.ok(terms.includes(t), `the formula's term ${t} is defined under it: ${terms}`);
+  // Typeset: two block formulas the browser lays out (MathML), each term in the same notation.
+  assert.equal(await page.locator('#explain-formula math[display=block]').count(), 2);
+  const box = await page.locator('#explain-formula mfrac').first().boundingBox();
+  assert.ok(box && box.height > 20, `the fraction is laid out as one: ${JSON.stringify(box)}`);
+  const terms = await page.locator('#explain-terms dt').evaluateAll((dts) => dts.map((d) => [d.dataset.term, d.querySelectorAll('math').length]));
+  for (const t of ['p(i->j)', 'tau_j', 'eta_ij']) assert.ok(terms.some(([n, m]) => n === t && m === 1), `the formula's term ${t} is defined under it: ${terms}`);
   // A click on a cell of an ant's path on the classic board explains that ant's move there.
   const aco = await antPath('aco', 0);
   const cell = aco[Math.min(3, aco.length - 2)];

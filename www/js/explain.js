@@ -50,7 +50,7 @@ export class ExplainPanel {
     };
     this.title = el('h2', { id: 'explain-title' }, 'Explain a move');
     this.what = el('p', { id: 'explain-what' });
-    this.formula = el('pre', { id: 'explain-formula', className: 'formula' });
+    this.formula = el('div', { id: 'explain-formula', className: 'formula' });
     this.terms = el('dl', { id: 'explain-terms', className: 'terms' });
     this.rows = el('tbody', { id: 'explain-rows' });
     this.rows.dataset.testid = 'explain-rows';
@@ -126,11 +126,16 @@ export class ExplainPanel {
     this.panel.dataset.kind = m.kind;
     this.title.textContent = `Explain a move: ${this.board === 'aco' ? 'classic ACO' : 'JPIACO'}, ant ${m.ant + 1}, move ${m.index + 1}`;
     this.what.textContent = `At cell (${m.x}, ${m.y}): ${KIND_TEXT[m.kind] || m.kind}.`;
-    this.formula.textContent = f.text;
-    // Where: every term of the formula in words (from Rust, with the formula).
-    this.terms.replaceChildren(...f.terms.flatMap(({ term, meaning }) => {
+    // Typeset by the browser (MathML from Rust, `colony::mathml`, with today's values).
+    this.formula.innerHTML = f.mathml;
+    this.formula.dataset.text = f.text;
+    // Where: every term of the formula in words (from Rust, with the formula), each in the
+    // formula's notation.
+    this.terms.replaceChildren(...f.terms.flatMap(({ term, mathml, meaning }) => {
       const dt = document.createElement('dt');
-      dt.textContent = term;
+      dt.dataset.term = term;
+      if (mathml) dt.innerHTML = mathml;
+      else dt.textContent = term;
       const dd = document.createElement('dd');
       dd.textContent = meaning;
       return [dt, dd];
