@@ -888,7 +888,7 @@ async function axeViolations(page) {
   });
 }
 
-test('axe-core finds no violation on the page, with the explain panel open, and in the lesson', { timeout: 120000 }, async () => {
+test('axe-core finds no violation on the page, with the explain panel open, in the lesson and in the variants view', { timeout: 120000 }, async () => {
   const page = await fresh();
   assert.deepEqual(await axeViolations(page), [], 'the page');
   await page.click('[data-testid=step]');
@@ -901,6 +901,12 @@ test('axe-core finds no violation on the page, with the explain panel open, and 
   await page.click('[data-testid=lesson-run]');
   await untilState(page, 'finished', 60000);
   assert.deepEqual(await axeViolations(page), [], 'the lesson with a measured row');
+  await page.fill('[data-testid=variant-seeds]', '1');
+  await page.click('[data-testid=variants-run]');
+  await page.click('[data-testid=variants-table]');
+  await page.waitForSelector('[data-testid=variants-table2][data-state=done]', { timeout: 60000 });
+  await page.waitForSelector('[data-testid=variants][data-state=finished]', { timeout: 60000 });
+  assert.deepEqual(await axeViolations(page), [], 'the variants side by side with their Table 2');
   assert.deepEqual(page.errors, []);
   await page.close();
 });
