@@ -1,6 +1,6 @@
-//! The choice rule of [`explain::formula`] typeset: MathML Core, which browsers lay out
+//! The choice rule of [`crate::colony::explain::formula`] typeset: MathML Core, which browsers lay out
 //! themselves (no script, no font files), with the colony's values filled in, and each term
-//! of [`explain::Formula::terms`] in the same notation, so the page's "where" list reads
+//! of [`Formula::terms`] in the same notation, so the page's "where" list reads
 //! like the formula above it. The ASCII `text` stays for the CLI and for scripts.
 //!
 //! Everything typeset here is the product's own text and numbers (no user input), so the
@@ -176,7 +176,7 @@ pub fn formula(f: &Formula) -> String {
     choice + &second
 }
 
-/// Term `term` of [`explain::Formula::terms`] (`tau_j`, `d(j, G)`, ...) in the notation of
+/// Term `term` of [`Formula::terms`] (`tau_j`, `d(j, G)`, ...) in the notation of
 /// [`formula`], or `None` for a name that is not a term.
 pub fn term(term: &str) -> Option<String> {
     let m = match term {
