@@ -179,6 +179,15 @@ fn path_reports_length_turns_and_cells() {
         ("jps2plus", "cut", Some(34.3848)),
         ("jpiaco", "strict", None),
         ("aco", "cut", None),
+        // Four-connected and "at most one blocked corner": the jump point searches are not
+        // defined there and run as A*, which the output names.
+        ("jps", "4", Some(42.0)),
+        ("jpsplus", "4", Some(42.0)),
+        ("astar", "4", Some(42.0)),
+        ("jps2", "one", Some(34.3848)),
+        ("jps2plus", "one", Some(34.3848)),
+        ("jpiaco", "4", None),
+        ("aco", "one", None),
     ] {
         let v = json(&jpiaco(&[
             "path",
@@ -198,9 +207,16 @@ fn path_reports_length_turns_and_cells() {
             "--json",
         ]));
         assert_eq!(v["found"], true);
+        assert_eq!(v["rule"], rule);
+        let ran = if want.is_some() && matches!(rule, "4" | "one") {
+            "astar"
+        } else {
+            algo
+        };
+        assert_eq!(v["algo"], ran, "{algo} under {rule}");
         let len = v["length"].as_f64().unwrap();
         if let Some(w) = want {
-            assert!((len - w).abs() < 1e-4, "{algo}: {len}");
+            assert!((len - w).abs() < 1e-4, "{algo} under {rule}: {len}");
         } else {
             let optimal = v["optimal"].as_f64().unwrap();
             assert!(len >= optimal - 1e-9);

@@ -250,7 +250,10 @@ proptest! {
             for c in 0..grid.len() as u32 {
                 if !grid.free_index(c) {
                     prop_assert!(
-                        !segment_meets_cell(&grid, seg[0], seg[1], c, rule == Rule::Strict),
+                        // Closed squares where a line may not pass a blocked corner (`strict`,
+                        // `4`); open ones where it may (`cut`, and `one`, whose extra
+                        // condition, one free side at a corner, this check leaves out).
+                        !segment_meets_cell(&grid, seg[0], seg[1], c, matches!(rule, Rule::Strict | Rule::Four)),
                         "segment {:?} -> {:?} meets wall {:?} under {}",
                         grid.coords(seg[0]), grid.coords(seg[1]), grid.coords(c), rule
                     );

@@ -1,56 +1,79 @@
-//! The choice rule of [`crate::colony::explain::formula`] typeset: MathML Core, which browsers lay out
-//! themselves (no script, no font files), with the colony's values filled in, and each term
-//! of [`Formula::terms`] in the same notation, so the page's "where" list reads
-//! like the formula above it. The ASCII `text` stays for the CLI and for scripts.
+//! The choice rule of [`crate::colony::explain::formula`] typeset: MathML Core, which
+//! browsers lay out themselves (no script, no font files), with the colony's values filled
+//! in, and each term of [`Formula::terms`] in the same notation, so the page's "where" list
+//! reads like the formula above it. The ASCII `text` stays for the CLI and for scripts.
 //!
-//! Everything typeset here is the product's own text and numbers (no user input), so the
-//! markup is written, not escaped.
+//! The formulas are trees of MathML elements ([`Node`]), not markup text: the page builds
+//! its elements from them one by one, and no text of any kind is ever parsed as markup.
 
 use crate::colony::explain::{Formula, Heuristic};
 
-fn mi(s: &str) -> String {
-    format!("<mi>{s}</mi>")
+/// A MathML element and its children, or a run of text inside one.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Node {
+    /// An element (`math`, `mrow`, `mi`, `mn`, `mo`, `mfrac`, `msub`, `msubsup`,
+    /// `munder`, `mtext`) and its children in order.
+    El(&'static str, Vec<Node>),
+    /// Text.
+    Text(String),
 }
 
-fn mn(v: f64) -> String {
-    format!("<mn>{v}</mn>")
+impl Node {
+    /// The markup of the tree, for reading in tests and docs (the page never parses it).
+    pub fn markup(&self) -> String {
+        match self {
+            Node::Text(t) => t.clone(),
+            Node::El(tag, kids) => {
+                let inner: String = kids.iter().map(Node::markup).collect();
+                format!("<{tag}>{inner}</{tag}>")
+            }
+        }
+    }
 }
 
-fn mo(s: &str) -> String {
-    format!("<mo>{s}</mo>")
+fn el(tag: &'static str, kids: Vec<Node>) -> Node {
+    Node::El(tag, kids)
 }
 
-fn row(parts: &[String]) -> String {
-    format!("<mrow>{}</mrow>", parts.concat())
+fn leaf(tag: &'static str, s: &str) -> Node {
+    el(tag, vec![Node::Text(s.to_string())])
 }
 
-fn sub(base: &str, index: &str) -> String {
-    format!("<msub>{}{}</msub>", mi(base), indices(index))
+fn mi(s: &str) -> Node {
+    leaf("mi", s)
 }
 
-fn subsup(base: &str, index: &str, power: f64) -> String {
-    format!(
-        "<msubsup>{}{}{}</msubsup>",
-        mi(base),
-        indices(index),
-        mn(power)
-    )
+fn mn(v: f64) -> Node {
+    leaf("mn", &v.to_string())
+}
+
+fn mo(s: &str) -> Node {
+    leaf("mo", s)
+}
+
+fn row(parts: Vec<Node>) -> Node {
+    el("mrow", parts)
+}
+
+fn sub(base: &str, index: &str) -> Node {
+    el("msub", vec![mi(base), indices(index)])
+}
+
+fn subsup(base: &str, index: &str, power: f64) -> Node {
+    el("msubsup", vec![mi(base), indices(index), mn(power)])
 }
 
 /// `ij` as two identifiers (one `<mi>ij</mi>` would be set upright, as a function name).
-fn indices(index: &str) -> String {
-    row(&index
-        .chars()
-        .map(|c| mi(&c.to_string()))
-        .collect::<Vec<_>>())
+fn indices(index: &str) -> Node {
+    row(index.chars().map(|c| mi(&c.to_string())).collect())
 }
 
-fn frac(num: String, den: String) -> String {
-    format!("<mfrac>{num}{den}</mfrac>")
+fn frac(num: Node, den: Node) -> Node {
+    el("mfrac", vec![num, den])
 }
 
 /// `name(args)`: a function of cells, `d(j, G)`.
-fn call(name: &str, args: &[&str]) -> String {
+fn call(name: &str, args: &[&str]) -> Node {
     let mut parts = vec![mi(name), mo("(")];
     for (k, a) in args.iter().enumerate() {
         if k > 0 {
@@ -59,25 +82,26 @@ fn call(name: &str, args: &[&str]) -> String {
         parts.push(mi(a));
     }
     parts.push(mo(")"));
-    row(&parts)
+    row(parts)
 }
 
-fn text(s: &str) -> String {
-    format!("<mtext>{s}</mtext>")
+fn text(s: &str) -> Node {
+    leaf("mtext", s)
 }
 
-fn block(parts: &[String]) -> String {
-    format!("<math display=\"block\">{}</math>", row(parts))
+/// One formula: a `math` element the page shows as a block.
+fn block(parts: Vec<Node>) -> Node {
+    el("math", vec![row(parts)])
 }
 
 /// `p(i → j)`.
-fn p_ij() -> String {
-    row(&[mi("p"), mo("("), mi("i"), mo("→"), mi("j"), mo(")")])
+fn p_ij() -> Node {
+    row(vec![mi("p"), mo("("), mi("i"), mo("→"), mi("j"), mo(")")])
 }
 
 /// The detour or the regret of a step against a distance `h` (`c(i, j) + h(j) − h(i)`).
-fn against(name: &str, h: &str) -> String {
-    row(&[
+fn against(name: &str, h: &str) -> Node {
+    row(vec![
         sub(name, "ij"),
         mo("="),
         call("c", &["i", "j"]),
@@ -88,20 +112,19 @@ fn against(name: &str, h: &str) -> String {
     ])
 }
 
-/// The formulas of `f`, one `<math display="block">` each: the choice rule, then `η`.
-pub fn formula(f: &Formula) -> String {
+/// The formulas of `f`, one `math` element each (shown as blocks): the choice rule, then `η`.
+pub fn formula(f: &Formula) -> Vec<Node> {
     let (a, b, w, dw) = (f.alpha, f.beta, f.turn_weight, f.detour_weight);
-    let weight = |v: f64, term: String| row(&[mn(v), mo("·"), term]);
-    let choice = block(&[
+    let weight = |v: f64, term: Node| row(vec![mn(v), mo("·"), term]);
+    let choice = block(vec![
         p_ij(),
         mo("="),
         frac(
-            row(&[subsup("τ", "j", a), subsup("η", "ij", b)]),
-            row(&[
-                format!(
-                    "<munder>{}{}</munder>",
-                    mo("∑"),
-                    row(&[mi("s"), mo("∈"), call("A", &["i"])])
+            row(vec![subsup("τ", "j", a), subsup("η", "ij", b)]),
+            row(vec![
+                el(
+                    "munder",
+                    vec![mo("∑"), row(vec![mi("s"), mo("∈"), call("A", &["i"])])],
                 ),
                 subsup("τ", "s", a),
                 subsup("η", "is", b),
@@ -111,34 +134,34 @@ pub fn formula(f: &Formula) -> String {
     let eta = sub("η", "ij");
     let one = mn(1.0);
     let goal = text(&format!("  (η = {} when j = G)", f.eta_goal));
-    let theta = frac(sub("θ", "ij"), row(&[mn(45.0), mo("°")]));
+    let theta = frac(sub("θ", "ij"), row(vec![mn(45.0), mo("°")]));
     let second = match f.heuristic {
-        Heuristic::Distance => block(&[eta, mo("="), frac(one, call("d", &["j", "G"])), goal]),
-        Heuristic::DistanceTurns => block(&[
+        Heuristic::Distance => block(vec![eta, mo("="), frac(one, call("d", &["j", "G"])), goal]),
+        Heuristic::DistanceTurns => block(vec![
             eta,
             mo("="),
             frac(
                 one,
-                row(&[call("d", &["j", "G"]), mo("+"), weight(w, theta)]),
+                row(vec![call("d", &["j", "G"]), mo("+"), weight(w, theta)]),
             ),
             goal,
         ]),
-        Heuristic::Detour => block(&[
+        Heuristic::Detour => block(vec![
             eta,
             mo("="),
             frac(
                 one.clone(),
-                row(&[one, mo("+"), weight(dw, sub("detour", "ij"))]),
+                row(vec![one, mo("+"), weight(dw, sub("detour", "ij"))]),
             ),
             mo(","),
             against("detour", "h"),
         ]),
-        Heuristic::DetourTurns => block(&[
+        Heuristic::DetourTurns => block(vec![
             eta,
             mo("="),
             frac(
                 one.clone(),
-                row(&[
+                row(vec![
                     one,
                     mo("+"),
                     weight(dw, sub("detour", "ij")),
@@ -149,19 +172,19 @@ pub fn formula(f: &Formula) -> String {
             mo(","),
             against("detour", "h"),
         ]),
-        Heuristic::Field => block(&[
+        Heuristic::Field => block(vec![
             eta,
             mo("="),
-            frac(one.clone(), row(&[one, mo("+"), sub("regret", "ij")])),
+            frac(one.clone(), row(vec![one, mo("+"), sub("regret", "ij")])),
             mo(","),
             against("regret", "D"),
         ]),
-        Heuristic::FieldTurns => block(&[
+        Heuristic::FieldTurns => block(vec![
             eta,
             mo("="),
             frac(
                 one.clone(),
-                row(&[
+                row(vec![
                     one,
                     mo("+"),
                     sub("regret", "ij"),
@@ -173,12 +196,12 @@ pub fn formula(f: &Formula) -> String {
             against("regret", "D"),
         ]),
     };
-    choice + &second
+    vec![choice, second]
 }
 
 /// Term `term` of [`Formula::terms`] (`tau_j`, `d(j, G)`, ...) in the notation of
 /// [`formula`], or `None` for a name that is not a term.
-pub fn term(term: &str) -> Option<String> {
+pub fn term(term: &str) -> Option<Node> {
     let m = match term {
         "p(i->j)" => p_ij(),
         "tau_j" => sub("τ", "j"),
@@ -195,7 +218,7 @@ pub fn term(term: &str) -> Option<String> {
         "D(j)" => call("D", &["j"]),
         _ => return None,
     };
-    Some(format!("<math>{m}</math>"))
+    Some(el("math", vec![m]))
 }
 
 #[cfg(test)]
@@ -211,7 +234,7 @@ mod tests {
         explain::formula(&c)
     }
 
-    /// Each form typesets with its values, its tags balanced, and every term of the formula
+    /// Each form typesets as two formulas with its values, and every term of the formula
     /// has a typeset form.
     #[test]
     fn every_form_typesets_with_its_values_and_terms() {
@@ -236,19 +259,16 @@ mod tests {
             (paper, vec!["<mn>45</mn>", "θ"]),
         ] {
             let f = formula_of(params);
-            let m = formula(&f);
-            assert_eq!(m.matches("<math display=\"block\">").count(), 2, "{m}");
+            let blocks = formula(&f);
+            assert_eq!(blocks.len(), 2);
+            let m: String = blocks.iter().map(Node::markup).collect();
+            assert!(
+                blocks.iter().all(|b| matches!(b, Node::El("math", _))),
+                "{m}"
+            );
+            assert!(m.contains("<mfrac>"), "{m}");
             for h in has {
                 assert!(m.contains(h), "{h} not in {m}");
-            }
-            for tag in ["math", "mrow", "mfrac", "msub", "msubsup", "munder"] {
-                let open =
-                    m.matches(&format!("<{tag}>")).count() + m.matches(&format!("<{tag} ")).count();
-                assert_eq!(
-                    open,
-                    m.matches(&format!("</{tag}>")).count(),
-                    "<{tag}> in {m}"
-                );
             }
             for (t, _) in &f.terms {
                 assert!(term(t).is_some(), "term {t} has no typeset form");

@@ -537,11 +537,16 @@ impl Kind {
                 if open_lo { '(' } else { '[' },
                 if open_hi { ')' } else { ']' }
             ),
-            Kind::Choice(words) => words
-                .iter()
-                .map(|w| format!("{w:?}"))
-                .collect::<Vec<_>>()
-                .join(" or "),
+            Kind::Choice(words) => {
+                // `"a" or "b"`; `"a", "b", "c" or "d"`.
+                let quoted: Vec<String> = words.iter().map(|w| format!("{w:?}")).collect();
+                match quoted.split_last() {
+                    Some((last, rest)) if !rest.is_empty() => {
+                        format!("{} or {last}", rest.join(", "))
+                    }
+                    _ => quoted.concat(),
+                }
+            }
             Kind::Switch => "true or false".into(),
         }
     }
@@ -636,7 +641,7 @@ pub const PARAMS: &[Spec] = &[
     spec("iterations", "iters", "iterations K", Group::Limits, int(1, MAX_ITERATIONS as u64), "iterations of a run (K; also the length of the Pau schedule)"),
     spec("tau0", "tau0", "tau0", Group::Colony, real(0.0, MAX_SCALE, true, false), "uniform initial pheromone"),
     spec("etaGoal", "eta-goal", "eta at goal", Group::Colony, real(0.0, MAX_SCALE, true, false), "heuristic value of a step onto the goal"),
-    spec("rule", "rule", "diagonal rule", Group::Colony, Kind::Choice(&["strict", "cut"]), "diagonal rule: strict (no corner cutting) or cut"),
+    spec("rule", "rule", "movement rule", Group::Colony, Kind::Choice(&Rule::NAMES), "movement rule: strict (diagonals only past two free corners), cut (past any corner), 4 (no diagonals) or one (past at most one blocked corner)"),
     spec("deadEnd", "dead-end", "dead end", Group::Limits, Kind::Choice(&["die", "backtrack"]), "what an ant with no allowed neighbour does (both colonies)"),
     spec("maxSteps", "max-steps", "max steps", Group::Limits, Kind::Int { lo: 1, hi: u32::MAX as u64, auto: true }, "moves (forward and back) before an ant gives up; auto: 20x the optimal path's steps, doubled after each iteration with no path yet"),
     spec("maxBacktracks", "max-backtracks", "max back-steps", Group::Limits, Kind::Int { lo: 0, hi: u32::MAX as u64, auto: true }, "back-steps before a backtracking ant gives up; auto: no bound of its own"),

@@ -22,7 +22,7 @@ pub fn reference_rows(
 ) -> Vec<(u32, u32, f64)> {
     match rule {
         Rule::Strict => rows.to_vec(),
-        Rule::Cut => rows
+        Rule::Cut | Rule::Four | Rule::One => rows
             .iter()
             .map(|&(s, g, _)| (s, g, searcher.astar(grid, s, g, rule).length))
             .collect(),
@@ -126,6 +126,8 @@ impl<'a> ScenarioRun<'a> {
     /// One pass of `algo` over every row, after an untimed one.
     pub fn run(&mut self, algo: Exact) -> ScenSummary {
         let (grid, rule) = (self.grid, self.rule);
+        // Under `4` and `one` a jump point search runs as A*, and the summary says so.
+        let algo = algo.under(rule);
         if algo.needs_table() && self.table.is_none() {
             let t0 = Instant::now();
             let table = JumpTable::build(grid, rule);

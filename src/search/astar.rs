@@ -79,11 +79,9 @@ impl Searcher {
 /// The legal moves of a cell (a bit mask over direction indices) by its neighbourhood,
 /// per rule, built on first use: one lookup instead of eight bounds-checked tests.
 fn move_table(rule: Rule) -> &'static [u8; NEIGHBOURHOODS] {
-    static TABLES: OnceLock<[[u8; NEIGHBOURHOODS]; 2]> = OnceLock::new();
-    let t = TABLES.get_or_init(|| {
-        [Rule::Strict, Rule::Cut].map(|r| std::array::from_fn(|nb| nb_moves(nb, r)))
-    });
-    &t[(rule == Rule::Cut) as usize]
+    static TABLES: OnceLock<[[u8; NEIGHBOURHOODS]; Rule::ALL.len()]> = OnceLock::new();
+    let t = TABLES.get_or_init(|| Rule::ALL.map(|r| std::array::from_fn(|nb| nb_moves(nb, r))));
+    &t[rule.index()]
 }
 
 #[cfg(test)]

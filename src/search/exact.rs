@@ -6,8 +6,9 @@ use crate::search::jps_plus::JumpTable;
 use crate::search::SearchResult;
 use crate::search::Searcher;
 
-/// The exact searches a scenario run can use. Every one is exact under both diagonal
-/// rules.
+/// The exact searches a scenario run can use. Every one is exact under every rule: the
+/// jump point searches are defined for 8-connected moves (`strict`, `cut`), and under `4`
+/// and `one` each of them runs as A* ([`Exact::under`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Exact {
     /// Online jump point search, the fast one without preprocessing.
@@ -56,6 +57,17 @@ impl Exact {
         }
     }
 
+    /// The search that runs for this one under `rule`: itself where it is defined, A* for
+    /// a jump point search under a rule JPS is not defined for (`4`, `one`). Results say
+    /// this name, so a page or a report names the search that ran.
+    pub fn under(self, rule: Rule) -> Exact {
+        if rule.jump_strict().is_none() {
+            Exact::Astar
+        } else {
+            self
+        }
+    }
+
     /// Whether the search reads a [`JumpTable`] of the map (built once, then kept up to
     /// date while the map is edited).
     pub fn needs_table(self) -> bool {
@@ -90,7 +102,7 @@ impl Exact {
         goal: u32,
         rule: Rule,
     ) -> SearchResult {
-        match self {
+        match self.under(rule) {
             Exact::Jps => searcher.jps(grid, start, goal, rule),
             Exact::Astar => searcher.astar(grid, start, goal, rule),
             Exact::Jps2 => searcher.jps2(grid, start, goal, rule),

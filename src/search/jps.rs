@@ -342,10 +342,14 @@ impl Searcher {
     /// assert_eq!(cut.length, 2.0 + std::f64::consts::SQRT_2);
     /// assert_eq!(cut.path.len(), 4);
     /// ```
+    ///
+    /// JPS is defined for 8-connected moves; under `4` and `one` this is A* (the exact
+    /// search that applies there, [`crate::search::Exact::under`]).
     pub fn jps(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
-        match rule {
-            Rule::Strict => self.jps_under::<true>(grid, start, goal),
-            Rule::Cut => self.jps_under::<false>(grid, start, goal),
+        match rule.jump_strict() {
+            Some(true) => self.jps_under::<true>(grid, start, goal),
+            Some(false) => self.jps_under::<false>(grid, start, goal),
+            None => self.astar(grid, start, goal, rule),
         }
     }
 
@@ -705,10 +709,13 @@ impl Searcher {
     /// let r = Searcher::new().jps2(&grid, grid.index(0, 0), grid.index(3, 2), Rule::Strict);
     /// assert_eq!(r.length, 3.0 + std::f64::consts::SQRT_2);
     /// ```
+    ///
+    /// Under `4` and `one`, where JPS is not defined, this is A*.
     pub fn jps2(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
-        match rule {
-            Rule::Strict => self.jps2_under::<true>(grid, start, goal),
-            Rule::Cut => self.jps2_under::<false>(grid, start, goal),
+        match rule.jump_strict() {
+            Some(true) => self.jps2_under::<true>(grid, start, goal),
+            Some(false) => self.jps2_under::<false>(grid, start, goal),
+            None => self.astar(grid, start, goal, rule),
         }
     }
 

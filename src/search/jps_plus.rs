@@ -59,14 +59,21 @@ impl JumpTable {
     /// let r = Searcher::new().jps_plus(&grid, &table, grid.index(0, 0), grid.index(2, 2));
     /// assert_eq!(r.length, 4.0);
     /// ```
+    ///
+    /// Under `4` and `one`, where JPS+ is not defined, the table holds no jumps and the
+    /// searches that read it run as A* ([`crate::search::Exact::under`]).
     pub fn build(grid: &Grid, rule: Rule) -> JumpTable {
         let (w, h) = (grid.width() as i32, grid.height() as i32);
+        let jumps = rule.jump_strict().is_some();
         let mut t = JumpTable {
             width: grid.width(),
             height: grid.height(),
             rule,
-            dist: vec![0; grid.len() * DIRS],
+            dist: vec![0; if jumps { grid.len() * DIRS } else { 0 }],
         };
+        if !jumps {
+            return t;
+        }
         // Straight entries first: the diagonal ones read them.
         for d in STRAIGHT.into_iter().chain(DIAGONAL) {
             t.sweep(grid, d, 0..=w - 1, 0..=h - 1, &mut Vec::new());
@@ -89,6 +96,9 @@ impl JumpTable {
     /// a few rows and columns instead of the map.
     pub fn update_cell(&mut self, grid: &Grid, x: u32, y: u32) {
         assert!(self.fits(grid), "the table was built for another map size");
+        if self.rule.jump_strict().is_none() {
+            return;
+        }
         let (w, h) = (self.width as i32, self.height as i32);
         let (x, y) = (x as i32, y as i32);
         // Straight entries: a cell's forced neighbours lie on the rows (columns) beside it.
@@ -250,6 +260,9 @@ impl Searcher {
         goal: u32,
     ) -> SearchResult {
         assert!(table.fits(grid), "the table was built for another map size");
+        if table.rule.jump_strict().is_none() {
+            return self.astar(grid, start, goal, table.rule);
+        }
         let (gx, gy) = grid.coords(goal);
         let (gxi, gyi) = (gx as i32, gy as i32);
         let successors = successor_table(table.rule);
@@ -366,6 +379,9 @@ impl Searcher {
         goal: u32,
     ) -> SearchResult {
         assert!(table.fits(grid), "the table was built for another map size");
+        if table.rule.jump_strict().is_none() {
+            return self.astar(grid, start, goal, table.rule);
+        }
         let (gx, gy) = grid.coords(goal);
         let (gxi, gyi) = (gx as i32, gy as i32);
         let cut = table.rule == Rule::Cut;

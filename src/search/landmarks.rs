@@ -180,11 +180,11 @@ impl Landmarks {
         (self.width, self.height) == (grid.width(), grid.height())
     }
 
-    /// Whether its bounds hold for a query under `rule`: distances without corner cutting
-    /// are never shorter than with it, so a `cut` table bounds both rules, a `strict`
-    /// table only `strict`.
+    /// Whether its bounds hold for a query under `rule`: distances under a rule that
+    /// allows fewer moves are never shorter, so a table bounds its own rule and every rule
+    /// it allows all the moves of (a `cut` table bounds all four, a `4` table only `4`).
     pub fn bounds(&self, rule: Rule) -> bool {
-        self.rule == Rule::Cut || rule == Rule::Strict
+        self.rule.allows_all_of(rule)
     }
 
     /// Units of a stored distance per cell.

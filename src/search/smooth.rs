@@ -30,7 +30,13 @@ pub fn line_of_sight(grid: &Grid, a: u32, b: u32, rule: Rule) -> bool {
         if lhs == rhs {
             // Through a corner: the diagonal neighbour is entered; the two side cells only
             // touch the segment at that corner.
-            if rule == Rule::Strict && !(free(x + sx, y) && free(x, y + sy)) {
+            // Under `4` a line through a corner needs both sides free, as under `strict`.
+            let (a, b) = (free(x + sx, y), free(x, y + sy));
+            let passes = match rule {
+                Rule::Four => a && b,
+                r => r.diagonal_ok(a, b),
+            };
+            if !passes {
                 return false;
             }
             x += sx;

@@ -481,7 +481,7 @@ impl Session {
     pub fn exact(&mut self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
         let rule = self.params.rule;
-        if SESSION_EXACT.needs_table() {
+        if self.exact_search().needs_table() {
             let fresh = |t: &JumpTable| t.rule() == rule && t.fits(&self.grid);
             if !self.jump_table.as_ref().is_some_and(fresh) {
                 self.jump_table = Some(JumpTable::build(&self.grid, rule));
@@ -489,6 +489,12 @@ impl Session {
         }
         let table = self.jump_table.as_ref();
         Ok(SESSION_EXACT.run(&mut self.searcher, &self.grid, table, s, g, rule))
+    }
+
+    /// The search [`Session::exact`] runs under the current rule: [`SESSION_EXACT`] where
+    /// it is defined, else A* ([`Exact::under`]).
+    pub fn exact_search(&self) -> Exact {
+        SESSION_EXACT.under(self.params.rule)
     }
 
     /// A* on the current map, start and goal, under the current rule: the baseline JPS
@@ -522,7 +528,7 @@ impl Session {
         // The JPS+ table is built per query here (a pass over the whole map): the
         // session keeps none for these queries; a caller that queries one map often holds
         // a `jps_plus::JpsPlus` and updates it per edit instead.
-        let table = (algo.needs_table())
+        let table = (algo.under(rule).needs_table())
             .then(|| crate::search::jps_plus::JumpTable::build(&self.grid, rule));
         Ok(algo.run(&mut self.searcher, &self.grid, table.as_ref(), s, g, rule))
     }

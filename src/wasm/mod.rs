@@ -603,12 +603,13 @@ impl Planner {
     }
 
     /// The optimum the page shows: the session's exact search under the current rule
-    /// (`planner::SESSION_EXACT`: JPS+, its jump table kept up to date cell by cell while
-    /// the map is painted), in the form of `jps()` plus `algo`, its name.
+    /// (`session::SESSION_EXACT`: JPS+, its jump table kept up to date cell by cell while
+    /// the map is painted; A* under `4` and `one`, where JPS is not defined), in the form
+    /// of `jps()` plus `algo`, the name of the search that ran.
     #[wasm_bindgen(unchecked_return_type = "ExactResult")]
     pub fn exact(&mut self) -> Result<Object, JsValue> {
         let o = search_object(&self.s.exact().map_err(throw)?);
-        set(&o, "algo", crate::session::SESSION_EXACT.name());
+        set(&o, "algo", self.s.exact_search().name());
         Ok(o)
     }
 

@@ -5,9 +5,9 @@
 use js_sys::{Array, Object, Reflect, Uint32Array};
 use wasm_bindgen::prelude::*;
 
-use crate::colony::explain;
 use crate::colony::params::{Params, Value};
 use crate::colony::StepStats;
+use crate::colony::{explain, mathml};
 use crate::formats::lesson::Lesson;
 use crate::grid::metrics::PathMetrics;
 use crate::search::SearchResult;
@@ -112,6 +112,21 @@ pub(super) fn move_object(m: &explain::Move) -> Object {
 }
 
 /// An `ExplainFormula`.
+/// A MathML tree for the page to build elements from: an element is `[tag, ...children]`,
+/// a text a string (no markup to parse).
+fn math_js(n: &mathml::Node) -> JsValue {
+    match n {
+        mathml::Node::Text(t) => JsValue::from_str(t),
+        mathml::Node::El(tag, kids) => {
+            let a = Array::of1(&JsValue::from_str(tag));
+            for k in kids {
+                a.push(&math_js(k));
+            }
+            a.into()
+        }
+    }
+}
+
 pub(super) fn formula_object(f: &explain::Formula) -> Object {
     let o = Object::new();
     set(&o, "heuristic", f.heuristic.name());
@@ -124,18 +139,16 @@ pub(super) fn formula_object(f: &explain::Formula) -> Object {
     set(&o, "moveBudget", f.move_budget);
     set(&o, "maxBacktracks", opt_u32(f.max_backtracks));
     set(&o, "text", f.text.as_str());
-    set(&o, "mathml", crate::colony::mathml::formula(f));
+    let blocks: Array = mathml::formula(f).iter().map(math_js).collect();
+    set(&o, "mathml", blocks);
     let terms: Array = f
         .terms
         .iter()
         .map(|(term, meaning)| {
             let t = Object::new();
             set(&t, "term", *term);
-            set(
-                &t,
-                "mathml",
-                crate::colony::mathml::term(term).unwrap_or_default(),
-            );
+            let m = mathml::term(term);
+            set(&t, "mathml", m.as_ref().map_or(JsValue::NULL, math_js));
             set(&t, "meaning", *meaning);
             JsValue::from(t)
         })

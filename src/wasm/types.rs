@@ -9,8 +9,9 @@ use wasm_bindgen::prelude::*;
 // `ant_paths`, `param_schema` and `Params::fields()`.
 #[wasm_bindgen(typescript_custom_section)]
 const TS_TYPES: &str = r#"
-/** The diagonal rule: `"strict"` (no corner cutting) or `"cut"`. */
-export type Rule = "strict" | "cut";
+/** The movement rule: `"strict"` (diagonals only past two free corners), `"cut"` (past any
+ * corner), `"4"` (no diagonals) or `"one"` (past at most one blocked corner). */
+export type Rule = "strict" | "cut" | "4" | "one";
 /** What an ant with no allowed neighbour does. */
 export type DeadEnd = "die" | "backtrack";
 /** Which cells JPS seeding raises. */
@@ -278,12 +279,15 @@ export interface ExplainFormula {
     maxBacktracks: number | null;
     /** The formulas with the values filled in, one a line. */
     text: string;
-    /** The same formulas typeset: MathML Core, one `<math display="block">` each. */
-    mathml: string;
-    /** Every term of `text` with its MathML (`<math>`) and what it means, in the order the
-     * text first uses them. */
-    terms: { term: string; mathml: string; meaning: string }[];
+    /** The same formulas typeset: one MathML `math` element each (shown as blocks). */
+    mathml: MathNode[];
+    /** Every term of `text` with its MathML (a `math` element) and what it means, in the
+     * order the text first uses them. */
+    terms: { term: string; mathml: MathNode | null; meaning: string }[];
 }
+/** A MathML element as `[tag, ...children]`, a child a node or a text: built into elements
+ * one by one (`document.createElementNS`), never parsed as markup. */
+export type MathNode = [string, ...(MathNode | string)[]];
 /** A switch preset (`Planner.switchPresets()`). */
 export interface SwitchPreset {
     name: SwitchPresetName;

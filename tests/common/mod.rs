@@ -67,8 +67,13 @@ pub mod strategies {
         })
     }
 
-    /// Either diagonal rule.
+    /// Every movement rule.
     pub fn rule() -> impl Strategy<Value = Rule> {
-        prop_oneof![Just(Rule::Strict), Just(Rule::Cut)]
+        prop_oneof![
+            Just(Rule::Strict),
+            Just(Rule::Cut),
+            Just(Rule::Four),
+            Just(Rule::One)
+        ]
     }
 }

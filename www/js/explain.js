@@ -17,6 +17,15 @@ const fmt = (v, d = 4) => {
   }
   return x.toPrecision(d);
 };
+const MATHML = 'http://www.w3.org/1998/Math/MathML';
+
+/** A MathML element from Rust's tree (`[tag, ...children]`, a text a string). */
+function mathElement([tag, ...kids]) {
+  const e = document.createElementNS(MATHML, tag);
+  e.append(...kids.map((k) => (typeof k === 'string' ? document.createTextNode(k) : mathElement(k))));
+  return e;
+}
+
 const KIND_TEXT = {
   step: 'a roulette-wheel choice among its allowed neighbours',
   backtrack: 'a dead end: no allowed neighbour, so it steps back one cell (the dead cell stays taboo)',
@@ -126,15 +135,19 @@ export class ExplainPanel {
     this.panel.dataset.kind = m.kind;
     this.title.textContent = `Explain a move: ${this.board === 'aco' ? 'classic ACO' : 'JPIACO'}, ant ${m.ant + 1}, move ${m.index + 1}`;
     this.what.textContent = `At cell (${m.x}, ${m.y}): ${KIND_TEXT[m.kind] || m.kind}.`;
-    // Typeset by the browser (MathML from Rust, `colony::mathml`, with today's values).
-    this.formula.innerHTML = f.mathml;
+    // Typeset by the browser (MathML trees from Rust, `colony::mathml`, with today's values).
+    this.formula.replaceChildren(...f.mathml.map((m) => {
+      const e = mathElement(m);
+      e.setAttribute('display', 'block');
+      return e;
+    }));
     this.formula.dataset.text = f.text;
     // Where: every term of the formula in words (from Rust, with the formula), each in the
     // formula's notation.
     this.terms.replaceChildren(...f.terms.flatMap(({ term, mathml, meaning }) => {
       const dt = document.createElement('dt');
       dt.dataset.term = term;
-      if (mathml) dt.innerHTML = mathml;
+      if (mathml) dt.append(mathElement(mathml));
       else dt.textContent = term;
       const dd = document.createElement('dd');
       dd.textContent = meaning;

@@ -126,7 +126,8 @@ const fn range_i64(r: RangeInclusive<u32>) -> RangeInclusive<i64> {
 /// `--rule`, shared by the subcommands that plan under one rule.
 #[derive(clap::Args)]
 struct RuleArg {
-    /// Diagonal rule: strict (no corner cutting) or cut (a diagonal needs only its target).
+    /// Movement rule: strict (diagonals only past two free corners), cut (past any corner),
+    /// 4 (no diagonals) or one (past at most one blocked corner).
     #[arg(long, default_value = "strict", value_parser = Rule::parse)]
     rule: Rule,
 }
@@ -461,7 +462,7 @@ struct SuiteArgs {
     #[arg(long, value_name = "N", default_value_t = 10,
           value_parser = clap::value_parser!(u32).range(range_i64(SUITE_SEEDS)))]
     seeds: u32,
-    /// Diagonal rules, comma-separated.
+    /// Movement rules, comma-separated (strict, cut, 4, one).
     #[arg(long, value_name = "RULE,..", default_value = "strict,cut", value_parser = parse_rules)]
     rules: ::std::vec::Vec<Rule>,
     /// Only these maps (KIND_SIDE such as blocks_256, or arena, losttemple), comma-separated.
@@ -609,7 +610,7 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     let rule = a.rule.rule;
     let (found, path, metrics, work) = match a.algo.exact() {
         Some(exact) => {
-            let table = (exact.needs_table()).then(|| JumpTable::build(&grid, rule));
+            let table = (exact.under(rule).needs_table()).then(|| JumpTable::build(&grid, rule));
             let r: SearchResult = exact.run(
                 &mut Searcher::new(),
                 &grid,
@@ -649,7 +650,11 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
             )
         }
     };
-    let algo = a.algo.name();
+    // The search that ran: a jump point search under `4` or `one` runs as A*.
+    let algo = a
+        .algo
+        .exact()
+        .map_or(a.algo.name(), |e| e.under(rule).name());
     if !found {
         let why = match a.algo.exact() {
             Some(_) => format!(
