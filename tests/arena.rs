@@ -51,3 +51,40 @@ fn classic20_reference_lengths() {
     assert!((strict.length - 37.8995).abs() < 1e-4, "{}", strict.length);
     assert!((cut.length - 34.3848).abs() < 1e-4, "{}", cut.length);
 }
+
+/// Under `4`, the four-connected JPS and A* give Dijkstra's length on every MovingAI map of
+/// the repository (random connected pairs) and on generated mazes, and JPS expands fewer
+/// nodes than A* on each map.
+#[test]
+fn jps4_and_astar_under_4_equal_dijkstra_on_every_map_and_maze() {
+    use jpiaco::experiment::random_scenarios;
+    use jpiaco::grid::generate;
+    let mut maps: Vec<(String, jpiaco::Grid)> = ["arena.map", "losttemple.map", "random100.map"]
+        .iter()
+        .map(|m| (m.to_string(), common::load(m)))
+        .collect();
+    for seed in 1..=3 {
+        maps.push((
+            format!("maze seed {seed}"),
+            generate::maze(81, 81, seed).unwrap(),
+        ));
+    }
+    let mut searcher = Searcher::new();
+    for (name, grid) in &maps {
+        let rows = random_scenarios(grid, name, 40, 7, Rule::Four).unwrap();
+        let (mut jps, mut astar) = (0u64, 0u64);
+        for r in &rows {
+            let (s, g) = (grid.index(r.sx, r.sy), grid.index(r.gx, r.gy));
+            let truth = searcher.dijkstra(grid, s, g, Rule::Four);
+            let j = searcher.jps4(grid, s, g);
+            let a = searcher.astar(grid, s, g, Rule::Four);
+            assert!(truth.found, "{name}: a connected pair");
+            for (algo, got) in [("jps4", &j), ("astar", &a)] {
+                assert_eq!(got.length, truth.length, "{name}: {algo}");
+            }
+            jps += j.expanded as u64;
+            astar += a.expanded as u64;
+        }
+        assert!(jps < astar, "{name}: jps4 expanded {jps} nodes, A* {astar}");
+    }
+}

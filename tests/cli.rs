@@ -179,8 +179,8 @@ fn path_reports_length_turns_and_cells() {
         ("jps2plus", "cut", Some(34.3848)),
         ("jpiaco", "strict", None),
         ("aco", "cut", None),
-        // Four-connected and "at most one blocked corner": the jump point searches are not
-        // defined there and run as A*, which the output names.
+        // Four-connected: every jump point search runs as the four-connected JPS; "at most
+        // one blocked corner": no JPS is defined and they run as A*. The output names it.
         ("jps", "4", Some(42.0)),
         ("jpsplus", "4", Some(42.0)),
         ("astar", "4", Some(42.0)),
@@ -208,10 +208,10 @@ fn path_reports_length_turns_and_cells() {
         ]));
         assert_eq!(v["found"], true);
         assert_eq!(v["rule"], rule);
-        let ran = if want.is_some() && matches!(rule, "4" | "one") {
-            "astar"
-        } else {
-            algo
+        let ran = match (rule, algo) {
+            (_, "astar" | "jpiaco" | "aco") | ("strict" | "cut", _) => algo,
+            ("4", _) => "jps",
+            _ => "astar",
         };
         assert_eq!(v["algo"], ran, "{algo} under {rule}");
         let len = v["length"].as_f64().unwrap();

@@ -304,3 +304,23 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3000))]
+
+    /// The four-connected JPS (`4`) against Dijkstra on random walls and braided mazes:
+    /// the same length, a legal path through its own jump points.
+    #[test]
+    fn jps4_equals_dijkstra(
+        (grid, s, g) in prop_oneof![strategies::map(2..=27, 0.45), strategies::braided_maze(3..=41, 24)],
+    ) {
+        let truth = dijkstra(&grid, s, g, Rule::Four);
+        let r = Searcher::new().jps4(&grid, s, g);
+        agrees_with(&truth, "jps4", &r, &grid, s, g, Rule::Four)?;
+        if truth.found {
+            prop_assert!(r.expanded <= truth.expanded, "jps4 expanded {} against Dijkstra's {}", r.expanded, truth.expanded);
+            prop_assert_eq!(r.jump_points.first(), Some(&s));
+            prop_assert_eq!(r.jump_points.last(), Some(&g));
+        }
+    }
+}

@@ -877,6 +877,22 @@ pub fn octile(ax: u32, ay: u32, bx: u32, by: u32) -> f64 {
     hi + (SQRT2 - 1.0) * lo
 }
 
+/// Manhattan distance between two cells: the four-connected free-space distance.
+#[inline]
+pub fn manhattan(ax: u32, ay: u32, bx: u32, by: u32) -> f64 {
+    (ax.abs_diff(bx) + ay.abs_diff(by)) as f64
+}
+
+/// The free-space distance between two cells under `rule`, a lower bound of every path's
+/// length (the exact searches' heuristic): Manhattan under `4`, octile under the others.
+#[inline]
+pub fn free_distance(rule: Rule, ax: u32, ay: u32, bx: u32, by: u32) -> f64 {
+    match rule {
+        Rule::Four => manhattan(ax, ay, bx, by),
+        Rule::Strict | Rule::Cut | Rule::One => octile(ax, ay, bx, by),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,9 +1,9 @@
-//! Plain A* with the octile heuristic: the reference and the baseline JPS is measured
-//! against. Dijkstra is the same search with a zero heuristic.
+//! Plain A* with the octile heuristic (Manhattan under `4`): the reference and the baseline
+//! JPS is measured against. Dijkstra is the same search with a zero heuristic.
 
 use std::sync::OnceLock;
 
-use crate::grid::{nb_moves, octile, step_cost, Grid, Rule, DX, DY, NEIGHBOURHOODS};
+use crate::grid::{free_distance, nb_moves, step_cost, Grid, Rule, DX, DY, NEIGHBOURHOODS};
 use crate::search::{Popped, SearchResult, Searcher, NO_DIR};
 
 /// A* from `start` to `goal` (cell indices, both free).
@@ -43,7 +43,7 @@ impl Searcher {
         let (gx, gy) = grid.coords(goal);
         let h = |x: i32, y: i32| {
             if heuristic {
-                octile(x as u32, y as u32, gx, gy)
+                free_distance(rule, x as u32, y as u32, gx, gy)
             } else {
                 0.0
             }

@@ -7,8 +7,9 @@ use crate::search::SearchResult;
 use crate::search::Searcher;
 
 /// The exact searches a scenario run can use. Every one is exact under every rule: the
-/// jump point searches are defined for 8-connected moves (`strict`, `cut`), and under `4`
-/// and `one` each of them runs as A* ([`Exact::under`]).
+/// 8-connected jump point searches are defined for `strict` and `cut`; under `4` each of
+/// them runs as the four-connected JPS ([`Searcher::jps4`]) and under `one` as A*
+/// ([`Exact::under`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Exact {
     /// Online jump point search, the fast one without preprocessing.
@@ -57,14 +58,15 @@ impl Exact {
         }
     }
 
-    /// The search that runs for this one under `rule`: itself where it is defined, A* for
-    /// a jump point search under a rule JPS is not defined for (`4`, `one`). Results say
-    /// this name, so a page or a report names the search that ran.
+    /// The search that runs for this one under `rule`: itself where it is defined; under
+    /// `4` a jump point search is JPS (its four-connected form, [`Searcher::jps4`], which
+    /// has no JPS2 or table form here); under `one`, where no JPS is defined, A*. Results
+    /// say this name, so a page or a report names the search that ran.
     pub fn under(self, rule: Rule) -> Exact {
-        if rule.jump_strict().is_none() {
-            Exact::Astar
-        } else {
-            self
+        match (rule, self) {
+            (_, Exact::Astar) | (Rule::Strict | Rule::Cut, _) => self,
+            (Rule::Four, _) => Exact::Jps,
+            (Rule::One, _) => Exact::Astar,
         }
     }
 

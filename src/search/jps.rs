@@ -12,8 +12,8 @@
 use std::sync::OnceLock;
 
 use crate::grid::{
-    nb_free, nb_free_count, nb_narrow, octile, Grid, Neighbourhood, Rule, DX, DY, NEIGHBOURHOODS,
-    SQRT2,
+    free_distance, nb_free, nb_free_count, nb_narrow, octile, Grid, Neighbourhood, Rule, DX, DY,
+    NEIGHBOURHOODS, SQRT2,
 };
 use crate::search::{Popped, SearchResult, Searcher, NO_DIR};
 
@@ -343,13 +343,14 @@ impl Searcher {
     /// assert_eq!(cut.path.len(), 4);
     /// ```
     ///
-    /// JPS is defined for 8-connected moves; under `4` and `one` this is A* (the exact
-    /// search that applies there, [`crate::search::Exact::under`]).
+    /// Under `4` this is the four-connected JPS ([`Searcher::jps4`]); under `one`, where
+    /// no JPS is defined, A* (the exact searches by rule: [`crate::search::Exact::under`]).
     pub fn jps(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
-        match rule.jump_strict() {
-            Some(true) => self.jps_under::<true>(grid, start, goal),
-            Some(false) => self.jps_under::<false>(grid, start, goal),
-            None => self.astar(grid, start, goal, rule),
+        match rule {
+            Rule::Strict => self.jps_under::<true>(grid, start, goal),
+            Rule::Cut => self.jps_under::<false>(grid, start, goal),
+            Rule::Four => self.jps4(grid, start, goal),
+            Rule::One => self.astar(grid, start, goal, rule),
         }
     }
 
@@ -653,7 +654,13 @@ impl Searcher {
         self.aim(grid, goal, rule);
         let (gx, gy) = grid.coords(goal);
         let (sx, sy) = grid.coords(start);
-        self.relax(start, 0.0, octile(sx, sy, gx, gy), start, NO_DIR);
+        self.relax(
+            start,
+            0.0,
+            free_distance(rule, sx, sy, gx, gy),
+            start,
+            NO_DIR,
+        );
         let mut expanded = 0u32;
         while let Some(c) = self.pop_open() {
             expanded += 1;
@@ -710,12 +717,13 @@ impl Searcher {
     /// assert_eq!(r.length, 3.0 + std::f64::consts::SQRT_2);
     /// ```
     ///
-    /// Under `4` and `one`, where JPS is not defined, this is A*.
+    /// Under `4` and `one`, where JPS2 is not defined, this is [`Searcher::jps`] (the
+    /// four-connected JPS, or A*).
     pub fn jps2(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
         match rule.jump_strict() {
             Some(true) => self.jps2_under::<true>(grid, start, goal),
             Some(false) => self.jps2_under::<false>(grid, start, goal),
-            None => self.astar(grid, start, goal, rule),
+            None => self.jps(grid, start, goal, rule),
         }
     }
 

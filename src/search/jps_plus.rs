@@ -61,7 +61,8 @@ impl JumpTable {
     /// ```
     ///
     /// Under `4` and `one`, where JPS+ is not defined, the table holds no jumps and the
-    /// searches that read it run as A* ([`crate::search::Exact::under`]).
+    /// searches that read it run as the four-connected JPS or A*
+    /// ([`crate::search::Exact::under`]).
     pub fn build(grid: &Grid, rule: Rule) -> JumpTable {
         let (w, h) = (grid.width() as i32, grid.height() as i32);
         let jumps = rule.jump_strict().is_some();
@@ -261,7 +262,8 @@ impl Searcher {
     ) -> SearchResult {
         assert!(table.fits(grid), "the table was built for another map size");
         if table.rule.jump_strict().is_none() {
-            return self.astar(grid, start, goal, table.rule);
+            // No table form under `4` and `one`: JPS (four-connected) or A*.
+            return self.jps(grid, start, goal, table.rule);
         }
         let (gx, gy) = grid.coords(goal);
         let (gxi, gyi) = (gx as i32, gy as i32);
@@ -380,7 +382,8 @@ impl Searcher {
     ) -> SearchResult {
         assert!(table.fits(grid), "the table was built for another map size");
         if table.rule.jump_strict().is_none() {
-            return self.astar(grid, start, goal, table.rule);
+            // No table form under `4` and `one`: JPS (four-connected) or A*.
+            return self.jps(grid, start, goal, table.rule);
         }
         let (gx, gy) = grid.coords(goal);
         let (gxi, gyi) = (gx as i32, gy as i32);

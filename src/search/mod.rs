@@ -5,6 +5,7 @@ pub mod astar;
 pub mod exact;
 pub mod fewest_turns;
 pub mod jps;
+pub mod jps4;
 pub mod jps_plus;
 pub mod landmarks;
 pub mod searcher;
