@@ -959,3 +959,22 @@ test('four variants run side by side, and their Table 2 from the worker equals `
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('every movement rule from the parameter form: under 4 and one both colonies run, and the page names the search that ran', { timeout: 60000 }, async () => {
+  const page = await fresh();
+  const options = await page.$$eval('#param-rule option', (os) => os.map((o) => o.value));
+  assert.deepEqual(options, ['strict', 'cut', '4', 'one']);
+  for (const [rule, algo, optimal] of [['4', 'jps', '42.0000'], ['one', 'astar', '34.3848'], ['strict', 'jpsplus', '37.8995']]) {
+    await page.selectOption('#param-rule', rule);
+    await page.waitForFunction((o) => document.querySelector('[data-testid=optimal-length]').textContent === o, optimal);
+    assert.equal(await page.evaluate(() => jpiacoPage.world.jps.algo), algo, rule);
+    for (let i = 0; i < 3; i++) await page.click('[data-testid=step]');
+    for (const board of ['aco', 'jpiaco']) {
+      const best = await num(page, `best-length-${board}`);
+      assert.ok(best >= Number(optimal) - 1e-4, `${rule}, ${board}: best ${best} under the optimum ${optimal}`);
+    }
+    await page.click('[data-testid=reset]');
+  }
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -15,6 +15,7 @@ import {
   type Params,
   type ParamSpec,
   type PathQuery,
+  type Rule,
   type SearchResult,
   type StepStats,
   type SwitchName,
@@ -46,7 +47,12 @@ planner.setParams({ jpsSeed: false, turnWeight: 0.5, maxBacktracks: 100 });
 const params: Params = planner.params();
 const ants: number = params.ants;
 const maxSteps: number | null = params.maxSteps;
-const rule: 'strict' | 'cut' = params.rule;
+const rule: Rule = params.rule;
+// The four movement rules.
+const rules: Rule[] = ['strict', 'cut', '4', 'one'];
+planner.setParams({ rule: rules[2] });
+// @ts-expect-error: no rule "diag"
+planner.setParams({ rule: 'diag' });
 
 // The schema, narrowed by kind.
 const schema: ParamSpec[] = Planner.paramSchema();
@@ -191,5 +197,5 @@ export const used = [
   described, first, arrivedFirst, best, bestOrOptimal, stable, tau, improved, pheromone,
   firstAnt, arrived, bestPath, seeds, cells, iteration, ready, changed, painted, sure, z,
   notASwitch, asArray, names, both, acoMs, acoTau, jpBest, firstBoard, classicParams, record,
-  recovered, fastestName, round, under, table,
+  recovered, fastestName, round, under, table, rules,
 ];
