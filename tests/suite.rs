@@ -1,16 +1,17 @@
 #![cfg(not(target_arch = "wasm32"))]
 //! Colony quality over the suite, as a test: every generated kind at 20, 50 and 100 cells
-//! wide and the 256x256 random preset of the page, both rules, default parameters. The
+//! wide and the 256x256 random preset of the page, `strict` and `cut` (and `4` and `one` at
+//! 20, 50 and 256), default parameters. The
 //! full suite (to 512 and the MovingAI maps, 10 seeds) is `jpiaco suite`, in docs/colony-quality.md.
 
 use jpiaco::experiment::default_threads;
 use jpiaco::experiment::suite::{self, Kind};
 use jpiaco::{Params, Rule};
 
-fn check(maps: &[suite::SuiteMap], seeds: u32) {
+fn check(maps: &[suite::SuiteMap], rules: &[Rule], seeds: u32) {
     let rows = suite::run(
         maps,
-        &[Rule::Strict, Rule::Cut],
+        rules,
         &Params::default(),
         seeds,
         default_threads(),
@@ -36,11 +37,21 @@ fn check(maps: &[suite::SuiteMap], seeds: u32) {
 
 #[test]
 fn small_and_mid_suite_maps_meet_the_targets() {
-    check(&suite::maps(&[20, 50, 100], false), 4);
+    check(&suite::maps(&[20, 50, 100], false), &[Rule::Strict, Rule::Cut], 4);
+}
+
+/// The same targets under the four-connected rule and "at most one blocked corner", seeded
+/// by the exact search of each (the four-connected JPS, A*), at 20 and 50 cells and the
+/// page's 256 preset (`jpiaco suite --rules 4,one` runs more).
+#[test]
+fn the_suite_meets_the_targets_under_4_and_one() {
+    let rules = [Rule::Four, Rule::One];
+    check(&suite::maps(&[20, 50], false), &rules, 3);
+    check(&[suite::generated(Kind::Noise(25), 256, 1).unwrap()], &rules, 2);
 }
 
 #[test]
 fn the_pages_random_preset_at_256_meets_the_targets() {
     let m = suite::generated(Kind::Noise(25), 256, 1).unwrap();
-    check(&[m], 2);
+    check(&[m], &[Rule::Strict, Rule::Cut], 2);
 }
