@@ -37,7 +37,11 @@ fn check(maps: &[suite::SuiteMap], rules: &[Rule], seeds: u32) {
 
 #[test]
 fn small_and_mid_suite_maps_meet_the_targets() {
-    check(&suite::maps(&[20, 50, 100], false), &[Rule::Strict, Rule::Cut], 4);
+    check(
+        &suite::maps(&[20, 50, 100], false),
+        &[Rule::Strict, Rule::Cut],
+        4,
+    );
 }
 
 /// The same targets under the four-connected rule and "at most one blocked corner", seeded
@@ -47,7 +51,11 @@ fn small_and_mid_suite_maps_meet_the_targets() {
 fn the_suite_meets_the_targets_under_4_and_one() {
     let rules = [Rule::Four, Rule::One];
     check(&suite::maps(&[20, 50], false), &rules, 3);
-    check(&[suite::generated(Kind::Noise(25), 256, 1).unwrap()], &rules, 2);
+    check(
+        &[suite::generated(Kind::Noise(25), 256, 1).unwrap()],
+        &rules,
+        2,
+    );
 }
 
 #[test]

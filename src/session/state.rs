@@ -46,11 +46,16 @@ pub enum Boards {
     Single,
     /// The classic colony and JPIACO on one map, as [`crate::colony::comparison`] says.
     Comparison,
-    /// Switch presets side by side (the page's variants view): one board per preset of
-    /// [`PRESETS`] whose bit is set (bit `i` for `PRESETS[i]`), in that order, each named by
-    /// its preset and run on the session's shared settings. Made by [`Boards::presets`].
-    Presets(u8),
+    /// Switch presets side by side (the page's variants view): one board per preset of the
+    /// set, in [`PRESETS`] order, each named by its preset and run on the session's shared
+    /// settings. Made by [`Boards::presets`].
+    Presets(PresetSet),
 }
+
+/// A non-empty set of [`PRESETS`] (bit `i` for `PRESETS[i]`); only [`Boards::presets`]
+/// makes one, so a session always has a board.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PresetSet(u8);
 
 /// The name of the one board of a [`Boards::Single`] session.
 pub const SINGLE_BOARD: &str = "colony";
@@ -64,14 +69,14 @@ impl Boards {
                 params: base.clone(),
             }],
             Boards::Comparison => comparison(base).to_vec(),
-            Boards::Presets(set) => {
+            Boards::Presets(PresetSet(set)) => {
                 let names: Vec<&str> = PRESETS
                     .iter()
                     .enumerate()
                     .filter(|(i, _)| set & (1 << i) != 0)
                     .map(|(_, p)| p.name)
                     .collect();
-                preset_variants(&names, base).unwrap_or_default()
+                preset_variants(&names, base).expect("a preset set names known presets once")
             }
         }
     }
@@ -88,7 +93,7 @@ impl Boards {
                 .expect("a preset");
             set | 1 << i
         });
-        Ok(Boards::Presets(set))
+        Ok(Boards::Presets(PresetSet(set)))
     }
 
     /// The boards' names, in order.

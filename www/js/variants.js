@@ -46,6 +46,7 @@ export class Variants {
     /** The last frame's time stepping and drawing, in ms (the page benchmark reads them). */
     this.stepMs = 0;
     this.drawMs = 0;
+    this.scheduled = false;
     this.frame = this.frame.bind(this);
     this.buildChoice();
   }
@@ -112,8 +113,15 @@ export class Variants {
     $('variants').dataset.state = 'running';
     this.status(`${plural(this.names.length, 'variant')} running on a copy of the map (${p.width}x${p.height}), seed ${p.params().seed}.`);
     this.draw();
-    requestAnimationFrame(this.frame);
+    this.schedule();
     return true;
+  }
+
+  /** The next frame of the run, once: a run started again before that frame has one loop. */
+  schedule() {
+    if (this.scheduled) return;
+    this.scheduled = true;
+    requestAnimationFrame(this.frame);
   }
 
   stop() {
@@ -158,6 +166,7 @@ export class Variants {
 
   /** A frame of the run: the rounds that fit in the frame's step budget, then a draw. */
   frame() {
+    this.scheduled = false;
     if (!this.running) return;
     const t0 = performance.now();
     let changed = false;
@@ -175,7 +184,7 @@ export class Variants {
     }
     this.stepMs = performance.now() - t0;
     if (changed) this.draw();
-    if (this.running) requestAnimationFrame(this.frame);
+    if (this.running) this.schedule();
   }
 
   record(name, s) {
