@@ -20,7 +20,7 @@ pub fn random_obstacles(width: u32, height: u32, density: f64, seed: u64) -> Res
 }
 
 /// A perfect maze (depth-first carving): corridors on even coordinates, one cell wide,
-/// every free cell reachable from every other under either diagonal rule.
+/// every free cell reachable from every other under every movement rule.
 pub fn maze(width: u32, height: u32, seed: u64) -> Result<Grid, Error> {
     let mut g = Grid::new(width, height)?;
     for y in 0..height {
@@ -195,8 +195,8 @@ pub fn connect_corners(grid: &mut Grid) -> ((u32, u32), (u32, u32), u32) {
 ///
 /// A 0-1 breadth-first search over 4-connected moves, where entering a wall costs 1 and a
 /// free cell 0, finds a route through the fewest walls; those walls are cleared. Only
-/// orthogonal steps, so the passage is open under both diagonal rules (a `strict` path
-/// exists exactly when a 4-connected one does). Start or goal on a wall is cleared too.
+/// orthogonal steps, so the passage is open under every movement rule (a `strict` path
+/// exists exactly when a 4-connected one does, and `4` allows the fewest moves). Start or goal on a wall is cleared too.
 /// Out-of-map endpoints change nothing and return 0.
 pub fn carve_passage(grid: &mut Grid, start: (u32, u32), goal: (u32, u32)) -> u32 {
     let (w, h) = (grid.width(), grid.height());
@@ -445,7 +445,7 @@ mod tests {
                 let n = carve_passage(&mut g, s, t);
                 carved_some += (n > 0) as u32;
                 let (si, ti) = (g.index(s.0, s.1), g.index(t.0, t.1));
-                for rule in [Rule::Strict, Rule::Cut] {
+                for rule in Rule::ALL {
                     assert!(
                         searcher.jps(&g, si, ti, rule).found,
                         "seed {seed}, density {density}, {rule:?}"
