@@ -242,6 +242,14 @@ export class Controller {
     this.view.invalidate();
   }
 
+  /**
+   * A new speed: iterations owed at the old one are not run at the new one (a big map at
+   * speed 60 falls behind; set to 1, it must not catch up at full pace).
+   */
+  speedChanged() {
+    this.carry = Math.min(this.carry, 1);
+  }
+
   /** A frame while running: after the JPS phase, as many iterations as the speed asks for. */
   tick(now, dt) {
     if (now < this.jpsPhaseUntil) return;

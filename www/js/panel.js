@@ -30,7 +30,7 @@ export function bindPanel({ world, view, controller, files, lesson, variants }) 
     ev.preventDefault();
     controller.send(event);
   });
-  $('speed').addEventListener('input', () => view.showSpeed());
+  $('speed').addEventListener('input', () => { view.showSpeed(); controller.speedChanged(); });
   for (const id of ['layer-pheromone', 'layer-jps', 'layer-ants', 'layer-best', 'layer-smooth']) {
     $(id).addEventListener('change', () => view.invalidate());
   }
