@@ -112,7 +112,8 @@ fn against(name: &str, h: &str) -> Node {
     ])
 }
 
-/// The formulas of `f`, one `math` element each (shown as blocks): the choice rule, then `η`.
+/// The formulas of `f`, one `math` element each (shown as blocks): the choice rule, `η`, and
+/// the detour or the regret `η` is made of, where it is.
 pub fn formula(f: &Formula) -> Vec<Node> {
     let (a, b, w, dw) = (f.alpha, f.beta, f.turn_weight, f.detour_weight);
     let weight = |v: f64, term: Node| row(vec![mn(v), mo("·"), term]);
@@ -135,68 +136,81 @@ pub fn formula(f: &Formula) -> Vec<Node> {
     let one = mn(1.0);
     let goal = text(&format!("  (η = {} when j = G)", f.eta_goal));
     let theta = frac(sub("θ", "ij"), row(vec![mn(45.0), mo("°")]));
-    let second = match f.heuristic {
-        Heuristic::Distance => block(vec![eta, mo("="), frac(one, call("d", &["j", "G"])), goal]),
-        Heuristic::DistanceTurns => block(vec![
-            eta,
-            mo("="),
-            frac(
-                one,
-                row(vec![call("d", &["j", "G"]), mo("+"), weight(w, theta)]),
-            ),
-            goal,
-        ]),
-        Heuristic::Detour => block(vec![
-            eta,
-            mo("="),
-            frac(
-                one.clone(),
-                row(vec![one, mo("+"), weight(dw, sub("detour", "ij"))]),
-            ),
-            mo(","),
-            against("detour", "h"),
-        ]),
-        Heuristic::DetourTurns => block(vec![
-            eta,
-            mo("="),
-            frac(
-                one.clone(),
-                row(vec![
+    // The heuristic, and on a line of its own (narrow screens) the term it is made of.
+    let (second, definition) = match f.heuristic {
+        Heuristic::Distance => (
+            block(vec![eta, mo("="), frac(one, call("d", &["j", "G"])), goal]),
+            None,
+        ),
+        Heuristic::DistanceTurns => (
+            block(vec![
+                eta,
+                mo("="),
+                frac(
                     one,
-                    mo("+"),
-                    weight(dw, sub("detour", "ij")),
-                    mo("+"),
-                    weight(w, sub("extra", "ij")),
-                ]),
-            ),
-            mo(","),
-            against("detour", "h"),
-        ]),
-        Heuristic::Field => block(vec![
-            eta,
-            mo("="),
-            frac(one.clone(), row(vec![one, mo("+"), sub("regret", "ij")])),
-            mo(","),
-            against("regret", "D"),
-        ]),
-        Heuristic::FieldTurns => block(vec![
-            eta,
-            mo("="),
-            frac(
-                one.clone(),
-                row(vec![
-                    one,
-                    mo("+"),
-                    sub("regret", "ij"),
-                    mo("+"),
-                    weight(w, sub("extra", "ij")),
-                ]),
-            ),
-            mo(","),
-            against("regret", "D"),
-        ]),
+                    row(vec![call("d", &["j", "G"]), mo("+"), weight(w, theta)]),
+                ),
+                goal,
+            ]),
+            None,
+        ),
+        Heuristic::Detour => (
+            block(vec![
+                eta,
+                mo("="),
+                frac(
+                    one.clone(),
+                    row(vec![one, mo("+"), weight(dw, sub("detour", "ij"))]),
+                ),
+            ]),
+            Some(against("detour", "h")),
+        ),
+        Heuristic::DetourTurns => (
+            block(vec![
+                eta,
+                mo("="),
+                frac(
+                    one.clone(),
+                    row(vec![
+                        one,
+                        mo("+"),
+                        weight(dw, sub("detour", "ij")),
+                        mo("+"),
+                        weight(w, sub("extra", "ij")),
+                    ]),
+                ),
+            ]),
+            Some(against("detour", "h")),
+        ),
+        Heuristic::Field => (
+            block(vec![
+                eta,
+                mo("="),
+                frac(one.clone(), row(vec![one, mo("+"), sub("regret", "ij")])),
+            ]),
+            Some(against("regret", "D")),
+        ),
+        Heuristic::FieldTurns => (
+            block(vec![
+                eta,
+                mo("="),
+                frac(
+                    one.clone(),
+                    row(vec![
+                        one,
+                        mo("+"),
+                        sub("regret", "ij"),
+                        mo("+"),
+                        weight(w, sub("extra", "ij")),
+                    ]),
+                ),
+            ]),
+            Some(against("regret", "D")),
+        ),
     };
-    vec![choice, second]
+    let mut blocks = vec![choice, second];
+    blocks.extend(definition.map(|d| block(vec![d])));
+    blocks
 }
 
 /// Term `term` of [`Formula::terms`] (`tau_j`, `d(j, G)`, ...) in the notation of
@@ -234,8 +248,8 @@ mod tests {
         explain::formula(&c)
     }
 
-    /// Each form typesets as two formulas with its values, and every term of the formula
-    /// has a typeset form.
+    /// Each form typesets as its formulas (the choice rule, `η`, and the term `η` is made
+    /// of where there is one) with its values, and every term has a typeset form.
     #[test]
     fn every_form_typesets_with_its_values_and_terms() {
         let oracle = Params {
@@ -260,7 +274,13 @@ mod tests {
         ] {
             let f = formula_of(params);
             let blocks = formula(&f);
-            assert_eq!(blocks.len(), 2);
+            let defined = matches!(f.heuristic, Heuristic::Distance | Heuristic::DistanceTurns);
+            assert_eq!(
+                blocks.len(),
+                if defined { 2 } else { 3 },
+                "{:?}",
+                f.heuristic
+            );
             let m: String = blocks.iter().map(Node::markup).collect();
             assert!(
                 blocks.iter().all(|b| matches!(b, Node::El("math", _))),

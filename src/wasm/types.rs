@@ -279,7 +279,8 @@ export interface ExplainFormula {
     maxBacktracks: number | null;
     /** The formulas with the values filled in, one a line. */
     text: string;
-    /** The same formulas typeset: one MathML `math` element each (shown as blocks). */
+    /** The same formulas typeset: one MathML `math` element each (shown as blocks): the choice
+     * rule, the heuristic, and the detour or regret it is made of where there is one. */
     mathml: MathNode[];
     /** Every term of `text` with its MathML (a `math` element) and what it means, in the
      * order the text first uses them. */

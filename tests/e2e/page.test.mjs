@@ -632,8 +632,9 @@ test('explain a move: the candidates of the chosen cell, probabilities summing t
     await page.click('[data-testid=explain-next]');
   }
   assert.ok((await page.textContent('#explain-formula')).includes('p(i'), 'the formula with its values');
-  // Typeset: two block formulas the browser lays out (MathML), each term in the same notation.
-  assert.equal(await page.locator('#explain-formula math[display=block]').count(), 2);
+  // Typeset: block formulas the browser lays out (MathML: the choice rule, the heuristic and,
+  // for the default detour heuristic, the detour), each term in the same notation.
+  assert.equal(await page.locator('#explain-formula math[display=block]').count(), 3);
   const box = await page.locator('#explain-formula mfrac').first().boundingBox();
   assert.ok(box && box.height > 20, `the fraction is laid out as one: ${JSON.stringify(box)}`);
   const terms = await page.locator('#explain-terms dt').evaluateAll((dts) => dts.map((d) => [d.dataset.term, d.querySelectorAll('math').length]));
