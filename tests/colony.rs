@@ -9,7 +9,7 @@ use jpiaco::grid::generate;
 use jpiaco::grid::metrics::path_metrics;
 use jpiaco::grid::{euclid, Grid, Rule};
 use jpiaco::rng::Rng;
-use jpiaco::{Colony, DeadEnd, Params, SeedMode};
+use jpiaco::{Colony, DeadEnd, Params, Searcher, SeedMode};
 
 fn classic20() -> (Grid, u32, u32) {
     let g = common::load("classic20.txt");
@@ -755,5 +755,47 @@ fn an_iteration_walked_in_parts_equals_a_whole_step() {
         assert_eq!(parts.ants_walked(), 0);
         assert_eq!(format!("{:?}", whole.step()), format!("{:?}", parts.step()));
         assert_eq!(whole.pheromone_f64(), parts.pheromone_f64());
+    }
+}
+
+/// Terrain: a mud field (cost 9) across the straight way from S to G, with a way round it.
+/// The exact search goes round (A*, as every exact search runs on a map with costs), and so
+/// does JPIACO with the default parameters, its best within 1% of the exact cost; both
+/// colonies' paths cost what they report.
+#[test]
+fn a_mud_field_is_gone_round_by_the_exact_search_and_by_jpiaco() {
+    let mut g = Grid::new(40, 21).unwrap();
+    for y in 3..18 {
+        for x in 12..28 {
+            g.set_cost(x, y, 9).unwrap();
+        }
+    }
+    let (s, t) = (g.index(0, 10), g.index(39, 10));
+    let exact = Searcher::new().jps(&g, s, t, Rule::Strict);
+    let mud = |path: &[u32]| path.iter().filter(|&&c| g.cost(c) == 9).count();
+    assert!(exact.found);
+    assert_eq!(mud(&exact.path), 0, "the exact path goes round the mud");
+    let straight_cost = 12.0 + 16.0 * 9.0 + 12.0;
+    assert!(
+        exact.length < straight_cost,
+        "{} vs {straight_cost}",
+        exact.length
+    );
+    let mut jp = Colony::new(g.clone(), s, t, Params::default()).unwrap();
+    jp.step_many(100);
+    let best = jp.best_metrics().unwrap();
+    assert!(
+        best.length <= exact.length * 1.01,
+        "JPIACO {} vs {}",
+        best.length,
+        exact.length
+    );
+    assert_eq!(mud(jp.best_path()), 0, "JPIACO goes round the mud");
+    assert_eq!(path_metrics(&g, jp.best_path()).length, best.length);
+    let mut aco = Colony::new(g.clone(), s, t, Params::classic()).unwrap();
+    aco.step_many(30);
+    if let Some(m) = aco.best_metrics() {
+        assert!(m.length >= exact.length - 1e-9);
+        assert_eq!(path_metrics(&g, aco.best_path()).length, m.length);
     }
 }

@@ -324,3 +324,118 @@ proptest! {
         }
     }
 }
+
+/// A plain Dijkstra over cells, written here with float step costs (a step costs its
+/// length times the cost of the cell it enters): the reference for maps with costs.
+fn costed_reference(grid: &Grid, s: u32, g: u32, rule: Rule) -> Option<f64> {
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
+    let mut best = vec![f64::INFINITY; grid.len()];
+    let mut open = BinaryHeap::new();
+    best[s as usize] = 0.0;
+    open.push(Reverse((0u64, s)));
+    while let Some(Reverse((bits, c))) = open.pop() {
+        let d = f64::from_bits(bits);
+        if d > best[c as usize] {
+            continue;
+        }
+        if c == g {
+            return Some(d);
+        }
+        let (x, y) = grid.coords(c);
+        for dir in 0..8u8 {
+            if !grid.can_step(x as i32, y as i32, dir, rule) {
+                continue;
+            }
+            let (dx, dy) = (
+                jpiaco::grid::DX[dir as usize],
+                jpiaco::grid::DY[dir as usize],
+            );
+            let n = grid.index((x as i32 + dx) as u32, (y as i32 + dy) as u32);
+            let len = if dx != 0 && dy != 0 {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            };
+            let nd = d + len * grid.cost(n) as f64;
+            if nd < best[n as usize] {
+                best[n as usize] = nd;
+                open.push(Reverse((nd.to_bits(), n)));
+            }
+        }
+    }
+    None
+}
+
+/// The cost of a path of unit steps, computed here.
+fn path_cost(grid: &Grid, path: &[u32]) -> f64 {
+    path.windows(2)
+        .map(|w| {
+            let ((ax, ay), (bx, by)) = (grid.coords(w[0]), grid.coords(w[1]));
+            let len = if ax != bx && ay != by {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            };
+            len * grid.cost(w[1]) as f64
+        })
+        .sum()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    /// On maps with cell costs, under every rule: every exact search, Dijkstra, the
+    /// distance fields and the fewest-turn optimum give the cheapest cost, each path legal
+    /// and costing what it says.
+    #[test]
+    fn every_search_on_costed_maps_equals_a_plain_dijkstra(
+        (grid, s, g) in strategies::map(2..=20, 0.3),
+        rule in strategies::rule(),
+        costs in prop::collection::vec((1u8..=9, any::<bool>()), 400),
+    ) {
+        let mut grid = grid;
+        for (i, &(c, dear)) in costs.iter().enumerate().take(grid.len()) {
+            let (x, y) = grid.coords(i as u32);
+            if grid.free_index(i as u32) {
+                grid.set_cost(x, y, if dear { c } else { 1 }).unwrap();
+            }
+        }
+        let truth = costed_reference(&grid, s, g, rule);
+        let table = JumpTable::build(&grid, rule);
+        let mut searcher = Searcher::new();
+        let results = [
+            ("astar", searcher.astar(&grid, s, g, rule)),
+            ("dijkstra", searcher.dijkstra(&grid, s, g, rule)),
+            ("jps", searcher.jps(&grid, s, g, rule)),
+            ("jps2", searcher.jps2(&grid, s, g, rule)),
+            ("jps4", searcher.jps4(&grid, s, g)),
+            ("jpsplus", searcher.jps_plus(&grid, &table, s, g)),
+            ("jps2plus", searcher.jps2_plus(&grid, &table, s, g)),
+        ];
+        for (name, r) in &results {
+            // jps4 is the four-connected search, whatever the rule asked.
+            let (want, r_rule) = if *name == "jps4" {
+                (costed_reference(&grid, s, g, Rule::Four), Rule::Four)
+            } else {
+                (truth, rule)
+            };
+            prop_assert_eq!(r.found, want.is_some(), "{}", name);
+            if let Some(t) = want {
+                prop_assert!((r.length - t).abs() < 1e-9, "{} {} vs {}", name, r.length, t);
+                validate_path(&grid, &r.path, s, g, r_rule).map_err(TestCaseError::fail)?;
+                prop_assert!((path_cost(&grid, &r.path) - t).abs() < 1e-9, "{}: the path costs what it says", name);
+            }
+        }
+        if let Some(t) = truth {
+            let from = jpiaco::grid::field::distance_field(&grid, s, rule)[g as usize].length();
+            let to = jpiaco::grid::field::distance_field_to(&grid, g, rule)[s as usize].length();
+            prop_assert!((from - t).abs() < 1e-9 && (to - t).abs() < 1e-9, "fields {} {} vs {}", from, to, t);
+            let p = jpiaco::search::fewest_turns::fewest_turn_path(&grid, s, g, rule).expect("reachable");
+            validate_path(&grid, &p, s, g, rule).map_err(TestCaseError::fail)?;
+            prop_assert!((path_cost(&grid, &p) - t).abs() < 1e-9, "fewest turns costs {} vs {}", path_cost(&grid, &p), t);
+        } else {
+            prop_assert!(jpiaco::search::fewest_turns::fewest_turn_path(&grid, s, g, rule).is_none());
+        }
+    }
+}

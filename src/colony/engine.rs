@@ -11,7 +11,7 @@ use crate::colony::params::{
 use crate::colony::power::pow;
 use crate::error::Error;
 pub use crate::error::MAX_COLONY_CELLS;
-use crate::grid::field::{distance_field, turns_to_goal};
+use crate::grid::field::{distance_field_to, turns_to_goal};
 use crate::grid::metrics::{
     length_of_counts, path_metrics, turning_points, validate_path, PathMetrics,
 };
@@ -295,7 +295,7 @@ impl Colony {
     fn build_heuristic(&mut self) {
         let p = &self.params;
         if p.field_heuristic {
-            let dist = distance_field(&self.grid, self.goal, p.rule);
+            let dist = distance_field_to(&self.grid, self.goal, p.rule);
             if p.turn_heuristic {
                 self.turn_field = turns_to_goal(&self.grid, &dist, self.goal, p.rule);
             }
@@ -620,6 +620,7 @@ impl Colony {
         let p = &self.params;
         let terrain = Terrain {
             masks: &self.masks,
+            costs: self.grid.costs().unwrap_or(&[]),
             offsets: self.offsets,
             start: self.start,
             goal: self.goal,
@@ -633,6 +634,7 @@ impl Colony {
                     tau_alpha,
                     field: &self.field,
                     turn_field: &self.turn_field,
+                    costs: self.grid.costs().unwrap_or(&[]),
                     regret_weight: if p.field_heuristic {
                         1.0
                     } else {
@@ -667,7 +669,11 @@ impl Colony {
             }
         };
         match length {
-            Some(_) if p.loop_erasure => Some(erase_loops(&terrain, ant, path, first)),
+            // With cell costs a loop's two ends joined by one move can cost more than the
+            // loop (a diagonal into dear terrain): loop erasure runs on uniform maps only.
+            Some(_) if p.loop_erasure && self.grid.uniform() => {
+                Some(erase_loops(&terrain, ant, path, first))
+            }
             other => other,
         }
     }
@@ -967,6 +973,8 @@ impl Colony {
 /// What every ant of an iteration shares: the moves the map allows and the walk's limits.
 struct Terrain<'a> {
     masks: &'a [u8],
+    /// The cells' costs, empty on a uniform map.
+    costs: &'a [u8],
     offsets: [i64; 8],
     start: u32,
     goal: u32,
@@ -1171,6 +1179,9 @@ struct FieldScore<'a, const TURNS: u8> {
     tau_alpha: &'a [f64],
     field: &'a [f64],
     turn_field: &'a [u32],
+    /// The cells' costs (a step's cost is its length times the entered cell's), empty on a
+    /// uniform map.
+    costs: &'a [u8],
     regret_weight: f64,
     turn_weight: f64,
     beta: f64,
@@ -1204,7 +1215,12 @@ impl<const TURNS: u8> Score for FieldScore<'_, TURNS> {
         let mut total = 0.0;
         let lanes = cells.iter().zip(dirs).zip(weights.iter_mut()).zip(&turns);
         for (c, (((&j, &d), w), &t)) in lanes.enumerate() {
-            let regret = (step_cost(d) + self.field[j as usize] - here).max(0.0);
+            let step = if self.costs.is_empty() {
+                step_cost(d)
+            } else {
+                step_cost(d) * self.costs[j as usize] as f64
+            };
+            let regret = (step + self.field[j as usize] - here).max(0.0);
             let mut cost = 1.0 + self.regret_weight * regret;
             let extra = t.saturating_sub(fewest);
             if TURNS != TURNS_NONE {
@@ -1323,8 +1339,21 @@ fn walk_ant<S: Score, W: Watch>(
         ant.dirs.push(dirs[spin.pick]);
     }
     watch.ended(&at!(), Outcome::Arrived);
-    let diagonal = ant.dirs.iter().filter(|&&d| is_diagonal(d)).count() as u32;
-    let straight = ant.dirs.len() as u32 - diagonal;
+    if terrain.costs.is_empty() {
+        let diagonal = ant.dirs.iter().filter(|&&d| is_diagonal(d)).count() as u32;
+        let straight = ant.dirs.len() as u32 - diagonal;
+        return Some(length_of_counts(straight, diagonal));
+    }
+    // Each step costs its length times the cost of the cell it entered.
+    let (mut straight, mut diagonal) = (0u32, 0u32);
+    for (k, &d) in ant.dirs.iter().enumerate() {
+        let cost = terrain.costs[path[first + k + 1] as usize] as u32;
+        if is_diagonal(d) {
+            diagonal += cost;
+        } else {
+            straight += cost;
+        }
+    }
     Some(length_of_counts(straight, diagonal))
 }
 

@@ -127,7 +127,7 @@ impl<'a> ScenarioRun<'a> {
     pub fn run(&mut self, algo: Exact) -> ScenSummary {
         let (grid, rule) = (self.grid, self.rule);
         // Under `4` and `one` a jump point search runs as A*, and the summary says so.
-        let algo = algo.under(rule);
+        let algo = algo.under(grid, rule);
         if algo.needs_table() && self.table.is_none() {
             let t0 = Instant::now();
             let table = JumpTable::build(grid, rule);

@@ -5,11 +5,13 @@
 //! in base 36 joined by `.` (alternating free and blocked, free first), or `b` + the cells
 //! as bits (row-major, least significant bit first) in base64url, whichever is shorter.
 //! `SUM` (FNV-1a of everything before `;c=`, base 36) makes a link cut short an error
-//! instead of a different map.
+//! instead of a different map. A map with cell costs adds `;k=COSTS` before `;c=`: runs of
+//! equal cost, each the cost's digit and its length in base 36, joined by `.`; a map
+//! without costs has no `k` part, so its links are what they were.
 
 use crate::colony::params::{Params, Value};
 use crate::formats::map::MapError;
-use crate::grid::{Grid, MAX_SIDE};
+use crate::grid::{Grid, MAX_COST, MAX_SIDE};
 
 /// Everything a link carries.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,7 +43,7 @@ pub fn encode(state: &LinkState) -> String {
             v => format!("{k}:{v}"),
         })
         .collect();
-    let body = format!(
+    let mut body = format!(
         "v1;{}x{};s={},{};g={},{};m={};p={}",
         g.width(),
         g.height(),
@@ -52,6 +54,10 @@ pub fn encode(state: &LinkState) -> String {
         encode_cells(g.cells()),
         params.join(",")
     );
+    if let Some(costs) = g.costs() {
+        body.push_str(";k=");
+        body.push_str(&encode_costs(costs));
+    }
     let sum = to_base36(checksum(&body) as u64);
     format!("{body};c={sum}")
 }
@@ -100,6 +106,54 @@ fn encode_cells(cells: &[u8]) -> String {
     }
 }
 
+/// Runs of equal cost: the cost's digit, then the run's length in base 36, joined by `.`.
+fn encode_costs(costs: &[u8]) -> String {
+    let mut runs: Vec<String> = Vec::new();
+    let mut k = 0;
+    while k < costs.len() {
+        let c = costs[k];
+        let len = costs[k..].iter().take_while(|&&x| x == c).count();
+        runs.push(format!("{c}{}", to_base36(len as u64)));
+        k += len;
+    }
+    runs.join(".")
+}
+
+/// Reads [`encode_costs`]' runs for a map of `n` cells.
+fn decode_costs(k: &str, n: usize) -> Result<Vec<u8>, MapError> {
+    let mut costs = Vec::with_capacity(n);
+    for run in k.split('.') {
+        let mut chars = run.chars();
+        let cost = chars
+            .next()
+            .and_then(|c| c.to_digit(10))
+            .filter(|&c| (1..=MAX_COST as u32).contains(&c))
+            .ok_or_else(|| {
+                err(format!(
+                    "cost run {:?} must start with a cost in 1..={MAX_COST}",
+                    clip(run)
+                ))
+            })?;
+        let len = u64::from_str_radix(chars.as_str(), 36)
+            .ok()
+            .filter(|&l| l > 0 && l as usize <= n - costs.len())
+            .ok_or_else(|| {
+                err(format!(
+                    "cost run {:?} needs a base-36 length that fits the map",
+                    clip(run)
+                ))
+            })?;
+        costs.resize(costs.len() + len as usize, cost as u8);
+    }
+    if costs.len() != n {
+        return Err(err(format!(
+            "the cost runs cover {} cells, the map has {n}",
+            costs.len()
+        )));
+    }
+    Ok(costs)
+}
+
 fn to_base36(mut v: u64) -> String {
     if v == 0 {
         return "0".into();
@@ -140,9 +194,9 @@ pub fn decode(text: &str) -> Result<LinkState, MapError> {
     if parts.first() != Some(&"v1") {
         return Err(err("expected it to begin with \"v1;\""));
     }
-    if parts.len() != 6 {
+    if parts.len() != 6 && parts.len() != 7 {
         return Err(err(format!(
-            "expected 6 parts (v1;WxH;s=X,Y;g=X,Y;m=...;p=...), found {}",
+            "expected 6 parts (v1;WxH;s=X,Y;g=X,Y;m=...;p=...) and k=... for cell costs, found {}",
             parts.len()
         )));
     }
@@ -175,7 +229,16 @@ pub fn decode(text: &str) -> Result<LinkState, MapError> {
         .ok_or_else(|| err("expected the cells as m=..."))?;
     let n = w as usize * h as usize;
     let cells = decode_cells(m, n)?;
-    let grid = Grid::from_cells(w, h, cells).map_err(|e| err(e.to_string()))?;
+    let mut grid = Grid::from_cells(w, h, cells).map_err(|e| err(e.to_string()))?;
+    if let Some(k) = parts.get(6) {
+        let k = k
+            .strip_prefix("k=")
+            .ok_or_else(|| err("expected the cell costs as k=..."))?;
+        for (i, c) in decode_costs(k, n)?.into_iter().enumerate() {
+            let (x, y) = grid.coords(i as u32);
+            grid.set_cost(x, y, c).map_err(|e| err(e.to_string()))?;
+        }
+    }
     let p = parts[5]
         .strip_prefix("p=")
         .ok_or_else(|| err("expected the parameters as p=..."))?;
@@ -313,6 +376,38 @@ mod tests {
             let sealed = format!("{bad};c={}", to_base36(checksum(bad) as u64));
             let e = decode(&sealed).unwrap_err();
             assert!(e.message.starts_with("link: "), "{bad}: {e}");
+        }
+    }
+
+    /// A map with costs carries them in `k=` and reads back equal; one without has no `k`
+    /// part; a bad cost part is refused naming it.
+    #[test]
+    fn costs_travel_in_links() {
+        let mut grid = random_obstacles(20, 12, 0.2, 3).unwrap();
+        let plain = LinkState {
+            grid: grid.clone(),
+            start: (0, 0),
+            goal: (19, 11),
+            params: Params::default(),
+        };
+        assert!(!encode(&plain).contains(";k="));
+        for (i, c) in [(3u32, 9u8), (4, 9), (50, 2), (200, 5)] {
+            let (x, y) = grid.coords(i);
+            grid.set_blocked(x, y, false);
+            grid.set_cost(x, y, c).unwrap();
+        }
+        let costed = LinkState { grid, ..plain };
+        let text = encode(&costed);
+        assert!(text.contains(";k="), "{text}");
+        assert_eq!(decode(&text).unwrap(), costed);
+        // A cost part with a bad run, re-summed so that only the part is wrong.
+        let body = text.rsplit_once(";c=").unwrap().0;
+        let (head, _) = body.rsplit_once(";k=").unwrap();
+        for bad in ["k=0a", "k=9zz", "k=", "x=12"] {
+            let b = format!("{head};{bad}");
+            let t = format!("{b};c={}", to_base36(checksum(&b) as u64));
+            let e = decode(&t).unwrap_err();
+            assert!(e.message.contains("cost"), "{bad}: {}", e.message);
         }
     }
 }

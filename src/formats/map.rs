@@ -211,12 +211,16 @@ pub fn write_movingai(grid: &Grid) -> String {
     out
 }
 
-/// Matrix text: one row per line, `0` or `.` free, `1`, `#` or `@` blocked; cells may be
-/// separated by spaces, tabs, commas or semicolons, and `[`/`]` are ignored (MATLAB style).
+/// Matrix text: one row per line, `0` or `.` free, `1`, `#` or `@` blocked, and `2` to `9` a
+/// free cell with that traversal cost (terrain; `1` stays a wall, as in every matrix without
+/// costs, so a cost-1 cell is `0`); cells may be separated by spaces, tabs, commas or
+/// semicolons, and `[`/`]` are ignored (MATLAB style).
 pub fn parse_matrix(text: &str) -> Result<Grid, MapError> {
     check_text_size(text)?;
     let mut width: Option<(u32, usize)> = None;
     let mut cells = Vec::new();
+    // (cell, cost) of every cell with a cost above 1.
+    let mut dear: Vec<(usize, u8)> = Vec::new();
     let mut rows = 0u32;
     for (i, line) in text.lines().enumerate() {
         let n = i + 1;
@@ -225,12 +229,16 @@ pub fn parse_matrix(text: &str) -> Result<Grid, MapError> {
             let blocked = match ch {
                 '0' | '.' => 0,
                 '1' | '#' | '@' => 1,
+                '2'..='9' => {
+                    dear.push((cells.len(), ch as u8 - b'0'));
+                    0
+                }
                 ' ' | '\t' | ',' | ';' | '[' | ']' | '\r' => continue,
                 _ => {
                     return Err(MapError::at(
                         n,
                         format!(
-                            "column {}: unexpected {:?}; allowed: 0 . (free), 1 # @ (blocked), separated by nothing, spaces or commas",
+                            "column {}: unexpected {:?}; allowed: 0 . (free), 1 # @ (blocked), 2 to 9 (free, that cost), separated by nothing, spaces or commas",
                             col + 1,
                             ch
                         ),
@@ -269,15 +277,28 @@ pub fn parse_matrix(text: &str) -> Result<Grid, MapError> {
             "no cells found: expected rows of 0 (free) and 1 (blocked)",
         ));
     };
-    Grid::from_cells(w, rows, cells).map_err(|e| MapError::whole(e.to_string()))
+    let mut grid = Grid::from_cells(w, rows, cells).map_err(|e| MapError::whole(e.to_string()))?;
+    for (i, cost) in dear {
+        let (x, y) = grid.coords(i as u32);
+        grid.set_cost(x, y, cost)
+            .map_err(|e| MapError::whole(e.to_string()))?;
+    }
+    Ok(grid)
 }
 
-/// Matrix text of `grid` (`0` free, `1` blocked, no separators), which [`parse_matrix`]
-/// reads back to the same grid.
+/// Matrix text of `grid` (`0` free, `1` blocked, `2` to `9` a free cell of that cost, no
+/// separators), which [`parse_matrix`] reads back to the same grid (a blocked cell's cost
+/// is not kept: a wall is a wall).
 pub fn write_matrix(grid: &Grid) -> String {
     let mut out = String::with_capacity(grid.len() + grid.height() as usize);
-    for row in grid.cells().chunks(grid.width() as usize) {
-        out.extend(row.iter().map(|&c| if c == 0 { '0' } else { '1' }));
+    for (y, row) in grid.cells().chunks(grid.width() as usize).enumerate() {
+        out.extend(row.iter().enumerate().map(|(x, &c)| match c {
+            0 => match grid.cost(grid.index(x as u32, y as u32)) {
+                1 => '0',
+                k => (b'0' + k) as char,
+            },
+            _ => '1',
+        }));
         out.push('\n');
     }
     out
@@ -518,5 +539,21 @@ mod tests {
         ];
         assert_eq!(parse_scen(&write_scen(&rows)).unwrap(), rows);
         assert_eq!(parse_scen(&write_scen(&[])).unwrap(), vec![]);
+    }
+
+    /// Digits 2 to 9 are free cells of that cost; `1` stays a wall; the writer gives the
+    /// text back, and a map without costs is written as before.
+    #[test]
+    fn matrix_costs_read_and_write_back() {
+        let g = parse_matrix("0 3 0\n0 1 9\n").unwrap();
+        assert_eq!(g.cost(1), 3);
+        assert!(!g.free(1, 1));
+        assert_eq!(g.cost(g.index(2, 1)), 9);
+        assert!(!g.uniform());
+        assert_eq!(write_matrix(&g), "030\n019\n");
+        assert_eq!(parse_matrix(&write_matrix(&g)).unwrap(), g);
+        let plain = parse_matrix("010\n000\n").unwrap();
+        assert!(plain.uniform());
+        assert_eq!(write_matrix(&plain), "010\n000\n");
     }
 }

@@ -214,7 +214,15 @@ pub struct Grid {
     /// [`Grid::set_blocked`]: whether a map is maze-like ([`Grid::mostly_narrow`]).
     free_cells: u32,
     narrow_cells: u32,
+    /// The traversal cost of each cell, 1..=[`MAX_COST`]; empty while every cell costs 1
+    /// (a uniform map: most maps, and all the jump point searches are defined for).
+    costs: Vec<u8>,
+    /// Cells whose cost is not 1: the map is uniform again when it reaches 0.
+    costly: u32,
 }
+
+/// The highest traversal cost of a cell (1 is a plain free cell).
+pub const MAX_COST: u8 = 9;
 
 /// The shift of [`Grid::coords`]'s reciprocal. Exact for every cell index: with
 /// `r = 2^s / w` rounded up, `i * r / 2^s` exceeds `i / w` by less than `i / 2^s`, under
@@ -531,6 +539,8 @@ impl Grid {
             cols,
             free_cells: 0,
             narrow_cells: 0,
+            costs: Vec::new(),
+            costly: 0,
         })
     }
 
@@ -630,6 +640,70 @@ impl Grid {
         &self.cells
     }
 
+    /// Whether every cell costs 1 (no terrain): the map the jump point searches are exact on.
+    #[inline]
+    pub fn uniform(&self) -> bool {
+        self.costly == 0
+    }
+
+    /// The traversal cost of cell `i` (1..=[`MAX_COST`]; 1 for a blocked cell: a wall painted
+    /// on terrain removes it). A step costs its length times the cost of the cell it enters.
+    #[inline]
+    pub fn cost(&self, i: u32) -> u8 {
+        if self.costs.is_empty() {
+            1
+        } else {
+            self.costs[i as usize]
+        }
+    }
+
+    /// Row-major costs, or `None` for a uniform map.
+    pub fn costs(&self) -> Option<&[u8]> {
+        (!self.uniform()).then_some(&self.costs[..])
+    }
+
+    /// Sets the traversal cost of free cell (x, y), 1..=[`MAX_COST`]; other costs, and a
+    /// cost above 1 on a wall, are refused with an error naming what is allowed, changing
+    /// nothing.
+    pub fn set_cost(&mut self, x: u32, y: u32, cost: u8) -> Result<(), Error> {
+        if !(1..=MAX_COST).contains(&cost) {
+            return Err(Error::argument(
+                "cost",
+                format!("a cell's cost must be an integer in 1..={MAX_COST}, got {cost}"),
+            ));
+        }
+        if x >= self.width || y >= self.height {
+            return Err(Error::argument(
+                "cost",
+                format!("({x}, {y}) is off the {}x{} map", self.width, self.height),
+            ));
+        }
+        if cost != 1 && !self.free(x as i32, y as i32) {
+            return Err(Error::argument(
+                "cost",
+                format!("({x}, {y}) is a wall: only a free cell has a cost"),
+            ));
+        }
+        if self.costs.is_empty() {
+            if cost == 1 {
+                return Ok(());
+            }
+            self.costs = vec![1; self.cells.len()];
+        }
+        let i = self.index(x, y) as usize;
+        let was = std::mem::replace(&mut self.costs[i], cost);
+        match (was == 1, cost == 1) {
+            (true, false) => self.costly += 1,
+            (false, true) => self.costly -= 1,
+            _ => {}
+        }
+        if self.costly == 0 {
+            // Uniform again: the same map as one that never had costs.
+            self.costs = Vec::new();
+        }
+        Ok(())
+    }
+
     /// Row-major cell index of (x, y), the form every search takes.
     #[inline]
     pub fn index(&self, x: u32, y: u32) -> u32 {
@@ -674,6 +748,10 @@ impl Grid {
         self.cols.refresh_stops_near(&mut self.col_stops, c, r);
         self.free_cells = self.free_cells - before.0 + !blocked as u32;
         self.narrow_cells = self.narrow_cells - before.1 + self.narrow_around(xi, yi);
+        if blocked {
+            // A wall has no terrain: painting one on mud removes the mud.
+            self.set_cost(x, y, 1).expect("1 is a cost");
+        }
     }
 
     /// The cell and its two bits, without the stop tables.

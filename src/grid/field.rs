@@ -13,12 +13,14 @@ use std::collections::BinaryHeap;
 use crate::grid::metrics::length_of_counts;
 use crate::grid::{is_diagonal, Grid, Rule};
 
-/// A distance in step counts. `UNREACHED` marks cells with no path to the source.
+/// A distance in step counts: `straight + sqrt(2) * diagonal`, exact. On a map with cell
+/// costs each step counts the cost of the cell it enters (the counts are then cost-weighted
+/// sums, still whole numbers). `UNREACHED` marks cells with no path to the source.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Counts {
-    /// Straight steps (cost 1 each).
+    /// Straight steps (each weighted by the cost of the cell it enters).
     pub straight: u32,
-    /// Diagonal steps (cost `sqrt(2)` each).
+    /// Diagonal steps (each weighted by the cost of the cell it enters).
     pub diagonal: u32,
 }
 
@@ -54,14 +56,21 @@ impl Counts {
     /// One more step in direction `d`.
     #[inline]
     pub fn plus_step(self, d: u8) -> Counts {
+        self.plus_costed_step(d, 1)
+    }
+
+    /// One more step in direction `d` into a cell of cost `cost`.
+    #[inline]
+    pub fn plus_costed_step(self, d: u8, cost: u8) -> Counts {
+        let cost = cost as u32;
         if is_diagonal(d) {
             Counts {
                 straight: self.straight,
-                diagonal: self.diagonal + 1,
+                diagonal: self.diagonal + cost,
             }
         } else {
             Counts {
-                straight: self.straight + 1,
+                straight: self.straight + cost,
                 diagonal: self.diagonal,
             }
         }
@@ -77,9 +86,24 @@ impl Counts {
     }
 }
 
-/// Shortest distance from `source` to every cell under `rule` (Dijkstra). Moves are
-/// symmetric under both rules, so this is also the distance from every cell to `source`.
+/// Shortest distance from `source` to every cell under `rule` (Dijkstra); each step costs
+/// its length times the cost of the cell it enters. Moves are symmetric under every rule,
+/// so on a uniform map this is also the distance from every cell to `source`; with cell
+/// costs that is [`distance_field_to`].
 pub fn distance_field(grid: &Grid, source: u32, rule: Rule) -> Vec<Counts> {
+    field(grid, source, rule, false)
+}
+
+/// Shortest distance from every cell to `target` under `rule`: a step costs its length
+/// times the cost of the cell it enters, so the cell's own cost is not in its distance
+/// (the goal's is). The same as [`distance_field`] on a uniform map.
+pub fn distance_field_to(grid: &Grid, target: u32, rule: Rule) -> Vec<Counts> {
+    field(grid, target, rule, true)
+}
+
+/// Dijkstra from `source` outwards; `towards` says the distances are of paths into
+/// `source` (a relaxed step from `c` back to neighbour `j` enters `c`).
+fn field(grid: &Grid, source: u32, rule: Rule, towards: bool) -> Vec<Counts> {
     let n = grid.len();
     let mut dist = vec![Counts::UNREACHED; n];
     if source as usize >= n || !grid.free_index(source) {
@@ -102,7 +126,8 @@ pub fn distance_field(grid: &Grid, source: u32, rule: Rule) -> Vec<Counts> {
                 continue;
             }
             let j = (c as i64 + offsets[d as usize]) as usize;
-            let nd = dc.plus_step(d);
+            let entered = if towards { c } else { j as u32 };
+            let nd = dc.plus_costed_step(d, grid.cost(entered));
             let len = nd.length();
             if len < dist[j].length() {
                 dist[j] = nd;
@@ -117,7 +142,7 @@ pub fn distance_field(grid: &Grid, source: u32, rule: Rule) -> Vec<Counts> {
 pub const NO_TURNS: u32 = u32::MAX;
 
 /// For every cell `j` and heading `e` an ant arrived in: the fewest turns left to the goal
-/// along moves that stay on a shortest path to it (`dist` is `distance_field` from the
+/// along moves that stay on a shortest path to it (`dist` is [`distance_field_to`] the
 /// goal). Index `j * 8 + e`. The turn-aware form of the field heuristic scores a step by
 /// the turns it adds against the best step from there, as the length form scores distance.
 ///
@@ -150,7 +175,7 @@ pub fn turns_to_goal(grid: &Grid, dist: &[Counts], goal: u32, rule: Rule) -> Vec
                 continue;
             }
             let k = (j as i64 + offsets[f as usize]) as usize;
-            if dist[k].plus_step(f) == dist[ju] {
+            if dist[k].plus_costed_step(f, grid.cost(k as u32)) == dist[ju] {
                 after[f as usize] = turns[k * 8 + f as usize];
             }
         }

@@ -8,14 +8,23 @@ pub const DEG_PER_UNIT: u32 = 45;
 
 /// What the paper measures of a path: its length and how much it turns. The step counts
 /// are kept beside the length so lengths can be compared exactly (see `field`).
+///
+/// On a map with cell costs ([`Grid::cost`]) a step costs its length times the cost of the
+/// cell it enters, and `length` is that cost: `straight_cost + sqrt(2) * diagonal_cost`, still
+/// exact in integers. On a uniform map the cost sums are the step counts.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct PathMetrics {
-    /// Sum of step costs: straight steps plus `sqrt(2)` times diagonal steps.
+    /// Sum of step costs: straight steps plus `sqrt(2)` times diagonal steps, each times the
+    /// cost of the cell it enters.
     pub length: f64,
-    /// Orthogonal steps (cost 1).
+    /// Orthogonal steps.
     pub straight_steps: u32,
-    /// Diagonal steps (cost `sqrt(2)`).
+    /// Diagonal steps.
     pub diagonal_steps: u32,
+    /// The costs of the cells the orthogonal steps enter (`straight_steps` on a uniform map).
+    pub straight_cost: u32,
+    /// The costs of the cells the diagonal steps enter (`diagonal_steps` on a uniform map).
+    pub diagonal_cost: u32,
     /// Cells where the direction changes.
     pub turns: u32,
     /// Sum of the heading changes, in degrees.
@@ -25,16 +34,18 @@ pub struct PathMetrics {
 }
 
 impl PathMetrics {
-    /// Adds `steps` moves in direction `d` after a segment in direction `last` (`None` at
-    /// the start): the step counts, and a turn when the heading changes. Returns whether it
-    /// turned. Cell by cell (`path_metrics`) and segment by segment (JPS's waypoints) count
-    /// alike through this.
+    /// Adds `steps` moves in direction `d`, entering cells of costs summing to `cost`,
+    /// after a segment in direction `last` (`None` at the start): the step counts and cost
+    /// sums, and a turn when the heading changes. Returns whether it turned. Cell by cell
+    /// (`path_metrics`) and segment by segment (JPS's waypoints) count alike through this.
     #[inline]
-    pub(crate) fn add_segment(&mut self, last: Option<u8>, d: u8, steps: u32) -> bool {
+    pub(crate) fn add_segment(&mut self, last: Option<u8>, d: u8, steps: u32, cost: u32) -> bool {
         if is_diagonal(d) {
             self.diagonal_steps += steps;
+            self.diagonal_cost += cost;
         } else {
             self.straight_steps += steps;
+            self.straight_cost += cost;
         }
         let t = last.map_or(0, |l| turn_units(l, d) as u32 * DEG_PER_UNIT);
         if t > 0 {
@@ -55,10 +66,10 @@ pub fn path_metrics(grid: &Grid, path: &[u32]) -> PathMetrics {
         let Some(d) = step_dir(grid, w[0], w[1]) else {
             continue;
         };
-        m.add_segment(last, d, 1);
+        m.add_segment(last, d, 1, grid.cost(w[1]) as u32);
         last = Some(d);
     }
-    m.length = length_of_counts(m.straight_steps, m.diagonal_steps);
+    m.length = length_of_counts(m.straight_cost, m.diagonal_cost);
     m
 }
 

@@ -3,7 +3,9 @@
 
 use std::sync::OnceLock;
 
-use crate::grid::{free_distance, nb_moves, step_cost, Grid, Rule, DX, DY, NEIGHBOURHOODS};
+use crate::grid::{
+    free_distance, nb_moves, step_cost, Grid, Rule, DX, DY, MAX_COST, NEIGHBOURHOODS,
+};
 use crate::search::{Popped, SearchResult, Searcher, NO_DIR};
 
 /// A* from `start` to `goal` (cell indices, both free).
@@ -36,7 +38,25 @@ impl Searcher {
         rule: Rule,
         heuristic: bool,
     ) -> SearchResult {
-        self.begin(grid.len());
+        match grid.costs() {
+            None => self.best_first_on::<false>(grid, &[], start, goal, rule, heuristic),
+            Some(costs) => self.best_first_on::<true>(grid, costs, start, goal, rule, heuristic),
+        }
+    }
+
+    /// [`Searcher::best_first`] on a uniform map (`COSTS` false) or one with cell costs,
+    /// where a step costs its length times the cost of the cell it enters. The heuristic
+    /// stays the free-space distance: every cost is at least 1.
+    fn best_first_on<const COSTS: bool>(
+        &mut self,
+        grid: &Grid,
+        costs: &[u8],
+        start: u32,
+        goal: u32,
+        rule: Rule,
+        heuristic: bool,
+    ) -> SearchResult {
+        self.begin_costed(grid.len(), if COSTS { MAX_COST } else { 1 });
         if heuristic {
             self.aim(grid, goal, rule);
         }
@@ -68,7 +88,12 @@ impl Searcher {
                 m &= m - 1;
                 let n = (c as i64 + offsets[d]) as u32;
                 let hn = h(x + DX[d], y + DY[d]);
-                self.relax(n, gc + step_cost(d as u8), hn, c, d as u8);
+                let step = if COSTS {
+                    step_cost(d as u8) * costs[n as usize] as f64
+                } else {
+                    step_cost(d as u8)
+                };
+                self.relax(n, gc + step, hn, c, d as u8);
             }
         }
         let generated = self.take_generated();

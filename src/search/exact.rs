@@ -58,15 +58,17 @@ impl Exact {
         }
     }
 
-    /// The search that runs for this one under `rule`: itself where it is defined; under
-    /// `4` a jump point search is JPS (its four-connected form, [`Searcher::jps4`], which
-    /// has no JPS2 or table form here); under `one`, where no JPS is defined, A*. Results
-    /// say this name, so a page or a report names the search that ran.
-    pub fn under(self, rule: Rule) -> Exact {
-        match (rule, self) {
-            (_, Exact::Astar) | (Rule::Strict | Rule::Cut, _) => self,
-            (Rule::Four, _) => Exact::Jps,
-            (Rule::One, _) => Exact::Astar,
+    /// The search that runs for this one on `grid` under `rule`: itself where it is
+    /// defined; under `4` a jump point search is JPS (its four-connected form,
+    /// [`Searcher::jps4`], which has no JPS2 or table form here); under `one`, where no JPS
+    /// is defined, and on a map with cell costs, where the jump point searches are not
+    /// exact, A*. Results say this name, so a page or a report names the search that ran.
+    pub fn under(self, grid: &Grid, rule: Rule) -> Exact {
+        match (grid.uniform(), rule, self) {
+            (false, _, _) => Exact::Astar,
+            (_, _, Exact::Astar) | (_, Rule::Strict | Rule::Cut, _) => self,
+            (_, Rule::Four, _) => Exact::Jps,
+            (_, Rule::One, _) => Exact::Astar,
         }
     }
 
@@ -104,7 +106,7 @@ impl Exact {
         goal: u32,
         rule: Rule,
     ) -> SearchResult {
-        match self.under(rule) {
+        match self.under(grid, rule) {
             Exact::Jps => searcher.jps(grid, start, goal, rule),
             Exact::Astar => searcher.astar(grid, start, goal, rule),
             Exact::Jps2 => searcher.jps2(grid, start, goal, rule),

@@ -10,7 +10,7 @@
 //! costs 0, changing it costs 1. The work is two distance fields plus a sort of the cells
 //! that lie on some shortest path, then eight relaxations per such cell.
 
-use crate::grid::field::distance_field;
+use crate::grid::field::{distance_field, distance_field_to};
 use crate::grid::{Grid, Rule};
 
 /// Number of move directions, and so of incoming-direction states per cell.
@@ -44,7 +44,7 @@ pub fn fewest_turn_path(grid: &Grid, start: u32, goal: u32, rule: Rule) -> Optio
     if !best_len.reached() {
         return None;
     }
-    let to_goal = distance_field(grid, goal, rule);
+    let to_goal = distance_field_to(grid, goal, rule);
     let on_dag = |i: usize| {
         from_start[i].reached()
             && to_goal[i].reached()
@@ -99,7 +99,8 @@ pub fn fewest_turn_path(grid: &Grid, start: u32, goal: u32, rule: Rule) -> Optio
             }
             let j = (ci as i64 + offsets[d as usize]) as usize;
             let sj = slot[j];
-            if sj == OFF_DAG || from_start[ci].plus_step(d).plus(to_goal[j]) != best_len {
+            let step = from_start[ci].plus_costed_step(d, grid.cost(j as u32));
+            if sj == OFF_DAG || step.plus(to_goal[j]) != best_len {
                 continue;
             }
             // Keep the heading if that is no worse than turning from the cheapest way in.

@@ -346,6 +346,10 @@ impl Searcher {
     /// Under `4` this is the four-connected JPS ([`Searcher::jps4`]); under `one`, where
     /// no JPS is defined, A* (the exact searches by rule: [`crate::search::Exact::under`]).
     pub fn jps(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
+        if !grid.uniform() {
+            // Jumps assume every step costs its length: with cell costs, A*.
+            return self.astar(grid, start, goal, rule);
+        }
         match rule {
             Rule::Strict => self.jps_under::<true>(grid, start, goal),
             Rule::Cut => self.jps_under::<false>(grid, start, goal),
@@ -720,6 +724,9 @@ impl Searcher {
     /// Under `4` and `one`, where JPS2 is not defined, this is [`Searcher::jps`] (the
     /// four-connected JPS, or A*).
     pub fn jps2(&mut self, grid: &Grid, start: u32, goal: u32, rule: Rule) -> SearchResult {
+        if !grid.uniform() {
+            return self.astar(grid, start, goal, rule);
+        }
         match rule.jump_strict() {
             Some(true) => self.jps2_under::<true>(grid, start, goal),
             Some(false) => self.jps2_under::<false>(grid, start, goal),

@@ -97,7 +97,12 @@ impl Searcher {
     /// let a = Searcher::new().astar(&grid, grid.index(0, 0), grid.index(3, 2), Rule::Four);
     /// assert_eq!(r.length, a.length);
     /// ```
+    ///
+    /// On a map with cell costs, where jumps are not exact, this is A*.
     pub fn jps4(&mut self, grid: &Grid, start: u32, goal: u32) -> SearchResult {
+        if !grid.uniform() {
+            return self.astar(grid, start, goal, Rule::Four);
+        }
         let (gx, gy) = grid.coords(goal);
         let j = Jumper4 {
             grid,

@@ -261,8 +261,9 @@ impl Searcher {
         goal: u32,
     ) -> SearchResult {
         assert!(table.fits(grid), "the table was built for another map size");
-        if table.rule.jump_strict().is_none() {
-            // No table form under `4` and `one`: JPS (four-connected) or A*.
+        if table.rule.jump_strict().is_none() || !grid.uniform() {
+            // No table form under `4` and `one` or with cell costs: JPS (four-connected)
+            // or A*.
             return self.jps(grid, start, goal, table.rule);
         }
         let (gx, gy) = grid.coords(goal);
@@ -381,8 +382,9 @@ impl Searcher {
         goal: u32,
     ) -> SearchResult {
         assert!(table.fits(grid), "the table was built for another map size");
-        if table.rule.jump_strict().is_none() {
-            // No table form under `4` and `one`: JPS (four-connected) or A*.
+        if table.rule.jump_strict().is_none() || !grid.uniform() {
+            // No table form under `4` and `one` or with cell costs: JPS (four-connected)
+            // or A*.
             return self.jps(grid, start, goal, table.rule);
         }
         let (gx, gy) = grid.coords(goal);

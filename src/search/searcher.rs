@@ -73,7 +73,8 @@ impl SearchResult {
             let (dx, dy) = (x1 as i32 - x0 as i32, y1 as i32 - y0 as i32);
             let steps = dx.unsigned_abs().max(dy.unsigned_abs());
             let d = dir_of(dx.signum(), dy.signum()).expect("waypoints differ");
-            if m.add_segment(last, d, steps) {
+            // The jump point searches run on uniform maps only: a step costs its length.
+            if m.add_segment(last, d, steps, steps) {
                 jump_points.push(waypoints[k]);
             }
             last = Some(d);
@@ -108,7 +109,8 @@ impl SearchResult {
         if path.len() > 1 {
             jump_points.extend(waypoints.last());
         }
-        m.length = length_of_counts(m.straight_steps, m.diagonal_steps);
+        debug_assert!(grid.uniform(), "waypoint paths come from uniform maps");
+        m.length = length_of_counts(m.straight_cost, m.diagonal_cost);
         SearchResult {
             found: !path.is_empty(),
             length: m.length,
@@ -576,6 +578,8 @@ pub struct Searcher {
     /// One step of that grid, `1 / f_grid` (a power of two, so multiplying by it is exact,
     /// and no division is on the push path).
     f_step: f64,
+    /// The weighted step count [`tie_grid`] was sized for (cells times the highest cost).
+    tie_cells: usize,
     open: OpenList,
     pub(crate) generated: Vec<u32>,
     /// How many nodes the last query generated: the next query's `generated` starts with
@@ -606,7 +610,9 @@ pub(crate) struct PathScratch {
 /// costs equal in exact arithmetic are equal on the open list, and its tie-break (the
 /// deeper node first) applies to them.
 ///
-/// Every length on the map is `a + b√2` for whole numbers of straight and diagonal steps.
+/// Every length on the map is `a + b√2` for whole numbers of straight and diagonal steps
+/// (on a map with costs, of cost-weighted steps: `cells` is then the map's cells times its
+/// highest cost, [`Searcher::begin_costed`]).
 /// As floats, two sums of the same steps can differ in their last bits (a node's g adds
 /// its jumps in path order, octile distance is computed otherwise), and such a split tie
 /// would come off in the order of its rounding instead of deepest first, which costs
@@ -650,12 +656,21 @@ impl Searcher {
 
     /// Starts a query on a map of `n` cells.
     pub(crate) fn begin(&mut self, n: usize) {
-        if self.nodes.len() != n {
+        self.begin_costed(n, 1);
+    }
+
+    /// Starts a query on a map of `n` cells whose costs are at most `max_cost`: path
+    /// lengths are then sums of up to `n * max_cost` weighted steps, and the tie grid is
+    /// made finer to match ([`tie_grid`]).
+    pub(crate) fn begin_costed(&mut self, n: usize, max_cost: u8) {
+        let weighted = n * max_cost.max(1) as usize;
+        if self.nodes.len() != n || self.tie_cells != weighted {
             self.nodes = vec![Node::default(); n];
             self.marks = vec![0; n];
             self.generation = 0;
-            self.f_grid = tie_grid(n);
+            self.f_grid = tie_grid(weighted);
             self.f_step = 1.0 / self.f_grid;
+            self.tie_cells = weighted;
         }
         self.generation += 1;
         if self.generation > MAX_GENERATION {
@@ -685,7 +700,9 @@ impl Searcher {
                 lm.fits(grid),
                 "the landmarks were built for another map size"
             );
-            if lm.bounds(rule) {
+            // On a map with cell costs distances are not symmetric (a step costs the cell it
+            // enters), which the landmark bound assumes: none there.
+            if lm.bounds(rule) && grid.uniform() {
                 self.goal_row.extend_from_slice(lm.row(goal));
             }
         }

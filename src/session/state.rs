@@ -499,7 +499,7 @@ impl Session {
     /// The search [`Session::exact`] runs under the current rule: [`SESSION_EXACT`] where
     /// it is defined, else A* ([`Exact::under`]).
     pub fn exact_search(&self) -> Exact {
-        SESSION_EXACT.under(self.params.rule)
+        SESSION_EXACT.under(&self.grid, self.params.rule)
     }
 
     /// A* on the current map, start and goal, under the current rule: the baseline JPS
@@ -533,7 +533,7 @@ impl Session {
         // The JPS+ table is built per query here (a pass over the whole map): the
         // session keeps none for these queries; a caller that queries one map often holds
         // a `jps_plus::JpsPlus` and updates it per edit instead.
-        let table = (algo.under(rule).needs_table())
+        let table = (algo.under(&self.grid, rule).needs_table())
             .then(|| crate::search::jps_plus::JumpTable::build(&self.grid, rule));
         Ok(algo.run(&mut self.searcher, &self.grid, table.as_ref(), s, g, rule))
     }

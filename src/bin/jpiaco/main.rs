@@ -610,7 +610,8 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     let rule = a.rule.rule;
     let (found, path, metrics, work) = match a.algo.exact() {
         Some(exact) => {
-            let table = (exact.under(rule).needs_table()).then(|| JumpTable::build(&grid, rule));
+            let table =
+                (exact.under(&grid, rule).needs_table()).then(|| JumpTable::build(&grid, rule));
             let r: SearchResult = exact.run(
                 &mut Searcher::new(),
                 &grid,
@@ -654,7 +655,7 @@ fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     let algo = a
         .algo
         .exact()
-        .map_or(a.algo.name(), |e| e.under(rule).name());
+        .map_or(a.algo.name(), |e| e.under(&grid, rule).name());
     if !found {
         let why = match a.algo.exact() {
             Some(_) => format!(
