@@ -953,3 +953,40 @@ fn run_writes_a_report_that_replay_reproduces_and_a_changed_one_does_not() {
         "after the run's last",
     );
 }
+
+/// A matrix with terrain (digits 2 to 9): every exact search runs as A* and says so, the
+/// cost is the same whichever was asked for, and the path goes round the dear cells.
+#[test]
+fn path_on_a_map_with_costs_runs_astar_and_goes_round_the_mud() {
+    let rows: Vec<String> = (0..9)
+        .map(|y| {
+            (0..15)
+                .map(|x| {
+                    if (5..10).contains(&x) && (1..8).contains(&y) {
+                        '9'
+                    } else {
+                        '0'
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let file = tmp_file("mud.txt", &(rows.join("\n") + "\n"));
+    let mut lengths = Vec::new();
+    for algo in ["jps", "jpsplus", "astar"] {
+        let v = json(&jpiaco(&[
+            "path", &file, "--from", "0,4", "--to", "14,4", "--algo", algo, "--json",
+        ]));
+        assert_eq!(v["algo"], "astar", "{algo}");
+        lengths.push(v["length"].as_f64().unwrap());
+        for xy in v["path"].as_array().unwrap() {
+            let (x, y) = (xy[0].as_u64().unwrap(), xy[1].as_u64().unwrap());
+            assert!(
+                !((5..10).contains(&x) && (1..8).contains(&y)),
+                "{algo} crosses the mud at ({x},{y})"
+            );
+        }
+    }
+    assert!(lengths.windows(2).all(|w| w[0] == w[1]), "{lengths:?}");
+    assert!(lengths[0] < 14.0 + 8.0 * 5.0, "{lengths:?}");
+}

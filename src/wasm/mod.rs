@@ -821,6 +821,17 @@ impl Planner {
         unsafe { Uint8Array::view(self.s.grid().cells()) }
     }
 
+    /// View: each cell's traversal cost (1..=9, row-major), or `null` on a map without costs
+    /// (every cell costs 1). A step costs its length times the cost of the cell it enters.
+    #[wasm_bindgen(unchecked_return_type = "Uint8Array | null")]
+    pub fn costs(&self) -> JsValue {
+        match self.s.grid().costs() {
+            // SAFETY: as `cells()`.
+            Some(c) => unsafe { Uint8Array::view(c) }.into(),
+            None => JsValue::NULL,
+        }
+    }
+
     /// View: pheromone per cell of board `board` (a name of `boards()` or an index;
     /// undefined: the last board); empty without a run.
     pub fn pheromone(
@@ -833,12 +844,13 @@ impl Planner {
 
     /// The any-angle smoothed form of `path` (cell indices, e.g. `bestPath()` or a JPS
     /// path) under the current rule: `{length, waypoints}`, waypoints at cell centres
-    /// (`smooth::smooth`). Throws on an index outside the map.
-    #[wasm_bindgen(js_name = smoothPath, unchecked_return_type = "Smoothed")]
+    /// (`smooth::smooth`); `null` on a map with cell costs, where a straight line's cost
+    /// across terrain is not defined here. Throws on an index outside the map.
+    #[wasm_bindgen(js_name = smoothPath, unchecked_return_type = "Smoothed | null")]
     pub fn smooth_path(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Uint32Array")] path: JsValue,
-    ) -> Result<Object, JsValue> {
+    ) -> Result<JsValue, JsValue> {
         if !path.is_instance_of::<Uint32Array>() {
             return Err(bad_arg(
                 "path",
@@ -860,6 +872,9 @@ impl Planner {
                 ),
             ));
         }
+        if !grid.uniform() {
+            return Ok(JsValue::NULL);
+        }
         let w = crate::search::smooth::smooth(grid, &cells, self.s.params().rule);
         let o = Object::new();
         set(
@@ -868,7 +883,7 @@ impl Planner {
             crate::search::smooth::waypoint_length(grid, &w),
         );
         set(&o, "waypoints", Uint32Array::from(&w[..]));
-        Ok(o)
+        Ok(o.into())
     }
 
     /// View: board `board`'s best path so far (as `pheromone`), cell indices.

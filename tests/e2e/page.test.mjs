@@ -979,3 +979,33 @@ test('every movement rule from the parameter form: under 4 and one both colonies
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('a map with terrain from a matrix file: the terrain is drawn and in the legend, the exact search (A*) and JPIACO go round the mud', { timeout: 90000 }, async () => {
+  const page = await fresh();
+  // 40x21, a field of cost-9 mud across the middle; the way round costs less.
+  const rows = Array.from({ length: 21 }, (_, y) => Array.from({ length: 40 }, (_, x) => (x >= 12 && x < 28 && y >= 3 && y < 18 ? '9' : '0')).join(''));
+  await openMap(page, 'mud.txt', rows.join('\n') + '\n');
+  assert.equal(await page.isVisible('[data-testid=legend-terrain]'), true);
+  const exact = await page.evaluate(() => ({ algo: jpiacoPage.world.jps.algo, length: jpiacoPage.world.jps.length }));
+  assert.equal(exact.algo, 'astar', 'with cell costs the exact search is A*');
+  await page.evaluate(() => jpiacoPage.setSpeed(61));
+  await page.click('[data-testid=play]');
+  await untilState(page, 'finished', 60000);
+  const run = await page.evaluate(() => {
+    const costs = jpiacoPage.world.costs();
+    const best = Array.from(jpiacoPage.world.views.jpiaco.bestPath());
+    return { mud: best.filter((c) => costs[c] === 9).length, length: Number(document.querySelector('[data-testid=best-length-jpiaco]').textContent), exactMud: Array.from(jpiacoPage.world.jps.path).filter((c) => costs[c] === 9).length };
+  });
+  assert.equal(run.exactMud, 0, 'the exact path goes round');
+  assert.equal(run.mud, 0, 'JPIACO goes round');
+  assert.ok(run.length <= exact.length * 1.01 + 1e-4, `JPIACO ${run.length} vs ${exact.length}`);
+  // No any-angle form across terrain: the smoothed length is not shown.
+  assert.equal(await text(page, 'smoothed-length-jpiaco'), '-');
+  // The readout names a cell's cost.
+  const [px, py] = await cellPoint(page, 'grid', 20, 10);
+  await page.mouse.move(px, py);
+  assert.match(await text(page, 'cell-info'), /terrain of cost 9/);
+  await page.screenshot({ path: join(shots, 'terrain.png'), fullPage: false });
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

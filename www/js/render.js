@@ -23,6 +23,11 @@ const ANT_LINE_MIN_CELL_PX = 6;
 /** Free cells sampled for the pheromone scale's base (their median is white). */
 const BASE_SAMPLES = 2048;
 
+/** Terrain (a cell of cost 2 to 9): brown, more opaque the dearer, over the pheromone. */
+export const TERRAIN = [139, 94, 52];
+/** The terrain's opacity by cost (index 0 and 1 unused: a plain cell is not tinted). */
+const TERRAIN_ALPHA = Array.from({ length: 10 }, (_, c) => (c < 2 ? 0 : 0.14 + 0.07 * (c - 2)));
+
 /** Blends colour `rgb` at opacity `a` into pixel `i` of `data` (RGBA bytes). */
 function tint(data, i, rgb, a) {
   const p = i * 4;
@@ -171,6 +176,11 @@ export class Board {
       }
     } else {
       for (let i = 0; i < cells.length; i++) px[i] = cells[i] ? WALL32 : FREE32;
+    }
+    // Terrain over the pheromone, one blend per costly cell (none on a map without costs).
+    const costs = planner.costs ? planner.costs() : null;
+    if (costs) {
+      for (let i = 0; i < costs.length; i++) if (costs[i] > 1 && !cells[i]) tint(data, i, TERRAIN, TERRAIN_ALPHA[costs[i]]);
     }
     if (layers.jps) {
       // Seed cells and every generated jump point go into the image too: one pixel each,

@@ -147,7 +147,10 @@ export class View {
     const w = this.world;
     const [sx, sy] = w.start();
     const [gx, gy] = w.goal();
-    const what = x === sx && y === sy ? 'the start S' : x === gx && y === gy ? 'the goal G' : w.cells()[y * w.width() + x] ? 'a wall' : 'free';
+    const i = y * w.width() + x;
+    const costs = w.costs();
+    const cost = costs && costs[i] > 1 ? `, terrain of cost ${costs[i]} (a step into it costs ${costs[i]} times its length)` : '';
+    const what = (x === sx && y === sy ? 'the start S' : x === gx && y === gy ? 'the goal G' : w.cells()[i] ? 'a wall' : 'free') + cost;
     $('cell-info').textContent = `${name === 'aco' ? 'Classic ACO' : 'JPIACO'} board, cell (${x}, ${y}): ${what}. x runs 0 to ${w.width() - 1} left to right, y 0 to ${w.height() - 1} top to bottom.`;
   }
 
@@ -223,6 +226,7 @@ export class View {
     this.boards.aco.draw(world.views.aco, { ...l, jps: false }, null, world.smoothed.aco);
     this.boards.jpiaco.draw(world.views.jpiaco, l, l.jps ? world.jps : null, world.smoothed.jpiaco || world.jpsSmoothed);
     if (explain.open) explain.overlay(this.boards[explain.board]);
+    $('legend-terrain').hidden = !world.costs();
     this.chart.draw(world.history, world.optimal(), world.iterations(), world.edits, world.optimumPoints);
     this.drawMs = performance.now() - t0;
     this.dirty = false;

@@ -17,6 +17,7 @@ export class BoardView {
     this.name = name;
   }
   cells() { return this.planner.cells(); }
+  costs() { return this.planner.costs(); }
   start() { return this.planner.start(); }
   goal() { return this.planner.goal(); }
   pheromone() { return this.planner.pheromone(this.name); }
@@ -80,6 +81,8 @@ export class World {
   start() { return Array.from(this.planner.start()); }
   goal() { return Array.from(this.planner.goal()); }
   cells() { return this.planner.cells(); }
+  /** Each cell's traversal cost (a view), or null on a map without costs. */
+  costs() { return this.planner.costs(); }
   iteration() { return this.planner.iteration; }
   iterations() { return this.planner.params().iterations; }
 
