@@ -106,7 +106,11 @@ export class Files {
     }
   }
 
-  downloadMap() { downloadText(this.world.toMapText('movingai'), 'jpiaco.map'); }
+  downloadMap() {
+    downloadText(this.world.toMapText('movingai'), 'jpiaco.map');
+    // The .map form has no letter for a cost: say what the file leaves out.
+    if (this.world.costs()) this.view.setStatus('Saved jpiaco.map without the terrain: the .map form has no costs ("Download matrix" keeps them).', 'info');
+  }
 
   downloadMatrix() { downloadText(this.world.toMapText('matrix'), 'jpiaco.txt'); }
 
