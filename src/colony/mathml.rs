@@ -136,77 +136,46 @@ pub fn formula(f: &Formula) -> Vec<Node> {
     let one = mn(1.0);
     let goal = text(&format!("  (η = {} when j = G)", f.eta_goal));
     let theta = frac(sub("θ", "ij"), row(vec![mn(45.0), mo("°")]));
-    // The heuristic, and on a line of its own (narrow screens) the term it is made of.
+    // The heuristic, and on a line of its own (narrow screens) the term it is made of: the
+    // detour forms against the octile distance h, the field forms against the exact D.
+    let over = |den: Vec<Node>| block(vec![eta.clone(), mo("="), frac(one.clone(), row(den))]);
+    let turn = || vec![mo("+"), weight(w, sub("extra", "ij"))];
     let (second, definition) = match f.heuristic {
         Heuristic::Distance => (
-            block(vec![eta, mo("="), frac(one, call("d", &["j", "G"])), goal]),
+            block(vec![
+                eta.clone(),
+                mo("="),
+                frac(one.clone(), call("d", &["j", "G"])),
+                goal,
+            ]),
             None,
         ),
         Heuristic::DistanceTurns => (
             block(vec![
-                eta,
+                eta.clone(),
                 mo("="),
                 frac(
-                    one,
+                    one.clone(),
                     row(vec![call("d", &["j", "G"]), mo("+"), weight(w, theta)]),
                 ),
                 goal,
             ]),
             None,
         ),
-        Heuristic::Detour => (
-            block(vec![
-                eta,
-                mo("="),
-                frac(
-                    one.clone(),
-                    row(vec![one, mo("+"), weight(dw, sub("detour", "ij"))]),
-                ),
-            ]),
-            Some(against("detour", "h")),
-        ),
-        Heuristic::DetourTurns => (
-            block(vec![
-                eta,
-                mo("="),
-                frac(
-                    one.clone(),
-                    row(vec![
-                        one,
-                        mo("+"),
-                        weight(dw, sub("detour", "ij")),
-                        mo("+"),
-                        weight(w, sub("extra", "ij")),
-                    ]),
-                ),
-            ]),
-            Some(against("detour", "h")),
-        ),
-        Heuristic::Field => (
-            block(vec![
-                eta,
-                mo("="),
-                frac(one.clone(), row(vec![one, mo("+"), sub("regret", "ij")])),
-            ]),
-            Some(against("regret", "D")),
-        ),
-        Heuristic::FieldTurns => (
-            block(vec![
-                eta,
-                mo("="),
-                frac(
-                    one.clone(),
-                    row(vec![
-                        one,
-                        mo("+"),
-                        sub("regret", "ij"),
-                        mo("+"),
-                        weight(w, sub("extra", "ij")),
-                    ]),
-                ),
-            ]),
-            Some(against("regret", "D")),
-        ),
+        Heuristic::Detour | Heuristic::DetourTurns => {
+            let mut den = vec![one.clone(), mo("+"), weight(dw, sub("detour", "ij"))];
+            if f.heuristic == Heuristic::DetourTurns {
+                den.extend(turn());
+            }
+            (over(den), Some(against("detour", "h")))
+        }
+        Heuristic::Field | Heuristic::FieldTurns => {
+            let mut den = vec![one.clone(), mo("+"), sub("regret", "ij")];
+            if f.heuristic == Heuristic::FieldTurns {
+                den.extend(turn());
+            }
+            (over(den), Some(against("regret", "D")))
+        }
     };
     let mut blocks = vec![choice, second];
     blocks.extend(definition.map(|d| block(vec![d])));

@@ -87,7 +87,8 @@ pub enum Rule {
 }
 
 impl Rule {
-    /// Every rule, in the order the CLI and the page list them.
+    /// Every rule, in the order the CLI and the page list them (their declaration order,
+    /// so [`Rule::index`] is the discriminant).
     pub const ALL: [Rule; 4] = [Rule::Strict, Rule::Cut, Rule::Four, Rule::One];
 
     /// `Strict` for true, `Cut` for false: the rule of code compiled for one of them.
@@ -171,14 +172,9 @@ impl Rule {
             })
     }
 
-    /// The rule's index in [`Rule::ALL`], for tables kept per rule.
+    /// The rule's index in [`Rule::ALL`] (its declaration order), for tables kept per rule.
     pub const fn index(self) -> usize {
-        match self {
-            Rule::Strict => 0,
-            Rule::Cut => 1,
-            Rule::Four => 2,
-            Rule::One => 3,
-        }
+        self as usize
     }
 }
 
@@ -1061,6 +1057,7 @@ mod tests {
             let open = Grid::from_cells(2, 2, vec![0, 0, 0, 0]).unwrap();
             assert!(open.can_step(0, 0, e, rule), "{rule}: a straight step");
             assert_eq!(Rule::parse(rule.name()), Ok(rule));
+            assert_eq!(Rule::ALL[rule.index()], rule);
         }
         assert!(Rule::parse("diag").unwrap_err().contains("\"4\", \"one\""));
         for (a, b) in [

@@ -12,7 +12,7 @@
 //! hold every length to Dijkstra's.
 
 use crate::grid::{manhattan, Grid, Rule, DX, DY};
-use crate::search::jps::Corners;
+use crate::search::searcher::Corners;
 use crate::search::{Popped, SearchResult, Searcher, NO_DIR};
 
 /// The four straight directions (indices of [`DX`] and [`DY`]): east, south, west, north.

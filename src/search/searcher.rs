@@ -2,7 +2,7 @@
 //! per-cell state that is reused across queries, so one query costs its work, not the map size.
 
 use crate::grid::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
-use crate::grid::{dir_of, Grid, Rule};
+use crate::grid::{dir_of, free_distance, Grid, Rule, DY};
 use crate::search::landmarks::Landmarks;
 
 /// The answer of one exact search.
@@ -863,6 +863,96 @@ impl Searcher {
             out.push(c);
         }
         out.reverse();
+    }
+}
+
+/// Whether a search's parent chain needs the corners of its edges put back: JPS2's edges
+/// go diagonally, then straight ([`Searcher::put_back_corners`]).
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Corners {
+    None,
+    PutBack,
+}
+
+impl Searcher {
+    /// The best-first loop every jump point search shares: from `start`, pop the best open
+    /// node, stop at `goal`, else hand the node and its coordinates to `expand`, which
+    /// relaxes its successors and returns how many other nodes it expanded on the way
+    /// (0 unless it follows corridors or single successors). The result is built from the
+    /// jump points of the chain.
+    #[inline(always)]
+    pub(crate) fn jump_search(
+        &mut self,
+        grid: &Grid,
+        start: u32,
+        goal: u32,
+        rule: Rule,
+        corners: Corners,
+        mut expand: impl FnMut(&mut Searcher, Popped, i32, i32) -> u32,
+    ) -> SearchResult {
+        self.begin(grid.len());
+        self.aim(grid, goal, rule);
+        let (gx, gy) = grid.coords(goal);
+        let (sx, sy) = grid.coords(start);
+        self.relax(
+            start,
+            0.0,
+            free_distance(rule, sx, sy, gx, gy),
+            start,
+            NO_DIR,
+        );
+        let mut expanded = 0u32;
+        while let Some(c) = self.pop_open() {
+            expanded += 1;
+            if c.idx == goal {
+                let mut t = std::mem::take(&mut self.scratch);
+                self.chain_into(start, goal, &mut t.waypoints);
+                let waypoints = match corners {
+                    Corners::None => &t.waypoints,
+                    Corners::PutBack => {
+                        self.put_back_corners(grid, &t.waypoints, &mut t.cornered);
+                        &t.cornered
+                    }
+                };
+                let generated = self.take_generated();
+                let r = SearchResult::from_waypoints(
+                    grid,
+                    waypoints,
+                    &mut t.segments,
+                    generated,
+                    expanded,
+                );
+                self.scratch = t;
+                return r;
+            }
+            let (x, y) = grid.coords(c.idx);
+            expanded += expand(self, c, x as i32, y as i32);
+        }
+        let generated = self.take_generated();
+        SearchResult::finish(grid, Vec::new(), generated, expanded)
+    }
+
+    /// A parent chain (`chain`, from start to goal) with the corner of every diagonal-then-
+    /// straight edge of JPS2 put back, so each consecutive pair lies on one line; into
+    /// `out`, which it empties first.
+    pub(crate) fn put_back_corners(&self, grid: &Grid, chain: &[u32], out: &mut Vec<u32>) {
+        out.clear();
+        out.extend(chain.first());
+        for w in chain.windows(2) {
+            let (px, py) = grid.coords(w[0]);
+            let (nx, ny) = grid.coords(w[1]);
+            let (ddx, ddy) = (nx as i32 - px as i32, ny as i32 - py as i32);
+            if ddx != 0 && ddy != 0 && ddx.abs() != ddy.abs() {
+                let last = self.nodes[w[1] as usize].dir() as usize;
+                let (cx, cy) = if DY[last] == 0 {
+                    (px as i32 + ddx.signum() * ddy.abs(), ny as i32)
+                } else {
+                    (nx as i32, py as i32 + ddy.signum() * ddx.abs())
+                };
+                out.push(grid.index(cx as u32, cy as u32));
+            }
+            out.push(w[1]);
+        }
     }
 }
 
