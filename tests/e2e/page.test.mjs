@@ -985,7 +985,8 @@ test('a map with terrain from a matrix file: the terrain is drawn and in the leg
   // 40x21, a field of cost-9 mud across the middle; the way round costs less.
   const rows = Array.from({ length: 21 }, (_, y) => Array.from({ length: 40 }, (_, x) => (x >= 12 && x < 28 && y >= 3 && y < 18 ? '9' : '0')).join(''));
   await openMap(page, 'mud.txt', rows.join('\n') + '\n');
-  assert.equal(await page.isVisible('[data-testid=legend-terrain]'), true);
+  // The legend follows the map at the next frame drawn after the load.
+  await page.waitForSelector('[data-testid=legend-terrain]', { state: 'visible', timeout: 5000 });
   const exact = await page.evaluate(() => ({ algo: jpiacoPage.world.jps.algo, length: jpiacoPage.world.jps.length }));
   assert.equal(exact.algo, 'astar', 'with cell costs the exact search is A*');
   await page.evaluate(() => jpiacoPage.setSpeed(61));
