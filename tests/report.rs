@@ -177,3 +177,62 @@ fn a_report_made_before_the_new_defaults_replays_under_its_own_parameters() {
         .unwrap();
     assert_eq!(report.first_difference(&replayed), None);
 }
+
+/// Terrain painted during a run (mud on a river map, then mud cleared and a wall on it):
+/// the changes carry their costs, the report replays them exactly, and a run without
+/// terrain changes writes no `costs` at all (its reports are what they always were).
+#[test]
+fn terrain_painted_during_a_run_is_in_the_report_and_replays() {
+    let mut p = Session::comparison(40, 40).unwrap();
+    p.load_connected(generate::river(40, 40, 5).unwrap());
+    p.set_params(Params {
+        ants: 15,
+        iterations: 30,
+        seed: 4,
+        ..Params::default()
+    })
+    .unwrap();
+    let before = p.grid().costs().unwrap().to_vec();
+    for _ in 0..8 {
+        p.step_boards().unwrap();
+    }
+    assert!(p.paint_cost_line(2, 5, 30, 5, 7).unwrap() > 0);
+    let record = p.apply_edits().unwrap().unwrap();
+    assert!(!record.costs.is_empty() && record.costs.iter().all(|&(_, c)| c == 7));
+    assert!(record.freed.is_empty() && record.blocked.is_empty());
+    for _ in 0..6 {
+        p.step_boards().unwrap();
+    }
+    // Back to plain ground on half of it, and a wall over a muddy cell: the wall is a
+    // block, not a cost; the plain cells are costs of 1.
+    p.paint_cost_line(2, 5, 15, 5, 1).unwrap();
+    let wy = 5;
+    let wx = (16..=30)
+        .find(|&x| p.grid().cost(p.grid().index(x, wy)) == 7)
+        .unwrap();
+    assert!(p.set_cell(wx, wy, true).unwrap());
+    while p.iteration() < 30 {
+        p.step_boards().unwrap();
+    }
+    let report = p.run_report().unwrap();
+    assert_eq!(report.events.len(), 2);
+    let second = &report.events[1];
+    assert!(second.costs.iter().all(|&[_, _, c]| c == 1));
+    assert_eq!(second.blocked, [[wx, wy]]);
+    assert!(!second.costs.iter().any(|&[x, y, _]| (x, y) == (wx, wy)));
+    let text = report.to_json();
+    assert!(text.contains("\"costs\""));
+    let read = RunReport::parse(&text).unwrap();
+    assert!(read == report);
+    let again = Session::replay_report(&read).unwrap();
+    assert_eq!(report.first_difference(&again.run_report().unwrap()), None);
+    assert_eq!(again.grid(), p.grid());
+    assert_ne!(p.grid().costs().unwrap(), &before[..]);
+    // A bad cost is refused naming the event.
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["events"][0]["costs"][0][2] = 12.into();
+    refused(&v.to_string(), "events[0]");
+    // No terrain change: no "costs" in the JSON.
+    let plain = edited_run().run_report().unwrap().to_json();
+    assert!(!plain.contains("costs"), "a run without terrain changes writes no costs");
+}

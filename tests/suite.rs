@@ -1,7 +1,7 @@
 #![cfg(not(target_arch = "wasm32"))]
-//! Colony quality over the suite, as a test: every generated kind at 20, 50 and 100 cells
-//! wide and the 256x256 random preset of the page, `strict` and `cut` (and `4` and `one` at
-//! 20, 50 and 256), default parameters. The
+//! Colony quality over the suite, as a test: every generated kind (terrain included) at
+//! 20, 50 and 100 cells wide, the 256x256 random preset of the page and both terrain maps
+//! at 256, `strict` and `cut` (and `4` and `one` at 20, 50 and 256), default parameters. The
 //! full suite (to 512 and the MovingAI maps, 10 seeds) is `jpiaco suite`, in docs/colony-quality.md.
 
 use jpiaco::experiment::default_threads;
@@ -62,4 +62,16 @@ fn the_suite_meets_the_targets_under_4_and_one() {
 fn the_pages_random_preset_at_256_meets_the_targets() {
     let m = suite::generated(Kind::Noise(25), 256, 1).unwrap();
     check(&[m], &[Rule::Strict, Rule::Cut], 2);
+}
+
+/// Terrain at 256: JPIACO within 1% of the exact cost (A*'s, which seeds it) round the mud
+/// and over the river's fords, under every rule.
+#[test]
+fn the_terrain_maps_at_256_meet_the_targets() {
+    let maps = [
+        suite::generated(Kind::Mud, 256, suite::MAP_SEED).unwrap(),
+        suite::generated(Kind::River, 256, suite::MAP_SEED).unwrap(),
+    ];
+    assert!(maps.iter().all(|m| !m.grid.uniform()));
+    check(&maps, &Rule::ALL, 2);
 }

@@ -245,6 +245,14 @@ fn generated_maps_always_reach_the_goal() {
         assert_eq!(found(&mut p), Some(true), "blocks, seed {seed}");
         assert_eq!(p.load_rooms(n(100.0), n(100.0), n(seed as f64)).unwrap(), 0);
         assert_eq!(found(&mut p), Some(true), "rooms, seed {seed}");
+        // The terrain presets: the generator's costs, searched by A*.
+        p.load_mud(n(60.0), n(60.0), n(seed as f64)).unwrap();
+        let mud = jpiaco::grid::generate::mud(60, 60, seed).unwrap();
+        assert_eq!(copy_u8(|| p.costs().unchecked_into()), mud.costs().unwrap());
+        p.load_river(n(60.0), n(60.0), n(seed as f64)).unwrap();
+        let r = p.exact().unwrap();
+        assert_eq!(get(&r, "found").as_bool(), Some(true), "river, seed {seed}");
+        assert_eq!(get(&r, "algo").as_string().as_deref(), Some("astar"));
         p.step().unwrap();
     }
     assert!(
@@ -451,6 +459,16 @@ fn every_function_refuses_bad_arguments() {
         check(
             message(p.load_rooms(ok(30.0), ok(30.0), b())),
             "loadRooms seed",
+            &mut p,
+        );
+        check(
+            message(p.load_mud(b(), ok(30.0), ok(1.0))),
+            "loadMud w",
+            &mut p,
+        );
+        check(
+            message(p.load_river(ok(30.0), ok(30.0), b())),
+            "loadRiver seed",
             &mut p,
         );
         check(

@@ -27,6 +27,10 @@ pub enum Kind {
     Blocks,
     /// A perfect maze of one-cell corridors ([`generate::maze`]).
     Maze,
+    /// Terrain: scattered walls and patches of mud of costs 2 to 9 ([`generate::mud`]).
+    Mud,
+    /// Terrain: scattered walls and a river of cost 9 with fords ([`generate::river`]).
+    River,
 }
 
 impl Kind {
@@ -37,18 +41,22 @@ impl Kind {
             Kind::Rooms => "rooms".into(),
             Kind::Blocks => "blocks".into(),
             Kind::Maze => "maze".into(),
+            Kind::Mud => "mud".into(),
+            Kind::River => "river".into(),
         }
     }
 }
 
-/// Every generated kind, in table order.
-pub const KINDS: [Kind; 6] = [
+/// Every generated kind, in table order: the uniform maps, then the terrain.
+pub const KINDS: [Kind; 8] = [
     Kind::Noise(10),
     Kind::Noise(20),
     Kind::Noise(30),
     Kind::Rooms,
     Kind::Blocks,
     Kind::Maze,
+    Kind::Mud,
+    Kind::River,
 ];
 /// Map sides of the full suite.
 pub const SIDES: [u32; 5] = [20, 50, 100, 256, 512];
@@ -91,6 +99,8 @@ pub fn generated(kind: Kind, side: u32, seed: u64) -> Result<SuiteMap, crate::Er
         )?,
         Kind::Blocks => generate::blocks(side, side, BLOCK_DENSITY, seed)?,
         Kind::Maze => generate::maze(side, side, seed)?,
+        Kind::Mud => generate::mud(side, side, seed)?,
+        Kind::River => generate::river(side, side, seed)?,
     };
     let (s, g, carved) = generate::connect_corners(&mut grid);
     Ok(SuiteMap {
@@ -133,15 +143,29 @@ pub fn fixed(name: &str, text: &str) -> Result<SuiteMap, String> {
     })
 }
 
+/// The MovingAI maps the repository carries: name and text.
+const MOVINGAI: [(&str, &str); 2] = [
+    ("arena", include_str!("../../maps/arena.map")),
+    ("losttemple", include_str!("../../maps/losttemple.map")),
+];
+
 /// The MovingAI maps the repository carries.
 pub fn movingai_maps() -> Vec<SuiteMap> {
-    [
-        ("arena", include_str!("../../maps/arena.map")),
-        ("losttemple", include_str!("../../maps/losttemple.map")),
-    ]
-    .iter()
-    .map(|(n, t)| fixed(n, t).expect("the repository's maps parse"))
-    .collect()
+    MOVINGAI
+        .iter()
+        .map(|(n, t)| fixed(n, t).expect("the repository's maps parse"))
+        .collect()
+}
+
+/// The names `--maps` takes, in words: every kind's name and the MovingAI maps.
+pub fn map_names_help() -> String {
+    let kinds: Vec<String> = KINDS.iter().map(|k| k.name()).collect();
+    let fixed: Vec<&str> = MOVINGAI.iter().map(|(n, _)| *n).collect();
+    format!(
+        "names are KIND_SIDE ({}; e.g. blocks_256) and {}",
+        kinds.join(", "),
+        fixed.join(", ")
+    )
 }
 
 /// The suite's maps: every kind at every side in `sides`, then (when `movingai`) the
@@ -174,7 +198,7 @@ pub struct Targets {
     pub turns_extra: f64,
     /// Share of JPIACO's ants arriving in the last iteration, at least.
     pub final_arrival: f64,
-    /// JPS seeding does the work: on the noise, rooms and blocks maps at least
+    /// JPS seeding does the work: on the noise, rooms, blocks and terrain maps at least
     /// `seed_min_side` wide, JPIACO with seeding off has a mean best at least
     /// `seedless_ratio` x L, or stabilizes at least `seedless_slowdown` x later.
     pub seed_min_side: u32,
@@ -255,10 +279,13 @@ pub struct RowColonies<'a> {
 }
 
 /// Whether JPS seeding must show its worth on `map` (the seeding target): the noise,
-/// rooms and blocks kinds at least `seed_min_side` wide (a maze has one way through).
+/// rooms, blocks and terrain kinds at least `seed_min_side` wide (a maze has one way
+/// through).
 pub fn seeding_applies(t: &Targets, map: &SuiteMap) -> bool {
-    matches!(map.kind, Some(Kind::Noise(_) | Kind::Rooms | Kind::Blocks))
-        && map.side >= t.seed_min_side
+    matches!(
+        map.kind,
+        Some(Kind::Noise(_) | Kind::Rooms | Kind::Blocks | Kind::Mud | Kind::River)
+    ) && map.side >= t.seed_min_side
 }
 
 /// Checks one row against the targets; `seeding` says whether the seeding target applies

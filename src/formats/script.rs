@@ -1,10 +1,12 @@
 //! Change scripts: the map edits and endpoint moves of a run, one per line.
 //!
-//! Lines are `ITER block X0,Y0 X1,Y1`, `ITER free ...`, `ITER start X,Y`, `ITER goal X,Y`, as
+//! Lines are `ITER block X0,Y0 X1,Y1`, `ITER free ...`, `ITER cost X0,Y0 X1,Y1 C` (terrain of
+//! cost C, 1..=9, on the rectangle's free cells), `ITER start X,Y`, `ITER goal X,Y`, as
 //! `jpiaco run` and `jpiaco dynamic` read them, and a session runs them
 //! ([`crate::session::Session::run_script`]).
 
 use crate::error::{Error, MapError};
+use crate::grid::MAX_COST;
 
 /// One change to the map or the endpoints. Rectangles are inclusive and may be given
 /// corner to corner in any order.
@@ -14,6 +16,8 @@ pub enum Change {
     Block((u32, u32), (u32, u32)),
     /// Free every cell of the rectangle.
     Free((u32, u32), (u32, u32)),
+    /// Give every free cell of the rectangle this traversal cost (walls stay walls).
+    Cost((u32, u32), (u32, u32), u8),
     /// Move the start.
     Start(u32, u32),
     /// Move the goal.
@@ -45,7 +49,7 @@ pub fn parse_events(text: &str) -> Result<Vec<Event>, MapError> {
             line: Some(line),
             message: format!(
                 "{what} (an event is `ITER block X0,Y0 X1,Y1`, `ITER free X0,Y0 X1,Y1`, \
-                 `ITER start X,Y` or `ITER goal X,Y`), got {body:?}"
+                 `ITER cost X0,Y0 X1,Y1 C`, `ITER start X,Y` or `ITER goal X,Y`), got {body:?}"
             ),
         };
         let words: Vec<&str> = body.split_whitespace().collect();
@@ -62,6 +66,14 @@ pub fn parse_events(text: &str) -> Result<Vec<Event>, MapError> {
         let change = match (words.get(1).copied(), words.len()) {
             (Some("block"), 4) => Change::Block(point(words.get(2))?, point(words.get(3))?),
             (Some("free"), 4) => Change::Free(point(words.get(2))?, point(words.get(3))?),
+            (Some("cost"), 5) => {
+                let cost = words[4]
+                    .parse()
+                    .ok()
+                    .filter(|c| (1..=MAX_COST).contains(c))
+                    .ok_or_else(|| bad(&format!("a cost is an integer in 1..={MAX_COST}")))?;
+                Change::Cost(point(words.get(2))?, point(words.get(3))?, cost)
+            }
             (Some("start"), 3) => {
                 let (x, y) = point(words.get(2))?;
                 Change::Start(x, y)
@@ -86,7 +98,7 @@ impl Event {
     /// Every cell the event names is inside a `w x h` map (the message names the line).
     pub fn check_inside(&self, w: u32, h: u32) -> Result<(), Error> {
         let points = match self.change {
-            Change::Block(a, b) | Change::Free(a, b) => vec![a, b],
+            Change::Block(a, b) | Change::Free(a, b) | Change::Cost(a, b, _) => vec![a, b],
             Change::Start(x, y) | Change::Goal(x, y) => vec![(x, y)],
         };
         match points.into_iter().find(|&(x, y)| x >= w || y >= h) {
@@ -98,17 +110,14 @@ impl Event {
         }
     }
 
-    /// For a rectangle: its cells, and whether they become walls.
-    pub fn rectangle(&self) -> Option<(impl Iterator<Item = (u32, u32)>, bool)> {
-        let (a, b, blocked) = match self.change {
-            Change::Block(a, b) => (a, b, true),
-            Change::Free(a, b) => (a, b, false),
-            _ => return None,
+    /// For a rectangle (block, free, cost): its cells, row by row.
+    pub fn rectangle(&self) -> Option<impl Iterator<Item = (u32, u32)>> {
+        let (a, b) = match self.change {
+            Change::Block(a, b) | Change::Free(a, b) | Change::Cost(a, b, _) => (a, b),
+            Change::Start(..) | Change::Goal(..) => return None,
         };
         let xs = a.0.min(b.0)..=a.0.max(b.0);
-        let cells =
-            (a.1.min(b.1)..=a.1.max(b.1)).flat_map(move |y| xs.clone().map(move |x| (x, y)));
-        Some((cells, blocked))
+        Some((a.1.min(b.1)..=a.1.max(b.1)).flat_map(move |y| xs.clone().map(move |x| (x, y))))
     }
 }
 
@@ -125,11 +134,17 @@ mod tests {
         assert_eq!(ev[0].change, Change::Block((5, 0), (5, 8)));
         assert_eq!((ev[1].iteration, ev[1].line), (40, 4));
         assert_eq!(ev[2].change, Change::Goal(9, 9));
+        let mud = parse_events("5 cost 2,2 4,3 7\n").unwrap();
+        assert_eq!(mud[0].change, Change::Cost((2, 2), (4, 3), 7));
+        assert_eq!(mud[0].rectangle().unwrap().count(), 6);
         for (text, line) in [
             ("1 block 0,0\n", 1),
             ("\n0 start 1,1\n", 2),
             ("3 fly 1,1\n", 1),
             ("3 start 1;1\n", 1),
+            ("3 cost 1,1 2,2 10\n", 1),
+            ("3 cost 1,1 2,2 0\n", 1),
+            ("3 cost 1,1 2,2\n", 1),
         ] {
             let e = parse_events(text).unwrap_err();
             assert_eq!(e.line, Some(line), "{text:?}: {e}");

@@ -658,16 +658,22 @@ impl Grid {
         (!self.uniform()).then_some(&self.costs[..])
     }
 
-    /// Sets the traversal cost of free cell (x, y), 1..=[`MAX_COST`]; other costs, and a
-    /// cost above 1 on a wall, are refused with an error naming what is allowed, changing
-    /// nothing.
-    pub fn set_cost(&mut self, x: u32, y: u32, cost: u8) -> Result<(), Error> {
+    /// A traversal cost is 1..=[`MAX_COST`]; else an error (field `cost`) saying so.
+    pub fn check_cost(cost: u8) -> Result<(), Error> {
         if !(1..=MAX_COST).contains(&cost) {
             return Err(Error::argument(
                 "cost",
                 format!("a cell's cost must be an integer in 1..={MAX_COST}, got {cost}"),
             ));
         }
+        Ok(())
+    }
+
+    /// Sets the traversal cost of free cell (x, y), 1..=[`MAX_COST`]; other costs, and a
+    /// cost above 1 on a wall, are refused with an error naming what is allowed, changing
+    /// nothing.
+    pub fn set_cost(&mut self, x: u32, y: u32, cost: u8) -> Result<(), Error> {
+        Grid::check_cost(cost)?;
         if x >= self.width || y >= self.height {
             return Err(Error::argument(
                 "cost",

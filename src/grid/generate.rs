@@ -1,7 +1,7 @@
 //! Generated maps for presets, tests and benchmarks, deterministic for a seed.
 
 use crate::error::Error;
-use crate::grid::Grid;
+use crate::grid::{Grid, MAX_COST};
 use crate::rng::Rng;
 
 /// Each cell blocked with probability `density` (clamped to [0, 1]).
@@ -173,6 +173,92 @@ pub fn blocks(width: u32, height: u32, density: f64, seed: u64) -> Result<Grid, 
                     blocked += 1;
                 }
             }
+        }
+    }
+    Ok(g)
+}
+
+/// Share of wall cells scattered over the terrain maps ([`mud`], [`river`]).
+pub const TERRAIN_WALLS: f64 = 0.1;
+/// Share of a [`mud`] map's cells painted with mud (overlaps counted once).
+pub const MUD_SHARE: f64 = 0.35;
+/// The cost of a river cell of [`river`] (deep water: passable, but at the dearest cost).
+pub const RIVER_COST: u8 = MAX_COST;
+/// The cost of a ford across the river of [`river`] and of its banks.
+pub const FORD_COST: u8 = 2;
+
+/// Noise with mud: walls scattered with [`TERRAIN_WALLS`], then rectangles of mud (sides
+/// 2..=max(3, side / 6), each of one cost drawn from 2..=9) until [`MUD_SHARE`] of the map
+/// has a cost above 1. Where the cheapest path goes round a patch the shortest crosses,
+/// the cost matters.
+pub fn mud(width: u32, height: u32, seed: u64) -> Result<Grid, Error> {
+    let mut g = random_obstacles(width, height, TERRAIN_WALLS, seed)?;
+    let mut rng = Rng::new(seed ^ 0x6d75_64);
+    let target = MUD_SHARE * g.len() as f64;
+    let (max_w, max_h) = ((width / 6).max(3), (height / 6).max(3));
+    let mut muddy = 0u64;
+    let mut painted = 0u64;
+    let cells = g.len() as u64;
+    while (muddy as f64) < target && painted < 32 * cells {
+        let rw = 2 + rng.below(max_w - 1);
+        let rh = 2 + rng.below(max_h - 1);
+        let cost = 2 + rng.below(MAX_COST as u32 - 1) as u8;
+        let x0 = rng.below(width + rw - 1) as i64 - (rw as i64 - 1);
+        let y0 = rng.below(height + rh - 1) as i64 - (rh as i64 - 1);
+        painted += rw as u64 * rh as u64;
+        for y in y0.max(0)..(y0 + rh as i64).min(height as i64) {
+            for x in x0.max(0)..(x0 + rw as i64).min(width as i64) {
+                let (x, y) = (x as u32, y as u32);
+                if g.free(x as i32, y as i32) {
+                    muddy += (g.cost(g.index(x, y)) == 1) as u64;
+                    g.set_cost(x, y, cost).expect("a free cell on the map");
+                }
+            }
+        }
+    }
+    Ok(g)
+}
+
+/// A river with fords: walls scattered with [`TERRAIN_WALLS`], and a river that meanders
+/// from the left edge to the right across the middle (a sine of random phase, a sixth of
+/// the height in amplitude), `max(2, height / 16)` cells wide, of cost [`RIVER_COST`].
+/// `1 + width / 40` fords, each 2 or 3 cells wide, cross it at cost [`FORD_COST`]; the
+/// river's cells are never walls, so the map stays joined. Start and goal at opposite
+/// corners lie on opposite banks: a path swims or walks to a ford.
+pub fn river(width: u32, height: u32, seed: u64) -> Result<Grid, Error> {
+    let mut g = random_obstacles(width, height, TERRAIN_WALLS, seed)?;
+    let mut rng = Rng::new(seed ^ 0x7269_7665_72);
+    let wide = (height / 16).max(2);
+    let amplitude = height as f64 / 6.0;
+    let phase = rng.next_f64() * std::f64::consts::TAU;
+    let mut ford = vec![false; width as usize];
+    for _ in 0..1 + width / 40 {
+        let x0 = rng.below(width);
+        for x in x0..(x0 + 2 + rng.below(2)).min(width) {
+            ford[x as usize] = true;
+        }
+    }
+    let mut last: Option<(u32, u32)> = None;
+    for x in 0..width {
+        let centre = height as f64 / 2.0
+            + amplitude * (std::f64::consts::TAU * x as f64 / width as f64 + phase).sin();
+        let top = (centre - wide as f64 / 2.0).round().max(0.0) as u32;
+        let (mut from, mut to) = (top.min(height - 1), (top + wide).min(height));
+        // Where the bend is steep, the column reaches its neighbour's rows, so no
+        // diagonal step slips between two columns of water.
+        if let Some((lf, lt)) = last {
+            from = from.min(lt - 1);
+            to = to.max(lf + 1);
+        }
+        last = Some((from, to));
+        let cost = if ford[x as usize] {
+            FORD_COST
+        } else {
+            RIVER_COST
+        };
+        for y in from..to {
+            g.set_blocked(x, y, false);
+            g.set_cost(x, y, cost).expect("a free cell on the map");
         }
     }
     Ok(g)
@@ -499,6 +585,54 @@ mod tests {
             })
             .count();
         assert_eq!(paired, walls.len(), "every wall cell lies in a 2x2 block");
+    }
+
+    #[test]
+    fn mud_covers_its_share_with_every_cost() {
+        for (side, seed) in [(20, 1), (100, 2026), (256, 7)] {
+            let g = mud(side, side, seed).unwrap();
+            assert_eq!(g, mud(side, side, seed).unwrap());
+            let costs = g.costs().expect("a mud map has costs");
+            let muddy = costs.iter().filter(|&&c| c > 1).count() as f64 / g.len() as f64;
+            // At least the share, overshooting by at most one patch.
+            let patch = ((side / 6).max(3).pow(2)) as f64 / g.len() as f64;
+            assert!(
+                muddy >= MUD_SHARE * (1.0 - TERRAIN_WALLS) - patch,
+                "{side}: {muddy}"
+            );
+            assert!(muddy <= MUD_SHARE + patch, "{side}: {muddy}");
+            if side >= 100 {
+                for c in 2..=MAX_COST {
+                    assert!(costs.contains(&c), "{side}: no mud of cost {c}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_river_parts_the_corners_and_its_fords_cross_it() {
+        for (side, seed) in [(20, 1), (50, 2026), (100, 3), (256, 2026), (60, 9)] {
+            let mut g = river(side, side, seed).unwrap();
+            let (s, t, _) = connect_corners(&mut g);
+            let costs = g.costs().unwrap().to_vec();
+            assert!(costs.contains(&RIVER_COST) && costs.contains(&FORD_COST));
+            // With every river cell a wall, the banks are apart under every rule: no
+            // diagonal slips between two columns of water.
+            let mut dry = g.clone();
+            for i in 0..g.len() as u32 {
+                if costs[i as usize] > 1 {
+                    let (x, y) = g.coords(i);
+                    dry.set_blocked(x, y, true);
+                }
+            }
+            for rule in Rule::ALL {
+                assert!(joined(&g, s, t, rule), "{side} {rule:?}");
+                assert!(
+                    !joined(&dry, s, t, rule),
+                    "{side} {rule:?}: the river leaks"
+                );
+            }
+        }
     }
 
     #[test]

@@ -15,7 +15,7 @@ use crate::colony::params::{Params, Value};
 use crate::colony::StepStats;
 use crate::error::Error;
 use crate::formats::link;
-use crate::grid::Grid;
+use crate::grid::{Grid, MAX_COST};
 
 /// The `format` field of every report.
 pub const REPORT_FORMAT: &str = "jpiaco-run-report";
@@ -76,6 +76,10 @@ pub struct ReportEvent {
     pub freed: Vec<[u32; 2]>,
     /// Cells blocked.
     pub blocked: Vec<[u32; 2]>,
+    /// Free cells whose traversal cost changed, `[x, y, cost]` (left out of the JSON when
+    /// none, so a run on a map without terrain writes what it always wrote).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub costs: Vec<[u32; 3]>,
     /// Start after the change.
     pub start: [u32; 2],
     /// Goal after the change.
@@ -262,8 +266,23 @@ impl RunReport {
                 )));
             }
             last = e.iteration;
-            let cells = e.freed.iter().chain(&e.blocked).chain([&e.start, &e.goal]);
+            let costed: Vec<[u32; 2]> = e.costs.iter().map(|&[x, y, _]| [x, y]).collect();
+            let cells = e
+                .freed
+                .iter()
+                .chain(&e.blocked)
+                .chain(&costed)
+                .chain([&e.start, &e.goal]);
             check_cells(g, cells, &format!("events[{k}]"))?;
+            if let Some([x, y, c]) = e
+                .costs
+                .iter()
+                .find(|c| !(1..=MAX_COST as u32).contains(&c[2]))
+            {
+                return Err(bad(format!(
+                    "events[{k}]: cell ({x},{y}) has cost {c}; a cost is 1..={MAX_COST}"
+                )));
+            }
         }
         if self.best.len() != n {
             return Err(bad(format!(

@@ -119,6 +119,9 @@ pub struct EditRecord {
     pub freed: Vec<u32>,
     /// Cells it blocked.
     pub blocked: Vec<u32>,
+    /// Free cells whose traversal cost it changed, with the new cost (a freed cell is here
+    /// when its cost is not 1).
+    pub costs: Vec<(u32, u8)>,
     /// Start and goal after it.
     pub ends: ((u32, u32), (u32, u32)),
 }
@@ -393,6 +396,21 @@ impl Session {
         Ok(true)
     }
 
+    /// Sets the traversal cost of free cell (x, y) to `cost` (1..=[`crate::grid::MAX_COST`]; 1 is plain
+    /// ground): terrain is painted on free cells, so a wall stays a wall (returns false).
+    /// Returns whether the cost changed; a running colony takes it at its next step.
+    pub fn set_cell_cost(&mut self, x: u32, y: u32, cost: u8) -> Result<bool, Error> {
+        self.check_xy(x, y)?;
+        Grid::check_cost(cost)?;
+        let i = self.grid.index(x, y);
+        if !self.grid.free_index(i) || self.grid.cost(i) == cost {
+            return Ok(false);
+        }
+        self.grid.set_cost(x, y, cost)?;
+        self.edited = true;
+        Ok(true)
+    }
+
     /// Sets every cell on a 4-connected line from (x0, y0) to (x1, y1), so a fast drag
     /// leaves a wall with no diagonal gap. Returns the number of cells changed.
     pub fn paint_line(
@@ -403,6 +421,31 @@ impl Session {
         y1: u32,
         blocked: bool,
     ) -> Result<u32, Error> {
+        self.each_on_line((x0, y0), (x1, y1), |s, x, y| s.set_cell(x, y, blocked))
+    }
+
+    /// Paints terrain of `cost` ([`Session::set_cell_cost`]) on every free cell of a
+    /// 4-connected line from (x0, y0) to (x1, y1). Returns the number of cells changed.
+    pub fn paint_cost_line(
+        &mut self,
+        x0: u32,
+        y0: u32,
+        x1: u32,
+        y1: u32,
+        cost: u8,
+    ) -> Result<u32, Error> {
+        Grid::check_cost(cost)?;
+        self.each_on_line((x0, y0), (x1, y1), |s, x, y| s.set_cell_cost(x, y, cost))
+    }
+
+    /// Calls `set` on every cell of the 4-connected line from `a` to `b` (both checked
+    /// first, so a line off the map changes nothing); returns how many it changed.
+    fn each_on_line(
+        &mut self,
+        (x0, y0): (u32, u32),
+        (x1, y1): (u32, u32),
+        mut set: impl FnMut(&mut Self, u32, u32) -> Result<bool, Error>,
+    ) -> Result<u32, Error> {
         self.check_xy(x0, y0)?;
         self.check_xy(x1, y1)?;
         let (mut x, mut y) = (x0 as i64, y0 as i64);
@@ -410,7 +453,7 @@ impl Session {
         let dy = (y1 as i64 - y).abs();
         let sx = (x1 as i64 - x).signum();
         let sy = (y1 as i64 - y).signum();
-        let mut changed = self.set_cell(x0, y0, blocked)? as u32;
+        let mut changed = set(self, x0, y0)? as u32;
         let (mut ix, mut iy) = (0i64, 0i64);
         while ix < dx || iy < dy {
             // Step along x or y, never both, towards whichever the ideal line crosses
@@ -422,7 +465,7 @@ impl Session {
                 y += sy;
                 iy += 1;
             }
-            changed += self.set_cell(x as u32, y as u32, blocked)? as u32;
+            changed += set(self, x as u32, y as u32)? as u32;
         }
         Ok(changed)
     }
@@ -590,6 +633,13 @@ impl Session {
             recovery: vec![None; self.colonies.len()],
             freed: changed(true),
             blocked: changed(false),
+            costs: (0..self.grid.len() as u32)
+                .filter(|&i| {
+                    let was = if old.free_index(i) { old.cost(i) } else { 1 };
+                    self.grid.free_index(i) && self.grid.cost(i) != was
+                })
+                .map(|i| (i, self.grid.cost(i)))
+                .collect(),
             ends: (self.start, self.goal),
         };
         for c in &mut self.colonies {
@@ -761,6 +811,14 @@ impl Session {
                     iteration: e.iteration,
                     freed: e.freed.iter().map(|&i| xy(i)).collect(),
                     blocked: e.blocked.iter().map(|&i| xy(i)).collect(),
+                    costs: e
+                        .costs
+                        .iter()
+                        .map(|&(i, c)| {
+                            let [x, y] = xy(i);
+                            [x, y, c as u32]
+                        })
+                        .collect(),
                     start: [e.ends.0 .0, e.ends.0 .1],
                     goal: [e.ends.1 .0, e.ends.1 .1],
                     optimal: e.optimal,
@@ -829,8 +887,8 @@ impl RunReport {
 }
 
 /// Recorded change `n` of a report as change script events, as the page restores a
-/// snapshot: free, move the endpoints, block, taken before the iteration after the one it
-/// was made at. Each event's line is the change's 1-based number.
+/// snapshot: free, move the endpoints, block, then the costs, taken before the iteration
+/// after the one it was made at. Each event's line is the change's 1-based number.
 fn script_of(n: usize, e: &ReportEvent) -> Vec<Event> {
     let event = |change| Event {
         iteration: e.iteration + 1,
@@ -849,7 +907,11 @@ fn script_of(n: usize, e: &ReportEvent) -> Vec<Event> {
         .blocked
         .iter()
         .map(|&[x, y]| event(Change::Block((x, y), (x, y))));
-    freed.chain(ends).chain(blocked).collect()
+    let costs = e
+        .costs
+        .iter()
+        .map(|&[x, y, c]| event(Change::Cost((x, y), (x, y), c as u8)));
+    freed.chain(ends).chain(blocked).chain(costs).collect()
 }
 
 /// An event of a change script that a session refused: its line in the script (none for a
@@ -939,10 +1001,13 @@ impl Session {
     /// One event's change, on the map and endpoints the run takes at its next step.
     fn take_event(&mut self, e: &Event) -> Result<(), Error> {
         e.check_inside(self.grid().width(), self.grid().height())?;
-        if let Some((cells, blocked)) = e.rectangle() {
-            for (x, y) in cells {
-                self.set_cell(x, y, blocked)?;
-            }
+        for (x, y) in e.rectangle().into_iter().flatten() {
+            match e.change {
+                Change::Block(..) => self.set_cell(x, y, true)?,
+                Change::Free(..) => self.set_cell(x, y, false)?,
+                Change::Cost(_, _, c) => self.set_cell_cost(x, y, c)?,
+                Change::Start(..) | Change::Goal(..) => false,
+            };
         }
         match e.change {
             Change::Start(x, y) => self.set_start(x, y),

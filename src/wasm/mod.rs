@@ -23,7 +23,7 @@ use crate::colony::{Colony, StepStats};
 use crate::experiment::{compare, CompareJson, Timings};
 use crate::formats::map::MapFormat;
 use crate::grid::generate;
-use crate::grid::{Grid, MAX_SIDE};
+use crate::grid::{Grid, MAX_COST, MAX_SIDE};
 use crate::search::Exact;
 use crate::session::report::RunReport;
 use crate::session::{Boards, Session};
@@ -82,6 +82,22 @@ impl Planner {
             int_arg(board, "board", 0, n as u32 - 1)? as usize
         };
         Ok(self.s.colonies().get(i))
+    }
+
+    /// Loads a map generated from size and seed (the rooms and terrain presets), joined
+    /// like `loadRandom`; returns the walls unblocked.
+    fn load_generated(
+        &mut self,
+        width: &JsValue,
+        height: &JsValue,
+        seed: &JsValue,
+        make: fn(u32, u32, u64) -> Result<Grid, crate::Error>,
+    ) -> Result<u32, JsValue> {
+        let w = int_arg(width, "width", 1, MAX_SIDE)?;
+        let h = int_arg(height, "height", 1, MAX_SIDE)?;
+        let seed = int_arg(seed, "seed", 0, u32::MAX)?;
+        let g = make(w, h, seed as u64).map_err(throw)?;
+        Ok(self.s.load_connected(g))
     }
 }
 
@@ -254,18 +270,34 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
     ) -> Result<u32, JsValue> {
-        let w = int_arg(&width, "width", 1, MAX_SIDE)?;
-        let h = int_arg(&height, "height", 1, MAX_SIDE)?;
-        let seed = int_arg(&seed, "seed", 0, u32::MAX)?;
-        let g = generate::rooms(
-            w,
-            h,
-            generate::ROOM_SIDE,
-            generate::ROOM_EXTRA_DOORS,
-            seed as u64,
-        )
-        .map_err(throw)?;
-        Ok(self.s.load_connected(g))
+        self.load_generated(&width, &height, &seed, |w, h, seed| {
+            generate::rooms(w, h, generate::ROOM_SIDE, generate::ROOM_EXTRA_DOORS, seed)
+        })
+    }
+
+    /// Replaces the map with terrain: scattered walls and patches of mud of costs 2 to 9
+    /// (as `jpiaco gen mud`), joined like `loadRandom`; returns the walls unblocked.
+    #[wasm_bindgen(js_name = loadMud)]
+    pub fn load_mud(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+    ) -> Result<u32, JsValue> {
+        self.load_generated(&width, &height, &seed, generate::mud)
+    }
+
+    /// Replaces the map with terrain: scattered walls and a river of cost 9 with fords of
+    /// cost 2 between the corners (as `jpiaco gen river`), joined like `loadRandom`;
+    /// returns the walls unblocked.
+    #[wasm_bindgen(js_name = loadRiver)]
+    pub fn load_river(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+    ) -> Result<u32, JsValue> {
+        self.load_generated(&width, &height, &seed, generate::river)
     }
 
     /// Replaces the map with a generated maze.
@@ -387,6 +419,25 @@ impl Planner {
         let (x1, y1) = self.xy(&x1, &y1)?;
         let b = bool_arg(&blocked, "blocked")?;
         self.s.paint_line(x0, y0, x1, y1, b).map_err(throw)
+    }
+
+    /// Paints terrain of `cost` (1 to 9; 1 is plain ground) on the free cells of a
+    /// 4-connected line (walls stay walls). A step costs its length times the cost of the
+    /// cell it enters. Returns the number of cells changed; a running colony takes the
+    /// change at its next step.
+    #[wasm_bindgen(js_name = paintCostLine)]
+    pub fn paint_cost_line(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] x0: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y0: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] x1: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y1: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] cost: JsValue,
+    ) -> Result<u32, JsValue> {
+        let (x0, y0) = self.xy(&x0, &y0)?;
+        let (x1, y1) = self.xy(&x1, &y1)?;
+        let cost = int_arg(&cost, "cost", 1, MAX_COST as u32)? as u8;
+        self.s.paint_cost_line(x0, y0, x1, y1, cost).map_err(throw)
     }
 
     /// Frees every cell (start and goal stay); stops the colony.
@@ -604,8 +655,9 @@ impl Planner {
 
     /// The optimum the page shows: the session's exact search under the current rule
     /// (`session::SESSION_EXACT`: JPS+, its jump table kept up to date cell by cell while
-    /// the map is painted; A* under `4` and `one`, where JPS is not defined), in the form
-    /// of `jps()` plus `algo`, the name of the search that ran.
+    /// the map is painted; the four-connected JPS under `4`; A* under `one` and on a map
+    /// with costs, where JPS is not defined), in the form of `jps()` plus `algo`, the name
+    /// of the search that ran.
     #[wasm_bindgen(unchecked_return_type = "ExactResult")]
     pub fn exact(&mut self) -> Result<Object, JsValue> {
         let o = search_object(&self.s.exact().map_err(throw)?);

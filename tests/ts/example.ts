@@ -125,6 +125,7 @@ planner.loadLink(link);
 planner.loadMapText(matrix);
 planner.loadBlocks(32, 32, 0.2, 1);
 planner.loadRooms(64, 64, 2);
+const carved: number = planner.loadMud(64, 64, 2) + planner.loadRiver(64, 64, 2);
 planner.loadMaze(31, 31, 3);
 planner.loadEmpty(10, 10);
 planner.resetEndpoints();
@@ -197,5 +198,5 @@ export const used = [
   described, first, arrivedFirst, best, bestOrOptimal, stable, tau, improved, pheromone,
   firstAnt, arrived, bestPath, seeds, cells, iteration, ready, changed, painted, sure, z,
   notASwitch, asArray, names, both, acoMs, acoTau, jpBest, firstBoard, classicParams, record,
-  recovered, fastestName, round, under, table, rules,
+  recovered, fastestName, round, under, table, rules, carved,
 ];

@@ -69,6 +69,8 @@ export class Files {
         else if (name === 'blocks') carved = world.loadBlocks(w, h, density, seed);
         else if (name === 'rooms') carved = world.loadRooms(w, h, seed);
         else if (name === 'maze') world.loadMaze(w, h, seed);
+        else if (name === 'mud') carved = world.loadMud(w, h, seed);
+        else if (name === 'river') carved = world.loadRiver(w, h, seed);
       }
       this.controller.mapChanged();
       this.alerts.clear('file');

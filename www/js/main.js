@@ -53,9 +53,11 @@ async function main() {
     stepMs: () => controller.stepMs,
     /** Loads a generated random map (as the preset does, with a chosen seed); returns the walls carved. */
     loadRandom: (w, h, density, seed) => loaded(world.loadRandom(w, h, density, seed)),
-    /** The same for the block obstacles and rooms presets. */
+    /** The same for the block obstacles, rooms and terrain presets. */
     loadBlocks: (w, h, density, seed) => loaded(world.loadBlocks(w, h, density, seed)),
     loadRooms: (w, h, seed) => loaded(world.loadRooms(w, h, seed)),
+    loadMud: (w, h, seed) => loaded(world.loadMud(w, h, seed)),
+    loadRiver: (w, h, seed) => loaded(world.loadRiver(w, h, seed)),
     setSpeed: (v) => { $('speed').value = String(v); $('speed').dispatchEvent(new Event('input')); },
   };
   document.body.dataset.ready = 'true';

@@ -172,6 +172,8 @@ export class World {
   loadRandom(w, h, density, seed) { return this.loadJoined(w, h, (p) => p.loadRandom(w, h, density, seed)); }
   loadBlocks(w, h, density, seed) { return this.loadJoined(w, h, (p) => p.loadBlocks(w, h, density, seed)); }
   loadRooms(w, h, seed) { return this.loadJoined(w, h, (p) => p.loadRooms(w, h, seed)); }
+  loadMud(w, h, seed) { return this.loadJoined(w, h, (p) => p.loadMud(w, h, seed)); }
+  loadRiver(w, h, seed) { return this.loadJoined(w, h, (p) => p.loadRiver(w, h, seed)); }
   // Painting and moving markers keep the run going (the colonies take the change at their
   // next step, or at `applyEdits`); the page clears its history itself when no run is on.
   paintLine(x0, y0, x1, y1, blocked) { return this.planner.paintLine(x0, y0, x1, y1, blocked); }

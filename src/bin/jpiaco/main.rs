@@ -87,7 +87,8 @@ enum Cmd {
     #[command(
         args_override_self = true,
         after_help = "Event lines: `ITER block X0,Y0 X1,Y1`, `ITER free X0,Y0 X1,Y1` (inclusive \
-                      rectangles), `ITER start X,Y`, `ITER goal X,Y`; an event applies before \
+                      rectangles), `ITER cost X0,Y0 X1,Y1 C` (terrain of cost C in 1..=9 on the \
+                      rectangle's free cells), `ITER start X,Y`, `ITER goal X,Y`; an event applies before \
                       iteration ITER runs; `#` starts a comment."
     )]
     Dynamic(DynamicArgs),
@@ -231,7 +232,7 @@ struct GenArgs {
     /// Seed of the map's random stream.
     #[arg(long, value_name = "N", default_value_t = 1)]
     seed: u64,
-    /// Output format: movingai (.map) or matrix (rows of 0 and 1).
+    /// Output format: movingai (.map) or matrix (rows of 0 and 1; digits 2 to 9 are costs).
     #[arg(long, default_value = "movingai", value_parser = MapFormat::parse)]
     format: MapFormat,
     /// Join the free cells nearest the top-left and bottom-right corners by unblocking the
@@ -247,6 +248,10 @@ enum GenKind {
     Blocks,
     Rooms,
     Maze,
+    /// Terrain: scattered walls and patches of mud of costs 2 to 9 (matrix form only).
+    Mud,
+    /// Terrain: scattered walls and a river of cost 9 with fords of cost 2 (matrix form only).
+    River,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -720,8 +725,15 @@ fn cmd_gen(a: GenArgs) -> Result<String, Fail> {
         GenKind::Blocks => generate::blocks(w, h, a.density, a.seed),
         GenKind::Rooms => generate::rooms(w, h, a.room, generate::ROOM_EXTRA_DOORS, a.seed),
         GenKind::Maze => generate::maze(w, h, a.seed),
+        GenKind::Mud => generate::mud(w, h, a.seed),
+        GenKind::River => generate::river(w, h, a.seed),
     }
     .map_err(|e| Fail::BadInput(e.to_string()))?;
+    if !grid.uniform() && a.format == MapFormat::MovingAi {
+        return Err(Fail::BadInput(
+            "this map has terrain costs, which the MovingAI .map form cannot carry; use --format matrix".into(),
+        ));
+    }
     if a.connect {
         let (s, g, carved) = generate::connect_corners(&mut grid);
         eprintln!(
@@ -811,8 +823,9 @@ fn cmd_suite(a: SuiteArgs) -> Result<String, Fail> {
         maps.retain(|m| names.contains(&m.name));
         if maps.is_empty() {
             return Err(Fail::BadInput(format!(
-                "--maps {:?} names no suite map; names are KIND_SIDE (noise10, noise20, noise30, rooms, blocks, maze; e.g. blocks_256) and arena, losttemple",
-                names.join(",")
+                "--maps {:?} names no suite map; {}",
+                names.join(","),
+                suite::map_names_help()
             )));
         }
     }
