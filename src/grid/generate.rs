@@ -184,8 +184,12 @@ pub const TERRAIN_WALLS: f64 = 0.1;
 pub const MUD_SHARE: f64 = 0.35;
 /// The cost of a river cell of [`river`] (deep water: passable, but at the dearest cost).
 pub const RIVER_COST: u8 = MAX_COST;
-/// The cost of a ford across the river of [`river`] and of its banks.
+/// The cost of a ford across the river of [`river`].
 pub const FORD_COST: u8 = 2;
+/// The terrain's random streams are the walls' seed mixed with these ("mud", "river" in
+/// ASCII), so the walls of a terrain map are the noise map's of the same seed.
+const MUD_STREAM: u64 = 0x006d_7564;
+const RIVER_STREAM: u64 = 0x0072_6976_6572;
 
 /// Noise with mud: walls scattered with [`TERRAIN_WALLS`], then rectangles of mud (sides
 /// 2..=max(3, side / 6), each of one cost drawn from 2..=9) until [`MUD_SHARE`] of the map
@@ -193,7 +197,7 @@ pub const FORD_COST: u8 = 2;
 /// the cost matters.
 pub fn mud(width: u32, height: u32, seed: u64) -> Result<Grid, Error> {
     let mut g = random_obstacles(width, height, TERRAIN_WALLS, seed)?;
-    let mut rng = Rng::new(seed ^ 0x6d75_64);
+    let mut rng = Rng::new(seed ^ MUD_STREAM);
     let target = MUD_SHARE * g.len() as f64;
     let (max_w, max_h) = ((width / 6).max(3), (height / 6).max(3));
     let mut muddy = 0u64;
@@ -227,7 +231,7 @@ pub fn mud(width: u32, height: u32, seed: u64) -> Result<Grid, Error> {
 /// corners lie on opposite banks: a path swims or walks to a ford.
 pub fn river(width: u32, height: u32, seed: u64) -> Result<Grid, Error> {
     let mut g = random_obstacles(width, height, TERRAIN_WALLS, seed)?;
-    let mut rng = Rng::new(seed ^ 0x7269_7665_72);
+    let mut rng = Rng::new(seed ^ RIVER_STREAM);
     let wide = (height / 16).max(2);
     let amplitude = height as f64 / 6.0;
     let phase = rng.next_f64() * std::f64::consts::TAU;
