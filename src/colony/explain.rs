@@ -37,7 +37,7 @@ pub use crate::colony::DeadEndCause;
 use crate::colony::params::DeadEnd;
 use crate::colony::{chance, At, Choice, Factors, Outcome, Watch};
 use crate::error::Error;
-use crate::grid::Rule;
+use crate::grid::{step_cost, Rule};
 use crate::Colony;
 
 /// One step open to the ant, in the order the roulette wheel lays them out (clockwise
@@ -52,6 +52,10 @@ pub struct Candidate {
     pub y: u32,
     /// The heading of the step, 0..8 clockwise from east (`grid::DX`, `grid::DY`).
     pub heading: u8,
+    /// The traversal cost of the cell (1..=9; 1 on a map without terrain).
+    pub cost: u8,
+    /// What the step adds to the ant's path: its length (1 or sqrt 2) times `cost`.
+    pub step_cost: f64,
     /// `tau_j`, the pheromone the ant saw on the cell.
     pub tau: f64,
     /// `tau_j^alpha`.
@@ -261,6 +265,8 @@ impl Watch for Recorder<'_> {
                     x,
                     y,
                     heading: dirs[c],
+                    cost: grid.cost(cells[c]),
+                    step_cost: step_cost(dirs[c]) * grid.cost(cells[c]) as f64,
                     tau: tau[cells[c] as usize],
                     tau_alpha: f.tau_alpha,
                     eta_beta: f.eta_beta,

@@ -84,6 +84,8 @@ pub(super) fn move_object(m: &explain::Move) -> Object {
             set(&co, "x", c.x);
             set(&co, "y", c.y);
             set(&co, "heading", c.heading);
+            set(&co, "cost", c.cost);
+            set(&co, "stepCost", c.step_cost);
             set(&co, "tau", c.tau);
             set(&co, "tauAlpha", c.tau_alpha);
             set(&co, "etaBeta", c.eta_beta);

@@ -210,6 +210,10 @@ export interface ExplainCandidate {
     y: number;
     /** The step's heading, 0..7 clockwise from east. */
     heading: number;
+    /** The cell's traversal cost, 1 to 9 (1 on a map without terrain). */
+    cost: number;
+    /** What the step adds to the path: its length (1 or sqrt 2) times `cost`. */
+    stepCost: number;
     /** The pheromone the ant saw on the cell. */
     tau: number;
     tauAlpha: number;

@@ -1,8 +1,8 @@
 // Measures the built page in headless Chromium: frames per second while both colonies run
 // (50 ants each, speed "max") on random maps, the time to draw one frame, and the wasm size.
-// Usage: node tests/e2e/measure.mjs [SIDE | mazeSIDE | variantsSIDE ...]   (default 100 256): a random map of
-// that side, (`maze256`) a maze, or (`variants100`) the four switch presets side by side
-// on a random map of that side. Prints JSON and a table, with the longest frame seen and
+// Usage: node tests/e2e/measure.mjs [SIDE | mazeSIDE | mudSIDE | riverSIDE | variantsSIDE ...]   (default 100 256):
+// a random map of that side, (`maze256`) a maze, (`mud256`, `river256`) the terrain presets
+// (seed 1), or (`variants100`) the four switch presets side by side on a random map of that side. Prints JSON and a table, with the longest frame seen and
 // the longest time a key press (Space) took to show its answer.
 import { readdirSync, statSync, readFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
@@ -14,12 +14,15 @@ import { launch } from './browser.mjs';
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..', '..');
 const dist = join(root, 'dist');
-const args = process.argv.slice(2).filter((a) => /^(maze|variants)?\d+$/.test(a));
+const args = process.argv.slice(2).filter((a) => /^(maze|mud|river|variants)?\d+$/.test(a));
 const MAPS = (args.length ? args : ['100', '256']).map((a) => ({
   maze: a.startsWith('maze'),
+  terrain: ['mud', 'river'].find((t) => a.startsWith(t)) || null,
   variants: a.startsWith('variants'),
-  side: Number(a.replace(/^(maze|variants)/, '')),
+  side: Number(a.replace(/^(maze|mud|river|variants)/, '')),
 }));
+/** The seed of the terrain maps measured. */
+const TERRAIN_SEED = 1;
 const WARM_MS = 1500;
 const MEASURE_MS = 5000;
 const DENSITY = 0.2;
@@ -33,7 +36,7 @@ const wasmGzip = gzipSync(readFileSync(join(dist, wasmFile))).length;
 const { server, url } = await serve(dist);
 const ctx = await launch();
 const results = [];
-for (const { maze, variants, side } of MAPS) {
+for (const { maze, terrain, variants, side } of MAPS) {
   const page = await ctx.newPage();
   await page.goto(url);
   await page.waitForSelector('body[data-ready=true]');
@@ -44,6 +47,13 @@ for (const { maze, variants, side } of MAPS) {
     await page.fill('#map-h', String(side));
     await page.selectOption('[data-testid=preset]', 'maze');
     await page.waitForFunction((n) => jpiacoPage.world.width() === n, side);
+  } else if (terrain) {
+    seed = TERRAIN_SEED;
+    await page.evaluate(({ terrain, side, seed }) => {
+      if (terrain === 'mud') jpiacoPage.loadMud(side, side, seed);
+      else jpiacoPage.loadRiver(side, side, seed);
+      if (jpiacoPage.world.optimal() == null || !jpiacoPage.world.costs()) throw new Error(`the ${terrain} map has no path or no terrain`);
+    }, { terrain, side, seed });
   } else {
     // A seed whose random map joins the corners.
     seed = await page.evaluate(({ side, d }) => {
@@ -123,7 +133,9 @@ for (const { maze, variants, side } of MAPS) {
       aco: document.querySelector('[data-testid=best-length-aco]').textContent,
       jpiaco: document.querySelector('[data-testid=best-length-jpiaco]').textContent,
     }), variants);
-  const ground = maze ? `${side}x${side} maze` : `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`;
+  const ground = maze ? `${side}x${side} maze`
+    : terrain ? `${side}x${side} terrain: ${terrain === 'mud' ? 'mud patches' : 'river with fords'} (seed ${seed})`
+    : `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`;
   const map = variants ? `${ground}, four variants side by side` : ground;
   results.push({ map, ants: 50, ...m, best });
   await page.close();

@@ -1010,3 +1010,76 @@ test('a map with terrain from a matrix file: the terrain is drawn and in the leg
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('the terrain brush paints a cost during a run, the run goes round it, undo takes it back; the terrain presets and the explain panel\'s step cost', { timeout: 90000 }, async () => {
+  const page = await fresh();
+  await loadPreset(page, 'empty', 30, 20);
+  const optimal = Number(await text(page, 'optimal-length'));
+  await page.selectOption('[data-testid=tool]', 'terrain');
+  await page.selectOption('[data-testid=terrain-cost]', '9');
+  // A band of deep water across the middle but for a ford at the bottom: the way round
+  // costs more than the straight way did, less than swimming.
+  for (let x = 10; x <= 12; x++) {
+    const [x0, y0] = await cellPoint(page, 'grid', x, 0);
+    const [x1, y1] = await cellPoint(page, 'grid', x, 16);
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    await page.mouse.move(x1, y1, { steps: 3 });
+    await page.mouse.up();
+  }
+  const painted = await page.evaluate(() => {
+    const c = jpiacoPage.world.costs();
+    return c && Array.from(c).filter((v) => v === 9).length;
+  });
+  assert.equal(painted, 3 * 17, 'every cell of the strokes costs 9, walls none');
+  assert.equal(Array.from(await cellsOf(page, 'jpiaco')).some((c) => c), false, 'the brush paints no walls');
+  await page.waitForSelector('[data-testid=legend-terrain]', { state: 'visible', timeout: 5000 });
+  const exact = await page.evaluate(() => ({ algo: jpiacoPage.world.jps.algo, length: jpiacoPage.world.jps.length }));
+  assert.equal(exact.algo, 'astar');
+  assert.ok(exact.length > optimal + 1, `the way round (${exact.length}) costs more than the straight way did (${optimal})`);
+  await page.evaluate(() => jpiacoPage.setSpeed(61));
+  await page.click('[data-testid=play]');
+  await untilState(page, 'finished', 60000);
+  const run = await page.evaluate(() => {
+    const costs = jpiacoPage.world.costs();
+    return { water: Array.from(jpiacoPage.world.views.jpiaco.bestPath()).filter((c) => costs[c] === 9).length, length: Number(document.querySelector('[data-testid=best-length-jpiaco]').textContent) };
+  });
+  assert.equal(run.water, 0, 'JPIACO takes the ford');
+  assert.ok(run.length <= exact.length * 1.01 + 1e-4, `JPIACO ${run.length} vs ${exact.length}`);
+  // The explain panel: each candidate's step cost is its length times the cell's cost.
+  await page.click('[data-testid=explain]');
+  const rows = await page.locator('[data-testid=explain-candidate]').evaluateAll((trs) => trs.map((r) => ({ x: Number(r.dataset.x), y: Number(r.dataset.y), cost: Number(r.dataset.cost), stepCost: Number(r.dataset.stepCost), text: r.children[1].textContent })));
+  assert.ok(rows.length > 0);
+  const costs = await page.evaluate(() => Array.from(jpiacoPage.world.costs()));
+  for (const r of rows) {
+    assert.equal(r.cost, costs[r.y * 30 + r.x]);
+    assert.ok([1, Math.SQRT2].some((len) => Math.abs(r.stepCost - len * r.cost) < 1e-9), JSON.stringify(r));
+    assert.equal(r.text.startsWith(r.stepCost.toFixed(2)), true, r.text);
+  }
+  await page.click('[data-testid=explain-close]');
+  // Cost 1 clears terrain; undo brings it back, redo clears it again.
+  await page.selectOption('[data-testid=terrain-cost]', '1');
+  const [ax, ay] = await cellPoint(page, 'grid', 11, 0);
+  const [bx, by] = await cellPoint(page, 'grid', 11, 16);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move(bx, by, { steps: 3 });
+  await page.mouse.up();
+  const water = () => page.evaluate(() => { const c = jpiacoPage.world.costs(); return c ? Array.from(c).filter((v) => v === 9).length : 0; });
+  assert.equal(await water(), 2 * 17);
+  await page.click('[data-testid=undo]');
+  assert.equal(await water(), 3 * 17, 'undo brings the terrain back');
+  // The terrain presets: costs drawn and in the legend, the exact search A*.
+  for (const preset of ['mud', 'river']) {
+    await loadPreset(page, preset, 60, 60);
+    assert.ok(await page.evaluate(() => jpiacoPage.world.costs() != null), preset);
+    assert.equal(await page.evaluate(() => jpiacoPage.world.jps.algo), 'astar', preset);
+    await page.waitForSelector('[data-testid=legend-terrain]', { state: 'visible', timeout: 5000 });
+  }
+  // Back to a map without terrain: the legend goes.
+  await loadPreset(page, 'empty', 20, 20);
+  await page.waitForSelector('[data-testid=legend-terrain]', { state: 'hidden', timeout: 5000 });
+  await page.screenshot({ path: join(shots, 'terrain-brush.png'), fullPage: false });
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -63,7 +63,8 @@ export class ExplainPanel {
     this.terms = el('dl', { id: 'explain-terms', className: 'terms' });
     this.rows = el('tbody', { id: 'explain-rows' });
     this.rows.dataset.testid = 'explain-rows';
-    const head = el('tr', {}, ...['Cell (x, y)', 'Pheromone τ^α', 'Heuristic η^β', 'Turn term', 'Weight τ^α·η^β', 'Chance p(i→j)'].map((t) => el('th', { scope: 'col' }, t)));
+    const head = el('tr', {}, ...['Cell (x, y)', 'Step cost', 'Pheromone τ^α', 'Heuristic η^β', 'Turn term', 'Weight τ^α·η^β', 'Chance p(i→j)'].map((t) => el('th', { scope: 'col' }, t)));
+    head.children[1].title = 'What the step adds to the path: its length (1, or √2 for a diagonal) times the terrain cost of the cell it enters (1 on plain ground).';
     this.table = el('table', { className: 'explain-table' }, el('thead', {}, head), this.rows);
     this.wheel = el('div', { id: 'explain-wheel', className: 'wheel', role: 'img' });
     this.wheel.dataset.testid = 'explain-wheel';
@@ -159,11 +160,14 @@ export class ExplainPanel {
       tr.dataset.x = String(c.x);
       tr.dataset.y = String(c.y);
       tr.dataset.p = String(c.p);
+      tr.dataset.cost = String(c.cost);
+      tr.dataset.stepCost = String(c.stepCost);
       if (c.picked) {
         tr.dataset.picked = 'true';
         tr.className = 'picked';
       }
-      for (const v of [`(${c.x}, ${c.y})${c.picked ? ' ← picked' : ''}`, fmt(c.tauAlpha), fmt(c.etaBeta), c.turn == null ? '–' : fmt(c.turn, 3), fmt(c.weight), c.p.toFixed(4)]) {
+      const stepCost = c.cost > 1 ? `${c.stepCost.toFixed(2)} (×${c.cost})` : c.stepCost.toFixed(2);
+      for (const v of [`(${c.x}, ${c.y})${c.picked ? ' ← picked' : ''}`, stepCost, fmt(c.tauAlpha), fmt(c.etaBeta), c.turn == null ? '–' : fmt(c.turn, 3), fmt(c.weight), c.p.toFixed(4)]) {
         const td = document.createElement('td');
         td.textContent = v;
         tr.append(td);

@@ -38,6 +38,7 @@ export function bindPanel({ world, view, controller, files, lesson, variants }) 
   // ---- the boards: strokes, marker drags, explain picks ----
   const hooks = (name) => ({
     tool: () => $('tool').value,
+    cost: () => Number($('terrain-cost').value),
     begin: () => controller.send('edit'),
     changed: () => controller.strokeChanged(),
     end: () => controller.strokeEnded(),
@@ -114,7 +115,7 @@ export function bindPanel({ world, view, controller, files, lesson, variants }) 
       files.openFile(ev.dataTransfer.files[0]);
     });
   }
-  click('clear', () => { world.clear(); controller.mapChanged('Walls cleared.'); });
+  click('clear', () => { world.clear(); controller.mapChanged('Walls and terrain cleared.'); });
   click('download-map', () => files.downloadMap());
   click('download-matrix', () => files.downloadMatrix());
   click('share', () => files.share());

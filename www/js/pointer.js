@@ -1,6 +1,7 @@
 // Painting and dragging with pointer events (mouse, pen and touch alike). A stroke that
-// starts on a free cell paints walls, one that starts on a wall erases; starting on S or G
-// drags that marker. Consecutive pointer positions are joined by paintLine, so a fast drag
+// starts on a free cell paints walls, one that starts on a wall erases; with the terrain
+// brush it paints the chosen cost on the free cells it crosses; starting on S or G drags
+// that marker. Consecutive pointer positions are joined by paintLine, so a fast drag
 // leaves no gaps. While `hooks.pick` takes a click (the "Explain a move" panel is open), a
 // press picks the cell instead of painting. From the keyboard, a focused board has a cursor
 // cell: the arrow keys move it, Enter (or Space) toggles its wall as a one-cell stroke.
@@ -20,8 +21,7 @@ export function attachPointer(board, world, hooks) {
     const [gx, gy] = world.goal();
     if (x === sx && y === sy) mode = 'start';
     else if (x === gx && y === gy) mode = 'goal';
-    else if (hooks.tool() === 'erase') mode = 'erase';
-    else mode = world.cells()[y * world.width() + x] ? 'erase' : 'paint';
+    else mode = strokeMode(x, y);
     canvas.setPointerCapture(ev.pointerId);
     hooks.begin(mode);
     last = cell;
@@ -78,7 +78,7 @@ export function attachPointer(board, world, hooks) {
     const [sx, sy] = world.start();
     const [gx, gy] = world.goal();
     if ((x === sx && y === sy) || (x === gx && y === gy)) return;
-    mode = world.cells()[y * world.width() + x] ? 'erase' : 'paint';
+    mode = strokeMode(x, y);
     hooks.begin(mode);
     last = null;
     apply([x, y]);
@@ -88,12 +88,21 @@ export function attachPointer(board, world, hooks) {
     hooks.hover(x, y);
   });
 
+  /** What a stroke from free or blocked cell (x, y) does with the tool chosen. */
+  function strokeMode(x, y) {
+    const tool = hooks.tool();
+    if (tool === 'erase' || tool === 'terrain') return tool;
+    return world.cells()[y * world.width() + x] ? 'erase' : 'paint';
+  }
+
   function apply(cell) {
     const [x, y] = cell;
     try {
+      const [lx, ly] = last || cell;
       if (mode === 'paint' || mode === 'erase') {
-        const [lx, ly] = last || cell;
         world.paintLine(lx, ly, x, y, mode === 'paint');
+      } else if (mode === 'terrain') {
+        world.paintCostLine(lx, ly, x, y, hooks.cost());
       } else if (world.cells()[y * world.width() + x] === 0) {
         // Markers follow the pointer over free cells and wait where it crosses walls.
         if (mode === 'start') world.setStart(x, y); else world.setGoal(x, y);

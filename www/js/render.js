@@ -20,18 +20,50 @@ const ANT_LOST = [[90, 90, 90], 0.25];
  * the iteration itself.
  */
 const ANT_LINE_MIN_CELL_PX = 6;
+/**
+ * Below this many CSS pixels per cell, the best path too goes into the map image (its
+ * cells in its blue) instead of a stroked line: a cell is then about as wide as the line
+ * would be, and stroking the classic colony's wandering best (thousands of cells on a
+ * 256x256 map) cost a third of the frame in a browser without a GPU.
+ */
+const BEST_LINE_MIN_CELL_PX = 3;
+/** The best path's blue. */
+const BEST = [31, 95, 214];
+const BEST32 = rgba32(BEST);
 /** Free cells sampled for the pheromone scale's base (their median is white). */
 const BASE_SAMPLES = 2048;
 
 /** Terrain (a cell of cost 2 to 9): brown, more opaque the dearer, over the pheromone. */
 export const TERRAIN = [139, 94, 52];
-/** The terrain's opacity by cost (index 0 and 1 unused: a plain cell is not tinted). */
-const TERRAIN_ALPHA = Array.from({ length: 10 }, (_, c) => (c < 2 ? 0 : 0.14 + 0.07 * (c - 2)));
+/** The terrain's costs: 2 (the cheapest tinted) to 9. */
+const TERRAIN_COSTS = [2, 3, 4, 5, 6, 7, 8, 9];
+/**
+ * The terrain's opacity by cost (index 0 and 1 unused: a plain cell is not tinted), from
+ * 0.2 to 0.76: the cheapest still shows over the darkest pheromone, the dearest leaves
+ * the pheromone under it readable.
+ */
+const TERRAIN_ALPHA = Array.from({ length: 10 }, (_, c) => (c < 2 ? 0 : 0.2 + 0.08 * (c - 2)));
 
 /** Blends colour `rgb` at opacity `a` into pixel `i` of `data` (RGBA bytes). */
 function tint(data, i, rgb, a) {
   const p = i * 4;
   for (let c = 0; c < 3; c++) data[p + c] = data[p + c] * (1 - a) + rgb[c] * a;
+}
+
+/**
+ * `tint` for pixels `cells[from..to)` (an ant's walk: on a 256x256 map the classic
+ * colony's lost ants walk a hundred thousand cells an iteration), its factors worked out
+ * once.
+ */
+function tintRun(data, cells, from, to, [r, g, b], a) {
+  const keep = 1 - a;
+  const [ra, ga, ba] = [r * a, g * a, b * a];
+  for (let k = from; k < to; k++) {
+    const p = cells[k] * 4;
+    data[p] = data[p] * keep + ra;
+    data[p + 1] = data[p + 1] * keep + ga;
+    data[p + 2] = data[p + 2] * keep + ba;
+  }
 }
 
 /**
@@ -61,6 +93,15 @@ export const PHEROMONE_LUT = (() => {
   return lut;
 })();
 const PHEROMONE32 = Uint32Array.from({ length: 256 }, (_, i) => rgba32(PHEROMONE_LUT.subarray(i * 3, i * 3 + 3)));
+/**
+ * The pheromone scale with each cost's terrain blended over it, by cost (1: the plain
+ * scale): one lookup a cell draws pheromone and terrain together, so a map with terrain
+ * draws as fast as one without. Level 0 is white, the free cell with no trail.
+ */
+const TERRAIN32 = TERRAIN_ALPHA.map((a, c) => (c < 2 ? PHEROMONE32 : Uint32Array.from({ length: 256 }, (_, i) => {
+  const under = PHEROMONE_LUT.subarray(i * 3, i * 3 + 3);
+  return rgba32(TERRAIN.map((t, k) => Math.round(under[k] * (1 - a) + t * a)));
+})));
 
 /** Draws the pheromone scale, low (left) to high, across `canvas` (the legend by the boards). */
 export function drawLegend(canvas) {
@@ -80,6 +121,27 @@ export function drawLegend(canvas) {
   }
   ctx.putImageData(img, 0, 0);
   canvas.dataset.scale = 'viridis';
+}
+
+/**
+ * Draws the terrain scale, cost 2 (left) to 9, across `canvas`: each cost's tint as the
+ * boards blend it, over a cell with no pheromone (top half) and over the most pheromone
+ * (bottom half), so the legend reads as the boards do under any trail.
+ */
+export function drawTerrainLegend(canvas) {
+  if (!canvas) return;
+  const { width, height } = canvas;
+  const ctx = canvas.getContext('2d');
+  const img = ctx.createImageData(width, height);
+  const px = new Uint32Array(img.data.buffer);
+  for (let y = 0; y < height; y++) {
+    const level = y < height / 2 ? 0 : 255;
+    for (let x = 0; x < width; x++) {
+      const cost = TERRAIN_COSTS[Math.min(TERRAIN_COSTS.length - 1, Math.floor((x / width) * TERRAIN_COSTS.length))];
+      px[y * width + x] = TERRAIN32[cost][level];
+    }
+  }
+  ctx.putImageData(img, 0, 0);
 }
 
 export class Board {
@@ -167,20 +229,21 @@ export class Board {
       base = n ? sample.subarray(0, n).sort()[n >> 1] : 0;
     }
     // One 32-bit write per cell (RGBA bytes in little-endian order, as every browser has).
+    // Terrain, where the map has costs, is drawn over the pheromone in the same write.
     const px = this.pixels;
+    const costs = planner.costs ? planner.costs() : null;
     if (max > base) {
       const inv = 1 / (max - base);
-      for (let i = 0; i < cells.length; i++) {
+      const level = (i) => {
         const t = tau[i] - base;
-        px[i] = cells[i] ? WALL32 : (t > 0 ? PHEROMONE32[Math.round(Math.sqrt(t * inv) * 255)] : FREE32);
-      }
+        return t > 0 ? Math.round(Math.sqrt(t * inv) * 255) : 0;
+      };
+      if (costs) for (let i = 0; i < cells.length; i++) px[i] = cells[i] ? WALL32 : TERRAIN32[costs[i]][level(i)];
+      else for (let i = 0; i < cells.length; i++) px[i] = cells[i] ? WALL32 : PHEROMONE32[level(i)];
+    } else if (costs) {
+      for (let i = 0; i < cells.length; i++) px[i] = cells[i] ? WALL32 : TERRAIN32[costs[i]][0];
     } else {
       for (let i = 0; i < cells.length; i++) px[i] = cells[i] ? WALL32 : FREE32;
-    }
-    // Terrain over the pheromone, one blend per costly cell (none on a map without costs).
-    const costs = planner.costs ? planner.costs() : null;
-    if (costs) {
-      for (let i = 0; i < costs.length; i++) if (costs[i] > 1 && !cells[i]) tint(data, i, TERRAIN, TERRAIN_ALPHA[costs[i]]);
     }
     if (layers.jps) {
       // Seed cells and every generated jump point go into the image too: one pixel each,
@@ -193,9 +256,11 @@ export class Board {
       const { cells: ac, offsets, arrived } = planner.antPaths();
       for (let a = 0; a + 1 < offsets.length; a++) {
         const [rgb, alpha] = arrived[a] ? ANT_ARRIVED : ANT_LOST;
-        for (let k = offsets[a]; k < offsets[a + 1]; k++) tint(data, ac[k], rgb, alpha);
+        tintRun(data, ac, offsets[a], offsets[a + 1], rgb, alpha);
       }
     }
+    const bestPixels = layers.best && this.cell < BEST_LINE_MIN_CELL_PX;
+    if (bestPixels) for (const i of planner.bestPath()) px[i] = BEST32;
     this.offCtx.putImageData(this.image, 0, 0);
     const ctx = this.ctx;
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
@@ -220,7 +285,7 @@ export class Board {
         this.strokeRange(ac, offsets[a], offsets[a + 1]);
       }
     }
-    if (layers.best) {
+    if (layers.best && !bestPixels) {
       // Blue with a white casing: it stands out on every colour of the pheromone scale.
       const best = planner.bestPath();
       const width = Math.max(1.5, this.cell * 0.3);
@@ -228,7 +293,7 @@ export class Board {
       ctx.lineWidth = width + Math.max(1.5, this.cell * 0.12);
       this.polyline(best, 'rgba(255, 255, 255, 0.85)', []);
       ctx.lineWidth = width;
-      this.polyline(best, '#1f5fd6', []);
+      this.polyline(best, `rgb(${BEST.join(', ')})`, []);
     }
     if (layers.smooth && smoothed) {
       // Straight segments between cell centres: the any-angle shortcut of the path.
@@ -268,16 +333,24 @@ export class Board {
     this.ctx.fill();
   }
 
+  /**
+   * Strokes the path through the centres of `cells[from..to)`. Only the cells where the
+   * heading changes (and the ends) become vertices: the line is the same, and the stroker
+   * has far fewer joins to work out on a long wandering path (the classic colony's best on
+   * a 256x256 map has thousands of cells).
+   */
   strokeRange(cells, from, to) {
     if (to - from < 2) return;
     const ctx = this.ctx;
+    const w = this.w;
+    // The step from cell a to cell b as one number (dx + 3 dy: distinct for every move).
+    const step = (a, b) => ((b % w) - (a % w)) + 3 * (Math.floor(b / w) - Math.floor(a / w));
     ctx.beginPath();
-    let [x, y] = this.centre(cells[from]);
-    ctx.moveTo(x, y);
-    for (let k = from + 1; k < to; k++) {
-      [x, y] = this.centre(cells[k]);
-      ctx.lineTo(x, y);
+    ctx.moveTo(...this.centre(cells[from]));
+    for (let k = from + 1; k < to - 1; k++) {
+      if (step(cells[k - 1], cells[k]) !== step(cells[k], cells[k + 1])) ctx.lineTo(...this.centre(cells[k]));
     }
+    ctx.lineTo(...this.centre(cells[to - 1]));
     ctx.stroke();
   }
 

@@ -3,7 +3,7 @@
 // boards and the chart. It writes the DOM only; it never changes the session or the run.
 
 import { RECOVERY_PENDING } from './world.js';
-import { Board, drawLegend } from './render.js';
+import { Board, drawLegend, drawTerrainLegend } from './render.js';
 import { Chart } from './chart.js';
 import { ParamsPanel } from './params.js';
 
@@ -139,6 +139,7 @@ export class View {
     }
     for (const b of Object.values(this.boards)) b.layout(this.world.width(), this.world.height(), maxW, Math.max(160, maxH));
     drawLegend($('pheromone-legend'));
+    drawTerrainLegend($('terrain-legend'));
     this.invalidate();
   }
 
@@ -226,7 +227,8 @@ export class View {
     this.boards.aco.draw(world.views.aco, { ...l, jps: false }, null, world.smoothed.aco);
     this.boards.jpiaco.draw(world.views.jpiaco, l, l.jps ? world.jps : null, world.smoothed.jpiaco || world.jpsSmoothed);
     if (explain.open) explain.overlay(this.boards[explain.board]);
-    $('legend-terrain').hidden = !world.costs();
+    const terrain = world.costs() != null;
+    if ($('legend-terrain').hidden === terrain) $('legend-terrain').hidden = !terrain;
     this.chart.draw(world.history, world.optimal(), world.iterations(), world.edits, world.optimumPoints);
     this.drawMs = performance.now() - t0;
     this.dirty = false;

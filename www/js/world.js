@@ -109,15 +109,16 @@ export class World {
 
   setCell(x, y, blocked) { return this.planner.setCell(x, y, blocked); }
 
-  /** The map and endpoints, for undo and redo. */
+  /** The map (walls and terrain) and endpoints, for undo and redo. */
   snapshot() {
-    return { cells: Uint8Array.from(this.planner.cells()), start: this.start(), goal: this.goal(), gen: this.mapGeneration || 0 };
+    const costs = this.planner.costs();
+    return { cells: Uint8Array.from(this.planner.cells()), costs: costs && Uint8Array.from(costs), start: this.start(), goal: this.goal(), gen: this.mapGeneration || 0 };
   }
 
   /**
    * Brings the map and endpoints back to `snap` (same size) cell by cell, so a run keeps
-   * going: walls first freed, then the endpoints moved, then walls blocked. Returns the
-   * cells changed.
+   * going: walls first freed, then the endpoints moved, then walls blocked, then the
+   * terrain of the free cells. Returns the cells changed.
    */
   restore(snap) {
     const cur = this.planner.cells();
@@ -129,6 +130,15 @@ export class World {
     this.setStart(...snap.start);
     this.setGoal(...snap.goal);
     for (const i of differ) if (snap.cells[i]) changed += this.setCell(i % w, Math.floor(i / w), true) ? 1 : 0;
+    // A copy: painting may move or drop the costs the view looks at.
+    const view = this.planner.costs();
+    const now = view && Uint8Array.from(view);
+    const cost = (costs, i) => (costs ? costs[i] : 1);
+    for (let i = 0; i < snap.cells.length; i++) {
+      if (snap.cells[i] || cost(now, i) === cost(snap.costs, i)) continue;
+      const x = i % w, y = Math.floor(i / w);
+      changed += this.planner.paintCostLine(x, y, x, y, cost(snap.costs, i));
+    }
     return changed;
   }
 
@@ -177,6 +187,7 @@ export class World {
   // Painting and moving markers keep the run going (the colonies take the change at their
   // next step, or at `applyEdits`); the page clears its history itself when no run is on.
   paintLine(x0, y0, x1, y1, blocked) { return this.planner.paintLine(x0, y0, x1, y1, blocked); }
+  paintCostLine(x0, y0, x1, y1, cost) { return this.planner.paintCostLine(x0, y0, x1, y1, cost); }
   setStart(x, y) { this.planner.setStart(x, y); }
   /** A change script's events before iteration `k` (a lesson's wall), taken like painting; returns how many. */
   takeEvents(script, k) { return this.planner.takeEvents(script, k); }
