@@ -234,5 +234,8 @@ fn terrain_painted_during_a_run_is_in_the_report_and_replays() {
     refused(&v.to_string(), "events[0]");
     // No terrain change: no "costs" in the JSON.
     let plain = edited_run().run_report().unwrap().to_json();
-    assert!(!plain.contains("costs"), "a run without terrain changes writes no costs");
+    assert!(
+        !plain.contains("costs"),
+        "a run without terrain changes writes no costs"
+    );
 }

@@ -507,6 +507,16 @@ fn every_function_refuses_bad_arguments() {
             "paintLine y0",
             &mut p,
         );
+        check(
+            message(p.paint_cost_line(ok(0.0), ok(0.0), ok(3.0), ok(0.0), b())),
+            "paintCostLine cost",
+            &mut p,
+        );
+        check(
+            message(p.paint_cost_line(ok(0.0), b(), ok(3.0), ok(0.0), ok(5.0))),
+            "paintCostLine y0",
+            &mut p,
+        );
         check(message(p.set_start(b(), ok(0.0))), "setStart x", &mut p);
         check(message(p.set_goal(ok(19.0), b())), "setGoal y", &mut p);
         check(message(p.step_many(b())), "stepMany n", &mut p);
