@@ -990,3 +990,21 @@ fn path_on_a_map_with_costs_runs_astar_and_goes_round_the_mud() {
     assert!(lengths.windows(2).all(|w| w[0] == w[1]), "{lengths:?}");
     assert!(lengths[0] < 14.0 + 8.0 * 5.0, "{lengths:?}");
 }
+
+#[test]
+fn gen_terrain_writes_costs_in_the_matrix_form_and_refuses_the_map_form() {
+    let out = jpiaco(&[
+        "gen", "river", "--size", "40x30", "--seed", "2", "--format", "matrix",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout).to_string();
+    let g = jpiaco::formats::map::parse_map(&text).unwrap();
+    assert_eq!(g, jpiaco::grid::generate::river(40, 30, 2).unwrap());
+    assert!(text.contains('9') && text.contains('2'), "river and fords");
+    // The .map form has no costs: refused, naming the way that keeps them.
+    let bad = jpiaco(&["gen", "mud", "--size", "40x30"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&bad.stderr);
+    assert!(msg.contains("--format matrix"), "{msg}");
+    assert!(bad.stdout.is_empty());
+}

@@ -27,6 +27,9 @@ const ANT_LINE_MIN_CELL_PX = 6;
  * 256x256 map) cost a third of the frame in a browser without a GPU.
  */
 const BEST_LINE_MIN_CELL_PX = 3;
+/** The seeded cells and the cells the exact search looked at (A* on terrain: most of the map). */
+const SEEDED = [120, 60, 200];
+const LOOKED_AT = [150, 110, 230];
 /** The best path's blue. */
 const BEST = [31, 95, 214];
 const BEST32 = rgba32(BEST);
@@ -44,16 +47,11 @@ const TERRAIN_COSTS = [2, 3, 4, 5, 6, 7, 8, 9];
  */
 const TERRAIN_ALPHA = Array.from({ length: 10 }, (_, c) => (c < 2 ? 0 : 0.2 + 0.08 * (c - 2)));
 
-/** Blends colour `rgb` at opacity `a` into pixel `i` of `data` (RGBA bytes). */
-function tint(data, i, rgb, a) {
-  const p = i * 4;
-  for (let c = 0; c < 3; c++) data[p + c] = data[p + c] * (1 - a) + rgb[c] * a;
-}
-
 /**
- * `tint` for pixels `cells[from..to)` (an ant's walk: on a 256x256 map the classic
- * colony's lost ants walk a hundred thousand cells an iteration), its factors worked out
- * once.
+ * Blends colour `rgb` at opacity `a` into the pixels `cells[from..to)` of `data` (RGBA
+ * bytes), its factors worked out once: an ant's walk (on a 256x256 map the classic
+ * colony's lost ants walk a hundred thousand cells an iteration), the seeded cells, the
+ * cells the exact search looked at (A* on a map with terrain: most of it).
  */
 function tintRun(data, cells, from, to, [r, g, b], a) {
   const keep = 1 - a;
@@ -248,8 +246,9 @@ export class Board {
     if (layers.jps) {
       // Seed cells and every generated jump point go into the image too: one pixel each,
       // not one canvas call each (a 512x512 map generates tens of thousands).
-      for (const i of planner.seedCells()) tint(data, i, [120, 60, 200], 0.45);
-      if (jps && jps.found) for (const i of jps.generated) tint(data, i, [150, 110, 230], 0.5);
+      const seeds = planner.seedCells();
+      tintRun(data, seeds, 0, seeds.length, SEEDED, 0.45);
+      if (jps && jps.found) tintRun(data, jps.generated, 0, jps.generated.length, LOOKED_AT, 0.5);
     }
     const antPixels = layers.ants && this.cell < ANT_LINE_MIN_CELL_PX;
     if (antPixels) {
