@@ -124,6 +124,10 @@ pub struct Colony {
     tau_alpha_seen: Vec<f64>,
     eta_beta: Vec<f64>,
     eta_stride: usize,
+    /// `tau^alpha * eta^beta` per cell for the iteration under way, with the paper's
+    /// heuristic without turns (the classic colony): an ant then reads one table per
+    /// candidate instead of two, the same products. Empty with any other heuristic.
+    weights: Vec<f64>,
     /// Distance from each cell to the goal that the regret forms read: exact (field
     /// heuristic) or octile (detour heuristic); empty for the paper's form.
     field: Vec<f64>,
@@ -245,6 +249,7 @@ impl Colony {
             },
             eta_beta: Vec::new(),
             eta_stride: 1,
+            weights: Vec::new(),
             field: Vec::new(),
             turn_field: Vec::new(),
             rng: Rng::new(params.seed),
@@ -541,6 +546,13 @@ impl Colony {
             Some(rng) => rng,
             None => {
                 self.walking.clear();
+                // A new iteration: the weights its ants read, when one table holds them.
+                self.weights.clear();
+                if self.weighs_by_table() {
+                    let tau_alpha = tau_alpha_of(&self.params, &self.tau, &self.tau_alpha);
+                    let products = tau_alpha.iter().zip(&self.eta_beta).map(|(t, e)| t * e);
+                    self.weights.extend(products);
+                }
                 self.rng.clone()
             }
         };
@@ -556,6 +568,7 @@ impl Colony {
                 &mut log.cells,
                 &mut rng,
                 tau_alpha,
+                Some(&self.weights),
                 self.max_steps,
                 &mut Unwatched,
             );
@@ -604,16 +617,27 @@ impl Colony {
         last
     }
 
+    /// Whether the ants weigh by the paper's heuristic without turns, whose weight per cell
+    /// the colony keeps in one table an iteration (`weights`).
+    fn weighs_by_table(&self) -> bool {
+        let p = &self.params;
+        !p.field_heuristic && !p.detour_heuristic && !p.turn_heuristic
+    }
+
     /// One ant from start: appends its cells to `path`, returns its length if it reached
     /// the goal. Picks the scoring rule once, so each rule gets its own loop. `tau_alpha`
-    /// and `max_steps` are what the ants of the iteration see; `watch` is told every
+    /// and `max_steps` are what the ants of the iteration see, `weights` their products
+    /// with `eta^beta` where the colony keeps them ([`Colony::weighs_by_table`]; `None` in a
+    /// replay, which multiplies as it goes: the same numbers); `watch` is told every
     /// weighing and choice (a no-op in a run, the explanation in a replay).
+    #[allow(clippy::too_many_arguments)]
     fn walk<W: Watch>(
         &self,
         ant: &mut AntScratch,
         path: &mut Vec<u32>,
         rng: &mut Rng,
         tau_alpha: &[f64],
+        weights: Option<&[f64]>,
         max_steps: u32,
         watch: &mut W,
     ) -> Option<f64> {
@@ -660,13 +684,23 @@ impl Colony {
                 };
                 walk_ant(&terrain, &score, ant, path, rng, watch)
             }
-            (false, false, false) => {
-                let score = TableScore::<1> {
-                    tau_alpha,
-                    eta_beta,
-                };
-                walk_ant(&terrain, &score, ant, path, rng, watch)
-            }
+            (false, false, false) => match weights {
+                Some(weights) if !weights.is_empty() => {
+                    let score = ProductScore {
+                        weights,
+                        tau_alpha,
+                        eta_beta,
+                    };
+                    walk_ant(&terrain, &score, ant, path, rng, watch)
+                }
+                _ => {
+                    let score = TableScore::<1> {
+                        tau_alpha,
+                        eta_beta,
+                    };
+                    walk_ant(&terrain, &score, ant, path, rng, watch)
+                }
+            },
         };
         match length {
             // With cell costs a loop's two ends joined by one move can cost more than the
@@ -696,6 +730,7 @@ impl Colony {
             &mut path,
             &mut rng,
             tau_alpha,
+            None,
             self.ants_budget,
             watch,
         );
@@ -1093,9 +1128,10 @@ pub enum DeadEndCause {
 /// Told what an ant does, move by move. Every method is a no-op by default, so the
 /// colony's run ([`Unwatched`]) compiles to the walk alone.
 pub(crate) trait Watch {
-    /// Candidate `c` of the coming choice weighs `factors`.
+    /// Candidate `c` of the coming choice weighs `factors()` (worked out only for a watch
+    /// that asks: the colony's run never reads them).
     #[inline(always)]
-    fn weighed(&mut self, _c: usize, _factors: Factors) {}
+    fn weighed(&mut self, _c: usize, _factors: impl FnOnce() -> Factors) {}
     /// The ant at `at` made `choice`.
     #[inline(always)]
     fn chose(&mut self, _at: &At, _choice: &Choice) {}
@@ -1157,15 +1193,47 @@ impl<const STRIDE: usize> Score for TableScore<'_, STRIDE> {
             *w = tau_alpha * eta_beta;
             total += *w;
             let turn = (STRIDE > 1).then_some(t as u32);
-            watch.weighed(
-                c,
-                Factors {
-                    tau_alpha,
-                    eta_beta,
-                    turn,
-                    regret: None,
-                },
-            );
+            watch.weighed(c, || Factors {
+                tau_alpha,
+                eta_beta,
+                turn,
+                regret: None,
+            });
+        }
+        total
+    }
+}
+
+/// The paper's heuristic without turns from the colony's table of products
+/// `tau^alpha * eta^beta` ([`Colony::walk_until`] fills it once an iteration): one read per
+/// candidate. The factors are read apart only for a watch that asks for them.
+struct ProductScore<'a> {
+    weights: &'a [f64],
+    tau_alpha: &'a [f64],
+    eta_beta: &'a [f64],
+}
+
+impl Score for ProductScore<'_> {
+    #[inline]
+    fn weigh<W: Watch>(
+        &self,
+        _: u32,
+        _: Option<u8>,
+        cells: &[u32],
+        _: &[u8],
+        weights: &mut [f64],
+        watch: &mut W,
+    ) -> f64 {
+        let mut total = 0.0;
+        for (c, (&j, w)) in cells.iter().zip(weights.iter_mut()).enumerate() {
+            *w = self.weights[j as usize];
+            total += *w;
+            watch.weighed(c, || Factors {
+                tau_alpha: self.tau_alpha[j as usize],
+                eta_beta: self.eta_beta[j as usize],
+                turn: None,
+                regret: None,
+            });
         }
         total
     }
@@ -1230,15 +1298,12 @@ impl<const TURNS: u8> Score for FieldScore<'_, TURNS> {
             let eta_beta = pow(1.0 / cost, self.beta);
             *w = tau_alpha * eta_beta;
             total += *w;
-            watch.weighed(
-                c,
-                Factors {
-                    tau_alpha,
-                    eta_beta,
-                    turn: (TURNS != TURNS_NONE).then_some(extra),
-                    regret: Some(regret),
-                },
-            );
+            watch.weighed(c, || Factors {
+                tau_alpha,
+                eta_beta,
+                turn: (TURNS != TURNS_NONE).then_some(extra),
+                regret: Some(regret),
+            });
         }
         total
     }

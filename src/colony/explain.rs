@@ -236,8 +236,8 @@ impl Recorder<'_> {
 }
 
 impl Watch for Recorder<'_> {
-    fn weighed(&mut self, c: usize, factors: Factors) {
-        self.factors[c] = Some(factors);
+    fn weighed(&mut self, c: usize, factors: impl FnOnce() -> Factors) {
+        self.factors[c] = Some(factors());
     }
 
     fn chose(&mut self, at: &At, choice: &Choice) {
