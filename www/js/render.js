@@ -37,7 +37,7 @@ const BEST32 = rgba32(BEST);
 const BASE_SAMPLES = 2048;
 
 /** Terrain (a cell of cost 2 to 9): brown, more opaque the dearer, over the pheromone. */
-export const TERRAIN = [139, 94, 52];
+const TERRAIN = [139, 94, 52];
 /** The terrain's costs: 2 (the cheapest tinted) to 9. */
 const TERRAIN_COSTS = [2, 3, 4, 5, 6, 7, 8, 9];
 /**
