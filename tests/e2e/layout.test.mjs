@@ -301,6 +301,52 @@ test('the pheromone legend: a light low end, a dark high end, next to the boards
   await page.close();
 });
 
+test('the terrain legend: dearer is darker over no trail and over the strongest; a river map at 1280x800 (screenshot)', { timeout: 120000 }, async () => {
+  const page = await fresh(laptop);
+  assert.equal(await page.isHidden('[data-testid=legend-terrain]'), true, 'no terrain, no terrain legend');
+  await page.evaluate(() => { jpiacoPage.loadRiver(80, 80, 2); jpiacoPage.setSpeed(30); });
+  await page.waitForSelector('[data-testid=legend-terrain]', { state: 'visible', timeout: 5000 });
+  await assertInView(page, '[data-testid=terrain-legend]');
+  const rows = await page.evaluate(() => {
+    const c = document.querySelector('[data-testid=terrain-legend]');
+    const ctx = c.getContext('2d');
+    // The colour in the middle of each of the eight costs' stretches.
+    const row = (y) => {
+      const d = ctx.getImageData(0, y, c.width, 1).data;
+      return Array.from({ length: 8 }, (_, k) => {
+        const p = Math.floor(((k + 0.5) / 8) * c.width) * 4;
+        return [d[p], d[p + 1], d[p + 2]];
+      });
+    };
+    return { top: row(1), bottom: row(c.height - 2) };
+  });
+  const lum = ([r, g, b]) => 0.2126 * r + 0.7152 * g + 0.0722 * b;
+  const apart = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  // Over plain ground each cost is darker than the one before, by a visible step.
+  for (let k = 1; k < 8; k++) assert.ok(lum(rows.top[k]) < lum(rows.top[k - 1]) - 8, `cost ${k + 2} not darker than cost ${k + 1}: ${JSON.stringify(rows.top)}`);
+  // Over the strongest trail (dark blue, about as dark as the brown) the costs go from blue
+  // to brown: each apart from the one before, and the cheapest apart from the bare trail.
+  const strongest = [59, 82, 139];
+  assert.ok(apart(rows.bottom[0], strongest) > 15, `cost 2 over the strongest trail: ${rows.bottom[0]}`);
+  for (let k = 1; k < 8; k++) assert.ok(apart(rows.bottom[k], rows.bottom[k - 1]) > 5, `cost ${k + 2} too near cost ${k + 1} over the strongest trail: ${JSON.stringify(rows.bottom)}`);
+  await page.selectOption('[data-testid=tool]', 'terrain');
+  await page.selectOption('[data-testid=terrain-cost]', '5');
+  await page.click('[data-testid=play]');
+  await page.evaluate(() => new Promise((resolve) => {
+    const look = () => {
+      if (jpiacoPage.world.iteration() < 30) { requestAnimationFrame(look); return; }
+      document.querySelector('[data-testid=pause]').click();
+      resolve();
+    };
+    look();
+  }));
+  await assertNoHorizontalScroll(page, 'terrain');
+  for (const s of AT_A_GLANCE) await assertInView(page, s);
+  await page.screenshot({ path: join(shots, 'terrain-1280x800.png') });
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
 test('1280x800: the lesson under the boards, a step run with its row (screenshot)', { timeout: 120000 }, async () => {
   const page = await fresh(laptop);
   await page.click('[data-testid=lesson-start]');
