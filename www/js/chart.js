@@ -16,6 +16,9 @@ const LEGEND_ROW = 15;
 /** The page's two boards, with their legend labels. */
 const COMPARISON = [['aco', 'classic ACO'], ['jpiaco', 'JPIACO']];
 
+/** The y axis's label on a map without and with terrain. */
+export const Y_LABEL = Object.freeze({ plain: 'best length (cells)', terrain: 'best cost (length × terrain)' });
+
 export class Chart {
   /** `series`: the boards drawn, `[name, legend label]` each, coloured by SERIES_COLOURS. */
   constructor(canvas, series = COMPARISON) {
@@ -23,6 +26,8 @@ export class Chart {
     this.ctx = canvas.getContext('2d');
     this.last = null;
     this.series = series;
+    /** What the y axis measures: lengths, or on a map with terrain their costs. */
+    this.yLabel = Y_LABEL.plain;
   }
 
   /**
@@ -41,7 +46,7 @@ export class Chart {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, cssW, cssH);
     ctx.font = FONT;
-    const scene = layout({ series: this.series, history, optimal, iterations, edits, optimumPoints }, cssW, cssH, (s) => ctx.measureText(s).width);
+    const scene = layout({ series: this.series, history, optimal, iterations, edits, optimumPoints, yLabel: this.yLabel }, cssW, cssH, (s) => ctx.measureText(s).width);
     Object.assign(c.dataset, scene.data);
     this.last = scene;
     paintCanvas(ctx, scene.shapes);
@@ -63,7 +68,7 @@ function niceStep(raw) {
 }
 
 /** The figure as shapes: lines (`pts`, `colour`, `width`, `dash`), rects, texts. */
-function layout({ series: SERIES, history, optimal, iterations, edits, optimumPoints }, cssW, cssH, measure) {
+function layout({ series: SERIES, history, optimal, iterations, edits, optimumPoints, yLabel }, cssW, cssH, measure) {
   const shapes = [];
   // The legend above the plot, clear of the curves, in rows as wide as the chart; the edit
   // mark only once there is one.
@@ -110,7 +115,7 @@ function layout({ series: SERIES, history, optimal, iterations, edits, optimumPo
   const Y = (v) => pad.t + (1 - (v - lo) / (hi - lo)) * H;
   const digits = step < 1 ? Math.ceil(-Math.log10(step)) : 0;
   for (let v = lo; v <= hi + step / 2; v += step) text(pad.l - 4, Y(v), v.toFixed(digits), 'right', 'middle');
-  shapes.push({ kind: 'text', x: 10, y: pad.t + H / 2, s: 'best length (cells)', align: 'center', baseline: 'middle', colour: COLOURS.axis, rotate: -90 });
+  shapes.push({ kind: 'text', x: 10, y: pad.t + H / 2, s: yLabel, align: 'center', baseline: 'middle', colour: COLOURS.axis, rotate: -90 });
   text(X(1), pad.t + H + 4, '1', 'left', 'top');
   text(X(xmax), pad.t + H + 4, String(xmax), 'right', 'top');
   text(pad.l + W / 2, pad.t + H + 4, 'iteration', 'center', 'top');

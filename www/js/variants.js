@@ -6,7 +6,7 @@
 // module steps, draws and lists.
 
 import { Board } from './render.js';
-import { Chart } from './chart.js';
+import { Chart, Y_LABEL } from './chart.js';
 import { BoardView } from './world.js';
 import { STEP_BUDGET_MS } from './controller.js';
 import { $, fmt, plural } from './view.js';
@@ -210,6 +210,7 @@ export class Variants {
     const t0 = performance.now();
     const layers = this.layers();
     for (const { board, view } of Object.values(this.boards)) board.draw(view, layers, this.jps);
+    this.chart.yLabel = this.planner.costs() ? Y_LABEL.terrain : Y_LABEL.plain;
     this.chart.draw(this.history, this.jps.length, this.planner.params().iterations);
     this.drawMs = performance.now() - t0;
   }

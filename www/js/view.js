@@ -4,7 +4,7 @@
 
 import { RECOVERY_PENDING } from './world.js';
 import { Board, drawLegend, drawTerrainLegend } from './render.js';
-import { Chart } from './chart.js';
+import { Chart, Y_LABEL } from './chart.js';
 import { ParamsPanel } from './params.js';
 
 export const $ = (id) => document.getElementById(id);
@@ -229,6 +229,7 @@ export class View {
     if (explain.open) explain.overlay(this.boards[explain.board]);
     const terrain = world.costs() != null;
     if ($('legend-terrain').hidden === terrain) $('legend-terrain').hidden = !terrain;
+    this.chart.yLabel = terrain ? Y_LABEL.terrain : Y_LABEL.plain;
     this.chart.draw(world.history, world.optimal(), world.iterations(), world.edits, world.optimumPoints);
     this.drawMs = performance.now() - t0;
     this.dirty = false;
