@@ -8,8 +8,17 @@ import { exactName, fmt, plural } from './view.js';
 
 /** How long the JPS phase is shown before the colonies start, in ms. */
 const JPS_PHASE_MS = 700;
-/** The share of a 60 Hz frame spent stepping, in ms (at any speed). */
+/** The share of a 60 Hz frame spent stepping, in ms (at any speed; the variants view). */
 export const STEP_BUDGET_MS = 10;
+/**
+ * What one frame of the main run may spend on the page's own work, stepping and drawing,
+ * in ms: most of a 60 Hz frame, the rest left to the browser. A frame steps for what is
+ * left of it; a draw that would not fit after the stepping waits for the start of the next
+ * frame, which then steps for what the draw left.
+ */
+export const FRAME_WORK_MS = 14;
+/** The least a running frame steps, in ms, however long its draw took. */
+const MIN_STEP_MS = 2;
 /** Most iterations a set speed may be behind (after a long pause, say). */
 const MAX_STEPS_PER_FRAME = 60;
 /** What `stepOnce` did: an iteration ended, its ants walk on next frame, the run stopped. */
@@ -98,14 +107,27 @@ export class Controller {
     this.lastFrame = now;
     this.frameTimes.push(now);
     while (this.frameTimes.length && this.frameTimes[0] < now - 1000) this.frameTimes.shift();
+    this.frameStart = performance.now();
+    // A draw the last frame had no room for comes first.
+    if (this.drawDeferred) this.drawNow();
     this.send('tick', now, dt);
     if (this.view.dirty) {
-      // A panel of ants that have walked on (a step, a run, a change of map) closes.
-      const e = this.explain;
-      if (e.open && (!this.explainable() || e.shownAt !== this.world.iteration() || e.generation !== this.world.mapGeneration)) e.hide();
-      this.view.draw(e);
+      // While running, a draw that would take the frame past its work goes to the next one.
+      const spent = performance.now() - this.frameStart;
+      if (this.machine.state === 'running' && spent + this.view.drawMs > FRAME_WORK_MS) this.drawDeferred = true;
+      else this.drawNow();
     }
     requestAnimationFrame(this.frame);
+  }
+
+  /** Draws what changed. */
+  drawNow() {
+    this.drawDeferred = false;
+    if (!this.view.dirty) return;
+    // A panel of ants that have walked on (a step, a run, a change of map) closes.
+    const e = this.explain;
+    if (e.open && (!this.explainable() || e.shownAt !== this.world.iteration() || e.generation !== this.world.mapGeneration)) e.hide();
+    this.view.draw(e);
   }
 
   /** Frames drawn in the last second. */
@@ -259,10 +281,12 @@ export class Controller {
     }
     const s = this.view.speed();
     const t0 = performance.now();
-    const left = () => STEP_BUDGET_MS - (performance.now() - t0);
+    // What is left of the frame's work after a draw it began with, and at least MIN_STEP_MS.
+    const budget = Math.max(MIN_STEP_MS, FRAME_WORK_MS - (t0 - (this.frameStart ?? t0)));
+    const left = () => budget - (performance.now() - t0);
     // At a set speed, the iterations due (at most MAX_STEPS_PER_FRAME behind); at max,
-    // as many as fit. Either way the frame steps for STEP_BUDGET_MS at most (one ant per
-    // board more), so a big map's iteration spreads over frames and keys stay answered.
+    // as many as fit. Either way the frame steps for its budget at most (one ant per board
+    // more), so a big map's iteration spreads over frames and keys stay answered.
     const max = s === Infinity;
     if (!max) this.carry = Math.min(this.carry + (dt * s) / 1000, MAX_STEPS_PER_FRAME);
     let changed = false;
