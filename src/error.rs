@@ -196,6 +196,20 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
+/// The entry of `all` whose `name` is `s`, or the message `"{what} must be one of "a",
+/// "b", got "s""` (the name tables of the rules and the exact searches read this way).
+pub(crate) fn parse_named<T: Copy>(
+    what: &str,
+    all: &[T],
+    name: impl Fn(T) -> &'static str,
+    s: &str,
+) -> Result<T, String> {
+    all.iter().copied().find(|&t| name(t) == s).ok_or_else(|| {
+        let names: Vec<String> = all.iter().map(|&t| format!("{:?}", name(t))).collect();
+        format!("{what} must be one of {}, got {s:?}", names.join(", "))
+    })
+}
+
 impl From<ParamError> for Error {
     fn from(e: ParamError) -> Error {
         Error::Param(e)

@@ -160,16 +160,7 @@ impl Rule {
 
     /// Reads a name written by [`Rule::name`]; the error says which names are accepted.
     pub fn parse(s: &str) -> Result<Rule, String> {
-        Rule::ALL
-            .into_iter()
-            .find(|r| r.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<String> = Rule::ALL
-                    .iter()
-                    .map(|r| format!("\"{}\"", r.name()))
-                    .collect();
-                format!("rule must be one of {}, got {s:?}", names.join(", "))
-            })
+        crate::error::parse_named("rule", &Rule::ALL, Rule::name, s)
     }
 
     /// The rule's index in [`Rule::ALL`] (its declaration order), for tables kept per rule.

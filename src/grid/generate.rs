@@ -161,21 +161,33 @@ pub fn blocks(width: u32, height: u32, density: f64, seed: u64) -> Result<Grid, 
     while (blocked as f64) < target && painted < 32 * cells {
         let rw = 2 + rng.below(max_w - 1);
         let rh = 2 + rng.below(max_h - 1);
-        // Top-left corner in [-(rw-1), width-1] x [-(rh-1), height-1].
-        let x0 = rng.below(width + rw - 1) as i64 - (rw as i64 - 1);
-        let y0 = rng.below(height + rh - 1) as i64 - (rh as i64 - 1);
         painted += rw as u64 * rh as u64;
-        for y in y0.max(0)..(y0 + rh as i64).min(height as i64) {
-            for x in x0.max(0)..(x0 + rw as i64).min(width as i64) {
-                let (x, y) = (x as u32, y as u32);
-                if g.free(x as i32, y as i32) {
-                    g.set_blocked(x, y, true);
-                    blocked += 1;
-                }
+        for (x, y) in place_rectangle(&mut rng, width, height, rw, rh) {
+            if g.free(x as i32, y as i32) {
+                g.set_blocked(x, y, true);
+                blocked += 1;
             }
         }
     }
     Ok(g)
+}
+
+/// A `rw` x `rh` rectangle at a random place, clipped to the `width` x `height` map: its
+/// cells, row by row. The top-left corner is drawn in [-(rw-1), width-1] x [-(rh-1),
+/// height-1], so a rectangle may hang over the edge and every cell is equally likely to be
+/// covered, edges included ([`blocks`], [`mud`]).
+fn place_rectangle(
+    rng: &mut Rng,
+    width: u32,
+    height: u32,
+    rw: u32,
+    rh: u32,
+) -> impl Iterator<Item = (u32, u32)> {
+    let x0 = rng.below(width + rw - 1) as i64 - (rw as i64 - 1);
+    let y0 = rng.below(height + rh - 1) as i64 - (rh as i64 - 1);
+    let xs = x0.max(0) as u32..(x0 + rw as i64).min(width as i64) as u32;
+    let ys = y0.max(0) as u32..(y0 + rh as i64).min(height as i64) as u32;
+    ys.flat_map(move |y| xs.clone().map(move |x| (x, y)))
 }
 
 /// Share of wall cells scattered over the terrain maps ([`mud`], [`river`]).
@@ -207,16 +219,11 @@ pub fn mud(width: u32, height: u32, seed: u64) -> Result<Grid, Error> {
         let rw = 2 + rng.below(max_w - 1);
         let rh = 2 + rng.below(max_h - 1);
         let cost = 2 + rng.below(MAX_COST as u32 - 1) as u8;
-        let x0 = rng.below(width + rw - 1) as i64 - (rw as i64 - 1);
-        let y0 = rng.below(height + rh - 1) as i64 - (rh as i64 - 1);
         painted += rw as u64 * rh as u64;
-        for y in y0.max(0)..(y0 + rh as i64).min(height as i64) {
-            for x in x0.max(0)..(x0 + rw as i64).min(width as i64) {
-                let (x, y) = (x as u32, y as u32);
-                if g.free(x as i32, y as i32) {
-                    muddy += (g.cost(g.index(x, y)) == 1) as u64;
-                    g.set_cost(x, y, cost).expect("a free cell on the map");
-                }
+        for (x, y) in place_rectangle(&mut rng, width, height, rw, rh) {
+            if g.free(x as i32, y as i32) {
+                muddy += (g.cost(g.index(x, y)) == 1) as u64;
+                g.set_cost(x, y, cost).expect("a free cell on the map");
             }
         }
     }

@@ -80,16 +80,7 @@ impl Exact {
 
     /// Reads a name written by [`Exact::name`]; the error lists the accepted names.
     pub fn parse(s: &str) -> Result<Exact, String> {
-        Exact::ALL
-            .into_iter()
-            .find(|a| a.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<String> = Exact::ALL
-                    .iter()
-                    .map(|a| format!("{:?}", a.name()))
-                    .collect();
-                format!("algo must be one of {}, got {s:?}", names.join(", "))
-            })
+        crate::error::parse_named("algo", &Exact::ALL, Exact::name, s)
     }
 
     /// One query with `searcher`; `table` must be the map's jump table under `rule` for

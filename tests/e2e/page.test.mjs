@@ -61,6 +61,16 @@ async function cellPoint(page, testid, x, y) {
   return [box.x + ((x + 0.5) / w) * box.width, box.y + ((y + 0.5) / h) * box.height];
 }
 
+/** A stroke with the mouse on board `testid` from cell `from` to cell `to`, in `steps` moves. */
+async function drag(page, testid, from, to, steps) {
+  const [x0, y0] = await cellPoint(page, testid, ...from);
+  const [x1, y1] = await cellPoint(page, testid, ...to);
+  await page.mouse.move(x0, y0);
+  await page.mouse.down();
+  await page.mouse.move(x1, y1, { steps });
+  await page.mouse.up();
+}
+
 const cellsOf = (page, which) => page.evaluate((w) => Array.from(jpiacoPage.world.views[w].cells()), which);
 
 async function loadPreset(page, name, w, h) {
@@ -82,34 +92,19 @@ const LONG_RUN = 100000;
 test('painting a wall by dragging blocks those cells on both maps', async () => {
   const page = await fresh();
   await loadPreset(page, 'empty', 20, 20);
-  const [x0, y0] = await cellPoint(page, 'grid', 3, 10);
-  const [x1, y1] = await cellPoint(page, 'grid', 16, 10);
-  await page.mouse.move(x0, y0);
-  await page.mouse.down();
   // Few intermediate events: the pointer skips cells, paintLine must fill them.
-  await page.mouse.move(x1, y1, { steps: 3 });
-  await page.mouse.up();
+  await drag(page, 'grid', [3, 10], [16, 10], 3);
   for (const which of ['jpiaco', 'aco']) {
     const cells = await cellsOf(page, which);
     for (let x = 3; x <= 16; x++) assert.equal(cells[10 * 20 + x], 1, `${which}: cell (${x},10) not blocked`);
     assert.equal(cells.reduce((a, b) => a + b, 0), 14, `${which}: only the stroke is blocked`);
   }
   // A stroke that starts on a wall erases.
-  const [ex, ey] = await cellPoint(page, 'grid', 5, 10);
-  const [fx, fy] = await cellPoint(page, 'grid', 8, 10);
-  await page.mouse.move(ex, ey);
-  await page.mouse.down();
-  await page.mouse.move(fx, fy, { steps: 2 });
-  await page.mouse.up();
+  await drag(page, 'grid', [5, 10], [8, 10], 2);
   const cells = await cellsOf(page, 'jpiaco');
   for (let x = 5; x <= 8; x++) assert.equal(cells[10 * 20 + x], 0, `cell (${x},10) not erased`);
   // Dragging the goal marker moves it.
-  const [gx, gy] = await cellPoint(page, 'grid', 19, 19);
-  const [hx, hy] = await cellPoint(page, 'grid', 15, 17);
-  await page.mouse.move(gx, gy);
-  await page.mouse.down();
-  await page.mouse.move(hx, hy, { steps: 4 });
-  await page.mouse.up();
+  await drag(page, 'grid', [19, 19], [15, 17], 4);
   assert.deepEqual(await page.evaluate(() => jpiacoPage.world.goal()), [15, 17]);
   await page.screenshot({ path: join(shots, 'painted.png'), fullPage: true });
   assert.deepEqual(page.errors, []);
@@ -1019,14 +1014,7 @@ test('the terrain brush paints a cost during a run, the run goes round it, undo 
   await page.selectOption('[data-testid=terrain-cost]', '9');
   // A band of deep water across the middle but for a ford at the bottom: the way round
   // costs more than the straight way did, less than swimming.
-  for (let x = 10; x <= 12; x++) {
-    const [x0, y0] = await cellPoint(page, 'grid', x, 0);
-    const [x1, y1] = await cellPoint(page, 'grid', x, 16);
-    await page.mouse.move(x0, y0);
-    await page.mouse.down();
-    await page.mouse.move(x1, y1, { steps: 3 });
-    await page.mouse.up();
-  }
+  for (let x = 10; x <= 12; x++) await drag(page, 'grid', [x, 0], [x, 16], 3);
   const painted = await page.evaluate(() => {
     const c = jpiacoPage.world.costs();
     return c && Array.from(c).filter((v) => v === 9).length;
@@ -1059,12 +1047,7 @@ test('the terrain brush paints a cost during a run, the run goes round it, undo 
   await page.click('[data-testid=explain-close]');
   // Cost 1 clears terrain; undo brings it back, redo clears it again.
   await page.selectOption('[data-testid=terrain-cost]', '1');
-  const [ax, ay] = await cellPoint(page, 'grid', 11, 0);
-  const [bx, by] = await cellPoint(page, 'grid', 11, 16);
-  await page.mouse.move(ax, ay);
-  await page.mouse.down();
-  await page.mouse.move(bx, by, { steps: 3 });
-  await page.mouse.up();
+  await drag(page, 'grid', [11, 0], [11, 16], 3);
   const water = () => page.evaluate(() => { const c = jpiacoPage.world.costs(); return c ? Array.from(c).filter((v) => v === 9).length : 0; });
   assert.equal(await water(), 2 * 17);
   await page.click('[data-testid=undo]');
