@@ -8,6 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { serve } from './server.mjs';
 import { launch } from './browser.mjs';
 import { afterLoad, afterSave, alertOf, untilState } from './hooks.mjs';
+import { opener, text, num, cellPoint, drag, cellsOf, loadPreset, openMap, LONG_RUN } from './page-kit.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const dist = join(here, '..', '..', 'dist');
@@ -15,79 +16,19 @@ const shots = join(here, 'screenshots');
 mkdirSync(shots, { recursive: true });
 
 let server;
-let url;
-let ctx;
+/** The browser context and the served page's URL, filled by `before`; `open` and `fresh` read them. */
+const at = {};
+const { open, fresh } = opener(at);
 
 before(async () => {
-  ({ server, url } = await serve(dist));
-  ctx = await launch();
+  ({ server, url: at.url } = await serve(dist));
+  at.ctx = await launch();
 });
 
 after(async () => {
-  await ctx?.close();
+  await at.ctx?.close();
   server?.close();
 });
-
-async function open(path = '') {
-  const page = await ctx.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(url + path);
-  await page.waitForSelector('body[data-ready=true]', { timeout: 15000 });
-  page.errors = errors;
-  return page;
-}
-
-/** Fresh page with storage cleared. */
-async function fresh() {
-  const page = await open();
-  // The start saves the map it loaded: a save after the clear would bring it back.
-  await page.waitForFunction(() => document.body.dataset.save !== 'pending');
-  await page.evaluate(() => localStorage.clear());
-  await page.goto(url);
-  await page.waitForSelector('body[data-ready=true]', { timeout: 15000 });
-  return page;
-}
-
-const text = (page, id) => page.textContent(`[data-testid=${id}]`);
-const num = async (page, id) => Number(await text(page, id));
-
-/** Page coordinates of the centre of cell (x, y) on a board canvas. */
-async function cellPoint(page, testid, x, y) {
-  // In view first: a click on a control further down may have scrolled the board away.
-  await page.locator(`[data-testid=${testid}]`).scrollIntoViewIfNeeded();
-  const box = await page.locator(`[data-testid=${testid}]`).boundingBox();
-  const { w, h } = await page.evaluate(() => ({ w: jpiacoPage.world.width(), h: jpiacoPage.world.height() }));
-  return [box.x + ((x + 0.5) / w) * box.width, box.y + ((y + 0.5) / h) * box.height];
-}
-
-/** A stroke with the mouse on board `testid` from cell `from` to cell `to`, in `steps` moves. */
-async function drag(page, testid, from, to, steps) {
-  const [x0, y0] = await cellPoint(page, testid, ...from);
-  const [x1, y1] = await cellPoint(page, testid, ...to);
-  await page.mouse.move(x0, y0);
-  await page.mouse.down();
-  await page.mouse.move(x1, y1, { steps });
-  await page.mouse.up();
-}
-
-const cellsOf = (page, which) => page.evaluate((w) => Array.from(jpiacoPage.world.views[w].cells()), which);
-
-async function loadPreset(page, name, w, h) {
-  if (w) await page.fill('#map-w', String(w));
-  if (h) await page.fill('#map-h', String(h));
-  await afterLoad(page, () => page.selectOption('[data-testid=preset]', name));
-  assert.match(await text(page, 'status'), /^Loaded preset/, name);
-}
-
-/** Opens a file through the map picker; resolves once the page has loaded or refused it. */
-const openMap = (page, name, body) => afterLoad(page, () => page.setInputFiles('[data-testid=file]', { name, mimeType: 'text/plain', buffer: Buffer.from(body) }));
-
-/**
- * Iterations of a run that must still be running when a test checks (the default 100 ends
- * in seconds at the speeds used, sooner than a test on a loaded machine may look).
- */
-const LONG_RUN = 100000;
 
 test('painting a wall by dragging blocks those cells on both maps', async () => {
   const page = await fresh();
@@ -728,7 +669,7 @@ test('the lesson: each step sets its map, switches and text, runs, and adds its 
   assert.equal(await page.locator('[data-testid=lesson-rows] tr').count(), steps.length);
 
   // A lesson file with a bad field is refused, naming the step and the field; nothing changes.
-  const bad = (await (await fetch(`${url}lessons/paper.json`)).text()).replace('"preset": "classic"', '"preset": "classic", "params": { "rho": 2 }');
+  const bad = (await (await fetch(`${at.url}lessons/paper.json`)).text()).replace('"preset": "classic"', '"preset": "classic", "params": { "rho": 2 }');
   await page.setInputFiles('[data-testid=lesson-file]', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from(bad) });
   await page.waitForFunction(() => document.querySelector('[data-testid=alert-lesson]'));
   const alert = await alertOf(page, 'lesson');
