@@ -11,5 +11,5 @@ pub mod variant;
 
 pub use engine::*;
 pub use variant::{
-    comparison, oracle, paper_form, preset, preset_variants, Preset, Variant, PRESETS,
+    comparison, describe, oracle, paper_form, preset, preset_variants, Preset, Variant, PRESETS,
 };

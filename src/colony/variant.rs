@@ -2,7 +2,8 @@
 //! which colony.
 
 use crate::colony::params::{
-    switches, Group, Params, SeedMode, Value, MMAS_UPDATE, PAPER_SWITCHES, PAPER_TURN_WEIGHT,
+    spec_of, switches, Group, Params, SeedMode, Value, MMAS_UPDATE, PAPER_SWITCHES,
+    PAPER_TURN_WEIGHT,
 };
 
 /// A row of the comparison: a named variant of the parameters.
@@ -110,6 +111,50 @@ pub fn preset(name: &str, base: &Params) -> Option<Params> {
     })
 }
 
+/// A colony's name for a board's title, a chart's legend or a variant's row, by how it
+/// differs from the defaults: the preset whose switches and switch settings it has ("Classic
+/// ACO", "Paper's JPIACO", "JPIACO"), else "JPIACO" with each such setting it changes ("JPIACO,
+/// JPS seeding off"), then each colony setting that is not the defaults' ("..., beta 2").
+/// The limits of a run (iterations, seed, move budget) are not part of the name.
+pub fn describe(p: &Params) -> String {
+    let defaults = Params::default();
+    let same_group = |a: &Params, b: &Params, group: Group| {
+        a.fields()
+            .into_iter()
+            .zip(b.fields())
+            .all(|((n, x), (_, y))| x == y || spec_of(n).is_none_or(|s| s.group != group))
+    };
+    let named = if p.is_classic() {
+        Some("Classic ACO")
+    } else {
+        PRESETS
+            .iter()
+            .find(|k| preset(k.name, p).is_some_and(|q| same_group(&q, p, Group::Jpiaco)))
+            .map(|k| match k.name {
+                "jpiaco" => "JPIACO",
+                _ => k.short,
+            })
+    };
+    let mut parts = vec![named.unwrap_or("JPIACO").to_string()];
+    for ((name, v), (_, d)) in p.fields().into_iter().zip(defaults.fields()) {
+        let Some(spec) = spec_of(name) else { continue };
+        let counts = match spec.group {
+            Group::Colony => true,
+            Group::Jpiaco => named.is_none(),
+            Group::Limits => false,
+        };
+        if counts && v != d {
+            parts.push(match v {
+                Value::Bool(on) => format!("{} {}", spec.label, if on { "on" } else { "off" }),
+                Value::Num(x) => format!("{} {x}", spec.label),
+                Value::Str(w) => format!("{} {w}", spec.label),
+                Value::Null => format!("{} auto", spec.label),
+            });
+        }
+    }
+    parts.join(", ")
+}
+
 /// The presets named in `names` as variants on `base` (the variants view's boards,
 /// `compare --variants`), in [`PRESETS`] order, each named by its preset; an unknown or
 /// repeated name, or none at all, is refused with the names there are.
@@ -182,5 +227,38 @@ mod tests {
             let e = preset_variants(bad, &base).unwrap_err();
             assert!(e.contains(says), "{e}");
         }
+    }
+
+    #[test]
+    fn a_colony_is_named_by_how_it_differs_from_the_defaults() {
+        let d = Params::default();
+        assert_eq!(describe(&d), "JPIACO");
+        assert_eq!(
+            describe(&Params {
+                seed: 5,
+                iterations: 7,
+                ..d.clone()
+            }),
+            "JPIACO"
+        );
+        assert_eq!(describe(&d.with_switches(false)), "Classic ACO");
+        assert_eq!(describe(&preset("paper", &d).unwrap()), "Paper's JPIACO");
+        assert_eq!(describe(&preset("oracle", &d).unwrap()), "Oracle");
+        let no_seed = Params {
+            jps_seed: false,
+            ..d.clone()
+        };
+        assert_eq!(describe(&no_seed), "JPIACO, JPS seeding off");
+        let beta = Params {
+            beta: 2.0,
+            ..d.with_switches(false)
+        };
+        assert_eq!(describe(&beta), "Classic ACO, beta 2");
+        let both = Params {
+            beta: 2.0,
+            turn_weight: 1.0,
+            ..d
+        };
+        assert_eq!(describe(&both), "JPIACO, beta 2, turn weight 1");
     }
 }

@@ -473,51 +473,27 @@ impl Planner {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "Partial<Params>")] params: JsValue,
     ) -> Result<(), JsValue> {
-        if !params.is_object() || Array::is_array(&params) {
-            return Err(bad_arg(
-                "params",
-                format!(
-                    "setParams takes an object of parameters, got {}",
-                    describe(&params)
-                ),
-            ));
-        }
-        let obj: &Object = params.unchecked_ref();
-        let mut fields = Vec::new();
-        for entry in Object::entries(obj).iter() {
-            let pair: Array = entry.unchecked_into();
-            let key = pair.get(0).as_string().unwrap_or_default();
-            let v = pair.get(1);
-            let value = if let Some(b) = v.as_bool() {
-                Value::Bool(b)
-            } else if let Some(n) = v.as_f64() {
-                Value::Num(n)
-            } else if let Some(s) = v.as_string() {
-                Value::Str(s)
-            } else if v.is_null() {
-                Value::Null
-            } else {
-                // A known parameter is the field at fault; an unknown one is named in words.
-                let (field, which) = match crate::colony::params::spec_of(&key) {
-                    Some(spec) => (spec.name, String::new()),
-                    None => ("params", format!("{key:?} ")),
-                };
-                return Err(throw(ParamError::new(
-                    field,
-                    format!(
-                        "{which}must be a number, string or boolean, got {}",
-                        describe(&v)
-                    ),
-                )));
-            };
-            fields.push((key, value));
-        }
+        let fields = param_fields(&params, "setParams")?;
         let p = self
             .s
             .params()
             .with_fields(fields.iter().map(|(k, v)| (k.as_str(), v.clone())))
             .map_err(throw)?;
         self.s.set_params(p).map_err(throw)
+    }
+
+    /// A colony's name by how it differs from the defaults (`colony::describe`): `"Classic
+    /// ACO"`, `"Paper's JPIACO"`, `"JPIACO"`, `"JPIACO, JPS seeding off"`, ... for a board's
+    /// title, a chart's legend or a variant's row. `params` is laid over the defaults.
+    #[wasm_bindgen(js_name = describeParams)]
+    pub fn describe_params(
+        #[wasm_bindgen(unchecked_param_type = "Partial<Params>")] params: JsValue,
+    ) -> Result<String, JsValue> {
+        let fields = param_fields(&params, "describeParams")?;
+        let p = crate::colony::params::Params::default()
+            .with_fields(fields.iter().map(|(k, v)| (k.as_str(), v.clone())))
+            .map_err(throw)?;
+        Ok(crate::colony::describe(&p))
     }
 
     /// The current parameters as a plain object.
@@ -1063,4 +1039,49 @@ fn explain_at_object(
     let ant = int_arg(ant, "ant", 0, u32::MAX)?;
     let m = explain::explain_at(colony, ant, cell).map_err(throw)?;
     Ok(m.map_or(JsValue::NULL, |m| move_object(&m).into()))
+}
+
+/// The entries of a parameters object (`setParams`, `describeParams`) as named values; a
+/// value that is no number, word, switch or null is refused naming its field.
+fn param_fields(params: &JsValue, call: &str) -> Result<Vec<(String, Value)>, JsValue> {
+    if !params.is_object() || Array::is_array(&params) {
+        return Err(bad_arg(
+            "params",
+            format!(
+                "{call} takes an object of parameters, got {}",
+                describe(params)
+            ),
+        ));
+    }
+    let obj: &Object = params.unchecked_ref();
+    let mut fields = Vec::new();
+    for entry in Object::entries(obj).iter() {
+        let pair: Array = entry.unchecked_into();
+        let key = pair.get(0).as_string().unwrap_or_default();
+        let v = pair.get(1);
+        let value = if let Some(b) = v.as_bool() {
+            Value::Bool(b)
+        } else if let Some(n) = v.as_f64() {
+            Value::Num(n)
+        } else if let Some(s) = v.as_string() {
+            Value::Str(s)
+        } else if v.is_null() {
+            Value::Null
+        } else {
+            // A known parameter is the field at fault; an unknown one is named in words.
+            let (field, which) = match crate::colony::params::spec_of(&key) {
+                Some(spec) => (spec.name, String::new()),
+                None => ("params", format!("{key:?} ")),
+            };
+            return Err(throw(ParamError::new(
+                field,
+                format!(
+                    "{which}must be a number, string or boolean, got {}",
+                    describe(&v)
+                ),
+            )));
+        };
+        fields.push((key, value));
+    }
+    Ok(fields)
 }
