@@ -1,35 +1,48 @@
-// Trunk post_build hook: adds a Content-Security-Policy <meta> to the built index.html that
-// allows only the page's own scripts (its files, and trunk's inline loader by its sha256),
-// its own wasm, styles and fetches. Usage: node scripts/csp.mjs [INDEX_HTML]
-// (default: $TRUNK_STAGING_DIR/index.html).
-import { readFileSync, writeFileSync } from 'node:fs';
+// The page's Content-Security-Policy: only the page's own scripts (its files, and inline
+// scripts by their sha256), its own wasm, styles and fetches. `withPolicy` puts it in a
+// page's <meta>; scripts/post-build.mjs applies it to the built index.html, and
+// scripts/offline.mjs to the one-file page (whose inline styles are allowed by hash too).
 import { createHash } from 'node:crypto';
-import { join } from 'node:path';
 
-const file = process.argv[2] || join(process.env.TRUNK_STAGING_DIR || 'dist', 'index.html');
-let html = readFileSync(file, 'utf8');
-if (html.includes('http-equiv="Content-Security-Policy"')) process.exit(0);
+const sha256 = (text) => `'sha256-${createHash('sha256').update(text, 'utf8').digest('base64')}'`;
 
-const hashes = [];
-for (const m of html.matchAll(/<script(\s[^>]*)?>([\s\S]*?)<\/script>/g)) {
-  const attrs = m[1] || '';
-  if (/\ssrc=/.test(attrs)) continue;
-  hashes.push(`'sha256-${createHash('sha256').update(m[2], 'utf8').digest('base64')}'`);
+/** The hashes of `html`'s inline elements of `tag` (`script` or `style`), as CSP sources. */
+function inlineHashes(html, tag) {
+  const hashes = [];
+  for (const m of html.matchAll(new RegExp(`<${tag}(\\s[^>]*)?>([\\s\\S]*?)</${tag}>`, 'g'))) {
+    if (/\ssrc=/.test(m[1] || '')) continue;
+    hashes.push(sha256(m[2]));
+  }
+  return hashes;
 }
-const policy = [
-  "default-src 'self'",
-  `script-src 'self' 'wasm-unsafe-eval' ${hashes.join(' ')}`.trim(),
-  "style-src 'self'",
-  "img-src 'self' data: blob:",
-  "connect-src 'self'",
-  "object-src 'none'",
-  "base-uri 'none'",
-  "form-action 'none'",
-].join('; ');
-const meta = `<meta http-equiv="Content-Security-Policy" content="${policy}">`;
-const at = html.indexOf('<meta charset="utf-8">');
-if (at < 0) throw new Error(`${file}: no <meta charset="utf-8"> to put the policy after`);
-const end = at + '<meta charset="utf-8">'.length;
-html = `${html.slice(0, end)}\n  ${meta}${html.slice(end)}`;
-writeFileSync(file, html);
-console.log(`csp: ${file}: ${hashes.length} inline script(s) allowed by hash`);
+
+/**
+ * `html` with its policy as the first element after `<meta charset="utf-8">`. `onePage`: the
+ * one-file page, which loads nothing (no 'self': its styles and scripts are all inline, by hash;
+ * it fetches nothing and starts no worker).
+ */
+export function withPolicy(html, { onePage = false } = {}) {
+  if (html.includes('http-equiv="Content-Security-Policy"')) return html;
+  const scripts = inlineHashes(html, 'script').join(' ');
+  const policy = (onePage
+    ? [
+      "default-src 'none'",
+      `script-src 'wasm-unsafe-eval' ${scripts}`,
+      `style-src ${inlineHashes(html, 'style').join(' ')}`,
+      'img-src data: blob:',
+      "connect-src 'none'",
+      "worker-src 'none'",
+    ]
+    : [
+      "default-src 'self'",
+      `script-src 'self' 'wasm-unsafe-eval' ${scripts}`.trim(),
+      "style-src 'self'",
+      "img-src 'self' data: blob:",
+      "connect-src 'self'",
+    ]).concat(["object-src 'none'", "base-uri 'none'", "form-action 'none'"]).join('; ');
+  const charset = '<meta charset="utf-8">';
+  const at = html.indexOf(charset);
+  if (at < 0) throw new Error('no <meta charset="utf-8"> to put the policy after');
+  const end = at + charset.length;
+  return `${html.slice(0, end)}\n  <meta http-equiv="Content-Security-Policy" content="${policy}">${html.slice(end)}`;
+}

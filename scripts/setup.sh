@@ -3,7 +3,8 @@
 # Usage: scripts/setup.sh [native|wasm|all]   (default: all)
 #   native: nothing beyond cargo (the core and the CLI)
 #   wasm:   wasm32 target, wasm-bindgen-cli (pinned to Cargo.lock), wasm-pack, trunk,
-#           chromium + chromedriver (apt), playwright-core and axe-core (npm, in tests/e2e), and the
+#           chromium + chromedriver (apt), playwright-core and axe-core (npm, in tests/e2e),
+#           esbuild (npm, in scripts/: the post-build step bundles the one-file page), and the
 #           crates of every target (cargo fetch), so later builds need no network.
 # wasm-opt is not used: Debian's binaryen (108) breaks the externref table that
 # wasm-bindgen 0.2.130 emits (the page fails with "WebAssembly.Table.set(): Argument 1 is
@@ -81,6 +82,10 @@ install_wasm() {
     [ ! -d tests/e2e/node_modules/typescript ] || [ ! -d tests/e2e/node_modules/axe-core ]; }; then
     log "installing playwright-core, typescript and axe-core (npm, no browser download; in the background)"
     background npm timed npm env -C tests/e2e npm install --no-audit --no-fund --silent
+  fi
+  if [ ! -d scripts/node_modules/esbuild ]; then
+    log "installing esbuild (npm, in scripts/; bundles the one-file page; in the background)"
+    background npm-build timed npm-build env -C scripts npm install --no-audit --no-fund --silent
   fi
   background cargo-fetch timed cargo-fetch cargo fetch --quiet
   want="$(bindgen_version)"

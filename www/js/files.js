@@ -4,6 +4,7 @@
 
 import * as storage from './storage.js';
 import { $, fmt, plural } from './view.js';
+import { fetchText } from './assets.js';
 
 /** Largest file the page reads (the parser's own limit is the same). */
 const MAX_FILE_BYTES = 40 * 1024 * 1024;
@@ -57,9 +58,7 @@ export class Files {
       $('preset').value = name;
       if (name === 'classic20' || name === 'arena') {
         const file = name === 'classic20' ? 'maps/classic20.txt' : 'maps/arena.map';
-        const res = await fetch(file);
-        if (!res.ok) throw new Error(`could not fetch ${file} (${res.status})`);
-        world.loadText(await res.text());
+        world.loadText(await fetchText(file));
       } else {
         const [w, h] = this.size();
         const seed = opts.seed ?? Math.floor(Math.random() * 2 ** 31);

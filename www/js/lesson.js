@@ -6,6 +6,7 @@
 
 import * as storage from './storage.js';
 import { $, fmt } from './view.js';
+import { fetchText } from './assets.js';
 
 /** The lessons that ship with the page, by name (`www/lessons/NAME.json`). */
 const BUILT_IN = 'paper';
@@ -34,9 +35,7 @@ export class Lesson {
   async startBuiltIn(step = 0) {
     const file = `lessons/${BUILT_IN}.json`;
     try {
-      const res = await fetch(file);
-      if (!res.ok) throw new Error(`could not fetch ${file} (${res.status})`);
-      return await this.open(await res.text(), { name: BUILT_IN }, step);
+      return await this.open(await fetchText(file), { name: BUILT_IN }, step);
     } catch (e) {
       this.view.alerts.raise('lesson', `The lesson was not opened: ${e.message}.`);
       return false;

@@ -61,6 +61,11 @@ async function main() {
     setSpeed: (v) => { $('speed').value = String(v); $('speed').dispatchEvent(new Event('input')); },
   };
   document.body.dataset.ready = 'true';
+  // The start watchdog (index.html) may have said "not started yet" on a slow machine.
+  if ($('boot-failure').dataset.kind === 'slow') {
+    $('boot-failure').hidden = true;
+    delete document.body.dataset.boot;
+  }
   controller.run();
 }
 
