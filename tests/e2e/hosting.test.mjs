@@ -130,13 +130,24 @@ test('dist/index.html opened as a file says why it cannot run and what to open i
   await page.close();
 });
 
-test('a missing wasm file or page script is said on the page, not "Loading" forever', async () => {
-  for (const [what, pattern] of [['the wasm', /\.wasm$/], ['the page script', /js\/main\.js$/]]) {
+/** The built index.html with a policy that refuses wasm (no 'wasm-unsafe-eval'). */
+async function refusingWasm(route) {
+  const res = await route.fetch();
+  route.fulfill({ response: res, body: (await res.text()).replace(" 'wasm-unsafe-eval'", '') });
+}
+
+test('a missing wasm file or page script, or wasm refused, is said on the page, not "Loading" forever', async () => {
+  const cases = [
+    ['the wasm missing', /\.wasm$/, (route) => route.fulfill({ status: 404, body: 'not found' }), ['missing', 'error']],
+    ['the page script missing', /js\/main\.js$/, (route) => route.fulfill({ status: 404, body: 'not found' }), ['missing', 'error']],
+    ['wasm refused by the policy', /jpiaco\/$/, refusingWasm, ['refused', 'error']],
+  ];
+  for (const [what, pattern, answer, kinds] of cases) {
     const page = await watched();
-    await page.route(pattern, (route) => route.fulfill({ status: 404, body: 'not found' }));
+    await page.route(pattern, answer);
     await page.goto(url);
     const f = await failure(page);
-    assert.ok(['missing', 'error'].includes(f.kind), `${what}: ${f.kind}`);
+    assert.ok(kinds.includes(f.kind), `${what}: ${f.kind} (${f.text})`);
     assert.match(f.text, /did not start/, what);
     assert.equal(await page.evaluate(() => document.body.dataset.ready), undefined, what);
     await page.close();
