@@ -94,6 +94,13 @@ test('jpiaco-offline.html runs opened from disk with every network request refus
     assert.match(await page.textContent('[data-testid=status]'), /^Loaded preset/);
     await page.click('[data-testid=lesson-start]');
     await page.waitForSelector('[data-testid=lesson-body]:not([hidden])');
+    // Table 2 with no worker: on the page's thread, the same table.
+    await page.evaluate(() => { jpiacoPage.loadRandom(20, 20, 0.2, 3); jpiacoPage.world.setParams({ ants: 10, iterations: 10 }); });
+    await page.fill('[data-testid=variant-seeds]', '2');
+    await page.click('[data-testid=variants-table]');
+    await page.waitForSelector('[data-testid=variants-table2][data-state=done]', { timeout: 60000 });
+    const rows = await page.evaluate(() => jpiacoPage.variants.table.rows.length);
+    assert.ok(rows >= 1, `${rows} rows`);
     assert.deepEqual(page.requests.filter((u) => u !== file && !/^(data|blob):/.test(u)), [], 'the one file asked for nothing else');
     assert.deepEqual(page.failed, []);
     assert.deepEqual(page.errors, []);

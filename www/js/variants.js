@@ -10,6 +10,7 @@ import { Chart, Y_LABEL } from './chart.js';
 import { BoardView } from './world.js';
 import { STEP_BUDGET_MS } from './controller.js';
 import { $, fmt, plural } from './view.js';
+import { offThread, table2Worker } from './table2.js';
 
 /** Tallest a variant's board is drawn, in CSS pixels. */
 const BOARD_MAX_PX = 240;
@@ -228,13 +229,13 @@ export class Variants {
     }
     let files;
     try {
-      files = wasmFiles();
+      files = offThread() ? wasmFiles() : {};
     } catch (e) {
       this.status(`Table 2 cannot run: ${e.message}.`, 'error');
       return;
     }
     if (this.worker) this.worker.terminate();
-    this.worker = new Worker(new URL('./table2-worker.js', import.meta.url), { type: 'module' });
+    this.worker = table2Worker(this.wasm);
     const id = ++this.tableId;
     const table = $('variants-table2');
     table.dataset.state = 'computing';
@@ -255,7 +256,7 @@ export class Variants {
       this.status(`Table 2 failed: ${ev.message || 'the worker did not start'}`, 'error');
     };
     this.worker.postMessage({ id, ...files, link: this.world.planner.toLink(), names, seeds });
-    this.status(`Computing Table 2 (${plural(names.length, 'variant')}, ${plural(seeds, 'seed')} each) in the background…`);
+    this.status(`Computing Table 2 (${plural(names.length, 'variant')}, ${plural(seeds, 'seed')} each) ${offThread() ? 'in the background' : 'on this page (the one-file page starts no worker; the page waits for it)'}…`);
   }
 
   showTable() {
