@@ -290,8 +290,10 @@ export class Controller {
     const max = s === Infinity;
     if (!max) this.carry = Math.min(this.carry + (dt * s) / 1000, MAX_STEPS_PER_FRAME);
     let changed = false;
-    while ((max || this.carry >= 1) && left() > 0) {
-      const r = this.stepOnce(left());
+    // The time left is read once per step: read again after the test it could be below 0
+    // (a busy machine), which the session refuses.
+    for (let rest = left(); (max || this.carry >= 1) && rest > 0; rest = left()) {
+      const r = this.stepOnce(rest);
       if (r !== WALKING) changed = true;
       if (r !== STEPPED) break;
       if (!max) this.carry -= 1;

@@ -172,8 +172,9 @@ export class Variants {
     const t0 = performance.now();
     let changed = false;
     try {
-      while (this.running && performance.now() - t0 < STEP_BUDGET_MS) {
-        const stats = this.planner.stepBoardsFor(STEP_BUDGET_MS - (performance.now() - t0));
+      // The time left is read once per step (read twice it could fall below 0, refused).
+      for (let rest = STEP_BUDGET_MS; this.running && rest > 0; rest = STEP_BUDGET_MS - (performance.now() - t0)) {
+        const stats = this.planner.stepBoardsFor(rest);
         if (stats === null) break;
         changed = true;
         stats.forEach((s, k) => this.record(this.names[k], s));
