@@ -9,7 +9,7 @@ mod common;
 
 use std::collections::HashSet;
 
-use jpiaco::colony::explain::{
+use jpiaco::colony::explain::{self,
     explain_ant, explain_at, explain_move, formula, DeadEndCause, Move, MoveKind,
 };
 use jpiaco::colony::power::pow;
@@ -293,4 +293,286 @@ fn tight_limits_and_an_edit_are_explained_too() {
     c.step();
     check_iteration(&c, &seen, "after an edit");
     assert_eq!(formula(&c).move_budget, 60);
+}
+
+/// The heuristic's terms written from docs/algorithm.md, for one map and goal, without the
+/// colony's or explain's code: the straight-line and octile distances to G, and `D`, the
+/// exact distance to G round the walls (a Dijkstra of its own over the legal moves).
+struct Definitions {
+    goal: u32,
+    euclid: Vec<f64>,
+    octile: Vec<f64>,
+    exact: Vec<f64>,
+}
+
+impl Definitions {
+    fn new(grid: &Grid, goal: u32, rule: Rule) -> Definitions {
+        let n = grid.len();
+        let (gx, gy) = grid.coords(goal);
+        let (mut euclid, mut octile) = (vec![0.0; n], vec![0.0; n]);
+        for i in 0..n as u32 {
+            let (x, y) = grid.coords(i);
+            let dx = (x as f64 - gx as f64).abs();
+            let dy = (y as f64 - gy as f64).abs();
+            euclid[i as usize] = (dx * dx + dy * dy).sqrt();
+            octile[i as usize] = dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy);
+        }
+        // Every legal move i -> k costs its length times the cost of k; Dijkstra from G
+        // over the moves reversed.
+        let mut into: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
+        for i in 0..n as u32 {
+            if grid.free_index(i) {
+                for (k, d) in legal_moves(grid, i, rule, &HashSet::new()) {
+                    into[k as usize].push((i, length_of(d) * grid.cost(k) as f64));
+                }
+            }
+        }
+        let mut exact = vec![f64::INFINITY; n];
+        let mut done = vec![false; n];
+        exact[goal as usize] = 0.0;
+        loop {
+            let Some(k) = (0..n)
+                .filter(|&k| !done[k] && exact[k].is_finite())
+                .min_by(|&a, &b| exact[a].total_cmp(&exact[b]))
+            else {
+                break;
+            };
+            done[k] = true;
+            for &(i, c) in &into[k] {
+                if exact[k] + c < exact[i as usize] {
+                    exact[i as usize] = exact[k] + c;
+                }
+            }
+        }
+        Definitions {
+            goal,
+            euclid,
+            octile,
+            exact,
+        }
+    }
+}
+
+/// The length of a step in heading `d`: 1 straight, sqrt 2 diagonal.
+fn length_of(d: u8) -> f64 {
+    if DX[d as usize] != 0 && DY[d as usize] != 0 {
+        std::f64::consts::SQRT_2
+    } else {
+        1.0
+    }
+}
+
+/// The heading change from `a` to `b` in units of 45 degrees (0..=4).
+fn heading_change(a: u8, b: u8) -> u32 {
+    let d = (b as i32 - a as i32).rem_euclid(8) as u32;
+    d.min(8 - d)
+}
+
+/// Whether `got` is `want` within a relative `1e-9` (or `1e-12` near 0).
+fn close(got: f64, want: f64) -> bool {
+    (got - want).abs() <= 1e-9 * want.abs().max(1e-3)
+}
+
+/// Checks every term of every candidate of move `m` against its definition
+/// (docs/algorithm.md) and returns how many candidates it checked.
+fn check_terms(
+    m: &Move,
+    p: &Params,
+    grid: &Grid,
+    defs: &Definitions,
+    tn: &[u32],
+    what: &str,
+) -> usize {
+    let i = m.cell;
+    let steps: Vec<(u32, u32)> = m
+        .candidates
+        .iter()
+        .map(|c| {
+            let turned = m.heading.is_some_and(|l| l != c.heading) as u32;
+            let field = if p.field_heuristic && p.turn_heuristic {
+                tn[c.cell as usize * 8 + c.heading as usize]
+            } else {
+                0
+            };
+            (turned, turned.saturating_add(field))
+        })
+        .collect();
+    let fewest = steps.iter().map(|s| s.1).min().unwrap_or(0);
+    for (c, &(_, turns)) in m.candidates.iter().zip(&steps) {
+        let what = format!("{what}, candidate ({}, {})", c.x, c.y);
+        let j = c.cell as usize;
+        let theta = m.heading.map(|l| heading_change(l, c.heading));
+        assert_eq!(c.heading_change, theta, "{what}: the heading change");
+        let step = length_of(c.heading) * grid.cost(c.cell) as f64;
+        assert!(close(c.step_cost, step), "{what}: step cost");
+        assert!(close(c.tau_alpha, c.tau.powf(p.alpha)), "{what}: tau^alpha");
+        let (eta, turn, regret) = if p.field_heuristic {
+            let regret = step + defs.exact[j] - defs.exact[i as usize];
+            let extra = turns - fewest;
+            let turn = p.turn_heuristic.then_some(extra);
+            let cost = 1.0 + regret + turn.map_or(0.0, |t| p.turn_weight * t as f64);
+            (1.0 / cost, turn, Some(regret))
+        } else if p.detour_heuristic {
+            let detour = step + defs.octile[j] - defs.octile[i as usize];
+            let extra = turns - fewest;
+            let turn = p.turn_heuristic.then_some(extra);
+            let cost =
+                1.0 + p.detour_weight * detour + turn.map_or(0.0, |t| p.turn_weight * t as f64);
+            (1.0 / cost, turn, Some(detour))
+        } else {
+            let turn = p.turn_heuristic.then(|| theta.unwrap_or(0));
+            let eta = if c.cell == defs.goal {
+                p.eta_goal
+            } else {
+                1.0 / (defs.euclid[j] + turn.map_or(0.0, |t| p.turn_weight * t as f64))
+            };
+            (eta, turn, None)
+        };
+        assert_eq!(c.turn, turn, "{what}: the turn term");
+        match (c.regret, regret) {
+            (Some(got), Some(want)) => assert!(
+                (got - want.max(0.0)).abs() < 1e-9,
+                "{what}: regret or detour {got}, by its definition {want}"
+            ),
+            (got, want) => assert_eq!(got.is_some(), want.is_some(), "{what}"),
+        }
+        assert!(
+            close(c.eta_beta, eta.powf(p.beta)),
+            "{what}: eta^beta {} against its definition {} (eta {eta})",
+            c.eta_beta,
+            eta.powf(p.beta)
+        );
+        assert_eq!(c.weight, c.tau_alpha * c.eta_beta, "{what}: the weight");
+    }
+    // The notes say what the numbers hide: a tiny factor, every step turning.
+    let tiny = m.candidates.iter().all(|c| c.eta_beta < explain::TINY_FACTOR);
+    assert_eq!(
+        m.notes.iter().any(|n| n.contains("η^β here is tiny")),
+        p.beta > 1.0 && !m.candidates.is_empty() && tiny,
+        "{what}: {:?}",
+        m.notes
+    );
+    let all_turn = !m.candidates.is_empty() && steps.iter().all(|s| s.0 == 1);
+    assert_eq!(
+        m.notes.iter().any(|n| n.contains("Every allowed step turns")),
+        all_turn && p.turn_heuristic && p.detour_heuristic && !p.field_heuristic,
+        "{what}: {:?}",
+        m.notes
+    );
+    m.candidates.len()
+}
+
+/// Every term of every candidate of every move, recomputed from its definition: several
+/// maps (one with terrain), every rule, each of the six heuristics (the switch sets of the
+/// classic colony, the paper's form, JPIACO, the oracle, and the forms between), and two
+/// seeds. The turn term after a step every candidate turns from is among them (the detour
+/// form's `extra` is 0 for each there, by its definition).
+#[test]
+fn every_term_matches_its_definition() {
+    let mut maps = maps();
+    let mut mud = generate::mud(30, 30, 4).unwrap();
+    let ((sx, sy), (gx, gy), _) = generate::connect_corners(&mut mud);
+    let (s, g) = (mud.index(sx, sy), mud.index(gx, gy));
+    maps.push(("mud30", mud, s, g));
+    let forms = [
+        ("classic", Params::classic()),
+        ("paper", jpiaco::colony::paper_form(&Params::default())),
+        ("jpiaco", Params::default()),
+        (
+            "detour",
+            Params {
+                turn_heuristic: false,
+                ..Params::default()
+            },
+        ),
+        (
+            "distanceTurns",
+            Params {
+                detour_heuristic: false,
+                ..Params::default()
+            },
+        ),
+        (
+            "oracle",
+            Params {
+                field_heuristic: true,
+                ..Params::default()
+            },
+        ),
+        (
+            "field",
+            Params {
+                field_heuristic: true,
+                turn_heuristic: false,
+                ..Params::default()
+            },
+        ),
+    ];
+    let mut checked = std::collections::HashMap::new();
+    let mut every_step_turned = 0;
+    for (name, grid, start, goal) in &maps {
+        for rule in [Rule::Strict, Rule::Cut, Rule::Four, Rule::One] {
+            let defs = Definitions::new(grid, *goal, rule);
+            let dist = jpiaco::grid::field::distance_field_to(grid, *goal, rule);
+            let tn = jpiaco::grid::field::turns_to_goal(grid, &dist, *goal, rule);
+            for (form, base) in &forms {
+                for seed in [1, 7] {
+                    let p = Params {
+                        rule,
+                        seed,
+                        ants: 10,
+                        ..base.clone()
+                    };
+                    let mut c = Colony::new(grid.clone(), *start, *goal, p.clone()).unwrap();
+                    c.step_many(WARM_ITERATIONS);
+                    let heuristic = formula(&c).heuristic.name();
+                    for a in 0..c.ant_arrived().len() as u32 {
+                        for m in explain_ant(&c, a).unwrap() {
+                            let what =
+                                format!("{name} {} {form} seed {seed}, ant {a}, move {}", rule.name(), m.index);
+                            let n = check_terms(&m, &p, grid, &defs, &tn, &what);
+                            *checked.entry(heuristic).or_insert(0usize) += n;
+                            if heuristic == "detourTurns"
+                                && m.candidates.len() > 1
+                                && m.candidates.iter().all(|c| c.heading_change > Some(0))
+                            {
+                                every_step_turned += 1;
+                                assert!(m.candidates.iter().all(|c| c.turn == Some(0)));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    for h in ["distance", "distanceTurns", "detour", "detourTurns", "field", "fieldTurns"] {
+        assert!(
+            checked.get(h).copied().unwrap_or(0) > 1000,
+            "few candidates of {h}: {checked:?}"
+        );
+    }
+    assert!(every_step_turned > 0, "no move where every step turns");
+}
+
+/// The reported move: the page's ant 1, move 6 (0-based ant 0, move 5) after three iterations on
+/// classic20 with the defaults, after a diagonal step whose way on is a wall: every allowed
+/// step turns, so each candidate's turn term is 0 (its definition), while its heading
+/// change is shown; and the paper's form says why its `eta^beta` are about `1e-10`.
+#[test]
+fn the_turn_term_after_a_blocked_diagonal_and_the_tiny_scale_are_said() {
+    let (_, grid, start, goal) = maps().swap_remove(0);
+    let mut c = Colony::new(grid.clone(), start, goal, Params::default()).unwrap();
+    c.step_many(WARM_ITERATIONS);
+    let m = explain_move(&c, 0, 5).unwrap();
+    assert_eq!((m.x, m.y, m.heading), (5, 2, Some(1)), "a south-east step in");
+    assert!(m.candidates.iter().all(|k| k.turn == Some(0)), "{m:?}");
+    let changes: Vec<u32> = m.candidates.iter().filter_map(|k| k.heading_change).collect();
+    assert_eq!(changes, [1, 2, 3, 3], "45, 90, 135 and 135 degrees");
+    assert!(m.notes.iter().any(|n| n.contains("Every allowed step turns")), "{:?}", m.notes);
+    let mut c = Colony::new(grid, start, goal, jpiaco::colony::paper_form(&Params::default())).unwrap();
+    c.step_many(WARM_ITERATIONS);
+    let m = explain_move(&c, 0, 0).unwrap();
+    assert!(m.candidates.iter().all(|k| k.eta_beta < 1e-9), "{m:?}");
+    let note = m.notes.iter().find(|n| n.contains("η^β")).expect("a note on eta^beta");
+    assert!(note.contains("β = 7"), "{note}");
 }

@@ -1226,6 +1226,7 @@ fn explained_moves_are_the_moves_the_colony_made() {
                                 .filter(|j| !visited.contains(j))
                                 .collect();
                             let kind = get(&m, "kind").as_string().unwrap();
+                            assert!(Array::is_array(&get(&m, "notes")), "{what}: notes");
                             let candidates: Array = get(&m, "candidates").unchecked_into();
                             let next = get(&m, "next").as_f64().map(|c| c as u32);
                             match kind.as_str() {
@@ -1244,6 +1245,12 @@ fn explained_moves_are_the_moves_the_colony_made() {
                                         let eb = get(&c, "etaBeta").as_f64().unwrap();
                                         assert_eq!(w, ta * eb, "{what}");
                                         assert_eq!(get(&c, "turn").is_null(), !on, "{what}");
+                                        // The heading change is there once the ant has entered a cell by a step.
+                                        assert_eq!(
+                                            get(&c, "headingChange").is_null(),
+                                            stack.len() == 1,
+                                            "{what}"
+                                        );
                                         if get(&c, "picked").as_bool().unwrap() {
                                             picked.push(grid.index(cx, cy));
                                         }

@@ -37,7 +37,8 @@ pub use crate::colony::DeadEndCause;
 use crate::colony::params::DeadEnd;
 use crate::colony::{chance, At, Choice, Factors, Outcome, Watch};
 use crate::error::Error;
-use crate::grid::{step_cost, Rule};
+use crate::colony::params::Params;
+use crate::grid::{step_cost, turn_units, Rule};
 use crate::Colony;
 
 /// One step open to the ant, in the order the roulette wheel lays them out (clockwise
@@ -62,9 +63,13 @@ pub struct Candidate {
     pub tau_alpha: f64,
     /// `eta_ij^beta`.
     pub eta_beta: f64,
+    /// The step's heading change against the heading the ant entered its cell by, in
+    /// units of 45 degrees (0..=4), whatever the heuristic; `None` on the start cell.
+    pub heading_change: Option<u32>,
     /// The turn term inside `eta`, with the turn-aware heuristic only: the heading change
-    /// `theta_ij / 45deg` (0..=4) with the distance heuristic, the extra turns `extra_ij`
-    /// with the field heuristic. `None` when turns do not count.
+    /// `theta_ij / 45deg` (0..=4) with the distance heuristic, `extra_ij` with the detour
+    /// and field heuristics (the turns the step costs beyond the allowed step costing
+    /// fewest, so 0 for every step when all of them turn). `None` when turns do not count.
     pub turn: Option<u32>,
     /// `regret_ij` or `detour_ij`, the length the step gives away against the exact
     /// distance (field heuristic) or the octile distance (detour heuristic); else `None`.
@@ -164,6 +169,8 @@ pub struct Move {
     pub draw: Option<Draw>,
     /// The cell the ant moves to: the picked candidate, or the cell it steps back to.
     pub next: Option<u32>,
+    /// What a reader of the numbers would otherwise miss, in words (see [`notes`]).
+    pub notes: Vec<String>,
 }
 
 /// Which moves a replay keeps.
@@ -222,6 +229,7 @@ impl Recorder<'_> {
                 heading: at.heading,
                 back_steps: at.back_steps,
                 path: at.path.to_vec(),
+                notes: notes(self.colony.params(), at.heading.is_some(), &candidates),
                 candidates,
                 draw,
                 next,
@@ -270,6 +278,7 @@ impl Watch for Recorder<'_> {
                     tau: tau[cells[c] as usize],
                     tau_alpha: f.tau_alpha,
                     eta_beta: f.eta_beta,
+                    heading_change: at.heading.map(|l| u32::from(turn_units(l, dirs[c]))),
                     turn: f.turn,
                     regret: f.regret,
                     weight: weights[c],
@@ -386,6 +395,46 @@ pub fn explain_ant(colony: &Colony, ant: u32) -> Result<Vec<Move>, Error> {
     Ok(replay(colony, ant, Want::All)?.0)
 }
 
+/// A factor of a weight whose largest value among a move's candidates is below this is
+/// called tiny in the move's notes (the page shows such numbers as powers of ten).
+pub const TINY_FACTOR: f64 = 1e-3;
+
+/// The notes of a move with `candidates`, for ants weighing by `params` (`entered`: the ant
+/// came into its cell by a step, so steps can turn): a factor that is tiny on every
+/// candidate because an exponent above 1 raises a number below 1 (`eta^beta` with the
+/// paper's `beta = 7`), which cancels in the chances; and, with the detour heuristic's turn
+/// term, a cell where every allowed step turns, so none is charged for it.
+pub fn notes(params: &Params, entered: bool, candidates: &[Candidate]) -> Vec<String> {
+    let mut out = Vec::new();
+    let largest = |f: fn(&Candidate) -> f64| candidates.iter().map(f).fold(0.0, f64::max);
+    let factors = [
+        ("η^β", "η", "β", params.beta, largest(|c| c.eta_beta)),
+        ("τ^α", "τ", "α", params.alpha, largest(|c| c.tau_alpha)),
+    ];
+    for (factor, base, exponent, value, top) in factors {
+        if !candidates.is_empty() && value > 1.0 && top > 0.0 && top < TINY_FACTOR {
+            out.push(format!(
+                "Every {factor} here is tiny (at most {top:.2e}) because {base}, below 1, is raised \
+                 to {exponent} = {value}: the tiny scale cancels, since each chance is a weight over \
+                 the sum of the weights."
+            ));
+        }
+    }
+    let detour_turns = params.turn_heuristic && params.detour_heuristic && !params.field_heuristic;
+    if detour_turns
+        && entered
+        && !candidates.is_empty()
+        && candidates.iter().all(|c| c.heading_change.is_some_and(|t| t > 0))
+    {
+        out.push(
+            "Every allowed step turns here (none goes on in the ant's heading), so none is \
+             charged for its turn: extra_ij is 0 for each."
+                .into(),
+        );
+    }
+    out
+}
+
 /// Which `eta` the ants use (docs/algorithm.md).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Heuristic {
@@ -467,6 +516,8 @@ pub fn formula(colony: &Colony) -> Formula {
     let regret = "regret_ij = c(i, j) + D(j) - D(i)";
     let dw = p.detour_weight;
     let detour = "detour_ij = c(i, j) + h(j) - h(i), h the octile distance to G";
+    let extra_own = "extra_ij = turn_ij - min over s in A(i) of turn_is";
+    let extra_field = "extra_ij = turn_ij + Tn(j) - min over s in A(i) of the same";
     // Writing to a String cannot fail.
     let _ = match heuristic {
         Heuristic::Distance => write!(text, "eta_ij = 1 / d(j, G) {goal}"),
@@ -477,12 +528,12 @@ pub fn formula(colony: &Colony) -> Formula {
         Heuristic::Detour => write!(text, "eta_ij = 1 / (1 + {dw} * detour_ij), {detour}"),
         Heuristic::DetourTurns => write!(
             text,
-            "eta_ij = 1 / (1 + {dw} * detour_ij + {w} * extra_ij), {detour}, extra_ij = 1 for a turn (0 when every step turns)"
+            "eta_ij = 1 / (1 + {dw} * detour_ij + {w} * extra_ij), {detour}, {extra_own}"
         ),
         Heuristic::Field => write!(text, "eta_ij = 1 / (1 + regret_ij), {regret}"),
         Heuristic::FieldTurns => write!(
             text,
-            "eta_ij = 1 / (1 + regret_ij + {w} * extra_ij), {regret}"
+            "eta_ij = 1 / (1 + regret_ij + {w} * extra_ij), {regret}, {extra_field}"
         ),
     };
     Formula {
@@ -502,7 +553,7 @@ pub fn formula(colony: &Colony) -> Formula {
 }
 
 /// The terms the formulas use, each with what it means, for a reader who has not seen them.
-const TERMS: [(&str, &str); 13] = [
+const TERMS: [(&str, &str); 15] = [
     ("p(i->j)", "the chance that the ant on cell i steps to cell j"),
     ("tau_j", "the pheromone on cell j (raised to alpha, the pheromone exponent)"),
     ("eta_ij", "the heuristic of the step from i to j: how good it looks before any pheromone (raised to beta)"),
@@ -513,7 +564,9 @@ const TERMS: [(&str, &str); 13] = [
     ("detour_ij", "what the step adds to the way to G against the octile distance (0 on a straight way there)"),
     ("c(i, j)", "the step's length: 1 straight, sqrt 2 diagonal"),
     ("h(j)", "the octile distance from j to G, which ignores walls"),
-    ("extra_ij", "1 when the step turns, else 0"),
+    ("extra_ij", "the turns the step costs beyond the allowed step that costs fewest: 0 for every step when all of them turn"),
+    ("turn_ij", "1 when the step changes the ant's heading, else 0 (0 on the first step)"),
+    ("Tn(j)", "the fewest turns left from j to the goal along shortest moves, arriving by this step (the oracle)"),
     ("regret_ij", "what the step gives away against a shortest path, read from the exact distance field (the oracle)"),
     ("D(j)", "the exact distance from j to G round the walls: an exact search's result (the oracle)"),
 ];

@@ -177,8 +177,29 @@ pub fn formula(f: &Formula) -> Vec<Node> {
             (over(den), Some(against("regret", "D")))
         }
     };
+    // The turn term's own line: the step's turns less the fewest any allowed step has.
+    let extra = |field: bool| {
+        let mut parts = vec![sub("extra", "ij"), mo("="), sub("turn", "ij")];
+        if field {
+            parts.extend([mo("+"), call("Tn", &["j"])]);
+        }
+        parts.extend([
+            mo("−"),
+            el(
+                "munder",
+                vec![mi("min"), row(vec![mi("s"), mo("∈"), call("A", &["i"])])],
+            ),
+            text(" (the same for s)"),
+        ]);
+        block(vec![row(parts)])
+    };
     let mut blocks = vec![choice, second];
     blocks.extend(definition.map(|d| block(vec![d])));
+    match f.heuristic {
+        Heuristic::DetourTurns => blocks.push(extra(false)),
+        Heuristic::FieldTurns => blocks.push(extra(true)),
+        _ => {}
+    }
     blocks
 }
 
@@ -197,6 +218,8 @@ pub fn term(term: &str) -> Option<Node> {
         "c(i, j)" => call("c", &["i", "j"]),
         "h(j)" => call("h", &["j"]),
         "extra_ij" => sub("extra", "ij"),
+        "turn_ij" => sub("turn", "ij"),
+        "Tn(j)" => call("Tn", &["j"]),
         "regret_ij" => sub("regret", "ij"),
         "D(j)" => call("D", &["j"]),
         _ => return None,
@@ -238,18 +261,19 @@ mod tests {
                 Params::default(),
                 vec!["<mn>0.25</mn>", "<mn>0.3</mn>", "detour"],
             ),
-            (oracle, vec!["regret", "<mi>D</mi>"]),
+            (oracle, vec!["regret", "<mi>D</mi>", "Tn"]),
             (paper, vec!["<mn>45</mn>", "θ"]),
         ] {
             let f = formula_of(params);
             let blocks = formula(&f);
-            let defined = matches!(f.heuristic, Heuristic::Distance | Heuristic::DistanceTurns);
-            assert_eq!(
-                blocks.len(),
-                if defined { 2 } else { 3 },
-                "{:?}",
-                f.heuristic
-            );
+            // The distance forms have no term of their own; the detour and field forms
+            // define theirs, and with turns `extra` too.
+            let lines = match f.heuristic {
+                Heuristic::Distance | Heuristic::DistanceTurns => 2,
+                Heuristic::Detour | Heuristic::Field => 3,
+                Heuristic::DetourTurns | Heuristic::FieldTurns => 4,
+            };
+            assert_eq!(blocks.len(), lines, "{:?}", f.heuristic);
             let m: String = blocks.iter().map(Node::markup).collect();
             assert!(
                 blocks.iter().all(|b| matches!(b, Node::El("math", _))),

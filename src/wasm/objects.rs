@@ -89,6 +89,7 @@ pub(super) fn move_object(m: &explain::Move) -> Object {
             set(&co, "tau", c.tau);
             set(&co, "tauAlpha", c.tau_alpha);
             set(&co, "etaBeta", c.eta_beta);
+            set(&co, "headingChange", opt_u32(c.heading_change));
             set(&co, "turn", opt_u32(c.turn));
             set(&co, "regret", opt_num(c.regret));
             set(&co, "weight", c.weight);
@@ -110,6 +111,8 @@ pub(super) fn move_object(m: &explain::Move) -> Object {
     set(&o, "draw", draw);
     set(&o, "next", opt_u32(m.next));
     set(&o, "last", m.kind.is_last());
+    let notes: Array = m.notes.iter().map(|n| JsValue::from_str(n)).collect();
+    set(&o, "notes", notes);
     o
 }
 

@@ -218,7 +218,9 @@ export interface ExplainCandidate {
     tau: number;
     tauAlpha: number;
     etaBeta: number;
-    /** The turn term in eta (turn-aware heuristic only): theta / 45deg with the distance heuristic, extra turns with the field heuristic. */
+    /** The step's heading change against the heading the ant came by, in 45-degree units (0..4); null on the start cell. */
+    headingChange: number | null;
+    /** The turn term in eta (turn-aware heuristic only): theta / 45deg with the distance heuristic, extra (the turns beyond the allowed step turning least) with the detour and field heuristics. */
     turn: number | null;
     /** The length the step gives away (field heuristic only). */
     regret: number | null;
@@ -266,6 +268,8 @@ export interface ExplainedMove {
     next: number | null;
     /** Whether the walk ends with this move. */
     last: boolean;
+    /** What the numbers would not say on their own, in words: a factor tiny on every candidate because of its exponent, every allowed step turning. */
+    notes: string[];
 }
 
 /** The choice rule with the colony's values (`explainFormula()`). */

@@ -61,9 +61,14 @@ export class ExplainPanel {
     this.what = el('p', { id: 'explain-what' });
     this.formula = el('div', { id: 'explain-formula', className: 'formula' });
     this.terms = el('dl', { id: 'explain-terms', className: 'terms' });
+    // What the numbers alone would not say (from Rust, `explain::notes`): a factor tiny on
+    // every candidate because of its exponent, a cell where every allowed step turns.
+    this.notes = el('ul', { id: 'explain-notes', className: 'notes' });
+    this.notes.dataset.testid = 'explain-notes';
     this.rows = el('tbody', { id: 'explain-rows' });
     this.rows.dataset.testid = 'explain-rows';
     const head = el('tr', {}, ...['Cell (x, y)', 'Step cost', 'Pheromone τ^α', 'Heuristic η^β', 'Turn term', 'Weight τ^α·η^β', 'Chance p(i→j)'].map((t) => el('th', { scope: 'col' }, t)));
+    head.children[4].title = 'The turn term inside η (the turn-aware heuristic only), and in brackets the step\'s own heading change against the way the ant came in.';
     head.children[1].title = 'What the step adds to the path: its length (1, or √2 for a diagonal) times the terrain cost of the cell it enters (1 on plain ground).';
     this.table = el('table', { className: 'explain-table' }, el('thead', {}, head), this.rows);
     this.wheel = el('div', { id: 'explain-wheel', className: 'wheel', role: 'img' });
@@ -75,7 +80,7 @@ export class ExplainPanel {
     this.close.dataset.testid = 'explain-close';
     this.next.addEventListener('click', () => this.step());
     this.close.addEventListener('click', () => this.hide());
-    p.append(this.title, this.what, this.table, this.wheel, this.drawText, this.formula, el('p', { className: 'muted' }, 'where'), this.terms, el('div', { className: 'buttons' }, this.next, this.close));
+    p.append(this.title, this.what, this.notes, this.table, this.wheel, this.drawText, this.formula, el('p', { className: 'muted' }, 'where'), this.terms, el('div', { className: 'buttons' }, this.next, this.close));
   }
 
   get open() { return !this.panel.hidden; }
@@ -166,8 +171,11 @@ export class ExplainPanel {
         tr.dataset.picked = 'true';
         tr.className = 'picked';
       }
+      const turned = c.headingChange == null ? '' : ` (${c.headingChange * 45}°)`;
+      const turn = c.turn == null ? `–${turned}` : `${fmt(c.turn, 3)}${turned}`;
+      tr.dataset.turn = c.turn == null ? '' : String(c.turn);
       const stepCost = c.cost > 1 ? `${c.stepCost.toFixed(2)} (×${c.cost})` : c.stepCost.toFixed(2);
-      for (const v of [`(${c.x}, ${c.y})${c.picked ? ' ← picked' : ''}`, stepCost, fmt(c.tauAlpha), fmt(c.etaBeta), c.turn == null ? '–' : fmt(c.turn, 3), fmt(c.weight), c.p.toFixed(4)]) {
+      for (const v of [`(${c.x}, ${c.y})${c.picked ? ' ← picked' : ''}`, stepCost, fmt(c.tauAlpha), fmt(c.etaBeta), turn, fmt(c.weight), c.p.toFixed(4)]) {
         const td = document.createElement('td');
         td.textContent = v;
         tr.append(td);
@@ -175,6 +183,8 @@ export class ExplainPanel {
       return tr;
     });
     this.rows.replaceChildren(...rows);
+    this.notes.replaceChildren(...(m.notes || []).map((n) => Object.assign(document.createElement('li'), { textContent: n })));
+    this.notes.hidden = !this.notes.children.length;
     this.table.hidden = !rows.length;
     // The roulette wheel as a bar: one slice per candidate, as wide as its probability, and
     // a mark where the number drawn fell.
