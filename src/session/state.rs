@@ -238,6 +238,14 @@ impl Session {
         })
     }
 
+    /// Ends the run, if one is on: the colonies, their pheromone, paths and edit records are
+    /// dropped, so every view shows the map alone and the next step starts a fresh run. A
+    /// caller whose run is over when the map changes (a page after a finished run) ends it
+    /// here, or the views would show the old run on the new map.
+    pub fn end_run(&mut self) {
+        self.drop_run();
+    }
+
     /// No run: the next step starts one.
     fn drop_run(&mut self) {
         self.colonies.clear();
@@ -1047,6 +1055,25 @@ mod tests {
         })
         .unwrap();
         assert_eq!(p.step().unwrap().iteration, 1);
+    }
+
+    /// Ending a run drops what the views show (pheromone, paths, edits), keeps the map,
+    /// and the next step starts a fresh run on it.
+    #[test]
+    fn an_ended_run_leaves_the_map_alone() {
+        let mut p = Session::comparison(10, 10).unwrap();
+        p.step_many(5).unwrap();
+        p.set_cell(5, 5, true).unwrap();
+        p.apply_edits().unwrap();
+        assert!(p.colony().is_some() && !p.edits().is_empty());
+        p.set_cell(4, 4, true).unwrap();
+        p.end_run();
+        assert!(p.colony().is_none() && p.edits().is_empty() && p.last_stats().is_empty());
+        assert!(!p.grid().free(4, 4) && !p.grid().free(5, 5), "the map stays");
+        let st = p.step().unwrap();
+        assert_eq!(st.iteration, 1, "a fresh run");
+        let best = p.colony().unwrap().best_path();
+        assert!(best.iter().all(|&i| p.grid().free_index(i)));
     }
 
     /// A map with a wall of random gaps, for the session tests.

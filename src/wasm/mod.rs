@@ -707,6 +707,13 @@ impl Planner {
         self.s.reset().map_err(throw)
     }
 
+    /// Ends the run, if one is on (`hasColony` becomes false): the pheromone, paths and edit
+    /// records go, the views show the map alone and the next step starts a fresh run.
+    #[wasm_bindgen(js_name = endRun)]
+    pub fn end_run(&mut self) {
+        self.s.end_run();
+    }
+
     /// One iteration of every board; the stats of the last board. After a new map or new
     /// parameters the run restarts at iteration 1; after painting it goes on.
     #[wasm_bindgen(unchecked_return_type = "StepStats")]

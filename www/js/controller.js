@@ -323,7 +323,9 @@ export class Controller {
 
   /** The stroke changed the map. */
   strokeChanged() {
-    if (!this.strokeFrom) this.world.clearRun();
+    // A stroke outside a run (idle, or after the run's last iteration) ends what is left
+    // of the old run, in Rust too: its best path may cross the new wall.
+    if (!this.strokeFrom) this.world.endRun();
     this.view.invalidate();
   }
 
@@ -364,7 +366,7 @@ export class Controller {
 
   /** After a change of map or endpoints with no run on: the next run starts fresh. */
   editedFresh(what) {
-    this.world.clearRun();
+    this.world.endRun();
     this.mapChanged(`${what}.`);
   }
 

@@ -76,6 +76,16 @@ export class World {
     this.jpsSmoothed = null;
   }
 
+  /**
+   * The run is over for good (the map changed with no run going on, or after its last
+   * iteration): Rust drops the colonies too, so the boards show the map alone and no best
+   * path, pheromone or recovery of the old run is drawn over the changed map.
+   */
+  endRun() {
+    this.planner.endRun();
+    this.clearRun();
+  }
+
   width() { return this.planner.width; }
   height() { return this.planner.height; }
   start() { return Array.from(this.planner.start()); }
