@@ -9,8 +9,8 @@ mod common;
 
 use std::collections::HashSet;
 
-use jpiaco::colony::explain::{self,
-    explain_ant, explain_at, explain_move, formula, DeadEndCause, Move, MoveKind,
+use jpiaco::colony::explain::{
+    self, explain_ant, explain_at, explain_move, formula, DeadEndCause, Move, MoveKind,
 };
 use jpiaco::colony::power::pow;
 use jpiaco::grid::generate;
@@ -445,7 +445,10 @@ fn check_terms(
         assert_eq!(c.weight, c.tau_alpha * c.eta_beta, "{what}: the weight");
     }
     // The notes say what the numbers hide: a tiny factor, every step turning.
-    let tiny = m.candidates.iter().all(|c| c.eta_beta < explain::TINY_FACTOR);
+    let tiny = m
+        .candidates
+        .iter()
+        .all(|c| c.eta_beta < explain::TINY_FACTOR);
     assert_eq!(
         m.notes.iter().any(|n| n.contains("η^β here is tiny")),
         p.beta > 1.0 && !m.candidates.is_empty() && tiny,
@@ -454,7 +457,9 @@ fn check_terms(
     );
     let all_turn = !m.candidates.is_empty() && steps.iter().all(|s| s.0 == 1);
     assert_eq!(
-        m.notes.iter().any(|n| n.contains("Every allowed step turns")),
+        m.notes
+            .iter()
+            .any(|n| n.contains("Every allowed step turns")),
         all_turn && p.turn_heuristic && p.detour_heuristic && !p.field_heuristic,
         "{what}: {:?}",
         m.notes
@@ -528,8 +533,11 @@ fn every_term_matches_its_definition() {
                     let heuristic = formula(&c).heuristic.name();
                     for a in 0..c.ant_arrived().len() as u32 {
                         for m in explain_ant(&c, a).unwrap() {
-                            let what =
-                                format!("{name} {} {form} seed {seed}, ant {a}, move {}", rule.name(), m.index);
+                            let what = format!(
+                                "{name} {} {form} seed {seed}, ant {a}, move {}",
+                                rule.name(),
+                                m.index
+                            );
                             let n = check_terms(&m, &p, grid, &defs, &tn, &what);
                             *checked.entry(heuristic).or_insert(0usize) += n;
                             if heuristic == "detourTurns"
@@ -545,7 +553,14 @@ fn every_term_matches_its_definition() {
             }
         }
     }
-    for h in ["distance", "distanceTurns", "detour", "detourTurns", "field", "fieldTurns"] {
+    for h in [
+        "distance",
+        "distanceTurns",
+        "detour",
+        "detourTurns",
+        "field",
+        "fieldTurns",
+    ] {
         assert!(
             checked.get(h).copied().unwrap_or(0) > 1000,
             "few candidates of {h}: {checked:?}"
@@ -564,15 +579,39 @@ fn the_turn_term_after_a_blocked_diagonal_and_the_tiny_scale_are_said() {
     let mut c = Colony::new(grid.clone(), start, goal, Params::default()).unwrap();
     c.step_many(WARM_ITERATIONS);
     let m = explain_move(&c, 0, 5).unwrap();
-    assert_eq!((m.x, m.y, m.heading), (5, 2, Some(1)), "a south-east step in");
+    assert_eq!(
+        (m.x, m.y, m.heading),
+        (5, 2, Some(1)),
+        "a south-east step in"
+    );
     assert!(m.candidates.iter().all(|k| k.turn == Some(0)), "{m:?}");
-    let changes: Vec<u32> = m.candidates.iter().filter_map(|k| k.heading_change).collect();
+    let changes: Vec<u32> = m
+        .candidates
+        .iter()
+        .filter_map(|k| k.heading_change)
+        .collect();
     assert_eq!(changes, [1, 2, 3, 3], "45, 90, 135 and 135 degrees");
-    assert!(m.notes.iter().any(|n| n.contains("Every allowed step turns")), "{:?}", m.notes);
-    let mut c = Colony::new(grid, start, goal, jpiaco::colony::paper_form(&Params::default())).unwrap();
+    assert!(
+        m.notes
+            .iter()
+            .any(|n| n.contains("Every allowed step turns")),
+        "{:?}",
+        m.notes
+    );
+    let mut c = Colony::new(
+        grid,
+        start,
+        goal,
+        jpiaco::colony::paper_form(&Params::default()),
+    )
+    .unwrap();
     c.step_many(WARM_ITERATIONS);
     let m = explain_move(&c, 0, 0).unwrap();
     assert!(m.candidates.iter().all(|k| k.eta_beta < 1e-9), "{m:?}");
-    let note = m.notes.iter().find(|n| n.contains("η^β")).expect("a note on eta^beta");
+    let note = m
+        .notes
+        .iter()
+        .find(|n| n.contains("η^β"))
+        .expect("a note on eta^beta");
     assert!(note.contains("β = 7"), "{note}");
 }

@@ -35,9 +35,9 @@ use std::fmt::Write as _;
 pub use crate::colony::DeadEndCause;
 
 use crate::colony::params::DeadEnd;
+use crate::colony::params::Params;
 use crate::colony::{chance, At, Choice, Factors, Outcome, Watch};
 use crate::error::Error;
-use crate::colony::params::Params;
 use crate::grid::{step_cost, turn_units, Rule};
 use crate::Colony;
 
@@ -424,7 +424,9 @@ pub fn notes(params: &Params, entered: bool, candidates: &[Candidate]) -> Vec<St
     if detour_turns
         && entered
         && !candidates.is_empty()
-        && candidates.iter().all(|c| c.heading_change.is_some_and(|t| t > 0))
+        && candidates
+            .iter()
+            .all(|c| c.heading_change.is_some_and(|t| t > 0))
     {
         out.push(
             "Every allowed step turns here (none goes on in the ant's heading), so none is \

@@ -1069,7 +1069,10 @@ mod tests {
         p.set_cell(4, 4, true).unwrap();
         p.end_run();
         assert!(p.colony().is_none() && p.edits().is_empty() && p.last_stats().is_empty());
-        assert!(!p.grid().free(4, 4) && !p.grid().free(5, 5), "the map stays");
+        assert!(
+            !p.grid().free(4, 4) && !p.grid().free(5, 5),
+            "the map stays"
+        );
         let st = p.step().unwrap();
         assert_eq!(st.iteration, 1, "a fresh run");
         let best = p.colony().unwrap().best_path();

@@ -207,7 +207,8 @@ export class ExplainPanel {
     } else {
       this.drawText.textContent = m.kind === 'backtrack' ? `It steps back to (${m.next % this.world.width()}, ${Math.floor(m.next / this.world.width())}).` : '';
     }
-    this.next.disabled = !!m.last;
+    // Unavailable, not disabled, so the focus stays on it after the walk's last move.
+    this.next.setAttribute('aria-disabled', String(!!m.last));
     this.onChange();
   }
 

@@ -6,8 +6,20 @@
 import { attachPointer } from './pointer.js';
 import { $ } from './view.js';
 
-/** Where Space, S, → and R are the field's own keys, not the run's. */
-const TYPING = new Set(['INPUT', 'SELECT', 'TEXTAREA']);
+/** Fields whose own keys S, → and R are (typing, a slider's arrows, a list). */
+const FIELDS = new Set(['INPUT', 'SELECT', 'TEXTAREA']);
+/**
+ * The fields that take Space themselves: text fields (typing), lists and check boxes (whose
+ * only key Space is). Anywhere else (a board, a button, a slider, the page) Space plays and
+ * pauses.
+ */
+const SPACE_INPUTS = new Set(['text', 'number', 'search', 'email', 'url', 'tel', 'password', 'checkbox', 'radio', 'file']);
+const ownsKey = (el, key) => {
+  if (!el) return false;
+  if (el.isContentEditable) return true;
+  if (key !== ' ') return FIELDS.has(el.tagName);
+  return el.tagName === 'SELECT' || el.tagName === 'TEXTAREA' || (el.tagName === 'INPUT' && SPACE_INPUTS.has(el.type));
+};
 
 export function bindPanel({ world, view, controller, files, lesson, variants }) {
   const click = (id, f) => { const el = $(id); if (el) el.addEventListener('click', f); };
@@ -24,10 +36,12 @@ export function bindPanel({ world, view, controller, files, lesson, variants }) 
       controller.send(ev.key === 'y' || ev.shiftKey ? 'redo' : 'undo');
       return;
     }
-    if (ev.target && TYPING.has(ev.target.tagName)) return;
+    if (ownsKey(ev.target, ev.key)) return;
     const event = { ' ': 'toggle', s: 'step', S: 'step', ArrowRight: 'step', r: 'reset', R: 'reset' }[ev.key];
     if (!event) return;
     ev.preventDefault();
+    // A held Space would play and pause at the key's repeat rate.
+    if (ev.repeat && event === 'toggle') return;
     controller.send(event);
   });
   $('speed').addEventListener('input', () => { view.showSpeed(); controller.speedChanged(); });
@@ -44,7 +58,7 @@ export function bindPanel({ world, view, controller, files, lesson, variants }) 
     end: () => controller.strokeEnded(),
     error: (e) => view.alerts.raise('error', e.message),
     pick: (x, y) => controller.send('pick', name, x, y),
-    hover: (x, y) => view.showCell(name, x, y),
+    hover: (x, y, note) => view.showCell(name, x, y, note),
     redraw: () => view.invalidate(),
   });
   for (const name of world.names) attachPointer(view.boards[name], world, hooks(name));

@@ -4,7 +4,9 @@
 // that marker. Consecutive pointer positions are joined by paintLine, so a fast drag
 // leaves no gaps. While `hooks.pick` takes a click (the "Explain a move" panel is open), a
 // press picks the cell instead of painting. From the keyboard, a focused board has a cursor
-// cell: the arrow keys move it, Enter (or Space) toggles its wall as a one-cell stroke.
+// cell: the arrow keys move it, Enter toggles its wall as a one-cell stroke; Enter on S or G
+// picks the marker up, the arrows carry it, Enter puts it down (a one-move stroke, undone as
+// one) and Escape puts it back. Space stays the page's play / pause.
 
 export function attachPointer(board, world, hooks) {
   const canvas = board.canvas;
@@ -57,27 +59,68 @@ export function attachPointer(board, world, hooks) {
   });
   canvas.addEventListener('blur', () => {
     board.cursor = null;
+    board.carrying = null;
     hooks.redraw();
   });
   const MOVES = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+  const LETTER = { start: 'S', goal: 'G' };
+  /** The cursor's readout, with what a carried marker would do there. */
+  const readout = (x, y) => {
+    const m = board.carrying;
+    if (!m) return hooks.hover(x, y);
+    const free = world.cells()[y * world.width() + x] === 0;
+    hooks.hover(x, y, free
+      ? `Carrying ${LETTER[m]}: Enter puts it down here, Escape puts it back.`
+      : `Carrying ${LETTER[m]}: it cannot go on a wall; move it with the arrow keys, Escape puts it back.`);
+  };
   canvas.addEventListener('keydown', (ev) => {
     const move = MOVES[ev.key];
-    if (!move && ev.key !== 'Enter' && ev.key !== ' ') return;
-    // The board's own keys: not the page's (→ steps the run, Space plays) while it has focus.
+    if (ev.key === 'Escape' && board.carrying) {
+      const m = board.carrying;
+      board.carrying = null;
+      ev.preventDefault();
+      ev.stopPropagation();
+      hooks.hover(...(board.cursor || world.start()), `${LETTER[m]} stays where it was.`);
+      hooks.redraw();
+      return;
+    }
+    if (!move && ev.key !== 'Enter') return;
+    // The board's own keys: not the page's (→ steps the run) while it has focus. Space is
+    // left to the page: it plays and pauses wherever the focus is.
     ev.preventDefault();
     ev.stopPropagation();
     const [x, y] = board.cursor || world.start();
     if (move) {
       const step = ev.shiftKey ? 5 : 1;
       board.cursor = [Math.min(Math.max(x + move[0] * step, 0), world.width() - 1), Math.min(Math.max(y + move[1] * step, 0), world.height() - 1)];
-      hooks.hover(...board.cursor);
+      readout(...board.cursor);
       hooks.redraw();
       return;
     }
     if (hooks.pick && hooks.pick(x, y)) return;
+    if (board.carrying) {
+      // Put the marker down: one move of it, a stroke of its own (undone as one).
+      if (world.cells()[y * world.width() + x] !== 0) { readout(x, y); return; }
+      mode = board.carrying;
+      board.carrying = null;
+      hooks.begin(mode);
+      last = null;
+      apply([x, y]);
+      const was = mode;
+      mode = null;
+      hooks.end(was);
+      hooks.hover(x, y, `${LETTER[was]} put down at (${x}, ${y}).`);
+      hooks.redraw();
+      return;
+    }
     const [sx, sy] = world.start();
     const [gx, gy] = world.goal();
-    if ((x === sx && y === sy) || (x === gx && y === gy)) return;
+    if ((x === sx && y === sy) || (x === gx && y === gy)) {
+      board.carrying = x === sx && y === sy ? 'start' : 'goal';
+      hooks.hover(x, y, `Picked up ${LETTER[board.carrying]}: the arrow keys carry it, Enter puts it down, Escape puts it back.`);
+      hooks.redraw();
+      return;
+    }
     mode = strokeMode(x, y);
     hooks.begin(mode);
     last = null;

@@ -27,9 +27,9 @@ const ANT_LINE_MIN_CELL_PX = 6;
  * 256x256 map) cost a third of the frame in a browser without a GPU.
  */
 const BEST_LINE_MIN_CELL_PX = 3;
-/** The seeded cells and the cells the exact search looked at (A* on terrain: most of the map). */
+/** The seeded cells and the cells the exact search generated (A* on terrain: most of the map). */
 const SEEDED = [120, 60, 200];
-const LOOKED_AT = [150, 110, 230];
+const GENERATED = [150, 110, 230];
 /** The best path's blue. */
 const BEST = [31, 95, 214];
 const BEST32 = rgba32(BEST);
@@ -51,7 +51,7 @@ const TERRAIN_ALPHA = Array.from({ length: 10 }, (_, c) => (c < 2 ? 0 : 0.2 + 0.
  * Blends colour `rgb` at opacity `a` into the pixels `cells[from..to)` of `data` (RGBA
  * bytes), its factors worked out once: an ant's walk (on a 256x256 map the classic
  * colony's lost ants walk a hundred thousand cells an iteration), the seeded cells, the
- * cells the exact search looked at (A* on a map with terrain: most of it).
+ * cells the exact search generated (A* on a map with terrain: most of it).
  */
 function tintRun(data, cells, from, to, [r, g, b], a) {
   const keep = 1 - a;
@@ -155,6 +155,8 @@ export class Board {
     this.h = 0;
     /** The keyboard cursor's cell ([x, y]) while the board has focus, else null. */
     this.cursor = null;
+    /** The marker picked up by keyboard and carried by the cursor ('start' or 'goal'), else null. */
+    this.carrying = null;
   }
 
   /**
@@ -248,7 +250,7 @@ export class Board {
       // not one canvas call each (a 512x512 map generates tens of thousands).
       const seeds = planner.seedCells();
       tintRun(data, seeds, 0, seeds.length, SEEDED, 0.45);
-      if (jps && jps.found) tintRun(data, jps.generated, 0, jps.generated.length, LOOKED_AT, 0.5);
+      if (jps && jps.found) tintRun(data, jps.generated, 0, jps.generated.length, GENERATED, 0.5);
     }
     const antPixels = layers.ants && this.cell < ANT_LINE_MIN_CELL_PX;
     if (antPixels) {
@@ -303,6 +305,14 @@ export class Board {
     const [gx, gy] = planner.goal();
     this.marker(sx, sy, '#1b8a3a', 'S');
     this.marker(gx, gy, '#c0392b', 'G');
+    if (this.cursor && this.carrying) {
+      // A marker picked up by keyboard (pointer.js) shows, faded, where Enter would put it.
+      const [x, y] = this.cursor;
+      ctx.globalAlpha = 0.55;
+      if (this.carrying === 'start') this.marker(x, y, '#1b8a3a', 'S');
+      else this.marker(x, y, '#c0392b', 'G');
+      ctx.globalAlpha = 1;
+    }
     if (this.cursor) {
       // The keyboard cursor: a dark frame with a white casing, at least 8 CSS px.
       const c = this.cell;

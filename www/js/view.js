@@ -19,7 +19,12 @@ export const plural = (n, noun) => `${n} ${noun}${n === 1 ? '' : 's'}`;
 /** The speed slider's top position means "as fast as the machine allows". */
 const SPEED_MAX_POSITION = 61;
 const UNREACHABLE = 'Goal unreachable: no path joins S and G. Erase a wall or move a marker.';
-/** The run controls whose `disabled` follows the state machine. */
+/**
+ * The run controls whose availability follows the state machine. They are marked
+ * `aria-disabled`, not `disabled`: a disabled button drops the focus to the page, so Enter
+ * on Play would leave the keyboard user nowhere; an unavailable one keeps it, and a press
+ * does nothing (the controller ignores what the state does not handle).
+ */
 const RUN_BUTTONS = ['play', 'pause', 'step', 'reset'];
 const LAYERS = { pheromone: 'layer-pheromone', jps: 'layer-jps', ants: 'layer-ants', best: 'layer-best', smooth: 'layer-smooth' };
 
@@ -54,6 +59,8 @@ export class View {
   setStatus(text, kind = 'info') {
     const el = $('status');
     el.textContent = text;
+    // The line shows a fixed number of lines (style.css): the whole text on hover.
+    el.title = text;
     el.className = kind;
   }
 
@@ -61,13 +68,14 @@ export class View {
   showState(state, allowed) {
     $('state').textContent = state;
     $('state').dataset.state = state;
-    for (const b of RUN_BUTTONS) $(b).disabled = !allowed(b);
+    for (const b of RUN_BUTTONS) $(b).setAttribute('aria-disabled', String(!allowed(b)));
     this.invalidate();
   }
 
   showHistory(canUndo, canRedo) {
-    $('undo').disabled = !canUndo;
-    $('redo').disabled = !canRedo;
+    // As the run controls: unavailable, not disabled, so the focus stays on the button pressed.
+    $('undo').setAttribute('aria-disabled', String(!canUndo));
+    $('redo').setAttribute('aria-disabled', String(!canRedo));
   }
 
   /** Iterations per second from the slider; Infinity at its top ("max"). */
@@ -144,7 +152,7 @@ export class View {
   }
 
   /** The cell under the pointer or the keyboard cursor, in words: its coordinates and what it is. */
-  showCell(name, x, y) {
+  showCell(name, x, y, note = '') {
     const w = this.world;
     const [sx, sy] = w.start();
     const [gx, gy] = w.goal();
@@ -152,7 +160,7 @@ export class View {
     const costs = w.costs();
     const cost = costs && costs[i] > 1 ? `, terrain of cost ${costs[i]} (a step into it costs ${costs[i]} times its length)` : '';
     const what = (x === sx && y === sy ? 'the start S' : x === gx && y === gy ? 'the goal G' : w.cells()[i] ? 'a wall' : 'free') + cost;
-    $('cell-info').textContent = `${name === 'aco' ? 'Classic ACO' : 'JPIACO'} board, cell (${x}, ${y}): ${what}. x runs 0 to ${w.width() - 1} left to right, y 0 to ${w.height() - 1} top to bottom.`;
+    $('cell-info').textContent = `${name === 'aco' ? 'Classic ACO' : 'JPIACO'} board, cell (${x}, ${y}): ${what}. x runs 0 to ${w.width() - 1} left to right, y 0 to ${w.height() - 1} top to bottom.${note ? ` ${note}` : ''}`;
   }
 
   /** The size fields show the map loaded (they are also the size of the next generated one). */
@@ -200,7 +208,7 @@ export class View {
     $('optimal-length').textContent = opt == null ? '-' : opt.toFixed(4);
     $('fewest-turns').textContent = opt == null || world.fewestTurns == null ? '-' : String(world.fewestTurns);
     const r = world.jps;
-    $('jps-info').textContent = r && r.found ? `(the ${exactName(r)} path has ${r.turns} turns; ${r.expanded} nodes expanded)` : '';
+    $('jps-info').textContent = r && r.found ? `(the ${exactName(r)} path has ${r.turns} turns; ${r.expanded} cells expanded)` : '';
     const recovery = world.recovery;
     for (const name of world.names) {
       const s = world.last[name];
