@@ -330,13 +330,10 @@ impl Definitions {
         let mut exact = vec![f64::INFINITY; n];
         let mut done = vec![false; n];
         exact[goal as usize] = 0.0;
-        loop {
-            let Some(k) = (0..n)
-                .filter(|&k| !done[k] && exact[k].is_finite())
-                .min_by(|&a, &b| exact[a].total_cmp(&exact[b]))
-            else {
-                break;
-            };
+        while let Some(k) = (0..n)
+            .filter(|&k| !done[k] && exact[k].is_finite())
+            .min_by(|&a, &b| exact[a].total_cmp(&exact[b]))
+        {
             done[k] = true;
             for &(i, c) in &into[k] {
                 if exact[k] + c < exact[i as usize] {
