@@ -176,8 +176,9 @@ test('nothing moves when Play is pressed: the boards, the run controls, the stat
   const page = await fresh();
   await setParam(page, 'iterations', SHORT_RUN);
   const boxes = () => page.evaluate(() => Object.fromEntries(['grid', 'grid-aco', 'controls', 'status', 'play', 'stats'].map((id) => {
+    // Page coordinates: the click on Play may scroll the window, which moves nothing.
     const r = document.getElementById(id).getBoundingClientRect();
-    return [id, [r.x, r.y, r.width, r.height].map((v) => Math.round(v * 10) / 10)];
+    return [id, [r.x + scrollX, r.y + scrollY, r.width, r.height].map((v) => Math.round(v * 10) / 10)];
   })));
   const before = await boxes();
   // Every frame from Play to the end of the run, each box against its place before Play
@@ -190,7 +191,7 @@ test('nothing moves when Play is pressed: the boards, the run controls, the stat
       window.statuses.add(document.getElementById('status').textContent);
       for (const id of ids) {
         const r = document.getElementById(id).getBoundingClientRect();
-        const now = [r.x, r.y, r.width, r.height].map((v) => Math.round(v * 10) / 10);
+        const now = [r.x + scrollX, r.y + scrollY, r.width, r.height].map((v) => Math.round(v * 10) / 10);
         if (id !== 'stats' && now.some((v, k) => v !== start[id][k])) window.shifts.push(`${id}: ${start[id]} -> ${now}`);
       }
       if (jpiacoPage.machine.state !== 'finished') requestAnimationFrame(watch);
