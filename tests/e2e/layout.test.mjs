@@ -101,12 +101,14 @@ test('1280x800: boards, Play, the counters and the stats without scrolling; squa
     await assertNoHorizontalScroll(page, `${w}x${h}`);
     for (const s of AT_A_GLANCE) await assertInView(page, s);
   }
-  // A status line long enough to wrap: the header grows, and a tall map's boards (their
-  // height is the limit) shrink to stay in view.
+  // A status line far too long for its lines: the header keeps its height (the line is cut
+  // with an ellipsis, docs/page.md "Messages"), so a tall map's boards stay where they were.
   await page.evaluate(() => jpiacoPage.loadRandom(40, 100, 0.2, 1));
+  const header = () => page.evaluate(() => document.querySelector('header').getBoundingClientRect().height);
+  const tall = await header();
   await page.evaluate(() => { document.querySelector('[data-testid=status]').textContent = 'A long status line. '.repeat(30); });
-  await page.waitForFunction(() => document.querySelector('header').getBoundingClientRect().height > 60);
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  assert.equal(await header(), tall, 'the header kept its height');
   for (const s of AT_A_GLANCE) await assertInView(page, s);
   await assertSquareCells(page, 'after a long status line');
   assert.deepEqual(page.errors, []);

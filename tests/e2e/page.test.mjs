@@ -569,8 +569,9 @@ test('explain a move: the candidates of the chosen cell, probabilities summing t
   }
   assert.ok((await page.textContent('#explain-formula')).includes('p(i'), 'the formula with its values');
   // Typeset: block formulas the browser lays out (MathML: the choice rule, the heuristic and,
-  // for the default detour heuristic, the detour), each term in the same notation.
-  assert.equal(await page.locator('#explain-formula math[display=block]').count(), 3);
+  // for the default detour heuristic with turns, the detour and the turn term), each term in
+  // the same notation.
+  assert.equal(await page.locator('#explain-formula math[display=block]').count(), 4);
   const box = await page.locator('#explain-formula mfrac').first().boundingBox();
   assert.ok(box && box.height > 20, `the fraction is laid out as one: ${JSON.stringify(box)}`);
   const terms = await page.locator('#explain-terms dt').evaluateAll((dts) => dts.map((d) => [d.dataset.term, d.querySelectorAll('math').length]));
@@ -799,9 +800,10 @@ test('the boards from the keyboard: Tab to a board, arrows move a cursor, Enter 
   const at = 20 + target;
   assert.equal(await page.evaluate((i) => jpiacoPage.world.cells()[i], at), 1, 'Enter walls the cell');
   assert.match(await text(page, 'cell-info'), /: a wall\./);
-  await page.keyboard.press(' ');
-  assert.equal(await page.evaluate((i) => jpiacoPage.world.cells()[i], at), 0, 'Space on the board toggles it back');
-  assert.equal(await page.textContent('[data-testid=state]'), 'idle', 'Space on a board does not play');
+  await page.keyboard.press('Enter');
+  assert.equal(await page.evaluate((i) => jpiacoPage.world.cells()[i], at), 0, 'Enter again toggles it back');
+  assert.equal(await page.textContent('[data-testid=state]'), 'idle', 'Enter on a board does not play');
+  // (Space on a board plays and pauses, and paints nothing: state.test.mjs.)
   await page.click('[data-testid=undo]');
   assert.equal(await page.evaluate((i) => jpiacoPage.world.cells()[i], at), 1, 'each toggle is one stroke for undo');
   // The pointer reads a cell too.
