@@ -519,7 +519,7 @@ pub fn formula(colony: &Colony) -> Formula {
     let dw = p.detour_weight;
     let detour = "detour_ij = c(i, j) + h(j) - h(i), h the octile distance to G";
     let extra_own = "extra_ij = turn_ij - min over s in A(i) of turn_is";
-    let extra_field = "extra_ij = turn_ij + Tn(j) - min over s in A(i) of the same";
+    let extra_field = "extra_ij = turn_ij + Tn(j) - min over s in A(i) of (turn_is + Tn(s))";
     // Writing to a String cannot fail.
     let _ = match heuristic {
         Heuristic::Distance => write!(text, "eta_ij = 1 / d(j, G) {goal}"),

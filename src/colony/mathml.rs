@@ -189,8 +189,19 @@ pub fn formula(f: &Formula) -> Vec<Node> {
                 "munder",
                 vec![mi("min"), row(vec![mi("s"), mo("∈"), call("A", &["i"])])],
             ),
-            text(" (the same for s)"),
         ]);
+        // The same terms for each allowed step s instead of j.
+        if field {
+            parts.extend([
+                mo("("),
+                sub("turn", "is"),
+                mo("+"),
+                call("Tn", &["s"]),
+                mo(")"),
+            ]);
+        } else {
+            parts.push(sub("turn", "is"));
+        }
         block(vec![row(parts)])
     };
     let mut blocks = vec![choice, second];

@@ -172,7 +172,7 @@ export class ExplainPanel {
         tr.className = 'picked';
       }
       const turned = c.headingChange == null ? '' : ` (${c.headingChange * 45}°)`;
-      const turn = c.turn == null ? `–${turned}` : `${fmt(c.turn, 3)}${turned}`;
+      const turn = c.turn == null ? `–${turned}` : `${c.turn}${turned}`;
       tr.dataset.turn = c.turn == null ? '' : String(c.turn);
       const stepCost = c.cost > 1 ? `${c.stepCost.toFixed(2)} (×${c.cost})` : c.stepCost.toFixed(2);
       for (const v of [`(${c.x}, ${c.y})${c.picked ? ' ← picked' : ''}`, stepCost, fmt(c.tauAlpha), fmt(c.etaBeta), turn, fmt(c.weight), c.p.toFixed(4)]) {
