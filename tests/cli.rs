@@ -1008,3 +1008,54 @@ fn gen_terrain_writes_costs_in_the_matrix_form_and_refuses_the_map_form() {
     assert!(msg.contains("--format matrix"), "{msg}");
     assert!(bad.stdout.is_empty());
 }
+
+/// A switch flag `compare` would ignore (its rows set the switches) is refused, saying how
+/// to get the row; with the custom variant it is that row, named as the page names it, and
+/// runs the colony Table 2's row with the same switch does.
+#[test]
+fn compare_refuses_a_switch_it_would_ignore_and_runs_it_as_the_custom_variant() {
+    let m = map("classic20.txt");
+    let base = [
+        "compare", &m, "--from", "0,0", "--to", "19,19", "--seeds", "3", "--iters", "30",
+        "--no-timings", "--json",
+    ];
+    fn with<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
+        [base, extra].concat()
+    }
+    fails(&with(&base, &["--jps-seed", "off"]), 2, "--variants custom");
+    fails(
+        &with(&base, &["--variants", "jpiaco", "--turn-weight", "1"]),
+        2,
+        "--turn-weight: compare sets the switches of its rows (each preset's)",
+    );
+    // A setting every row takes is no switch of theirs: still allowed.
+    assert!(jpiaco(&with(&base, &["--variants", "jpiaco", "--beta", "2"])).status.success());
+    let v = json(&jpiaco(&with(&base, &["--variants", "custom,jpiaco", "--jps-seed", "off"])));
+    let rows = v["rows"].as_array().unwrap();
+    let names: Vec<&str> = rows.iter().map(|r| r["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["jpiaco", "custom"]);
+    assert_eq!(rows[1]["label"], "JPIACO, JPS seeding off");
+    assert_eq!(rows[0]["label"], "JPIACO");
+    let table2 = json(&jpiaco(&base));
+    let no_seed = table2["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["name"] == "jpiaco_no_seed")
+        .unwrap()
+        .clone();
+    let strip = |r: &Value| {
+        let mut r = r.clone();
+        let o = r.as_object_mut().unwrap();
+        o.remove("name");
+        o.remove("label");
+        r
+    };
+    assert_eq!(strip(&rows[1]), strip(&no_seed));
+    // The text table names the custom row's colony under it.
+    let out = jpiaco(&[
+        "compare", &m, "--from", "0,0", "--to", "19,19", "--seeds", "1", "--iters", "5",
+        "--variants", "custom", "--jps-seed", "off",
+    ]);
+    assert!(String::from_utf8_lossy(&out.stdout).ends_with("custom: JPIACO, JPS seeding off\n"));
+}

@@ -11,5 +11,6 @@ pub mod variant;
 
 pub use engine::*;
 pub use variant::{
-    comparison, describe, oracle, paper_form, preset, preset_variants, Preset, Variant, PRESETS,
+    change, comparison, describe, oracle, paper_form, preset, preset_variants, variant_names,
+    Preset, Variant, CUSTOM, PRESETS,
 };

@@ -113,9 +113,10 @@ pub fn preset(name: &str, base: &Params) -> Option<Params> {
 
 /// A colony's name for a board's title, a chart's legend or a variant's row, by how it
 /// differs from the defaults: the preset whose switches and switch settings it has ("Classic
-/// ACO", "Paper's JPIACO", "JPIACO"), else "JPIACO" with each such setting it changes ("JPIACO,
-/// JPS seeding off"), then each colony setting that is not the defaults' ("..., beta 2").
-/// The limits of a run (iterations, seed, move budget) are not part of the name.
+/// ACO", "Paper's JPIACO", "JPIACO"), else "JPIACO" or "Classic ACO", whichever it is nearer,
+/// with each such setting it changes ("JPIACO, JPS seeding off", "Classic ACO, JPS seeding
+/// on"), then each colony setting that is not the defaults' ("..., beta 2"). The limits of a
+/// run (iterations, seed, move budget) are not part of the name.
 pub fn describe(p: &Params) -> String {
     let defaults = Params::default();
     let same_group = |a: &Params, b: &Params, group: Group| {
@@ -135,51 +136,107 @@ pub fn describe(p: &Params) -> String {
                 _ => k.short,
             })
     };
-    let mut parts = vec![named.unwrap_or("JPIACO").to_string()];
-    for ((name, v), (_, d)) in p.fields().into_iter().zip(defaults.fields()) {
-        let Some(spec) = spec_of(name) else { continue };
-        let counts = match spec.group {
-            Group::Colony => true,
-            Group::Jpiaco => named.is_none(),
-            Group::Limits => false,
-        };
-        if counts && v != d {
-            parts.push(match v {
-                Value::Bool(on) => format!("{} {}", spec.label, if on { "on" } else { "off" }),
-                Value::Num(x) => format!("{} {x}", spec.label),
-                Value::Str(w) => format!("{} {w}", spec.label),
-                Value::Null => format!("{} auto", spec.label),
-            });
+    // The settings in which `p` differs, in words and in field order: the colony's from
+    // the defaults, and, with no preset's name, the switches' from `base`.
+    let default_fields = defaults.fields();
+    let differences = |base: Option<&Params>| -> Vec<String> {
+        let base_fields = base.map(Params::fields);
+        p.fields()
+            .into_iter()
+            .enumerate()
+            .filter_map(|(i, (name, v))| {
+                let spec = spec_of(name)?;
+                let from = match spec.group {
+                    Group::Colony => &default_fields[i].1,
+                    Group::Jpiaco => &base_fields.as_ref()?[i].1,
+                    Group::Limits => return None,
+                };
+                (&v != from).then(|| setting(spec.label, &v))
+            })
+            .collect()
+    };
+    let parts = match named {
+        Some(name) => std::iter::once(name.to_string()).chain(differences(None)).collect(),
+        None => {
+            let classic = defaults.with_switches(false);
+            let from_jpiaco = differences(Some(&defaults));
+            let from_classic = differences(Some(&classic));
+            let (name, changes) = if from_classic.len() < from_jpiaco.len() {
+                ("Classic ACO", from_classic)
+            } else {
+                ("JPIACO", from_jpiaco)
+            };
+            std::iter::once(name.to_string()).chain(changes).collect::<Vec<_>>()
+        }
+    };
+    parts.join(", ")
+}
+
+/// A setting in the words of [`describe`] and [`change`]: `JPS seeding off`, `beta 2`.
+fn setting(label: &str, v: &Value) -> String {
+    match v {
+        Value::Bool(on) => format!("{label} {}", if *on { "on" } else { "off" }),
+        Value::Num(x) => format!("{label} {x}"),
+        Value::Str(w) => format!("{label} {w}"),
+        Value::Null => format!("{label} auto"),
+    }
+}
+
+/// What changed from parameters `from` to `to`, in [`describe`]'s words: each setting of
+/// `to` that differs from `from` (`"JPS seeding off"`, `"beta 2, seed 5"`), the limits of
+/// a run included (they change its curve); empty when they are the same. The chart's
+/// label for the previous run's curves.
+pub fn change(from: &Params, to: &Params) -> String {
+    let mut parts = Vec::new();
+    for ((name, was), (_, now)) in from.fields().into_iter().zip(to.fields()) {
+        if was != now {
+            parts.push(setting(spec_of(name).map_or(name, |s| s.label), &now));
         }
     }
     parts.join(", ")
 }
 
-/// The presets named in `names` as variants on `base` (the variants view's boards,
-/// `compare --variants`), in [`PRESETS`] order, each named by its preset; an unknown or
-/// repeated name, or none at all, is refused with the names there are.
+/// The variant that is no preset: the parameters as given (the page's current settings,
+/// `jpiaco compare`'s flags), named by [`describe`]. It is listed after the presets.
+pub const CUSTOM: &str = "custom";
+
+/// The names a variants view or `compare --variants` takes: the presets' ([`PRESETS`]),
+/// then [`CUSTOM`].
+pub fn variant_names() -> impl Iterator<Item = &'static str> {
+    PRESETS.iter().map(|p| p.name).chain([CUSTOM])
+}
+
+/// The variants named in `names` on `base` (the variants view's boards, `compare
+/// --variants`), in [`variant_names`] order: each preset named by its preset, and
+/// [`CUSTOM`], `base` itself. An unknown or repeated name, or none at all, is refused with
+/// the names there are.
 pub fn preset_variants<S: AsRef<str>>(names: &[S], base: &Params) -> Result<Vec<Variant>, String> {
-    let known = || PRESETS.map(|p| p.name).join(", ");
+    let known = || variant_names().collect::<Vec<_>>().join(", ");
     if names.is_empty() {
-        return Err(format!("name at least one preset of {}", known()));
+        return Err(format!("name at least one variant of {}", known()));
     }
-    let mut chosen = [false; PRESETS.len()];
+    let all: Vec<&'static str> = variant_names().collect();
+    let mut chosen = vec![false; all.len()];
     for n in names {
         let n = n.as_ref();
-        let Some(i) = PRESETS.iter().position(|p| p.name == n) else {
-            return Err(format!("no preset \"{n}\"; the presets are {}", known()));
+        let Some(i) = all.iter().position(|&p| p == n) else {
+            return Err(format!("no preset \"{n}\"; the variants are {}", known()));
         };
         if std::mem::replace(&mut chosen[i], true) {
-            return Err(format!("preset \"{n}\" is named twice"));
+            return Err(format!("variant \"{n}\" is named twice"));
         }
     }
-    Ok(PRESETS
-        .iter()
+    Ok(all
+        .into_iter()
         .zip(chosen)
         .filter(|(_, on)| *on)
-        .map(|(p, _)| Variant {
-            name: p.name,
-            params: preset(p.name, base).expect("a preset of PRESETS"),
+        .map(|(name, _)| Variant {
+            name,
+            params: if name == CUSTOM {
+                base.clone()
+            } else {
+                preset(name, base).expect("a preset of PRESETS")
+            },
         })
         .collect())
 }
@@ -260,5 +317,47 @@ mod tests {
             ..d
         };
         assert_eq!(describe(&both), "JPIACO, beta 2, turn weight 1");
+        let seeded_classic = Params {
+            jps_seed: true,
+            ..d.with_switches(false)
+        };
+        assert_eq!(describe(&seeded_classic), "Classic ACO, JPS seeding on");
+    }
+
+    #[test]
+    fn a_change_names_the_settings_of_the_second_that_differ() {
+        let d = Params::default();
+        assert_eq!(change(&d, &d), "");
+        let off = Params {
+            jps_seed: false,
+            ..d.clone()
+        };
+        assert_eq!(change(&d, &off), "JPS seeding off");
+        assert_eq!(change(&off, &d), "JPS seeding on");
+        let more = Params {
+            beta: 2.0,
+            seed: 5,
+            ..off.clone()
+        };
+        assert_eq!(change(&off, &more), "beta 2, seed 5");
+    }
+
+    #[test]
+    fn the_custom_variant_is_the_base_after_the_presets() {
+        let base = Params {
+            jps_seed: false,
+            beta: 2.0,
+            ..Params::default()
+        };
+        let v = preset_variants(&[CUSTOM, "jpiaco"], &base).unwrap();
+        let names: Vec<_> = v.iter().map(|v| v.name).collect();
+        assert_eq!(names, ["jpiaco", CUSTOM]);
+        assert_eq!(v[1].params, base);
+        assert!(v[0].params.jps_seed, "a preset sets its own switches");
+        assert_eq!(describe(&v[1].params), "JPIACO, beta 2, JPS seeding off");
+        let e = preset_variants(&["custom", "custom"], &base).unwrap_err();
+        assert!(e.contains("named twice"), "{e}");
+        let e = preset_variants(&["mine"], &base).unwrap_err();
+        assert!(e.ends_with("classic, paper, jpiaco, oracle, custom"), "{e}");
     }
 }

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::colony::params::{Params, Value};
-use crate::colony::{comparison, oracle, paper_form, Colony, Variant};
+use crate::colony::{comparison, describe, oracle, paper_form, Colony, Variant};
 use crate::error::Error;
 use crate::grid::metrics::path_metrics;
 use crate::grid::{Grid, Rule};
@@ -156,6 +156,9 @@ pub fn ablation_variants(base: &Params) -> Vec<Ablation> {
 pub struct CompareRow {
     /// The variant's name.
     pub name: &'static str,
+    /// The colony by how it differs from the defaults ([`describe`]): `"JPIACO, JPS
+    /// seeding off"`.
+    pub label: String,
     /// Runs (seeds) in which some ant reached the goal.
     pub runs_found: u32,
     /// Runs (seeds) in all.
@@ -385,6 +388,7 @@ pub fn compare_with_threads(
         let mean_best = mean(&bests);
         rows.push(CompareRow {
             name: v.name,
+            label: describe(&v.params),
             runs_found: bests.len() as u32,
             runs: seeds,
             mean_best,
@@ -498,6 +502,8 @@ pub struct CompareJson {
 #[derive(Serialize)]
 struct CompareRowJson {
     name: &'static str,
+    /// The colony by how it differs from the defaults (`colony::describe`).
+    label: String,
     mean_best: Option<f64>,
     best: Option<f64>,
     ratio: Option<f64>,
@@ -520,6 +526,7 @@ impl CompareJson {
             .iter()
             .map(|row| CompareRowJson {
                 name: row.name,
+                label: row.label.clone(),
                 mean_best: row.mean_best,
                 best: row.best,
                 ratio: row.ratio,

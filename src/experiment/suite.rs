@@ -556,6 +556,7 @@ mod tests {
     fn row(ratio: f64, stabilized: f64) -> CompareRow {
         CompareRow {
             name: "row",
+            label: String::new(),
             runs_found: 4,
             runs: 4,
             mean_best: Some(ratio),

@@ -11,7 +11,9 @@
 use std::fmt;
 
 use crate::colony::params::Params;
-use crate::colony::{comparison, preset_variants, Variant, PRESETS};
+use crate::colony::{comparison, preset_variants, variant_names, Variant};
+#[cfg(doc)]
+use crate::colony::CUSTOM;
 use crate::colony::{Colony, StepStats};
 use crate::error::Error;
 use crate::formats::link::{self, LinkState};
@@ -46,14 +48,15 @@ pub enum Boards {
     Single,
     /// The classic colony and JPIACO on one map, as [`crate::colony::comparison`] says.
     Comparison,
-    /// Switch presets side by side (the page's variants view): one board per preset of the
-    /// set, in [`PRESETS`] order, each named by its preset and run on the session's shared
+    /// Switch presets side by side (the page's variants view), and perhaps the custom
+    /// variant (the parameters as set, [`CUSTOM`]): one board per variant of the set, in
+    /// [`variant_names`] order, each named by its variant and run on the session's shared
     /// settings. Made by [`Boards::presets`].
     Presets(PresetSet),
 }
 
-/// A non-empty set of [`PRESETS`] (bit `i` for `PRESETS[i]`); only [`Boards::presets`]
-/// makes one, so a session always has a board.
+/// A non-empty set of the variants of [`variant_names`] (bit `i` for its `i`th name); only
+/// [`Boards::presets`] makes one, so a session always has a board.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PresetSet(u8);
 
@@ -70,27 +73,26 @@ impl Boards {
             }],
             Boards::Comparison => comparison(base).to_vec(),
             Boards::Presets(PresetSet(set)) => {
-                let names: Vec<&str> = PRESETS
-                    .iter()
+                let names: Vec<&str> = variant_names()
                     .enumerate()
                     .filter(|(i, _)| set & (1 << i) != 0)
-                    .map(|(_, p)| p.name)
+                    .map(|(_, name)| name)
                     .collect();
-                preset_variants(&names, base).expect("a preset set names known presets once")
+                preset_variants(&names, base).expect("a preset set names known variants once")
             }
         }
     }
 
-    /// The boards of the presets called `names` (at most one board each, shown in
-    /// [`PRESETS`] order), or an error naming the presets there are.
+    /// The boards of the variants called `names` (presets and [`CUSTOM`], at most one
+    /// board each, shown in [`variant_names`] order), or an error naming the variants there
+    /// are.
     pub fn presets<S: AsRef<str>>(names: &[S]) -> Result<Boards, Error> {
         let variants =
             preset_variants(names, &Params::default()).map_err(|m| Error::argument("boards", m))?;
         let set = variants.iter().fold(0u8, |set, v| {
-            let i = PRESETS
-                .iter()
-                .position(|p| p.name == v.name)
-                .expect("a preset");
+            let i = variant_names()
+                .position(|name| name == v.name)
+                .expect("a variant name");
             set | 1 << i
         });
         Ok(Boards::Presets(PresetSet(set)))
@@ -852,9 +854,9 @@ impl Session {
             .ok_or_else(|| Error::Report {
                 line: None,
                 message: format!(
-                    "boards {:?}: a session runs [\"{SINGLE_BOARD}\"], [\"aco\", \"jpiaco\"] or presets in the order {:?}",
+                    "boards {:?}: a session runs [\"{SINGLE_BOARD}\"], [\"aco\", \"jpiaco\"] or variants in the order {:?}",
                     report.boards,
-                    PRESETS.map(|p| p.name)
+                    variant_names().collect::<Vec<_>>()
                 ),
             })?;
         p.set_boards(boards);
@@ -1122,6 +1124,17 @@ mod tests {
                 assert_eq!(st, &c.step());
             }
         }
+        // The custom variant is the session's parameters as set, after the presets.
+        p.set_params(Params {
+            jps_seed: false,
+            ..p.params().clone()
+        })
+        .unwrap();
+        p.set_boards(Boards::presets(&["custom", "jpiaco"]).unwrap());
+        assert_eq!(p.boards().names(), ["jpiaco", "custom"]);
+        let v = p.board_variants();
+        assert!(v[0].params.jps_seed && !v[1].params.jps_seed);
+        assert_eq!(&v[1].params, p.params());
         let e = Boards::presets(&["classic", "pso"]).unwrap_err();
         assert_eq!(e.field(), Some("boards"));
         assert!(

@@ -128,15 +128,16 @@ impl Planner {
         Ok(p)
     }
 
-    /// Runs the switch presets named in `names` side by side (the page's variants view):
-    /// one board each, named by its preset and shown in the order of `switchPresets()`,
-    /// all on this map with the current shared settings; a change drops the run. Throws
-    /// (`field` `"boards"`), changing nothing, on a name that is not a preset, a repeated
-    /// one or none.
+    /// Runs the variants named in `names` side by side (the page's variants view): switch
+    /// presets, and `"custom"`, the parameters as set (named by `describeParams`). One board
+    /// each, named by its variant and shown in the order of `switchPresets()` then
+    /// `"custom"`, all on this map with the current shared settings; a change drops the
+    /// run. Throws (`field` `"boards"`), changing nothing, on a name that is not a variant,
+    /// a repeated one or none.
     #[wasm_bindgen(js_name = setVariants)]
     pub fn set_variants(
         &mut self,
-        #[wasm_bindgen(unchecked_param_type = "SwitchPresetName[]")] names: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "VariantName[]")] names: JsValue,
     ) -> Result<(), JsValue> {
         let list: Vec<String> = match names.dyn_ref::<Array>() {
             Some(a) => a
@@ -147,7 +148,7 @@ impl Planner {
                 return Err(bad_arg(
                     "boards",
                     format!(
-                        "boards must be an array of preset names, got {}",
+                        "boards must be an array of variant names, got {}",
                         describe(&names)
                     ),
                 ))
@@ -494,6 +495,23 @@ impl Planner {
             .with_fields(fields.iter().map(|(k, v)| (k.as_str(), v.clone())))
             .map_err(throw)?;
         Ok(crate::colony::describe(&p))
+    }
+
+    /// What changed from parameters `from` to `to` (`colony::change`), both laid over the
+    /// defaults: `"JPS seeding off"`, `"beta 2, seed 5"`, `""` when nothing did. The page's
+    /// chart labels the previous run's curves with it.
+    #[wasm_bindgen(js_name = describeChange)]
+    pub fn describe_change(
+        #[wasm_bindgen(unchecked_param_type = "Partial<Params>")] from: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Partial<Params>")] to: JsValue,
+    ) -> Result<String, JsValue> {
+        let over_defaults = |v: &JsValue| -> Result<crate::colony::params::Params, JsValue> {
+            let fields = param_fields(v, "describeChange")?;
+            crate::colony::params::Params::default()
+                .with_fields(fields.iter().map(|(k, v)| (k.as_str(), v.clone())))
+                .map_err(throw)
+        };
+        Ok(crate::colony::change(&over_defaults(&from)?, &over_defaults(&to)?))
     }
 
     /// The current parameters as a plain object.

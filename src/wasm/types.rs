@@ -164,8 +164,12 @@ export interface AntPaths {
 }
 
 /** A board of a session: `"colony"` alone, `"aco"` and `"jpiaco"` in a comparison, or
- * switch presets side by side (`setVariants()`). */
-export type BoardName = "colony" | "aco" | SwitchPresetName;
+ * variants side by side (`setVariants()`). */
+export type BoardName = "colony" | "aco" | VariantName;
+
+/** A variant of the variants view (`setVariants()`): a switch preset, or `"custom"`, the
+ * parameters as set. */
+export type VariantName = SwitchPresetName | "custom";
 
 /** A switch preset's name (`switchPresets()`). */
 export type SwitchPresetName = "classic" | "paper" | "jpiaco" | "oracle";

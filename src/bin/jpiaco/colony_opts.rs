@@ -11,7 +11,8 @@ use jpiaco::Params;
 const NOT_COLONY_OPTIONS: &[&str] = &["rule"];
 
 const OPTIONS_HEADING: &str = "Colony options";
-const SWITCHES_HEADING: &str = "Colony switches (compare and suite set them per row)";
+const SWITCHES_HEADING: &str =
+    "Colony switches (compare and suite set them per row; compare's custom variant takes them)";
 
 /// The flag of a parameter, from its `Spec`: `etaGoal` is `--eta-goal`.
 fn flag_of(field: &str) -> String {
@@ -132,6 +133,28 @@ impl ColonyArgs {
         p.validate()
             .map_err(|e| format!("{} ({}): {}", flag_of(e.field), e.field, e.message))?;
         Ok(p)
+    }
+
+    /// The options given, by parameter name, in the order given.
+    pub fn given(&self) -> impl Iterator<Item = &'static str> + '_ {
+        self.given.iter().map(|(f, _)| *f)
+    }
+
+    /// These options without the one for parameter `field`.
+    pub fn without(&self, field: &str) -> ColonyArgs {
+        ColonyArgs {
+            given: self
+                .given
+                .iter()
+                .filter(|(f, _)| *f != field)
+                .cloned()
+                .collect(),
+        }
+    }
+
+    /// The flag of parameter `field` (`jpsSeed` is `--jps-seed`).
+    pub fn flag(field: &str) -> String {
+        flag_of(field)
     }
 }
 

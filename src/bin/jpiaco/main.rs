@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 
 use clap::builder::PossibleValue;
 use clap::{Parser, Subcommand, ValueEnum};
-use jpiaco::colony::preset_variants;
+use jpiaco::colony::{preset_variants, Variant, CUSTOM};
 use jpiaco::experiment::dynamic;
 use jpiaco::experiment::random_scenarios;
 use jpiaco::experiment::suite;
@@ -392,9 +392,10 @@ struct CompareArgs {
     /// Also write every row's mean best-so-far length per iteration to this CSV file.
     #[arg(long, value_name = "FILE.csv")]
     curve: Option<String>,
-    /// Only these switch presets, one row each named by its preset, in the order classic,
-    /// paper, jpiaco, oracle (the page's variants view and its Table 2); default: the Table
-    /// 2 rows.
+    /// Only these variants, one row each, in the order classic, paper, jpiaco, oracle,
+    /// custom (the page's variants view and its Table 2): a switch preset by its name, or
+    /// `custom`, the switches and parameters given here (named by how they differ from the
+    /// defaults); default: the Table 2 rows.
     #[arg(long, value_delimiter = ',', value_name = "PRESET,...")]
     variants: Vec<String>,
     #[command(flatten)]
@@ -770,15 +771,41 @@ fn experiment_inputs(
     Ok((grid, start, goal, base))
 }
 
+/// The rows of `compare` on `base`: `--variants` as named, else the Table 2 rows.
+fn compare_rows(names: &[String], base: &Params) -> Result<Vec<Variant>, Fail> {
+    if names.is_empty() {
+        Ok(table2_variants(base))
+    } else {
+        preset_variants(names, base).map_err(|m| Fail::BadInput(format!("--variants: {m}")))
+    }
+}
+
 fn cmd_compare(a: CompareArgs) -> Result<String, Fail> {
     let rule = a.rule.rule;
     let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, rule, &a.colony)?;
-    let variants = if a.variants.is_empty() {
-        table2_variants(&base)
-    } else {
-        preset_variants(&a.variants, &base)
-            .map_err(|m| Fail::BadInput(format!("--variants: {m}")))?
-    };
+    let variants = compare_rows(&a.variants, &base)?;
+    // A flag no row takes (a switch, which the rows set themselves) is refused, not
+    // silently dropped: the rows it would change are the custom variant's.
+    for field in a.colony.given() {
+        let without = a
+            .colony
+            .without(field)
+            .params(Params::default(), rule)
+            .map_err(Fail::BadInput)?;
+        let same = compare_rows(&a.variants, &without)?
+            .iter()
+            .zip(&variants)
+            .all(|(x, y)| x.params == y.params);
+        if same {
+            return Err(Fail::BadInput(format!(
+                "{}: compare sets the switches of its rows{}, so this changes no row; for a row \
+                 with the switches and parameters given, add the custom variant: --variants {CUSTOM} \
+                 (beside presets: --variants jpiaco,{CUSTOM})",
+                ColonyArgs::flag(field),
+                if a.variants.is_empty() { " (the Table 2 rows)" } else { " (each preset's)" },
+            )));
+        }
+    }
     let report = compare(&grid, start, goal, &variants, a.seeds)?;
     if let Some(path) = &a.curve {
         std::fs::write(path, report::curve_csv(&report))

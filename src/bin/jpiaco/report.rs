@@ -7,6 +7,7 @@ use jpiaco::experiment::suite::{ablation_summary, AblationRow, SuiteRow};
 use jpiaco::experiment::Ablation;
 pub use jpiaco::experiment::{CompareJson, Timings};
 use jpiaco::experiment::{CompareReport, CompareRow, ScenSummary};
+use jpiaco::colony::CUSTOM;
 use jpiaco::grid::metrics::PathMetrics;
 use jpiaco::grid::{paper_number, Grid, Rule};
 use serde::Serialize;
@@ -262,6 +263,10 @@ pub fn compare_text(r: &CompareReport, rule: Rule, map: &str, timings: Timings) 
             fixed(timings.ms(row.ms_per_iter), 3)
         )
         .unwrap();
+    }
+    // The custom row's name says only that it is one: what colony it is, in words.
+    for row in r.rows.iter().filter(|row| row.name == CUSTOM) {
+        writeln!(out, "{}: {}", row.name, row.label).unwrap();
     }
     out
 }
