@@ -1034,6 +1034,29 @@ fn switch_presets_run_side_by_side_and_compare_by_board() {
         let (kind, field) = kind_field(p.compare_boards(bad));
         assert_eq!((kind.as_str(), field.as_str()), ("argument", "seeds"));
     }
+    // The custom variant is the parameters as set, after the presets.
+    p.set_params(obj(&[("jpsSeed", JsValue::FALSE)])).unwrap();
+    let list = Array::of2(&JsValue::from_str("custom"), &JsValue::from_str("jpiaco"));
+    p.set_variants(list.into()).unwrap();
+    assert_eq!(names(&p), ["jpiaco", "custom"]);
+    let seeded = |board: &str| {
+        let params = p.board_params(JsValue::from_str(board)).unwrap();
+        Reflect::get(&params, &"jpsSeed".into()).unwrap().as_bool()
+    };
+    assert_eq!((seeded("jpiaco"), seeded("custom")), (Some(true), Some(false)));
+}
+
+/// `describeChange` names what changed between two parameter sets, laid over the defaults.
+#[wasm_bindgen_test]
+fn describe_change_names_the_settings_that_changed() {
+    let off = obj(&[("jpsSeed", JsValue::FALSE)]);
+    assert_eq!(
+        Planner::describe_change(obj(&[]), off.clone()).unwrap(),
+        "JPS seeding off"
+    );
+    assert_eq!(Planner::describe_change(off.clone(), off).unwrap(), "");
+    let (kind, field) = kind_field(Planner::describe_change(obj(&[("beta", n(-1.0))]), obj(&[])));
+    assert_eq!((kind.as_str(), field.as_str()), ("param", "beta"));
 }
 
 #[wasm_bindgen_test]

@@ -141,6 +141,8 @@ const acoMs: number | undefined = both[0].ms;
 const round: StepStats[] | null = session.stepBoardsFor(8);
 const under: boolean = session.roundUnderWay();
 session.setVariants(['classic', 'paper', 'jpiaco', 'oracle']);
+session.setVariants(['jpiaco', 'custom']);
+const changed: string = Planner.describeChange({ jpsSeed: true }, { jpsSeed: false });
 const table: string = session.compareBoards(3);
 // @ts-expect-error: no preset "pso"
 session.setVariants(['pso']);
