@@ -1,7 +1,9 @@
 // The convergence chart: best length so far per iteration for both colonies, with the
 // optimal JPS length as a dashed reference line. The chart is laid out once as a list of
 // shapes (`scene`), then drawn on the canvas or written as SVG (the "Chart as SVG"
-// export): both show the same figure.
+// export): both show the same figure. It can plot best / L (each colony's best over the
+// optimum of its map, so colonies whose lengths are far apart share one readable axis) on
+// a linear or log axis, and keeps the previous run's curves, faded, beside the current.
 
 const COLOURS = { optimal: '#1b8a3a', edit: '#8a5a9e', frame: '#c8cdd5', axis: '#5d6675', text: '#1d2330' };
 /** A curve's colour per board name: the comparison's two boards and the switch presets. */
@@ -18,6 +20,31 @@ const COMPARISON = [['aco', 'classic ACO'], ['jpiaco', 'JPIACO']];
 
 /** The y axis's label on a map without and with terrain. */
 export const Y_LABEL = Object.freeze({ plain: 'best length (cells)', terrain: 'best cost (length × terrain)' });
+/** The y axis's label when it plots best / L. */
+const RATIO_LABEL = Object.freeze({ plain: 'best / L (1 = optimal)', terrain: 'best cost / optimal cost' });
+/** How faint the previous run's curves are drawn. */
+const PREVIOUS_ALPHA = 0.35;
+
+const OPTIONS_KEY = 'jpiaco.chart.v1';
+/**
+ * What the charts plot, kept in this browser like the page's map: `ratio` (best / L
+ * instead of the length) and `log` (a log axis). Shared by the page's chart and the
+ * variants' chart.
+ */
+export const chartOptions = (() => {
+  const o = { ratio: false, log: false };
+  try {
+    const saved = JSON.parse(window.localStorage.getItem(OPTIONS_KEY) || '{}');
+    for (const k of Object.keys(o)) if (typeof saved[k] === 'boolean') o[k] = saved[k];
+  } catch { /* no storage: the defaults */ }
+  return o;
+})();
+
+/** Sets option `name` of `chartOptions` and keeps it (storage that fails keeps it for the page). */
+export function setChartOption(name, on) {
+  chartOptions[name] = on;
+  try { window.localStorage.setItem(OPTIONS_KEY, JSON.stringify(chartOptions)); } catch { /* kept in the page */ }
+}
 
 export class Chart {
   /** `series`: the boards drawn, `[name, legend label]` each, coloured by SERIES_COLOURS. */
@@ -28,6 +55,13 @@ export class Chart {
     this.series = series;
     /** What the y axis measures: lengths, or on a map with terrain their costs. */
     this.yLabel = Y_LABEL.plain;
+    /** What is plotted (`ratio`, `log`): the page's shared options unless set. */
+    this.options = chartOptions;
+    /**
+     * The previous run, drawn faded: `{ history, optimumPoints, series }`, `series` its
+     * boards as `[name, legend label]` (the label says what changed since), or null.
+     */
+    this.previous = null;
   }
 
   /**
@@ -46,7 +80,9 @@ export class Chart {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, cssW, cssH);
     ctx.font = FONT;
-    const scene = layout({ series: this.series, history, optimal, iterations, edits, optimumPoints, yLabel: this.yLabel }, cssW, cssH, (s) => ctx.measureText(s).width);
+    const terrain = this.yLabel === Y_LABEL.terrain;
+    const yLabel = this.options.ratio ? RATIO_LABEL[terrain ? 'terrain' : 'plain'] : this.yLabel;
+    const scene = layout({ series: this.series, history, optimal, iterations, edits, optimumPoints, yLabel, options: this.options, previous: this.previous }, cssW, cssH, (s) => ctx.measureText(s).width);
     Object.assign(c.dataset, scene.data);
     this.last = scene;
     paintCanvas(ctx, scene.shapes);
@@ -67,13 +103,69 @@ function niceStep(raw) {
   return (m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10) * p;
 }
 
-/** The figure as shapes: lines (`pts`, `colour`, `width`, `dash`), rects, texts. */
-function layout({ series: SERIES, history, optimal, iterations, edits, optimumPoints, yLabel }, cssW, cssH, measure) {
+/** The optimum a run's iteration `k` ran on: an edit after iteration i applies from i + 1. */
+function optimumAt(optima, k) {
+  let v = optima.length ? optima[0][1] : null;
+  for (const [i, len] of optima) if (i < k) v = len;
+  return v;
+}
+
+/**
+ * A best-so-far curve (`points`, change points `[iteration, best]`) over the optimum of its
+ * map (`optima`): the ratio changes where the best or the optimum does.
+ */
+function ratioPoints(points, optima) {
+  if (!points.length || !optima.length) return [];
+  const ks = new Set(points.map((p) => p[0]));
+  for (const [i] of optima) if (i + 1 > points[0][0]) ks.add(i + 1);
+  const out = [];
+  let j = 0;
+  for (const k of [...ks].sort((a, b) => a - b)) {
+    while (j + 1 < points.length && points[j + 1][0] <= k) j++;
+    const y = points[j][1] / optimumAt(optima, k);
+    if (!out.length || out[out.length - 1][1] !== y) out.push([k, y]);
+  }
+  return out;
+}
+
+/** Ticks of a log axis over [lo, hi]: 1, 2 and 5 times powers of ten, or round linear steps when fewer than two fall inside. */
+function logTicks(lo, hi) {
+  const ticks = [];
+  for (let e = Math.floor(Math.log10(lo)); e <= Math.ceil(Math.log10(hi)); e++) {
+    for (const m of [1, 2, 5]) {
+      const v = m * 10 ** e;
+      if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) ticks.push(v);
+    }
+  }
+  if (ticks.length >= 2) return ticks;
+  const step = niceStep((hi - lo) / 4);
+  const out = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) out.push(v);
+  return out;
+}
+
+/** The figure as shapes: lines (`pts`, `colour`, `width`, `dash`, `alpha`), rects, texts. */
+function layout({ series: SERIES, history, optimal, iterations, edits, optimumPoints, yLabel, options = {}, previous = null }, cssW, cssH, measure) {
   const shapes = [];
+  // Without a run, the current optimum is the whole line.
+  const optima = optimumPoints.length ? optimumPoints : (optimal != null ? [[0, optimal]] : []);
+  // Each curve in the axis's unit: its length, or its length over the optimum of its run.
+  const inUnit = (points, runOptima) => (options.ratio ? ratioPoints(points, runOptima) : points);
+  const curves = SERIES.filter(([k]) => history[k]).map(([k, label]) => ({ key: k, name: k, label, n: history[k].n, points: inUnit(history[k].points, optima), faded: false }));
+  if (previous) {
+    const prevOptima = previous.optimumPoints || [];
+    for (const [k, label] of previous.series) {
+      const h = previous.history[k];
+      if (!h || !h.points.length) continue;
+      curves.push({ key: `previous:${k}`, name: k, label, n: h.n, points: inUnit(h.points, prevOptima), faded: true });
+    }
+  }
   // The legend above the plot, clear of the curves, in rows as wide as the chart; the edit
   // mark only once there is one.
-  const legend = [...SERIES.map(([k, label]) => [label, SERIES_COLOURS[k]]), ['optimal (exact)', COLOURS.optimal]];
-  if (edits.length) legend.push(['map edited', COLOURS.edit]);
+  const legend = [...curves.filter((c) => !c.faded).map((c) => [c.label, SERIES_COLOURS[c.name], 1]),
+    ...curves.filter((c) => c.faded).map((c) => [c.label, SERIES_COLOURS[c.name], PREVIOUS_ALPHA]),
+    ['optimal (exact)', COLOURS.optimal, 1]];
+  if (edits.length) legend.push(['map edited', COLOURS.edit, 1]);
   const legendAt = [];
   let lx = PAD.l;
   let row = 0;
@@ -84,16 +176,21 @@ function layout({ series: SERIES, history, optimal, iterations, edits, optimumPo
     lx += w;
   }
   const pad = { ...PAD, t: PAD.t + row * LEGEND_ROW };
-  const n = Math.max(...SERIES.map(([k]) => history[k].n));
-  const values = SERIES.flatMap(([k]) => history[k].points.map((p) => p[1]));
-  // Without a run, the current optimum is the whole line.
-  const optima = optimumPoints.length ? optimumPoints : (optimal != null ? [[0, optimal]] : []);
-  for (const [, v] of optima) values.push(v);
+  const n = Math.max(...curves.map((c) => c.n), 0);
+  const values = curves.flatMap((c) => c.points.map((p) => p[1]));
+  // The optimum's line: 1 on the best / L axis.
+  const refLine = options.ratio ? (optima.length ? [[0, 1]] : []) : optima;
+  for (const [, v] of refLine) values.push(v);
   const data = {
-    points: String(SERIES.reduce((a, [k]) => a + history[k].n, 0)),
+    points: String(SERIES.reduce((a, [k]) => a + (history[k] ? history[k].n : 0), 0)),
     optimal: optima.length ? optima[optima.length - 1][1].toFixed(4) : '',
     optima: String(optima.length),
     edits: String(edits.length),
+    axis: options.ratio ? 'ratio' : 'length',
+    scale: options.log ? 'log' : 'linear',
+    previous: curves.filter((c) => c.faded).map((c) => c.label).join('; '),
+    // Every curve as plotted, in the axis's unit: the tests read the figure from here.
+    curves: JSON.stringify(Object.fromEntries(curves.map((c) => [c.key, c.points]))),
   };
   const W = cssW - pad.l - pad.r;
   const H = cssH - pad.t - pad.b;
@@ -105,24 +202,39 @@ function layout({ series: SERIES, history, optimal, iterations, edits, optimumPo
   }
   let lo = Math.min(...values);
   let hi = Math.max(...values);
-  if (hi - lo < 1e-9) { lo -= 1; hi += 1; }
-  // Round ticks: a step of 1, 2 or 5 times a power of ten, about four of them.
-  const step = niceStep((hi - lo) / 4);
-  lo = Math.floor(lo / step) * step;
-  hi = Math.ceil(hi / step) * step;
+  let ticks;
+  let Y;
+  if (options.log && lo > 0) {
+    if (hi / lo < 1 + 1e-9) { lo /= 1.05; hi *= 1.05; }
+    ticks = logTicks(lo, hi);
+    const l0 = Math.log10(lo);
+    const l1 = Math.log10(hi);
+    Y = (v) => pad.t + (1 - (Math.log10(v) - l0) / (l1 - l0)) * H;
+  } else {
+    const span = options.ratio ? 0.01 : 1;
+    if (hi - lo < 1e-9) { lo -= span; hi += span; }
+    // Round ticks: a step of 1, 2 or 5 times a power of ten, about four of them.
+    const step = niceStep((hi - lo) / 4);
+    lo = Math.floor(lo / step) * step;
+    hi = Math.ceil(hi / step) * step;
+    ticks = [];
+    for (let v = lo; v <= hi + step / 2; v += step) ticks.push(v);
+    Y = (v) => pad.t + (1 - (v - lo) / (hi - lo)) * H;
+  }
   const xmax = Math.max(n, iterations || 1, 2);
   const X = (k) => pad.l + ((k - 1) / (xmax - 1)) * W;
-  const Y = (v) => pad.t + (1 - (v - lo) / (hi - lo)) * H;
-  const digits = step < 1 ? Math.ceil(-Math.log10(step)) : 0;
-  for (let v = lo; v <= hi + step / 2; v += step) text(pad.l - 4, Y(v), v.toFixed(digits), 'right', 'middle');
+  const gaps = ticks.slice(1).map((v, i) => v - ticks[i]);
+  const finest = gaps.length ? Math.min(...gaps) : 1;
+  const digits = finest < 1 ? Math.min(4, Math.ceil(-Math.log10(finest) - 1e-9)) : 0;
+  for (const v of ticks) text(pad.l - 4, Y(v), v.toFixed(digits), 'right', 'middle');
   shapes.push({ kind: 'text', x: 10, y: pad.t + H / 2, s: yLabel, align: 'center', baseline: 'middle', colour: COLOURS.axis, rotate: -90 });
   text(X(1), pad.t + H + 4, '1', 'left', 'top');
   text(X(xmax), pad.t + H + 4, String(xmax), 'right', 'top');
   text(pad.l + W / 2, pad.t + H + 4, 'iteration', 'center', 'top');
-  if (optima.length) {
+  if (refLine.length) {
     const pts = [];
-    optima.forEach(([k, v], j) => {
-      const x1 = j + 1 < optima.length ? X(Math.max(optima[j + 1][0], 1)) : pad.l + W;
+    refLine.forEach(([k, v], j) => {
+      const x1 = j + 1 < refLine.length ? X(Math.max(refLine[j + 1][0], 1)) : pad.l + W;
       pts.push([X(Math.max(k, 1)), Y(v)], [x1, Y(v)]);
     });
     shapes.push({ kind: 'line', pts, colour: COLOURS.optimal, width: 1, dash: [5, 4] });
@@ -131,21 +243,22 @@ function layout({ series: SERIES, history, optimal, iterations, edits, optimumPo
     const x = X(Math.max(k, 1));
     shapes.push({ kind: 'line', pts: [[x, pad.t], [x, pad.t + H]], colour: COLOURS.edit, width: 1, dash: [2, 3] });
   }
-  for (const [name] of SERIES) {
+  // The previous run's curves first, so the current ones are drawn over them.
+  for (const c of [...curves.filter((c) => c.faded), ...curves.filter((c) => !c.faded)]) {
     // Best-so-far is a step function: drawn from its change points to the last iteration.
-    const { n: last, points } = history[name];
+    const { n: last, points } = c;
     if (!points.length) continue;
     const pts = [[X(points[0][0]), Y(points[0][1])]];
     for (let k = 1; k < points.length; k++) {
       pts.push([X(points[k][0]), Y(points[k - 1][1])], [X(points[k][0]), Y(points[k][1])]);
     }
     pts.push([X(Math.max(last, points[points.length - 1][0])), Y(points[points.length - 1][1])]);
-    shapes.push({ kind: 'line', pts, colour: SERIES_COLOURS[name], width: 2, dash: SERIES_DASH[name] || [] });
+    shapes.push({ kind: 'line', pts, colour: SERIES_COLOURS[c.name], width: 2, dash: SERIES_DASH[c.name] || [], alpha: c.faded ? PREVIOUS_ALPHA : 1 });
   }
-  legend.forEach(([label, colour], k) => {
+  legend.forEach(([label, colour, alpha], k) => {
     const [x, r] = legendAt[k];
     const y = 3 + r * LEGEND_ROW;
-    shapes.push({ kind: 'rect', x, y: y + 4, w: 10, h: 3, colour, fill: true });
+    shapes.push({ kind: 'rect', x, y: y + 4, w: 10, h: 3, colour, fill: true, alpha });
     text(x + 13, y, label, 'left', 'top', COLOURS.text);
   });
   return { shapes, data, width: cssW, height: cssH };
@@ -153,6 +266,7 @@ function layout({ series: SERIES, history, optimal, iterations, edits, optimumPo
 
 function paintCanvas(ctx, shapes) {
   for (const s of shapes) {
+    ctx.globalAlpha = s.alpha ?? 1;
     if (s.kind === 'rect') {
       if (s.fill) {
         ctx.fillStyle = s.colour;
@@ -185,6 +299,7 @@ function paintCanvas(ctx, shapes) {
       ctx.setLineDash([]);
     }
   }
+  ctx.globalAlpha = 1;
 }
 
 const esc = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
@@ -197,13 +312,15 @@ function svgOf(shapes, w, h) {
     `<rect width="${w}" height="${h}" fill="#fff"/>`];
   for (const s of shapes) {
     if (s.kind === 'rect') {
-      out.push(`<rect x="${r2(s.x)}" y="${r2(s.y)}" width="${r2(s.w)}" height="${r2(s.h)}" ${s.fill ? `fill="${s.colour}"` : `fill="none" stroke="${s.colour}"`}/>`);
+      const op = s.alpha != null && s.alpha < 1 ? ` opacity="${s.alpha}"` : '';
+      out.push(`<rect x="${r2(s.x)}" y="${r2(s.y)}" width="${r2(s.w)}" height="${r2(s.h)}" ${s.fill ? `fill="${s.colour}"` : `fill="none" stroke="${s.colour}"`}${op}/>`);
     } else if (s.kind === 'text') {
       const turn = s.rotate ? ` transform="rotate(${s.rotate} ${r2(s.x)} ${r2(s.y)})"` : '';
       out.push(`<text x="${r2(s.x)}" y="${r2(s.y)}" fill="${s.colour}" text-anchor="${ANCHOR[s.align]}" dominant-baseline="${BASELINE[s.baseline]}"${turn}>${esc(s.s)}</text>`);
     } else {
       const dash = s.dash.length ? ` stroke-dasharray="${s.dash.join(' ')}"` : '';
-      out.push(`<polyline fill="none" stroke="${s.colour}" stroke-width="${s.width}"${dash} points="${s.pts.map(([x, y]) => `${r2(x)},${r2(y)}`).join(' ')}"/>`);
+      const op = s.alpha != null && s.alpha < 1 ? ` stroke-opacity="${s.alpha}"` : '';
+      out.push(`<polyline fill="none" stroke="${s.colour}" stroke-width="${s.width}"${dash}${op} points="${s.pts.map(([x, y]) => `${r2(x)},${r2(y)}`).join(' ')}"/>`);
     }
   }
   out.push('</svg>');

@@ -13,6 +13,7 @@ import { Files } from './files.js';
 import { bindPanel } from './panel.js';
 import { Lesson } from './lesson.js';
 import { Variants } from './variants.js';
+import { bindChartControls } from './chart-controls.js';
 
 function bindings() {
   return new Promise((resolve) => {
@@ -37,6 +38,7 @@ async function main() {
   const pauseMain = () => { if (controller.machine.state === 'running') controller.send('pause'); };
   const variants = new Variants({ world, wasm, layers: () => view.layers(), pauseMain });
   bindPanel({ world, view, controller, files, lesson, variants });
+  view.chartControls = bindChartControls({ world, redraw: () => { view.invalidate(); variants.draw(); } });
   await files.restore();
   if (Lesson.linked()) await lesson.openLinked();
 

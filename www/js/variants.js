@@ -1,15 +1,19 @@
-// Variants side by side: up to four switch presets run together on a copy of the page's
-// map, endpoints and parameters, from the same seed, each on a small board of its own,
-// their best lengths as curves on one chart, and the paper's Table 2 for them (means over
-// seeds 1..N) computed in a worker (table2-worker.js) so the page stays responsive. Which
-// preset runs with which parameters is Rust's (`setVariants`, `colony::preset`); this
-// module steps, draws and lists.
+// Variants side by side: up to four switch presets, and the page's current settings as a
+// variant of their own ("custom", named by how they differ from the defaults), run together
+// on a copy of the page's map, endpoints and parameters, from the same seed, each on a
+// small board of its own, their best lengths as curves on one chart, and the paper's Table
+// 2 for them (means over seeds 1..N) computed in a worker (table2-worker.js) so the page
+// stays responsive. Which variant runs with which parameters is Rust's (`setVariants`,
+// `colony::preset_variants`); this module steps, draws and lists.
 
 import { Board } from './render.js';
 import { Chart, Y_LABEL } from './chart.js';
 import { BoardView } from './world.js';
 import { STEP_BUDGET_MS } from './controller.js';
 import { $, fmt, plural } from './view.js';
+
+/** The variant that is the page's current settings (Rust's `colony::CUSTOM`). */
+const CUSTOM = 'custom';
 
 /** Tallest a variant's board is drawn, in CSS pixels. */
 const BOARD_MAX_PX = 240;
@@ -31,6 +35,7 @@ export class Variants {
     this.layers = layers;
     this.pauseMain = pauseMain;
     this.presets = Array.from(wasm.Planner.switchPresets());
+    /** A variant's name on its board, its curve and its row: a preset's short name, the custom one's by Rust (`describeParams`). */
     this.label = Object.fromEntries(this.presets.map((p) => [p.name, p.short]));
     /** The planner of the run shown (null before the first). */
     this.planner = null;
@@ -51,23 +56,37 @@ export class Variants {
     this.buildChoice();
   }
 
-  /** One checkbox per switch preset (from Rust), all on. */
+  /** One checkbox per switch preset (from Rust), all on; then the page's current settings, off. */
   buildChoice() {
     const box = $('variant-choice');
-    for (const p of this.presets) {
+    const add = (name, text, title, checked) => {
       const label = document.createElement('label');
       const input = document.createElement('input');
       input.type = 'checkbox';
-      input.value = p.name;
-      input.checked = true;
-      input.dataset.testid = `variant-${p.name}`;
-      label.title = p.label;
-      label.append(input, ` ${p.short}`);
+      input.value = name;
+      input.checked = checked;
+      input.dataset.testid = `variant-${name}`;
+      label.title = title;
+      const words = document.createElement('span');
+      words.textContent = text;
+      label.append(input, ' ', words);
       box.append(label);
-    }
+      return words;
+    };
+    for (const p of this.presets) add(p.name, p.short, p.label, true);
+    this.customText = add(CUSTOM, '', 'The switches and parameters set on this page now, as a variant beside the presets', false);
+    this.customText.dataset.testid = 'variant-custom-label';
+    this.nameCustom();
+    this.world.onParams(() => this.nameCustom());
   }
 
-  /** The presets ticked, in preset order. */
+  /** The custom variant's name: the page's parameters by how they differ from the defaults. */
+  nameCustom() {
+    this.label[CUSTOM] = this.wasm.Planner.describeParams(this.world.params());
+    this.customText.textContent = `Current settings: ${this.label[CUSTOM]}`;
+  }
+
+  /** The variants ticked, in Rust's order (presets, then custom). */
   chosen() {
     return Array.from($('variant-choice').querySelectorAll('input:checked'), (i) => i.value);
   }
@@ -85,9 +104,10 @@ export class Variants {
 
   /** A fresh run of the ticked presets on the page's map, endpoints and parameters. */
   start() {
+    this.nameCustom();
     const names = this.chosen();
     if (!names.length) {
-      this.status('Tick at least one preset to run.', 'error');
+      this.status('Tick at least one variant to run.', 'error');
       return false;
     }
     const p = new this.wasm.Planner(1, 1);
@@ -220,10 +240,11 @@ export class Variants {
    * table when they come. A new request drops the one under way.
    */
   computeTable() {
+    this.nameCustom();
     const names = this.chosen();
     const seeds = this.seeds();
     if (!names.length || seeds === null) {
-      this.status(!names.length ? 'Tick at least one preset for Table 2.' : 'Seeds for Table 2: a whole number from 1 to 20.', 'error');
+      this.status(!names.length ? 'Tick at least one variant for Table 2.' : 'Seeds for Table 2: a whole number from 1 to 20.', 'error');
       return;
     }
     let files;
@@ -261,11 +282,12 @@ export class Variants {
   showTable() {
     const t = this.table;
     const body = $('variants-table2-rows');
+    const heads = Array.from($('variants-table2').querySelectorAll('thead th'), (th) => th.textContent);
     body.replaceChildren();
     for (const r of t.rows) {
       const tr = document.createElement('tr');
       const cells = [
-        this.label[r.name] || r.name,
+        this.label[r.name] && r.name !== CUSTOM ? this.label[r.name] : r.label,
         fmt(r.mean_best),
         r.ratio == null ? '-' : `${r.ratio.toFixed(3)} x`,
         fmt(r.mean_turns, 1),
@@ -276,6 +298,8 @@ export class Variants {
       cells.forEach((c, k) => {
         const td = document.createElement(k ? 'td' : 'th');
         if (!k) td.scope = 'row';
+        // A narrow screen shows each row as a card, each cell under its column's name.
+        td.dataset.label = heads[k];
         td.textContent = c;
         tr.append(td);
       });

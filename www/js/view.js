@@ -34,6 +34,8 @@ export class View {
     this.boards = { aco: new Board($('grid-aco')), jpiaco: new Board($('grid')) };
     this.chart = new Chart($('chart'));
     this.params = new ParamsPanel($('params-form'), world);
+    /** Updates the chart's controls to what is drawn (set by `bindChartControls`). */
+    this.chartControls = null;
     this.buildPresets();
     this.buildSwitches();
     /** Something changed since the last draw. */
@@ -230,6 +232,8 @@ export class View {
     const terrain = world.costs() != null;
     if ($('legend-terrain').hidden === terrain) $('legend-terrain').hidden = !terrain;
     this.chart.yLabel = terrain ? Y_LABEL.terrain : Y_LABEL.plain;
+    this.chart.previous = world.previous;
+    if (this.chartControls) this.chartControls();
     this.chart.draw(world.history, world.optimal(), world.iterations(), world.edits, world.optimumPoints);
     this.drawMs = performance.now() - t0;
     this.dirty = false;

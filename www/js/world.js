@@ -4,6 +4,8 @@
 
 /** Recovery not reached yet since the last edit. */
 export const RECOVERY_PENDING = 'pending';
+/** The boards as the chart's legend names them. */
+const BOARD_LABELS = Object.freeze({ aco: 'classic ACO', jpiaco: 'JPIACO' });
 /** Iterations averaged for "time per iteration". */
 const TIMING_WINDOW = 20;
 
@@ -40,6 +42,9 @@ export class World {
     this.names = Array.from(this.planner.boards());
     /** A drawing view per board, by name. */
     this.views = Object.fromEntries(this.names.map((n) => [n, new BoardView(this.planner, n)]));
+    this.paramsListeners = [];
+    /** The run before the current one (`clearRun`), for the chart: null until there is one. */
+    this.previous = null;
     this.clearRun();
   }
 
@@ -63,6 +68,10 @@ export class World {
    * iteration and length): a run left going for hours stays small.
    */
   clearRun() {
+    // A run that got anywhere becomes the previous run, which the chart keeps, faded.
+    if (this.history && this.names.some((n) => this.history[n].n > 0) && this.runParams) {
+      this.previous = { history: this.history, optimumPoints: this.optimumPoints, params: this.runParams, gen: this.runGen };
+    }
     this.history = this.perBoard(() => ({ n: 0, points: [] }));
     this.last = this.perBoard(() => null);
     this.times = this.perBoard(() => []);
@@ -74,7 +83,37 @@ export class World {
     /** The any-angle smoothed best path of each colony (`smoothPath`), kept from its last improvement. */
     this.smoothed = this.perBoard(() => null);
     this.jpsSmoothed = null;
+    this.labelPrevious();
   }
+
+  /**
+   * Each board's parameters now and the map's generation: what the run about to start
+   * runs with, kept so that its curves, once they are the previous run's, say what changed.
+   */
+  markRun() {
+    this.runParams = this.perBoard((n) => this.planner.boardParams(n));
+    this.runGen = this.mapGeneration || 0;
+  }
+
+  /**
+   * Names the previous run's curves by what changed since, per board, in Rust's words
+   * (`Planner.describeChange`): "JPIACO, before JPS seeding off"; "classic ACO, previous
+   * run" when its colony did not change.
+   */
+  labelPrevious() {
+    const prev = this.previous;
+    if (!prev) return;
+    const another = prev.gen !== (this.mapGeneration || 0);
+    prev.series = this.names.map((n) => {
+      const changed = [this.wasm.Planner.describeChange(prev.params[n], this.planner.boardParams(n))];
+      if (another) changed.push('another map');
+      const what = changed.filter(Boolean).join(', ');
+      return [n, `${BOARD_LABELS[n] || n}, ${what ? `before ${what}` : 'previous run'}`];
+    });
+  }
+
+  /** Forgets the previous run (the chart's Clear). */
+  clearPrevious() { this.previous = null; }
 
   width() { return this.planner.width; }
   height() { return this.planner.height; }
@@ -102,8 +141,8 @@ export class World {
 
   /** A change of map that drops the run (history, stats); undo snapshots no longer apply. */
   replaced(r) {
-    this.clearRun();
     this.mapGeneration = (this.mapGeneration || 0) + 1;
+    this.clearRun();
     return r;
   }
 
@@ -202,7 +241,11 @@ export class World {
   setParams(obj) {
     this.planner.setParams(obj);
     this.clearRun();
+    for (const f of this.paramsListeners) f();
   }
+
+  /** Calls `f` after every change of the parameters (the variants view names the custom variant by them). */
+  onParams(f) { this.paramsListeners.push(f); }
 
   params() { return this.planner.params(); }
 
@@ -253,6 +296,7 @@ export class World {
    */
   openReport(text) {
     const check = this.replaced(this.planner.openReport(text));
+    this.markRun();
     const report = JSON.parse(text);
     report.iterations.forEach((row) => {
       row.boards.forEach((b, k) => this.record(this.names[k], row.iteration, b.bestLength));
@@ -279,6 +323,7 @@ export class World {
       throw new Error(`Goal unreachable: no path from start (${sx},${sy}) to goal (${gx},${gy}) under the ${this.params().rule} rule.`);
     }
     this.optimumPoints.push([0, r.length]);
+    this.markRun();
     this.planner.reset();
   }
 
