@@ -6,8 +6,8 @@
 // a linear or log axis, and keeps the previous run's curves, faded, beside the current.
 
 const COLOURS = { optimal: '#1b8a3a', edit: '#8a5a9e', frame: '#c8cdd5', axis: '#5d6675', text: '#1d2330' };
-/** A curve's colour per board name: the comparison's two boards and the switch presets. */
-export const SERIES_COLOURS = Object.freeze({ aco: '#d9822b', classic: '#d9822b', jpiaco: '#1f5fd6', paper: '#c81e6e', oracle: '#7a7f8a' });
+/** A curve's colour per board name: the comparison's two boards, the switch presets and the custom variant. */
+export const SERIES_COLOURS = Object.freeze({ aco: '#d9822b', classic: '#d9822b', jpiaco: '#1f5fd6', paper: '#c81e6e', oracle: '#7a7f8a', custom: '#138a7e' });
 /** Dashed curves: the oracle's, so that a curve it lies on (JPIACO's, often) shows through. */
 const SERIES_DASH = Object.freeze({ oracle: [6, 4] });
 const FONT = '11px system-ui, sans-serif';
@@ -24,6 +24,12 @@ export const Y_LABEL = Object.freeze({ plain: 'best length (cells)', terrain: 'b
 const RATIO_LABEL = Object.freeze({ plain: 'best / L (1 = optimal)', terrain: 'best cost / optimal cost' });
 /** How faint the previous run's curves are drawn. */
 const PREVIOUS_ALPHA = 0.35;
+/**
+ * The best / L axis runs up to this many times the nearest colony's final best / L (at least
+ * to this ratio): colonies near the optimum stay readable beside one far from it (classic ACO
+ * at 7 L on a 256x256 map), whose curve runs along the top edge with its value written there.
+ */
+const RATIO_TOP = 2;
 
 const OPTIONS_KEY = 'jpiaco.chart.v1';
 /**
@@ -202,6 +208,10 @@ function layout({ series: SERIES, history, optimal, iterations, edits, optimumPo
   }
   let lo = Math.min(...values);
   let hi = Math.max(...values);
+  if (options.ratio) {
+    const finals = curves.filter((c) => c.points.length).map((c) => c.points[c.points.length - 1][1]);
+    if (finals.length) hi = Math.min(hi, RATIO_TOP * Math.max(1, Math.min(...finals)));
+  }
   let ticks;
   let Y;
   if (options.log && lo > 0) {
@@ -243,18 +253,27 @@ function layout({ series: SERIES, history, optimal, iterations, edits, optimumPo
     const x = X(Math.max(k, 1));
     shapes.push({ kind: 'line', pts: [[x, pad.t], [x, pad.t + H]], colour: COLOURS.edit, width: 1, dash: [2, 3] });
   }
+  // A curve above the axis's top (on best / L only) runs along it, its last value written there.
+  const clippedAt = [];
+  const yOf = (v) => Y(Math.min(v, hi));
   // The previous run's curves first, so the current ones are drawn over them.
   for (const c of [...curves.filter((c) => c.faded), ...curves.filter((c) => !c.faded)]) {
     // Best-so-far is a step function: drawn from its change points to the last iteration.
     const { n: last, points } = c;
     if (!points.length) continue;
-    const pts = [[X(points[0][0]), Y(points[0][1])]];
-    for (let k = 1; k < points.length; k++) {
-      pts.push([X(points[k][0]), Y(points[k - 1][1])], [X(points[k][0]), Y(points[k][1])]);
+    const end = points[points.length - 1][1];
+    if (end > hi * (1 + 1e-12)) {
+      clippedAt.push(c.key);
+      text(pad.l + W - 4, pad.t + 3 + (clippedAt.length - 1) * LEGEND_ROW, `${c.label} ${end.toFixed(2)} ↑`, 'right', 'top', SERIES_COLOURS[c.name]);
     }
-    pts.push([X(Math.max(last, points[points.length - 1][0])), Y(points[points.length - 1][1])]);
+    const pts = [[X(points[0][0]), yOf(points[0][1])]];
+    for (let k = 1; k < points.length; k++) {
+      pts.push([X(points[k][0]), yOf(points[k - 1][1])], [X(points[k][0]), yOf(points[k][1])]);
+    }
+    pts.push([X(Math.max(last, points[points.length - 1][0])), yOf(points[points.length - 1][1])]);
     shapes.push({ kind: 'line', pts, colour: SERIES_COLOURS[c.name], width: 2, dash: SERIES_DASH[c.name] || [], alpha: c.faded ? PREVIOUS_ALPHA : 1 });
   }
+  data.clipped = clippedAt.join(' ');
   legend.forEach(([label, colour, alpha], k) => {
     const [x, r] = legendAt[k];
     const y = 3 + r * LEGEND_ROW;

@@ -126,11 +126,12 @@ export class Variants {
     this.names = Array.from(p.boards());
     this.jps = p.jps();
     this.history = Object.fromEntries(this.names.map((n) => [n, { n: 0, points: [] }]));
+    // Running first: the boards and the chart take room (and are sized) from then on.
+    this.running = true;
+    $('variants').dataset.state = 'running';
     this.buildBoards();
     this.chart = new Chart($('variants-chart'), this.names.map((n) => [n, this.label[n]]));
     if (this.pauseMain) this.pauseMain();
-    this.running = true;
-    $('variants').dataset.state = 'running';
     this.status(`${plural(this.names.length, 'variant')} running on a copy of the map (${p.width}x${p.height}), seed ${p.params().seed}.`);
     this.draw();
     this.schedule();

@@ -143,6 +143,8 @@ export class World {
   replaced(r) {
     this.mapGeneration = (this.mapGeneration || 0) + 1;
     this.clearRun();
+    // A link or a run report brings its own parameters.
+    for (const f of this.paramsListeners) f();
     return r;
   }
 
