@@ -48,8 +48,15 @@ const last = (points) => points[points.length - 1][1];
 /** Plays a whole run (the default 100 iterations) as fast as the page goes. */
 async function playToEnd(page, timeout) {
   await page.evaluate(() => jpiacoPage.setSpeed(61));
-  await page.click('[data-testid=play]');
-  await untilState(page, 'finished', timeout);
+  // The click event on the button itself: a status line that changes height as the
+  // switch's message comes may move Play between a pointer click's aim and its press.
+  await page.dispatchEvent('[data-testid=play]', 'click');
+  try {
+    await untilState(page, 'finished', timeout);
+  } catch (e) {
+    const at = await page.evaluate(() => ({ state: jpiacoPage.machine.state, iteration: jpiacoPage.world.iteration(), status: document.getElementById('status').textContent, fps: jpiacoPage.fps() }));
+    throw new Error(`the run did not finish: ${JSON.stringify(at)}`, { cause: e });
+  }
 }
 
 /** Switches JPS seeding off in the improvements panel, as a teacher does; the run is dropped. */
