@@ -142,7 +142,7 @@ const round: StepStats[] | null = session.stepBoardsFor(8);
 const under: boolean = session.roundUnderWay();
 session.setVariants(['classic', 'paper', 'jpiaco', 'oracle']);
 session.setVariants(['jpiaco', 'custom']);
-const changed: string = Planner.describeChange({ jpsSeed: true }, { jpsSeed: false });
+const whatChanged: string = Planner.describeChange({ jpsSeed: true }, { jpsSeed: false });
 const table: string = session.compareBoards(3);
 // @ts-expect-error: no preset "pso"
 session.setVariants(['pso']);
@@ -200,5 +200,5 @@ export const used = [
   described, first, arrivedFirst, best, bestOrOptimal, stable, tau, improved, pheromone,
   firstAnt, arrived, bestPath, seeds, cells, iteration, ready, changed, painted, sure, z,
   notASwitch, asArray, names, both, acoMs, acoTau, jpBest, firstBoard, classicParams, record,
-  recovered, fastestName, round, under, table, rules, carved,
+  recovered, fastestName, round, under, table, rules, carved, whatChanged,
 ];
