@@ -96,6 +96,7 @@ export class World {
     this.clearRun();
   }
 
+  /**
    * Each board's parameters now and the map's generation: what the run about to start
    * runs with, kept so that its curves, once they are the previous run's, say what changed.
    */
