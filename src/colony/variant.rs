@@ -113,37 +113,49 @@ pub fn preset(name: &str, base: &Params) -> Option<Params> {
 
 /// A colony's name for a board's title, a chart's legend or a variant's row, by how it
 /// differs from the defaults: the preset whose switches and switch settings it has ("Classic
-/// ACO", "Paper's JPIACO", "JPIACO"), else "JPIACO" with each such setting it changes ("JPIACO,
-/// JPS seeding off"), then each colony setting that is not the defaults' ("..., beta 2").
-/// The limits of a run (iterations, seed, move budget) are not part of the name.
+/// ACO", "Paper's JPIACO", "JPIACO"), else the preset it differs least from with each such
+/// setting it changes ("JPIACO, JPS seeding off"; "Classic ACO, JPS seeding on": ties go to
+/// the first in [`PRESETS`]), then each colony setting that is not the defaults' ("...,
+/// beta 2"), all in the parameter table's order. The limits of a run (iterations, seed,
+/// move budget) are not part of the name.
 pub fn describe(p: &Params) -> String {
     let defaults = Params::default();
-    let same_group = |a: &Params, b: &Params, group: Group| {
-        a.fields()
+    let group_of = |name: &str| spec_of(name).map(|s| s.group);
+    // The JPIACO-group fields in which `q` differs from `p`.
+    let differences = |q: &Params| -> Vec<&'static str> {
+        p.fields()
             .into_iter()
-            .zip(b.fields())
-            .all(|((n, x), (_, y))| x == y || spec_of(n).is_none_or(|s| s.group != group))
+            .zip(q.fields())
+            .filter(|((n, x), (_, y))| x != y && group_of(n) == Some(Group::Jpiaco))
+            .map(|((n, _), _)| n)
+            .collect()
     };
-    let named = if p.is_classic() {
-        Some("Classic ACO")
+    let (base, changed) = if p.is_classic() {
+        ("classic", Vec::new())
     } else {
         PRESETS
             .iter()
-            .find(|k| preset(k.name, p).is_some_and(|q| same_group(&q, p, Group::Jpiaco)))
-            .map(|k| match k.name {
-                "jpiaco" => "JPIACO",
-                _ => k.short,
-            })
+            .filter_map(|k| preset(k.name, p).map(|q| (k.name, differences(&q))))
+            .min_by_key(|(_, d)| d.len())
+            .expect("there are presets")
     };
-    let mut parts = vec![named.unwrap_or("JPIACO").to_string()];
+    let mut parts = vec![match base {
+        "classic" => "Classic ACO".to_string(),
+        "jpiaco" => "JPIACO".to_string(),
+        name => PRESETS
+            .iter()
+            .find(|k| k.name == name)
+            .map_or(name, |k| k.short)
+            .to_string(),
+    }];
     for ((name, v), (_, d)) in p.fields().into_iter().zip(defaults.fields()) {
         let Some(spec) = spec_of(name) else { continue };
         let counts = match spec.group {
-            Group::Colony => true,
-            Group::Jpiaco => named.is_none(),
+            Group::Colony => v != d,
+            Group::Jpiaco => changed.contains(&name),
             Group::Limits => false,
         };
-        if counts && v != d {
+        if counts {
             parts.push(match v {
                 Value::Bool(on) => format!("{} {}", spec.label, if on { "on" } else { "off" }),
                 Value::Num(x) => format!("{} {x}", spec.label),
@@ -260,5 +272,11 @@ mod tests {
             ..d
         };
         assert_eq!(describe(&both), "JPIACO, beta 2, turn weight 1");
+        // Switched on one by one from the classic colony, it is named from there.
+        let seeded = Params {
+            jps_seed: true,
+            ..Params::classic()
+        };
+        assert_eq!(describe(&seeded), "Classic ACO, JPS seeding on");
     }
 }

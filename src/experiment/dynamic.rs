@@ -39,7 +39,7 @@ pub struct EventReport {
 
 /// What one seed's run recorded after each change, per board: (iterations to recover,
 /// best at the next change).
-type RunTrace = Vec<Vec<(Option<u32>, Option<f64>)>>;
+pub(crate) type RunTrace = Vec<Vec<(Option<u32>, Option<f64>)>>;
 
 /// One seed's run of both boards through the script, as a session runs it.
 fn one_run(
@@ -64,7 +64,7 @@ fn one_run(
 /// Per change (the iterations the script's events come before): the optimum after it,
 /// and per board the iterations to get back within [`RECOVERY_FACTOR`] of it and the best
 /// at the next change, read from the run's report.
-fn trace(report: &RunReport, at: &[u32]) -> (RunTrace, Vec<f64>) {
+pub(crate) fn trace(report: &RunReport, at: &[u32]) -> (RunTrace, Vec<f64>) {
     let mut optimal = report.optimal;
     let mut trace = Vec::new();
     let mut optima = Vec::new();

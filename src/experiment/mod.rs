@@ -1,8 +1,9 @@
 //! What the CLI measures: exact search over scenarios, the colony comparison (the paper's
-//! Table 2), change scripts over seeds, and the quality suite.
+//! Table 2), change scripts over seeds, the quality suite, and a lesson's claims.
 
 pub mod compare;
 pub mod dynamic;
+pub mod lesson;
 pub mod scen;
 pub mod suite;
 

@@ -1,23 +1,28 @@
 //! Lessons: a guided sequence of runs a teacher steps through in class, as one JSON file.
 //!
 //! Each step names a map (a page preset and its size), a switch preset ([`PRESETS`]) with
-//! parameters over it, what to watch in two or three sentences, and optionally a change
-//! script run during it (a wall dropped at an iteration). Reading is all or nothing: a bad
-//! field is refused with an error naming the step and the field, so a teacher's own lesson
-//! either loads whole or says what to fix.
+//! parameters over it, what to watch in two or three sentences, optionally a change
+//! script run during it (a wall dropped at an iteration), and optionally its claims: what
+//! the text says the boards will show, as data ([`Claim`]), which the page and `jpiaco
+//! lesson check` decide from the run ([`crate::experiment::lesson`]). Reading is all or
+//! nothing: a bad field is refused with an error naming the step and the field, so a
+//! teacher's own lesson either loads whole or says what to fix.
 //!
 //! ```json
 //! {"format": "jpiaco-lesson", "version": 1, "title": "The paper, one improvement at a time",
 //!  "steps": [{"title": "Classic ACO alone", "text": "...", "map": {"preset": "classic20"},
-//!             "preset": "classic", "params": {"iterations": 60}}]}
+//!             "preset": "classic", "params": {"iterations": 60},
+//!             "claims": [{"kind": "bestAbove", "board": "jpiaco", "after": 60, "ratio": 1.02}]}]}
 //! ```
 
 use serde::Deserialize;
 
 use crate::colony::params::{Params, Value};
-use crate::colony::{preset, PRESETS};
+use crate::colony::{comparison, describe, preset, PRESETS};
 use crate::error::Error;
 use crate::formats::script::{parse_events, Event};
+use crate::session::presets::{map_preset, DEFAULT_DENSITY, DEFAULT_SIDE};
+use crate::session::RECOVERY_FACTOR;
 
 /// The `format` field of every lesson.
 pub const LESSON_FORMAT: &str = "jpiaco-lesson";
@@ -74,6 +79,196 @@ struct StepFile {
     params: serde_json::Map<String, serde_json::Value>,
     #[serde(default)]
     events: String,
+    #[serde(default)]
+    claims: Vec<Claim>,
+}
+
+/// The two boards a claim can name, as the comparison names them (the left board runs
+/// the classic colony of the step's settings, the right one the step's colony).
+pub const CLAIM_BOARDS: [&str; 2] = ["aco", "jpiaco"];
+
+fn right_board() -> String {
+    CLAIM_BOARDS[1].to_string()
+}
+
+/// What a step says its run will show, as data: the page shows it under the step's text
+/// and, after the run, whether it held; `jpiaco lesson check` runs it over seeds. Every
+/// length is measured against L, the optimal length of the map at that iteration (it
+/// changes when a scripted wall falls). `board` is `"aco"` (left) or `"jpiaco"` (right,
+/// the default).
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(tag = "kind", rename_all = "camelCase", deny_unknown_fields)]
+pub enum Claim {
+    /// The board's best reaches L by iteration `by`.
+    #[serde(rename_all = "camelCase")]
+    ReachesOptimum {
+        #[serde(default = "right_board")]
+        /// The board (`"aco"` left, `"jpiaco"` right).
+        board: String,
+        /// The last iteration it may reach L at.
+        by: u32,
+    },
+    /// After `after` iterations the board's best is at most `ratio` x L.
+    BestWithin {
+        #[serde(default = "right_board")]
+        /// The board (`"aco"` left, `"jpiaco"` right).
+        board: String,
+        /// The iteration whose best is measured.
+        after: u32,
+        /// The bound on best / L.
+        ratio: f64,
+    },
+    /// After `after` iterations the board's best is above `ratio` x L (it is not there yet).
+    BestAbove {
+        #[serde(default = "right_board")]
+        /// The board (`"aco"` left, `"jpiaco"` right).
+        board: String,
+        /// The iteration whose best is measured.
+        after: u32,
+        /// The bound on best / L.
+        ratio: f64,
+    },
+    /// The board's best stabilizes (its last improvement, the page's "Stabilized at")
+    /// at an earlier iteration than the same board's in the step before, run with the same
+    /// seed.
+    StabilizesEarlier {
+        #[serde(default = "right_board")]
+        /// The board (`"aco"` left, `"jpiaco"` right).
+        board: String,
+    },
+    /// At the end of the run the board's best path has fewer turns than the other board's.
+    FewerTurns {
+        #[serde(default = "right_board")]
+        /// The board (`"aco"` left, `"jpiaco"` right).
+        board: String,
+    },
+    /// After each scripted change the board's best is back within [`RECOVERY_FACTOR`] of
+    /// the new L within `within` iterations (the page's "Recovered after an edit").
+    Recovers {
+        #[serde(default = "right_board")]
+        /// The board (`"aco"` left, `"jpiaco"` right).
+        board: String,
+        /// The most iterations after each change it may take.
+        within: u32,
+    },
+}
+
+/// A claim with its sentence for the class (from its data and the colonies the step runs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepClaim {
+    /// The claim.
+    pub claim: Claim,
+    /// What it says, in words.
+    pub text: String,
+}
+
+impl Claim {
+    /// Its `kind` as the file spells it.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Claim::ReachesOptimum { .. } => "reachesOptimum",
+            Claim::BestWithin { .. } => "bestWithin",
+            Claim::BestAbove { .. } => "bestAbove",
+            Claim::StabilizesEarlier { .. } => "stabilizesEarlier",
+            Claim::FewerTurns { .. } => "fewerTurns",
+            Claim::Recovers { .. } => "recovers",
+        }
+    }
+
+    /// The board it names.
+    pub fn board(&self) -> &str {
+        match self {
+            Claim::ReachesOptimum { board, .. }
+            | Claim::BestWithin { board, .. }
+            | Claim::BestAbove { board, .. }
+            | Claim::StabilizesEarlier { board }
+            | Claim::FewerTurns { board }
+            | Claim::Recovers { board, .. } => board,
+        }
+    }
+
+    /// The board's index in the comparison (0 left, 1 right).
+    pub fn board_index(&self) -> usize {
+        CLAIM_BOARDS
+            .iter()
+            .position(|b| *b == self.board())
+            .expect("a checked claim names a board")
+    }
+
+    /// Refuses what cannot be measured in step `index` (0-based) with `params` and
+    /// `events`.
+    fn check(&self, index: usize, params: &Params, events: &[Event]) -> Result<(), String> {
+        let kind = self.kind();
+        if !CLAIM_BOARDS.contains(&self.board()) {
+            return Err(format!(
+                "{kind}: board must be \"aco\" or \"jpiaco\", got {:?}",
+                self.board()
+            ));
+        }
+        let n = params.iterations;
+        let iteration = |name: &str, k: u32| {
+            if (1..=n).contains(&k) {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{kind}: {name} must be an iteration of the step, 1 to {n}, got {k}"
+                ))
+            }
+        };
+        match self {
+            Claim::ReachesOptimum { by, .. } => iteration("by", *by),
+            Claim::BestWithin { after, ratio, .. } | Claim::BestAbove { after, ratio, .. } => {
+                iteration("after", *after)?;
+                if ratio.is_finite() && *ratio >= 1.0 {
+                    Ok(())
+                } else {
+                    Err(format!("{kind}: ratio must be a number >= 1, got {ratio}"))
+                }
+            }
+            Claim::StabilizesEarlier { .. } if index == 0 => {
+                Err(format!("{kind}: the first step has no step before"))
+            }
+            Claim::StabilizesEarlier { .. } | Claim::FewerTurns { .. } => Ok(()),
+            Claim::Recovers { within, .. } => {
+                if events.is_empty() {
+                    return Err(format!("{kind}: the step has no scripted change"));
+                }
+                iteration("within", *within)
+            }
+        }
+    }
+
+    /// The claim in words, each board named by the colony it runs in the step.
+    pub fn describe(&self, params: &Params) -> String {
+        let boards = comparison(params);
+        let name = |b: usize| {
+            let side = if b == 0 { "left" } else { "right" };
+            format!("{} ({side} board)", describe(&boards[b].params))
+        };
+        let who = name(self.board_index());
+        match self {
+            Claim::ReachesOptimum { by, .. } => {
+                format!("{who} reaches the optimal length L by iteration {by}.")
+            }
+            Claim::BestWithin { after, ratio, .. } => {
+                format!("After {after} iterations, {who} is at most {ratio} x L.")
+            }
+            Claim::BestAbove { after, ratio, .. } => {
+                format!("After {after} iterations, {who} is still above {ratio} x L.")
+            }
+            Claim::StabilizesEarlier { .. } => {
+                format!("{who} stabilizes earlier than in the step before.")
+            }
+            Claim::FewerTurns { .. } => format!(
+                "At the end, the best path of {who} has fewer turns than that of {}.",
+                name(1 - self.board_index())
+            ),
+            Claim::Recovers { within, .. } => format!(
+                "{who} is back within {:.0}% of the new L within {within} iterations of the scripted change.",
+                (RECOVERY_FACTOR - 1.0) * 100.0
+            ),
+        }
+    }
 }
 
 /// One step of a lesson, checked: its parameters whole, its change script parsed.
@@ -93,6 +288,8 @@ pub struct LessonStep {
     pub events_text: String,
     /// That script, parsed.
     pub events: Vec<Event>,
+    /// What the step says its run will show (none: it says nothing checkable).
+    pub claims: Vec<StepClaim>,
 }
 
 /// A lesson, checked.
@@ -121,6 +318,30 @@ fn param_value(v: &serde_json::Value) -> Option<Value> {
 }
 
 impl LessonMap {
+    /// The map checked, with the size and wall share of a generated preset filled in
+    /// ([`DEFAULT_SIDE`], [`DEFAULT_DENSITY`]) where the step leaves them out, so the
+    /// page and the CLI load the same map. A step with claims on a generated map must
+    /// name its seed (else each run would draw another map).
+    fn filled(&self, claimed: bool) -> Result<LessonMap, String> {
+        self.check()?;
+        let preset = map_preset(&self.preset).map_err(|e| format!("map.preset: {e}"))?;
+        if !preset.sized {
+            return Ok(self.clone());
+        }
+        if claimed && preset.seeded && self.seed.is_none() {
+            return Err(format!(
+                "map.seed: a step with claims on the generated preset {:?} must name its map's seed",
+                self.preset
+            ));
+        }
+        Ok(LessonMap {
+            width: self.width.or(Some(DEFAULT_SIDE)),
+            height: self.height.or(Some(DEFAULT_SIDE)),
+            density: self.density.or(Some(DEFAULT_DENSITY)),
+            ..self.clone()
+        })
+    }
+
     fn check(&self) -> Result<(), String> {
         for (name, side) in [("width", self.width), ("height", self.height)] {
             if side.is_some_and(|s| !MAP_SIDES.contains(&s)) {
@@ -179,7 +400,7 @@ pub fn parse_lesson(text: &str) -> Result<Lesson, Error> {
         .enumerate()
         .map(|(k, s)| {
             let at = |m: String| bad(format!("step {} ({:?}): {m}", k + 1, s.title));
-            check_step(&s).map_err(at)
+            check_step(k, &s).map_err(at)
         })
         .collect::<Result<Vec<_>, _>>()?;
     Ok(Lesson {
@@ -188,13 +409,13 @@ pub fn parse_lesson(text: &str) -> Result<Lesson, Error> {
     })
 }
 
-fn check_step(s: &StepFile) -> Result<LessonStep, String> {
+fn check_step(index: usize, s: &StepFile) -> Result<LessonStep, String> {
     for (name, t) in [("title", &s.title), ("text", &s.text)] {
         if t.trim().is_empty() || t.chars().count() > MAX_TEXT_CHARS {
             return Err(format!("{name} must hold 1 to {MAX_TEXT_CHARS} characters"));
         }
     }
-    s.map.check()?;
+    let map = s.map.filled(!s.claims.is_empty())?;
     let base = preset(&s.preset, &Params::default()).ok_or_else(|| {
         let names: Vec<String> = PRESETS.iter().map(|p| format!("{:?}", p.name)).collect();
         format!(
@@ -220,14 +441,28 @@ fn check_step(s: &StepFile) -> Result<LessonStep, String> {
             e.line, e.iteration, params.iterations
         ));
     }
+    let claims = s
+        .claims
+        .iter()
+        .enumerate()
+        .map(|(n, c)| {
+            c.check(index, &params, &events)
+                .map_err(|m| format!("claims[{n}]: {m}"))?;
+            Ok(StepClaim {
+                claim: c.clone(),
+                text: c.describe(&params),
+            })
+        })
+        .collect::<Result<Vec<_>, String>>()?;
     Ok(LessonStep {
         title: s.title.clone(),
         text: s.text.clone(),
-        map: s.map.clone(),
+        map,
         preset: s.preset.clone(),
         params,
         events_text: s.events.clone(),
         events,
+        claims,
     })
 }
 

@@ -1,6 +1,7 @@
-//! An editing session (map, endpoints, parameters, boards, the run) and the run report it
-//! writes and reproduces.
+//! An editing session (map, endpoints, parameters, boards, the run), the run report it
+//! writes and reproduces, and the page's map presets.
 
+pub mod presets;
 pub mod report;
 pub mod state;
 

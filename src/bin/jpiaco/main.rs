@@ -4,6 +4,7 @@
 //! code for a usage error, so a bad flag and a bad map read the same to a script).
 
 mod colony_opts;
+mod lesson;
 mod report;
 
 use std::ops::RangeInclusive;
@@ -106,6 +107,9 @@ enum Cmd {
     /// first difference if not, 2 for a report that cannot be read.
     #[command(args_override_self = true)]
     Replay(ReplayArgs),
+    /// Lesson files: `lesson check FILE` runs every step and decides its claims over seeds.
+    #[command(subcommand)]
+    Lesson(lesson::LessonCmd),
     /// Prints the colony's parameter table (names, flags, defaults, ranges, meanings) as
     /// Markdown, the table of docs/algorithm.md.
     Params,
@@ -527,7 +531,8 @@ const EXIT_DIFFERS: u8 = 1;
 enum Fail {
     NoPath(String),
     BadInput(String),
-    /// `replay`: the run came out otherwise than its report (exit 1).
+    /// `replay`: the run came out otherwise than its report; `lesson check`: a claim held
+    /// on too few seeds (exit 1).
     Differs(String),
 }
 
@@ -552,6 +557,7 @@ fn main() -> ExitCode {
         Cmd::Dynamic(a) => cmd_dynamic(a),
         Cmd::Run(a) => cmd_run(a),
         Cmd::Replay(a) => cmd_replay(a),
+        Cmd::Lesson(c) => lesson::cmd_lesson(c),
         Cmd::Params => Ok(jpiaco::colony::params::markdown_table()),
     };
     match result {
