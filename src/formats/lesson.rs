@@ -251,10 +251,10 @@ impl Claim {
                 format!("{who} reaches the optimal length L by iteration {by}.")
             }
             Claim::BestWithin { after, ratio, .. } => {
-                format!("After {after} iterations, {who} is at most {ratio} x L.")
+                format!("After {after} iterations, {who} is at most {ratio} × L.")
             }
             Claim::BestAbove { after, ratio, .. } => {
-                format!("After {after} iterations, {who} is still above {ratio} x L.")
+                format!("After {after} iterations, {who} is still above {ratio} × L.")
             }
             Claim::StabilizesEarlier { .. } => {
                 format!("{who} stabilizes earlier than in the step before.")
@@ -487,6 +487,9 @@ mod tests {
             l.steps.iter().any(|s| !s.events.is_empty()),
             "a wall is dropped in one step"
         );
+        assert!(l.steps.iter().all(|s| !s.claims.is_empty()), "every step says what to watch as data");
+        // Each board is named by the colony it runs: in step 1 both run the classic colony.
+        assert!(l.steps[0].claims[0].text.contains("Classic ACO (right board)"), "{:?}", l.steps[0].claims);
     }
 
     #[test]
@@ -537,6 +540,30 @@ mod tests {
             (
                 r#"{"title": "two", "text": "x", "map": {"preset": "classic20"}, "preset": "classic", "colour": 1}"#,
                 "unknown field `colour`",
+            ),
+            (
+                r#"{"title": "two", "text": "x", "map": {"preset": "classic20"}, "preset": "classic", "claims": [{"kind": "reachesOptimum", "by": 0}]}"#,
+                "claims[0]: reachesOptimum: by must be an iteration of the step, 1 to 100, got 0",
+            ),
+            (
+                r#"{"title": "two", "text": "x", "map": {"preset": "classic20"}, "preset": "classic", "claims": [{"kind": "bestWithin", "board": "left", "after": 5, "ratio": 1.1}]}"#,
+                "claims[0]: bestWithin: board must be",
+            ),
+            (
+                r#"{"title": "two", "text": "x", "map": {"preset": "classic20"}, "preset": "classic", "claims": [{"kind": "bestAbove", "after": 5, "ratio": 0.5}]}"#,
+                "ratio must be a number >= 1",
+            ),
+            (
+                r#"{"title": "two", "text": "x", "map": {"preset": "classic20"}, "preset": "classic", "claims": [{"kind": "recovers", "within": 5}]}"#,
+                "the step has no scripted change",
+            ),
+            (
+                r#"{"title": "two", "text": "x", "map": {"preset": "rooms"}, "preset": "classic", "claims": [{"kind": "fewerTurns"}]}"#,
+                "must name its map's seed",
+            ),
+            (
+                r#"{"title": "two", "text": "x", "map": {"preset": "forest"}, "preset": "classic"}"#,
+                "map.preset: no map preset \"forest\"",
             ),
         ] {
             let e = parse_lesson(&lesson(step)).unwrap_err();
