@@ -29,7 +29,7 @@ for ((k = 1; k <= runs; k++)); do
   if (cd tests/e2e && node --test \
       --test-reporter=./tally.mjs --test-reporter-destination="$logs/tally-$k.txt" \
       --test-reporter=spec --test-reporter-destination="$logs/run-$k.txt" \
-      page.test.mjs hostile.test.mjs layout.test.mjs); then
+      page.test.mjs hostile.test.mjs layout.test.mjs lesson.test.mjs); then
     result=passed
   else
     result="FAILED (see $logs/run-$k.txt)"

@@ -49,4 +49,4 @@ tests/e2e/node_modules/.bin/tsc -p tests/ts
 
 echo "== page: trunk build --release, then end-to-end tests in headless Chromium"
 trunk build --release --offline
-(cd tests/e2e && node --test page.test.mjs hostile.test.mjs layout.test.mjs)
+(cd tests/e2e && node --test page.test.mjs hostile.test.mjs layout.test.mjs lesson.test.mjs)

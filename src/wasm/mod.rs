@@ -14,7 +14,7 @@ use wasm_bindgen::prelude::*;
 use args::{bad_arg, bool_arg, describe, int_arg, num_arg, size_density_seed, str_arg, throw};
 use objects::{
     edit_object, formula_object, js_value, lesson_object, move_object, params_object,
-    search_object, set, stats_object,
+    search_object, set, stats_object, verdict_object,
 };
 
 use crate::colony::explain;
@@ -300,6 +300,32 @@ impl Planner {
         self.load_generated(&width, &height, &seed, generate::river)
     }
 
+    /// Loads map preset `name` as the page's preset menu does (`session::presets`, the same
+    /// maps `jpiaco lesson check` runs on): `classic20` and `arena` (built in), `empty`, and
+    /// the generated `random`, `blocks`, `rooms`, `maze`, `mud`, `river` of `width x height`
+    /// from `seed` (wall share `density` in [0, 1] for random and blocks), start and goal on
+    /// the free cells nearest the top-left and bottom-right corners and joined. Returns the
+    /// walls unblocked to join them. An unknown name throws, listing the presets.
+    #[wasm_bindgen(js_name = loadPreset)]
+    pub fn load_preset(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] width: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] height: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] density: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+    ) -> Result<u32, JsValue> {
+        let name = str_arg(&name, "name")?;
+        // The map files have a size of their own: the form's fields are not read for them.
+        let preset = crate::session::presets::map_preset(&name).map_err(throw)?;
+        let (w, h, d, seed) = if preset.sized {
+            size_density_seed(&width, &height, &density, &seed)?
+        } else {
+            (1, 1, 0.0, 0)
+        };
+        self.s.load_preset(&name, w, h, d, seed).map_err(throw)
+    }
+
     /// Replaces the map with a generated maze.
     #[wasm_bindgen(js_name = loadMaze)]
     pub fn load_maze(
@@ -550,6 +576,51 @@ impl Planner {
         let text = str_arg(&text, "text")?;
         let lesson = crate::formats::lesson::parse_lesson(&text).map_err(throw)?;
         Ok(lesson_object(&lesson))
+    }
+
+    /// Whether each claim of step `step` (0-based) of lesson `text` held on the run just
+    /// finished, decided by the same code as `jpiaco lesson check` (`experiment::lesson`):
+    /// `{holds, value, measured}` per claim, in order. A `stabilizesEarlier` claim compares
+    /// with the step before, run here with this run's seed. Throws when the lesson cannot be
+    /// read, the step is not one of it, or there is no finished run to decide on.
+    #[wasm_bindgen(js_name = lessonVerdicts, unchecked_return_type = "ClaimVerdict[]")]
+    pub fn lesson_verdicts(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] step: JsValue,
+    ) -> Result<Array, JsValue> {
+        use crate::experiment::lesson::{evaluate, run_step};
+        use crate::formats::lesson::Claim;
+        let text = str_arg(&text, "text")?;
+        let lesson = crate::formats::lesson::parse_lesson(&text).map_err(throw)?;
+        let last = lesson.steps.len() as u32 - 1;
+        let k = int_arg(&step, "step", 0, last)? as usize;
+        let run = self.s.run_report().map_err(throw)?;
+        if self.s.boards() != Boards::Comparison {
+            return Err(bad_arg("step", "a lesson's claims are decided on the two boards' run"));
+        }
+        let claims = &lesson.steps[k].claims;
+        let before = if k > 0 && claims.iter().any(|c| matches!(c.claim, Claim::StabilizesEarlier { .. })) {
+            Some(run_step(&lesson.steps[k - 1], self.s.params().seed).map_err(throw)?)
+        } else {
+            None
+        };
+        Ok(claims
+            .iter()
+            .map(|c| JsValue::from(verdict_object(&evaluate(&c.claim, &run, before.as_ref()))))
+            .collect())
+    }
+
+    /// Each board's title: the colony it runs, named by how it differs from the defaults
+    /// (`colony::describe`), in board order (`"Classic ACO"`, `"JPIACO"`; in a lesson's
+    /// first step `"Classic ACO"` twice).
+    #[wasm_bindgen(js_name = boardTitles, unchecked_return_type = "string[]")]
+    pub fn board_titles(&self) -> Array {
+        self.s
+            .board_variants()
+            .iter()
+            .map(|v| JsValue::from_str(&crate::colony::describe(&v.params)))
+            .collect()
     }
 
     /// Takes the events of change script `script` that come before iteration `iteration`

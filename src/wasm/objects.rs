@@ -8,7 +8,8 @@ use wasm_bindgen::prelude::*;
 use crate::colony::params::{Params, Value};
 use crate::colony::StepStats;
 use crate::colony::{explain, mathml};
-use crate::formats::lesson::Lesson;
+use crate::experiment::lesson::Verdict;
+use crate::formats::lesson::{Claim, Lesson, StepClaim};
 use crate::grid::metrics::PathMetrics;
 use crate::search::SearchResult;
 use crate::session::EditRecord;
@@ -234,9 +235,39 @@ pub(super) fn lesson_object(l: &Lesson) -> Object {
             let mut at: Vec<u32> = s.events.iter().map(|e| e.iteration).collect();
             at.dedup();
             set(&step, "eventIterations", Uint32Array::from(&at[..]));
+            let claims: Array = s.claims.iter().map(|c| JsValue::from(claim_object(c))).collect();
+            set(&step, "claims", claims);
             JsValue::from(step)
         })
         .collect();
     set(&o, "steps", steps);
+    o
+}
+
+/// A lesson step's claim: `{kind, board, text}` and its own fields (`by`, `after`, `ratio`,
+/// `within`).
+fn claim_object(c: &StepClaim) -> Object {
+    let o = Object::new();
+    set(&o, "kind", c.claim.kind());
+    set(&o, "board", c.claim.board());
+    set(&o, "text", c.text.as_str());
+    match &c.claim {
+        Claim::ReachesOptimum { by, .. } => set(&o, "by", *by),
+        Claim::BestWithin { after, ratio, .. } | Claim::BestAbove { after, ratio, .. } => {
+            set(&o, "after", *after);
+            set(&o, "ratio", *ratio);
+        }
+        Claim::Recovers { within, .. } => set(&o, "within", *within),
+        Claim::StabilizesEarlier { .. } | Claim::FewerTurns { .. } => {}
+    }
+    o
+}
+
+/// A claim's `Verdict` on a run.
+pub(super) fn verdict_object(v: &Verdict) -> Object {
+    let o = Object::new();
+    set(&o, "holds", v.holds);
+    set(&o, "value", opt_num(v.value));
+    set(&o, "measured", v.measured.as_str());
     o
 }

@@ -326,6 +326,25 @@ export interface LessonStep {
     eventCount: number;
     /** The iterations the script's events come before, ascending. */
     eventIterations: Uint32Array;
+    /** What the step says its run will show, as data (`formats::lesson::Claim`). */
+    claims: LessonClaim[];
+}
+/** A claim of a lesson step: its `kind`, the board it names, its fields and its sentence. */
+export interface LessonClaim {
+    kind: "reachesOptimum" | "bestWithin" | "bestAbove" | "stabilizesEarlier" | "fewerTurns" | "recovers";
+    board: "aco" | "jpiaco";
+    /** The claim in words, each board named by the colony it runs in the step. */
+    text: string;
+    by?: number;
+    after?: number;
+    ratio?: number;
+    within?: number;
+}
+/** Whether a claim held on a run (`lessonVerdicts`), the value measured and what was measured in words. */
+export interface ClaimVerdict {
+    holds: boolean;
+    value: number | null;
+    measured: string;
 }
 /** A lesson (`Planner.parseLesson`). */
 export interface Lesson {

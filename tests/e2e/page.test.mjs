@@ -646,16 +646,19 @@ test('the lesson: each step sets its map, switches and text, runs, and adds its 
     assert.equal(await page.evaluate(() => jpiacoPage.world.width()), 20, 'classic20');
     await page.click('[data-testid=lesson-run]');
     await untilState(page, 'finished', 60000);
-    // Its row: the JPIACO board's best length, turns and stabilized-at, against the step before.
+    // Its row: L of the run, the right board's best, best / L, turns and stabilized-at, the
+    // classic board's best / L (the control), and how many of its claims held.
     const row = await page.locator(`[data-testid=lesson-rows] tr[data-step="${k + 1}"] td`).allTextContents();
     const last = await page.evaluate(() => jpiacoPage.world.last.jpiaco);
-    assert.equal(row[0], step.title);
-    assert.equal(row[1], last.bestLength.toFixed(4));
-    assert.equal(row[2], String(last.bestTurns));
-    assert.equal(row[3], String(last.stabilizedAt));
-    assert.equal(row[5], (await page.evaluate(() => jpiacoPage.world.last.aco.bestLength)).toFixed(4), 'the classic board, the control');
-    if (k === 0) assert.equal(row[4], '-');
-    else assert.match(row[4], /^length (±0|[+−]\d+\.\d{4}), turns (±0|[+−]\d+), stabilized (±0|[+−]\d+)$/, row[4]);
+    const L = await page.evaluate(() => jpiacoPage.world.optimal());
+    assert.equal(row[0], `${k + 1}. ${step.title}`);
+    assert.equal(row[1].split(' → ').pop(), L.toFixed(4));
+    assert.equal(row[2], last.bestLength.toFixed(4));
+    assert.equal(row[3], (last.bestLength / L).toFixed(4));
+    assert.equal(row[4], String(last.bestTurns));
+    assert.equal(row[5], String(last.stabilizedAt));
+    assert.equal(row[6], (await page.evaluate(() => jpiacoPage.world.last.aco.bestLength) / L).toFixed(4), 'the classic board, the control');
+    assert.equal(row[7], `${step.claims.length} of ${step.claims.length}`, 'the shipped lesson\'s claims hold for seed 1');
     if (step.eventCount > 0) {
       // The wall the step drops is on the map, and the run took it as an edit.
       const edits = await page.evaluate(() => jpiacoPage.world.edits.length);
@@ -665,7 +668,7 @@ test('the lesson: each step sets its map, switches and text, runs, and adds its 
     }
     if (k < steps.length - 1) await page.click('[data-testid=lesson-next]');
   }
-  // The classic colony (step 1) against the paper's JPIACO (step 5): the table shows both rows.
+  // Every step run: the table shows a row for each.
   assert.equal(await page.locator('[data-testid=lesson-rows] tr').count(), steps.length);
 
   // A lesson file with a bad field is refused, naming the step and the field; nothing changes.

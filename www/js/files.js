@@ -55,23 +55,11 @@ export class Files {
       if (opts.height != null) $('map-h').value = String(opts.height);
       if (opts.density != null) $('density').value = String(Math.round(opts.density * 100));
       $('preset').value = name;
-      if (name === 'classic20' || name === 'arena') {
-        const file = name === 'classic20' ? 'maps/classic20.txt' : 'maps/arena.map';
-        const res = await fetch(file);
-        if (!res.ok) throw new Error(`could not fetch ${file} (${res.status})`);
-        world.loadText(await res.text());
-      } else {
-        const [w, h] = this.size();
-        const seed = opts.seed ?? Math.floor(Math.random() * 2 ** 31);
-        const density = Number($('density').value) / 100;
-        if (name === 'empty') world.loadEmpty(w, h);
-        else if (name === 'random') carved = world.loadRandom(w, h, density, seed);
-        else if (name === 'blocks') carved = world.loadBlocks(w, h, density, seed);
-        else if (name === 'rooms') carved = world.loadRooms(w, h, seed);
-        else if (name === 'maze') world.loadMaze(w, h, seed);
-        else if (name === 'mud') carved = world.loadMud(w, h, seed);
-        else if (name === 'river') carved = world.loadRiver(w, h, seed);
-      }
+      // Rust makes every preset (the two map files are built into it), so a lesson's map
+      // is the one `jpiaco lesson check` runs on.
+      const [w, h] = this.size();
+      const seed = opts.seed ?? Math.floor(Math.random() * 2 ** 31);
+      carved = world.loadPreset(name, w, h, opts.density ?? Number($('density').value) / 100, seed);
       this.controller.mapChanged();
       this.alerts.clear('file');
       const opt = world.optimal();

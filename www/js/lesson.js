@@ -2,7 +2,9 @@
 // JSON file (www/lessons/paper.json is the paper's improvements one at a time); Rust reads
 // and checks it (Planner.parseLesson), so a teacher's own file loads whole or is refused
 // with the step and field to fix. Each step loads its map and parameters, says what to
-// watch, runs, and adds its measured row (JPIACO board) against the step before.
+// watch and its claims (data, shown over the boards), runs, and then shows whether each
+// claim held, decided by Rust on the run (Planner.lessonVerdicts, the code `jpiaco lesson
+// check` runs), and adds its measured row (the right board: L, best, best/L).
 
 import * as storage from './storage.js';
 import { $, fmt } from './view.js';
@@ -22,8 +24,12 @@ export class Lesson {
     /** Where it came from: `{name}` for a built-in one, `{text}` for a file. */
     this.source = null;
     this.index = 0;
-    /** Measured rows by step index: {best, turns, stabilized, optimal}. */
+    /** The lesson's text, for Rust to decide its claims on a run. */
+    this.text = null;
+    /** Measured rows by step index: {startL, L, best, turns, stabilized, classic}. */
     this.rows = [];
+    /** L when the step's run started (it changes when a scripted wall falls). */
+    this.startL = null;
     /** The step whose run is on (its scripted changes are taken), else -1. */
     this.running = -1;
     controller.beforeStep = (k) => this.beforeStep(k);
@@ -60,9 +66,12 @@ export class Lesson {
     }
     this.view.alerts.clear('lesson');
     this.lesson = lesson;
+    this.text = text;
     this.source = source.name ? source : { text };
     this.rows = [];
+    this.showRows();
     $('lesson-body').hidden = false;
+    $('lesson-step').hidden = false;
     $('lesson-title').textContent = lesson.title;
     return this.go(Math.min(Math.max(step, 0), lesson.steps.length - 1));
   }
@@ -87,11 +96,39 @@ export class Lesson {
     $('lesson-count').textContent = `step ${k + 1} of ${this.lesson.steps.length}`;
     $('lesson-step-title').textContent = step.title;
     $('lesson-text').textContent = step.text;
+    this.showClaims(step, null);
     $('lesson-prev').disabled = k === 0;
     $('lesson-next').disabled = k === this.lesson.steps.length - 1;
     document.body.dataset.lessonStep = String(k + 1);
-    this.view.setStatus(`Lesson step ${k + 1}: ${step.title}. Press "Run this step" (or Play) and watch the JPIACO board.`, 'ok');
+    // The step's text sits over the boards: they take what it leaves.
+    this.view.layout();
+    this.view.setStatus(`Lesson step ${k + 1}: ${step.title}. Press "Run this step" (or Play); its claims are decided when the run ends.`, 'ok');
     return true;
+  }
+
+  /**
+   * The step's claims under its text; with `verdicts` (Rust's, one per claim) whether each
+   * held and what was measured, else that the run will tell.
+   */
+  showClaims(step, verdicts) {
+    const list = $('lesson-claims');
+    list.replaceChildren();
+    list.hidden = step.claims.length === 0;
+    step.claims.forEach((c, i) => {
+      const li = document.createElement('li');
+      const v = verdicts && verdicts[i];
+      li.dataset.holds = v ? String(v.holds) : 'pending';
+      const what = document.createElement('span');
+      what.className = 'claim-text';
+      what.textContent = c.text;
+      const verdict = document.createElement('span');
+      verdict.className = 'verdict';
+      verdict.dataset.testid = 'claim-verdict';
+      verdict.textContent = v ? `${v.holds ? '✓ held' : '✗ did not hold'}: ${v.measured}.` : '(decided when the run ends)';
+      li.append(what, ' ', verdict);
+      list.append(li);
+    });
+    list.dataset.state = verdicts ? 'decided' : 'pending';
   }
 
   /** Runs the current step from its first iteration. */
@@ -110,6 +147,8 @@ export class Lesson {
     this.lesson = null;
     this.running = -1;
     $('lesson-body').hidden = true;
+    $('lesson-step').hidden = true;
+    this.view.layout();
     delete document.body.dataset.lessonStep;
     this.view.setStatus('Lesson closed; the map and parameters of its last step stay.', 'ok');
   }
@@ -152,57 +191,77 @@ export class Lesson {
 
   /** Before iteration `k` of a step's run: the changes its script makes there. */
   beforeStep(k) {
-    if (this.running < 0 || !this.lesson) return;
+    if (!this.lesson) return;
+    // A run from its first iteration (Run this step, or Play) is the step's run.
+    if (k === 1) {
+      this.running = this.index;
+      this.startL = this.world.optimal();
+      this.showClaims(this.lesson.steps[this.index], null);
+    }
+    if (this.running < 0) return;
     const step = this.lesson.steps[this.running];
     // Only the iterations the script names: the script is not read again every iteration.
     if (!step.eventIterations.includes(k)) return;
     try {
-      if (this.world.takeEvents(step.events, k) > 0) this.controller.send('edited', `The lesson changed the map`);
+      // The script's iteration is the one the change comes before: the status says so.
+      if (this.world.takeEvents(step.events, k) > 0) this.controller.send('edited', 'The lesson changed the map', `before iteration ${k}`);
     } catch (e) {
       this.view.alerts.raise('lesson', `Step ${this.running + 1}: ${e.message}.`);
     }
   }
 
-  /** A run finished: the step's row, measured on the JPIACO board. */
+  /** A run finished: whether each claim held (decided by Rust on the run), and the step's row. */
   finished() {
     if (this.running < 0 || !this.lesson) return;
+    const k = this.running;
+    const step = this.lesson.steps[k];
+    this.running = -1;
+    let verdicts = null;
+    try {
+      verdicts = this.world.lessonVerdicts(this.text, k);
+    } catch (e) {
+      this.view.alerts.raise('lesson', `Step ${k + 1}: its claims could not be decided: ${e.message}.`);
+    }
+    if (k === this.index) {
+      this.showClaims(step, verdicts);
+      this.view.layout();
+    }
     const s = this.world.last.jpiaco;
     const control = this.world.last.aco;
-    this.rows[this.running] = {
+    this.rows[k] = {
+      startL: this.startL,
+      L: this.world.optimal(),
       best: s ? s.bestLength : null,
       turns: s ? s.bestTurns : null,
       stabilized: s ? s.stabilizedAt : null,
       classic: control ? control.bestLength : null,
+      held: verdicts ? verdicts.filter((v) => v.holds).length : null,
+      claims: step.claims.length,
     };
-    this.running = -1;
     this.showRows();
   }
 
-  /** The results table: one row per step run, each against the step before it (if run). */
+  /** The results table: one row per step run, lengths against L of that run. */
   showRows() {
     const body = $('lesson-rows');
     body.replaceChildren();
+    const heads = Array.from($('lesson-results').querySelectorAll('thead th'), (th) => th.textContent);
     this.rows.forEach((r, k) => {
       if (!r) return;
-      const before = this.rows[k - 1];
       const tr = document.createElement('tr');
       tr.dataset.step = String(k + 1);
-      const against = !before || before.best == null || r.best == null
-        ? '-'
-        : `length ${signed(r.best - before.best)}, turns ${signed(r.turns - before.turns, 0)}, stabilized ${signed(r.stabilized - before.stabilized, 0)}`;
-      for (const v of [this.lesson.steps[k].title, fmt(r.best), r.turns ?? '-', r.stabilized ?? '-', against, fmt(r.classic)]) {
+      const L = r.startL != null && r.L != null && Math.abs(r.startL - r.L) > 1e-9 ? `${fmt(r.startL)} → ${fmt(r.L)}` : fmt(r.L);
+      const ratio = (v) => (v == null || r.L == null ? '-' : fmt(v / r.L));
+      const claims = r.held == null ? '-' : `${r.held} of ${r.claims}`;
+      const cells = [`${k + 1}. ${this.lesson.steps[k].title}`, L, fmt(r.best), ratio(r.best), r.turns ?? '-', r.stabilized ?? '-', ratio(r.classic), claims];
+      cells.forEach((v, i) => {
         const td = document.createElement('td');
         td.textContent = String(v);
+        // On a phone each row is a card, each value under its heading.
+        td.dataset.label = heads[i];
         tr.append(td);
-      }
+      });
       body.append(tr);
     });
   }
-}
-
-/** A difference with its sign (`+0.4142`, `-3`, `±0`). */
-function signed(d, digits = 4) {
-  if (d == null || Number.isNaN(d)) return '-';
-  if (Math.abs(d) < 1e-9) return '±0';
-  return `${d > 0 ? '+' : '−'}${Math.abs(d).toFixed(digits)}`;
 }

@@ -193,8 +193,17 @@ export class View {
     }
   }
 
+  /** Each board's title names the colony it runs (in a lesson's first step both run the classic one). */
+  showBoardTitles() {
+    this.world.boardTitles().forEach((t, i) => {
+      const el = $(`board-title-${this.world.names[i]}`);
+      if (el && el.textContent !== t) el.textContent = t;
+    });
+  }
+
   showStats() {
     this.showReach();
+    this.showBoardTitles();
     const world = this.world;
     const opt = world.optimal();
     $('optimal-length').textContent = opt == null ? '-' : opt.toFixed(4);

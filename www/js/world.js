@@ -165,6 +165,11 @@ export class World {
     return rec;
   }
 
+  /**
+   * Map preset `name` as Rust makes it (`loadPreset`: the same maps `jpiaco lesson check`
+   * runs on); returns the walls carved to join S and G.
+   */
+  loadPreset(name, w, h, density, seed) { return this.replaced(this.planner.loadPreset(name, w, h, density, seed)); }
   loadText(text) { this.replaced(this.planner.loadMapText(text)); this.planner.resetEndpoints(); }
   loadEmpty(w, h) { this.replaced(this.planner.loadEmpty(w, h)); this.planner.resetEndpoints(); }
   loadMaze(w, h, seed) { this.replaced(this.planner.loadMaze(w, h, seed)); this.planner.resetEndpoints(); }
@@ -205,6 +210,12 @@ export class World {
   }
 
   params() { return this.planner.params(); }
+
+  /** Each board's title: the colony it runs, by how it differs from the defaults (Rust's `describe`). */
+  boardTitles() { return this.planner.boardTitles(); }
+
+  /** Whether each claim of step `k` of lesson `text` held on the run just finished (Rust decides). */
+  lessonVerdicts(text, k) { return this.planner.lessonVerdicts(text, k); }
 
   /**
    * The optimum of the current map, by the session's exact search (Rust's `SESSION_EXACT`:
