@@ -1445,3 +1445,71 @@ fn switch_presets_lessons_and_scripted_events_come_from_rust() {
     assert_eq!(q.edits().length(), 1, "the run took the change as an edit");
     assert!(message(q.take_events(JsValue::from_str("2 fly"), n(2.0))).contains("line 1"));
 }
+
+#[wasm_bindgen_test]
+fn a_lesson_step_is_decided_on_the_run_as_lesson_check_decides_it() {
+    use jpiaco::experiment::lesson::{evaluate, run_step};
+    use jpiaco::formats::lesson::parse_lesson;
+    let text = include_str!("../www/lessons/paper.json");
+    let lesson = parse_lesson(text).unwrap();
+    let mut p = Planner::comparison(n(5.0), n(5.0)).unwrap();
+    // The page's presets, made in Rust: classic20 is built in (the size is not read for it).
+    assert_eq!(
+        p.load_preset(
+            JsValue::from_str("classic20"),
+            JsValue::UNDEFINED,
+            JsValue::UNDEFINED,
+            JsValue::UNDEFINED,
+            JsValue::UNDEFINED
+        )
+        .unwrap(),
+        0
+    );
+    assert_eq!(p.width(), 20);
+    let titles = |p: &Planner| -> Vec<String> {
+        p.board_titles()
+            .iter()
+            .map(|t| t.as_string().unwrap())
+            .collect()
+    };
+    assert_eq!(titles(&p), ["Classic ACO", "JPIACO"]);
+    assert!(message(p.load_preset(
+        JsValue::from_str("forest"),
+        n(40.0),
+        n(40.0),
+        n(0.25),
+        n(1.0)
+    ))
+    .contains("the presets are classic20, arena"));
+    let parsed = Planner::parse_lesson(JsValue::from_str(text)).unwrap();
+    let steps: Array = get(&parsed, "steps").unchecked_into();
+    // Step 2 compares with step 1, run here with the same seed.
+    for k in [0usize, 1] {
+        let step: Object = steps.get(k as u32).unchecked_into();
+        let claims: Array = get(&step, "claims").unchecked_into();
+        assert_eq!(claims.length() as usize, lesson.steps[k].claims.len());
+        let first: Object = claims.get(0).unchecked_into();
+        assert_eq!(
+            get(&first, "text").as_string().unwrap(),
+            lesson.steps[k].claims[0].text
+        );
+        p.set_params(get(&step, "params")).unwrap();
+        p.set_params(obj(&[("seed", n(4.0))])).unwrap();
+        if k == 0 {
+            assert_eq!(titles(&p), ["Classic ACO", "Classic ACO"], "step 1: both classic");
+            assert!(message(p.lesson_verdicts(JsValue::from_str(text), n(0.0))).contains("no run"));
+        }
+        p.reset().unwrap();
+        p.step_many(n(100.0)).unwrap();
+        let got = p.lesson_verdicts(JsValue::from_str(text), n(k as f64)).unwrap();
+        let run = run_step(&lesson.steps[k], 4).unwrap();
+        let before = (k > 0).then(|| run_step(&lesson.steps[k - 1], 4).unwrap());
+        for (c, v) in lesson.steps[k].claims.iter().zip(got.iter()) {
+            let v: Object = v.unchecked_into();
+            let want = evaluate(&c.claim, &run, before.as_ref());
+            assert_eq!(get(&v, "holds").as_bool(), Some(want.holds), "{}", c.text);
+            assert_eq!(get(&v, "measured").as_string().unwrap(), want.measured);
+        }
+    }
+    assert!(message(p.lesson_verdicts(JsValue::from_str(text), n(99.0))).contains("step"));
+}

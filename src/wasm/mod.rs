@@ -1115,7 +1115,7 @@ fn explain_at_object(
 /// The entries of a parameters object (`setParams`, `describeParams`) as named values; a
 /// value that is no number, word, switch or null is refused naming its field.
 fn param_fields(params: &JsValue, call: &str) -> Result<Vec<(String, Value)>, JsValue> {
-    if !params.is_object() || Array::is_array(&params) {
+    if !params.is_object() || Array::is_array(params) {
         return Err(bad_arg(
             "params",
             format!(
