@@ -28,13 +28,19 @@ fn every_claim_of_the_shipped_lesson_holds_on_8_of_10_seeds() {
     assert!(steps.len() >= 8, "{} steps", steps.len());
     for s in steps {
         let claims = s["claims"].as_array().unwrap();
-        assert!(!claims.is_empty(), "step {} says nothing checkable", s["step"]);
+        assert!(
+            !claims.is_empty(),
+            "step {} says nothing checkable",
+            s["step"]
+        );
         for c in claims {
             assert!(c["held"].as_u64().unwrap() >= 8, "{c}");
             assert_eq!(c["runs"], 10);
             let seeds = c["seeds"].as_array().unwrap();
             assert_eq!(seeds.len(), 10);
-            assert!(seeds.iter().all(|r| r["measured"].as_str().is_some_and(|m| !m.is_empty())));
+            assert!(seeds
+                .iter()
+                .all(|r| r["measured"].as_str().is_some_and(|m| !m.is_empty())));
         }
     }
     // No doubled step numbers: the page numbers the steps ("step 1 of 10").
@@ -84,5 +90,8 @@ fn a_false_claim_exits_1_naming_it() {
     let bad = jpiaco(&["lesson", "check", &path]);
     let err = String::from_utf8_lossy(&bad.stderr);
     assert_eq!(bad.status.code(), Some(2), "{err}");
-    assert!(err.contains("claims[0]: stabilizesEarlier: the first step has no step before"), "{err}");
+    assert!(
+        err.contains("claims[0]: stabilizesEarlier: the first step has no step before"),
+        "{err}"
+    );
 }

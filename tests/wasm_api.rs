@@ -1496,12 +1496,18 @@ fn a_lesson_step_is_decided_on_the_run_as_lesson_check_decides_it() {
         p.set_params(get(&step, "params")).unwrap();
         p.set_params(obj(&[("seed", n(4.0))])).unwrap();
         if k == 0 {
-            assert_eq!(titles(&p), ["Classic ACO", "Classic ACO"], "step 1: both classic");
+            assert_eq!(
+                titles(&p),
+                ["Classic ACO", "Classic ACO"],
+                "step 1: both classic"
+            );
             assert!(message(p.lesson_verdicts(JsValue::from_str(text), n(0.0))).contains("no run"));
         }
         p.reset().unwrap();
         p.step_many(n(100.0)).unwrap();
-        let got = p.lesson_verdicts(JsValue::from_str(text), n(k as f64)).unwrap();
+        let got = p
+            .lesson_verdicts(JsValue::from_str(text), n(k as f64))
+            .unwrap();
         let run = run_step(&lesson.steps[k], 4).unwrap();
         let before = (k > 0).then(|| run_step(&lesson.steps[k - 1], 4).unwrap());
         for (c, v) in lesson.steps[k].claims.iter().zip(got.iter()) {

@@ -78,16 +78,21 @@ pub fn evaluate(claim: &Claim, run: &RunReport, before: Option<&RunReport>) -> V
     };
     match claim {
         Claim::ReachesOptimum { by, .. } => {
-            let first = (1..=n).find(|&i| {
-                ratio_at(run, b, i).is_some_and(|r| r <= 1.0 + OPTIMAL_TOLERANCE)
-            });
+            let first = (1..=n)
+                .find(|&i| ratio_at(run, b, i).is_some_and(|r| r <= 1.0 + OPTIMAL_TOLERANCE));
             match first {
-                Some(i) => verdict(i <= *by, Some(i as f64), format!("reached L at iteration {i}")),
+                Some(i) => verdict(
+                    i <= *by,
+                    Some(i as f64),
+                    format!("reached L at iteration {i}"),
+                ),
                 None => verdict(
                     false,
                     None,
                     match ratio_at(run, b, n) {
-                        Some(r) => format!("did not reach L in {n} iterations (best/L {r:.4} at the end)"),
+                        Some(r) => {
+                            format!("did not reach L in {n} iterations (best/L {r:.4} at the end)")
+                        }
                         None => format!("no ant arrived in {n} iterations"),
                     },
                 ),
@@ -102,9 +107,17 @@ pub fn evaluate(claim: &Claim, run: &RunReport, before: Option<&RunReport>) -> V
                     } else {
                         r > ratio + OPTIMAL_TOLERANCE
                     };
-                    verdict(holds, Some(r), format!("best/L {r:.4} after {after} iterations"))
+                    verdict(
+                        holds,
+                        Some(r),
+                        format!("best/L {r:.4} after {after} iterations"),
+                    )
                 }
-                None => verdict(!within, None, format!("no ant arrived by iteration {after}")),
+                None => verdict(
+                    !within,
+                    None,
+                    format!("no ant arrived by iteration {after}"),
+                ),
             }
         }
         Claim::StabilizesEarlier { .. } => {
@@ -131,14 +144,20 @@ pub fn evaluate(claim: &Claim, run: &RunReport, before: Option<&RunReport>) -> V
             )
         }
         Claim::Recovers { within, .. } => {
-            let back = format!("back within {:.0}% of the new L", (RECOVERY_FACTOR - 1.0) * 100.0);
+            let back = format!(
+                "back within {:.0}% of the new L",
+                (RECOVERY_FACTOR - 1.0) * 100.0
+            );
             let mut at: Vec<u32> = run.events.iter().map(|e| e.iteration + 1).collect();
             at.dedup();
             if at.is_empty() {
                 return verdict(false, None, "no change was made during the run".into());
             }
             let (per_change, _) = trace(run, &at);
-            let slowest = per_change.iter().map(|boards| boards[b].0).try_fold(0, |m, r| r.map(|r| m.max(r)));
+            let slowest = per_change
+                .iter()
+                .map(|boards| boards[b].0)
+                .try_fold(0, |m, r| r.map(|r| m.max(r)));
             match slowest {
                 Some(k) => verdict(
                     k <= *within,
@@ -311,7 +330,10 @@ mod tests {
         let before = run_step(&l.steps[0], 1).unwrap();
         let run = run_step(&l.steps[1], 1).unwrap();
         assert_eq!(run.events.len(), 1);
-        assert_eq!(run.events[0].iteration, 19, "the wall falls before iteration 20");
+        assert_eq!(
+            run.events[0].iteration, 19,
+            "the wall falls before iteration 20"
+        );
         let v: Vec<Verdict> = l.steps[1]
             .claims
             .iter()
@@ -329,8 +351,14 @@ mod tests {
             assert!(!x.measured.is_empty());
         }
         let texts: Vec<&str> = l.steps[1].claims.iter().map(|c| c.text.as_str()).collect();
-        assert!(texts[0].starts_with("JPIACO (right board) reaches"), "{texts:?}");
-        assert!(texts[2].starts_with("After 40 iterations, Classic ACO (left board)"), "{texts:?}");
+        assert!(
+            texts[0].starts_with("JPIACO (right board) reaches"),
+            "{texts:?}"
+        );
+        assert!(
+            texts[2].starts_with("After 40 iterations, Classic ACO (left board)"),
+            "{texts:?}"
+        );
     }
 
     #[test]

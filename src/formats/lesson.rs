@@ -487,9 +487,18 @@ mod tests {
             l.steps.iter().any(|s| !s.events.is_empty()),
             "a wall is dropped in one step"
         );
-        assert!(l.steps.iter().all(|s| !s.claims.is_empty()), "every step says what to watch as data");
+        assert!(
+            l.steps.iter().all(|s| !s.claims.is_empty()),
+            "every step says what to watch as data"
+        );
         // Each board is named by the colony it runs: in step 1 both run the classic colony.
-        assert!(l.steps[0].claims[0].text.contains("Classic ACO (right board)"), "{:?}", l.steps[0].claims);
+        assert!(
+            l.steps[0].claims[0]
+                .text
+                .contains("Classic ACO (right board)"),
+            "{:?}",
+            l.steps[0].claims
+        );
     }
 
     #[test]

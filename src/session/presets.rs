@@ -179,14 +179,21 @@ mod tests {
         assert_eq!((s.grid().width(), s.grid().height()), (30, 20));
         let mut again = Session::new(9, 9).unwrap();
         assert_eq!(again.load_preset("random", 30, 20, 0.4, 7).unwrap(), carved);
-        assert_eq!(again.to_link(), s.to_link(), "the same map whatever came before");
+        assert_eq!(
+            again.to_link(),
+            s.to_link(),
+            "the same map whatever came before"
+        );
         s.reset().expect("S and G are joined");
         for p in MAP_PRESETS {
             s.load_preset(p.name, 32, 32, 0.25, 3).unwrap();
             s.reset().unwrap_or_else(|e| panic!("{}: {e}", p.name));
         }
         let e = s.load_preset("forest", 40, 40, 0.25, 1).unwrap_err();
-        assert!(e.to_string().contains("the presets are classic20, arena"), "{e}");
+        assert!(
+            e.to_string().contains("the presets are classic20, arena"),
+            "{e}"
+        );
         assert!(s.load_preset("random", 40, 40, 2.0, 1).is_err());
     }
 }

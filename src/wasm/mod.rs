@@ -597,10 +597,17 @@ impl Planner {
         let k = int_arg(&step, "step", 0, last)? as usize;
         let run = self.s.run_report().map_err(throw)?;
         if self.s.boards() != Boards::Comparison {
-            return Err(bad_arg("step", "a lesson's claims are decided on the two boards' run"));
+            return Err(bad_arg(
+                "step",
+                "a lesson's claims are decided on the two boards' run",
+            ));
         }
         let claims = &lesson.steps[k].claims;
-        let before = if k > 0 && claims.iter().any(|c| matches!(c.claim, Claim::StabilizesEarlier { .. })) {
+        let before = if k > 0
+            && claims
+                .iter()
+                .any(|c| matches!(c.claim, Claim::StabilizesEarlier { .. }))
+        {
             Some(run_step(&lesson.steps[k - 1], self.s.params().seed).map_err(throw)?)
         } else {
             None

@@ -235,7 +235,11 @@ pub(super) fn lesson_object(l: &Lesson) -> Object {
             let mut at: Vec<u32> = s.events.iter().map(|e| e.iteration).collect();
             at.dedup();
             set(&step, "eventIterations", Uint32Array::from(&at[..]));
-            let claims: Array = s.claims.iter().map(|c| JsValue::from(claim_object(c))).collect();
+            let claims: Array = s
+                .claims
+                .iter()
+                .map(|c| JsValue::from(claim_object(c)))
+                .collect();
             set(&step, "claims", claims);
             JsValue::from(step)
         })

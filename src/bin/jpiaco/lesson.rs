@@ -163,8 +163,8 @@ fn text(file: &str, seeds: &[u64], steps: &[StepRecord]) -> String {
 /// stderr) when a claim holds on fewer than [`PASS_SHARE`] of the seeds.
 pub fn cmd_lesson(cmd: LessonCmd) -> Result<String, Fail> {
     let LessonCmd::Check(a) = cmd;
-    let lesson =
-        parse_lesson(&read_text(&a.file)?).map_err(|e| Fail::BadInput(format!("{}: {e}", a.file)))?;
+    let lesson = parse_lesson(&read_text(&a.file)?)
+        .map_err(|e| Fail::BadInput(format!("{}: {e}", a.file)))?;
     let seeds: Vec<u64> = match a.seed {
         Some(s) => vec![s],
         None => (1..=a.seeds as u64).collect(),
