@@ -80,7 +80,12 @@ async function runWithSeed(page, seed) {
   }, seed);
   assert.equal((await page.evaluate(() => jpiacoPage.world.params())).seed, seed);
   await page.click('[data-testid=lesson-run]');
-  await untilState(page, 'finished', 60000);
+  try {
+    await untilState(page, 'finished', 60000);
+  } catch (e) {
+    const why = await page.evaluate(() => ({ state: document.getElementById('state').textContent, it: jpiacoPage.world.iteration(), status: document.getElementById('status').textContent, alerts: document.getElementById('alerts').textContent, step: document.body.dataset.lessonStep }));
+    throw new Error(`${e.message}: ${JSON.stringify(why)}`);
+  }
   await page.waitForSelector('[data-testid=lesson-claims][data-state=decided]');
 }
 

@@ -290,8 +290,10 @@ export class Controller {
     const max = s === Infinity;
     if (!max) this.carry = Math.min(this.carry + (dt * s) / 1000, MAX_STEPS_PER_FRAME);
     let changed = false;
-    while ((max || this.carry >= 1) && left() > 0) {
-      const r = this.stepOnce(left());
+    // One reading of the clock per step: a coarse one can pass the budget between two
+    // readings, and a negative budget is refused.
+    for (let b = left(); (max || this.carry >= 1) && b > 0; b = left()) {
+      const r = this.stepOnce(b);
       if (r !== WALKING) changed = true;
       if (r !== STEPPED) break;
       if (!max) this.carry -= 1;
