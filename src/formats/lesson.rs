@@ -21,8 +21,8 @@ use crate::colony::params::{Params, Value};
 use crate::colony::{comparison, describe, preset, PRESETS};
 use crate::error::Error;
 use crate::formats::script::{parse_events, Event};
-use crate::session::presets::{map_preset, DEFAULT_DENSITY, DEFAULT_SIDE};
-use crate::session::RECOVERY_FACTOR;
+use crate::grid::metrics::RECOVERY_FACTOR;
+use crate::grid::presets::{map_preset, DEFAULT_DENSITY, DEFAULT_SIDE};
 
 /// The `format` field of every lesson.
 pub const LESSON_FORMAT: &str = "jpiaco-lesson";

@@ -3,6 +3,10 @@
 
 use crate::grid::{dir_of, is_diagonal, turn_units, Grid, Rule, SQRT2};
 
+/// A colony has recovered from a change when its best is within this factor of the new
+/// optimum.
+pub const RECOVERY_FACTOR: f64 = 1.01;
+
 /// Degrees in one unit of heading change.
 pub const DEG_PER_UNIT: u32 = 45;
 

@@ -11,9 +11,9 @@
 use std::fmt;
 
 use crate::colony::params::Params;
-use crate::colony::{comparison, preset_variants, variant_names, Variant};
 #[cfg(doc)]
 use crate::colony::CUSTOM;
+use crate::colony::{comparison, preset_variants, variant_names, Variant};
 use crate::colony::{Colony, StepStats};
 use crate::error::Error;
 use crate::formats::link::{self, LinkState};
@@ -28,9 +28,7 @@ use crate::session::report::{
     REPORT_VERSION,
 };
 
-/// A colony has recovered from a change when its best is within this factor of the new
-/// optimum.
-pub const RECOVERY_FACTOR: f64 = 1.01;
+pub use crate::grid::metrics::RECOVERY_FACTOR;
 
 /// The exact search the session shows the optimum with ([`Session::exact`]): JPS+, over a
 /// table updated locally after each painted cell, far cheaper than a rebuild; exact under

@@ -537,7 +537,10 @@ impl Planner {
                 .with_fields(fields.iter().map(|(k, v)| (k.as_str(), v.clone())))
                 .map_err(throw)
         };
-        Ok(crate::colony::change(&over_defaults(&from)?, &over_defaults(&to)?))
+        Ok(crate::colony::change(
+            &over_defaults(&from)?,
+            &over_defaults(&to)?,
+        ))
     }
 
     /// The current parameters as a plain object.

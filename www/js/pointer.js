@@ -101,14 +101,9 @@ export function attachPointer(board, world, hooks) {
     if (board.carrying) {
       // Put the marker down: one move of it, a stroke of its own (undone as one).
       if (world.cells()[y * world.width() + x] !== 0) { readout(x, y); return; }
-      mode = board.carrying;
+      const was = board.carrying;
       board.carrying = null;
-      hooks.begin(mode);
-      last = null;
-      apply([x, y]);
-      const was = mode;
-      mode = null;
-      hooks.end(was);
+      keyStroke(was, x, y);
       hooks.hover(x, y, `${LETTER[was]} put down at (${x}, ${y}).`);
       hooks.redraw();
       return;
@@ -121,15 +116,19 @@ export function attachPointer(board, world, hooks) {
       hooks.redraw();
       return;
     }
-    mode = strokeMode(x, y);
+    keyStroke(strokeMode(x, y), x, y);
+    hooks.hover(x, y);
+  });
+
+  /** A one-cell stroke of `what` (a wall, an erase, a marker put down) at (x, y), from a key. */
+  function keyStroke(what, x, y) {
+    mode = what;
     hooks.begin(mode);
     last = null;
     apply([x, y]);
-    const was = mode;
     mode = null;
-    hooks.end(was);
-    hooks.hover(x, y);
-  });
+    hooks.end(what);
+  }
 
   /** What a stroke from free or blocked cell (x, y) does with the tool chosen. */
   function strokeMode(x, y) {

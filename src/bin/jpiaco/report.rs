@@ -3,11 +3,11 @@
 
 use std::fmt::Write as _;
 
+use jpiaco::colony::CUSTOM;
 use jpiaco::experiment::suite::{ablation_summary, AblationRow, SuiteRow};
 use jpiaco::experiment::Ablation;
 pub use jpiaco::experiment::{CompareJson, Timings};
 use jpiaco::experiment::{CompareReport, CompareRow, ScenSummary};
-use jpiaco::colony::CUSTOM;
 use jpiaco::grid::metrics::PathMetrics;
 use jpiaco::grid::{paper_number, Grid, Rule};
 use serde::Serialize;
