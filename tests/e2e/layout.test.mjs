@@ -397,3 +397,27 @@ test('the four variants side by side fit the panels at 1280x800 and at 390x844 (
     await page.close();
   }
 });
+
+test('on a 390x844 phone with the lesson (run, its results table shown) and Table 2 open together, nothing scrolls sideways', { timeout: 180000 }, async () => {
+  const page = await fresh(phone);
+  await page.click('[data-testid=lesson-start]');
+  await page.waitForFunction(() => document.body.dataset.lessonStep === '1');
+  await page.evaluate(() => jpiacoPage.setSpeed(61));
+  await page.click('[data-testid=lesson-run]');
+  await page.waitForSelector('[data-testid=lesson-rows] tr', { timeout: 120000 });
+  await assertNoHorizontalScroll(page, 'lesson with its results');
+  await page.fill('[data-testid=variant-seeds]', '1');
+  await page.evaluate(() => jpiacoPage.world.setParams({ iterations: 10 }));
+  await page.click('[data-testid=variants-table]');
+  await page.waitForSelector('[data-testid=variants-table2][data-state=done]', { timeout: 120000 });
+  await page.locator('[data-testid=variants-table2]').scrollIntoViewIfNeeded();
+  await assertNoHorizontalScroll(page, 'lesson and Table 2');
+  // Nothing in them is wider than the window either (a box that scrolls inside would be).
+  const wide = await page.evaluate(() => [...document.querySelectorAll('[data-testid=lesson] *, [data-testid=lesson-step] *, [data-testid=variants] *')]
+    .filter((el) => el.getBoundingClientRect().right > window.innerWidth + 0.5 && el.offsetParent !== null)
+    .map((el) => `${el.tagName}#${el.id || el.dataset.testid || ''}`).slice(0, 5));
+  assert.deepEqual(wide, []);
+  await page.screenshot({ path: join(shots, 'phone-lesson-table2.png'), fullPage: true });
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -343,8 +343,11 @@ export class Controller {
     this.send('edited', 'Map changed');
   }
 
-  /** After a change of map or endpoints mid-run: the run goes on if it has begun. */
-  editedRun(what) {
+  /**
+   * After a change of map or endpoints mid-run: the run goes on if it has begun. `when` says
+   * when it came (a lesson's script: "before iteration 30"), else "at iteration N".
+   */
+  editedRun(what, when) {
     const world = this.world;
     if (world.iteration() === 0) {
       this.editedFresh(what);
@@ -355,9 +358,10 @@ export class Controller {
       // The colonies take the change now: the chart marks it with the new optimum.
       if (r.found) world.applyEdits();
       const next = this.machine.state === 'paused' ? 'Play goes on from here on the changed map.' : 'the run goes on.';
+      const at = when ?? `at iteration ${world.iteration()}`;
       this.view.setStatus(r.found
-        ? `${what} at iteration ${world.iteration()}: the optimum is now ${r.length.toFixed(4)}; ${next}`
-        : `${what} at iteration ${world.iteration()}: no path from S to G.`, r.found ? 'ok' : 'info');
+        ? `${what} ${at}: the optimum is now ${r.length.toFixed(4)}; ${next}`
+        : `${what} ${at}: no path from S to G.`, r.found ? 'ok' : 'info');
     } catch (e) {
       this.view.alerts.raise('error', e.message);
     }
