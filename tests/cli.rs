@@ -1016,8 +1016,18 @@ fn gen_terrain_writes_costs_in_the_matrix_form_and_refuses_the_map_form() {
 fn compare_refuses_a_switch_it_would_ignore_and_runs_it_as_the_custom_variant() {
     let m = map("classic20.txt");
     let base = [
-        "compare", &m, "--from", "0,0", "--to", "19,19", "--seeds", "3", "--iters", "30",
-        "--no-timings", "--json",
+        "compare",
+        &m,
+        "--from",
+        "0,0",
+        "--to",
+        "19,19",
+        "--seeds",
+        "3",
+        "--iters",
+        "30",
+        "--no-timings",
+        "--json",
     ];
     fn with<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
         [base, extra].concat()
@@ -1029,8 +1039,15 @@ fn compare_refuses_a_switch_it_would_ignore_and_runs_it_as_the_custom_variant() 
         "--turn-weight: compare sets the switches of its rows (each preset's)",
     );
     // A setting every row takes is no switch of theirs: still allowed.
-    assert!(jpiaco(&with(&base, &["--variants", "jpiaco", "--beta", "2"])).status.success());
-    let v = json(&jpiaco(&with(&base, &["--variants", "custom,jpiaco", "--jps-seed", "off"])));
+    assert!(
+        jpiaco(&with(&base, &["--variants", "jpiaco", "--beta", "2"]))
+            .status
+            .success()
+    );
+    let v = json(&jpiaco(&with(
+        &base,
+        &["--variants", "custom,jpiaco", "--jps-seed", "off"],
+    )));
     let rows = v["rows"].as_array().unwrap();
     let names: Vec<&str> = rows.iter().map(|r| r["name"].as_str().unwrap()).collect();
     assert_eq!(names, ["jpiaco", "custom"]);
@@ -1054,8 +1071,20 @@ fn compare_refuses_a_switch_it_would_ignore_and_runs_it_as_the_custom_variant() 
     assert_eq!(strip(&rows[1]), strip(&no_seed));
     // The text table names the custom row's colony under it.
     let out = jpiaco(&[
-        "compare", &m, "--from", "0,0", "--to", "19,19", "--seeds", "1", "--iters", "5",
-        "--variants", "custom", "--jps-seed", "off",
+        "compare",
+        &m,
+        "--from",
+        "0,0",
+        "--to",
+        "19,19",
+        "--seeds",
+        "1",
+        "--iters",
+        "5",
+        "--variants",
+        "custom",
+        "--jps-seed",
+        "off",
     ]);
     assert!(String::from_utf8_lossy(&out.stdout).ends_with("custom: JPIACO, JPS seeding off\n"));
 }

@@ -1043,7 +1043,10 @@ fn switch_presets_run_side_by_side_and_compare_by_board() {
         let params = p.board_params(JsValue::from_str(board)).unwrap();
         Reflect::get(&params, &"jpsSeed".into()).unwrap().as_bool()
     };
-    assert_eq!((seeded("jpiaco"), seeded("custom")), (Some(true), Some(false)));
+    assert_eq!(
+        (seeded("jpiaco"), seeded("custom")),
+        (Some(true), Some(false))
+    );
 }
 
 /// `describeChange` names what changed between two parameter sets, laid over the defaults.
@@ -1055,7 +1058,10 @@ fn describe_change_names_the_settings_that_changed() {
         "JPS seeding off"
     );
     assert_eq!(Planner::describe_change(off.clone(), off).unwrap(), "");
-    let (kind, field) = kind_field(Planner::describe_change(obj(&[("beta", n(-1.0))]), obj(&[])));
+    let (kind, field) = kind_field(Planner::describe_change(
+        obj(&[("beta", n(-1.0))]),
+        obj(&[]),
+    ));
     assert_eq!((kind.as_str(), field.as_str()), ("param", "beta"));
 }
 
