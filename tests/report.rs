@@ -9,7 +9,13 @@ use jpiaco::Params;
 /// A comparison run on a random 40x40 map with two changes during it (a wall, then a moved
 /// goal), 40 iterations.
 fn edited_run() -> Session {
+    edited_run_on(Boards::Comparison)
+}
+
+/// [`edited_run`] on `boards`.
+fn edited_run_on(boards: Boards) -> Session {
     let mut p = Session::comparison(40, 40).unwrap();
+    p.set_boards(boards);
     p.load_connected(generate::random_obstacles(40, 40, 0.2, 3).unwrap());
     p.set_params(Params {
         ants: 15,
@@ -238,4 +244,57 @@ fn terrain_painted_during_a_run_is_in_the_report_and_replays() {
         !plain.contains("costs"),
         "a run without terrain changes writes no costs"
     );
+}
+
+/// The page steps each board of the comparison in a worker of its own: each board run alone
+/// with the same map, parameters and changes at the same iterations is that board of the
+/// comparison, bit for bit, and the boards' reports merged are the comparison's report.
+#[test]
+fn the_boards_run_apart_and_merged_are_the_comparison() {
+    let whole = edited_run().run_report().unwrap();
+    let parts: Vec<RunReport> = ["aco", "jpiaco"]
+        .iter()
+        .map(|b| {
+            let p = edited_run_on(Boards::of_comparison(b).unwrap());
+            assert_eq!(p.boards().names(), [*b]);
+            p.run_report().unwrap()
+        })
+        .collect();
+    assert_eq!(parts[0].boards, ["aco"]);
+    let merged = RunReport::merge(&parts).unwrap();
+    assert_eq!(whole.first_difference(&merged), None);
+    assert_eq!(merged.to_json(), whole.to_json());
+    // A part's report replays alone, as the board it ran.
+    let again = Session::replay_report(&parts[1]).unwrap();
+    assert_eq!(
+        parts[1].first_difference(&again.run_report().unwrap()),
+        None
+    );
+}
+
+#[test]
+fn reports_of_other_runs_are_not_merged() {
+    let part = |b: &str| {
+        edited_run_on(Boards::of_comparison(b).unwrap())
+            .run_report()
+            .unwrap()
+    };
+    let (aco, jpiaco) = (part("aco"), part("jpiaco"));
+    let says = |parts: &[RunReport], what: &str| {
+        let e = RunReport::merge(parts).unwrap_err().to_string();
+        assert!(e.contains(what), "{e:?} should say {what:?}");
+    };
+    says(&[], "no reports to merge");
+    says(&[aco.clone(), aco.clone()], "runs board \"aco\" again");
+    let mut other = jpiaco.clone();
+    other.events.pop();
+    says(
+        &[aco.clone(), other],
+        "report 2 of 2 is of another run than report 1: its changes",
+    );
+    let mut shorter = jpiaco.clone();
+    shorter.iterations.pop();
+    says(&[aco.clone(), shorter], "its iterations differ");
+    let e = Boards::of_comparison("colony").unwrap_err().to_string();
+    assert!(e.contains("its boards are aco, jpiaco"), "{e}");
 }

@@ -159,6 +159,57 @@ fn bad(message: impl Into<String>) -> Error {
 }
 
 impl RunReport {
+    /// One run's report from reports of its boards run apart (the page steps each board in
+    /// a worker of its own, [`crate::session::Boards::OfComparison`]): the parts' boards side
+    /// by side, in the order given, each iteration's stats and bests likewise. Refused,
+    /// naming the part, unless every part is of the same run: the same first state,
+    /// parameters, changes and iterations.
+    pub fn merge(parts: &[RunReport]) -> Result<RunReport, Error> {
+        let (first, rest) = parts
+            .split_first()
+            .ok_or_else(|| bad("no reports to merge: give one per board"))?;
+        let mut out = first.clone();
+        for (k, part) in rest.iter().enumerate() {
+            let n = k + 2;
+            let same = |what: &str, equal: bool| {
+                if equal {
+                    Ok(())
+                } else {
+                    Err(bad(format!(
+                        "report {n} of {} is of another run than report 1: its {what} differ",
+                        parts.len()
+                    )))
+                }
+            };
+            same("first state (link)", part.link == first.link)?;
+            same("parameters", part.params == first.params)?;
+            same("optimal length", part.optimal == first.optimal)?;
+            same("changes (events)", part.events == first.events)?;
+            same(
+                "iterations",
+                part.iterations.len() == first.iterations.len()
+                    && part
+                        .iterations
+                        .iter()
+                        .zip(&first.iterations)
+                        .all(|(a, b)| a.iteration == b.iteration),
+            )?;
+            if let Some(name) = part.boards.iter().find(|b| out.boards.contains(b)) {
+                return Err(bad(format!(
+                    "report {n} of {} runs board \"{name}\" again: each board once",
+                    parts.len()
+                )));
+            }
+            out.boards.extend(part.boards.iter().cloned());
+            for (row, more) in out.iterations.iter_mut().zip(&part.iterations) {
+                row.boards.extend(more.boards.iter().cloned());
+            }
+            out.best.extend(part.best.iter().cloned());
+        }
+        out.check()?;
+        Ok(out)
+    }
+
     /// The report as indented JSON (numbers in shortest round-trip form, so every length
     /// reads back bit for bit).
     pub fn to_json(&self) -> String {

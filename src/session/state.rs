@@ -46,6 +46,11 @@ pub enum Boards {
     Single,
     /// The classic colony and JPIACO on one map, as [`crate::colony::comparison`] says.
     Comparison,
+    /// One board of the comparison, `0` the classic colony and `1` JPIACO, named and run as
+    /// there: the page steps each board in a worker of its own, and the boards' reports put
+    /// side by side ([`RunReport::merge`]) are the comparison's. Made by
+    /// [`Boards::of_comparison`].
+    OfComparison(u8),
     /// Switch presets side by side (the page's variants view), and perhaps the custom
     /// variant (the parameters as set, [`CUSTOM`]): one board per variant of the set, in
     /// [`variant_names`] order, each named by its variant and run on the session's shared
@@ -70,6 +75,7 @@ impl Boards {
                 params: base.clone(),
             }],
             Boards::Comparison => comparison(base).to_vec(),
+            Boards::OfComparison(i) => vec![comparison(base)[i as usize].clone()],
             Boards::Presets(PresetSet(set)) => {
                 let names: Vec<&str> = variant_names()
                     .enumerate()
@@ -94,6 +100,21 @@ impl Boards {
             set | 1 << i
         });
         Ok(Boards::Presets(PresetSet(set)))
+    }
+
+    /// The comparison's board called `name` alone, or an error naming the boards there are.
+    pub fn of_comparison(name: &str) -> Result<Boards, Error> {
+        let names = Boards::Comparison.names();
+        let i = names.iter().position(|&n| n == name).ok_or_else(|| {
+            Error::argument(
+                "board",
+                format!(
+                    "no board \"{name}\" in the comparison; its boards are {}",
+                    names.join(", ")
+                ),
+            )
+        })?;
+        Ok(Boards::OfComparison(i as u8))
     }
 
     /// The boards' names, in order.
@@ -855,6 +876,7 @@ impl Session {
         p.load_link(&report.link)?;
         let boards = [Boards::Single, Boards::Comparison]
             .into_iter()
+            .chain((0..Boards::Comparison.names().len() as u8).map(Boards::OfComparison))
             .chain(Boards::presets(&report.boards).ok())
             .find(|b| b.names() == report.boards)
             .ok_or_else(|| Error::Report {

@@ -41,6 +41,31 @@ pub struct Planner {
     s: Session,
 }
 
+/// Whether each claim of step `step` of lesson `text` held on `run` (seed `seed` runs the
+/// step before, for a `stabilizesEarlier` claim): `lessonVerdicts`' answer.
+fn verdicts(text: &JsValue, step: &JsValue, run: &RunReport, seed: u64) -> Result<Array, JsValue> {
+    use crate::experiment::lesson::{evaluate, run_step};
+    use crate::formats::lesson::Claim;
+    let text = str_arg(text, "text")?;
+    let lesson = crate::formats::lesson::parse_lesson(&text).map_err(throw)?;
+    let last = lesson.steps.len() as u32 - 1;
+    let k = int_arg(step, "step", 0, last)? as usize;
+    let claims = &lesson.steps[k].claims;
+    let before = if k > 0
+        && claims
+            .iter()
+            .any(|c| matches!(c.claim, Claim::StabilizesEarlier { .. }))
+    {
+        Some(run_step(&lesson.steps[k - 1], seed).map_err(throw)?)
+    } else {
+        None
+    };
+    Ok(claims
+        .iter()
+        .map(|c| JsValue::from(verdict_object(&evaluate(&c.claim, run, before.as_ref()))))
+        .collect())
+}
+
 /// The host's `performance.now()` in ms (0 where the host has none): wasm has no clock of
 /// its own, and this one call is all the API needs of the host.
 /// Stats objects of a round, each with `ms`, the time its board's iteration took.
@@ -610,12 +635,6 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] step: JsValue,
     ) -> Result<Array, JsValue> {
-        use crate::experiment::lesson::{evaluate, run_step};
-        use crate::formats::lesson::Claim;
-        let text = str_arg(&text, "text")?;
-        let lesson = crate::formats::lesson::parse_lesson(&text).map_err(throw)?;
-        let last = lesson.steps.len() as u32 - 1;
-        let k = int_arg(&step, "step", 0, last)? as usize;
         let run = self.s.run_report().map_err(throw)?;
         if self.s.boards() != Boards::Comparison {
             return Err(bad_arg(
@@ -623,20 +642,75 @@ impl Planner {
                 "a lesson's claims are decided on the two boards' run",
             ));
         }
-        let claims = &lesson.steps[k].claims;
-        let before = if k > 0
-            && claims
-                .iter()
-                .any(|c| matches!(c.claim, Claim::StabilizesEarlier { .. }))
-        {
-            Some(run_step(&lesson.steps[k - 1], self.s.params().seed).map_err(throw)?)
-        } else {
-            None
-        };
-        Ok(claims
+        verdicts(&text, &step, &run, self.s.params().seed)
+    }
+
+    /// `lessonVerdicts` on a run report (JSON text) rather than the planner's run: the page
+    /// decides a lesson's claims on the run its workers stepped (`mergeReports`). Throws as
+    /// `lessonVerdicts` does, or (`kind` `"report"`) on a report that cannot be read.
+    #[wasm_bindgen(js_name = lessonVerdictsOf, unchecked_return_type = "ClaimVerdict[]")]
+    pub fn lesson_verdicts_of(
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] step: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] report: JsValue,
+    ) -> Result<Array, JsValue> {
+        let run = RunReport::parse(&str_arg(&report, "report")?).map_err(throw)?;
+        if run.boards != Boards::Comparison.names() {
+            return Err(bad_arg(
+                "report",
+                "a lesson's claims are decided on the two boards' run",
+            ));
+        }
+        let seed = crate::formats::link::decode(&run.link)
+            .map_err(|e| bad_arg("report", e.message))?
+            .params
+            .seed;
+        verdicts(&text, &step, &run, seed)
+    }
+
+    /// One run's report (JSON text) from reports of its boards run apart, given in board
+    /// order (`RunReport::merge`: a page that steps each board in a worker of its own, each
+    /// a planner with `keepBoard`). Throws (`kind` `"report"`), naming the part, when a part
+    /// cannot be read or is of another run.
+    #[wasm_bindgen(js_name = mergeReports)]
+    pub fn merge_reports(
+        #[wasm_bindgen(unchecked_param_type = "string[]")] parts: JsValue,
+    ) -> Result<String, JsValue> {
+        if !Array::is_array(&parts) {
+            return Err(bad_arg(
+                "parts",
+                "parts must be an array of run report texts",
+            ));
+        }
+        let texts = Array::from(&parts)
             .iter()
-            .map(|c| JsValue::from(verdict_object(&evaluate(&c.claim, &run, before.as_ref()))))
-            .collect())
+            .enumerate()
+            .map(|(i, t)| {
+                t.as_string().ok_or_else(|| {
+                    bad_arg("parts", format!("parts[{i}] must be a run report's text"))
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let parts = texts
+            .iter()
+            .map(|t| RunReport::parse(t))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(throw)?;
+        Ok(RunReport::merge(&parts).map_err(throw)?.to_json())
+    }
+
+    /// Runs one board of the comparison alone (`"aco"` or `"jpiaco"`), named and run as
+    /// there, on this planner's map and parameters: each of the page's workers steps one.
+    /// A change drops the run. Throws (`field` `"board"`), changing nothing, on another name.
+    #[wasm_bindgen(js_name = keepBoard)]
+    pub fn keep_board(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "BoardName")] name: JsValue,
+    ) -> Result<(), JsValue> {
+        let name = str_arg(&name, "board")?;
+        self.s
+            .set_boards(Boards::of_comparison(&name).map_err(throw)?);
+        Ok(())
     }
 
     /// Each board's title: the colony it runs, named by how it differs from the defaults
