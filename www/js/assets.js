@@ -13,3 +13,11 @@ export async function fetchText(path) {
 
 /** Whether this is the one-file page, which has no files beside it (no workers from disk). */
 export const isOnePage = () => document.documentElement.dataset.build === 'offline';
+
+/** The URLs of the page's wasm glue and module, as trunk's loader names them (a worker loads the same). */
+export function wasmFiles() {
+  const glue = document.querySelector('link[rel=modulepreload][href*=".js"]');
+  const wasm = document.querySelector('link[rel=preload][href$=".wasm"]');
+  if (!glue || !wasm) throw new Error('the page does not name its wasm files');
+  return { glue: glue.href, wasm: wasm.href };
+}

@@ -21,6 +21,14 @@ export const FRAME_WORK_MS = 14;
 const MIN_STEP_MS = 2;
 /** Most iterations a set speed may be behind (after a long pause, say). */
 const MAX_STEPS_PER_FRAME = 60;
+/**
+ * How far ahead of the iteration the colonies stand at the page lets its workers run at
+ * speed max, in ms of their work: enough that a slow frame leaves no worker idle, little
+ * enough that a change of map or a pause takes effect soon after.
+ */
+const LEAD_MS = 100;
+/** Most iterations the workers are let run ahead at speed max (a tiny map's are µs each). */
+const MAX_LEAD = 50;
 /** What `stepOnce` did: an iteration ended, its ants walk on next frame, the run stopped. */
 const STEPPED = 'stepped';
 const WALKING = 'walking';
@@ -80,6 +88,14 @@ export class Controller {
     this.beforeStep = null;
     /** Called when a run has finished its iterations (a lesson records its row). */
     this.onFinish = null;
+    /** The iteration a lesson's `beforeStep` last ran before (the workers wait at each stop). */
+    this.beforeAt = 0;
+    /** The next iteration after `k` before which `beforeStep` must run (a lesson's scripted changes), or Infinity. */
+    this.nextStop = null;
+    /** A pause asked of the workers: the status says where once they stand still. */
+    this.pausing = false;
+    world.onThreadProgress = (name) => this.threadProgress(name);
+    world.onThreadFail = (message) => this.threadsFailed(message);
     this.frame = this.frame.bind(this);
     this.machine = new Machine((state) => this.view.showState(state, (b) => this.machine.can(b)));
     this.machine.onChange(this.machine.state);
@@ -108,21 +124,29 @@ export class Controller {
     this.frameTimes.push(now);
     while (this.frameTimes.length && this.frameTimes[0] < now - 1000) this.frameTimes.shift();
     this.frameStart = performance.now();
+    if (this.statsDue) {
+      this.statsDue = false;
+      this.view.showStats();
+    }
     // A draw the last frame had no room for comes first.
     if (this.drawDeferred) this.drawNow();
     this.send('tick', now, dt);
     if (this.view.dirty) {
-      // While running, a draw that would take the frame past its work goes to the next one.
+      // While running, a draw that would take the frame past its work goes to the next one;
+      // with the colonies in workers, a big map is drawn at most at the rate the eye needs.
       const spent = performance.now() - this.frameStart;
-      if (this.machine.state === 'running' && spent + this.view.drawMs > FRAME_WORK_MS) this.drawDeferred = true;
-      else this.drawNow();
+      if (this.machine.state === 'running' && this.world.threaded) {
+        if (now - (this.lastDraw ?? -Infinity) >= this.view.drawInterval()) this.drawNow(now);
+      } else if (this.machine.state === 'running' && spent + this.view.drawMs > FRAME_WORK_MS) this.drawDeferred = true;
+      else this.drawNow(now);
     }
     requestAnimationFrame(this.frame);
   }
 
   /** Draws what changed. */
-  drawNow() {
+  drawNow(now) {
     this.drawDeferred = false;
+    this.lastDraw = now ?? performance.now();
     if (!this.view.dirty) return;
     // A panel of ants that have walked on (a step, a run, a change of map) closes.
     const e = this.explain;
@@ -173,6 +197,7 @@ export class Controller {
 
   /** A fresh run on both colonies; false (with the reason shown) when it cannot start. */
   freshRun() {
+    this.beforeAt = 0;
     try {
       this.world.reset();
     } catch (e) {
@@ -208,14 +233,102 @@ export class Controller {
       return STOPPED;
     }
     if (world.iteration() >= world.iterations()) {
-      this.machine.send('finish');
-      const a = world.last.aco;
-      const j = world.last.jpiaco;
-      this.view.setStatus(`Finished ${plural(world.iteration(), 'iteration')}: classic ACO best ${fmt(a.bestLength)}, JPIACO best ${fmt(j.bestLength)}, optimal ${fmt(world.optimal())}.`, 'ok');
-      if (this.onFinish) this.onFinish();
+      this.finishRun();
       return STOPPED;
     }
     return STEPPED;
+  }
+
+  /** The run has run its iterations. */
+  finishRun() {
+    const world = this.world;
+    this.machine.send('finish');
+    const a = world.last.aco;
+    const j = world.last.jpiaco;
+    this.view.setStatus(`Finished ${plural(world.iteration(), 'iteration')}: classic ACO best ${fmt(a.bestLength)}, JPIACO best ${fmt(j.bestLength)}, optimal ${fmt(world.optimal())}.`, 'ok');
+    if (this.onFinish) this.onFinish();
+  }
+
+  // ---- the colonies in workers (world.threaded) ----
+
+  /** The goal was cut off mid-run: the run waits, whole, for an edit that joins them again. */
+  cutOff() {
+    this.view.alerts.raise('paused', `The goal is cut off from the start: the run is paused at iteration ${this.world.iteration()}. Erase a wall to go on.`);
+    this.machine.send('pause');
+  }
+
+  /**
+   * Lets the workers run to iteration `want`, no further than a lesson's next scripted
+   * change: its `beforeStep` runs once both boards stand just before it.
+   */
+  grantThreads(want) {
+    const world = this.world;
+    let target = want;
+    while (this.beforeStep) {
+      // The first iteration after the last one `beforeStep` ran before that it must run before.
+      const stop = this.nextStop ? this.nextStop(this.beforeAt) : this.beforeAt + 1;
+      if (stop === Infinity) break;
+      if (world.granted() < stop - 1) {
+        target = Math.min(target, stop - 1);
+        break;
+      }
+      // Let run to just before the stop: it runs once both boards stand there.
+      if (!world.pump() || world.iteration() !== stop - 1) return;
+      this.beforeAt = stop;
+      this.beforeStep(stop);
+    }
+    world.grant(target);
+  }
+
+  /** A worker posted: the stats and its board are shown at the next frame; a run at its end finishes. */
+  threadProgress(name) {
+    this.statsDue = true;
+    this.view.invalidateBoard(name);
+    const world = this.world;
+    if (!world.pump()) return;
+    const state = this.machine.state;
+    if ((state === 'running' || state === 'paused') && world.iteration() >= world.iterations()) {
+      this.finishRun();
+      return;
+    }
+    if (state === 'paused' && this.pausing) {
+      this.pausing = false;
+      this.showPaused();
+    }
+    // A lesson's next stop waits for both boards to stand still before it.
+    if (state === 'running' && this.beforeStep) this.grantThreads(world.granted());
+  }
+
+  threadsFailed(message) {
+    this.machine.send('fail');
+    this.view.alerts.raise('error', `The colonies stopped: ${message}. Reset runs them again, on the page's thread.`);
+  }
+
+  /** A frame while the workers run: they are let run on as the speed asks; the frame never waits on them. */
+  tickThreads(dt) {
+    const world = this.world;
+    this.stepMs = 0;
+    if (world.jps && !world.jps.found) {
+      this.cutOff();
+      return;
+    }
+    world.pump();
+    const s = this.view.speed();
+    let want;
+    if (s === Infinity) {
+      const ms = Math.max(...world.names.map((n) => world.msPerIteration(n) || 1));
+      want = world.iteration() + Math.min(MAX_LEAD, Math.max(1, Math.ceil(LEAD_MS / ms)));
+    } else {
+      this.carry = Math.min(this.carry + (dt * s) / 1000, MAX_STEPS_PER_FRAME);
+      const due = Math.floor(this.carry);
+      this.carry -= due;
+      want = Math.min(world.granted() + due, world.iteration() + MAX_STEPS_PER_FRAME);
+    }
+    this.grantThreads(want);
+  }
+
+  showPaused() {
+    this.view.setStatus(`Paused at iteration ${this.world.iteration()}: Play goes on, Step runs one iteration, "Explain a move" shows why an ant moved.`);
   }
 
   // ---- handlers (HANDLERS names them per state) ----
@@ -230,12 +343,20 @@ export class Controller {
 
   /** Play when paused: the run goes on from its iteration. */
   resume() {
+    this.pausing = false;
     if (this.machine.send('play')) this.carry = 0;
   }
 
   pause() {
     this.machine.send('pause');
-    this.view.setStatus(`Paused at iteration ${this.world.iteration()}: Play goes on, Step runs one iteration, "Explain a move" shows why an ant moved.`);
+    const world = this.world;
+    // The workers end the iterations they were let run: the status says where, once they have.
+    if (world.threaded && !world.pump()) {
+      this.pausing = true;
+      this.view.setStatus(`Pausing: both colonies end iteration ${world.granted()}…`);
+      return;
+    }
+    this.showPaused();
   }
 
   /** Step when idle: a fresh run, then its first iteration. */
@@ -246,12 +367,18 @@ export class Controller {
   /** Step when paused: one iteration more. */
   stepOn() {
     this.machine.send('step');
+    if (this.world.threaded) {
+      this.grantThreads(this.world.granted() + 1);
+      return;
+    }
     this.stepOnce();
     this.view.showStats();
     this.view.invalidate();
   }
 
   reset() {
+    this.beforeAt = 0;
+    this.pausing = false;
     this.machine.send('reset');
     this.view.alerts.clear('paused');
     try {
@@ -277,7 +404,12 @@ export class Controller {
     if (now < this.jpsPhaseUntil) return;
     if (!this.announcedRun) {
       this.announcedRun = true;
-      this.view.setStatus('Both colonies are running from the same seed, one iteration each per step.');
+      const where = this.world.threaded ? 'each in a worker of its own' : `on the page's thread: ${this.world.sameThreadReason}`;
+      this.view.setStatus(`Both colonies are running from the same seed, one iteration each per step, ${where}.`);
+    }
+    if (this.world.threaded) {
+      this.tickThreads(dt);
+      return;
     }
     const s = this.view.speed();
     const t0 = performance.now();
@@ -355,10 +487,11 @@ export class Controller {
     }
     try {
       const r = world.runJps();
-      // The colonies take the change now: the chart marks it with the new optimum.
-      if (r.found) world.applyEdits();
+      // The colonies take the change now (workers: once both stand at the iteration they
+      // were let run to): the chart marks it with the new optimum.
+      const rec = r.found ? world.applyEdits() : null;
       const next = this.machine.state === 'paused' ? 'Play goes on from here on the changed map.' : 'the run goes on.';
-      const at = when ?? `at iteration ${world.iteration()}`;
+      const at = when ?? `at iteration ${rec ? rec.iteration : world.iteration()}`;
       this.view.setStatus(r.found
         ? `${what} ${at}: the optimum is now ${r.length.toFixed(4)}; ${next}`
         : `${what} ${at}: no path from S to G.`, r.found ? 'ok' : 'info');
@@ -389,24 +522,20 @@ export class Controller {
   /** Opens the panel on JPIACO's first ant; false when no iteration has run. */
   explainFirst() {
     if (!this.explainable()) return false;
-    try {
-      this.explain.show('jpiaco', 0, 0);
-      this.view.setStatus('Explaining ant 1 of JPIACO: "Next move" walks it on; click a cell of any ant\'s path on either board to explain that move.');
-    } catch (e) {
-      this.view.alerts.raise('error', e.message);
-    }
+    this.explain.show('jpiaco', 0, 0).then(
+      () => this.view.setStatus('Explaining ant 1 of JPIACO: "Next move" walks it on; click a cell of any ant\'s path on either board to explain that move.'),
+      (e) => this.view.alerts.raise('error', e.message),
+    );
     return true;
   }
 
   /** A press on board `name` at (x, y) while the panel is open; false lets it paint. */
   explainAt(name, x, y) {
     if (!this.explain.open || !this.explainable()) return false;
-    try {
-      if (!this.explain.showAt(name, x, y)) this.view.setStatus(`No ant of the last iteration walked through (${x}, ${y}) on this board.`, 'error');
+    this.explain.showAt(name, x, y).then((shown) => {
+      if (!shown) this.view.setStatus(`No ant of the last iteration walked through (${x}, ${y}) on this board.`, 'error');
       else this.view.setStatus(`Explaining ant ${this.explain.move.ant + 1} of ${name === 'aco' ? 'classic ACO' : 'JPIACO'} at (${x}, ${y}): "Next move" walks it on.`);
-    } catch (e) {
-      this.view.alerts.raise('error', e.message);
-    }
+    }, (e) => this.view.alerts.raise('error', e.message));
     return true;
   }
 }

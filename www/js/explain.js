@@ -1,6 +1,7 @@
 // "Explain a move": one ant of the last iteration, one move at a time, with the numbers the
 // Rust colony used to choose it (`Planner.explainMove` / `explainAt` replay the ant through
-// the colony's own walk; nothing is recomputed here). The panel lists every candidate with
+// the colony's own walk, in the board's worker or on the page's thread: `world.colonyCall`;
+// nothing is recomputed here). The panel lists every candidate with
 // its factors and probability, draws the roulette wheel with the number drawn, shows the
 // formula with today's values, and walks the ant on with "Next move"; the board shows the
 // ant's path so far and its candidates.
@@ -45,6 +46,8 @@ export class ExplainPanel {
     this.onChange = onChange;
     this.move = null;
     this.board = null;
+    /** Called with a refusal of "Next move" (the page shows it). */
+    this.onError = () => {};
     this.build();
   }
 
@@ -85,29 +88,31 @@ export class ExplainPanel {
 
   get open() { return !this.panel.hidden; }
 
-  /** Shows move `index` of ant `ant` on board `board` (a board name). Throws Rust's refusal. */
-  show(board, ant, index) {
-    const m = this.world.planner.explainMove(ant, index, board);
+  /** Shows move `index` of ant `ant` on board `board` (a board name). Rejects with Rust's refusal. */
+  async show(board, ant, index) {
+    const m = await this.world.colonyCall(board, 'explainMove', ant, index, board);
+    const f = await this.world.colonyCall(board, 'explainFormula', board);
     this.board = board;
     this.move = m;
-    this.render();
+    this.render(f);
   }
 
   /**
    * Shows the move an ant made at cell (x, y) of `board`: the first ant of the last iteration
-   * whose walk passed there. Returns false when no ant did.
+   * whose walk passed there. Resolves to false when no ant did.
    */
-  showAt(board, x, y) {
-    const { cells, offsets } = this.world.planner.antPaths(board);
+  async showAt(board, x, y) {
+    const { cells, offsets } = this.world.views[board].antPaths();
     const i = y * this.world.width() + x;
     for (let a = 0; a + 1 < offsets.length; a++) {
       for (let k = offsets[a]; k < offsets[a + 1]; k++) {
         if (cells[k] === i) {
-          const m = this.world.planner.explainAt(a, x, y, board);
+          const m = await this.world.colonyCall(board, 'explainAt', a, x, y, board);
           if (!m) return false;
+          const f = await this.world.colonyCall(board, 'explainFormula', board);
           this.board = board;
           this.move = m;
-          this.render();
+          this.render(f);
           return true;
         }
       }
@@ -119,7 +124,7 @@ export class ExplainPanel {
   step() {
     const m = this.move;
     if (!m || m.last) return;
-    this.show(this.board, m.ant, m.index + 1);
+    this.show(this.board, m.ant, m.index + 1).catch((e) => this.onError(e));
   }
 
   hide() {
@@ -128,12 +133,12 @@ export class ExplainPanel {
     this.onChange();
   }
 
-  render() {
+  /** Shows `this.move`, with `f` its board's formula (`explainFormula`). */
+  render(f) {
     const m = this.move;
     // The iteration and map the shown ants belong to: the page closes the panel when they change.
     this.shownAt = this.world.iteration();
     this.generation = this.world.mapGeneration;
-    const f = this.world.planner.explainFormula(this.board);
     this.panel.hidden = false;
     this.panel.dataset.board = this.board;
     this.panel.dataset.ant = String(m.ant);

@@ -113,9 +113,9 @@ export class Files {
     canvas.toBlob((b) => (b ? downloadBlob(b, name) : this.alerts.raise('export', `${name} could not be made.`)), 'image/png');
   }
 
-  exportReport() {
+  async exportReport() {
     try {
-      downloadBlob(new Blob([this.world.runReport()], { type: 'application/json' }), 'jpiaco-run.json');
+      downloadBlob(new Blob([await this.world.runReport()], { type: 'application/json' }), 'jpiaco-run.json');
       this.alerts.clear('export');
       this.view.setStatus(`Saved the run report (${plural(this.world.iteration(), 'iteration')}); "Open run report" runs it again exactly.`, 'ok');
     } catch (e) {

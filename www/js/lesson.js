@@ -34,6 +34,7 @@ export class Lesson {
     /** The step whose run is on (its scripted changes are taken), else -1. */
     this.running = -1;
     controller.beforeStep = (k) => this.beforeStep(k);
+    controller.nextStop = (k) => this.nextStop(k);
     controller.onFinish = () => this.finished();
   }
 
@@ -188,6 +189,19 @@ export class Lesson {
     return this.startBuiltIn(step);
   }
 
+  /**
+   * The first iteration after `k` before which `beforeStep` changes something: 1 (a step's
+   * run begins) or an iteration the running step's script names; Infinity with no lesson.
+   * The page's workers stand still only there.
+   */
+  nextStop(k) {
+    if (!this.lesson) return Infinity;
+    if (k < 1) return 1;
+    if (this.running < 0) return Infinity;
+    const later = this.lesson.steps[this.running].eventIterations.filter((i) => i > k);
+    return later.length ? Math.min(...later) : Infinity;
+  }
+
   /** Before iteration `k` of a step's run: the changes its script makes there. */
   beforeStep(k) {
     if (!this.lesson) return;
@@ -210,14 +224,26 @@ export class Lesson {
   }
 
   /** A run finished: whether each claim held (decided by Rust on the run), and the step's row. */
-  finished() {
+  async finished() {
     if (this.running < 0 || !this.lesson) return;
     const k = this.running;
     const step = this.lesson.steps[k];
     this.running = -1;
+    // The run as it ended, read before Rust decides (with the workers, an answer later).
+    const s = this.world.last.jpiaco;
+    const control = this.world.last.aco;
+    const row = {
+      startL: this.startL,
+      L: this.world.optimal(),
+      best: s ? s.bestLength : null,
+      turns: s ? s.bestTurns : null,
+      stabilized: s ? s.stabilizedAt : null,
+      classic: control ? control.bestLength : null,
+      claims: step.claims.length,
+    };
     let verdicts = null;
     try {
-      verdicts = this.world.lessonVerdicts(this.text, k);
+      verdicts = await this.world.lessonVerdicts(this.text, k);
     } catch (e) {
       this.view.alerts.raise('lesson', `Step ${k + 1}: its claims could not be decided: ${e.message}.`);
     }
@@ -225,18 +251,7 @@ export class Lesson {
       this.showClaims(step, verdicts);
       this.view.layout();
     }
-    const s = this.world.last.jpiaco;
-    const control = this.world.last.aco;
-    this.rows[k] = {
-      startL: this.startL,
-      L: this.world.optimal(),
-      best: s ? s.bestLength : null,
-      turns: s ? s.bestTurns : null,
-      stabilized: s ? s.stabilizedAt : null,
-      classic: control ? control.bestLength : null,
-      held: verdicts ? verdicts.filter((v) => v.holds).length : null,
-      claims: step.claims.length,
-    };
+    this.rows[k] = { ...row, held: verdicts ? verdicts.filter((v) => v.holds).length : null };
     this.showRows();
   }
 

@@ -33,6 +33,9 @@ async function main() {
   const history = new History(world, (canUndo, canRedo) => view.showHistory(canUndo, canRedo));
   const explain = new ExplainPanel(world, $('explain-panel'), () => view.invalidate());
   const controller = new Controller({ world, view, history, saver, explain });
+  explain.onError = (e) => alerts.raise('error', e.message);
+  // Where the colonies step (tests and the console read it): "workers", or "page" and why.
+  document.body.dataset.colonies = world.sameThreadReason ? 'page' : 'workers';
   const files = new Files({ world, view, controller, saver });
   const lesson = new Lesson({ world, view, controller, files });
   const pauseMain = () => { if (controller.machine.state === 'running') controller.send('pause'); };

@@ -12,6 +12,7 @@ import { BoardView } from './world.js';
 import { STEP_BUDGET_MS } from './controller.js';
 import { $, fmt, plural } from './view.js';
 import { offThread, table2Worker } from './table2.js';
+import { wasmFiles } from './assets.js';
 
 /** The variant that is the page's current settings (Rust's `colony::CUSTOM`). */
 const CUSTOM = 'custom';
@@ -20,14 +21,6 @@ const CUSTOM = 'custom';
 const BOARD_MAX_PX = 240;
 /** Seeds per row of Table 2 unless the field says otherwise. */
 export const TABLE_SEEDS = 5;
-
-/** The URLs of the page's wasm glue and module, as trunk's loader names them. */
-function wasmFiles() {
-  const glue = document.querySelector('link[rel=modulepreload][href*=".js"]');
-  const wasm = document.querySelector('link[rel=preload][href$=".wasm"]');
-  if (!glue || !wasm) throw new Error('the page does not name its wasm files');
-  return { glue: glue.href, wasm: wasm.href };
-}
 
 export class Variants {
   constructor({ world, wasm, layers, pauseMain }) {

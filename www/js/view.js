@@ -26,6 +26,12 @@ const UNREACHABLE = 'Goal unreachable: no path joins S and G. Erase a wall or mo
  * does nothing (the controller ignores what the state does not handle).
  */
 const RUN_BUTTONS = ['play', 'pause', 'step', 'reset'];
+/**
+ * The least time between two draws of a run whose colonies are in workers, by map size:
+ * from 256x256 cells 30 draws a second, from 512x512 ten (a board's draw uploads every
+ * cell); below, every frame.
+ */
+const DRAW_INTERVALS = Object.freeze([[512 * 512, 100], [256 * 256, 33]]);
 const LAYERS = { pheromone: 'layer-pheromone', jps: 'layer-jps', ants: 'layer-ants', best: 'layer-best', smooth: 'layer-smooth' };
 
 export class View {
@@ -45,6 +51,9 @@ export class View {
     this.buildSwitches();
     /** Something changed since the last draw. */
     this.dirty = true;
+    /** Everything is to be drawn (else only the boards in `boardsDue`, and the chart). */
+    this.all = true;
+    this.boardsDue = new Set();
     /** Time the last draw took, in ms. */
     this.drawMs = 0;
     /** The exact search the unreachable alert was last raised for (see showReach). */
@@ -54,8 +63,28 @@ export class View {
     new ResizeObserver(() => this.layout()).observe(document.querySelector('header'));
   }
 
-  /** Asks for a draw at the next frame. */
-  invalidate() { this.dirty = true; }
+  /** Asks for a draw of everything at the next frame. */
+  invalidate() {
+    this.dirty = true;
+    this.all = true;
+  }
+
+  /** Asks for a draw of board `name` (and the chart) at the next frame: the other board is as drawn. */
+  invalidateBoard(name) {
+    this.dirty = true;
+    this.boardsDue.add(name);
+  }
+
+  /**
+   * The least time between two draws of a run whose colonies step in workers, in ms: every
+   * frame on a small map; on a big one the rate the eye needs, and the cores go to the
+   * colonies (a draw of a 512x512 board uploads a quarter of a million cells).
+   */
+  drawInterval() {
+    const cells = this.world.width() * this.world.height();
+    const tier = DRAW_INTERVALS.find(([least]) => cells >= least);
+    return tier ? tier[1] : 0;
+  }
 
   /** Routine text (and the reply to a click that could not be done): the next one replaces it. */
   setStatus(text, kind = 'info') {
@@ -243,8 +272,9 @@ export class View {
     const t0 = performance.now();
     const world = this.world;
     const l = this.layers();
-    this.boards.aco.draw(world.views.aco, { ...l, jps: false }, null, world.smoothed.aco);
-    this.boards.jpiaco.draw(world.views.jpiaco, l, l.jps ? world.jps : null, world.smoothed.jpiaco || world.jpsSmoothed);
+    const due = (name) => this.all || this.boardsDue.has(name) || (explain.open && explain.board === name);
+    if (due('aco')) this.boards.aco.draw(world.views.aco, { ...l, jps: false }, null, world.smoothed.aco);
+    if (due('jpiaco')) this.boards.jpiaco.draw(world.views.jpiaco, l, l.jps ? world.jps : null, world.smoothed.jpiaco || world.jpsSmoothed);
     if (explain.open) explain.overlay(this.boards[explain.board]);
     const terrain = world.costs() != null;
     if ($('legend-terrain').hidden === terrain) $('legend-terrain').hidden = !terrain;
@@ -254,5 +284,7 @@ export class View {
     this.chart.draw(world.history, world.optimal(), world.iterations(), world.edits, world.optimumPoints);
     this.drawMs = performance.now() - t0;
     this.dirty = false;
+    this.all = false;
+    this.boardsDue.clear();
   }
 }

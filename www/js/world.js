@@ -1,6 +1,11 @@
-// The page's one session: a wasm `Planner.comparison` that runs both colonies on one map
-// (which board runs which colony is Rust's rule, `experiment::comparison`). This module
-// keeps only what the page shows over time: the curves, the timings, the smoothed paths.
+// The page's one session: a wasm `Planner.comparison` that holds the map, the endpoints, the
+// parameters and the exact search (which board runs which colony is Rust's rule,
+// `experiment::comparison`). The colonies step in a worker each where the page can start
+// workers (threads.js; the run is the same), else in this planner on the page's thread.
+// This module keeps what the page shows over time: the curves, the timings, the smoothed
+// paths.
+
+import { Threads, noWorkersReason } from './threads.js';
 
 /** Recovery not reached yet since the last edit. */
 export const RECOVERY_PENDING = 'pending';
@@ -29,6 +34,22 @@ export class BoardView {
   params() { return this.planner.boardParams(this.name); }
 }
 
+/**
+ * One board's views while its colony runs in a worker: the map and endpoints from the
+ * page's planner, the colony's from what its worker last posted (threads.js).
+ */
+export class ThreadBoardView extends BoardView {
+  constructor(planner, name, threads) {
+    super(planner, name);
+    this.threads = threads;
+  }
+  get posted() { return this.threads.boards[this.name]; }
+  pheromone() { return this.posted.pheromone; }
+  bestPath() { return this.posted.best; }
+  antPaths() { return this.posted.ants; }
+  seedCells() { return this.posted.seeds; }
+}
+
 export class World {
   #switches;
   #schema;
@@ -41,7 +62,37 @@ export class World {
     /** The boards' names from Rust, in order: `aco` (classic) and `jpiaco`. */
     this.names = Array.from(this.planner.boards());
     /** A drawing view per board, by name. */
-    this.views = Object.fromEntries(this.names.map((n) => [n, new BoardView(this.planner, n)]));
+    this.localViews = Object.freeze(Object.fromEntries(this.names.map((n) => [n, new BoardView(this.planner, n)])));
+    this.views = this.localViews;
+    /** Why the colonies step on the page's thread, or null while they have workers. */
+    this.sameThreadReason = noWorkersReason();
+    this.threads = null;
+    if (!this.sameThreadReason) {
+      try {
+        this.threads = new Threads(this.names, {
+          onProgress: (name, msg) => this.tookProgress(name, msg),
+          onEdited: () => {},
+          onFail: (message) => this.threadsFailed(message),
+        });
+        this.threadViews = Object.freeze(Object.fromEntries(this.names.map((n) => [n, new ThreadBoardView(this.planner, n, this.threads)])));
+      } catch (e) {
+        this.sameThreadReason = `the workers could not start (${e.message})`;
+      }
+    }
+    /** Whether the current run steps in the workers. */
+    this.threaded = false;
+    /** Called when a worker posted something new (the page draws and shows the stats). */
+    this.onThreadProgress = null;
+    /** Called with a message when the workers failed. */
+    this.onThreadFail = null;
+    /** The map, endpoints and terrain the workers' colonies run on (a change is handed on when it differs). */
+    this.sentMap = null;
+    /** Changes of map waiting for both boards to stand at their target (`pump`), in order. */
+    this.editQueue = [];
+    /** The iteration the page has asked the workers to run to (`grant`). */
+    this.wanted = 0;
+    /** Questions to the workers under way (`held`): they are let run no further meanwhile. */
+    this.holds = 0;
     this.paramsListeners = [];
     /** The run before the current one (`clearRun`), for the chart: null until there is one. */
     this.previous = null;
@@ -71,6 +122,12 @@ export class World {
     // A run that got anywhere becomes the previous run, which the chart keeps, faded.
     if (this.history && this.names.some((n) => this.history[n].n > 0) && this.runParams) {
       this.previous = { history: this.history, optimumPoints: this.optimumPoints, params: this.runParams, gen: this.runGen };
+    }
+    if (this.threaded) {
+      this.threads.stop();
+      this.threaded = false;
+      this.views = this.localViews;
+      this.editQueue = [];
     }
     this.history = this.perBoard(() => ({ n: 0, points: [] }));
     this.last = this.perBoard(() => null);
@@ -132,7 +189,7 @@ export class World {
   cells() { return this.planner.cells(); }
   /** Each cell's traversal cost (a view), or null on a map without costs. */
   costs() { return this.planner.costs(); }
-  iteration() { return this.planner.iteration; }
+  iteration() { return this.threaded ? this.threads.iteration() : this.planner.iteration; }
   iterations() { return this.planner.params().iterations; }
 
   /**
@@ -140,6 +197,13 @@ export class World {
    * optimum (Rust's record), `RECOVERY_PENDING` while not yet, `null` with no edit.
    */
   get recovery() {
+    if (this.threaded) {
+      return this.perBoard((n) => {
+        if (!this.edits.length) return null;
+        const k = this.threads.boards[n].recovery;
+        return k == null ? RECOVERY_PENDING : k;
+      });
+    }
     const all = this.planner.hasColony ? this.planner.edits() : [];
     const last = all[all.length - 1];
     return this.perBoard((n) => {
@@ -199,7 +263,7 @@ export class World {
    * when the goal is cut off; the run then waits, whole.
    */
   applyEdits() {
-    const rec = this.planner.applyEdits();
+    const rec = this.threaded ? this.handEdits() : this.planner.applyEdits();
     if (rec) {
       this.edits.push(rec.iteration);
       this.optimumPoints.push([rec.iteration, rec.optimal]);
@@ -214,6 +278,114 @@ export class World {
       }
     }
     return rec;
+  }
+
+  /** The map, endpoints and terrain now, as the workers take them (copies). */
+  mapNow() {
+    const costs = this.planner.costs();
+    return { cells: Uint8Array.from(this.planner.cells()), costs: costs && Uint8Array.from(costs), start: this.start(), goal: this.goal() };
+  }
+
+  /**
+   * `applyEdits` while the workers run: the change goes to both boards at the iteration
+   * they were let run to, at once when both stand there, else when they do (`pump`). Its
+   * record as far as the page knows it (the iteration and the new optimum); null when the
+   * map is what the colonies have. The caller has checked that the goal is reachable.
+   */
+  handEdits() {
+    const now = this.mapNow();
+    const same = (a, b) => (a == null ? b == null : b != null && a.length === b.length && a.every((v, i) => v === b[i]));
+    const was = this.sentMap;
+    if (same(now.cells, was.cells) && same(now.costs, was.costs) && same(now.start, was.start) && same(now.goal, was.goal)) return null;
+    this.sentMap = now;
+    this.editQueue.push(now);
+    this.pump();
+    return { iteration: this.threads.granted, optimal: this.jps.length };
+  }
+
+  /**
+   * The workers' side of a frame: a change of map waiting is handed to both boards once
+   * both stand at their target. Returns whether both stand there now, nothing waiting.
+   */
+  pump() {
+    if (!this.threaded) return true;
+    if (!this.threads.settled()) return false;
+    if (this.editQueue.length) {
+      // Each change as the page made it, one after the other, as `applyEdits` takes them.
+      for (const map of this.editQueue) this.threads.edit(map);
+      this.editQueue = [];
+      this.release();
+      return false;
+    }
+    return true;
+  }
+
+  /**
+   * Lets the workers run to iteration `target` (at most the run's last): at once, or once
+   * a change of map waiting has been handed on and no question (`held`) is under way.
+   */
+  grant(target) {
+    if (!this.threaded) return;
+    this.wanted = Math.max(this.wanted, Math.min(target, this.iterations()));
+    this.release();
+  }
+
+  release() {
+    if (this.threaded && !this.editQueue.length && !this.holds) this.threads.grant(this.wanted);
+  }
+
+  /**
+   * `f()`'s answer with the workers let run no further meanwhile: a question to both boards
+   * (the run report) is answered with both at one iteration, even while the run plays.
+   */
+  async held(f) {
+    this.holds += 1;
+    try {
+      return await f();
+    } finally {
+      this.holds -= 1;
+      this.release();
+    }
+  }
+
+  /** The iteration the workers may run to (the current one on the page's thread). */
+  granted() { return this.threaded ? this.wanted : this.iteration(); }
+
+  /** A board's worker posted: its iterations go into the history, its stats and views are the page's. */
+  tookProgress(name, msg) {
+    const times = this.times[name];
+    for (const s of msg.rows) {
+      times.push(s.ms);
+      if (times.length > TIMING_WINDOW) times.shift();
+      this.last[name] = s;
+      this.record(name, s.iteration, s.bestLength);
+    }
+    if (msg.best) {
+      this.smoothed[name] = msg.smoothed;
+      // A best on the old map may be gone after a change: none is shown until one is found.
+      const s = this.last[name];
+      if (msg.best.length === 0 && s && s.bestLength != null) {
+        this.last[name] = { ...s, bestLength: null, bestTurns: null, bestTotalTurnDeg: null, bestMaxTurnDeg: null };
+      }
+    }
+    if (this.onThreadProgress) this.onThreadProgress(name);
+  }
+
+  /** The workers failed: the run is gone, and runs from now on step on the page's thread. */
+  threadsFailed(message) {
+    this.sameThreadReason = `the workers failed (${message})`;
+    this.threaded = false;
+    this.views = this.localViews;
+    if (this.onThreadFail) this.onThreadFail(message);
+  }
+
+  /**
+   * Board `board`'s planner answers `method(...args)`: in its worker (once it stands at its
+   * target) or here. For the explain panel: `explainMove`, `explainAt`, `explainFormula`.
+   */
+  async colonyCall(board, method, ...args) {
+    if (this.threaded) return this.held(() => this.threads.call(board, method, args));
+    return this.planner[method](...args);
   }
 
   /**
@@ -270,7 +442,10 @@ export class World {
   boardTitles() { return this.planner.boardTitles(); }
 
   /** Whether each claim of step `k` of lesson `text` held on the run just finished (Rust decides). */
-  lessonVerdicts(text, k) { return this.planner.lessonVerdicts(text, k); }
+  async lessonVerdicts(text, k) {
+    if (!this.threaded) return this.planner.lessonVerdicts(text, k);
+    return this.wasm.Planner.lessonVerdictsOf(text, k, await this.runReport());
+  }
 
   /**
    * The optimum of the current map, by the session's exact search (Rust's `SESSION_EXACT`:
@@ -309,7 +484,12 @@ export class World {
   optimal() { return this.jps && this.jps.found ? this.jps.length : null; }
 
   /** The current run as run-report JSON (Rust's `runreport`); throws without a run. */
-  runReport() { return this.planner.runReport(); }
+  async runReport() {
+    if (!this.threaded) return this.planner.runReport();
+    // Each worker's report of its board, side by side (Rust's `RunReport::merge`).
+    const parts = await this.held(() => Promise.all(this.names.map((n) => this.threads.call(n, 'runReport'))));
+    return this.wasm.Planner.mergeReports(parts);
+  }
 
   /**
    * Opens a run report: Rust reads it, runs it again from its first state and takes that
@@ -347,7 +527,17 @@ export class World {
     }
     this.optimumPoints.push([0, r.length]);
     this.markRun();
-    this.planner.reset();
+    if (this.threads && !this.sameThreadReason) {
+      // The page's planner holds no colony: the workers do.
+      this.planner.endRun();
+      this.sentMap = this.mapNow();
+      this.wanted = 0;
+      this.threaded = true;
+      this.views = this.threadViews;
+      this.threads.start(this.planner.toLink());
+    } else {
+      this.planner.reset();
+    }
   }
 
   /**
@@ -372,7 +562,7 @@ export class World {
   }
 
   /** Some ants of the next iteration have walked (`step(budgetMs)`), and it has not ended. */
-  roundUnderWay() { return this.planner.roundUnderWay(); }
+  roundUnderWay() { return this.threaded ? false : this.planner.roundUnderWay(); }
 
   /** Board `name` ran `iteration` with this best so far: a point where the best changed. */
   record(name, iteration, bestLength) {

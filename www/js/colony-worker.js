@@ -1,0 +1,214 @@
+// One board of the page's comparison, stepped off the page's thread: a module worker that
+// loads the page's wasm glue and runs a planner of one board (`keepBoard`: the classic
+// colony or JPIACO, named and run as in the comparison) on a copy of the page's map. The
+// page (threads.js) says how far to run; the worker walks its ants in short slices, so a
+// message is read between them, and posts what a frame draws (copies, transferred) at most
+// every POST_EVERY_MS and whenever it reaches its target. Messages in (each with the run's
+// `epoch`; one of another epoch is of a run gone and is dropped):
+//   init   { glue, wasm, board }          load the wasm, the board to run
+//   start  { epoch, link }                a fresh run on the link's map, endpoints, parameters
+//   target { epoch, target }              run up to iteration `target` (never lowered)
+//   edit   { epoch, cells, costs, start, goal }  the page's map now: taken at once (the
+//                                         worker is at its target: no ant is under way)
+//   call   { epoch, id, method, args }    a planner method's answer at the target (explain,
+//                                         the run report): { type: 'reply', id, value | error }
+//   stop   {}                             the run is gone
+// Out: ready; progress { epoch, iteration, rows, pheromone, ants, best?, smoothed?, seeds?,
+// recovery, settled }; edited { epoch, record }; error { epoch, message, kind }; reply.
+
+/** The longest slice of ant walking between two looks at the messages, in ms. */
+const SLICE_MS = 12;
+/** How often, at most, the progress of a run under way is posted, in ms. */
+const POST_EVERY_MS = 30;
+
+let planner = null;
+let board = null;
+let bindings = null;
+let epoch = -1;
+let target = 0;
+let stepping = false;
+/** Calls that came while the run was short of its target: answered once it is there. */
+let calls = [];
+/** Stats of the iterations run since the last post. */
+let rows = [];
+let bestChanged = false;
+let seedsChanged = false;
+let lastPost = 0;
+/** A macrotask without setTimeout's clamping: the next slice after the messages queued. */
+const channel = new MessageChannel();
+channel.port1.onmessage = () => slice();
+
+/** A copy of a value for posting: typed arrays out of wasm memory copied (a view would clone the whole memory). */
+function detached(v) {
+  if (ArrayBuffer.isView(v)) return v.slice();
+  if (Array.isArray(v)) return v.map(detached);
+  if (v && typeof v === 'object') return Object.fromEntries(Object.entries(v).map(([k, x]) => [k, detached(x)]));
+  return v;
+}
+
+function fail(e) {
+  stepping = false;
+  self.postMessage({ type: 'error', epoch, message: e && e.message ? e.message : String(e), kind: e && e.kind });
+}
+
+/** Posts what a frame draws: the rows run since the last post, pheromone, ants, and the best path when it changed. */
+function post(settled) {
+  const msg = { type: 'progress', epoch, iteration: planner.iteration, rows, settled };
+  const transfer = [];
+  const pheromone = planner.pheromone(board).slice();
+  msg.pheromone = pheromone;
+  transfer.push(pheromone.buffer);
+  const ants = planner.antPaths(board);
+  msg.ants = { cells: ants.cells.slice(), offsets: ants.offsets.slice(), arrived: ants.arrived.slice() };
+  transfer.push(msg.ants.cells.buffer, msg.ants.offsets.buffer, msg.ants.arrived.buffer);
+  if (bestChanged) {
+    const best = planner.bestPath(board).slice();
+    msg.best = best;
+    // Smoothing walks the best path once: only when it changed, and here, off the page's thread.
+    msg.smoothed = best.length ? detached(planner.smoothPath(best)) : null;
+    transfer.push(best.buffer);
+  }
+  if (seedsChanged) {
+    msg.seeds = planner.seedCells(board).slice();
+    transfer.push(msg.seeds.buffer);
+  }
+  const edits = planner.edits();
+  msg.recovery = edits.length ? edits[edits.length - 1].recovery[0] : null;
+  rows = [];
+  bestChanged = false;
+  seedsChanged = false;
+  lastPost = performance.now();
+  self.postMessage(msg, transfer);
+}
+
+function answer({ id, method, args }) {
+  try {
+    self.postMessage({ type: 'reply', id, value: detached(planner[method](...args)) });
+  } catch (e) {
+    self.postMessage({ type: 'reply', id, error: e && e.message ? e.message : String(e), kind: e && e.kind });
+  }
+}
+
+/** The run at its target: what is new is posted, the calls waiting are answered. */
+function settle() {
+  stepping = false;
+  post(true);
+  const waiting = calls;
+  calls = [];
+  waiting.forEach(answer);
+}
+
+/** One slice of the run: ants walk for up to SLICE_MS; the next slice comes after the messages. */
+function slice() {
+  if (!stepping) return;
+  try {
+    const t0 = performance.now();
+    while (planner.iteration < target && performance.now() - t0 < SLICE_MS) {
+      const stats = planner.stepBoardsFor(Math.max(0, SLICE_MS - (performance.now() - t0)));
+      if (stats === null) continue;
+      const s = stats[0];
+      rows.push(s);
+      if (s.improved) bestChanged = true;
+    }
+  } catch (e) {
+    fail(e);
+    return;
+  }
+  if (planner.iteration >= target) settle();
+  else {
+    if (performance.now() - lastPost >= POST_EVERY_MS) post(false);
+    channel.port2.postMessage(null);
+  }
+}
+
+function go() {
+  if (planner.iteration >= target) settle();
+  else if (!stepping) {
+    stepping = true;
+    channel.port2.postMessage(null);
+  }
+}
+
+/** The page's map as `edit` gives it, taken as the page restores a snapshot: free, move the endpoints, block, then terrain. */
+function takeMap({ cells, costs, start, goal }) {
+  const cur = planner.cells();
+  const w = planner.width;
+  const differ = [];
+  for (let i = 0; i < cells.length; i++) if (cur[i] !== cells[i]) differ.push(i);
+  for (const i of differ) if (!cells[i]) planner.setCell(i % w, Math.floor(i / w), false);
+  planner.setStart(...start);
+  planner.setGoal(...goal);
+  for (const i of differ) if (cells[i]) planner.setCell(i % w, Math.floor(i / w), true);
+  const view = planner.costs();
+  const now = view && Uint8Array.from(view);
+  const cost = (c, i) => (c ? c[i] : 1);
+  for (let i = 0; i < cells.length; i++) {
+    if (cells[i] || cost(now, i) === cost(costs, i)) continue;
+    planner.paintCostLine(i % w, Math.floor(i / w), i % w, Math.floor(i / w), cost(costs, i));
+  }
+}
+
+const HANDLERS = {
+  async init({ glue, wasm, board: name }) {
+    bindings = import(glue).then(async (m) => {
+      await m.default({ module_or_path: wasm });
+      return m;
+    });
+    const m = await bindings;
+    board = name;
+    planner = m.Planner.comparison(1, 1);
+    planner.keepBoard(board);
+    self.postMessage({ type: 'ready' });
+  },
+  start(msg) {
+    epoch = msg.epoch;
+    target = 0;
+    stepping = false;
+    calls = [];
+    rows = [];
+    planner.loadLink(msg.link);
+    planner.reset();
+    bestChanged = true;
+    seedsChanged = true;
+    post(true);
+  },
+  target(msg) {
+    target = Math.max(target, msg.target);
+    go();
+  },
+  edit(msg) {
+    takeMap(msg);
+    const record = planner.applyEdits();
+    bestChanged = true;
+    seedsChanged = true;
+    self.postMessage({ type: 'edited', epoch, record: detached(record) });
+    go();
+  },
+  call(msg) {
+    if (stepping) calls.push(msg);
+    else answer(msg);
+  },
+  stop() {
+    epoch = -1;
+    stepping = false;
+    calls = [];
+    planner.endRun();
+  },
+};
+
+/** Messages are taken one after the other (init loads the wasm first). */
+let queue = Promise.resolve();
+
+async function take(msg) {
+  if (msg.epoch !== undefined && msg.type !== 'start' && msg.epoch !== epoch) return;
+  try {
+    await HANDLERS[msg.type](msg);
+  } catch (e) {
+    if (msg.type === 'call') self.postMessage({ type: 'reply', id: msg.id, error: e.message, kind: e.kind });
+    else fail(e);
+  }
+}
+
+self.onmessage = (ev) => {
+  queue = queue.then(() => take(ev.data));
+};
