@@ -954,6 +954,69 @@ fn run_writes_a_report_that_replay_reproduces_and_a_changed_one_does_not() {
     );
 }
 
+/// `run --stop-after N`: the first N iterations of the run of `--iters` (its schedules as
+/// long), as a benchmark times a share of a long run; more than `--iters` is refused.
+#[test]
+fn run_stops_after_the_iterations_asked_for() {
+    let classic = map("classic20.txt");
+    let report_of = |extra: &[&str]| -> Value {
+        let out_path = tmp_file(&format!("stop{}.json", extra.len()), "");
+        let mut args = vec![
+            "run", &classic, "--from", "0,0", "--to", "19,19", "--iters", "200", "--report",
+            &out_path,
+        ];
+        args.extend_from_slice(extra);
+        let out = jpiaco(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_str(&std::fs::read_to_string(&out_path).unwrap()).unwrap()
+    };
+    let whole = report_of(&[]);
+    let first = report_of(&["--stop-after", "30"]);
+    let rows = first["iterations"].as_array().unwrap();
+    assert_eq!(rows.len(), 30);
+    assert_eq!(rows[..], whole["iterations"].as_array().unwrap()[..30]);
+    assert_eq!(first["params"]["iterations"], 200.0);
+    let out_path = tmp_file("stop-bad.json", "");
+    fails(
+        &[
+            "run",
+            &classic,
+            "--from",
+            "0,0",
+            "--to",
+            "19,19",
+            "--iters",
+            "20",
+            "--stop-after",
+            "21",
+            "--report",
+            &out_path,
+        ],
+        2,
+        "--stop-after 21 is past the run's last iteration: it must be at most --iters (20)",
+    );
+    fails(
+        &[
+            "run",
+            &classic,
+            "--from",
+            "0,0",
+            "--to",
+            "19,19",
+            "--stop-after",
+            "0",
+            "--report",
+            &out_path,
+        ],
+        2,
+        "--stop-after",
+    );
+}
+
 /// A matrix with terrain (digits 2 to 9): every exact search runs as A* and says so, the
 /// cost is the same whichever was asked for, and the path goes round the dear cells.
 #[test]

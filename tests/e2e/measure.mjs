@@ -1,26 +1,45 @@
 // Measures the built page in headless Chromium: frames per second while both colonies run
 // (50 ants each, speed "max") on random maps, the time to draw one frame, and the wasm size.
-// Usage: node tests/e2e/measure.mjs [SIDE | mazeSIDE | mudSIDE | riverSIDE | variantsSIDE ...]   (default 100 256):
-// a random map of that side, (`maze256`) a maze, (`mud256`, `river256`) the terrain presets
-// (seed 1), or (`variants100`) the four switch presets side by side on a random map of that side. Prints JSON and a table, with the longest frame seen and
-// the longest time a key press (Space) took to show its answer.
+// Usage: node tests/e2e/measure.mjs [SIDE | mazeSIDE | blocksSIDE | mudSIDE | riverSIDE | variantsSIDE ...]
+// (default 100 256): a random map of that side, (`maze256`) a maze, (`blocks512`) the block
+// obstacles preset, (`mud256`, `river256`) the terrain presets (seed 1), or (`variants100`)
+// the four switch presets side by side on a random map of that side. Prints JSON and a
+// table, with the longest frame seen, the longest main-thread task (Long Tasks API), the
+// longest time a key press (Space) took to show its answer, and, for the main run, the rate
+// of the same pair of colonies run natively by the CLI (`jpiaco run`, one after the other,
+// on the same map, parameters and iterations) and the page's ratio to it. Where the page
+// runs the colonies (workers, or `?workers=0` with WORKERS=0) is in the table.
 import { readdirSync, statSync, readFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { execFileSync } from 'node:child_process';
+import { tmpdir } from 'node:os';
+import { mkdtempSync, existsSync } from 'node:fs';
 import { serve } from './server.mjs';
 import { launch } from './browser.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..', '..');
 const dist = join(root, 'dist');
-const args = process.argv.slice(2).filter((a) => /^(maze|mud|river|variants)?\d+$/.test(a));
+const args = process.argv.slice(2).filter((a) => /^(maze|blocks|mud|river|variants)?\d+$/.test(a));
 const MAPS = (args.length ? args : ['100', '256']).map((a) => ({
   maze: a.startsWith('maze'),
+  blocks: a.startsWith('blocks'),
   terrain: ['mud', 'river'].find((t) => a.startsWith(t)) || null,
   variants: a.startsWith('variants'),
-  side: Number(a.replace(/^(maze|mud|river|variants)/, '')),
+  side: Number(a.replace(/^(maze|blocks|mud|river|variants)/, '')),
 }));
+/** The page's address query: `?workers=0` steps the colonies on the page's thread. */
+const QUERY = process.env.WORKERS === '0' ? '?workers=0' : '';
+/** The CLI that runs the native pair (built by `cargo build --release` when missing). */
+const BIN = process.env.JPIACO_BIN || join(root, 'target', 'release', 'jpiaco');
+/** Native runs per length, the fastest kept (a shared machine's noise). */
+const NATIVE_RUNS = 3;
+/** The page's targets against the native pair, by map side (issue 35), and its other bounds in ms. */
+const RATIO_TARGETS = { 256: 0.8, 512: 0.7 };
+const LONG_TASK_TARGET_MS = 50;
+const KEY_TARGET_MS = 100;
 /** The seed of the terrain maps measured. */
 const TERRAIN_SEED = 1;
 const WARM_MS = 1500;
@@ -36,9 +55,34 @@ const wasmGzip = gzipSync(readFileSync(join(dist, wasmFile))).length;
 const { server, url } = await serve(dist);
 const ctx = await launch();
 const results = [];
-for (const { maze, terrain, variants, side } of MAPS) {
+/** Seconds `jpiaco run` takes for `iters` iterations of both colonies on map file `file`, the fastest of NATIVE_RUNS. */
+function nativeSeconds(file, from, to, iters) {
+  let best = Infinity;
+  for (let k = 0; k < NATIVE_RUNS; k++) {
+    const t0 = process.hrtime.bigint();
+    execFileSync(BIN, ['run', file, '--from', from.join(','), '--to', to.join(','), '--iters', String(iters), '--report', join(dirname(file), 'run.json'), '--json'], { encoding: 'utf8' });
+    best = Math.min(best, Number(process.hrtime.bigint() - t0) / 1e9);
+  }
+  return best;
+}
+
+/**
+ * The native pair's iterations per second over iterations `it0 + 1 ..= it1` of the page's run:
+ * the CLI's time for `it1` iterations less its time for `it0` (the load and the exact
+ * search cancel), on the page's map and endpoints (the page runs the defaults, as the CLI).
+ */
+function nativeRate(mapText, from, to, it0, it1) {
+  if (!existsSync(BIN)) execFileSync('cargo', ['build', '--release', '--quiet', '--bin', 'jpiaco'], { cwd: root, stdio: 'inherit' });
+  const dir = mkdtempSync(join(tmpdir(), 'jpiaco-measure-'));
+  const file = join(dir, 'map.map');
+  writeFileSync(file, mapText);
+  const dt = nativeSeconds(file, from, to, it1) - nativeSeconds(file, from, to, Math.max(1, it0));
+  return (it1 - it0) / dt;
+}
+
+for (const { maze, blocks, terrain, variants, side } of MAPS) {
   const page = await ctx.newPage();
-  await page.goto(url);
+  await page.goto(url + QUERY);
   await page.waitForSelector('body[data-ready=true]');
   let seed = null;
   if (maze) {
@@ -47,6 +91,9 @@ for (const { maze, terrain, variants, side } of MAPS) {
     await page.fill('#map-h', String(side));
     await page.selectOption('[data-testid=preset]', 'maze');
     await page.waitForFunction((n) => jpiacoPage.world.width() === n, side);
+  } else if (blocks) {
+    seed = 1;
+    await page.evaluate(({ side, seed }) => jpiacoPage.loadBlocks(side, side, 0.2, seed), { side, seed });
   } else if (terrain) {
     seed = TERRAIN_SEED;
     await page.evaluate(({ terrain, side, seed }) => {
@@ -79,6 +126,11 @@ for (const { maze, terrain, variants, side } of MAPS) {
   await page.waitForTimeout(WARM_MS);
   const m = await page.evaluate((ms) => new Promise((resolve) => {
     const M = window.__measured;
+    let longTask = 0;
+    const observer = new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) longTask = Math.max(longTask, e.duration);
+    });
+    observer.observe({ type: 'longtask' });
     const it0 = M.iteration();
     let frames = 0;
     let draw = 0;
@@ -93,7 +145,11 @@ for (const { maze, terrain, variants, side } of MAPS) {
       draw += M.drawMs();
       step += M.stepMs();
       if (now - t0 < ms) requestAnimationFrame(tick);
-      else resolve({ fps: (frames * 1000) / (now - t0), itPerS: ((M.iteration() - it0) * 1000) / (now - t0), drawMs: draw / frames, stepMs: step / frames, worstFrameMs: worst, state: M.state() });
+      else {
+        observer.disconnect();
+        const it1 = M.iteration();
+        resolve({ fps: (frames * 1000) / (now - t0), itPerS: ((it1 - it0) * 1000) / (now - t0), it0, it1, drawMs: draw / frames, stepMs: step / frames, worstFrameMs: worst, longTaskMs: longTask, state: M.state() });
+      }
     };
     requestAnimationFrame(tick);
   }), MEASURE_MS);
@@ -137,7 +193,13 @@ for (const { maze, terrain, variants, side } of MAPS) {
     : terrain ? `${side}x${side} terrain: ${terrain === 'mud' ? 'mud patches' : 'river with fords'} (seed ${seed})`
     : `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`;
   const map = variants ? `${ground}, four variants side by side` : ground;
-  results.push({ map, ants: 50, ...m, best });
+  const colonies = await page.evaluate(() => document.body.dataset.colonies);
+  let native = null;
+  if (!variants) {
+    const { text, from, to } = await page.evaluate(() => ({ text: jpiacoPage.world.toMapText('movingai'), from: jpiacoPage.world.start(), to: jpiacoPage.world.goal() }));
+    native = nativeRate(text, from, to, m.it0, m.it1);
+  }
+  results.push({ map, side, variants, colonies, ants: 50, ...m, nativePairItPerS: native, ratio: native ? m.itPerS / native : null, best });
   await page.close();
 }
 await ctx.close();
@@ -147,7 +209,17 @@ const out = { wasm: { file: wasmFile, bytes: wasmBytes, gzip_bytes: wasmGzip }, 
 mkdirSync(join(root, 'bench-out'), { recursive: true });
 writeFileSync(join(root, 'bench-out', 'page.json'), JSON.stringify(out, null, 2));
 console.log(JSON.stringify(out, null, 2));
-console.log('\n| map | fps (speed max) | iterations/s per colony | step ms/frame | draw ms/frame | longest frame ms | longest key answer ms | best lengths (iteration) |');
-console.log('| --- | --- | --- | --- | --- | --- | --- | --- |');
-for (const r of results) console.log(`| ${r.map} | ${r.fps.toFixed(1)} | ${r.itPerS.toFixed(0)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} | ${r.worstFrameMs.toFixed(0)} | ${r.keyMs == null ? '-' : r.keyMs.toFixed(0)} | ${Object.entries(r.best).filter(([k]) => k !== 'iterations').map(([k, v]) => `${k} ${v}`).join(', ')} (${r.best.iterations}) |`);
+console.log('\n| map | colonies in | fps (speed max) | iterations/s per colony | native pair, iterations/s | page / native | step ms/frame | draw ms/frame | longest frame ms | longest task ms | longest key answer ms | best lengths (iteration) |');
+console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |');
+const f = (v, d = 0) => (v == null ? '-' : v.toFixed(d));
+for (const r of results) console.log(`| ${r.map} | ${r.colonies} | ${r.fps.toFixed(1)} | ${f(r.itPerS, 1)} | ${f(r.nativePairItPerS, 1)} | ${f(r.ratio, 2)} | ${r.stepMs.toFixed(2)} | ${r.drawMs.toFixed(2)} | ${r.worstFrameMs.toFixed(0)} | ${r.longTaskMs.toFixed(0)} | ${f(r.keyMs)} | ${Object.entries(r.best).filter(([k]) => k !== 'iterations').map(([k, v]) => `${k} ${v}`).join(', ')} (${r.best.iterations}) |`);
+// The targets (issue 35): held by this benchmark, not by a timed test.
+console.log('\ntargets:');
+for (const r of results) {
+  const checks = [];
+  if (!r.variants && RATIO_TARGETS[r.side]) checks.push([`page / native >= ${RATIO_TARGETS[r.side]}`, r.ratio >= RATIO_TARGETS[r.side]]);
+  if (!r.variants && r.side >= 256) checks.push([`longest task <= ${LONG_TASK_TARGET_MS} ms`, r.longTaskMs <= LONG_TASK_TARGET_MS], [`key answer <= ${KEY_TARGET_MS} ms`, r.keyMs <= KEY_TARGET_MS]);
+  if (r.variants && r.side === 256) checks.push(['fps >= 30', r.fps >= 30]);
+  for (const [what, ok] of checks) console.log(`  ${r.map}: ${what}: ${ok ? 'met' : 'MISSED'}`);
+}
 console.log(`\nwasm: ${wasmBytes} bytes (${wasmGzip} gzipped)`);

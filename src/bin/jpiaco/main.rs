@@ -442,6 +442,10 @@ struct RunArgs {
     /// Where to write the run report (JSON).
     #[arg(long, value_name = "FILE.json")]
     report: String,
+    /// Runs only the first N of the run's `--iters` iterations (the schedules keep their
+    /// length): the share of a long run a benchmark times; the report covers those N.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    stop_after: Option<u32>,
     #[command(flatten)]
     rule: RuleArg,
     /// Print JSON instead of a summary.
@@ -927,7 +931,14 @@ fn cmd_run(a: RunArgs) -> Result<String, Fail> {
     p.set_start(s.0, s.1)?;
     p.set_goal(g.0, g.1)?;
     p.reset()?;
-    let iterations = p.params().iterations;
+    let iterations = match a.stop_after {
+        Some(n) if n > p.params().iterations => return Err(Fail::BadInput(format!(
+            "--stop-after {n} is past the run's last iteration: it must be at most --iters ({})",
+            p.params().iterations
+        ))),
+        Some(n) => n,
+        None => p.params().iterations,
+    };
     p.run_script(&events, iterations)
         .map_err(|e| match e.error {
             jpiaco::Error::Unreachable { .. } => Fail::NoPath(format!("events {e}")),
