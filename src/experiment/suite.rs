@@ -373,6 +373,83 @@ fn fmt_opt(v: Option<f64>, digits: usize) -> String {
     v.map_or("-".into(), |v| format!("{v:.digits$}"))
 }
 
+/// One part of the suite's rows, for a run spread over machines (`jpiaco suite --shard
+/// K/N`): shard `k` of `n` takes the rows (map and rule, in table order) whose index `i` has
+/// `i % n == k - 1`. A row's result depends on its map, rule, parameters and seeds only, so
+/// the shards' rows together are exactly one whole run's; taking every `n`-th row spreads
+/// the slow wide maps over all shards.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    k: u32,
+    n: u32,
+}
+
+impl Shard {
+    /// The whole suite: one shard of one.
+    pub const WHOLE: Shard = Shard { k: 1, n: 1 };
+
+    /// Shard `k` of `n`; refused unless `1 <= k <= n`.
+    pub fn new(k: u32, n: u32) -> Result<Shard, String> {
+        if n == 0 {
+            return Err("N (the number of shards) must be at least 1".into());
+        }
+        if !(1..=n).contains(&k) {
+            return Err(format!(
+                "K (this shard) must be in 1..={n}, as there are N = {n} shards; got {k}"
+            ));
+        }
+        Ok(Shard { k, n })
+    }
+
+    /// `K/N`, as `--shard` takes it (`3/8`).
+    pub fn parse(s: &str) -> Result<Shard, String> {
+        let (k, n) = s
+            .split_once('/')
+            .ok_or_else(|| format!("must be K/N with 1 <= K <= N, e.g. 3/8; got {s:?}"))?;
+        let number = |what: &str, v: &str| {
+            v.trim().parse::<u32>().map_err(|_| {
+                format!("{what} must be a whole number, K/N with 1 <= K <= N (e.g. 3/8); got {s:?}")
+            })
+        };
+        Shard::new(number("K", k)?, number("N", n)?)
+    }
+
+    /// This shard's number, 1..=[`Shard::n`].
+    pub fn k(self) -> u32 {
+        self.k
+    }
+
+    /// The number of shards.
+    pub fn n(self) -> u32 {
+        self.n
+    }
+
+    /// Whether row `index` (0-based, in table order) is this shard's.
+    pub fn holds(self, index: usize) -> bool {
+        index % self.n as usize == (self.k - 1) as usize
+    }
+}
+
+impl std::fmt::Display for Shard {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}/{}", self.k, self.n)
+    }
+}
+
+/// The suite's rows in table order, each map under each rule, with their indices; only
+/// those `shard` holds.
+fn shard_rows<'a>(
+    maps: &'a [SuiteMap],
+    rules: &'a [Rule],
+    shard: Shard,
+) -> impl Iterator<Item = (usize, &'a SuiteMap, Rule)> + 'a {
+    maps.iter()
+        .flat_map(move |m| rules.iter().map(move |&r| (m, r)))
+        .enumerate()
+        .filter(move |(i, _)| shard.holds(*i))
+        .map(|(i, (m, r))| (i, m, r))
+}
+
 /// Runs the suite's colonies ([`suite_variants`] of `base`: classic ACO, JPIACO as `base`
 /// has it, the defaults unless a flag changed them, JPIACO without seeding, the paper's
 /// form and the oracle) for seeds `1..=seeds` on every map under every rule; `progress`
@@ -383,48 +460,60 @@ pub fn run(
     base: &Params,
     seeds: u32,
     threads: usize,
-    mut progress: impl FnMut(&SuiteRow),
+    progress: impl FnMut(&SuiteRow),
 ) -> Result<Vec<SuiteRow>, Error> {
+    let rows = run_shard(maps, rules, base, seeds, threads, Shard::WHOLE, progress)?;
+    Ok(rows.into_iter().map(|(_, r)| r).collect())
+}
+
+/// [`run`] on the rows `shard` holds only, each with its index in the whole run's table.
+pub fn run_shard(
+    maps: &[SuiteMap],
+    rules: &[Rule],
+    base: &Params,
+    seeds: u32,
+    threads: usize,
+    shard: Shard,
+    mut progress: impl FnMut(&SuiteRow),
+) -> Result<Vec<(usize, SuiteRow)>, Error> {
     let mut rows = Vec::new();
-    for m in maps {
-        for &rule in rules {
-            let p = Params {
-                rule,
-                ..base.clone()
-            };
-            let variants = suite_variants(&p);
-            let r = compare_with_threads(&m.grid, m.start, m.goal, &variants, seeds, threads)?;
-            let [aco, jpiaco, no_seed, paper, oracle]: [CompareRow; 5] =
-                r.rows.try_into().expect("one row per suite colony");
-            let colonies = RowColonies {
-                aco: &aco,
-                jpiaco: &jpiaco,
-                no_seed: &no_seed,
-                paper: &paper,
-            };
-            let row = SuiteRow {
-                misses: misses(
-                    &TARGETS,
-                    m.side,
-                    r.optimal_turns,
-                    seeding_applies(&TARGETS, m),
-                    colonies,
-                ),
-                map: m.name.clone(),
-                side: m.side,
-                rule,
-                optimal: r.optimal,
-                optimal_turns: r.optimal_turns,
-                carved: m.carved,
-                aco,
-                jpiaco,
-                no_seed,
-                paper,
-                oracle,
-            };
-            progress(&row);
-            rows.push(row);
-        }
+    for (index, m, rule) in shard_rows(maps, rules, shard) {
+        let p = Params {
+            rule,
+            ..base.clone()
+        };
+        let variants = suite_variants(&p);
+        let r = compare_with_threads(&m.grid, m.start, m.goal, &variants, seeds, threads)?;
+        let [aco, jpiaco, no_seed, paper, oracle]: [CompareRow; 5] =
+            r.rows.try_into().expect("one row per suite colony");
+        let colonies = RowColonies {
+            aco: &aco,
+            jpiaco: &jpiaco,
+            no_seed: &no_seed,
+            paper: &paper,
+        };
+        let row = SuiteRow {
+            misses: misses(
+                &TARGETS,
+                m.side,
+                r.optimal_turns,
+                seeding_applies(&TARGETS, m),
+                colonies,
+            ),
+            map: m.name.clone(),
+            side: m.side,
+            rule,
+            optimal: r.optimal,
+            optimal_turns: r.optimal_turns,
+            carved: m.carved,
+            aco,
+            jpiaco,
+            no_seed,
+            paper,
+            oracle,
+        };
+        progress(&row);
+        rows.push((index, row));
     }
     Ok(rows)
 }
@@ -454,37 +543,52 @@ pub fn ablate(
     base: &Params,
     seeds: u32,
     threads: usize,
-    mut progress: impl FnMut(&[Ablation], &AblationRow),
+    progress: impl FnMut(&[Ablation], &AblationRow),
 ) -> Result<(Vec<Ablation>, Vec<AblationRow>), Error> {
+    let (colonies, rows) = ablate_shard(maps, rules, base, seeds, threads, Shard::WHOLE, progress)?;
+    Ok((colonies, rows.into_iter().map(|(_, r)| r).collect()))
+}
+
+/// [`ablate`] on the rows `shard` holds only, each with its index in the whole run's table.
+pub fn ablate_shard(
+    maps: &[SuiteMap],
+    rules: &[Rule],
+    base: &Params,
+    seeds: u32,
+    threads: usize,
+    shard: Shard,
+    mut progress: impl FnMut(&[Ablation], &AblationRow),
+) -> Result<(Vec<Ablation>, Vec<(usize, AblationRow)>), Error> {
     let colonies = ablation_variants(base);
     let mut rows = Vec::new();
-    for m in maps {
-        for &rule in rules {
-            let variants: Vec<Variant> = colonies
-                .iter()
-                .map(|a| Variant {
-                    name: "jpiaco",
-                    params: Params {
-                        rule,
-                        ..a.params.clone()
-                    },
-                })
-                .collect();
-            let r = compare_with_threads(&m.grid, m.start, m.goal, &variants, seeds, threads)?;
-            let row = AblationRow {
-                map: m.name.clone(),
-                side: m.side,
-                rule,
-                optimal: r.optimal,
-                optimal_turns: r.optimal_turns,
-                colonies: r.rows,
-            };
-            progress(&colonies, &row);
-            rows.push(row);
-        }
+    for (index, m, rule) in shard_rows(maps, rules, shard) {
+        let variants: Vec<Variant> = colonies
+            .iter()
+            .map(|a| Variant {
+                name: ABLATION_VARIANT,
+                params: Params {
+                    rule,
+                    ..a.params.clone()
+                },
+            })
+            .collect();
+        let r = compare_with_threads(&m.grid, m.start, m.goal, &variants, seeds, threads)?;
+        let row = AblationRow {
+            map: m.name.clone(),
+            side: m.side,
+            rule,
+            optimal: r.optimal,
+            optimal_turns: r.optimal_turns,
+            colonies: r.rows,
+        };
+        progress(&colonies, &row);
+        rows.push((index, row));
     }
     Ok((colonies, rows))
 }
+
+/// The variant name of every ablation colony (each is JPIACO with one change).
+pub const ABLATION_VARIANT: &str = "jpiaco";
 
 /// One ablation colony over all rows of a run: what docs/colony-quality.md's ablation table shows.
 #[derive(Clone, Debug, PartialEq)]
@@ -602,6 +706,34 @@ mod tests {
             0,
             "reported as it comes out above 50"
         );
+    }
+
+    #[test]
+    fn shards_parse_k_of_n_and_refuse_anything_else() {
+        assert_eq!(Shard::parse("3/8"), Shard::new(3, 8));
+        assert_eq!(Shard::parse("1/1"), Ok(Shard::WHOLE));
+        assert_eq!(Shard::parse("2/8").unwrap().to_string(), "2/8");
+        for (bad, says) in [
+            ("0/8", "K (this shard) must be in 1..=8"),
+            ("9/8", "K (this shard) must be in 1..=8"),
+            ("1/0", "N (the number of shards) must be at least 1"),
+            ("3", "must be K/N"),
+            ("a/8", "K must be a whole number"),
+            ("1/-2", "N must be a whole number"),
+        ] {
+            let e = Shard::parse(bad).unwrap_err();
+            assert!(e.contains(says), "{bad}: {e}");
+        }
+    }
+
+    #[test]
+    fn the_shards_of_n_take_every_row_once() {
+        let n = 3;
+        let shards: Vec<Shard> = (1..=n).map(|k| Shard::new(k, n).unwrap()).collect();
+        for i in 0..20 {
+            assert_eq!(shards.iter().filter(|s| s.holds(i)).count(), 1, "row {i}");
+        }
+        assert!(Shard::WHOLE.holds(7));
     }
 
     #[test]

@@ -6,6 +6,7 @@
 mod colony_opts;
 mod lesson;
 mod report;
+mod shard;
 
 use std::ops::RangeInclusive;
 use std::process::ExitCode;
@@ -78,8 +79,12 @@ enum Cmd {
     /// maps, against the quality targets.
     #[command(
         args_override_self = true,
+        args_conflicts_with_subcommands = true,
         after_help = "The colony options are shared by both colonies; the switches are set per \
-                      colony (aco: all off, jpiaco: all on)."
+                      colony (aco: all off, jpiaco: all on).\n\
+                      On a cluster: each job runs `jpiaco suite ... --shard K/N > shard-K.json` \
+                      (K = 1..=N, the same arguments), then `jpiaco suite merge shard-*.json` \
+                      prints the table (or --json) of one whole run."
     )]
     Suite(SuiteArgs),
     /// Replays a change script (walls dropped or removed, start or goal moved during the
@@ -491,10 +496,41 @@ struct SuiteArgs {
     /// in turn, with JPS seeding on and off, summed over the maps.
     #[arg(long, conflicts_with = "check")]
     ablate: bool,
+    /// Run only shard K of N (1 <= K <= N): the rows (map and rule, in table order) whose
+    /// index i has i % N = K - 1. Prints a shard file (JSON, whatever --json says) for
+    /// `jpiaco suite merge`.
+    #[arg(long, value_name = "K/N", value_parser = suite::Shard::parse)]
+    shard: Option<suite::Shard>,
     #[command(flatten)]
     timings: TimingsArg,
     #[command(flatten)]
     colony: ColonyArgs,
+    #[command(subcommand)]
+    merge: Option<SuiteCmd>,
+}
+
+/// `suite`'s subcommand.
+#[derive(Subcommand)]
+enum SuiteCmd {
+    /// Merges the shard files of one `jpiaco suite ... --shard K/N` command line (every K of
+    /// 1..=N once) and prints what the whole run prints: its table, or with --json its JSON.
+    #[command(args_override_self = true)]
+    Merge(MergeArgs),
+}
+
+#[derive(clap::Args)]
+struct MergeArgs {
+    /// The shard files, in any order.
+    #[arg(value_name = "SHARD.json", required = true)]
+    files: Vec<String>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+    /// Exit 1 when a row misses its targets (the suite's shards, not the ablation's).
+    #[arg(long)]
+    check: bool,
+    #[command(flatten)]
+    timings: TimingsArg,
 }
 
 fn list(s: &str) -> impl Iterator<Item = &str> {
@@ -847,6 +883,9 @@ fn cmd_dynamic(a: DynamicArgs) -> Result<String, Fail> {
 }
 
 fn cmd_suite(a: SuiteArgs) -> Result<String, Fail> {
+    if let Some(SuiteCmd::Merge(m)) = a.merge {
+        return cmd_suite_merge(m);
+    }
     let base = a
         .colony
         .params(Params::default(), Rule::Strict)
@@ -865,52 +904,139 @@ fn cmd_suite(a: SuiteArgs) -> Result<String, Fail> {
     let seeds = a.seeds;
     let threads = default_threads();
     let timings = a.timings.timings();
+    let shard = a.shard.unwrap_or(suite::Shard::WHOLE);
+    let total_rows = maps.len() * a.rules.len();
+    let shard_args = || shard::RunArgs::new(&maps, &a.rules, seeds, &base);
     if a.ablate {
-        let (colonies, rows) = suite::ablate(&maps, &a.rules, &base, seeds, threads, |c, r| {
-            eprintln!("{}", report::ablation_progress(c, r))
-        })?;
-        return Ok(if a.json {
-            json_pretty(&report::AblationJson::new(
-                &colonies,
-                &rows,
-                seeds,
-                base.iterations,
+        let (colonies, rows) =
+            suite::ablate_shard(&maps, &a.rules, &base, seeds, threads, shard, |c, r| {
+                eprintln!("{}", report::ablation_progress(c, r))
+            })?;
+        if a.shard.is_some() {
+            return Ok(json_pretty(&shard::ShardFile::ablation(
+                shard,
+                shard_args(),
+                total_rows,
                 timings,
-            ))
-        } else {
-            report::ablation_text(&colonies, &rows, seeds, timings)
-        });
-    }
-    if !a.json {
-        eprintln!(
-            "suite: {} maps x {} rules x {seeds} seeds x {} colonies, {} iterations, {threads} threads",
-            maps.len(),
-            a.rules.len(),
-            jpiaco::experiment::suite_variants(&base).len(),
-            base.iterations
-        );
-    }
-    let rows = suite::run(&maps, &a.rules, &base, seeds, threads, |r| {
-        eprintln!("{}", report::suite_progress(r))
-    })?;
-    let missed = rows.iter().filter(|r| !r.misses.is_empty()).count();
-    let out = if a.json {
-        json_pretty(&report::SuiteJson::new(
+                &rows,
+            )));
+        }
+        let rows: Vec<_> = rows.into_iter().map(|(_, r)| r).collect();
+        return Ok(ablation_output(
+            &colonies,
             &rows,
             seeds,
             base.iterations,
+            a.json,
             timings,
+        ));
+    }
+    if !a.json || a.shard.is_some() {
+        eprintln!(
+            "suite: {} maps x {} rules x {seeds} seeds x {} colonies, {} iterations, {threads} threads{}",
+            maps.len(),
+            a.rules.len(),
+            jpiaco::experiment::suite_variants(&base).len(),
+            base.iterations,
+            a.shard.map_or(String::new(), |s| format!(", shard {s} of the {total_rows} rows"))
+        );
+    }
+    let rows = suite::run_shard(&maps, &a.rules, &base, seeds, threads, shard, |r| {
+        eprintln!("{}", report::suite_progress(r))
+    })?;
+    if a.shard.is_some() {
+        let out = json_pretty(&shard::ShardFile::suite(
+            shard,
+            shard_args(),
+            total_rows,
+            timings,
+            &rows,
+        ));
+        let rows: Vec<_> = rows.into_iter().map(|(_, r)| r).collect();
+        return checked(out, &rows, a.check);
+    }
+    let rows: Vec<_> = rows.into_iter().map(|(_, r)| r).collect();
+    let out = suite_output(&rows, seeds, base.iterations, a.json, timings);
+    checked(out, &rows, a.check)
+}
+
+/// What `suite` prints for its rows: the table, or the JSON.
+fn suite_output(
+    rows: &[suite::SuiteRow],
+    seeds: u32,
+    iterations: u32,
+    json: bool,
+    timings: Timings,
+) -> String {
+    if json {
+        json_pretty(&report::SuiteJson::new(rows, seeds, iterations, timings))
+    } else {
+        report::suite_text(rows, seeds, timings)
+    }
+}
+
+/// What `suite --ablate` prints for its rows: the summary table, or the JSON.
+fn ablation_output(
+    colonies: &[jpiaco::experiment::Ablation],
+    rows: &[suite::AblationRow],
+    seeds: u32,
+    iterations: u32,
+    json: bool,
+    timings: Timings,
+) -> String {
+    if json {
+        json_pretty(&report::AblationJson::new(
+            colonies, rows, seeds, iterations, timings,
         ))
     } else {
-        report::suite_text(&rows, seeds, timings)
-    };
-    if a.check && missed > 0 {
+        report::ablation_text(colonies, rows, seeds, timings)
+    }
+}
+
+/// `out`, or with `--check` and rows that miss their targets, `out` printed and exit 1.
+fn checked(out: String, rows: &[suite::SuiteRow], check: bool) -> Result<String, Fail> {
+    let missed = rows.iter().filter(|r| !r.misses.is_empty()).count();
+    if check && missed > 0 {
         print!("{out}");
         return Err(Fail::NoPath(format!(
             "{missed} suite rows miss their targets"
         )));
     }
     Ok(out)
+}
+
+fn cmd_suite_merge(a: MergeArgs) -> Result<String, Fail> {
+    let files = a
+        .files
+        .iter()
+        .map(|p| Ok((p.clone(), read_text(p)?)))
+        .collect::<Result<Vec<_>, Fail>>()?;
+    match shard::merge(&files, a.timings.timings()).map_err(Fail::BadInput)? {
+        shard::Merged::Suite {
+            rows,
+            seeds,
+            iterations,
+            timings,
+        } => checked(
+            suite_output(&rows, seeds, iterations, a.json, timings),
+            &rows,
+            a.check,
+        ),
+        shard::Merged::Ablation { .. } if a.check => Err(Fail::BadInput(
+            "--check: these are shards of the ablation, which has no targets to check; \
+             --check takes the suite's shards"
+                .into(),
+        )),
+        shard::Merged::Ablation {
+            colonies,
+            rows,
+            seeds,
+            iterations,
+            timings,
+        } => Ok(ablation_output(
+            &colonies, &rows, seeds, iterations, a.json, timings,
+        )),
+    }
 }
 
 fn cmd_run(a: RunArgs) -> Result<String, Fail> {
