@@ -1088,3 +1088,170 @@ fn compare_refuses_a_switch_it_would_ignore_and_runs_it_as_the_custom_variant() 
     ]);
     assert!(String::from_utf8_lossy(&out.stdout).ends_with("custom: JPIACO, JPS seeding off\n"));
 }
+
+/// The smallest suite there is: four 20x20 maps under both rules (8 rows), one seed, a few
+/// iterations; `--shard` and `merge` are what is under test, not the colonies.
+const SMALL_SUITE: &[&str] = &[
+    "suite",
+    "--sides",
+    "20",
+    "--no-movingai",
+    "--maps",
+    "noise10_20,rooms_20,maze_20,mud_20",
+    "--seeds",
+    "1",
+    "--iters",
+    "5",
+];
+
+/// Shards of the small suite (`extra` added to its arguments), written to files; their paths.
+fn shard_files(name: &str, extra: &[&str], n: u32) -> Vec<String> {
+    (1..=n)
+        .map(|k| {
+            let shard = format!("{k}/{n}");
+            let args = [SMALL_SUITE, extra, &["--shard", &shard]].concat();
+            let out = jpiaco(&args);
+            assert!(
+                out.status.success(),
+                "{args:?}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            tmp_file(
+                &format!("{name}-{k}-of-{n}.json"),
+                &String::from_utf8(out.stdout).unwrap(),
+            )
+        })
+        .collect()
+}
+
+/// `jpiaco suite merge` of `files` with `extra`: its stdout, which must be a success.
+fn merged(files: &[String], extra: &[&str]) -> String {
+    let mut args = vec!["suite", "merge"];
+    args.extend(files.iter().map(String::as_str));
+    args.extend(extra);
+    let out = jpiaco(&args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// The whole small suite's stdout with `extra`.
+fn whole(extra: &[&str]) -> String {
+    let out = jpiaco(&[SMALL_SUITE, extra].concat());
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Three shards of the suite, merged in any order, print what one whole run prints, byte
+/// for byte without timings: the table and the JSON. The same for the ablation.
+#[test]
+fn suite_shards_merge_into_the_whole_run_byte_for_byte() {
+    let files = shard_files("suite", &[], 3);
+    let shard: Value = serde_json::from_str(&std::fs::read_to_string(&files[0]).unwrap()).unwrap();
+    assert_eq!(shard["format"], "jpiaco-suite-shard");
+    assert_eq!(shard["shard"], "1/3");
+    assert_eq!(shard["total_rows"], 8);
+    let indices: Vec<u64> = shard["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["index"].as_u64().unwrap())
+        .collect();
+    assert_eq!(indices, [0, 3, 6]);
+    let reversed: Vec<String> = files.iter().rev().cloned().collect();
+    let timings = ["--no-timings"];
+    assert_eq!(merged(&reversed, &timings), whole(&timings));
+    let json = ["--json", "--no-timings"];
+    assert_eq!(merged(&files, &json), whole(&json));
+    // With timings the merge shows the shards' times.
+    let v: Value = serde_json::from_str(&merged(&files, &["--json"])).unwrap();
+    assert_eq!(v["rows"].as_array().unwrap().len(), 8);
+    assert!(v["rows"][0]["jpiaco"]["ms_per_iter"].as_f64().is_some());
+    // A shard run without timings leaves them out of the merge too.
+    let blind = shard_files("suite-blind", &["--no-timings"], 2);
+    assert_eq!(merged(&blind, &["--json"]), whole(&json));
+
+    let ablate = ["--ablate", "--maps", "noise10_20,maze_20"];
+    let files = shard_files("ablation", &ablate, 3);
+    for out in [&["--no-timings"][..], &["--no-timings", "--json"]] {
+        assert_eq!(merged(&files, out), whole(&[&ablate[..], out].concat()));
+    }
+}
+
+/// `merge` with `args` fails with exit 2 and `needle` on stderr.
+fn merge_fails(files: &[&str], extra: &[&str], needle: &str) {
+    let args = [&["suite", "merge"][..], files, extra].concat();
+    fails(&args, 2, needle);
+}
+
+#[test]
+fn suite_shards_that_do_not_make_one_run_are_refused() {
+    for (bad, says) in [
+        ("0/3", "K (this shard) must be in 1..=3"),
+        ("4/3", "K (this shard) must be in 1..=3"),
+        ("1/0", "N (the number of shards) must be at least 1"),
+        ("3", "must be K/N with 1 <= K <= N"),
+        ("x/3", "K must be a whole number"),
+    ] {
+        fails(&[SMALL_SUITE, &["--shard", bad]].concat(), 2, says);
+    }
+    let files = shard_files("refused", &[], 3);
+    let [one, two, three] = [0, 1, 2].map(|k| files[k].as_str());
+    merge_fails(
+        &[one, three],
+        &[],
+        "shard 2/3 missing; a merge takes every shard K/3",
+    );
+    merge_fails(&[one, two, two, three], &[], "are both shard 2/3");
+    let other_seeds = shard_files("seeds", &["--seeds", "2"], 3);
+    merge_fails(&[one, &other_seeds[1], three], &[], "(--seeds 1 vs 2)");
+    let other_param = shard_files("beta", &["--beta", "6"], 3);
+    merge_fails(
+        &[one, two, &other_param[2]],
+        &[],
+        "parameter beta 7.0 vs 6.0",
+    );
+    let halves = shard_files("halves", &[], 2);
+    merge_fails(&[one, &halves[1]], &[], "is shard 2/2 but");
+    let ablation = shard_files("ablation-mixed", &["--ablate"], 3);
+    merge_fails(
+        &[one, two, &ablation[2]],
+        &[],
+        "is a shard of the ablation (--ablate)",
+    );
+    let ablation: Vec<&str> = ablation.iter().map(String::as_str).collect();
+    merge_fails(&ablation, &["--check"], "--check takes the suite's shards");
+    // Files that are not shards, or not whole ones.
+    merge_fails(
+        &["no-such-shard.json"],
+        &[],
+        "cannot read no-such-shard.json",
+    );
+    let table = tmp_file("table.json", &whole(&["--json", "--no-timings"]));
+    merge_fails(&[&table], &[], "not a suite shard (no format field");
+    let mut doc: Value = serde_json::from_str(&std::fs::read_to_string(two).unwrap()).unwrap();
+    doc["version"] = 2.into();
+    let newer = tmp_file("newer.json", &doc.to_string());
+    merge_fails(
+        &[one, &newer, three],
+        &[],
+        "shard format version 2; this jpiaco reads version 1",
+    );
+    doc["version"] = 1.into();
+    doc["rows"].as_array_mut().unwrap().pop();
+    let cut = tmp_file("cut.json", &doc.to_string());
+    merge_fails(&[one, &cut, three], &[], "row 7 (of 8) missing");
+    // A merge takes no run arguments.
+    fails(
+        &["suite", "--sides", "20", "merge", one],
+        2,
+        "cannot be used with",
+    );
+}
