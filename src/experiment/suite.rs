@@ -436,6 +436,10 @@ impl std::fmt::Display for Shard {
     }
 }
 
+/// A row of a shard and its index in the whole run's table (0-based), which a merge puts
+/// it back at.
+pub type Indexed<T> = (usize, T);
+
 /// The suite's rows in table order, each map under each rule, with their indices; only
 /// those `shard` holds.
 fn shard_rows<'a>(
@@ -475,7 +479,7 @@ pub fn run_shard(
     threads: usize,
     shard: Shard,
     mut progress: impl FnMut(&SuiteRow),
-) -> Result<Vec<(usize, SuiteRow)>, Error> {
+) -> Result<Vec<Indexed<SuiteRow>>, Error> {
     let mut rows = Vec::new();
     for (index, m, rule) in shard_rows(maps, rules, shard) {
         let p = Params {
@@ -558,7 +562,7 @@ pub fn ablate_shard(
     threads: usize,
     shard: Shard,
     mut progress: impl FnMut(&[Ablation], &AblationRow),
-) -> Result<(Vec<Ablation>, Vec<(usize, AblationRow)>), Error> {
+) -> Result<(Vec<Ablation>, Vec<Indexed<AblationRow>>), Error> {
     let colonies = ablation_variants(base);
     let mut rows = Vec::new();
     for (index, m, rule) in shard_rows(maps, rules, shard) {
