@@ -34,3 +34,11 @@ export function alertOf(page, kind) {
 export function untilState(page, state, timeout) {
   return page.waitForSelector(`[data-testid=state][data-state=${state}]`, timeout ? { timeout } : undefined);
 }
+
+/**
+ * Waits until the run stands where the page asked and shows it (`jpiacoPage.settled()`): with
+ * the colonies in workers, a Step, a pause or a change of map is answered a moment later.
+ */
+export function untilSettled(page, timeout) {
+  return page.waitForFunction(() => jpiacoPage.settled(), null, timeout ? { timeout } : undefined);
+}

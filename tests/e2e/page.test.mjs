@@ -7,7 +7,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serve } from './server.mjs';
 import { launch } from './browser.mjs';
-import { afterLoad, afterSave, alertOf, untilState } from './hooks.mjs';
+import { afterLoad, afterSave, alertOf, untilSettled, untilState } from './hooks.mjs';
 import { opener, text, num, cellPoint, drag, cellsOf, loadPreset, openMap, LONG_RUN } from './page-kit.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
@@ -61,6 +61,7 @@ test('play advances both colonies and the chart; pause and step', async () => {
   const points = Number(await page.getAttribute('[data-testid=chart]', 'data-points'));
   assert.ok(points >= 30, `chart has ${points} points`);
   await page.click('[data-testid=pause]');
+  await untilSettled(page);
   const a = await num(page, 'iteration-aco');
   const j = await num(page, 'iteration-jpiaco');
   assert.equal(a, j, 'colonies run in lockstep');
@@ -68,8 +69,10 @@ test('play advances both colonies and the chart; pause and step', async () => {
   assert.ok((await num(page, 'best-length-aco')) >= 37.8995 - 1e-4);
   await page.screenshot({ path: join(shots, 'running.png'), fullPage: true });
   await page.click('[data-testid=step]');
+  await untilSettled(page);
   assert.equal(await num(page, 'iteration-aco'), a + 1);
   await page.keyboard.press('ArrowRight');
+  await untilSettled(page);
   assert.equal(await num(page, 'iteration-jpiaco'), a + 2);
   // The chart is drawn at the next frame after the steps: wait for it, not for a sleep.
   await page.waitForFunction((p) => Number(document.querySelector('[data-testid=chart]').dataset.points) > p, points, { timeout: 5000 });
@@ -537,10 +540,11 @@ test('the chart exports as SVG and PNG, each board as PNG', async () => {
 test('explain a move: the candidates of the chosen cell, probabilities summing to 1, the pick is the ant\'s next cell', async () => {
   const page = await fresh();
   for (let i = 0; i < 3; i++) await page.click('[data-testid=step]');
+  await untilSettled(page);
   await page.click('[data-testid=explain]');
-  assert.equal(await page.isVisible('[data-testid=explain-panel]'), true);
+  await page.waitForSelector('[data-testid=explain-panel]:not([hidden])', { timeout: 5000 });
   const antPath = (board, ant) => page.evaluate(([b, a]) => {
-    const { cells, offsets } = jpiacoPage.world.planner.antPaths(b);
+    const { cells, offsets } = jpiacoPage.world.views[b].antPaths();
     return Array.from(cells.subarray(offsets[a], offsets[a + 1]));
   }, [board, ant]);
   const shown = () => page.evaluate(() => {
@@ -551,6 +555,9 @@ test('explain a move: the candidates of the chosen cell, probabilities summing t
       candidates: rows.map((r) => ({ x: Number(r.dataset.x), y: Number(r.dataset.y), p: Number(r.dataset.p), picked: r.dataset.picked === 'true' })),
     };
   });
+  // The colony answers from its worker a moment later.
+  const answered = () => page.waitForSelector('[data-testid=explain-panel]:not([data-busy])');
+  await answered();
   const w = 20;
   const path = await antPath('jpiaco', 0);
   // Walk the first ant on, move by move: each pick is its next cell.
@@ -566,6 +573,7 @@ test('explain a move: the candidates of the chosen cell, probabilities summing t
       assert.equal(picked[0].y * w + picked[0].x, path[k + 1], `move ${k}: the pick is the ant's next cell`);
     }
     await page.click('[data-testid=explain-next]');
+    await answered();
   }
   assert.ok((await page.textContent('#explain-formula')).includes('p(i'), 'the formula with its values');
   // Typeset: block formulas the browser lays out (MathML: the choice rule, the heuristic and,
@@ -583,6 +591,7 @@ test('explain a move: the candidates of the chosen cell, probabilities summing t
   const [px, py] = await cellPoint(page, 'grid-aco', cell % w, Math.floor(cell / w));
   const cellsBefore = await page.evaluate(() => Array.from(jpiacoPage.world.cells()));
   await page.mouse.click(px, py);
+  await answered();
   const s = await shown();
   assert.equal(s.board, 'aco', await text(page, 'status'));
   assert.deepEqual(await page.evaluate(() => Array.from(jpiacoPage.world.cells())), cellsBefore, 'picking a cell paints nothing');
@@ -982,6 +991,7 @@ test('the terrain brush paints a cost during a run, the run goes round it, undo 
   assert.ok(run.length <= exact.length * 1.01 + 1e-4, `JPIACO ${run.length} vs ${exact.length}`);
   // The explain panel: each candidate's step cost is its length times the cell's cost.
   await page.click('[data-testid=explain]');
+  await page.waitForSelector('[data-testid=explain-panel]:not([hidden]):not([data-busy])');
   const rows = await page.locator('[data-testid=explain-candidate]').evaluateAll((trs) => trs.map((r) => ({ x: Number(r.dataset.x), y: Number(r.dataset.y), cost: Number(r.dataset.cost), stepCost: Number(r.dataset.stepCost), text: r.children[1].textContent })));
   assert.ok(rows.length > 0);
   const costs = await page.evaluate(() => Array.from(jpiacoPage.world.costs()));

@@ -55,7 +55,7 @@ function shown(page) {
     const w = world.width();
     const [sx, sy] = world.start();
     const [gx, gy] = world.goal();
-    const out = { hasColony: world.planner.hasColony, iteration: world.iteration(), boards: {} };
+    const out = { hasColony: world.hasRun(), iteration: world.iteration(), boards: {} };
     for (const name of world.names) {
       const v = world.views[name];
       const best = Array.from(v.bestPath());

@@ -287,6 +287,9 @@ export class Controller {
     const world = this.world;
     if (!world.pump()) return;
     const state = this.machine.state;
+    // Standing still: the stats say so before the state does.
+    this.statsDue = false;
+    this.view.showStats();
     if ((state === 'running' || state === 'paused') && world.iteration() >= world.iterations()) {
       this.finishRun();
       return;

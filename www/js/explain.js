@@ -90,18 +90,38 @@ export class ExplainPanel {
 
   /** Shows move `index` of ant `ant` on board `board` (a board name). Rejects with Rust's refusal. */
   async show(board, ant, index) {
-    const m = await this.world.colonyCall(board, 'explainMove', ant, index, board);
-    const f = await this.world.colonyCall(board, 'explainFormula', board);
-    this.board = board;
-    this.move = m;
-    this.render(f);
+    await this.asking(async () => {
+      const m = await this.world.colonyCall(board, 'explainMove', ant, index, board);
+      const f = await this.world.colonyCall(board, 'explainFormula', board);
+      this.board = board;
+      this.move = m;
+      this.render(f);
+    });
+  }
+
+  /**
+   * `f()` with the panel marked busy (`data-busy`) meanwhile: the colony answers from its
+   * worker a moment later (tests wait for the mark to go).
+   */
+  async asking(f) {
+    this.panel.dataset.busy = 'true';
+    try {
+      return await f();
+    } finally {
+      delete this.panel.dataset.busy;
+    }
   }
 
   /**
    * Shows the move an ant made at cell (x, y) of `board`: the first ant of the last iteration
    * whose walk passed there. Resolves to false when no ant did.
    */
-  async showAt(board, x, y) {
+  showAt(board, x, y) {
+    return this.asking(() => this.explainCell(board, x, y));
+  }
+
+  /** `showAt` without the busy mark. */
+  async explainCell(board, x, y) {
     const { cells, offsets } = this.world.views[board].antPaths();
     const i = y * this.world.width() + x;
     for (let a = 0; a + 1 < offsets.length; a++) {

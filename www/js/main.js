@@ -54,6 +54,11 @@ async function main() {
     machine: controller.machine,
     fps: () => controller.fps(),
     drawMs: () => view.drawMs,
+    /**
+     * Whether the run stands where the page asked and the stats show it: with the colonies
+     * in workers, a Step or a pause is answered a moment later (tests wait on this).
+     */
+    settled: () => world.settled() && !controller.statsDue && !view.dirty,
     /** Time the last running frame spent stepping the colonies, in ms. */
     stepMs: () => controller.stepMs,
     /** Loads a generated random map (as the preset does, with a chosen seed); returns the walls carved. */

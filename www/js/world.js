@@ -348,6 +348,17 @@ export class World {
     }
   }
 
+  /** Whether a run is on (its colonies in the workers or in the page's planner). */
+  hasRun() { return this.threaded || this.planner.hasColony; }
+
+  /**
+   * Whether the run stands still where the page asked: on the page's thread always; with
+   * workers, once both boards stand at the iteration asked for, no change of map waiting.
+   */
+  settled() {
+    return !this.threaded || (this.threads.settled() && !this.editQueue.length && this.wanted === this.threads.granted);
+  }
+
   /** The iteration the workers may run to (the current one on the page's thread). */
   granted() { return this.threaded ? this.wanted : this.iteration(); }
 
