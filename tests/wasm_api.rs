@@ -1555,3 +1555,49 @@ fn a_lesson_step_is_decided_on_the_run_as_lesson_check_decides_it() {
     }
     assert!(message(p.lesson_verdicts(JsValue::from_str(text), n(99.0))).contains("step"));
 }
+
+/// The page's workers: a planner per board (`keepBoard`) on the comparison's link, with the
+/// same change at the same iteration, gives the comparison's run: `mergeReports` puts the
+/// two reports together into the comparison's.
+#[wasm_bindgen_test]
+fn boards_kept_apart_and_merged_are_the_comparison() {
+    let run = |board: Option<&str>| -> String {
+        let mut p = Planner::comparison(n(24.0), n(24.0)).unwrap();
+        p.set_params(obj(&[("iterations", n(20.0)), ("ants", n(12.0))]))
+            .unwrap();
+        if let Some(b) = board {
+            let link = p.to_link();
+            p.keep_board(JsValue::from_str(b)).unwrap();
+            p.load_link(JsValue::from_str(&link)).unwrap();
+            assert_eq!(p.boards().length(), 1);
+        }
+        for _ in 0..8 {
+            p.step_boards().unwrap();
+        }
+        p.paint_line(n(12.0), n(0.0), n(12.0), n(20.0), JsValue::TRUE)
+            .unwrap();
+        p.apply_edits().unwrap();
+        for _ in 0..12 {
+            p.step_boards().unwrap();
+        }
+        p.run_report().unwrap()
+    };
+    let whole = run(None);
+    let parts = Array::of2(
+        &JsValue::from_str(&run(Some("aco"))),
+        &JsValue::from_str(&run(Some("jpiaco"))),
+    );
+    assert_eq!(Planner::merge_reports(parts.into()).unwrap(), whole);
+    let twice = Array::of2(
+        &JsValue::from_str(&run(Some("aco"))),
+        &JsValue::from_str(&run(Some("aco"))),
+    );
+    assert!(message(Planner::merge_reports(twice.into())).contains("runs board \"aco\" again"));
+    assert!(
+        message(Planner::merge_reports(JsValue::from_str("x"))).contains("parts must be an array")
+    );
+    let mut p = Planner::comparison(n(5.0), n(5.0)).unwrap();
+    assert!(
+        message(p.keep_board(JsValue::from_str("colony"))).contains("its boards are aco, jpiaco")
+    );
+}

@@ -7,7 +7,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serve } from './server.mjs';
 import { launch } from './browser.mjs';
-import { afterLoad, afterSave, alertOf, untilState } from './hooks.mjs';
+import { afterLoad, afterSave, alertOf, untilSettled, untilState } from './hooks.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..', '..');
@@ -103,6 +103,7 @@ test('the Content-Security-Policy allows the page and blocks injected scripts', 
   assert.match(csp, /script-src 'self' 'wasm-unsafe-eval' 'sha256-/);
   assert.doesNotMatch(csp, /'unsafe-inline'|'unsafe-eval'/);
   await page.click('[data-testid=step]');
+  await untilSettled(page);
   assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), '1');
   const ran = await page.evaluate(() => {
     const s = document.createElement('script');
@@ -258,6 +259,7 @@ test('an edit that cuts the goal off mid-run pauses it, and erasing lets it go o
   await paintCell(page, 19, 18);
   assert.equal(await alertCount(page), 0);
   await page.click('[data-testid=step]');
+  await untilSettled(page);
   assert.equal(await page.textContent('[data-testid=iteration-jpiaco]'), '3');
   assert.deepEqual(page.errors, []);
   await page.close();

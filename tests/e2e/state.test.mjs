@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { serve } from './server.mjs';
 import { launch } from './browser.mjs';
 import { opener, cellPoint, num, text } from './page-kit.mjs';
-import { untilState } from './hooks.mjs';
+import { untilSettled, untilState } from './hooks.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..', '..');
@@ -34,8 +34,14 @@ after(async () => {
 
 const { fresh } = opener(at);
 
-/** Two animation frames: whatever a key or click started has been handled and drawn. */
-const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+/**
+ * Two animation frames once the run stands where the page asked (the colonies in workers
+ * answer a moment later): whatever a key or click started has been handled and drawn.
+ */
+const frames = async (page) => {
+  await untilSettled(page);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+};
 
 /** Sets parameter `name` through its field, as a user does. */
 async function setParam(page, name, value) {

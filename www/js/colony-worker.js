@@ -7,9 +7,12 @@
 // `epoch`; one of another epoch is of a run gone and is dropped):
 //   init   { glue, wasm, board }          load the wasm, the board to run
 //   start  { epoch, link }                a fresh run on the link's map, endpoints, parameters
-//   target { epoch, target }              run up to iteration `target` (never lowered)
-//   edit   { epoch, cells, costs, start, goal }  the page's map now: taken at once (the
-//                                         worker is at its target: no ant is under way)
+//   target { epoch, target }              run up to iteration `target` (raised only)
+//   hold   { epoch }                      stand still at the iteration run (the page then
+//                                         places a change of map: `edit`)
+//   edit   { epoch, at, cells, costs, start, goal }  the page's map, taken once iteration
+//                                         `at` has run (a round under way then is dropped,
+//                                         as `applyEdits` does), before any later one
 //   call   { epoch, id, method, args }    a planner method's answer at the target (explain,
 //                                         the run report): { type: 'reply', id, value | error }
 //   stop   {}                             the run is gone
@@ -27,6 +30,8 @@ let bindings = null;
 let epoch = -1;
 let target = 0;
 let stepping = false;
+/** Changes of map to take, in order, each once its iteration `at` has run. */
+let edits = [];
 /** Calls that came while the run was short of its target: answered once it is there. */
 let calls = [];
 /** Stats of the iterations run since the last post. */
@@ -98,23 +103,41 @@ function settle() {
   waiting.forEach(answer);
 }
 
+/** Where the run stops next: its target, or the iteration a change of map waits for. */
+const stopAt = () => (edits.length ? Math.min(target, edits[0].at) : target);
+
+/** Takes the changes of map due at the iteration run. */
+function takeDue() {
+  while (edits.length && edits[0].at <= planner.iteration) {
+    const e = edits.shift();
+    if (e.at < planner.iteration) throw new Error(`a change of map for iteration ${e.at} came after iteration ${planner.iteration}`);
+    takeMap(e);
+    const record = planner.applyEdits();
+    bestChanged = true;
+    seedsChanged = true;
+    self.postMessage({ type: 'edited', epoch, record: detached(record) });
+  }
+}
+
 /** One slice of the run: ants walk for up to SLICE_MS; the next slice comes after the messages. */
 function slice() {
   if (!stepping) return;
   try {
+    takeDue();
     const t0 = performance.now();
-    while (planner.iteration < target && performance.now() - t0 < SLICE_MS) {
+    while (planner.iteration < stopAt() && performance.now() - t0 < SLICE_MS) {
       const stats = planner.stepBoardsFor(Math.max(0, SLICE_MS - (performance.now() - t0)));
       if (stats === null) continue;
       const s = stats[0];
       rows.push(s);
       if (s.improved) bestChanged = true;
     }
+    takeDue();
   } catch (e) {
     fail(e);
     return;
   }
-  if (planner.iteration >= target) settle();
+  if (planner.iteration >= stopAt()) settle();
   else {
     if (performance.now() - lastPost >= POST_EVERY_MS) post(false);
     channel.port2.postMessage(null);
@@ -122,7 +145,8 @@ function slice() {
 }
 
 function go() {
-  if (planner.iteration >= target) settle();
+  takeDue();
+  if (planner.iteration >= stopAt()) settle();
   else if (!stepping) {
     stepping = true;
     channel.port2.postMessage(null);
@@ -166,6 +190,7 @@ const HANDLERS = {
     stepping = false;
     calls = [];
     rows = [];
+    edits = [];
     planner.loadLink(msg.link);
     planner.reset();
     bestChanged = true;
@@ -176,12 +201,12 @@ const HANDLERS = {
     target = Math.max(target, msg.target);
     go();
   },
+  hold() {
+    target = planner.iteration;
+    go();
+  },
   edit(msg) {
-    takeMap(msg);
-    const record = planner.applyEdits();
-    bestChanged = true;
-    seedsChanged = true;
-    self.postMessage({ type: 'edited', epoch, record: detached(record) });
+    edits.push(msg);
     go();
   },
   call(msg) {
@@ -192,6 +217,7 @@ const HANDLERS = {
     epoch = -1;
     stepping = false;
     calls = [];
+    edits = [];
     planner.endRun();
   },
 };

@@ -371,7 +371,8 @@ export class Controller {
   stepOn() {
     this.machine.send('step');
     if (this.world.threaded) {
-      this.grantThreads(this.world.granted() + 1);
+      if (this.world.jps && !this.world.jps.found) this.cutOff();
+      else this.grantThreads(this.world.granted() + 1);
       return;
     }
     this.stepOnce();
@@ -494,7 +495,8 @@ export class Controller {
       // were let run to): the chart marks it with the new optimum.
       const rec = r.found ? world.applyEdits() : null;
       const next = this.machine.state === 'paused' ? 'Play goes on from here on the changed map.' : 'the run goes on.';
-      const at = when ?? `at iteration ${rec ? rec.iteration : world.iteration()}`;
+      // With the colonies in workers mid-play, both take it a moment later, where both stand.
+      const at = when ?? (rec && rec.exact === false ? 'during the run' : `at iteration ${rec ? rec.iteration : world.iteration()}`);
       this.view.setStatus(r.found
         ? `${what} ${at}: the optimum is now ${r.length.toFixed(4)}; ${next}`
         : `${what} ${at}: no path from S to G.`, r.found ? 'ok' : 'info');

@@ -72,6 +72,7 @@ export class Threads {
     this.epoch += 1;
     this.on = true;
     this.granted = 0;
+    this.holding = false;
     this.boards = Object.fromEntries(this.names.map((n) => [n, freshBoard()]));
     this.post({ type: 'start', epoch: this.epoch, link });
   }
@@ -104,10 +105,35 @@ export class Threads {
     return this.on && this.names.every((n) => this.boards[n].settled && this.boards[n].iteration === this.granted);
   }
 
-  /** Hands the page's map to every board, taken at once; only when `settled()`. */
-  edit(map) {
+  /** Asks every board to stand still at the iteration it has run (`standing` says when all do). */
+  hold() {
+    if (this.holding) return;
+    this.holding = true;
     for (const n of this.names) this.boards[n].settled = false;
-    this.post({ type: 'edit', epoch: this.epoch, ...map });
+    this.post({ type: 'hold', epoch: this.epoch });
+  }
+
+  /** Whether every board stands still, each at the iteration it has run (after `hold`, or at the target). */
+  standing() {
+    return this.on && this.names.every((n) => this.boards[n].settled);
+  }
+
+  /** The most iterations a board has run. */
+  furthest() {
+    return Math.max(...this.names.map((n) => this.boards[n].iteration));
+  }
+
+  /**
+   * Hands the page's maps to every board, each taken once iteration `at` has run: the
+   * boards behind run up to it first. Only when every board stands still, none past `at`.
+   */
+  place(at, maps) {
+    this.holding = false;
+    this.granted = at;
+    for (const n of this.names) this.boards[n].settled = false;
+    // The changes first: a board standing at `at` takes them before it says it stands there.
+    for (const map of maps) this.post({ type: 'edit', epoch: this.epoch, at, ...map });
+    this.post({ type: 'target', epoch: this.epoch, target: at });
   }
 
   /** Board `name`'s planner answers `method(...args)` once it stands at its target (explain, the run report). */

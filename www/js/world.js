@@ -287,10 +287,12 @@ export class World {
   }
 
   /**
-   * `applyEdits` while the workers run: the change goes to both boards at the iteration
-   * they were let run to, at once when both stand there, else when they do (`pump`). Its
-   * record as far as the page knows it (the iteration and the new optimum); null when the
-   * map is what the colonies have. The caller has checked that the goal is reachable.
+   * `applyEdits` while the workers run: the change goes to both boards at one iteration,
+   * where both stand still (at once when both stand at the iteration they were let run to,
+   * else once both have stopped, at the further one: `pump`). Its record as far as the page
+   * knows it: the iteration (`exact` when placed already, else the iteration run so far,
+   * put right once placed) and the new optimum; null when the map is what the colonies
+   * have. The caller has checked that the goal is reachable.
    */
   handEdits() {
     const now = this.mapNow();
@@ -298,26 +300,38 @@ export class World {
     const was = this.sentMap;
     if (same(now.cells, was.cells) && same(now.costs, was.costs) && same(now.start, was.start) && same(now.goal, was.goal)) return null;
     this.sentMap = now;
-    this.editQueue.push(now);
+    // Where `applyEdits` puts the record's iteration and optimum: put right when placed.
+    this.editQueue.push({ map: now, edit: this.edits.length, point: this.optimumPoints.length });
     this.pump();
-    return { iteration: this.threads.granted, optimal: this.jps.length };
+    const placed = !this.editQueue.length;
+    return { iteration: placed ? this.threads.granted : this.iteration(), optimal: this.jps.length, exact: placed };
   }
 
   /**
-   * The workers' side of a frame: a change of map waiting is handed to both boards once
-   * both stand at their target. Returns whether both stand there now, nothing waiting.
+   * The workers' side of a frame: changes of map waiting are placed once both boards stand
+   * still (asked to, `hold`, unless they stand at their target). Returns whether both
+   * stand at the iteration asked for, nothing waiting.
    */
   pump() {
     if (!this.threaded) return true;
-    if (!this.threads.settled()) return false;
     if (this.editQueue.length) {
+      const t = this.threads;
+      const at = t.settled() ? t.granted : t.standing() ? t.furthest() : null;
+      if (at === null) {
+        t.hold();
+        return false;
+      }
       // Each change as the page made it, one after the other, as `applyEdits` takes them.
-      for (const map of this.editQueue) this.threads.edit(map);
+      t.place(at, this.editQueue.map((e) => e.map));
+      for (const e of this.editQueue) {
+        if (e.edit < this.edits.length) this.edits[e.edit] = at;
+        if (e.point < this.optimumPoints.length) this.optimumPoints[e.point][0] = at;
+      }
       this.editQueue = [];
       this.release();
       return false;
     }
-    return true;
+    return this.threads.settled();
   }
 
   /**

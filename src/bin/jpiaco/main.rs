@@ -1058,10 +1058,12 @@ fn cmd_run(a: RunArgs) -> Result<String, Fail> {
     p.set_goal(g.0, g.1)?;
     p.reset()?;
     let iterations = match a.stop_after {
-        Some(n) if n > p.params().iterations => return Err(Fail::BadInput(format!(
+        Some(n) if n > p.params().iterations => {
+            return Err(Fail::BadInput(format!(
             "--stop-after {n} is past the run's last iteration: it must be at most --iters ({})",
             p.params().iterations
-        ))),
+        )))
+        }
         Some(n) => n,
         None => p.params().iterations,
     };
