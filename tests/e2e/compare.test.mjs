@@ -155,7 +155,7 @@ test('the current settings run as a variant beside the presets, named by how the
   const boards = await page.evaluate(() => [...document.querySelectorAll('#variant-boards figure')].map((f) => [f.querySelector('canvas').dataset.testid, f.querySelector('figcaption span').textContent]));
   assert.deepEqual(boards, [['variant-board-jpiaco', 'JPIACO (default)'], ['variant-board-custom', name]]);
   // The custom board runs the page's settings: its seed cells are none, JPIACO's are the JPS path.
-  const seeds = await page.evaluate(() => ['jpiaco', 'custom'].map((b) => jpiacoPage.variants.planner.seedCells(b).length));
+  const seeds = await page.evaluate(() => ['jpiaco', 'custom'].map((b) => jpiacoPage.variants.boards[b].view.seedCells().length));
   assert.ok(seeds[0] > 0 && seeds[1] === 0, `seed cells ${seeds}`);
   await page.fill('[data-testid=variant-seeds]', '3');
   await page.click('[data-testid=variants-table]');

@@ -119,7 +119,7 @@ for (const { maze, blocks, terrain, variants, side } of MAPS) {
   await page.evaluate((variants) => {
     const v = jpiacoPage.variants;
     window.__measured = variants
-      ? { iteration: () => v.planner.iteration, drawMs: () => v.drawMs, stepMs: () => v.stepMs, state: () => $state(v) }
+      ? { iteration: () => v.iteration(), drawMs: () => v.drawMs, stepMs: () => v.stepMs, state: () => $state(v) }
       : { iteration: () => jpiacoPage.world.iteration(), drawMs: jpiacoPage.drawMs, stepMs: jpiacoPage.stepMs, state: () => jpiacoPage.machine.state };
     function $state(v) { return document.getElementById('variants').dataset.state; }
   }, variants);
@@ -181,7 +181,7 @@ for (const { maze, blocks, terrain, variants, side } of MAPS) {
   // Both boards show a best length once the run is past 100 iterations.
   const best = await page.evaluate((variants) => (variants
     ? {
-      iterations: jpiacoPage.variants.planner.iteration,
+      iterations: jpiacoPage.variants.iteration(),
       ...Object.fromEntries(jpiacoPage.variants.names.map((n) => [n, document.querySelector(`[data-testid=variant-best-${n}]`).textContent.replace('best ', '')])),
     }
     : {

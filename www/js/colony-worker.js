@@ -1,11 +1,13 @@
-// One board of the page's comparison, stepped off the page's thread: a module worker that
-// loads the page's wasm glue and runs a planner of one board (`keepBoard`: the classic
-// colony or JPIACO, named and run as in the comparison) on a copy of the page's map. The
+// One board of the page's comparison, or one variant of its variants view, stepped off the
+// page's thread: a module worker that loads the page's wasm glue and runs a planner of that
+// board alone (`keepBoard`: the classic colony or JPIACO, named and run as in the
+// comparison; `setVariants([name])`: one switch preset) on a copy of the page's map. The
 // page (threads.js) says how far to run; the worker walks its ants in short slices, so a
 // message is read between them, and posts what a frame draws (copies, transferred) at most
 // every POST_EVERY_MS and whenever it reaches its target. Messages in (each with the run's
 // `epoch`; one of another epoch is of a run gone and is dropped):
-//   init   { glue, wasm, board }          load the wasm, the board to run
+//   init   { glue, wasm, board, kind }    load the wasm, the board to run (`kind`:
+//                                         "comparison" or "variant")
 //   start  { epoch, link }                a fresh run on the link's map, endpoints, parameters
 //   target { epoch, target }              run up to iteration `target` (raised only)
 //   hold   { epoch }                      stand still at the iteration run (the page then
@@ -16,8 +18,10 @@
 //   call   { epoch, id, method, args }    a planner method's answer at the target (explain,
 //                                         the run report): { type: 'reply', id, value | error }
 //   stop   {}                             the run is gone
-// Out: ready; progress { epoch, iteration, rows, pheromone, ants, best?, smoothed?, seeds?,
-// recovery, settled }; edited { epoch, record }; error { epoch, message, kind }; reply.
+// `target` and `hold` carry the page's `seq`, and each progress the last seq taken: a
+// progress says where the board stands after the page's last word only when its seq is it.
+// Out: ready; progress { epoch, seq, iteration, rows, pheromone, ants, best?, smoothed?,
+// seeds?, recovery, settled }; edited { epoch, record }; error { epoch, message, kind }; reply.
 
 /** The longest slice of ant walking between two looks at the messages, in ms. */
 const SLICE_MS = 12;
@@ -26,8 +30,11 @@ const POST_EVERY_MS = 30;
 
 let planner = null;
 let board = null;
+let kind = 'comparison';
 let bindings = null;
 let epoch = -1;
+/** The page's last `seq` taken. */
+let seq = 0;
 let target = 0;
 let stepping = false;
 /** Changes of map to take, in order, each once its iteration `at` has run. */
@@ -58,7 +65,7 @@ function fail(e) {
 
 /** Posts what a frame draws: the rows run since the last post, pheromone, ants, and the best path when it changed. */
 function post(settled) {
-  const msg = { type: 'progress', epoch, iteration: planner.iteration, rows, settled };
+  const msg = { type: 'progress', epoch, seq, iteration: planner.iteration, rows, settled };
   const transfer = [];
   const pheromone = planner.pheromone(board).slice();
   msg.pheromone = pheromone;
@@ -139,7 +146,8 @@ function slice() {
   }
   if (planner.iteration >= stopAt()) settle();
   else {
-    if (performance.now() - lastPost >= POST_EVERY_MS) post(false);
+    // Only an iteration ended has something new to draw (the ants of one under way change nothing yet).
+    if (rows.length && performance.now() - lastPost >= POST_EVERY_MS) post(false);
     channel.port2.postMessage(null);
   }
 }
@@ -173,35 +181,45 @@ function takeMap({ cells, costs, start, goal }) {
 }
 
 const HANDLERS = {
-  async init({ glue, wasm, board: name }) {
+  async init({ glue, wasm, board: name, kind: k }) {
     bindings = import(glue).then(async (m) => {
       await m.default({ module_or_path: wasm });
       return m;
     });
     const m = await bindings;
     board = name;
-    planner = m.Planner.comparison(1, 1);
-    planner.keepBoard(board);
+    kind = k || 'comparison';
+    if (kind === 'variant') {
+      planner = new m.Planner(1, 1);
+    } else {
+      planner = m.Planner.comparison(1, 1);
+      planner.keepBoard(board);
+    }
     self.postMessage({ type: 'ready' });
   },
   start(msg) {
     epoch = msg.epoch;
+    seq = 0;
     target = 0;
     stepping = false;
     calls = [];
     rows = [];
     edits = [];
     planner.loadLink(msg.link);
+    // A variant runs on the link's shared settings, as the variants view's boards do.
+    if (kind === 'variant') planner.setVariants([board]);
     planner.reset();
     bestChanged = true;
     seedsChanged = true;
     post(true);
   },
   target(msg) {
+    seq = msg.seq;
     target = Math.max(target, msg.target);
     go();
   },
-  hold() {
+  hold(msg) {
+    seq = msg.seq;
     target = planner.iteration;
     go();
   },

@@ -26,7 +26,7 @@ export function noWorkersReason() {
 /** What one board last posted, for drawing and the stats. */
 function freshBoard() {
   return {
-    iteration: 0, settled: false, pheromone: NO_PHEROMONE, best: NO_CELLS, seeds: NO_CELLS,
+    iteration: 0, settled: false, seq: 0, pheromone: NO_PHEROMONE, best: NO_CELLS, seeds: NO_CELLS,
     ants: { cells: NO_CELLS, offsets: new Uint32Array([0]), arrived: new Uint8Array(0) },
     smoothed: null, recovery: null,
   };
@@ -34,10 +34,11 @@ function freshBoard() {
 
 export class Threads {
   /**
-   * Workers for boards `names`. `onProgress(name, msg)`: a board posted rows and views;
+   * Workers for boards `names`: of the comparison, or (`kind` "variant") switch presets of
+   * the variants view. `onProgress(name, msg)`: a board posted rows and views;
    * `onEdited(name, record)`: a board took a change; `onFail(message)`: a worker failed.
    */
-  constructor(names, { onProgress, onEdited, onFail }) {
+  constructor(names, { onProgress, onEdited = () => {}, onFail, kind = 'comparison' }) {
     this.names = names;
     this.onProgress = onProgress;
     this.onEdited = onEdited;
@@ -57,7 +58,7 @@ export class Threads {
       const w = new Worker(new URL('./colony-worker.js', import.meta.url), { type: 'module' });
       w.onmessage = (ev) => this.take(name, ev.data);
       w.onerror = (ev) => this.fail(`the worker of board ${name} failed: ${ev.message || 'it could not start'}`);
-      w.postMessage({ type: 'init', ...files, board: name });
+      w.postMessage({ type: 'init', ...files, board: name, kind });
       return [name, w];
     }));
   }
@@ -73,6 +74,7 @@ export class Threads {
     this.on = true;
     this.granted = 0;
     this.holding = false;
+    this.seq = 0;
     this.boards = Object.fromEntries(this.names.map((n) => [n, freshBoard()]));
     this.post({ type: 'start', epoch: this.epoch, link });
   }
@@ -91,8 +93,16 @@ export class Threads {
   grant(target) {
     if (!this.on || target <= this.granted) return;
     this.granted = target;
-    for (const n of this.names) this.boards[n].settled = false;
-    this.post({ type: 'target', epoch: this.epoch, target });
+    this.post({ type: 'target', epoch: this.epoch, seq: this.nextSeq(), target });
+  }
+
+  /**
+   * A new word to the boards (a target, a hold, a change): a board's progress says where it
+   * stands after it only once it carries this seq (one posted before says where it stood).
+   */
+  nextSeq() {
+    this.seq += 1;
+    return this.seq;
   }
 
   /** The iteration every board has run. */
@@ -102,20 +112,19 @@ export class Threads {
 
   /** Whether every board stands at the granted iteration, no ant under way. */
   settled() {
-    return this.on && this.names.every((n) => this.boards[n].settled && this.boards[n].iteration === this.granted);
+    return this.standing() && this.names.every((n) => this.boards[n].iteration === this.granted);
   }
 
   /** Asks every board to stand still at the iteration it has run (`standing` says when all do). */
   hold() {
     if (this.holding) return;
     this.holding = true;
-    for (const n of this.names) this.boards[n].settled = false;
-    this.post({ type: 'hold', epoch: this.epoch });
+    this.post({ type: 'hold', epoch: this.epoch, seq: this.nextSeq() });
   }
 
-  /** Whether every board stands still, each at the iteration it has run (after `hold`, or at the target). */
+  /** Whether every board stands still after the page's last word, each at the iteration it has run. */
   standing() {
-    return this.on && this.names.every((n) => this.boards[n].settled);
+    return this.on && this.names.every((n) => this.boards[n].settled && this.boards[n].seq === this.seq);
   }
 
   /** The most iterations a board has run. */
@@ -130,10 +139,10 @@ export class Threads {
   place(at, maps) {
     this.holding = false;
     this.granted = at;
-    for (const n of this.names) this.boards[n].settled = false;
     // The changes first: a board standing at `at` takes them before it says it stands there.
+    // Only the target counts as the word: a board's progress says where it stands once it has it.
     for (const map of maps) this.post({ type: 'edit', epoch: this.epoch, at, ...map });
-    this.post({ type: 'target', epoch: this.epoch, target: at });
+    this.post({ type: 'target', epoch: this.epoch, seq: this.nextSeq(), target: at });
   }
 
   /** Board `name`'s planner answers `method(...args)` once it stands at its target (explain, the run report). */
@@ -160,6 +169,7 @@ export class Threads {
     if (msg.type === 'progress') {
       b.iteration = msg.iteration;
       b.settled = msg.settled;
+      b.seq = msg.seq;
       b.pheromone = msg.pheromone;
       b.ants = msg.ants;
       if (msg.best) {
@@ -174,6 +184,12 @@ export class Threads {
     } else if (msg.type === 'error') {
       this.fail(`board ${name}: ${msg.message}`);
     }
+  }
+
+  /** Ends the workers (a variants view run with other variants). */
+  terminate() {
+    this.stop();
+    for (const n of this.names) this.workers[n].terminate();
   }
 
   fail(message) {

@@ -1,14 +1,16 @@
 // Variants side by side: up to four switch presets, and the page's current settings as a
 // variant of their own ("custom", named by how they differ from the defaults), run together
 // on a copy of the page's map, endpoints and parameters, from the same seed, each on a
-// small board of its own, their best lengths as curves on one chart, and the paper's Table
-// 2 for them (means over seeds 1..N) computed in a worker (table2-worker.js) so the page
-// stays responsive. Which variant runs with which parameters is Rust's (`setVariants`,
+// small board of its own (each variant stepped in a worker of its own where the page can
+// start workers, threads.js, else on the page's thread), their best lengths as curves on one
+// chart, and the paper's Table 2 for them (means over seeds 1..N) computed in a worker
+// (table2-worker.js) so the page stays responsive. Which variant runs with which parameters is Rust's (`setVariants`,
 // `colony::preset_variants`); this module steps, draws and lists.
 
 import { Board } from './render.js';
 import { Chart, Y_LABEL } from './chart.js';
-import { BoardView } from './world.js';
+import { BoardView, ThreadBoardView } from './world.js';
+import { Threads, noWorkersReason } from './threads.js';
 import { STEP_BUDGET_MS } from './controller.js';
 import { $, fmt, plural } from './view.js';
 import { offThread, table2Worker } from './table2.js';
@@ -46,6 +48,12 @@ export class Variants {
     this.stepMs = 0;
     this.drawMs = 0;
     this.scheduled = false;
+    /** The variants' workers (one per variant of the run shown), or null on the page's thread. */
+    this.threads = null;
+    /** Why the variants step on the page's thread, or null while they have workers. */
+    this.sameThreadReason = noWorkersReason();
+    /** A worker posted something not drawn yet. */
+    this.dirty = false;
     this.frame = this.frame.bind(this);
     this.buildChoice();
   }
@@ -119,6 +127,7 @@ export class Variants {
     this.planner = p;
     this.names = Array.from(p.boards());
     this.jps = p.jps();
+    this.startThreads();
     this.history = Object.fromEntries(this.names.map((n) => [n, { n: 0, points: [] }]));
     // Running first: the boards and the chart take room (and are sized) from then on.
     this.running = true;
@@ -132,6 +141,51 @@ export class Variants {
     return true;
   }
 
+  /**
+   * Workers for the variants of this run (those of the last run kept when the same), each
+   * started on the page's map; the page's copy then holds the map alone. False (and the
+   * run steps on the page's thread) where no worker can start.
+   */
+  startThreads() {
+    if (this.sameThreadReason) return false;
+    const same = this.threads && this.threads.names.join() === this.names.join() && !this.threads.broken;
+    if (!same) {
+      if (this.threads) this.threads.terminate();
+      try {
+        this.threads = new Threads(this.names, {
+          kind: 'variant',
+          onProgress: (name, msg) => this.tookProgress(name, msg),
+          onFail: (message) => this.threadsFailed(message),
+        });
+      } catch (e) {
+        this.threads = null;
+        this.sameThreadReason = `the workers could not start (${e.message})`;
+        return false;
+      }
+    }
+    this.planner.endRun();
+    this.threads.start(this.planner.toLink());
+    this.threads.grant(this.planner.params().iterations);
+    return true;
+  }
+
+  /** Whether this run's variants step in workers. */
+  get threaded() { return !!(this.threads && this.threads.on); }
+
+  /** The iteration every variant has run. */
+  iteration() { return this.threaded ? this.threads.iteration() : (this.planner ? this.planner.iteration : 0); }
+
+  tookProgress(name, msg) {
+    for (const s of msg.rows) this.record(name, s);
+    this.dirty = true;
+  }
+
+  threadsFailed(message) {
+    this.sameThreadReason = `the workers failed (${message})`;
+    this.stop();
+    this.status(`The variants stopped: ${message}. Run them again: they run on the page's thread.`, 'error');
+  }
+
   /** The next frame of the run, once: a run started again before that frame has one loop. */
   schedule() {
     if (this.scheduled) return;
@@ -142,6 +196,7 @@ export class Variants {
   stop() {
     if (!this.running) return;
     this.running = false;
+    if (this.threads) this.threads.stop();
     $('variants').dataset.state = 'stopped';
   }
 
@@ -166,7 +221,8 @@ export class Variants {
       canvas.setAttribute('aria-label', `${this.label[name]} board`);
       fig.append(cap, canvas);
       grid.append(fig);
-      this.boards[name] = { board: new Board(canvas), view: new BoardView(this.planner, name), best, fig };
+      const view = this.threaded ? new ThreadBoardView(this.planner, name, this.threads) : new BoardView(this.planner, name);
+      this.boards[name] = { board: new Board(canvas), view, best, fig };
     }
     this.layout();
   }
@@ -183,6 +239,17 @@ export class Variants {
   frame() {
     this.scheduled = false;
     if (!this.running) return;
+    if (this.threaded) {
+      // The workers step; a frame draws what they posted and never waits on them.
+      this.stepMs = 0;
+      if (this.dirty) {
+        this.dirty = false;
+        this.draw();
+      }
+      if (this.iteration() >= this.planner.params().iterations) this.finish();
+      if (this.running) this.schedule();
+      return;
+    }
     const t0 = performance.now();
     let changed = false;
     try {
@@ -218,7 +285,7 @@ export class Variants {
       const pts = this.history[n].points;
       return `${this.label[n]} ${fmt(pts.length ? pts[pts.length - 1][1] : null)}`;
     });
-    this.status(`Finished ${plural(this.planner.iteration, 'iteration')}: ${rows.join(', ')}; optimal ${fmt(this.jps.length)}.`, 'ok');
+    this.status(`Finished ${plural(this.iteration(), 'iteration')}: ${rows.join(', ')}; optimal ${fmt(this.jps.length)}.`, 'ok');
   }
 
   draw() {
