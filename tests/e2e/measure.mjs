@@ -45,6 +45,8 @@ const TERRAIN_SEED = 1;
 const WARM_MS = 1500;
 const MEASURE_MS = 5000;
 const DENSITY = 0.2;
+/** The run's iterations on the page (K: the Pau schedule's length); the CLI runs a share of the same run (`--stop-after`). */
+const RUN_ITERATIONS = 1000000;
 /** Space presses timed per map (pause, play, ...: an even count leaves the run going). */
 const KEY_PRESSES = 6;
 
@@ -60,7 +62,7 @@ function nativeSeconds(file, from, to, iters) {
   let best = Infinity;
   for (let k = 0; k < NATIVE_RUNS; k++) {
     const t0 = process.hrtime.bigint();
-    execFileSync(BIN, ['run', file, '--from', from.join(','), '--to', to.join(','), '--iters', String(iters), '--report', join(dirname(file), 'run.json'), '--json'], { encoding: 'utf8' });
+    execFileSync(BIN, ['run', file, '--from', from.join(','), '--to', to.join(','), '--iters', String(RUN_ITERATIONS), '--stop-after', String(iters), '--report', join(dirname(file), 'run.json'), '--json'], { encoding: 'utf8' });
     best = Math.min(best, Number(process.hrtime.bigint() - t0) / 1e9);
   }
   return best;
@@ -112,7 +114,7 @@ for (const { maze, blocks, terrain, variants, side } of MAPS) {
     }, { side, d: DENSITY });
   }
   await page.evaluate(() => jpiacoPage.setSpeed(61));
-  await page.fill('#param-iterations', '1000000');
+  await page.fill('#param-iterations', String(RUN_ITERATIONS));
   await page.dispatchEvent('#param-iterations', 'change');
   // The main run, or (`variantsSIDE`) the four switch presets side by side.
   await page.click(variants ? '[data-testid=variants-run]' : '[data-testid=play]');
@@ -190,6 +192,7 @@ for (const { maze, blocks, terrain, variants, side } of MAPS) {
       jpiaco: document.querySelector('[data-testid=best-length-jpiaco]').textContent,
     }), variants);
   const ground = maze ? `${side}x${side} maze`
+    : blocks ? `${side}x${side} block obstacles (20%, seed ${seed})`
     : terrain ? `${side}x${side} terrain: ${terrain === 'mud' ? 'mud patches' : 'river with fords'} (seed ${seed})`
     : `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`;
   const map = variants ? `${ground}, four variants side by side` : ground;

@@ -4,10 +4,11 @@
 // comparison; `setVariants([name])`: one switch preset) on a copy of the page's map. The
 // page (threads.js) says how far to run; the worker walks its ants in short slices, so a
 // message is read between them, and posts what a frame draws (copies, transferred) at most
-// every POST_EVERY_MS and whenever it reaches its target. Messages in (each with the run's
+// every `postEveryMs` and whenever it reaches its target. Messages in (each with the run's
 // `epoch`; one of another epoch is of a run gone and is dropped):
-//   init   { glue, wasm, board, kind }    load the wasm, the board to run (`kind`:
-//                                         "comparison" or "variant")
+//   init   { glue, wasm, board, kind, postEveryMs }  load the wasm, the board to run
+//                                         (`kind`: "comparison" or "variant"), how often
+//                                         at most a run under way posts
 //   start  { epoch, link }                a fresh run on the link's map, endpoints, parameters
 //   target { epoch, target }              run up to iteration `target` (raised only)
 //   hold   { epoch }                      stand still at the iteration run (the page then
@@ -25,8 +26,8 @@
 
 /** The longest slice of ant walking between two looks at the messages, in ms. */
 const SLICE_MS = 12;
-/** How often, at most, the progress of a run under way is posted, in ms. */
-const POST_EVERY_MS = 30;
+/** How often, at most, the progress of a run under way is posted, in ms (the page's `postEveryMs`). */
+let postEveryMs = 30;
 
 let planner = null;
 let board = null;
@@ -147,7 +148,7 @@ function slice() {
   if (planner.iteration >= stopAt()) settle();
   else {
     // Only an iteration ended has something new to draw (the ants of one under way change nothing yet).
-    if (rows.length && performance.now() - lastPost >= POST_EVERY_MS) post(false);
+    if (rows.length && performance.now() - lastPost >= postEveryMs) post(false);
     channel.port2.postMessage(null);
   }
 }
@@ -181,7 +182,8 @@ function takeMap({ cells, costs, start, goal }) {
 }
 
 const HANDLERS = {
-  async init({ glue, wasm, board: name, kind: k }) {
+  async init({ glue, wasm, board: name, kind: k, postEveryMs: every }) {
+    if (every > 0) postEveryMs = every;
     bindings = import(glue).then(async (m) => {
       await m.default({ module_or_path: wasm });
       return m;

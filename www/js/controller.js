@@ -124,34 +124,49 @@ export class Controller {
     this.frameTimes.push(now);
     while (this.frameTimes.length && this.frameTimes[0] < now - 1000) this.frameTimes.shift();
     this.frameStart = performance.now();
-    if (this.statsDue) {
+    const threadedRun = this.machine.state === 'running' && this.world.threaded;
+    if (this.statsDue && !threadedRun) {
       this.statsDue = false;
       this.view.showStats();
     }
     // A draw the last frame had no room for comes first.
     if (this.drawDeferred) this.drawNow();
     this.send('tick', now, dt);
-    if (this.view.dirty) {
-      // While running, a draw that would take the frame past its work goes to the next one;
-      // with the colonies in workers, a big map is drawn at most at the rate the eye needs.
+    if (threadedRun) this.threadedFrame(now);
+    else if (this.view.dirty) {
+      // While running, a draw that would take the frame past its work goes to the next one.
       const spent = performance.now() - this.frameStart;
-      if (this.machine.state === 'running' && this.world.threaded) {
-        if (now - (this.lastDraw ?? -Infinity) >= this.view.drawInterval()) this.drawNow(now);
-      } else if (this.machine.state === 'running' && spent + this.view.drawMs > FRAME_WORK_MS) this.drawDeferred = true;
+      if (this.machine.state === 'running' && spent + this.view.drawMs > FRAME_WORK_MS) this.drawDeferred = true;
       else this.drawNow(now);
     }
     requestAnimationFrame(this.frame);
   }
 
-  /** Draws what changed. */
-  drawNow(now) {
+  /**
+   * A frame of a run whose colonies are in workers: the stats and the boards are shown at
+   * most every `drawInterval()` (the rate the eye needs; on a big map less often, so the
+   * page's thread leaves the cores to the workers), one board a frame, so no frame holds
+   * two boards' draws.
+   */
+  threadedFrame(now) {
+    const v = this.view;
+    if (!v.partial && now - (this.lastDraw ?? -Infinity) < v.drawInterval()) return;
+    if (!v.partial && this.statsDue) {
+      this.statsDue = false;
+      v.showStats();
+    }
+    if (v.dirty) this.drawNow(now, 1);
+  }
+
+  /** Draws what changed (with `maxBoards`, that many boards now, the rest in the next frames). */
+  drawNow(now, maxBoards) {
     this.drawDeferred = false;
-    this.lastDraw = now ?? performance.now();
+    if (!this.view.partial) this.lastDraw = now ?? performance.now();
     if (!this.view.dirty) return;
     // A panel of ants that have walked on (a step, a run, a change of map) closes.
     const e = this.explain;
     if (e.open && (!this.explainable() || e.shownAt !== this.world.iteration() || e.generation !== this.world.mapGeneration)) e.hide();
-    this.view.draw(e);
+    this.view.draw(e, maxBoards);
   }
 
   /** Frames drawn in the last second. */

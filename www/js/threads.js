@@ -8,6 +8,16 @@
 
 import { isOnePage, wasmFiles } from './assets.js';
 
+/**
+ * How often at most a worker posts a run under way, in ms: with a core to spare beside the
+ * workers 30 (a draw each frame or two); else 100, as often as the page then draws (each
+ * post copies the board's pheromone and ant paths, garbage the page's thread collects).
+ */
+const POST_EVERY_MS = { spare: 30, none: 100 };
+
+/** Whether the machine has a core beside `workers` workers and the page's thread. */
+export const spareCore = (workers) => (navigator.hardwareConcurrency || 1) > workers + 1;
+
 const NO_CELLS = new Uint32Array(0);
 const NO_PHEROMONE = new Float32Array(0);
 
@@ -58,7 +68,7 @@ export class Threads {
       const w = new Worker(new URL('./colony-worker.js', import.meta.url), { type: 'module' });
       w.onmessage = (ev) => this.take(name, ev.data);
       w.onerror = (ev) => this.fail(`the worker of board ${name} failed: ${ev.message || 'it could not start'}`);
-      w.postMessage({ type: 'init', ...files, board: name, kind });
+      w.postMessage({ type: 'init', ...files, board: name, kind, postEveryMs: POST_EVERY_MS[spareCore(names.length) ? 'spare' : 'none'] });
       return [name, w];
     }));
   }

@@ -10,7 +10,7 @@
 import { Board } from './render.js';
 import { Chart, Y_LABEL } from './chart.js';
 import { BoardView, ThreadBoardView } from './world.js';
-import { Threads, noWorkersReason } from './threads.js';
+import { Threads, noWorkersReason, spareCore } from './threads.js';
 import { STEP_BUDGET_MS } from './controller.js';
 import { $, fmt, plural } from './view.js';
 import { offThread, table2Worker } from './table2.js';
@@ -18,6 +18,15 @@ import { wasmFiles } from './assets.js';
 
 /** The variant that is the page's current settings (Rust's `colony::CUSTOM`). */
 const CUSTOM = 'custom';
+
+/**
+ * With the variants in workers, a whole draw (every board, one a frame, then the chart) is
+ * begun at most every this many ms (30 a second with a core to spare beside the workers,
+ * else ten), and no sooner than this many times what the last took:
+ * the page's thread keeps its frames and leaves the cores to the workers.
+ */
+const THREADED_DRAW_MS = { spare: 33, none: 100 };
+const DRAW_COST_FACTOR = 4;
 
 /** Tallest a variant's board is drawn, in CSS pixels. */
 const BOARD_MAX_PX = 240;
@@ -164,6 +173,7 @@ export class Variants {
       }
     }
     this.planner.endRun();
+    this.queue = [];
     this.threads.start(this.planner.toLink());
     this.threads.grant(this.planner.params().iterations);
     return true;
@@ -240,13 +250,16 @@ export class Variants {
     this.scheduled = false;
     if (!this.running) return;
     if (this.threaded) {
-      // The workers step; a frame draws what they posted and never waits on them.
+      // The workers step; a frame draws what they posted, one board a frame, and never
+      // waits on them.
       this.stepMs = 0;
-      if (this.dirty) {
-        this.dirty = false;
+      this.drawPart();
+      if (this.iteration() >= this.planner.params().iterations) {
+        // The run's end, drawn whole.
+        this.queue = [];
         this.draw();
+        this.finish();
       }
-      if (this.iteration() >= this.planner.params().iterations) this.finish();
       if (this.running) this.schedule();
       return;
     }
@@ -288,13 +301,37 @@ export class Variants {
     this.status(`Finished ${plural(this.iteration(), 'iteration')}: ${rows.join(', ')}; optimal ${fmt(this.jps.length)}.`, 'ok');
   }
 
+  /** One board of a whole draw under way, or the chart at its end; a new whole draw when one is due. */
+  drawPart() {
+    const now = performance.now();
+    if (!this.queue || !this.queue.length) {
+      const least = THREADED_DRAW_MS[spareCore(this.names.length) ? 'spare' : 'none'];
+      if (!this.dirty || now - (this.lastDraw ?? -Infinity) < Math.max(least, (this.cycleMs || 0) * DRAW_COST_FACTOR)) return;
+      this.dirty = false;
+      this.lastDraw = now;
+      this.cycleMs = 0;
+      this.queue = [...this.names];
+    }
+    const t0 = performance.now();
+    const name = this.queue.shift();
+    const { board, view } = this.boards[name];
+    board.draw(view, this.layers(), this.jps);
+    if (!this.queue.length) this.drawChart();
+    this.drawMs = performance.now() - t0;
+    this.cycleMs += this.drawMs;
+  }
+
+  drawChart() {
+    this.chart.yLabel = this.planner.costs() ? Y_LABEL.terrain : Y_LABEL.plain;
+    this.chart.draw(this.history, this.jps.length, this.planner.params().iterations);
+  }
+
   draw() {
     if (!this.planner) return;
     const t0 = performance.now();
     const layers = this.layers();
     for (const { board, view } of Object.values(this.boards)) board.draw(view, layers, this.jps);
-    this.chart.yLabel = this.planner.costs() ? Y_LABEL.terrain : Y_LABEL.plain;
-    this.chart.draw(this.history, this.jps.length, this.planner.params().iterations);
+    this.drawChart();
     this.drawMs = performance.now() - t0;
   }
 

@@ -6,6 +6,7 @@ import { RECOVERY_PENDING } from './world.js';
 import { Board, drawLegend, drawTerrainLegend } from './render.js';
 import { Chart, Y_LABEL } from './chart.js';
 import { ParamsPanel } from './params.js';
+import { spareCore } from './threads.js';
 
 export const $ = (id) => document.getElementById(id);
 /** How the status line names the exact search Rust ran (`exact().algo`). */
@@ -32,6 +33,19 @@ const RUN_BUTTONS = ['play', 'pause', 'step', 'reset'];
  * cell); below, every frame.
  */
 const DRAW_INTERVALS = Object.freeze([[512 * 512, 100], [256 * 256, 33]]);
+/**
+ * The least time between two draws of a run in workers on any map, in ms: 30 a second with
+ * a core to spare beside the workers; else ten (`node tests/e2e/measure.mjs 256` on 2 cores:
+ * at 30 draws a second the browser's drawing took the workers' cores, both colonies ran at
+ * 0.65 of the native pair's rate; at ten, 0.79).
+ */
+const THREADED_DRAW_MS = { spare: 33, none: 100 };
+/**
+ * A run in workers is drawn at most every this many times what a whole draw (both boards,
+ * the chart, the stats) took: the page's thread then spends at most an eighth of a core on
+ * it, the rest of the machine goes to the colonies.
+ */
+const DRAW_COST_FACTOR = 8;
 const LAYERS = { pheromone: 'layer-pheromone', jps: 'layer-jps', ants: 'layer-ants', best: 'layer-best', smooth: 'layer-smooth' };
 
 export class View {
@@ -54,6 +68,10 @@ export class View {
     /** Everything is to be drawn (else only the boards in `boardsDue`, and the chart). */
     this.all = true;
     this.boardsDue = new Set();
+    /** A draw spread over frames (one board a frame) is under way. */
+    this.partial = false;
+    /** What the last whole draw took over its frames, in ms. */
+    this.cycleMs = 0;
     /** Time the last draw took, in ms. */
     this.drawMs = 0;
     /** The exact search the unreachable alert was last raised for (see showReach). */
@@ -83,7 +101,8 @@ export class View {
   drawInterval() {
     const cells = this.world.width() * this.world.height();
     const tier = DRAW_INTERVALS.find(([least]) => cells >= least);
-    return tier ? tier[1] : 0;
+    const spare = spareCore(this.world.names.length);
+    return Math.max(tier ? tier[1] : 0, THREADED_DRAW_MS[spare ? 'spare' : 'none'], this.cycleMs * DRAW_COST_FACTOR);
   }
 
   /** Routine text (and the reply to a click that could not be done): the next one replaces it. */
@@ -267,15 +286,31 @@ export class View {
     }
   }
 
-  /** Draws both boards, the explained ant over its board (when `explain` is open), and the chart. */
-  draw(explain) {
+  /**
+   * Draws the boards that changed, the explained ant over its board (when `explain` is
+   * open), and the chart; with `maxBoards`, at most that many boards now, the rest (and the
+   * chart) at the next calls.
+   */
+  draw(explain, maxBoards = Infinity) {
     const t0 = performance.now();
+    if (!this.partial) this.cycleMs = 0;
     const world = this.world;
     const l = this.layers();
-    const due = (name) => this.all || this.boardsDue.has(name) || (explain.open && explain.board === name);
-    if (due('aco')) this.boards.aco.draw(world.views.aco, { ...l, jps: false }, null, world.smoothed.aco);
-    if (due('jpiaco')) this.boards.jpiaco.draw(world.views.jpiaco, l, l.jps ? world.jps : null, world.smoothed.jpiaco || world.jpsSmoothed);
-    if (explain.open) explain.overlay(this.boards[explain.board]);
+    const due = world.names.filter((name) => this.all || this.boardsDue.has(name) || (explain.open && explain.board === name));
+    const now = due.slice(0, maxBoards);
+    if (now.includes('aco')) this.boards.aco.draw(world.views.aco, { ...l, jps: false }, null, world.smoothed.aco);
+    if (now.includes('jpiaco')) this.boards.jpiaco.draw(world.views.jpiaco, l, l.jps ? world.jps : null, world.smoothed.jpiaco || world.jpsSmoothed);
+    if (explain.open && now.includes(explain.board)) explain.overlay(this.boards[explain.board]);
+    if (now.length < due.length) {
+      // The other boards at the next frame.
+      this.all = false;
+      this.boardsDue = new Set(due.slice(maxBoards));
+      this.partial = true;
+      this.drawMs = performance.now() - t0;
+      this.cycleMs += this.drawMs;
+      return;
+    }
+    this.partial = false;
     const terrain = world.costs() != null;
     if ($('legend-terrain').hidden === terrain) $('legend-terrain').hidden = !terrain;
     this.chart.yLabel = terrain ? Y_LABEL.terrain : Y_LABEL.plain;
@@ -283,6 +318,7 @@ export class View {
     if (this.chartControls) this.chartControls();
     this.chart.draw(world.history, world.optimal(), world.iterations(), world.edits, world.optimumPoints);
     this.drawMs = performance.now() - t0;
+    this.cycleMs += this.drawMs;
     this.dirty = false;
     this.all = false;
     this.boardsDue.clear();
