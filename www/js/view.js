@@ -28,16 +28,15 @@ const UNREACHABLE = 'Goal unreachable: no path joins S and G. Erase a wall or mo
  */
 const RUN_BUTTONS = ['play', 'pause', 'step', 'reset'];
 /**
- * The least time between two draws of a run whose colonies are in workers, by map size:
- * from 256x256 cells 30 draws a second, from 512x512 ten (a board's draw uploads every
- * cell); below, every frame.
+ * The least time between two draws of a run whose colonies are in workers, by map size: from
+ * 512x512 cells ten draws a second (a board's draw uploads every cell).
  */
-const DRAW_INTERVALS = Object.freeze([[512 * 512, 100], [256 * 256, 33]]);
+const DRAW_INTERVALS = Object.freeze([[512 * 512, 100]]);
 /**
  * The least time between two draws of a run in workers on any map, in ms: 30 a second with
- * a core to spare beside the workers; else ten (`node tests/e2e/measure.mjs 256` on 2 cores:
- * at 30 draws a second the browser's drawing took the workers' cores, both colonies ran at
- * 0.65 of the native pair's rate; at ten, 0.79).
+ * a core to spare beside the workers; else ten (`node tests/e2e/measure.mjs 256` on 2 cores,
+ * one of them busy: at 30 draws a second the browser's drawing took the workers' time, both
+ * colonies ran at 0.65 of the native pair's rate; at ten, 0.79).
  */
 const THREADED_DRAW_MS = { spare: 33, none: 100 };
 /**
