@@ -24,6 +24,8 @@
 // Out: ready; progress { epoch, seq, iteration, rows, pheromone, ants, best?, smoothed?,
 // seeds?, recovery, settled }; edited { epoch, record }; error { epoch, message, kind }; reply.
 
+import { restoreMap } from './restore.js';
+
 /** The longest slice of ant walking between two looks at the messages, in ms. */
 const SLICE_MS = 12;
 /** How often, at most, the progress of a run under way is posted, in ms (the page's `postEveryMs`). */
@@ -119,7 +121,7 @@ function takeDue() {
   while (edits.length && edits[0].at <= planner.iteration) {
     const e = edits.shift();
     if (e.at < planner.iteration) throw new Error(`a change of map for iteration ${e.at} came after iteration ${planner.iteration}`);
-    takeMap(e);
+    restoreMap(planner, e);
     const record = planner.applyEdits();
     bestChanged = true;
     seedsChanged = true;
@@ -159,25 +161,6 @@ function go() {
   else if (!stepping) {
     stepping = true;
     channel.port2.postMessage(null);
-  }
-}
-
-/** The page's map as `edit` gives it, taken as the page restores a snapshot: free, move the endpoints, block, then terrain. */
-function takeMap({ cells, costs, start, goal }) {
-  const cur = planner.cells();
-  const w = planner.width;
-  const differ = [];
-  for (let i = 0; i < cells.length; i++) if (cur[i] !== cells[i]) differ.push(i);
-  for (const i of differ) if (!cells[i]) planner.setCell(i % w, Math.floor(i / w), false);
-  planner.setStart(...start);
-  planner.setGoal(...goal);
-  for (const i of differ) if (cells[i]) planner.setCell(i % w, Math.floor(i / w), true);
-  const view = planner.costs();
-  const now = view && Uint8Array.from(view);
-  const cost = (c, i) => (c ? c[i] : 1);
-  for (let i = 0; i < cells.length; i++) {
-    if (cells[i] || cost(now, i) === cost(costs, i)) continue;
-    planner.paintCostLine(i % w, Math.floor(i / w), i % w, Math.floor(i / w), cost(costs, i));
   }
 }
 

@@ -6,6 +6,7 @@
 // paths.
 
 import { Threads, noWorkersReason } from './threads.js';
+import { restoreMap } from './restore.js';
 
 /** Recovery not reached yet since the last edit. */
 export const RECOVERY_PENDING = 'pending';
@@ -230,32 +231,8 @@ export class World {
     return { cells: Uint8Array.from(this.planner.cells()), costs: costs && Uint8Array.from(costs), start: this.start(), goal: this.goal(), gen: this.mapGeneration || 0 };
   }
 
-  /**
-   * Brings the map and endpoints back to `snap` (same size) cell by cell, so a run keeps
-   * going: walls first freed, then the endpoints moved, then walls blocked, then the
-   * terrain of the free cells. Returns the cells changed.
-   */
-  restore(snap) {
-    const cur = this.planner.cells();
-    const w = this.width();
-    const differ = [];
-    for (let i = 0; i < snap.cells.length; i++) if (cur[i] !== snap.cells[i]) differ.push(i);
-    let changed = 0;
-    for (const i of differ) if (!snap.cells[i]) changed += this.setCell(i % w, Math.floor(i / w), false) ? 1 : 0;
-    this.setStart(...snap.start);
-    this.setGoal(...snap.goal);
-    for (const i of differ) if (snap.cells[i]) changed += this.setCell(i % w, Math.floor(i / w), true) ? 1 : 0;
-    // A copy: painting may move or drop the costs the view looks at.
-    const view = this.planner.costs();
-    const now = view && Uint8Array.from(view);
-    const cost = (costs, i) => (costs ? costs[i] : 1);
-    for (let i = 0; i < snap.cells.length; i++) {
-      if (snap.cells[i] || cost(now, i) === cost(snap.costs, i)) continue;
-      const x = i % w, y = Math.floor(i / w);
-      changed += this.planner.paintCostLine(x, y, x, y, cost(snap.costs, i));
-    }
-    return changed;
-  }
+  /** Brings the map and endpoints back to `snap` (same size) so a run keeps going (restore.js); returns the cells changed. */
+  restore(snap) { return restoreMap(this.planner, snap); }
 
   /**
    * Hands the edits to the run now (Rust reruns the exact search once and records the
