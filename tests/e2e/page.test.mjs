@@ -57,7 +57,8 @@ test('play advances both colonies and the chart; pause and step', async () => {
   assert.equal(await num(page, 'iteration-aco'), 0);
   assert.ok(Math.abs((await num(page, 'optimal-length')) - 37.8995) < 1e-4);
   await page.click('[data-testid=play]');
-  await page.waitForFunction(() => Number(document.querySelector('[data-testid=iteration-jpiaco]').textContent) >= 15, null, { timeout: 15000 });
+  // Both boards past 15 (in workers each board shows its own iteration; the faster may be a few ahead).
+  await page.waitForFunction(() => ['aco', 'jpiaco'].every((b) => Number(document.querySelector(`[data-testid=iteration-${b}]`).textContent) >= 15), null, { timeout: 15000 });
   const points = Number(await page.getAttribute('[data-testid=chart]', 'data-points'));
   assert.ok(points >= 30, `chart has ${points} points`);
   await page.click('[data-testid=pause]');

@@ -151,11 +151,13 @@ export class Controller {
   threadedFrame(now) {
     const v = this.view;
     if (!v.partial && now - (this.lastDraw ?? -Infinity) < v.drawInterval()) return;
+    if (v.dirty) this.drawNow(now, 1);
+    else this.lastDraw = now;
+    // The stats with the chart's last part: both say the same iteration.
     if (!v.partial && this.statsDue) {
       this.statsDue = false;
       v.showStats();
     }
-    if (v.dirty) this.drawNow(now, 1);
   }
 
   /** Draws what changed (with `maxBoards`, that many boards now, the rest in the next frames). */
@@ -302,10 +304,14 @@ export class Controller {
     const world = this.world;
     if (!world.pump()) return;
     const state = this.machine.state;
-    // Standing still: the stats say so before the state does.
-    this.statsDue = false;
-    this.view.showStats();
-    if ((state === 'running' || state === 'paused') && world.iteration() >= world.iterations()) {
+    const ended = world.iteration() >= world.iterations();
+    // Standing still at a pause or the run's end: the stats say so before the state does
+    // (while playing they come with the chart, threadedFrame).
+    if (state !== 'running' || ended) {
+      this.statsDue = false;
+      this.view.showStats();
+    }
+    if ((state === 'running' || state === 'paused') && ended) {
       this.finishRun();
       return;
     }
