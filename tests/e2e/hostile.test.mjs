@@ -243,6 +243,7 @@ test('an edit that cuts the goal off mid-run pauses it, and erasing lets it go o
   const page = await open();
   await page.click('[data-testid=step]');
   await page.click('[data-testid=step]');
+  await untilSettled(page);
   assert.equal(await page.textContent('[data-testid=state]'), 'paused');
   // Wall the goal corner (19,19) in: (18,19), (18,18), (19,18).
   for (const [x, y] of [[18, 19], [18, 18], [19, 18]]) await paintCell(page, x, y);

@@ -9,6 +9,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serve } from './server.mjs';
 import { launch } from './browser.mjs';
+import { untilSettled } from './hooks.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..', '..');
@@ -117,6 +118,7 @@ test('1280x800: boards, Play, the counters and the stats without scrolling; squa
   // The screenshot: classic20 after ten iterations.
   const shot = await fresh(laptop);
   for (let i = 0; i < 10; i++) await shot.click('[data-testid=step]');
+  await untilSettled(shot);
   assert.equal(await shot.textContent('[data-testid=iteration-jpiaco]'), '10');
   await shot.screenshot({ path: join(shots, 'laptop-1280x800.png') });
   assert.deepEqual(shot.errors, []);

@@ -299,6 +299,7 @@ test('the smoothed layer draws and its length is at most the grid length', async
   const before = await page.evaluate(() => jpiacoPage.world.jpsSmoothed && jpiacoPage.world.jpsSmoothed.length);
   assert.ok(before > 0 && before <= (await page.evaluate(() => jpiacoPage.world.optimal())) + 1e-9);
   for (let i = 0; i < 5; i++) await page.click('[data-testid=step]');
+  await untilSettled(page);
   for (const name of ['aco', 'jpiaco']) {
     const smoothed = Number(await text(page, `smoothed-length-${name}`));
     const best = Number(await text(page, `best-length-${name}`));
@@ -337,6 +338,7 @@ test('undo and redo, one stroke at a time, also during a run', async () => {
   assert.equal(await cell(16, 1), 0);
   assert.equal(await page.evaluate(() => jpiacoPage.world.views.aco.cells()[1 * 20 + 16]), 0);
   await page.click('[data-testid=step]');
+  await untilSettled(page);
   assert.equal(await text(page, 'iteration-jpiaco'), '3', 'the run went on');
   assert.deepEqual(page.errors, []);
   await page.close();
@@ -345,6 +347,7 @@ test('undo and redo, one stroke at a time, also during a run', async () => {
 test('the curves export as CSV: a header and one line per iteration', async () => {
   const page = await fresh();
   for (let i = 0; i < 6; i++) await page.click('[data-testid=step]');
+  await untilSettled(page);
   const [dl] = await Promise.all([page.waitForEvent('download'), page.click('[data-testid=export-csv]')]);
   assert.equal(dl.suggestedFilename(), 'jpiaco-curves.csv');
   const { readFileSync } = await import('node:fs');
@@ -521,6 +524,7 @@ test('a saved run report reopens to the same run, matches the CLI replay, and ba
 test('the chart exports as SVG and PNG, each board as PNG', async () => {
   const page = await fresh();
   for (let i = 0; i < 5; i++) await page.click('[data-testid=step]');
+  await untilSettled(page);
   const [svgName, svg] = await downloaded(page, 'export-chart-svg');
   assert.equal(svgName, 'jpiaco-chart.svg');
   const s = svg.toString('utf8');
@@ -921,6 +925,7 @@ test('every movement rule from the parameter form: under 4 and one both colonies
     await page.waitForFunction((o) => document.querySelector('[data-testid=optimal-length]').textContent === o, optimal);
     assert.equal(await page.evaluate(() => jpiacoPage.world.jps.algo), algo, rule);
     for (let i = 0; i < 3; i++) await page.click('[data-testid=step]');
+    await untilSettled(page);
     for (const board of ['aco', 'jpiaco']) {
       const best = await num(page, `best-length-${board}`);
       assert.ok(best >= Number(optimal) - 1e-4, `${rule}, ${board}: best ${best} under the optimum ${optimal}`);
