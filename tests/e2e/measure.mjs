@@ -87,6 +87,7 @@ for (const { maze, blocks, terrain, variants, side } of MAPS) {
   await page.goto(url + QUERY);
   await page.waitForSelector('body[data-ready=true]');
   let seed = null;
+  const loadStart = Date.now();
   if (maze) {
     // The maze preset (a fresh seed; every maze joins its corners).
     await page.fill('#map-w', String(side));
@@ -113,6 +114,9 @@ for (const { maze, blocks, terrain, variants, side } of MAPS) {
       throw new Error('no connected random map');
     }, { side, d: DENSITY });
   }
+  // The map's load (generation and the exact search on the page's thread; a random map's
+  // seed search may load more than one).
+  const loadMs = Date.now() - loadStart;
   await page.evaluate(() => jpiacoPage.setSpeed(61));
   await page.fill('#param-iterations', String(RUN_ITERATIONS));
   await page.dispatchEvent('#param-iterations', 'change');
@@ -197,12 +201,14 @@ for (const { maze, blocks, terrain, variants, side } of MAPS) {
     : `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`;
   const map = variants ? `${ground}, four variants side by side` : ground;
   const colonies = await page.evaluate(() => document.body.dataset.colonies);
+  // Each board's own time per iteration (the last 20, `world.msPerIteration`): in its worker, or its share of a step.
+  const msPerBoard = variants ? null : await page.evaluate(() => Object.fromEntries(jpiacoPage.world.names.map((n) => [n, jpiacoPage.world.msPerIteration(n)])));
   let native = null;
   if (!variants) {
     const { text, from, to } = await page.evaluate(() => ({ text: jpiacoPage.world.toMapText('movingai'), from: jpiacoPage.world.start(), to: jpiacoPage.world.goal() }));
     native = nativeRate(text, from, to, m.it0, m.it1);
   }
-  results.push({ map, side, variants, colonies, ants: 50, ...m, nativePairItPerS: native, ratio: native ? m.itPerS / native : null, best });
+  results.push({ map, side, variants, colonies, loadMs, msPerBoard, ants: 50, ...m, nativePairItPerS: native, ratio: native ? m.itPerS / native : null, best });
   await page.close();
 }
 await ctx.close();
@@ -225,4 +231,5 @@ for (const r of results) {
   if (r.variants && r.side === 256) checks.push(['fps >= 30', r.fps >= 30]);
   for (const [what, ok] of checks) console.log(`  ${r.map}: ${what}: ${ok ? 'met' : 'MISSED'}`);
 }
+for (const r of results) if (r.msPerBoard) console.log(`${r.map}: load ${r.loadMs} ms; ms per iteration ${Object.entries(r.msPerBoard).map(([k, v]) => `${k} ${v == null ? '-' : v.toFixed(1)}`).join(', ')}`);
 console.log(`\nwasm: ${wasmBytes} bytes (${wasmGzip} gzipped)`);
