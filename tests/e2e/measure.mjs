@@ -203,13 +203,11 @@ for (const { maze, blocks, terrain, variants, side } of MAPS) {
   const colonies = await page.evaluate(() => document.body.dataset.colonies);
   // Each board's own time per iteration (the last 20, `world.msPerIteration`): in its worker, or its share of a step.
   const msPerBoard = variants ? null : await page.evaluate(() => Object.fromEntries(jpiacoPage.world.names.map((n) => [n, jpiacoPage.world.msPerIteration(n)])));
-  let native = null;
-  if (!variants) {
-    const { text, from, to } = await page.evaluate(() => ({ text: jpiacoPage.world.toMapText('movingai'), from: jpiacoPage.world.start(), to: jpiacoPage.world.goal() }));
-    native = nativeRate(text, from, to, m.it0, m.it1);
-  }
-  results.push({ map, side, variants, colonies, loadMs, msPerBoard, ants: 50, ...m, nativePairItPerS: native, ratio: native ? m.itPerS / native : null, best });
+  const mapText = variants ? null : await page.evaluate(() => ({ text: jpiacoPage.world.toMapText('movingai'), from: jpiacoPage.world.start(), to: jpiacoPage.world.goal() }));
+  // Closed before the native pair runs: a page still playing would take the CLI's CPU.
   await page.close();
+  const native = mapText ? nativeRate(mapText.text, mapText.from, mapText.to, m.it0, m.it1) : null;
+  results.push({ map, side, variants, colonies, loadMs, msPerBoard, ants: 50, ...m, nativePairItPerS: native, ratio: native ? m.itPerS / native : null, best });
 }
 await ctx.close();
 server.close();

@@ -23,8 +23,9 @@ const MIN_STEP_MS = 2;
 const MAX_STEPS_PER_FRAME = 60;
 /**
  * How far ahead of the iteration the colonies stand at the page lets its workers run at
- * speed max, in ms of their work: enough that a slow frame leaves no worker idle, little
- * enough that a change of map or a pause takes effect soon after.
+ * speed max, in ms of their work, beyond what a board may have run since it last posted
+ * (`Threads.postEveryMs`): enough that a slow frame leaves no worker idle, little enough
+ * that a pause takes effect soon after (a change of map stops the boards at once).
  */
 const LEAD_MS = 100;
 /** Most iterations the workers are let run ahead at speed max (a tiny map's are µs each). */
@@ -341,7 +342,9 @@ export class Controller {
     let want;
     if (s === Infinity) {
       const ms = Math.max(...world.names.map((n) => world.msPerIteration(n) || 1));
-      want = world.iteration() + Math.min(MAX_LEAD, Math.max(1, Math.ceil(LEAD_MS / ms)));
+      // The slowest board's last post may be postEveryMs old: it has run on since.
+      const lead = LEAD_MS + world.threads.postEveryMs;
+      want = world.iteration() + Math.min(MAX_LEAD, Math.max(1, Math.ceil(lead / ms)));
     } else {
       this.carry = Math.min(this.carry + (dt * s) / 1000, MAX_STEPS_PER_FRAME);
       const due = Math.floor(this.carry);

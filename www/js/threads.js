@@ -63,12 +63,14 @@ export class Threads {
     this.boards = Object.fromEntries(names.map((n) => [n, freshBoard()]));
     this.calls = new Map();
     this.nextCall = 1;
+    /** How often at most a board under way posts: what the page knows of it is this old at most. */
+    this.postEveryMs = POST_EVERY_MS[spareCore(names.length) ? 'spare' : 'none'];
     const files = wasmFiles();
     this.workers = Object.fromEntries(names.map((name) => {
       const w = new Worker(new URL('./colony-worker.js', import.meta.url), { type: 'module' });
       w.onmessage = (ev) => this.take(name, ev.data);
       w.onerror = (ev) => this.fail(`the worker of board ${name} failed: ${ev.message || 'it could not start'}`);
-      w.postMessage({ type: 'init', ...files, board: name, kind, postEveryMs: POST_EVERY_MS[spareCore(names.length) ? 'spare' : 'none'] });
+      w.postMessage({ type: 'init', ...files, board: name, kind, postEveryMs: this.postEveryMs });
       return [name, w];
     }));
   }
