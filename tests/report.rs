@@ -270,6 +270,25 @@ fn the_boards_run_apart_and_merged_are_the_comparison() {
         parts[1].first_difference(&again.run_report().unwrap()),
         None
     );
+    // The comparison's report taken apart is the boards' reports (the page's workers go on
+    // from their board's part of a report opened on the page), and merges back.
+    for (b, part) in ["aco", "jpiaco"].iter().zip(&parts) {
+        assert_eq!(
+            whole.part(b).unwrap().to_json(),
+            part.to_json(),
+            "board {b}"
+        );
+    }
+    let apart: Vec<RunReport> = ["jpiaco", "aco"]
+        .iter()
+        .map(|b| whole.part(b).unwrap())
+        .collect();
+    assert_eq!(RunReport::merge(&apart).unwrap().boards, ["jpiaco", "aco"]);
+    let e = whole.part("colony").unwrap_err().to_string();
+    assert!(
+        e.contains("no board \"colony\": its boards are [\"aco\", \"jpiaco\"]"),
+        "{e}"
+    );
 }
 
 #[test]

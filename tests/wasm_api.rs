@@ -1588,6 +1588,22 @@ fn boards_kept_apart_and_merged_are_the_comparison() {
         &JsValue::from_str(&run(Some("jpiaco"))),
     );
     assert_eq!(Planner::merge_reports(parts.into()).unwrap(), whole);
+    // Taken apart again (a report opened on the page goes on in the workers), each part
+    // opens on a planner of its board alone and is reproduced there.
+    for b in ["aco", "jpiaco"] {
+        let part = Planner::report_part(JsValue::from_str(&whole), JsValue::from_str(b)).unwrap();
+        assert_eq!(part, run(Some(b)));
+        let mut p = Planner::comparison(n(1.0), n(1.0)).unwrap();
+        p.keep_board(JsValue::from_str(b)).unwrap();
+        let check = p.open_report(JsValue::from_str(&part)).unwrap();
+        assert_eq!(get(&check, "reproduced"), JsValue::TRUE);
+        assert_eq!(p.iteration(), 20);
+    }
+    assert!(message(Planner::report_part(
+        JsValue::from_str(&whole),
+        JsValue::from_str("colony")
+    ))
+    .contains("no board \"colony\""));
     let twice = Array::of2(
         &JsValue::from_str(&run(Some("aco"))),
         &JsValue::from_str(&run(Some("aco"))),

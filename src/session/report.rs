@@ -210,6 +210,28 @@ impl RunReport {
         Ok(out)
     }
 
+    /// Board `board`'s part of the report: its column of every iteration and its best, the
+    /// run's first state, parameters and changes as they are ([`RunReport::merge`] undone).
+    /// The page's workers each go on from their board's part of a report opened on the
+    /// page. Refused, naming the boards there are, when the report has no such board.
+    pub fn part(&self, board: &str) -> Result<RunReport, Error> {
+        let k = self.boards.iter().position(|b| b == board).ok_or_else(|| {
+            bad(format!(
+                "the report has no board \"{board}\": its boards are {:?}",
+                self.boards
+            ))
+        })?;
+        let mut out = self.clone();
+        out.boards = vec![board.to_string()];
+        for row in &mut out.iterations {
+            // A row short of the board is left empty: `check` then names it.
+            row.boards = row.boards.get(k).cloned().into_iter().collect();
+        }
+        out.best.retain(|b| b.board == board);
+        out.check()?;
+        Ok(out)
+    }
+
     /// The report as indented JSON (numbers in shortest round-trip form, so every length
     /// reads back bit for bit).
     pub fn to_json(&self) -> String {

@@ -699,6 +699,21 @@ impl Planner {
         Ok(RunReport::merge(&parts).map_err(throw)?.to_json())
     }
 
+    /// Board `board`'s part of run report `text` (JSON text; `RunReport::part`, what
+    /// `mergeReports` joins): a worker of the page goes on from it, `openReport` on a
+    /// planner of that board alone. Throws (`kind` `"report"`) on a report it cannot read
+    /// or without that board.
+    #[wasm_bindgen(js_name = reportPart)]
+    pub fn report_part(
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "BoardName")] board: JsValue,
+    ) -> Result<String, JsValue> {
+        let text = str_arg(&text, "text")?;
+        let board = str_arg(&board, "board")?;
+        let report = RunReport::parse(&text).map_err(throw)?;
+        Ok(report.part(&board).map_err(throw)?.to_json())
+    }
+
     /// Runs one board of the comparison alone (`"aco"` or `"jpiaco"`), named and run as
     /// there, on this planner's map and parameters: each of the page's workers steps one.
     /// A change drops the run. Throws (`field` `"board"`), changing nothing, on another name.

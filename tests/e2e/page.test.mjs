@@ -515,6 +515,18 @@ test('a saved run report reopens to the same run, matches the CLI replay, and ba
   // The good report again: reproduced, and the refusal goes.
   await afterLoad(other, () => openReportFile(other, 'run.json', good));
   assert.equal(await alertOf(other, 'report'), null);
+  // The reopened run goes on in the workers, each from its board's part of the report, as
+  // the run that wrote it goes on: two Steps more on each page give the same report.
+  assert.equal(await other.evaluate(() => jpiacoPage.world.threaded), true, 'the reopened run goes on in the workers');
+  for (const p of [page, other]) {
+    for (let i = 0; i < 2; i++) {
+      await p.click('[data-testid=step]');
+      await untilSettled(p);
+    }
+  }
+  assert.equal(await text(other, 'iteration-aco'), '20');
+  const [first, again] = await Promise.all([page, other].map((p) => p.evaluate(() => jpiacoPage.world.runReport())));
+  assert.equal(again, first, 'the reopened run went on as the original did');
   assert.deepEqual(page.errors, []);
   assert.deepEqual(other.errors, []);
   await page.close();

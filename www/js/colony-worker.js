@@ -10,6 +10,8 @@
 //                                         (`kind`: "comparison" or "variant"), how often
 //                                         at most a run under way posts
 //   start  { epoch, link }                a fresh run on the link's map, endpoints, parameters
+//   resume { epoch, report }              the board's part of a run report, run again to
+//                                         its end (the run goes on from there)
 //   target { epoch, target }              run up to iteration `target` (raised only)
 //   hold   { epoch }                      stand still at the iteration run (the page then
 //                                         places a change of map: `edit`)
@@ -198,6 +200,21 @@ const HANDLERS = {
     seedsChanged = true;
     post(true);
   },
+  resume(msg) {
+    epoch = msg.epoch;
+    seq = 0;
+    stepping = false;
+    calls = [];
+    rows = [];
+    edits = [];
+    // The board's part of a report the page opened and ran again: run again here too.
+    const check = planner.openReport(msg.report);
+    if (!check.reproduced) throw new Error(`its part of the run report, run again, differs: ${check.difference}`);
+    target = planner.iteration;
+    bestChanged = true;
+    seedsChanged = true;
+    post(true);
+  },
   target(msg) {
     seq = msg.seq;
     target = Math.max(target, msg.target);
@@ -229,7 +246,7 @@ const HANDLERS = {
 let queue = Promise.resolve();
 
 async function take(msg) {
-  if (msg.epoch !== undefined && msg.type !== 'start' && msg.epoch !== epoch) return;
+  if (msg.epoch !== undefined && msg.type !== 'start' && msg.type !== 'resume' && msg.epoch !== epoch) return;
   try {
     await HANDLERS[msg.type](msg);
   } catch (e) {

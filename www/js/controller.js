@@ -432,7 +432,7 @@ export class Controller {
     if (now < this.jpsPhaseUntil) return;
     if (!this.announcedRun) {
       this.announcedRun = true;
-      // A run report opened from a file was run again here, and goes on here.
+      // A run report of other boards than the comparison's two, opened from a file, was run again here and goes on here.
       const why = this.world.sameThreadReason || 'the run opened from a report goes on where it was run again';
       const where = this.world.threaded ? 'each in a worker of its own' : `on the page's thread: ${why}`;
       this.view.setStatus(`Both colonies are running from the same seed, one iteration each per step, ${where}.`);

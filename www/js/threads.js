@@ -91,6 +91,29 @@ export class Threads {
     this.post({ type: 'start', epoch: this.epoch, link });
   }
 
+  /**
+   * A run opened from a report goes on here: each board's worker takes its part of the
+   * report (`parts`, in board order) and runs it again to iteration `at`. Until a board
+   * has, it shows what `views` (the page's replay of the same run) show.
+   */
+  resume(parts, at, views) {
+    this.stop();
+    this.epoch += 1;
+    this.on = true;
+    this.granted = at;
+    this.holding = false;
+    this.seq = 0;
+    this.boards = Object.fromEntries(this.names.map((n) => {
+      const v = views[n];
+      const ants = v.antPaths();
+      return [n, {
+        ...freshBoard(), iteration: at, pheromone: v.pheromone().slice(), best: v.bestPath().slice(), seeds: v.seedCells().slice(),
+        ants: { cells: ants.cells.slice(), offsets: ants.offsets.slice(), arrived: ants.arrived.slice() },
+      }];
+    }));
+    this.names.forEach((n, k) => this.workers[n].postMessage({ type: 'resume', epoch: this.epoch, report: parts[k] }));
+  }
+
   /** The run is gone: the workers drop it, calls waiting on it are refused. */
   stop() {
     if (!this.on) return;

@@ -515,7 +515,23 @@ export class World {
       this.smoothed[n] = best.length ? this.planner.smoothPath(best) : null;
     });
     this.runJps();
+    if (this.threads && !this.sameThreadReason && report.boards.join() === this.names.join()) this.resumeInThreads(text);
     return check;
+  }
+
+  /**
+   * The run just opened from report `text` goes on in the workers: each takes its board's
+   * part (`Planner.reportPart`) and runs it again to where the report ends, as the page
+   * did; the boards show the page's replay meanwhile (`Threads.resume`).
+   */
+  resumeInThreads(text) {
+    const at = this.planner.iteration;
+    this.sentMap = this.mapNow();
+    this.wanted = at;
+    this.threaded = true;
+    this.views = this.threadViews;
+    this.threads.resume(this.names.map((n) => this.wasm.Planner.reportPart(text, n)), at, this.localViews);
+    this.planner.endRun();
   }
 
   /** A fresh run on both colonies. Throws a readable Error when it cannot start. */
