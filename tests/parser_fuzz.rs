@@ -8,6 +8,9 @@ use jpiaco::formats::map::{
     parse_map, parse_matrix, parse_movingai, parse_scen, write_matrix, write_movingai,
     MAX_TEXT_BYTES,
 };
+use jpiaco::formats::ros::{
+    parse_pgm, parse_ros_yaml, ros_map, write_pgm, write_ros_yaml, Unknown, MAX_YAML_BYTES,
+};
 use jpiaco::grid::generate::random_obstacles;
 use jpiaco::grid::Grid;
 use jpiaco::Params;
@@ -31,6 +34,41 @@ proptest! {
         let _ = link::decode(&text);
         let _ = parse_movingai(&format!("type octile\nheight 4\nwidth 4\nmap\n{text}"));
         let _ = parse_scen(&format!("version 1\n{text}"));
+        let _ = parse_ros_yaml(&text);
+        let _ = parse_ros_yaml(&format!("image: m.pgm\nresolution: {text}\n"));
+        let _ = parse_pgm(&bytes);
+        for head in [&b"P5\n"[..], b"P2\n", b"P5\n3 2\n255\n", b"P2 4 4 65535 "] {
+            let _ = parse_pgm(&[head, &bytes[..]].concat());
+        }
+    }
+
+    /// A ROS map written and read back is the same map; cut short, its image is refused
+    /// naming how many pixels it has, and a changed byte of its YAML is the same map or a
+    /// named refusal.
+    #[test]
+    fn ros_maps_round_trip_and_cut_images_are_refused(
+        g in grid_strategy(),
+        cut in any::<prop::sample::Index>(),
+        flip in any::<prop::sample::Index>(),
+        junk in prop::sample::select(vec![b'x', b':', b'[', b'-', b' ', b'\n', b'9']),
+    ) {
+        let pgm = write_pgm(&g);
+        let yaml = write_ros_yaml("m.pgm", 0.05, [-1.0, 2.5, 0.0]);
+        let meta = parse_ros_yaml(&yaml).unwrap();
+        prop_assert_eq!(ros_map(meta, &parse_pgm(&pgm).unwrap(), Unknown::Blocked).unwrap().grid, g.clone());
+        let header = pgm.len() - (g.width() * g.height()) as usize;
+        let at = header + cut.index((g.width() * g.height()) as usize);
+        let e = parse_pgm(&pgm[..at]).unwrap_err();
+        prop_assert!(e.message.contains("cut short"), "{}", e);
+        let mut bytes = yaml.into_bytes();
+        let i = flip.index(bytes.len());
+        bytes[i] = junk;
+        if let Ok(changed) = String::from_utf8(bytes) {
+            match parse_ros_yaml(&changed) {
+                Ok(m) => { prop_assert!(m.resolution > 0.0 && m.free_thresh <= m.occupied_thresh); }
+                Err(e) => { prop_assert!(!e.message.is_empty()); }
+            }
+        }
     }
 
     #[test]
@@ -152,4 +190,9 @@ fn size_limits_are_errors() {
     assert!(e.message.contains("1..=4096"), "{e}");
     let e = parse_matrix(&format!("{}\n", "0".repeat(5000))).unwrap_err();
     assert!(e.message.contains("4096"), "{e}");
+    // ROS maps: a huge YAML, and an image header promising a huge image, refused up front.
+    let e = parse_ros_yaml(&" ".repeat(MAX_YAML_BYTES + 1)).unwrap_err();
+    assert!(e.message.contains("largest accepted"), "{e}");
+    let e = parse_pgm(b"P5\n5000 5000\n255\n").unwrap_err();
+    assert!(e.message.contains("1..=4096"), "{e}");
 }
