@@ -1,0 +1,182 @@
+//! The map commands: `scen` (a .scen's rows by the exact searches), `path` (one path by
+//! any planner), `gen` (a generated map) and `queries` (a .scen of random pairs).
+
+use jpiaco::experiment::random_scenarios;
+use jpiaco::experiment::ScenarioRun;
+use jpiaco::formats::map::{parse_scen, write_map, write_scen, MapFormat};
+use jpiaco::grid::generate;
+use jpiaco::search::jps_plus::JumpTable;
+use jpiaco::{Colony, Params, SearchResult, Searcher};
+
+use crate::args::{GenArgs, GenKind, PathAlgo, PathArgs, QueriesArgs, ScenArgs};
+use crate::report::{self, json_line, Work};
+use crate::{load_map, read_text, Fail};
+
+pub(crate) fn cmd_scen(a: ScenArgs) -> Result<String, Fail> {
+    let grid = load_map(&a.map)?;
+    let rows =
+        parse_scen(&read_text(&a.scen)?).map_err(|e| Fail::BadInput(format!("{}: {e}", a.scen)))?;
+    let mut sums = Vec::new();
+    // The landmarks and the jump table are built once, for every search and pass.
+    let mut run = ScenarioRun::new(&grid, &rows, a.rule.rule, a.landmarks as usize)
+        .map_err(Fail::BadInput)?;
+    for search in a.algo.searches() {
+        // The median pass (by time) of `repeat` passes over all rows.
+        let mut passes: Vec<_> = (0..a.repeat).map(|_| run.run(search)).collect();
+        passes.sort_by(|x, y| x.us_per_query.total_cmp(&y.us_per_query));
+        sums.push(passes.swap_remove(passes.len() / 2));
+    }
+    Ok(if a.json {
+        json_line(&report::ScenJson {
+            map: &a.map,
+            rule: a.rule.rule.name(),
+            landmarks: sums.first().map_or(0, |s| s.landmarks),
+            rows: rows.len(),
+            algorithms: sums.iter().map(Into::into).collect(),
+        })
+    } else {
+        report::scen_text(&a.map, &grid, rows.len(), a.rule.rule, &sums)
+    })
+}
+
+pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
+    let grid = load_map(&a.map)?;
+    let (start, goal) = a.ends.cells(&grid)?;
+    let rule = a.rule.rule;
+    let (found, path, metrics, work) = match a.algo.exact() {
+        Some(exact) => {
+            let table =
+                (exact.under(&grid, rule).needs_table()).then(|| JumpTable::build(&grid, rule));
+            let r: SearchResult = exact.run(
+                &mut Searcher::new(),
+                &grid,
+                table.as_ref(),
+                start,
+                goal,
+                rule,
+            );
+            let work = Work::Search {
+                expanded: r.expanded,
+                generated: r.generated.len(),
+                jump_points: report::xy(&grid, &r.jump_points),
+            };
+            (r.found, r.path, r.metrics, work)
+        }
+        None => {
+            let base = if a.algo == PathAlgo::Aco {
+                Params::classic()
+            } else {
+                Params::default()
+            };
+            let p = a.colony.params(base, rule).map_err(Fail::BadInput)?;
+            let iterations = p.iterations;
+            let mut colony = Colony::new(grid.clone(), start, goal, p)?;
+            colony.step_many(iterations);
+            let work = Work::Colony {
+                iterations,
+                stabilized_at: colony.stabilized_at(),
+                optimal: colony.jps().length,
+            };
+            let best = colony.best_metrics();
+            (
+                best.is_some(),
+                colony.best_path().to_vec(),
+                best.unwrap_or_default(),
+                work,
+            )
+        }
+    };
+    // The search that ran: a jump point search under `4` or `one` runs as A*.
+    let algo = a
+        .algo
+        .exact()
+        .map_or(a.algo.name(), |e| e.under(&grid, rule).name());
+    if !found {
+        let why = match a.algo.exact() {
+            Some(_) => format!(
+                "{} under rule {rule}",
+                jpiaco::Error::Unreachable { start, goal }
+            ),
+            None => {
+                "no ant reached the goal; try more iterations or --dead-end backtrack".to_string()
+            }
+        };
+        if a.json {
+            print!(
+                "{}",
+                json_line(&report::PathJson {
+                    found: false,
+                    algo,
+                    rule: rule.name(),
+                    result: None,
+                })
+            );
+        }
+        return Err(Fail::NoPath(why));
+    }
+    let smoothed = a.smooth.then(|| {
+        let waypoints = jpiaco::search::smooth::smooth(&grid, &path, rule);
+        report::SmoothedJson {
+            length: jpiaco::search::smooth::waypoint_length(&grid, &waypoints),
+            waypoints: report::xy(&grid, &waypoints),
+        }
+    });
+    Ok(if a.json {
+        let mut result = report::FoundPath::new(&grid, &path, &metrics, work);
+        result.smoothed = smoothed;
+        json_line(&report::PathJson {
+            found: true,
+            algo,
+            rule: rule.name(),
+            result: Some(result),
+        })
+    } else {
+        let mut out = report::path_text(algo, rule, &grid, &path, &metrics);
+        if let Some(s) = smoothed {
+            let pts: Vec<String> = s
+                .waypoints
+                .iter()
+                .map(|[x, y]| format!("({x},{y})"))
+                .collect();
+            out += &format!(
+                "smoothed length {:.4}, waypoints (cell centres): {}\n",
+                s.length,
+                pts.join(" ")
+            );
+        }
+        out
+    })
+}
+
+pub(crate) fn cmd_gen(a: GenArgs) -> Result<String, Fail> {
+    let (w, h) = a.size;
+    let mut grid = match a.kind {
+        GenKind::Random => generate::random_obstacles(w, h, a.density, a.seed),
+        GenKind::Blocks => generate::blocks(w, h, a.density, a.seed),
+        GenKind::Rooms => generate::rooms(w, h, a.room, generate::ROOM_EXTRA_DOORS, a.seed),
+        GenKind::Maze => generate::maze(w, h, a.seed),
+        GenKind::Mud => generate::mud(w, h, a.seed),
+        GenKind::River => generate::river(w, h, a.seed),
+    }
+    .map_err(|e| Fail::BadInput(e.to_string()))?;
+    if !grid.uniform() && a.format == MapFormat::MovingAi {
+        return Err(Fail::BadInput(
+            "this map has terrain costs, which the MovingAI .map form cannot carry; use --format matrix".into(),
+        ));
+    }
+    if a.connect {
+        let (s, g, carved) = generate::connect_corners(&mut grid);
+        eprintln!(
+            "jpiaco: unblocked {carved} walls to join ({},{}) and ({},{})",
+            s.0, s.1, g.0, g.1
+        );
+    }
+    Ok(write_map(&grid, a.format))
+}
+
+pub(crate) fn cmd_queries(a: QueriesArgs) -> Result<String, Fail> {
+    let grid = load_map(&a.map)?;
+    let rows = random_scenarios(&grid, &a.map, a.n, a.seed, a.rule.rule)
+        .map_err(|e| Fail::NoPath(format!("{}: {e}", a.map)))?;
+    Ok(write_scen(&rows))
+}
