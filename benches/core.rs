@@ -22,7 +22,7 @@ use jpiaco::search::jps_plus::JumpTable;
 use jpiaco::search::Exact;
 use jpiaco::{Colony, Grid, Params, Rule, Searcher};
 
-/// Colony protocol shared with bench/node-bench.mjs: iterations run untimed first, then
+/// Colony protocol shared with benches/node/node-bench.mjs: iterations run untimed first, then
 /// the timed ones; the random maps' wall density.
 const WARM_ITERATIONS: u32 = 5;
 const TIMED_ITERATIONS: u32 = 30;

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 quick="${1:-}"
 scripts/setup.sh wasm
-[ -d bench/node_modules/pathfinding ] || (cd bench && npm install --no-audit --no-fund --silent)
+[ -d benches/node/node_modules/pathfinding ] || (cd benches/node && npm install --no-audit --no-fund --silent)
 
 cargo build --release --quiet --bin jpiaco
 scripts/bench-maps.sh
@@ -20,12 +20,12 @@ scripts/bench-maps.sh
 echo "== native"
 cargo bench --bench core -- --out bench-out/native.json $quick
 echo "== compare on one thread and on every core"
-node bench/threads.mjs bench-out/threads.json
+node benches/node/threads.mjs bench-out/threads.json
 echo "== wasm and PathFinding.js under Node"
 wasm-pack build --target nodejs --release --out-dir target/pkg-node --no-typescript --no-pack -- --no-default-features
-node bench/node-bench.mjs bench-out/node.json $quick
+node benches/node/node-bench.mjs bench-out/node.json $quick
 echo "== the page"
 trunk build --release --offline
 node tests/e2e/measure.mjs 100 256 512
 echo "== report"
-node bench/report.mjs
+node benches/node/report.mjs

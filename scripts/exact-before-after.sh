@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Exact search before and after: the CLI of an older commit (default 9adb884, the JPS before
-# issue 12) and of the working tree, alternately, on the maps and queries of scripts/bench.sh.
+# Exact search before and after: the CLI of a base commit REV (default HEAD~1, the commit
+# before this one; the targets' "baseline JPS" is 9adb884, see docs/bench/performance.md) and
+# of the working tree, alternately, on the maps and queries of scripts/bench.sh.
 # Each run is `jpiaco scen MAP SCEN --algo ... --rule RULE --repeat 3` (median pass, on a warm
 # searcher); the table keeps each figure's fastest round, which the VM's load cannot make
 # faster. Old commits timed a cold searcher (a fresh node store per pass); their
@@ -15,9 +16,9 @@ cd "$(dirname "$0")/.."
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 rounds="${1:-5}"
 rule="${2:-strict}"
-rev="${3:-9adb884}"
+rev="${3:-HEAD~1}"
 landmarks="${LANDMARKS:-0}"
-old_src="target/before-$rev"
+old_src="target/before-$(git rev-parse --short "$rev")"
 maps=bench-out/maps
 
 # The maps and queries of scripts/bench.sh.
@@ -30,7 +31,8 @@ if [ ! -x "$old_src/target/release/jpiaco" ]; then
   rm -rf "$old_src"
   git worktree prune
   git worktree add --detach "$old_src" "$rev" > /dev/null
-  if ! grep -q "untimed pass" "$old_src/src/experiment.rs"; then
+  # Trees of before src/experiment/ timed a cold searcher: warm theirs up.
+  if [ -f "$old_src/src/experiment.rs" ] && ! grep -q "untimed pass" "$old_src/src/experiment.rs"; then
     python3 - "$old_src/src/experiment.rs" <<'EOF'
 import sys
 p = sys.argv[1]

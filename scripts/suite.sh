@@ -23,4 +23,4 @@ if [ "$part" != small ]; then
 fi
 files=(docs/suite/suite.json)
 [ -f docs/suite/suite-512.json ] && files+=(docs/suite/suite-512.json)
-node bench/suite-report.mjs "${files[@]}"
+node benches/node/suite-report.mjs "${files[@]}"

@@ -160,14 +160,14 @@ fn bad_reports_are_refused_naming_what_is_wrong() {
     assert!(e.to_string().contains("a session runs"), "{e}");
 }
 
-/// A report written by the build before issue 24 (`jpiaco run maps/classic20.txt --from 0,0
-/// --to 19,19 --events maps/events/classic20-wall.txt --iters 40` at commit 3c20372, when
-/// the default JPIACO read the distance field): it still opens, its link keeps the
+/// A report written when the default JPIACO read the distance field (`jpiaco run
+/// maps/classic20.txt --from 0,0 --to 19,19 --events maps/events/classic20-wall.txt --iters
+/// 40` at commit 3c20372): it still opens, its link keeps the
 /// parameters it recorded (the field on, the switches added since off), and it replays
 /// exactly.
 #[test]
 fn a_report_made_before_the_new_defaults_replays_under_its_own_parameters() {
-    let text = include_str!("fixtures/report-before-issue24.json");
+    let text = include_str!("fixtures/report-field-heuristic-defaults.json");
     let report = RunReport::parse(text).unwrap();
     let link = jpiaco::formats::link::decode(&report.link).unwrap();
     let p = &link.params;

@@ -485,7 +485,7 @@ export class World {
 
   optimal() { return this.jps && this.jps.found ? this.jps.length : null; }
 
-  /** The current run as run-report JSON (Rust's `runreport`); throws without a run. */
+  /** The current run as run-report JSON (Rust's `session::report`); throws without a run. */
   async runReport() {
     if (!this.threaded) return this.planner.runReport();
     // Each worker's report of its board, side by side (Rust's `RunReport::merge`).

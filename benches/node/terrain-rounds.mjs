@@ -3,14 +3,14 @@
 // terrain maps (seed 1). Per map: milliseconds per iteration of both colonies in wasm under
 // Node (after 5 warm-up iterations, the mean of 30), and how many cells a classic ant walked
 // in the last of them (its trail is what a classic iteration costs).
-// Usage: scripts/package.sh nodejs, then node bench/terrain-rounds.mjs [PKG_DIR]
+// Usage: scripts/package.sh nodejs, then node benches/node/terrain-rounds.mjs [PKG_DIR]
 //   (PKG_DIR: a package built by scripts/package.sh nodejs; default pkg/nodejs).
 import { createRequire } from 'node:module';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const require = createRequire(import.meta.url);
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const pkg = resolve(process.argv[2] || join(root, 'pkg', 'nodejs'));
 const { Planner } = require(join(pkg, 'jpiaco.js'));
 

@@ -1,12 +1,12 @@
 // Turns the benchmark's JSON (bench-out/native.json, node.json, page.json) into the tables
 // of bench-out/report.md and the plot docs/bench/colony-cost.svg.
-// Usage: node bench/report.mjs
+// Usage: node benches/node/report.mjs
 import { readFileSync, writeFileSync, mkdirSync, existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { cpus } from 'node:os';
 
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const load = (f) => JSON.parse(readFileSync(join(root, 'bench-out', f), 'utf8'));
 const native = load('native.json');
 const node = load('node.json');

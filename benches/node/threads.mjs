@@ -1,13 +1,13 @@
 // Times `jpiaco compare` (classic20, 20 seeds, every row of Table 2) on one thread and on
 // every core: the speedup of spreading runs over the cores with rayon.
-// Usage: node bench/threads.mjs [OUT.json]   (after cargo build --release)
+// Usage: node benches/node/threads.mjs [OUT.json]   (after cargo build --release)
 import { spawnSync } from 'node:child_process';
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { cpus } from 'node:os';
 
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const out = process.argv[2] || join(root, 'bench-out', 'threads.json');
 const bin = join(root, 'target', 'release', 'jpiaco');
 const args = ['compare', join(root, 'maps', 'classic20.txt'), '--from', '0,0', '--to', '19,19', '--seeds', '20', '--json'];

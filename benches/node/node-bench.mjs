@@ -1,7 +1,7 @@
 // The Node half of scripts/bench.sh: in one process, our JPS in WebAssembly and
 // PathFinding.js 0.4.18 (JumpPointFinder, AStarFinder, DiagonalMovement.OnlyWhenNoObstacles)
 // on the same queries; and the colony in wasm on the same runs the native bench times.
-// Usage: node bench/node-bench.mjs OUT.json [--quick] [--exact-only]
+// Usage: node benches/node/node-bench.mjs OUT.json [--quick] [--exact-only]
 // --exact-only: our exact searches alone (jps, jps2, astar per query; jpsplus per findPath
 // call, which builds the JPS+ table for that call), without PathFinding.js or the colony.
 import { createRequire } from 'node:module';
@@ -11,7 +11,7 @@ import { fileURLToPath } from 'node:url';
 
 const require = createRequire(import.meta.url);
 const here = dirname(fileURLToPath(import.meta.url));
-const root = join(here, '..');
+const root = join(here, '..', '..');
 const wasm = require(join(root, 'target', 'pkg-node', 'jpiaco.js'));
 const out = process.argv[2] || join(root, 'bench-out', 'node.json');
 const quick = process.argv.includes('--quick');

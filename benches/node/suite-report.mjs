@@ -1,14 +1,14 @@
 // Turns `jpiaco suite --json` output (docs/suite/suite.json) into docs/colony-quality.md's suite table
 // (between the markers <!-- suite:begin --> and <!-- suite:end -->) and the plot
 // docs/suite/suite.svg (mean best / optimum and final arrival against map side).
-// Usage: node bench/suite-report.mjs [docs/suite/suite.json ...]
+// Usage: node benches/node/suite-report.mjs [docs/suite/suite.json ...]
 // Several files (runs of the same build split by --sides, e.g. the 512 rows apart) are one
 // suite: their rows in the order given; their seeds and iterations must agree.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const srcs = process.argv.length > 2 ? process.argv.slice(2) : [join(root, 'docs', 'suite', 'suite.json')];
 const parts = srcs.map((p) => JSON.parse(readFileSync(p, 'utf8')));
 for (const p of parts) {
