@@ -15,7 +15,7 @@ what="${1:-all}"
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 
 log() { printf '[setup] %s\n' "$*" >&2; }
-# timed NAME CMD...: runs CMD and logs how long the step took (the README's setup figures).
+# timed NAME CMD...: runs CMD and logs how long the step took (the setup figures of docs/bench/performance.md).
 timed() {
   local name="$1" t0; shift; t0=$(date +%s)
   "$@"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The one command that runs every test; it installs what is missing first.
-#   0. docs:    README.md at most 300 lines, every link in it and in docs/ resolves;
+#   0. docs:    README.md at most 300 lines, every link in it and in docs/ resolves, every
+#               file path and Rust module path named in the docs and comments exists;
 #      modules: no import cycle between the library's modules or its layers (folders)
 #   1. native:  cargo test --release (unit, property, CLI, determinism fixture, doc examples),
 #               cargo doc with warnings as errors, cargo clippy with warnings as errors
@@ -14,7 +15,7 @@ cd "$(dirname "$0")/.."
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 scripts/setup.sh all
 
-echo "== docs: README length and every link of README.md and docs/ (scripts/check-docs.mjs)"
+echo "== docs: README length, links, and the paths the docs and comments name (scripts/check-docs.mjs)"
 node scripts/check-docs.mjs
 
 echo "== modules: no import cycle in src/ (scripts/check-modules.mjs)"

@@ -1,5 +1,7 @@
-//! The command line's shape: the clap types of `jpiaco` and its subcommands, their flags'
-//! bounds and value parsers.
+//! The command line's shape: the clap types of `jpiaco` and its subcommands.
+//!
+//! With them the bounds of the flags that set how much work a command does, and the value
+//! parsers of the flags clap cannot parse alone.
 
 use std::ops::RangeInclusive;
 use std::sync::OnceLock;

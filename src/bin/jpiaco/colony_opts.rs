@@ -1,5 +1,6 @@
-//! The colony options of `path`, `compare` and `suite`, built at run time from the
-//! parameter table `jpiaco::colony::params::PARAMS`: one flag per parameter, its
+//! The colony options of `path`, `compare` and `suite`, built from the parameter table.
+//!
+//! Built at run time from `jpiaco::colony::params::PARAMS`: one flag per parameter, its
 //! default and allowed range read from there, so the CLI cannot drift from the library.
 
 use clap::builder::{PossibleValue, PossibleValuesParser, StringValueParser, TypedValueParser};

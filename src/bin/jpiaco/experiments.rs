@@ -1,6 +1,7 @@
-//! The experiments over seeds: `compare` (the comparison's rows on one map), `dynamic` (a
-//! change script on both colonies) and `suite` (the quality suite, its ablation, its shards
-//! and their merge).
+//! The experiments over seeds: `compare`, `dynamic` and `suite`.
+//!
+//! `compare` runs the comparison's rows on one map, `dynamic` a change script on both
+//! colonies, `suite` the quality suite, its ablation, its shards and their merge.
 
 use jpiaco::colony::{preset_variants, Variant, CUSTOM};
 use jpiaco::experiment::dynamic;

@@ -1,5 +1,7 @@
-//! `jpiaco lesson check`: every step of a lesson file run natively over seeds, each claim's
-//! rate, exit 1 when one holds on fewer than `PASS_SHARE` of them.
+//! `jpiaco lesson check`: a lesson file's claims decided natively over seeds.
+//!
+//! Every step runs on each seed and each claim's rate is printed; exit 1 when one holds on
+//! fewer than `PASS_SHARE` of them.
 
 use std::fmt::Write as _;
 use std::ops::RangeInclusive;

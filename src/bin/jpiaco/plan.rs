@@ -1,5 +1,7 @@
-//! The map commands: `scen` (a .scen's rows by the exact searches), `path` (one path by
-//! any planner), `gen` (a generated map) and `queries` (a .scen of random pairs).
+//! The map commands: `scen`, `path`, `gen` and `queries`.
+//!
+//! `scen` runs a .scen's rows with the exact searches, `path` plans one path with any
+//! planner, `gen` writes a generated map and `queries` a .scen of random pairs.
 
 use jpiaco::experiment::random_scenarios;
 use jpiaco::experiment::ScenarioRun;

@@ -1,5 +1,6 @@
-//! What the subcommands print: the `--json` documents (serde types whose field names are
-//! the CLI's output format) and the text tables.
+//! What the subcommands print: the `--json` documents and the text tables.
+//!
+//! The documents are serde types whose field names are the CLI's output format.
 
 use std::fmt::Write as _;
 

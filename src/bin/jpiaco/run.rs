@@ -1,5 +1,7 @@
-//! The page's run from the command line: `run` (both colonies side by side, written as a
-//! run report) and `replay` (a run report run again and checked).
+//! The page's run from the command line: `run` writes a run report, `replay` checks one.
+//!
+//! `run` runs both colonies side by side as the page does; `replay` runs a report again
+//! from its first state and says whether every iteration came out the same.
 
 use jpiaco::formats::script::parse_events;
 use jpiaco::session::report::{RunReport, MAX_REPORT_BYTES};

@@ -1,6 +1,8 @@
-//! The quality suite on many machines: the shard file `jpiaco suite --shard K/N` prints
-//! (one shard's rows, with everything a merge must check) and `jpiaco suite merge`, which
-//! puts the shards back together into the rows of one whole run.
+//! The quality suite on many machines: the shard files and their merge.
+//!
+//! `jpiaco suite --shard K/N` prints a shard file (one shard's rows, with everything a merge
+//! must check) and `jpiaco suite merge` puts the shards back together into the rows of one
+//! whole run.
 //!
 //! A shard file carries each row's results in full (every field the table, the JSON and
 //! the ablation's summaries read; not the per-iteration curves, which neither prints), so
