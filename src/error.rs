@@ -103,7 +103,7 @@ pub enum Error {
         /// Goal cell index.
         goal: u32,
     },
-    /// A run report that cannot be read (`runreport`).
+    /// A run report that cannot be read ([`crate::session::report`]).
     Report {
         /// The 1-based line of malformed JSON, where there is one.
         line: Option<usize>,

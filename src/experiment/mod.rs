@@ -7,5 +7,8 @@ pub mod lesson;
 pub mod scen;
 pub mod suite;
 
-pub use compare::*;
-pub use scen::*;
+pub use compare::{
+    ablation_variants, compare, compare_with_threads, default_threads, run_parallel,
+    suite_variants, table2_variants, Ablation, CompareJson, CompareReport, CompareRow, Timings,
+};
+pub use scen::{random_scenarios, reference_rows, ScenSummary, ScenarioRun};

@@ -16,8 +16,8 @@ pub enum Boards {
     Comparison,
     /// One board of the comparison, `0` the classic colony and `1` JPIACO, named and run as
     /// there: the page steps each board in a worker of its own, and the boards' reports put
-    /// side by side ([`RunReport::merge`](crate::session::report::RunReport::merge)) are the comparison's. Made by
-    /// [`Boards::of_comparison`].
+    /// side by side ([`RunReport::merge`](crate::session::report::RunReport::merge)) are
+    /// the comparison's. Made by [`Boards::of_comparison`].
     OfComparison(u8),
     /// Switch presets side by side (the page's variants view), and perhaps the custom
     /// variant (the parameters as set, [`CUSTOM`]): one board per variant of the set, in

@@ -40,7 +40,8 @@ pub struct EditRecord {
     /// The optimal length on the changed map.
     pub optimal: f64,
     /// Per board: iterations after the change until its best was within
-    /// [`RECOVERY_FACTOR`](crate::session::RECOVERY_FACTOR) of `optimal` (`None`: not yet, or not before the next change).
+    /// [`RECOVERY_FACTOR`](crate::session::RECOVERY_FACTOR) of `optimal` (`None`: not yet,
+    /// or not before the next change).
     pub recovery: Vec<Option<u32>>,
     /// Cells the change freed (indices).
     pub freed: Vec<u32>,
@@ -458,9 +459,9 @@ impl Session {
         Ok(self.searcher.jps(&self.grid, s, g, self.params.rule))
     }
 
-    /// The optimal path on the current map, start and goal, under the current rule, by
-    /// the session's exact search (`SESSION_EXACT`: JPS+; its table is built at the first call after a new map or
-    /// rule, and kept in step with every painted cell after that).
+    /// The optimal path on the current map, start and goal, under the current rule, by the
+    /// session's exact search (`SESSION_EXACT`: JPS+; its table is built at the first call
+    /// after a new map or rule, and kept in step with every painted cell after that).
     pub fn exact(&mut self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
         let rule = self.params.rule;
