@@ -1,5 +1,7 @@
-//! What the CLI measures: exact search over scenarios, the colony comparison (the paper's
-//! Table 2), change scripts over seeds, the quality suite, and a lesson's claims.
+//! What the CLI measures: scenarios, Table 2, change scripts, the suite and lessons.
+//!
+//! Exact search over scenarios, the colony comparison (the paper's Table 2), change
+//! scripts over seeds, the quality suite, and a lesson's claims.
 
 pub mod compare;
 pub mod dynamic;

@@ -1,5 +1,7 @@
-//! Which colonies a session runs: one board, the comparison, one of its boards, or
-//! switch presets side by side.
+//! Which colonies a session runs ([`Boards`]).
+//!
+//! One board, the comparison, one board of the comparison, or switch presets side by
+//! side.
 
 use crate::colony::params::Params;
 #[cfg(doc)]

@@ -1,5 +1,7 @@
-//! An editing session (map, endpoints, parameters, boards, the run), the run report it
-//! writes and reproduces, and the page's map presets.
+//! The editing session, its run, the run reports it writes and reproduces, and presets.
+//!
+//! A session holds a map, endpoints, parameters, boards and the run on them; it writes
+//! run reports and reproduces them, and loads the page's map presets.
 
 mod boards;
 pub mod presets;

@@ -1,5 +1,6 @@
-//! Loading the page's map presets ([`crate::grid::presets`]) into a session, the way the
-//! page's preset menu loads them.
+//! Loading the page's map presets into a session, as the page's preset menu does.
+//!
+//! The presets themselves are [`crate::grid::presets`].
 
 use crate::error::Error;
 use crate::grid::generate;

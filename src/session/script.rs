@@ -1,5 +1,7 @@
-//! Change scripts on a session: each event taken before the iteration it names, as a
-//! painter would make it, and the run stepped between them.
+//! Change scripts run on a session, event by event, as a painter would make them.
+//!
+//! Each event is taken before the iteration it names, and the run is stepped between
+//! them.
 
 use std::fmt;
 

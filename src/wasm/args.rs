@@ -1,5 +1,7 @@
-//! The argument checks: each JavaScript value taken by type and range, or an `Error`
-//! naming the argument and what is allowed (thrown, so nothing changes).
+//! The argument checks: each JavaScript value taken by type and range, or refused.
+//!
+//! A refusal is an `Error` naming the argument and what is allowed (thrown, so nothing
+//! changes).
 
 use wasm_bindgen::prelude::*;
 

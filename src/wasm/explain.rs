@@ -1,5 +1,6 @@
-//! The explain panel: the last iteration's ants replayed move by move, and the choice rule
-//! with its values.
+//! The explain panel: the last iteration's ants replayed move by move, and their rule.
+//!
+//! The choice rule comes with its values.
 
 use js_sys::Object;
 use wasm_bindgen::prelude::*;

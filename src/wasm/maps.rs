@@ -1,5 +1,7 @@
-//! The map and its endpoints: making a planner, loading maps and links, painting cells
-//! and moving start and goal.
+//! The map and its endpoints: new planners, loaded maps and links, painting, endpoints.
+//!
+//! Making a planner, loading maps and share links, painting cells and moving start and
+//! goal.
 
 use js_sys::Array;
 use wasm_bindgen::prelude::*;

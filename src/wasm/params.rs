@@ -1,5 +1,7 @@
-//! Parameters and boards: setting and describing the colonies' parameters and switch
-//! presets, and choosing the boards a planner runs.
+//! Parameters and boards: the colonies' parameters and presets, and the boards run.
+//!
+//! Setting and describing parameters and switch presets, and choosing the boards a
+//! planner runs.
 
 use js_sys::{Array, Object};
 use wasm_bindgen::prelude::*;

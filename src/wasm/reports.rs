@@ -1,5 +1,7 @@
-//! Run reports, tables and lessons: a run's report written, opened, merged and split, the
-//! boards' Table 2, and a lesson's claims decided on a run.
+//! Run reports, the boards' Table 2 and lessons' verdicts, as the page asks for them.
+//!
+//! A run's report written, opened, merged and split; the boards' Table 2; a lesson's
+//! claims decided on a run.
 
 use js_sys::{Array, Object};
 use wasm_bindgen::prelude::*;

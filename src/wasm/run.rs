@@ -1,5 +1,7 @@
-//! The run: starting and ending it, stepping the boards (whole rounds or against a time
-//! budget), handing it edits and change scripts, and what it has reached.
+//! The run: started, stepped, handed edits and change scripts, and ended.
+//!
+//! The boards step in whole rounds or against a time budget; the run says what it has
+//! reached.
 
 use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::prelude::*;

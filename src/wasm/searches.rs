@@ -1,5 +1,7 @@
-//! Exact searches on the planner's map: JPS, the session's optimum, A*, the fewest turns,
-//! a query between any two cells, and a path's smoothed form.
+//! Exact searches on the planner's map, queries between any two cells, and smoothing.
+//!
+//! JPS, the session's optimum, A*, the fewest turns, a query between any two cells, and
+//! a path's smoothed form.
 
 use js_sys::{Object, Uint32Array};
 use wasm_bindgen::prelude::*;

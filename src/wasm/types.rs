@@ -1,5 +1,7 @@
-//! The TypeScript declarations of the objects the API takes and returns, added to the
-//! package's `.d.ts` (`tests/ts` type-checks an example against them).
+//! The TypeScript declarations of the objects the API takes and returns.
+//!
+//! They are added to the package's `.d.ts` (`tests/ts` type-checks an example against
+//! them).
 
 use wasm_bindgen::prelude::*;
 

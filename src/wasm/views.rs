@@ -1,5 +1,7 @@
-//! The drawing views: typed-array views into wasm memory of the map's cells and costs, a
-//! board's pheromone, best path and seeded cells, and the last iteration's ants.
+//! The drawing views: typed arrays over wasm memory of the map, pheromone, paths, ants.
+//!
+//! The map's cells and costs, a board's pheromone, best path and seeded cells, and the
+//! last iteration's ants.
 
 use js_sys::{Float32Array, Object, Uint32Array, Uint8Array};
 use wasm_bindgen::prelude::*;
