@@ -1,5 +1,7 @@
-//! What the CLI measures: exact search over scenarios, the colony comparison (the paper's
-//! Table 2), change scripts over seeds, the quality suite, and a lesson's claims.
+//! What the CLI measures: scenarios, Table 2, change scripts, the suite and lessons.
+//!
+//! Exact search over scenarios, the colony comparison (the paper's Table 2), change
+//! scripts over seeds, the quality suite, and a lesson's claims.
 
 pub mod compare;
 pub mod dynamic;
@@ -7,5 +9,8 @@ pub mod lesson;
 pub mod scen;
 pub mod suite;
 
-pub use compare::*;
-pub use scen::*;
+pub use compare::{
+    ablation_variants, compare, compare_with_threads, default_threads, run_parallel,
+    suite_variants, table2_variants, Ablation, CompareJson, CompareReport, CompareRow, Timings,
+};
+pub use scen::{random_scenarios, reference_rows, ScenSummary, ScenarioRun};
