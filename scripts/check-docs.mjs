@@ -18,8 +18,6 @@
 //     must appear as a word in the last module's file (which covers `pub use` re-exports);
 //     what follows an item (a method, a variant, a field) is not checked. An item re-exported
 //     by `pub use x::*;` is looked for in module x too.
-// A miss listed in PENDING (a stale reference in a file another branch owns) is printed but
-// does not fail; a PENDING entry that matches nothing fails, so the list cannot go stale.
 import { readFileSync, readdirSync, existsSync, statSync } from 'node:fs';
 import { basename, dirname, join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -225,29 +223,15 @@ for (const file of walk(src, (p) => p.endsWith('.rs'))) {
   });
 }
 
-// Stale references in files another branch owns: printed, not failed on, until fixed there.
-// Each is { file, names }: a miss in that file naming exactly that.
-const PENDING = [
-  // src/wasm/ (another branch): the run report module is session::report now.
-  { file: 'src/wasm/mod.rs', names: 'runreport::MAX_REPORT_BYTES' },
-];
-const isPending = (miss, p) => miss.startsWith(`${p.file}:`) && miss.includes(`: names ${p.names}: `);
-const pending = misses.filter((m) => PENDING.some((p) => isPending(m, p)));
-for (const p of PENDING) {
-  if (!misses.some((m) => isPending(m, p))) {
-    misses.push(`PENDING entry ${p.file} / ${p.names} matches nothing: it was fixed, remove it`);
-  }
-}
-const failing = misses.filter((m) => !pending.includes(m));
+const failing = misses;
 
 const readmeLines = readFileSync(join(root, 'README.md'), 'utf8').split('\n').length - 1;
 if (readmeLines > MAX_README_LINES) {
   failing.push(`README.md: ${readmeLines} lines, at most ${MAX_README_LINES}`);
 }
-for (const m of pending) console.error(`pending (owned by another branch): ${m}`);
 for (const m of failing) console.error(m);
 console.log(
   `docs: ${files.length} files, README ${readmeLines} lines, ${pathsSeen} paths and ` +
-    `${modulePathsSeen} module paths named, ${failing.length} misses, ${pending.length} pending`,
+    `${modulePathsSeen} module paths named, ${failing.length} misses`,
 );
 process.exit(failing.length ? 1 : 0);

@@ -21,7 +21,7 @@ impl Planner {
     }
 
     /// The optimum the page shows: the session's exact search under the current rule
-    /// (`session::SESSION_EXACT`: JPS+, its jump table kept up to date cell by cell while
+    /// (`session::state::SESSION_EXACT`: JPS+, its jump table kept up to date cell by cell while
     /// the map is painted; the four-connected JPS under `4`; A* under `one` and on a map
     /// with costs, where JPS is not defined), in the form of `jps()` plus `algo`, the name
     /// of the search that ran.
