@@ -1,10 +1,14 @@
-//! The grid: free and blocked cells, the eight moves and the movement rule.
+//! The grid's cells and moves: free, blocked and costly cells, the eight moves, distances.
 //!
 //! Cells are stored row-major, `i = y * W + x`, (0,0) top-left, `y` downwards (MovingAI).
-//! Users see the paper's 1-based number `n = i + 1`.
+//! Users see the paper's 1-based number `n = i + 1`. The movement rule is
+//! [`crate::grid::rule`]'s, the bit-packed copies the jump searches scan in `bits.rs`.
 
 use crate::error::Error;
-use std::fmt;
+use crate::grid::bits::{
+    nb_free, nb_narrow, stop_slot, BitLines, Neighbourhood, NO_GOAL, STOP_SLOTS,
+};
+use crate::grid::rule::Rule;
 
 /// Largest side accepted for a map, so that a hostile file is refused with an error
 /// instead of exhausting memory.
@@ -24,7 +28,8 @@ pub const DY: [i32; 8] = [0, 1, 1, 1, 0, -1, -1, -1];
 #[inline]
 pub fn dir_of(dx: i32, dy: i32) -> Option<u8> {
     // A table lookup: the path builder asks once per waypoint, and a search over the
-    // eight directions mispredicted its exit each time (`perf` on maze512).
+    // eight directions would mispredict its exit each time (docs/bench/performance.md,
+    // "What makes the searches fast").
     if !(-1..=1).contains(&dx) || !(-1..=1).contains(&dy) {
         return None;
     }
@@ -69,112 +74,6 @@ pub fn step_cost(d: u8) -> f64 {
     }
 }
 
-/// The movement rule shared by every algorithm: which of the eight moves a cell allows.
-/// A straight move needs its target free under every rule; the rules differ in diagonals,
-/// by the two orthogonal cells beside the diagonal (the corner it passes).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Rule {
-    /// A diagonal step needs both orthogonal cells beside it free (no corner cutting).
-    #[default]
-    Strict,
-    /// A diagonal step needs only its target free.
-    Cut,
-    /// Four-connected: no diagonal steps at all.
-    Four,
-    /// A diagonal step needs at least one of the two cells beside it free: it may pass one
-    /// blocked corner, not squeeze between two (PathFinding.js' `IfAtMostOneObstacle`).
-    One,
-}
-
-impl Rule {
-    /// Every rule, in the order the CLI and the page list them (their declaration order,
-    /// so [`Rule::index`] is the discriminant).
-    pub const ALL: [Rule; 4] = [Rule::Strict, Rule::Cut, Rule::Four, Rule::One];
-
-    /// `Strict` for true, `Cut` for false: the rule of code compiled for one of them.
-    pub const fn of_strict(strict: bool) -> Rule {
-        if strict {
-            Rule::Strict
-        } else {
-            Rule::Cut
-        }
-    }
-
-    /// For the jump point searches (JPS, JPS2, JPS+, JPS2+), defined for 8-connected
-    /// uniform grids with or without corner cutting: `Some(true)` under `strict`,
-    /// `Some(false)` under `cut`, `None` under a rule they are not defined for (the exact
-    /// search there is A*: [`crate::search::Exact::under`]).
-    pub const fn jump_strict(self) -> Option<bool> {
-        match self {
-            Rule::Strict => Some(true),
-            Rule::Cut => Some(false),
-            Rule::Four | Rule::One => None,
-        }
-    }
-
-    /// Whether a diagonal step with a free target may be taken when the two orthogonal
-    /// cells beside it are free (`a`, `b`) or blocked.
-    #[inline(always)]
-    pub const fn diagonal_ok(self, a: bool, b: bool) -> bool {
-        match self {
-            Rule::Strict => a && b,
-            Rule::Cut => true,
-            Rule::Four => false,
-            Rule::One => a || b,
-        }
-    }
-
-    /// Whether every move `other` allows, this rule allows too (so this rule's distances
-    /// are lower bounds of `other`'s): `cut` over `one` over `strict` over `4`.
-    pub const fn allows_all_of(self, other: Rule) -> bool {
-        self.reach() >= other.reach()
-    }
-
-    /// The rules ordered by the moves they allow (each allows all of the ones below).
-    const fn reach(self) -> u8 {
-        match self {
-            Rule::Four => 0,
-            Rule::Strict => 1,
-            Rule::One => 2,
-            Rule::Cut => 3,
-        }
-    }
-
-    /// The rules' names in the CLI, share links and the page, in the order of [`Rule::ALL`].
-    pub const NAMES: [&'static str; 4] = ["strict", "cut", "4", "one"];
-
-    /// The rule's name in the CLI, share links and the page.
-    pub fn name(self) -> &'static str {
-        Rule::NAMES[self.index()]
-    }
-
-    /// What the rule allows, in words.
-    pub fn summary(self) -> &'static str {
-        match self {
-            Rule::Strict => "diagonals only past two free corners (no corner cutting)",
-            Rule::Cut => "diagonals past any corner (corner cutting)",
-            Rule::Four => "no diagonals (four-connected)",
-            Rule::One => "diagonals past at most one blocked corner",
-        }
-    }
-
-    /// Reads a name written by [`Rule::name`]; the error says which names are accepted.
-    pub fn parse(s: &str) -> Result<Rule, String> {
-        crate::error::parse_named("rule", &Rule::ALL, Rule::name, s)
-    }
-
-    /// The rule's index in [`Rule::ALL`] (its declaration order), for tables kept per rule.
-    pub const fn index(self) -> usize {
-        self as usize
-    }
-}
-
-impl fmt::Display for Rule {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
 /// A rectangular map of free (0) and blocked (1) cells.
 ///
 /// Beside the cells it keeps two bit-packed copies, by rows and by columns, each with a
@@ -188,7 +87,8 @@ pub struct Grid {
     height: u32,
     /// `2^RECIPROCAL_SHIFT / width`, rounded up: [`Grid::coords`] divides by the width
     /// with a multiply and a shift instead of a division, which the searches do once per
-    /// node they expand and the path builder once per waypoint (`perf` on maze512).
+    /// node they expand and the path builder once per waypoint (docs/bench/performance.md,
+    /// "What makes the searches fast").
     width_reciprocal: u64,
     cells: Vec<u8>,
     rows: BitLines,
@@ -221,57 +121,9 @@ const _: () = assert!(
     "coords' reciprocal must stay exact"
 );
 
-/// One stop table per diagonal rule and scan direction (towards higher or lower bits).
-const STOP_SLOTS: usize = 4;
-
-/// The `goal` of a [`BitLines::scan`] with no goal on its line.
-pub const NO_GOAL: usize = usize::MAX;
-
-/// Bits per word of a bit line.
-const WORD_BITS: usize = 64;
-
-/// The stop table of a scan under `strict` (or `cut`) towards higher bits (`forward`).
-#[inline]
-fn stop_slot(strict: bool, forward: bool) -> usize {
-    (strict as usize) << 1 | forward as usize
-}
-
-/// The 3x3 neighbourhood of a cell, 1 = blocked (outside the map counts as blocked): the
-/// cell at offset (dx, dy) is bit `3 * (dy + 1) + (dx + 1)`. The searches look up their
-/// moves and pruned successors by this pattern in tables of [`NEIGHBOURHOODS`] entries.
-pub type Neighbourhood = usize;
-
-/// Number of distinct [`Neighbourhood`] patterns.
-pub const NEIGHBOURHOODS: usize = 1 << 9;
-
-/// Cells on a side of a neighbourhood.
-const NEIGHBOURHOOD_SIDE: usize = 3;
-
-/// The free neighbours (of eight) of a cell with neighbourhood `nb`.
-#[inline(always)]
-pub fn nb_free_count(nb: Neighbourhood) -> u32 {
-    const CENTRE: Neighbourhood = 1 << 4;
-    // Nine bits with the centre's set: the blocked neighbours and the centre.
-    9 - (nb | CENTRE).count_ones()
-}
-
-/// Whether a cell with neighbourhood `nb` has at most four free neighbours, as every cell
-/// of a maze of corridors one cell wide has at most but the odd junction (and so do the
-/// corners of rooms, or cells among dense walls).
-#[inline(always)]
-pub fn nb_narrow(nb: Neighbourhood) -> bool {
-    nb_free_count(nb) <= 4
-}
-
-/// Whether the neighbour at offset (dx, dy) is free in pattern `nb`.
-#[inline]
-pub fn nb_free(nb: Neighbourhood, dx: i32, dy: i32) -> bool {
-    nb >> (NEIGHBOURHOOD_SIDE as i32 * (dy + 1) + dx + 1) & 1 == 0
-}
-
 /// The directions one may step in from a cell with neighbourhood `nb` under `rule`, as a
 /// bit mask over the direction indices of [`DX`] and [`DY`].
-pub fn nb_moves(nb: Neighbourhood, rule: Rule) -> u8 {
+pub(crate) fn nb_moves(nb: Neighbourhood, rule: Rule) -> u8 {
     let mut m = 0;
     for d in 0..8u8 {
         let (dx, dy) = (DX[d as usize], DY[d as usize]);
@@ -282,223 +134,6 @@ pub fn nb_moves(nb: Neighbourhood, rule: Rule) -> u8 {
         }
     }
     m
-}
-
-/// Lines of bits (1 = blocked) with a blocked border: line `l` holds cells `-1..=n` of one
-/// row (or column) of the map at bits `0..=n+1`; lines `0` and `count-1` are the border.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct BitLines {
-    words: usize,
-    data: Vec<u64>,
-}
-
-impl BitLines {
-    fn new(lines: usize, bits: usize) -> BitLines {
-        let mut b = BitLines::zeros(lines, bits);
-        for l in 0..lines {
-            for i in 0..b.words * WORD_BITS {
-                let border = l == 0 || l == lines - 1 || i == 0 || i >= bits - 1;
-                if border {
-                    b.set(l, i, true);
-                }
-            }
-        }
-        b
-    }
-
-    fn zeros(lines: usize, bits: usize) -> BitLines {
-        let words = bits.div_ceil(WORD_BITS);
-        BitLines {
-            words,
-            data: vec![0; lines * words],
-        }
-    }
-
-    fn lines(&self) -> usize {
-        self.data.len() / self.words
-    }
-
-    #[inline]
-    fn set(&mut self, line: usize, bit: usize, v: bool) {
-        let w = &mut self.data[line * self.words + bit / WORD_BITS];
-        if v {
-            *w |= 1 << (bit % WORD_BITS);
-        } else {
-            *w &= !(1 << (bit % WORD_BITS));
-        }
-    }
-
-    #[inline]
-    fn word(&self, line: usize, k: usize) -> u64 {
-        self.data[line * self.words + k]
-    }
-
-    /// Whether bit `b` of line `l` is set (the cell is blocked).
-    #[inline]
-    pub fn get(&self, l: usize, b: usize) -> bool {
-        self.word(l, b / WORD_BITS) >> (b % WORD_BITS) & 1 == 1
-    }
-
-    /// Bits `b..b + 3` of line `l` as the low three bits.
-    #[inline]
-    fn bits3(&self, l: usize, b: usize) -> usize {
-        let (k, o) = (b / WORD_BITS, b % WORD_BITS);
-        let mut v = self.word(l, k) >> o;
-        if o + 3 > WORD_BITS {
-            v |= self.word(l, k + 1) << (WORD_BITS - o);
-        }
-        (v & 0b111) as usize
-    }
-
-    /// Bits `b..b + 3` of lines `l`, `l + 1` and `l + 2`, three bits a line from the low
-    /// end: one slice bounds test for the three word reads.
-    #[inline(always)]
-    fn bits3x3(&self, l: usize, b: usize) -> usize {
-        let (k, o) = (b / WORD_BITS, b % WORD_BITS);
-        if o + NEIGHBOURHOOD_SIDE > WORD_BITS {
-            return self.bits3x3_straddling(l, b);
-        }
-        let n = self.words;
-        let i = l * n + k;
-        let d = &self.data[i..=i + 2 * n];
-        let mask = (1 << NEIGHBOURHOOD_SIDE) - 1;
-        let line = |w: u64| ((w >> o) & mask) as usize;
-        line(d[0]) | line(d[n]) << NEIGHBOURHOOD_SIDE | line(d[2 * n]) << (2 * NEIGHBOURHOOD_SIDE)
-    }
-
-    /// [`BitLines::bits3x3`] where the three bits straddle two words (one column in 64).
-    #[cold]
-    fn bits3x3_straddling(&self, l: usize, b: usize) -> usize {
-        self.bits3(l, b)
-            | self.bits3(l + 1, b) << NEIGHBOURHOOD_SIDE
-            | self.bits3(l + 2, b) << (2 * NEIGHBOURHOOD_SIDE)
-    }
-
-    /// Word `k` of the stops of line `l` for a scan towards higher bits (`forward`) or
-    /// lower ones: the cells that are blocked or, entered by that scan, have a forced
-    /// neighbour in the side lines `l - 1` and `l + 1` under the rule.
-    fn stop_word(&self, l: usize, k: usize, forward: bool, strict: bool) -> u64 {
-        let n = self.words;
-        // The side line shifted by one: bit i holds the side cell one step behind (forward)
-        // or ahead of cell i.
-        let shifted = |line: usize, towards_high: bool| -> u64 {
-            let w = self.word(line, k);
-            if towards_high {
-                let carry = if k > 0 {
-                    self.word(line, k - 1) >> (WORD_BITS - 1)
-                } else {
-                    1
-                };
-                (w << 1) | carry
-            } else {
-                let carry = if k + 1 < n {
-                    self.word(line, k + 1) << (WORD_BITS - 1)
-                } else {
-                    1 << (WORD_BITS - 1)
-                };
-                (w >> 1) | carry
-            }
-        };
-        let wall = self.word(l, k);
-        let mut forced = 0;
-        for side in [l - 1, l + 1] {
-            let s = self.word(side, k);
-            forced |= if strict {
-                // Side cell free, the one behind it (against the move) blocked.
-                !s & shifted(side, forward)
-            } else {
-                // Side cell blocked, the one ahead of it free.
-                s & !shifted(side, !forward)
-            };
-        }
-        wall | forced
-    }
-
-    /// Scans `stops` (a stop table of these lines) on line `l` from bit `b` (exclusive)
-    /// towards higher bits (`FORWARD`) or lower ones, for the first stop or `goal`
-    /// ([`NO_GOAL`] for none). Returns its bit and whether it is blocked.
-    #[inline(always)]
-    pub fn scan<const FORWARD: bool>(
-        &self,
-        stops: &BitLines,
-        l: usize,
-        b: usize,
-        goal: usize,
-    ) -> (usize, bool) {
-        let base = l * self.words;
-        let pos = if FORWARD {
-            let mut k = (b + 1) / WORD_BITS;
-            let mut hit = stops.data[base + k] & (!0u64 << ((b + 1) % WORD_BITS));
-            while hit == 0 {
-                k += 1;
-                hit = stops.data[base + k];
-            }
-            k * WORD_BITS + hit.trailing_zeros() as usize
-        } else {
-            let mut k = (b - 1) / WORD_BITS;
-            let mut hit = stops.data[base + k] & (!0u64 >> (WORD_BITS - 1 - (b - 1) % WORD_BITS));
-            while hit == 0 {
-                k -= 1;
-                hit = stops.data[base + k];
-            }
-            k * WORD_BITS + WORD_BITS - 1 - hit.leading_zeros() as usize
-        };
-        // The goal is free, so it is reached before any stop past it. NO_GOAL fails both
-        // tests.
-        let before_stop = if FORWARD {
-            goal > b && goal < pos
-        } else {
-            goal < b && goal > pos
-        };
-        if before_stop {
-            (goal, false)
-        } else {
-            (
-                pos,
-                self.data[base + pos / WORD_BITS] >> (pos % WORD_BITS) & 1 == 1,
-            )
-        }
-    }
-
-    /// Recomputes words `ks` of lines `ls` in every stop table.
-    fn refresh_stops(
-        &self,
-        stops: &mut [BitLines; STOP_SLOTS],
-        ls: std::ops::RangeInclusive<usize>,
-        ks: std::ops::RangeInclusive<usize>,
-    ) {
-        for l in ls {
-            for k in ks.clone() {
-                for strict in [false, true] {
-                    for forward in [false, true] {
-                        let w = self.stop_word(l, k, forward, strict);
-                        stops[stop_slot(strict, forward)].data[l * self.words + k] = w;
-                    }
-                }
-            }
-        }
-    }
-
-    /// Every stop table of these lines, from scratch (border lines stay 0: no scan runs on them).
-    fn all_stops(&self) -> [BitLines; STOP_SLOTS] {
-        let lines = self.lines();
-        let mut stops = std::array::from_fn(|_| BitLines {
-            words: self.words,
-            data: vec![0; self.data.len()],
-        });
-        if lines > 2 {
-            self.refresh_stops(&mut stops, 1..=lines - 2, 0..=self.words - 1);
-        }
-        stops
-    }
-
-    /// The stop tables after bit `b` of line `l` changed: the words that read it.
-    fn refresh_stops_near(&self, stops: &mut [BitLines; STOP_SLOTS], l: usize, b: usize) {
-        let k = b / WORD_BITS;
-        let ks = k.saturating_sub(1)..=(k + 1).min(self.words - 1);
-        let ls = l.saturating_sub(1).max(1)..=(l + 1).min(self.lines() - 2);
-        self.refresh_stops(stops, ls, ks);
-    }
 }
 
 impl Grid {
@@ -760,27 +395,17 @@ impl Grid {
         *self = Grid::new(self.width, self.height).expect("same size as before");
     }
 
-    /// The rows as bit lines (line `y + 1`, bit `x + 1`).
-    pub fn row_bits(&self) -> &BitLines {
-        &self.rows
-    }
-
-    /// The columns as bit lines (line `x + 1`, bit `y + 1`).
-    pub fn col_bits(&self) -> &BitLines {
-        &self.cols
-    }
-
     /// The 3x3 neighbourhood of (x, y) as a [`Neighbourhood`] pattern, read from the bit
     /// rows in three word reads. (x, y) must be on the map or on its border ring.
     #[inline]
-    pub fn neighbourhood(&self, x: i32, y: i32) -> Neighbourhood {
+    pub(crate) fn neighbourhood(&self, x: i32, y: i32) -> Neighbourhood {
         self.rows.bits3x3(y as usize, x as usize)
     }
 
     /// Whether (x, y) is blocked, by its bit; (x, y) may be on the blocked border ring
     /// around the map, so the hot loops need no bounds test.
     #[inline]
-    pub fn blocked_or_border(&self, x: i32, y: i32) -> bool {
+    pub(crate) fn blocked_or_border(&self, x: i32, y: i32) -> bool {
         self.rows.get((y + 1) as usize, (x + 1) as usize)
     }
 
@@ -789,7 +414,7 @@ impl Grid {
     /// has a forced neighbour under the rule, and whether it is blocked. `x` may be -1 or
     /// `width` (the border).
     #[inline(always)]
-    pub fn scan_row<const FORWARD: bool>(
+    pub(crate) fn scan_row<const FORWARD: bool>(
         &self,
         y: i32,
         x: i32,
@@ -806,7 +431,7 @@ impl Grid {
 
     /// [`Grid::scan_row`] along column `x`, south (`FORWARD`) or north.
     #[inline(always)]
-    pub fn scan_col<const FORWARD: bool>(
+    pub(crate) fn scan_col<const FORWARD: bool>(
         &self,
         x: i32,
         y: i32,
@@ -1002,85 +627,6 @@ mod tests {
     }
 
     #[test]
-    fn diagonal_rules() {
-        // . #
-        // . .
-        let g = Grid::from_cells(2, 2, vec![0, 1, 0, 0]).unwrap();
-        let se = dir_of(1, 1).unwrap();
-        assert!(!g.can_step(0, 0, se, Rule::Strict));
-        assert!(g.can_step(0, 0, se, Rule::Cut));
-        // Squeezing between two diagonal walls is allowed only under cut.
-        let g = Grid::from_cells(2, 2, vec![0, 1, 1, 0]).unwrap();
-        assert!(g.can_step(0, 0, se, Rule::Cut));
-        assert!(!g.can_step(0, 0, se, Rule::Strict));
-    }
-
-    /// The four rules on the three corners a diagonal can pass (both sides free, one
-    /// blocked, both blocked), and the straight moves they share; the moves of a cell read
-    /// from its neighbourhood agree with `can_step`.
-    #[test]
-    fn every_rule_on_every_corner() {
-        let se = dir_of(1, 1).unwrap();
-        let e = dir_of(1, 0).unwrap();
-        // Cells (1,0) and (0,1) beside the diagonal from (0,0) to (1,1).
-        let corners = [
-            (vec![0, 0, 0, 0], "open"),
-            (vec![0, 1, 0, 0], "one side"),
-            (vec![0, 1, 1, 0], "both sides"),
-        ];
-        let allowed = |rule| match rule {
-            Rule::Strict => [true, false, false],
-            Rule::Cut => [true, true, true],
-            Rule::Four => [false, false, false],
-            Rule::One => [true, true, false],
-        };
-        for rule in Rule::ALL {
-            for (k, (cells, what)) in corners.iter().enumerate() {
-                let g = Grid::from_cells(2, 2, cells.clone()).unwrap();
-                assert_eq!(
-                    g.can_step(0, 0, se, rule),
-                    allowed(rule)[k],
-                    "{rule} past {what}"
-                );
-                let m = nb_moves(g.neighbourhood(0, 0), rule);
-                for d in 0..8u8 {
-                    assert_eq!(
-                        m >> d & 1 == 1,
-                        g.can_step(0, 0, d, rule),
-                        "{rule}, {what}, direction {d}"
-                    );
-                }
-            }
-            let open = Grid::from_cells(2, 2, vec![0, 0, 0, 0]).unwrap();
-            assert!(open.can_step(0, 0, e, rule), "{rule}: a straight step");
-            assert_eq!(Rule::parse(rule.name()), Ok(rule));
-            assert_eq!(Rule::ALL[rule.index()], rule);
-        }
-        assert!(Rule::parse("diag").unwrap_err().contains("\"4\", \"one\""));
-        for (a, b) in [
-            (Rule::Cut, Rule::One),
-            (Rule::One, Rule::Strict),
-            (Rule::Strict, Rule::Four),
-        ] {
-            assert!(a.allows_all_of(b) && !b.allows_all_of(a), "{a} over {b}");
-        }
-    }
-
-    #[test]
-    fn stop_tables_after_edits_equal_a_fresh_build() {
-        let mut rng = crate::rng::Rng::new(3);
-        for (w, h) in [(1, 1), (3, 2), (63, 5), (64, 66), (130, 7)] {
-            let mut g = Grid::new(w, h).unwrap();
-            for _ in 0..400 {
-                let (x, y) = (rng.below(w), rng.below(h));
-                g.set_blocked(x, y, rng.next_f64() < 0.6);
-            }
-            let fresh = Grid::from_cells(w, h, g.cells().to_vec()).unwrap();
-            assert_eq!(g, fresh, "{w}x{h}");
-        }
-    }
-
-    #[test]
     fn a_maze_is_mostly_narrow_and_open_maps_are_not() {
         assert!(crate::grid::generate::maze(41, 41, 1)
             .unwrap()
@@ -1106,26 +652,6 @@ mod tests {
             let f = Grid::from_cells(41, 41, g.cells().to_vec()).unwrap();
             (f.free_cells, f.narrow_cells)
         });
-    }
-
-    #[test]
-    fn neighbourhood_bits_are_the_cells() {
-        let mut rng = crate::rng::Rng::new(4);
-        let (w, h) = (130, 5);
-        let mut g = Grid::new(w, h).unwrap();
-        for _ in 0..300 {
-            g.set_blocked(rng.below(w), rng.below(h), true);
-        }
-        for y in 0..h as i32 {
-            for x in 0..w as i32 {
-                let nb = g.neighbourhood(x, y);
-                for dy in -1..=1 {
-                    for dx in -1..=1 {
-                        assert_eq!(nb_free(nb, dx, dy), g.free(x + dx, y + dy), "({x},{y})");
-                    }
-                }
-            }
-        }
     }
 
     #[test]
