@@ -21,8 +21,9 @@
 //! values keep changing. The result equals [`JumpTable::build`] on the new map.
 
 use crate::grid::{octile, Grid, Rule, DX, DY, SQRT2};
-use crate::search::jps::{in_corridor, successor_table};
+use crate::search::jps::in_corridor;
 use crate::search::searcher::Corners;
+use crate::search::successors::successor_table;
 use crate::search::{prefetch, SearchResult, Searcher};
 
 /// Directions per cell.

@@ -8,8 +8,11 @@ pub mod jps;
 pub mod jps4;
 pub mod jps_plus;
 pub mod landmarks;
+mod open_list;
 pub mod searcher;
 pub mod smooth;
+mod successors;
 
 pub use exact::Exact;
-pub use searcher::*;
+pub(crate) use searcher::{prefetch, Corners, Popped, NO_DIR};
+pub use searcher::{SearchResult, Searcher};
