@@ -9,12 +9,12 @@
 //! - [`error`]: the crate's error, by concern (`kind()`, `field()`), as JavaScript sees it;
 //! - [`rng`]: the seeded random stream, the same natively and in wasm;
 //! - [`grid`]: the map alone:
-//!   [`cells`](grid::cells) (cells, moves, diagonal rules),
+//!   [`cells`](grid::cells) (cells, moves), [`rule`](grid::rule) (diagonal rules),
 //!   [`metrics`](grid::metrics) (path length, turns),
 //!   [`field`](grid::field) (exact distance and turn fields),
 //!   [`generate`](grid::generate) (random, block, room and maze maps);
 //! - [`search`]: the exact searches:
-//!   [`searcher`](search::searcher) (result, open list, reused state),
+//!   [`searcher`](search::searcher) (result, reused state),
 //!   [`astar`](search::astar) (A*, Dijkstra), [`jps`](search::jps) (JPS, JPS2),
 //!   [`jps_plus`](search::jps_plus) (JPS+ tables), [`landmarks`](search::landmarks) (ALT bounds),
 //!   [`fewest_turns`](search::fewest_turns) (the fewest-turn optimum),

@@ -196,8 +196,8 @@ impl Grid {
         n
     }
 
-    /// Whether most free cells are narrow ([`nb_narrow`]), where the searches under `cut`
-    /// expand a node's single successor at once: a maze of corridors one cell wide (where
+    /// Whether most free cells are narrow (at most four free neighbours), where the searches
+    /// under `cut` expand a node's single successor at once: a maze of corridors one cell wide (where
     /// nearly every free cell is), or random walls on about half the cells or more. On
     /// open maps and rooms, and random walls on a quarter of the cells, a small share.
     #[inline]
