@@ -1,5 +1,6 @@
-//! Exact distance fields: the shortest distance from one cell to every other, kept as
-//! step counts (straight, diagonal) so that lengths compare exactly.
+//! Exact distance fields: the shortest distance from one cell to every other.
+//!
+//! Kept as step counts (straight, diagonal) so that lengths compare exactly.
 //!
 //! Why counts: `a + b sqrt(2)` with integers `a, b` is equal for two paths only when both
 //! counts are equal (`sqrt(2)` is irrational), so "this move lies on an optimal path" is an

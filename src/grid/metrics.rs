@@ -1,5 +1,4 @@
-//! Path metrics: length, turns, total and largest turn angle, and a checker
-//! that a path is a legal walk on the grid.
+//! Path metrics (length, turns, turn angles) and a check that a path is a legal walk.
 
 use crate::grid::{dir_of, is_diagonal, turn_units, Grid, Rule, SQRT2};
 

@@ -1,5 +1,7 @@
-//! The map and what is computed from the map alone: cells and moves, the movement rule,
-//! the map as bits, path measures, distance fields, generated maps, the page's map presets.
+//! The map and what is computed from the map alone.
+//!
+//! Cells and moves, the movement rule, the map as bits, path measures, distance fields,
+//! generated maps, the page's map presets.
 
 mod bits;
 pub mod cells;

@@ -1,6 +1,8 @@
-//! The page's map presets, natively: the two map files of `www/maps` (built in) and the
-//! generated kinds, named as the page's preset menu names them, so a lesson's map is the
-//! same map in the browser and in `jpiaco lesson check`. `Session::load_preset` loads one.
+//! The page's map presets, natively.
+//!
+//! The two map files of `www/maps` (built in) and the generated kinds, named as the page's
+//! preset menu names them, so a lesson's map is the same map in the browser and in
+//! `jpiaco lesson check`. `Session::load_preset` loads one.
 
 use crate::error::Error;
 use crate::grid::{generate, Grid};

@@ -1,4 +1,4 @@
-//! The movement rule: which diagonal steps a cell allows (the straight ones need only a free target).
+//! The movement rule: which diagonal steps a cell allows; a straight one needs a free target.
 
 use std::fmt;
 

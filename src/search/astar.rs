@@ -1,5 +1,7 @@
-//! Plain A* with the octile heuristic (Manhattan under `4`): the reference and the baseline
-//! JPS is measured against. Dijkstra is the same search with a zero heuristic.
+//! Plain A* with the octile heuristic (Manhattan under `4`), and Dijkstra.
+//!
+//! A* is the reference and the baseline JPS is measured against. Dijkstra is the same search
+//! with a zero heuristic.
 
 use std::sync::OnceLock;
 

@@ -1,5 +1,4 @@
-//! The exact searches by name: one list that the CLI, the scenario runs, the session and the
-//! JS API's `findPath` all read.
+//! The exact searches by name: the one list the CLI, scenario runs, session and `findPath` read.
 
 use crate::grid::{Grid, Rule};
 use crate::search::jps_plus::JumpTable;

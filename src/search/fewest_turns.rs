@@ -1,5 +1,7 @@
-//! The exact optimal path with the fewest turns: among all shortest paths from start to
-//! goal, one whose number of turns (cells where the heading changes) is least.
+//! The exact optimal path with the fewest turns.
+//!
+//! Among all shortest paths from start to goal, one whose number of turns (cells where the
+//! heading changes) is least.
 //!
 //! Why this way: a move `i -> j` in direction `d` lies on some shortest path exactly when
 //! `g(i) + step(d) + D(j) == g(goal)`, with `g` the distance from start and `D` the

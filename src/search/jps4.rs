@@ -1,5 +1,7 @@
-//! Jump point search on four-connected grids (the `4` rule): A* over jump points with the
-//! Manhattan heuristic, the exact search there in place of the 8-connected JPS family.
+//! Jump point search on four-connected grids (the `4` rule).
+//!
+//! A* over jump points with the Manhattan heuristic, the exact search there in place of the
+//! 8-connected JPS family.
 //!
 //! The canonical paths go straight, and a vertical run turns into a horizontal one only
 //! where that pays: a horizontal jump stops at the goal or at a cell with a forced

@@ -1,5 +1,7 @@
-//! The exact searches: one reusable searcher and open list, A* and Dijkstra, JPS and its
-//! variants, landmark bounds, the fewest-turn optimum, any-angle smoothing.
+//! The exact searches.
+//!
+//! One reusable searcher and open list, A* and Dijkstra, JPS and its variants, landmark
+//! bounds, the fewest-turn optimum, any-angle smoothing.
 
 pub mod astar;
 pub mod exact;

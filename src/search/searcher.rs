@@ -1,7 +1,7 @@
-//! What the exact searches (JPS, A*, Dijkstra) share: their result and the per-cell state
-//! reused across queries, so one query costs its work, not the map size.
+//! What the exact searches share: their result and the per-cell state reused across queries.
 //!
-//! The open list they share is in `open_list.rs`.
+//! JPS, A* and Dijkstra alike, so one query costs its work, not the map size. The open list
+//! they share is in `open_list.rs`.
 
 use crate::grid::metrics::{length_of_counts, path_metrics, turning_points, PathMetrics};
 use crate::grid::{dir_of, free_distance, Grid, Rule, DY};
