@@ -1,5 +1,7 @@
-//! The exact searches: one reusable searcher and open list, A* and Dijkstra, JPS and its
-//! variants, landmark bounds, the fewest-turn optimum, any-angle smoothing.
+//! The exact searches.
+//!
+//! One reusable searcher and open list, A* and Dijkstra, JPS and its variants, landmark
+//! bounds, the fewest-turn optimum, any-angle smoothing.
 
 pub mod astar;
 pub mod exact;
@@ -8,8 +10,11 @@ pub mod jps;
 pub mod jps4;
 pub mod jps_plus;
 pub mod landmarks;
+mod open_list;
 pub mod searcher;
 pub mod smooth;
+mod successors;
 
 pub use exact::Exact;
-pub use searcher::*;
+pub(crate) use searcher::{prefetch, Corners, Popped, NO_DIR};
+pub use searcher::{SearchResult, Searcher};
