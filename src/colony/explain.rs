@@ -34,6 +34,8 @@ use std::fmt::Write as _;
 
 pub use crate::colony::DeadEndCause;
 
+pub use crate::colony::params::Heuristic;
+
 use crate::colony::params::DeadEnd;
 use crate::colony::params::Params;
 use crate::colony::{chance, At, Choice, Factors, Outcome, Watch};
@@ -420,8 +422,7 @@ pub fn notes(params: &Params, entered: bool, candidates: &[Candidate]) -> Vec<St
             ));
         }
     }
-    let detour_turns = params.turn_heuristic && params.detour_heuristic && !params.field_heuristic;
-    if detour_turns
+    if params.heuristic() == Heuristic::DetourTurns
         && entered
         && !candidates.is_empty()
         && candidates
@@ -435,39 +436,6 @@ pub fn notes(params: &Params, entered: bool, candidates: &[Candidate]) -> Vec<St
         );
     }
     out
-}
-
-/// Which `eta` the ants use (docs/algorithm.md).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Heuristic {
-    /// `eta_ij = 1 / d(j, G)` (classic).
-    Distance,
-    /// `eta_ij = 1 / (d(j, G) + turnWeight * theta_ij / 45deg)` (improvement 2).
-    DistanceTurns,
-    /// `eta_ij = 1 / (1 + detourWeight * detour_ij)` (the detour heuristic).
-    Detour,
-    /// `eta_ij = 1 / (1 + detourWeight * detour_ij + turnWeight * extra_ij)` (detour and
-    /// the step's own turn).
-    DetourTurns,
-    /// `eta_ij = 1 / (1 + regret_ij)` (the field heuristic, the oracle).
-    Field,
-    /// `eta_ij = 1 / (1 + regret_ij + turnWeight * extra_ij)` (field and turns).
-    FieldTurns,
-}
-
-impl Heuristic {
-    /// The name JavaScript sees: `distance`, `distanceTurns`, `detour`, `detourTurns`,
-    /// `field`, `fieldTurns`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Heuristic::Distance => "distance",
-            Heuristic::DistanceTurns => "distanceTurns",
-            Heuristic::Detour => "detour",
-            Heuristic::DetourTurns => "detourTurns",
-            Heuristic::Field => "field",
-            Heuristic::FieldTurns => "fieldTurns",
-        }
-    }
 }
 
 /// The choice rule with the colony's parameter values, for showing beside a move.
@@ -502,14 +470,7 @@ pub struct Formula {
 /// The choice rule of `colony`'s ants with its current values.
 pub fn formula(colony: &Colony) -> Formula {
     let p = colony.params();
-    let heuristic = match (p.field_heuristic, p.detour_heuristic, p.turn_heuristic) {
-        (false, false, false) => Heuristic::Distance,
-        (false, false, true) => Heuristic::DistanceTurns,
-        (false, true, false) => Heuristic::Detour,
-        (false, true, true) => Heuristic::DetourTurns,
-        (true, _, false) => Heuristic::Field,
-        (true, _, true) => Heuristic::FieldTurns,
-    };
+    let heuristic = p.heuristic();
     let (a, b, w) = (p.alpha, p.beta, p.turn_weight);
     let mut text = format!(
         "p(i->j) = tau_j^{a} * eta_ij^{b} / sum over s in A(i) of tau_s^{a} * eta_is^{b}\n"

@@ -1,7 +1,8 @@
-//! The colony's parameters as one validated struct.
+//! The colony's parameters as one validated struct, each declared once with its row of the
+//! parameter table.
 
-use std::fmt;
-
+use crate::colony::schema::{int, one_of, real, word, FieldValue};
+pub use crate::colony::schema::{Group, Kind, Spec, Value};
 pub use crate::error::ParamError;
 use crate::grid::Rule;
 pub use crate::rng::MAX_JS_SEED;
@@ -20,8 +21,13 @@ pub enum DeadEnd {
 }
 
 impl DeadEnd {
+    /// Every policy, in the table's order.
+    pub const ALL: [DeadEnd; 2] = [DeadEnd::Die, DeadEnd::Backtrack];
+    /// The policies' names, in the table's order.
+    pub const NAMES: [&'static str; 2] = [DeadEnd::Die.name(), DeadEnd::Backtrack.name()];
+
     /// The policy's name in the CLI, links and the page (`die` or `backtrack`).
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             DeadEnd::Die => "die",
             DeadEnd::Backtrack => "backtrack",
@@ -29,27 +35,43 @@ impl DeadEnd {
     }
     /// Reads a name written by [`DeadEnd::name`]; the error lists the accepted names.
     pub fn parse(s: &str) -> Result<Self, String> {
-        match s {
-            "die" => Ok(DeadEnd::Die),
-            "backtrack" => Ok(DeadEnd::Backtrack),
-            _ => Err(format!("must be \"die\" or \"backtrack\", got {s:?}")),
-        }
+        let found = DeadEnd::ALL.into_iter().find(|d| d.name() == s);
+        found.ok_or_else(|| format!("must be {}, got {s:?}", one_of(&DeadEnd::NAMES)))
     }
 }
 
-/// Which cells JPS seeding raises.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+impl FieldValue for DeadEnd {
+    fn read(v: &Value) -> Result<DeadEnd, String> {
+        DeadEnd::parse(word(v))
+    }
+    fn value(&self) -> Value {
+        Value::Str(self.name().into())
+    }
+}
+
+/// Which cells JPS seeding raises. Its default is [`DEFAULT_SEED_MODE`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SeedMode {
     /// The jump points of the JPS path (the paper's form).
-    #[default]
     JumpPoints,
     /// Every cell of the JPS path.
     Path,
 }
 
+impl Default for SeedMode {
+    fn default() -> SeedMode {
+        DEFAULT_SEED_MODE
+    }
+}
+
 impl SeedMode {
+    /// Every mode, in declaration order (the order a parse error lists them in).
+    pub const ALL: [SeedMode; 2] = [SeedMode::JumpPoints, SeedMode::Path];
+    /// The modes' names in the table's order: the default first.
+    pub const NAMES: [&'static str; 2] = [SeedMode::Path.name(), SeedMode::JumpPoints.name()];
+
     /// The mode's name in the CLI, links and the page (`jumpPoints` or `path`).
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             SeedMode::JumpPoints => "jumpPoints",
             SeedMode::Path => "path",
@@ -57,105 +79,313 @@ impl SeedMode {
     }
     /// Reads a name written by [`SeedMode::name`] (also `jump-points`, `jump_points`).
     pub fn parse(s: &str) -> Result<Self, String> {
-        match s {
-            "jumpPoints" | "jump-points" | "jump_points" => Ok(SeedMode::JumpPoints),
-            "path" => Ok(SeedMode::Path),
-            _ => Err(format!("must be \"jumpPoints\" or \"path\", got {s:?}")),
+        if matches!(s, "jump-points" | "jump_points") {
+            return Ok(SeedMode::JumpPoints);
+        }
+        let found = SeedMode::ALL.into_iter().find(|m| m.name() == s);
+        found.ok_or_else(|| {
+            let names = SeedMode::ALL.map(SeedMode::name);
+            format!("must be {}, got {s:?}", one_of(&names))
+        })
+    }
+}
+
+impl FieldValue for SeedMode {
+    fn read(v: &Value) -> Result<SeedMode, String> {
+        SeedMode::parse(word(v))
+    }
+    fn value(&self) -> Value {
+        Value::Str(self.name().into())
+    }
+}
+
+impl FieldValue for Rule {
+    fn read(v: &Value) -> Result<Rule, String> {
+        Rule::parse(word(v))
+    }
+    fn value(&self) -> Value {
+        Value::Str(self.name().into())
+    }
+}
+
+/// Which `eta` the ants use (docs/algorithm.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Heuristic {
+    /// `eta_ij = 1 / d(j, G)` (classic).
+    Distance,
+    /// `eta_ij = 1 / (d(j, G) + turnWeight * theta_ij / 45deg)` (improvement 2).
+    DistanceTurns,
+    /// `eta_ij = 1 / (1 + detourWeight * detour_ij)` (the detour heuristic).
+    Detour,
+    /// `eta_ij = 1 / (1 + detourWeight * detour_ij + turnWeight * extra_ij)` (detour and
+    /// the step's own turn).
+    DetourTurns,
+    /// `eta_ij = 1 / (1 + regret_ij)` (the field heuristic, the oracle).
+    Field,
+    /// `eta_ij = 1 / (1 + regret_ij + turnWeight * extra_ij)` (field and turns).
+    FieldTurns,
+}
+
+impl Heuristic {
+    /// The name JavaScript sees: `distance`, `distanceTurns`, `detour`, `detourTurns`,
+    /// `field`, `fieldTurns`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Heuristic::Distance => "distance",
+            Heuristic::DistanceTurns => "distanceTurns",
+            Heuristic::Detour => "detour",
+            Heuristic::DetourTurns => "detourTurns",
+            Heuristic::Field => "field",
+            Heuristic::FieldTurns => "fieldTurns",
         }
     }
 }
 
-/// Every setting of a run. `Params::default()` is JPIACO with all four improvements on;
-/// `Params::classic()` is the classic ACO of docs/algorithm.md.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Params {
+/// Declares every parameter once: its field of [`Params`] (doc, type, default) and its row
+/// of [`PARAMS`] (name, CLI flag, label, group, kind, the switch sets it belongs to,
+/// meaning). Out of that come the struct, its defaults, the table, the setter by name and
+/// [`Params::fields`].
+macro_rules! parameters {
+    ($(
+        $(#[doc = $doc:literal])*
+        $field:ident: $ty:ty = $default:expr;
+        $name:literal, $flag:literal, $label:literal, $group:ident, $kind:expr, $sets:expr,
+        $meaning:literal;
+    )*) => {
+        /// Every setting of a run. `Params::default()` is JPIACO with all four improvements
+        /// on; `Params::classic()` is the classic ACO of docs/algorithm.md.
+        #[derive(Clone, Debug, PartialEq)]
+        pub struct Params {
+            $($(#[doc = $doc])* pub $field: $ty,)*
+        }
+
+        impl Default for Params {
+            fn default() -> Params {
+                Params { $($field: $default,)* }
+            }
+        }
+
+        /// Every parameter a user can set, in display order.
+        pub const PARAMS: &[Spec] = &[$(Spec {
+            name: $name,
+            flag: $flag,
+            label: $label,
+            group: Group::$group,
+            kind: $kind,
+            meaning: $meaning,
+        },)*];
+
+        /// Each parameter's name with the switch sets it belongs to, in table order.
+        const SETS: &[(&str, u8)] = &[$(($name, $sets),)*];
+
+        impl Params {
+            /// Stores an admitted value in the field called `name` (a parameter of
+            /// `PARAMS`); the error is a word's own.
+            fn store(&mut self, name: &str, v: &Value) -> Result<(), String> {
+                match name {
+                    $($name => self.$field = FieldValue::read(v)?,)*
+                    _ => unreachable!("every parameter of PARAMS is handled"),
+                }
+                Ok(())
+            }
+
+            /// Every field by its user-facing name.
+            pub fn fields(&self) -> Vec<(&'static str, Value)> {
+                vec![$(($name, self.$field.value()),)*]
+            }
+        }
+    };
+}
+
+/// The switch sets (bits of `SETS`): the paper's four improvements ([`PAPER_SWITCHES`]),
+/// the switches newer than links ([`ADDED_SWITCHES`]), those that act on map edits only
+/// ([`EDIT_SWITCHES`]) or on seeding only ([`SEED_SWITCHES`]), and the Max-Min ant
+/// system's update ([`MMAS_UPDATE`]).
+const PAPER: u8 = 1;
+const ADDED: u8 = 2;
+const EDIT: u8 = 4;
+const SEED: u8 = 8;
+const MMAS: u8 = 16;
+
+/// Integer bounds of the auto fields: unset (`null`) lets a rule pick the value.
+const fn auto(lo: u64) -> Kind {
+    Kind::Int {
+        lo,
+        hi: u32::MAX as u64,
+        auto: true,
+    }
+}
+
+parameters! {
     /// Ants per iteration, `m`.
-    pub ants: u32,
+    ants: u32 = 50;
+    "ants", "ants", "ants m", Colony, int(1, MAX_ANTS as u64), 0,
+    "ants per iteration";
     /// Pheromone exponent.
-    pub alpha: f64,
+    alpha: f64 = 1.0;
+    "alpha", "alpha", "alpha", Colony, real(0.0, MAX_EXPONENT, false, false), 0,
+    "pheromone exponent";
     /// Heuristic exponent.
-    pub beta: f64,
+    beta: f64 = 7.0;
+    "beta", "beta", "beta", Colony, real(0.0, MAX_EXPONENT, false, false), 0,
+    "heuristic exponent";
     /// Evaporation rate, in (0, 1).
-    pub rho: f64,
+    rho: f64 = 0.3;
+    "rho", "rho", "rho (evaporation)", Colony, real(0.0, 1.0, true, true), 0,
+    "evaporation rate";
     /// Deposit constant `Q`.
-    pub q: f64,
+    q: f64 = 1.0;
+    "q", "q", "Q", Colony, real(0.0, MAX_SCALE, true, false), 0,
+    "deposit constant Q";
     /// Iterations of a run, `K` (also the length of the `Pau` schedule).
-    pub iterations: u32,
+    iterations: u32 = 100;
+    "iterations", "iters", "iterations K", Limits, int(1, MAX_ITERATIONS as u64), 0,
+    "iterations of a run (K; also the length of the Pau schedule)";
     /// Uniform initial pheromone of the classic colony.
-    pub tau0: f64,
+    tau0: f64 = 1.0;
+    "tau0", "tau0", "tau0", Colony, real(0.0, MAX_SCALE, true, false), 0,
+    "uniform initial pheromone";
     /// Heuristic value of a step onto the goal.
-    pub eta_goal: f64,
+    eta_goal: f64 = 100.0;
+    "etaGoal", "eta-goal", "eta at goal", Colony, real(0.0, MAX_SCALE, true, false), 0,
+    "heuristic value of a step onto the goal";
     /// The diagonal rule the ants, JPS and the optimum all share.
-    pub rule: Rule,
+    rule: Rule = Rule::Strict;
+    "rule", "rule", "movement rule", Colony, Kind::Choice(&Rule::NAMES), 0,
+    "movement rule: strict (diagonals only past two free corners), cut (past any corner), 4 (no diagonals) or one (past at most one blocked corner)";
     /// What an ant with no allowed neighbour does (both colonies).
-    pub dead_end: DeadEnd,
+    dead_end: DeadEnd = DeadEnd::default();
+    "deadEnd", "dead-end", "dead end", Limits, Kind::Choice(&DeadEnd::NAMES), 0,
+    "what an ant with no allowed neighbour does (both colonies)";
     /// Moves (forward and back) before an ant gives up; `None` means
     /// `max(MOVE_BUDGET_FACTOR * steps of the optimal path, W + H)`, multiplied by
     /// `MOVE_BUDGET_GROWTH` after each iteration until the first ant arrives, up to
     /// `MOVE_BUDGET_CAP_PER_CELL` moves per free cell.
-    pub max_steps: Option<u32>,
+    max_steps: Option<u32> = None;
+    "maxSteps", "max-steps", "max steps", Limits, auto(1), 0,
+    "moves (forward and back) before an ant gives up; auto: 20x the optimal path's steps, doubled after each iteration with no path yet";
     /// Back-steps before a backtracking ant gives up; `None` means no bound of its own
     /// (the move budget still ends every walk).
-    pub max_backtracks: Option<u32>,
+    max_backtracks: Option<u32> = None;
+    "maxBacktracks", "max-backtracks", "max back-steps", Limits, auto(0), 0,
+    "back-steps before a backtracking ant gives up; auto: no bound of its own";
     /// 64-bit seed of the run's random stream.
-    pub seed: u64,
-
+    seed: u64 = 1;
+    "seed", "seed", "seed", Limits, int(0, MAX_JS_SEED), 0,
+    "seed of the run's random stream";
     /// Improvement 1: JPS seeding of the initial pheromone.
-    pub jps_seed: bool,
+    jps_seed: bool = true;
+    "jpsSeed", "jps-seed", "JPS seeding", Jpiaco, Kind::Switch, PAPER | SEED,
+    "improvement 1: JPS seeds the initial pheromone";
     /// Seed cells get `gau` times the base pheromone.
-    pub gau: f64,
+    gau: f64 = DEFAULT_GAU;
+    "gau", "gau", "Gau (seed factor)", Jpiaco, real(1.0, MAX_SCALE, false, false), 0,
+    "seed cells get this many times the base pheromone";
     /// Which cells of the seeded path get the raised pheromone.
-    pub seed_mode: SeedMode,
+    seed_mode: SeedMode = DEFAULT_SEED_MODE;
+    "seedMode", "seed-mode", "seed cells", Jpiaco, Kind::Choice(&SeedMode::NAMES), 0,
+    "which cells JPS seeding raises";
     /// Improvement 2: turn-aware heuristic.
-    pub turn_heuristic: bool,
+    turn_heuristic: bool = true;
+    "turnHeuristic", "turn-heuristic", "Turn-aware heuristic", Jpiaco, Kind::Switch, PAPER,
+    "improvement 2: the heuristic counts turns";
     /// Weight of one 45-degree turn, in cells of distance.
-    pub turn_weight: f64,
+    turn_weight: f64 = DEFAULT_TURN_WEIGHT;
+    "turnWeight", "turn-weight", "turn weight", Jpiaco, real(0.0, MAX_SCALE, false, false), 0,
+    "cost of one turn (field form) or of 45 degrees (paper form), in cells";
     /// Improvement 3: adaptive reward and punishment.
-    pub reward_punish: bool,
+    reward_punish: bool = true;
+    "rewardPunish", "reward-punish", "Reward and punishment", Jpiaco, Kind::Switch, PAPER,
+    "improvement 3: adaptive reward of the best and punishment of the worst ant";
     /// `Pau` in the first iteration.
-    pub pau_max: f64,
+    pau_max: f64 = DEFAULT_PAU_MAX;
+    "pauMax", "pau-max", "Pau max", Jpiaco, real(0.0, MAX_SCALE, false, false), 0,
+    "reward and punishment factor Pau in the first iteration";
     /// `Pau` in the last iteration.
-    pub pau_min: f64,
+    pau_min: f64 = DEFAULT_PAU_MIN;
+    "pauMin", "pau-min", "Pau min", Jpiaco, real(0.0, MAX_SCALE, false, false), 0,
+    "Pau in the last iteration (at most pauMax)";
     /// Improvement 4: Max-Min pheromone bounds.
-    pub max_min: bool,
+    max_min: bool = true;
+    "maxMin", "max-min", "Max-Min bounds", Jpiaco, Kind::Switch, PAPER,
+    "improvement 4: Max-Min pheromone bounds";
     /// Beyond the paper: the heuristic reads the exact distance-to-goal field (one
     /// Dijkstra from the goal) and scores a step by the distance it gives away.
-    pub field_heuristic: bool,
+    field_heuristic: bool = false;
+    "fieldHeuristic", "field-heuristic", "Oracle: exact distance field (not JPIACO)", Jpiaco, Kind::Switch, 0,
+    "oracle, off by default: the heuristic reads the exact distance-to-goal field, which hands the colony the answer (a reference row, not JPIACO)";
     /// Beyond the paper: seed the optimal path with the fewest turns (an exact search)
     /// instead of the path JPS happens to return.
-    pub seed_fewest_turns: bool,
+    seed_fewest_turns: bool = true;
+    "seedFewestTurns", "seed-fewest-turns", "Seed the fewest-turn optimal path (ours)", Jpiaco, Kind::Switch, SEED,
+    "ours: seed the optimal path with the fewest turns";
     /// Beyond the paper: a path as short as the best so far (to the last bit) but with
     /// fewer turns replaces it, and the iteration's best ant is chosen the same way.
-    pub turn_tie_break: bool,
+    turn_tie_break: bool = true;
+    "turnTieBreak", "turn-tie-break", "Fewer turns break length ties (ours)", Jpiaco, Kind::Switch, 0,
+    "ours: an equally short path with fewer turns replaces the best";
     /// Beyond the paper: only the iteration's best ant and the best path so far deposit
     /// (the Max-Min ant system's rule) instead of every arrived ant.
-    pub elite_deposit: bool,
+    elite_deposit: bool = true;
+    "eliteDeposit", "elite-deposit", "Elitist deposit (Max-Min ant system)", Jpiaco, Kind::Switch, MMAS,
+    "the Max-Min ant system's update: only the iteration's best ant and the best so far deposit (the paper's form runs it with maxMin)";
     /// Beyond the paper: after a map edit during a run (`Colony::edit`), the new seed path
     /// is raised again.
-    pub reseed_on_edit: bool,
+    reseed_on_edit: bool = true;
+    "reseedOnEdit", "reseed-on-edit", "Re-seed after an edit (ours)", Jpiaco, Kind::Switch, EDIT,
+    "ours: after a map edit during a run, JPS seeds its new path again";
     /// Beyond the paper: a step is scored by the detour it adds against the octile
     /// distance to the goal (`1 + regret`), which tells neighbours apart at any distance
     /// from the goal and knows no walls, instead of the paper's `1 / d(j, G)`.
-    pub detour_heuristic: bool,
+    detour_heuristic: bool = true;
+    "detourHeuristic", "detour-heuristic", "Detour heuristic (ours)", Jpiaco, Kind::Switch, ADDED,
+    "ours: a step is scored by the detour it adds against the octile distance to the goal";
     /// Cost of one cell of detour in the detour heuristic, in cells: below 1 the
     /// heuristic leans less on a map it cannot see, and the pheromone (the seed) more.
-    pub detour_weight: f64,
+    detour_weight: f64 = DEFAULT_DETOUR_WEIGHT;
+    "detourWeight", "detour-weight", "detour weight", Jpiaco, real(0.0, MAX_SCALE, false, false), 0,
+    "cost of one cell of detour in the detour heuristic, in cells";
     /// Beyond the paper: with Max-Min bounds, JPS seeding lays `tau_max` on the seed cells
     /// and `tau_min` on every other free cell, so the seed keeps its lead after the first
     /// clamp (which levels `gau x tau_max` down to `tau_max`).
-    pub seed_at_bounds: bool,
+    seed_at_bounds: bool = true;
+    "seedAtBounds", "seed-at-bounds", "Seed at the Max-Min bounds (ours)", Jpiaco, Kind::Switch, ADDED | SEED,
+    "ours: with Max-Min, seed cells start at tau_max, every other cell at tau_min";
     /// Beyond the paper: an arrived ant's path loses every loop, where it came back next
     /// to a cell it had passed (one allowed move joins them), before it deposits.
-    pub loop_erasure: bool,
+    loop_erasure: bool = true;
+    "loopErasure", "loop-erasure", "Loop erasure (ours)", Jpiaco, Kind::Switch, ADDED,
+    "ours: an arrived ant's path loses its loops before it deposits";
     /// Beyond the paper (Stutzle and Hoos, 2000): Max-Min's `tau_min` is set so that an ant
     /// on a field at the bounds walks the best path with probability `p_best`, from that
     /// path's steps and the map's mean number of moves, instead of `tau_max / (2 max(W, H))`.
-    pub p_best_bounds: bool,
+    p_best_bounds: bool = true;
+    "pBestBounds", "p-best-bounds", "Max-Min bounds from pBest (ours)", Jpiaco, Kind::Switch, ADDED,
+    "ours: tau_min from pBest, the best path's steps and the map's moves (Stutzle and Hoos)";
     /// The probability `p_best_bounds` aims at.
-    pub p_best: f64,
+    p_best: f64 = DEFAULT_P_BEST;
+    "pBest", "p-best", "pBest", Jpiaco, real(0.0, 1.0, true, true), 0,
+    "chance of an ant on a field at the bounds walking the best path";
 }
 
 impl Params {
+    /// Which `eta` the ants use, from the three heuristic switches: the field heuristic
+    /// overrides the detour heuristic, and the turn-aware switch adds each form's turn term.
+    pub fn heuristic(&self) -> Heuristic {
+        match (
+            self.field_heuristic,
+            self.detour_heuristic,
+            self.turn_heuristic,
+        ) {
+            (false, false, false) => Heuristic::Distance,
+            (false, false, true) => Heuristic::DistanceTurns,
+            (false, true, false) => Heuristic::Detour,
+            (false, true, true) => Heuristic::DetourTurns,
+            (true, _, false) => Heuristic::Field,
+            (true, _, true) => Heuristic::FieldTurns,
+        }
+    }
+
     /// The classic ACO: every improvement off, the common grid defaults.
     pub fn classic() -> Params {
         Params::default().with_switches(false)
@@ -257,46 +487,6 @@ impl Params {
     }
 }
 
-impl Default for Params {
-    fn default() -> Params {
-        Params {
-            ants: 50,
-            alpha: 1.0,
-            beta: 7.0,
-            rho: 0.3,
-            q: 1.0,
-            iterations: 100,
-            tau0: 1.0,
-            eta_goal: 100.0,
-            rule: Rule::Strict,
-            dead_end: DeadEnd::Backtrack,
-            max_steps: None,
-            max_backtracks: None,
-            seed: 1,
-            jps_seed: true,
-            gau: DEFAULT_GAU,
-            seed_mode: DEFAULT_SEED_MODE,
-            turn_heuristic: true,
-            turn_weight: DEFAULT_TURN_WEIGHT,
-            reward_punish: true,
-            pau_max: DEFAULT_PAU_MAX,
-            pau_min: DEFAULT_PAU_MIN,
-            max_min: true,
-            field_heuristic: false,
-            seed_fewest_turns: true,
-            turn_tie_break: true,
-            elite_deposit: true,
-            reseed_on_edit: true,
-            detour_heuristic: true,
-            detour_weight: DEFAULT_DETOUR_WEIGHT,
-            seed_at_bounds: true,
-            loop_erasure: true,
-            p_best_bounds: true,
-            p_best: DEFAULT_P_BEST,
-        }
-    }
-}
-
 /// Defaults of the improvements, chosen with `scripts/tune.sh` (a grid of `jpiaco compare`
 /// runs; see docs/colony-quality.md). Seeding the whole JPS path is this project's change
 /// to the paper's jump-point seeding: it brings the colony's mean best length closer to the
@@ -319,15 +509,13 @@ pub const DEFAULT_PAU_MAX: f64 = 30.0;
 pub const DEFAULT_PAU_MIN: f64 = 1.0;
 
 /// The default move budget of an ant, in multiples of the optimal path's step count
-/// (see `max_steps`). Measured with `jpiaco suite`: the classic colony needs about 20 on
-/// 256x256 rooms maps to arrive at all, and an iteration's cost grows linearly with it.
+/// (see `max_steps`; docs/algorithm.md says why this many). An iteration's cost grows
+/// linearly with it.
 pub const MOVE_BUDGET_FACTOR: u32 = 20;
 
 /// With the default budget, each iteration that ends with no ant arrived yet multiplies the
 /// budget by this, up to `MOVE_BUDGET_CAP_PER_CELL` moves per free cell; once an ant has
-/// arrived the budget stays. Measured with `jpiaco suite`: on 512x512 rooms maps the
-/// classic colony needs about twice the 20x budget to arrive at all, and a fixed budget
-/// that large would double its cost on every map where ants already arrive.
+/// arrived the budget stays, so a map where ants arrive early keeps the small budget.
 pub const MOVE_BUDGET_GROWTH: u32 = 2;
 
 /// The budget's ceiling, in moves per free cell. A backtracking ant is a depth-first
@@ -345,6 +533,130 @@ pub const MAX_EXPONENT: f64 = 20.0;
 /// The largest constant (`q`, `tau0`, `eta_goal`, `gau`, `turn_weight`, `Pau`), so
 /// products of them stay finite.
 pub const MAX_SCALE: f64 = 1e6;
+
+/// The parameter called `name`, if there is one.
+pub fn spec_of(name: &str) -> Option<&'static Spec> {
+    PARAMS.iter().find(|s| s.name == name)
+}
+
+/// The parameter table as Markdown, for docs/algorithm.md (`jpiaco params` prints it; a
+/// test checks that the file carries exactly this).
+pub fn markdown_table() -> String {
+    let mut out = String::from(
+        "| name (JS / CLI) | group | default | allowed | meaning |\n| --- | --- | --- | --- | --- |\n",
+    );
+    for (spec, (_, default)) in PARAMS.iter().zip(Params::default().fields()) {
+        let default = match default {
+            Value::Num(x) => x.to_string(),
+            Value::Str(s) => s,
+            Value::Bool(b) => (if b { "on" } else { "off" }).to_string(),
+            Value::Null => "auto".to_string(),
+        };
+        let allowed = match spec.kind {
+            Kind::Switch => "on, off".to_string(),
+            k => k.allowed(),
+        };
+        out += &format!(
+            "| `{}` / `--{}` | {} | {default} | {allowed} | {} |\n",
+            spec.name,
+            spec.flag,
+            spec.group.name(),
+            spec.meaning
+        );
+    }
+    out
+}
+
+/// The switches that make JPIACO of the classic colony, in table order: the paper's four
+/// improvements, then this project's changes. The classic board runs with all of them off.
+pub fn switches() -> impl Iterator<Item = &'static str> {
+    PARAMS
+        .iter()
+        .filter(|s| s.kind == Kind::Switch)
+        .map(|s| s.name)
+}
+
+/// How many parameters belong to switch set `set`.
+const fn count_in(set: u8) -> usize {
+    let (mut i, mut n) = (0, 0);
+    while i < SETS.len() {
+        n += (SETS[i].1 & set != 0) as usize;
+        i += 1;
+    }
+    n
+}
+
+/// The names of the `N` parameters in switch set `set`, in table order.
+const fn names_in<const N: usize>(set: u8) -> [&'static str; N] {
+    let mut out = [""; N];
+    let (mut i, mut n) = (0, 0);
+    while i < SETS.len() {
+        if SETS[i].1 & set != 0 {
+            out[n] = SETS[i].0;
+            n += 1;
+        }
+        i += 1;
+    }
+    out
+}
+
+/// The paper's four improvements; every other switch is a change of this project's.
+pub const PAPER_SWITCHES: &[&str] = &names_in::<{ count_in(PAPER) }>(PAPER);
+
+/// The Max-Min ant system's own update rule (Stutzle and Hoos, 2000): only the
+/// iteration's best ant and the best path so far deposit. The paper's improvement 4 takes
+/// the Max-Min ant system; its form runs the bounds with this update, as that system
+/// does. With every ant depositing, each cell many ants cross reaches `tau_max` and the
+/// bounds flatten the field (docs/algorithm.md, item 8).
+pub const MMAS_UPDATE: &str = names_in::<1>(MMAS)[0];
+
+/// The switches newer than the share link and run report formats, each inert when off: a
+/// link or report that does not name one ran without it.
+pub const ADDED_SWITCHES: &[&str] = &names_in::<{ count_in(ADDED) }>(ADDED);
+
+/// The switches that act only when the map changes during a run: on a fixed map their
+/// ablation is the defaults, so the suite's ablation leaves them out.
+pub const EDIT_SWITCHES: &[&str] = &names_in::<{ count_in(EDIT) }>(EDIT);
+
+/// The switches that change how JPS seeds and nothing else: with seeding off their
+/// ablation is the seedless defaults.
+pub const SEED_SWITCHES: &[&str] = &names_in::<{ count_in(SEED) }>(SEED);
+
+impl Params {
+    /// Sets one field by its user-facing name, checking it against its `Spec` (type and
+    /// range; `validate` adds the one rule between fields, `pauMin <= pauMax`).
+    pub fn set_field(&mut self, name: &str, v: &Value) -> Result<(), ParamError> {
+        let spec = spec_of(name).ok_or_else(|| {
+            let known: Vec<&str> = PARAMS.iter().map(|s| s.name).collect();
+            ParamError::new(
+                "params",
+                format!("unknown parameter {name:?}; known: {}", known.join(", ")),
+            )
+        })?;
+        let field = spec.name;
+        if !spec.kind.admits(v) {
+            return Err(ParamError::new(
+                field,
+                format!("must be {}, got {v}", spec.kind.allowed()),
+            ));
+        }
+        // `admits` has checked the type and range, so the field reads the value as it is.
+        self.store(field, v).map_err(|m| ParamError::new(field, m))
+    }
+
+    /// Applies several fields at once: all or nothing. On error `self` is unchanged.
+    pub fn with_fields<'a>(
+        &self,
+        fields: impl IntoIterator<Item = (&'a str, Value)>,
+    ) -> Result<Params, ParamError> {
+        let mut p = self.clone();
+        for (k, v) in fields {
+            p.set_field(k, &v)?;
+        }
+        p.validate()?;
+        Ok(p)
+    }
+}
 
 #[cfg(test)]
 mod tests {
@@ -438,426 +750,6 @@ mod tests {
         assert!((p.pau(6) - 5.0).abs() < 1e-12);
         assert_eq!(p.pau(11), 0.0);
         assert_eq!(p.pau(50), 0.0);
-    }
-}
-
-/// A parameter value as it comes from outside (JavaScript, a link): the one place that
-/// maps the user-facing names (`ants`, `turnWeight`, ...) onto the struct.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Value {
-    /// A number; integer fields take it only when it is whole.
-    Num(f64),
-    /// A word (`rule`, `deadEnd`, `seedMode`).
-    Str(String),
-    /// A switch.
-    Bool(bool),
-    /// Unset: an auto field (`maxSteps`, `maxBacktracks`) picks its value by rule.
-    Null,
-}
-
-impl fmt::Display for Value {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Value::Num(v) => write!(f, "{v}"),
-            Value::Str(s) => write!(f, "{s:?}"),
-            Value::Bool(b) => write!(f, "{b}"),
-            Value::Null => f.write_str("null"),
-        }
-    }
-}
-
-/// Where a parameter belongs, for grouping it in a form: the colony's own settings, what
-/// only JPIACO reads (the switches and their settings), and the limits of a walk or a run.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Group {
-    /// Settings every colony reads (ants, exponents, evaporation, ...).
-    Colony,
-    /// The JPIACO switches and the settings only they read.
-    Jpiaco,
-    /// Limits of a walk or a run (iterations, move budget, seed).
-    Limits,
-}
-
-impl Group {
-    /// The group's name in `Planner.paramSchema()`, which the page's form groups by.
-    pub fn name(self) -> &'static str {
-        match self {
-            Group::Colony => "colony",
-            Group::Jpiaco => "jpiaco",
-            Group::Limits => "limits",
-        }
-    }
-}
-
-/// The values a parameter takes.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Kind {
-    /// An integer in `lo..=hi`; with `auto`, also unset (`null`: a documented rule picks it).
-    Int {
-        /// Smallest value.
-        lo: u64,
-        /// Largest value.
-        hi: u64,
-        /// Whether `null` (auto) is allowed too.
-        auto: bool,
-    },
-    /// A finite number from `lo` to `hi`; `open_lo` / `open_hi` leave that end out.
-    Real {
-        /// Lower end.
-        lo: f64,
-        /// Upper end.
-        hi: f64,
-        /// Whether `lo` itself is left out.
-        open_lo: bool,
-        /// Whether `hi` itself is left out.
-        open_hi: bool,
-    },
-    /// One of these words.
-    Choice(&'static [&'static str]),
-    /// On or off: a switch that makes JPIACO of the classic colony (the classic board has
-    /// every switch off).
-    Switch,
-}
-
-impl Kind {
-    /// What the kind allows, in words: "an integer in 1..=10000", "a number in (0, 1)".
-    pub fn allowed(&self) -> String {
-        match *self {
-            Kind::Int { lo, hi, auto } => {
-                let unset = if auto { ", or unset (auto)" } else { "" };
-                format!("an integer in {lo}..={hi}{unset}")
-            }
-            Kind::Real {
-                lo,
-                hi,
-                open_lo,
-                open_hi,
-            } => format!(
-                "a number in {}{lo}, {hi}{}",
-                if open_lo { '(' } else { '[' },
-                if open_hi { ')' } else { ']' }
-            ),
-            Kind::Choice(words) => {
-                // `"a" or "b"`; `"a", "b", "c" or "d"`.
-                let quoted: Vec<String> = words.iter().map(|w| format!("{w:?}")).collect();
-                match quoted.split_last() {
-                    Some((last, rest)) if !rest.is_empty() => {
-                        format!("{} or {last}", rest.join(", "))
-                    }
-                    _ => quoted.concat(),
-                }
-            }
-            Kind::Switch => "true or false".into(),
-        }
-    }
-
-    /// Whether `v` is a value of this kind (words are checked by their own parsers).
-    fn admits(&self, v: &Value) -> bool {
-        match (*self, v) {
-            (Kind::Int { auto: true, .. }, Value::Null) => true,
-            (Kind::Int { lo, hi, .. }, Value::Num(x)) => {
-                x.is_finite() && x.fract() == 0.0 && *x >= lo as f64 && *x <= hi as f64
-            }
-            (
-                Kind::Real {
-                    lo,
-                    hi,
-                    open_lo,
-                    open_hi,
-                },
-                Value::Num(x),
-            ) => {
-                x.is_finite()
-                    && (if open_lo { *x > lo } else { *x >= lo })
-                    && (if open_hi { *x < hi } else { *x <= hi })
-            }
-            (Kind::Choice(_), Value::Str(_)) | (Kind::Switch, Value::Bool(_)) => true,
-            _ => false,
-        }
-    }
-}
-
-/// One parameter: its names, what it takes, where it belongs and what it means. `PARAMS`
-/// lists them all; the setters by name, the CLI's flags, the page's form
-/// (`Planner.paramSchema()`) and the table in docs/algorithm.md all come from it.
-#[derive(Clone, Copy, Debug)]
-pub struct Spec {
-    /// The name in `setParams`, links and JSON.
-    pub name: &'static str,
-    /// The CLI flag, without `--`.
-    pub flag: &'static str,
-    /// A short label for a form.
-    pub label: &'static str,
-    /// Where a form groups it.
-    pub group: Group,
-    /// The values it takes, checked by the setters.
-    pub kind: Kind,
-    /// One line on what it does.
-    pub meaning: &'static str,
-}
-
-const fn int(lo: u64, hi: u64) -> Kind {
-    Kind::Int {
-        lo,
-        hi,
-        auto: false,
-    }
-}
-
-const fn real(lo: f64, hi: f64, open_lo: bool, open_hi: bool) -> Kind {
-    Kind::Real {
-        lo,
-        hi,
-        open_lo,
-        open_hi,
-    }
-}
-
-const fn spec(
-    name: &'static str,
-    flag: &'static str,
-    label: &'static str,
-    group: Group,
-    kind: Kind,
-    meaning: &'static str,
-) -> Spec {
-    Spec {
-        name,
-        flag,
-        label,
-        group,
-        kind,
-        meaning,
-    }
-}
-
-/// Every parameter a user can set, in display order.
-pub const PARAMS: &[Spec] = &[
-    spec("ants", "ants", "ants m", Group::Colony, int(1, MAX_ANTS as u64), "ants per iteration"),
-    spec("alpha", "alpha", "alpha", Group::Colony, real(0.0, MAX_EXPONENT, false, false), "pheromone exponent"),
-    spec("beta", "beta", "beta", Group::Colony, real(0.0, MAX_EXPONENT, false, false), "heuristic exponent"),
-    spec("rho", "rho", "rho (evaporation)", Group::Colony, real(0.0, 1.0, true, true), "evaporation rate"),
-    spec("q", "q", "Q", Group::Colony, real(0.0, MAX_SCALE, true, false), "deposit constant Q"),
-    spec("iterations", "iters", "iterations K", Group::Limits, int(1, MAX_ITERATIONS as u64), "iterations of a run (K; also the length of the Pau schedule)"),
-    spec("tau0", "tau0", "tau0", Group::Colony, real(0.0, MAX_SCALE, true, false), "uniform initial pheromone"),
-    spec("etaGoal", "eta-goal", "eta at goal", Group::Colony, real(0.0, MAX_SCALE, true, false), "heuristic value of a step onto the goal"),
-    spec("rule", "rule", "movement rule", Group::Colony, Kind::Choice(&Rule::NAMES), "movement rule: strict (diagonals only past two free corners), cut (past any corner), 4 (no diagonals) or one (past at most one blocked corner)"),
-    spec("deadEnd", "dead-end", "dead end", Group::Limits, Kind::Choice(&["die", "backtrack"]), "what an ant with no allowed neighbour does (both colonies)"),
-    spec("maxSteps", "max-steps", "max steps", Group::Limits, Kind::Int { lo: 1, hi: u32::MAX as u64, auto: true }, "moves (forward and back) before an ant gives up; auto: 20x the optimal path's steps, doubled after each iteration with no path yet"),
-    spec("maxBacktracks", "max-backtracks", "max back-steps", Group::Limits, Kind::Int { lo: 0, hi: u32::MAX as u64, auto: true }, "back-steps before a backtracking ant gives up; auto: no bound of its own"),
-    spec("seed", "seed", "seed", Group::Limits, int(0, MAX_JS_SEED), "seed of the run's random stream"),
-    spec("jpsSeed", "jps-seed", "JPS seeding", Group::Jpiaco, Kind::Switch, "improvement 1: JPS seeds the initial pheromone"),
-    spec("gau", "gau", "Gau (seed factor)", Group::Jpiaco, real(1.0, MAX_SCALE, false, false), "seed cells get this many times the base pheromone"),
-    spec("seedMode", "seed-mode", "seed cells", Group::Jpiaco, Kind::Choice(&["path", "jumpPoints"]), "which cells JPS seeding raises"),
-    spec("turnHeuristic", "turn-heuristic", "Turn-aware heuristic", Group::Jpiaco, Kind::Switch, "improvement 2: the heuristic counts turns"),
-    spec("turnWeight", "turn-weight", "turn weight", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "cost of one turn (field form) or of 45 degrees (paper form), in cells"),
-    spec("rewardPunish", "reward-punish", "Reward and punishment", Group::Jpiaco, Kind::Switch, "improvement 3: adaptive reward of the best and punishment of the worst ant"),
-    spec("pauMax", "pau-max", "Pau max", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "reward and punishment factor Pau in the first iteration"),
-    spec("pauMin", "pau-min", "Pau min", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "Pau in the last iteration (at most pauMax)"),
-    spec("maxMin", "max-min", "Max-Min bounds", Group::Jpiaco, Kind::Switch, "improvement 4: Max-Min pheromone bounds"),
-    spec("fieldHeuristic", "field-heuristic", "Oracle: exact distance field (not JPIACO)", Group::Jpiaco, Kind::Switch, "oracle, off by default: the heuristic reads the exact distance-to-goal field, which hands the colony the answer (a reference row, not JPIACO)"),
-    spec("seedFewestTurns", "seed-fewest-turns", "Seed the fewest-turn optimal path (ours)", Group::Jpiaco, Kind::Switch, "ours: seed the optimal path with the fewest turns"),
-    spec("turnTieBreak", "turn-tie-break", "Fewer turns break length ties (ours)", Group::Jpiaco, Kind::Switch, "ours: an equally short path with fewer turns replaces the best"),
-    spec("eliteDeposit", "elite-deposit", "Elitist deposit (Max-Min ant system)", Group::Jpiaco, Kind::Switch, "the Max-Min ant system's update: only the iteration's best ant and the best so far deposit (the paper's form runs it with maxMin)"),
-    spec("reseedOnEdit", "reseed-on-edit", "Re-seed after an edit (ours)", Group::Jpiaco, Kind::Switch, "ours: after a map edit during a run, JPS seeds its new path again"),
-    spec("detourHeuristic", "detour-heuristic", "Detour heuristic (ours)", Group::Jpiaco, Kind::Switch, "ours: a step is scored by the detour it adds against the octile distance to the goal"),
-    spec("detourWeight", "detour-weight", "detour weight", Group::Jpiaco, real(0.0, MAX_SCALE, false, false), "cost of one cell of detour in the detour heuristic, in cells"),
-    spec("seedAtBounds", "seed-at-bounds", "Seed at the Max-Min bounds (ours)", Group::Jpiaco, Kind::Switch, "ours: with Max-Min, seed cells start at tau_max, every other cell at tau_min"),
-    spec("loopErasure", "loop-erasure", "Loop erasure (ours)", Group::Jpiaco, Kind::Switch, "ours: an arrived ant's path loses its loops before it deposits"),
-    spec("pBestBounds", "p-best-bounds", "Max-Min bounds from pBest (ours)", Group::Jpiaco, Kind::Switch, "ours: tau_min from pBest, the best path's steps and the map's moves (Stutzle and Hoos)"),
-    spec("pBest", "p-best", "pBest", Group::Jpiaco, real(0.0, 1.0, true, true), "chance of an ant on a field at the bounds walking the best path"),
-];
-
-/// The parameter called `name`, if there is one.
-pub fn spec_of(name: &str) -> Option<&'static Spec> {
-    PARAMS.iter().find(|s| s.name == name)
-}
-
-/// The parameter table as Markdown, for docs/algorithm.md (`jpiaco params` prints it; a
-/// test checks that the file carries exactly this).
-pub fn markdown_table() -> String {
-    let mut out = String::from(
-        "| name (JS / CLI) | group | default | allowed | meaning |\n| --- | --- | --- | --- | --- |\n",
-    );
-    for (spec, (_, default)) in PARAMS.iter().zip(Params::default().fields()) {
-        let default = match default {
-            Value::Num(x) => x.to_string(),
-            Value::Str(s) => s,
-            Value::Bool(b) => (if b { "on" } else { "off" }).to_string(),
-            Value::Null => "auto".to_string(),
-        };
-        let allowed = match spec.kind {
-            Kind::Switch => "on, off".to_string(),
-            k => k.allowed(),
-        };
-        out += &format!(
-            "| `{}` / `--{}` | {} | {default} | {allowed} | {} |\n",
-            spec.name,
-            spec.flag,
-            spec.group.name(),
-            spec.meaning
-        );
-    }
-    out
-}
-
-/// The switches that make JPIACO of the classic colony, in table order: the paper's four
-/// improvements, then this project's changes. The classic board runs with all of them off.
-pub fn switches() -> impl Iterator<Item = &'static str> {
-    PARAMS
-        .iter()
-        .filter(|s| s.kind == Kind::Switch)
-        .map(|s| s.name)
-}
-
-/// The paper's four improvements; every other switch is a change of this project's.
-pub const PAPER_SWITCHES: &[&str] = &["jpsSeed", "turnHeuristic", "rewardPunish", "maxMin"];
-
-/// The Max-Min ant system's own update rule (Stutzle and Hoos, 2000): only the
-/// iteration's best ant and the best path so far deposit. The paper's improvement 4 takes
-/// the Max-Min ant system; its form runs the bounds with this update, as that system
-/// does. With every ant depositing, each cell many ants cross reaches `tau_max` and the
-/// bounds flatten the field (docs/algorithm.md, item 8).
-pub const MMAS_UPDATE: &str = "eliteDeposit";
-
-/// The switches newer than the share link and run report formats, each inert when off: a
-/// link or report that does not name one ran without it.
-pub const ADDED_SWITCHES: &[&str] = &[
-    "detourHeuristic",
-    "seedAtBounds",
-    "loopErasure",
-    "pBestBounds",
-];
-
-/// The switches that act only when the map changes during a run: on a fixed map their
-/// ablation is the defaults, so the suite's ablation leaves them out.
-pub const EDIT_SWITCHES: &[&str] = &["reseedOnEdit"];
-
-/// The switches that change how JPS seeds and nothing else: with seeding off their
-/// ablation is the seedless defaults.
-pub const SEED_SWITCHES: &[&str] = &["jpsSeed", "seedFewestTurns", "seedAtBounds"];
-
-impl Params {
-    /// Sets one field by its user-facing name, checking it against its `Spec` (type and
-    /// range; `validate` adds the one rule between fields, `pauMin <= pauMax`).
-    pub fn set_field(&mut self, name: &str, v: &Value) -> Result<(), ParamError> {
-        let spec = spec_of(name).ok_or_else(|| {
-            let known: Vec<&str> = PARAMS.iter().map(|s| s.name).collect();
-            ParamError::new(
-                "params",
-                format!("unknown parameter {name:?}; known: {}", known.join(", ")),
-            )
-        })?;
-        let field = spec.name;
-        if !spec.kind.admits(v) {
-            return Err(ParamError::new(
-                field,
-                format!("must be {}, got {v}", spec.kind.allowed()),
-            ));
-        }
-        // `admits` has checked the type and range, so these read the value as it is.
-        let num = match v {
-            Value::Num(x) => *x,
-            _ => f64::NAN,
-        };
-        let auto = (!matches!(v, Value::Null)).then_some(num as u32);
-        let on = matches!(v, Value::Bool(true));
-        let word = match v {
-            Value::Str(s) => s.as_str(),
-            _ => "",
-        };
-        let choice = |r: Result<(), String>| r.map_err(|m| ParamError::new(field, m));
-        match field {
-            "ants" => self.ants = num as u32,
-            "alpha" => self.alpha = num,
-            "beta" => self.beta = num,
-            "rho" => self.rho = num,
-            "q" => self.q = num,
-            "iterations" => self.iterations = num as u32,
-            "tau0" => self.tau0 = num,
-            "etaGoal" => self.eta_goal = num,
-            "rule" => choice(Rule::parse(word).map(|r| self.rule = r))?,
-            "deadEnd" => choice(DeadEnd::parse(word).map(|d| self.dead_end = d))?,
-            "maxSteps" => self.max_steps = auto,
-            "maxBacktracks" => self.max_backtracks = auto,
-            "seed" => self.seed = num as u64,
-            "jpsSeed" => self.jps_seed = on,
-            "gau" => self.gau = num,
-            "seedMode" => choice(SeedMode::parse(word).map(|m| self.seed_mode = m))?,
-            "turnHeuristic" => self.turn_heuristic = on,
-            "turnWeight" => self.turn_weight = num,
-            "rewardPunish" => self.reward_punish = on,
-            "pauMax" => self.pau_max = num,
-            "pauMin" => self.pau_min = num,
-            "maxMin" => self.max_min = on,
-            "fieldHeuristic" => self.field_heuristic = on,
-            "seedFewestTurns" => self.seed_fewest_turns = on,
-            "turnTieBreak" => self.turn_tie_break = on,
-            "eliteDeposit" => self.elite_deposit = on,
-            "reseedOnEdit" => self.reseed_on_edit = on,
-            "detourHeuristic" => self.detour_heuristic = on,
-            "detourWeight" => self.detour_weight = num,
-            "seedAtBounds" => self.seed_at_bounds = on,
-            "loopErasure" => self.loop_erasure = on,
-            "pBestBounds" => self.p_best_bounds = on,
-            "pBest" => self.p_best = num,
-            _ => unreachable!("every parameter of PARAMS is handled"),
-        }
-        Ok(())
-    }
-
-    /// Applies several fields at once: all or nothing. On error `self` is unchanged.
-    pub fn with_fields<'a>(
-        &self,
-        fields: impl IntoIterator<Item = (&'a str, Value)>,
-    ) -> Result<Params, ParamError> {
-        let mut p = self.clone();
-        for (k, v) in fields {
-            p.set_field(k, &v)?;
-        }
-        p.validate()?;
-        Ok(p)
-    }
-
-    /// Every field by its user-facing name.
-    pub fn fields(&self) -> Vec<(&'static str, Value)> {
-        let n = Value::Num;
-        let opt = |o: Option<u32>| o.map_or(Value::Null, |v| Value::Num(v as f64));
-        vec![
-            ("ants", n(self.ants as f64)),
-            ("alpha", n(self.alpha)),
-            ("beta", n(self.beta)),
-            ("rho", n(self.rho)),
-            ("q", n(self.q)),
-            ("iterations", n(self.iterations as f64)),
-            ("tau0", n(self.tau0)),
-            ("etaGoal", n(self.eta_goal)),
-            ("rule", Value::Str(self.rule.name().into())),
-            ("deadEnd", Value::Str(self.dead_end.name().into())),
-            ("maxSteps", opt(self.max_steps)),
-            ("maxBacktracks", opt(self.max_backtracks)),
-            ("seed", n(self.seed as f64)),
-            ("jpsSeed", Value::Bool(self.jps_seed)),
-            ("gau", n(self.gau)),
-            ("seedMode", Value::Str(self.seed_mode.name().into())),
-            ("turnHeuristic", Value::Bool(self.turn_heuristic)),
-            ("turnWeight", n(self.turn_weight)),
-            ("rewardPunish", Value::Bool(self.reward_punish)),
-            ("pauMax", n(self.pau_max)),
-            ("pauMin", n(self.pau_min)),
-            ("maxMin", Value::Bool(self.max_min)),
-            ("fieldHeuristic", Value::Bool(self.field_heuristic)),
-            ("seedFewestTurns", Value::Bool(self.seed_fewest_turns)),
-            ("turnTieBreak", Value::Bool(self.turn_tie_break)),
-            ("eliteDeposit", Value::Bool(self.elite_deposit)),
-            ("reseedOnEdit", Value::Bool(self.reseed_on_edit)),
-            ("detourHeuristic", Value::Bool(self.detour_heuristic)),
-            ("detourWeight", n(self.detour_weight)),
-            ("seedAtBounds", Value::Bool(self.seed_at_bounds)),
-            ("loopErasure", Value::Bool(self.loop_erasure)),
-            ("pBestBounds", Value::Bool(self.p_best_bounds)),
-            ("pBest", n(self.p_best)),
-        ]
     }
 }
 
