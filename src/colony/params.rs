@@ -1,7 +1,7 @@
 //! The colony's parameters as one validated struct, each declared once with its row of the
 //! parameter table.
 
-use crate::colony::schema::{int, one_of, real, word, FieldValue};
+use crate::colony::schema::{auto, int, one_of, real, word, FieldValue};
 pub use crate::colony::schema::{Group, Kind, Spec, Value};
 pub use crate::error::ParamError;
 use crate::grid::Rule;
@@ -99,15 +99,6 @@ impl FieldValue for SeedMode {
     }
 }
 
-impl FieldValue for Rule {
-    fn read(v: &Value) -> Result<Rule, String> {
-        Rule::parse(word(v))
-    }
-    fn value(&self) -> Value {
-        Value::Str(self.name().into())
-    }
-}
-
 /// Which `eta` the ants use (docs/algorithm.md).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Heuristic {
@@ -141,10 +132,9 @@ impl Heuristic {
     }
 }
 
-/// Declares every parameter once: its field of [`Params`] (doc, type, default) and its row
-/// of [`PARAMS`] (name, CLI flag, label, group, kind, the switch sets it belongs to,
-/// meaning). Out of that come the struct, its defaults, the table, the setter by name and
-/// [`Params::fields`].
+/// Declares every parameter once, its field (doc, type, default) and its row of `PARAMS`
+/// (name, flag, label, group, kind, switch sets, meaning): out of that come the struct, its
+/// defaults, the table, the setter by name and `Params::fields`.
 macro_rules! parameters {
     ($(
         $(#[doc = $doc:literal])*
@@ -206,15 +196,6 @@ const ADDED: u8 = 2;
 const EDIT: u8 = 4;
 const SEED: u8 = 8;
 const MMAS: u8 = 16;
-
-/// Integer bounds of the auto fields: unset (`null`) lets a rule pick the value.
-const fn auto(lo: u64) -> Kind {
-    Kind::Int {
-        lo,
-        hi: u32::MAX as u64,
-        auto: true,
-    }
-}
 
 parameters! {
     /// Ants per iteration, `m`.
@@ -794,5 +775,22 @@ mod field_tests {
             .with_fields([("ants", Value::Num(3.0)), ("rho", Value::Num(2.0))])
             .unwrap_err();
         assert_eq!(e.field, "rho");
+    }
+
+    #[test]
+    fn switch_sets_and_names_come_from_one_place() {
+        let paper = "jpsSeed turnHeuristic rewardPunish maxMin";
+        assert_eq!(PAPER_SWITCHES.join(" "), paper);
+        let added = "detourHeuristic seedAtBounds loopErasure pBestBounds";
+        assert_eq!(ADDED_SWITCHES.join(" "), added);
+        assert_eq!(EDIT_SWITCHES.join(" "), "reseedOnEdit");
+        let seed = "jpsSeed seedFewestTurns seedAtBounds";
+        assert_eq!(SEED_SWITCHES.join(" "), seed);
+        assert_eq!(MMAS_UPDATE, "eliteDeposit");
+        assert_eq!(SeedMode::default(), Params::default().seed_mode);
+        let e = SeedMode::parse("x").unwrap_err();
+        assert_eq!(e, r#"must be "jumpPoints" or "path", got "x""#);
+        let e = DeadEnd::parse("x").unwrap_err();
+        assert_eq!(e, r#"must be "die" or "backtrack", got "x""#);
     }
 }

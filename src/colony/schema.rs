@@ -3,6 +3,8 @@
 
 use std::fmt;
 
+use crate::grid::Rule;
+
 /// A parameter value as it comes from outside (JavaScript, a link): the one place that
 /// maps the user-facing names (`ants`, `turnWeight`, ...) onto the struct.
 #[derive(Clone, Debug, PartialEq)]
@@ -166,6 +168,15 @@ pub(crate) const fn real(lo: f64, hi: f64, open_lo: bool, open_hi: bool) -> Kind
     }
 }
 
+/// Integer bounds of the auto fields: unset (`null`) lets a rule pick the value.
+pub(crate) const fn auto(lo: u64) -> Kind {
+    Kind::Int {
+        lo,
+        hi: u32::MAX as u64,
+        auto: true,
+    }
+}
+
 /// `words` quoted, as a choice among them: `"a" or "b"`; `"a", "b", "c" or "d"`.
 pub(crate) fn one_of(words: &[&str]) -> String {
     let quoted: Vec<String> = words.iter().map(|w| format!("{w:?}")).collect();
@@ -243,5 +254,14 @@ impl FieldValue for bool {
     }
     fn value(&self) -> Value {
         Value::Bool(*self)
+    }
+}
+
+impl FieldValue for Rule {
+    fn read(v: &Value) -> Result<Rule, String> {
+        Rule::parse(word(v))
+    }
+    fn value(&self) -> Value {
+        Value::Str(self.name().into())
     }
 }
