@@ -371,6 +371,57 @@ fn unreachable_goal_exits_1_quickly() {
     );
 }
 
+/// A ROS `map_server` map (its YAML and the PGM it names, beside it) plans as the same map in
+/// matrix text; a cut image, or a YAML whose image is missing, is bad input naming the file.
+#[test]
+fn ros_maps_plan_as_the_same_map_in_text() {
+    let matrix = "00100\n00100\n00000\n01110\n00000\n";
+    let txt = tmp_file("ros-same.txt", matrix);
+    // map_saver's colours: 0 a wall, 254 free.
+    let pixels: String = matrix
+        .lines()
+        .map(|l| {
+            l.chars()
+                .map(|c| if c == '1' { "0 " } else { "254 " })
+                .collect::<String>()
+                + "\n"
+        })
+        .collect();
+    tmp_file("ros-same.pgm", &format!("P2\n5 5\n255\n{pixels}"));
+    let yaml_of = |image: &str| {
+        format!("image: {image}\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+    };
+    let yaml = tmp_file("ros-same.yaml", &yaml_of("ros-same.pgm"));
+    let plan = |m: &str| {
+        json(&jpiaco(&[
+            "path", m, "--from", "0,0", "--to", "4,4", "--json",
+        ]))
+    };
+    assert_eq!(plan(&yaml), plan(&txt));
+    tmp_file("ros-cut.pgm", "P2\n5 5\n255\n0 254\n");
+    let cut = tmp_file("ros-cut.yaml", &yaml_of("ros-cut.pgm"));
+    fails(
+        &["path", &cut, "--from", "0,0", "--to", "4,4"],
+        2,
+        "ros-cut.pgm: the PGM's raster is cut short: 2 of its 25 pixels",
+    );
+    let lost = tmp_file("ros-lost.yml", &yaml_of("nowhere.pgm"));
+    fails(
+        &["path", &lost, "--from", "0,0", "--to", "4,4"],
+        2,
+        "nowhere.pgm (the image",
+    );
+    let bad = tmp_file(
+        "ros-bad.yaml",
+        &yaml_of("ros-same.pgm").replace("negate: 0", "negate: 5"),
+    );
+    fails(
+        &["path", &bad, "--from", "0,0", "--to", "4,4"],
+        2,
+        "line 4: negate: must be 0 or 1",
+    );
+}
+
 #[test]
 fn bad_input_exits_2_with_a_message() {
     let m = map("classic20.txt");

@@ -81,6 +81,39 @@ fn read_text(path: &str) -> Result<String, Fail> {
     std::fs::read_to_string(path).map_err(|e| Fail::BadInput(format!("cannot read {path}: {e}")))
 }
 
+/// A map file: MovingAI or matrix text, or a ROS `map_server` YAML (`.yaml`, `.yml`) and the
+/// image it names, relative to the YAML's folder (unknown cells are walls).
 fn load_map(path: &str) -> Result<Grid, Fail> {
+    if path.ends_with(".yaml") || path.ends_with(".yml") {
+        return load_ros_map(path);
+    }
     parse_map(&read_text(path)?).map_err(|e| Fail::BadInput(format!("{path}: {e}")))
+}
+
+/// The largest ROS map image read, in bytes: a 4096x4096 image of 16-bit pixels and its header.
+const MAX_IMAGE_BYTES: u64 = 4096 * 4096 * 2 + 4096;
+
+fn load_ros_map(path: &str) -> Result<Grid, Fail> {
+    use jpiaco::formats::ros::{parse_pgm, parse_ros_yaml, ros_map, Unknown};
+    let meta =
+        parse_ros_yaml(&read_text(path)?).map_err(|e| Fail::BadInput(format!("{path}: {e}")))?;
+    let image = std::path::Path::new(path)
+        .parent()
+        .unwrap_or(std::path::Path::new(""))
+        .join(&meta.image);
+    let shown = image.display().to_string();
+    let size = std::fs::metadata(&image)
+        .map_err(|e| Fail::BadInput(format!("cannot read {shown} (the image {path} names): {e}")))?
+        .len();
+    if size > MAX_IMAGE_BYTES {
+        return Err(Fail::BadInput(format!(
+            "{shown}: the image is {size} bytes; the largest read is {MAX_IMAGE_BYTES} (4096x4096, 16 bits)"
+        )));
+    }
+    let bytes =
+        std::fs::read(&image).map_err(|e| Fail::BadInput(format!("cannot read {shown}: {e}")))?;
+    let image = parse_pgm(&bytes).map_err(|e| Fail::BadInput(format!("{shown}: {e}")))?;
+    Ok(ros_map(meta, &image, Unknown::Blocked)
+        .map_err(|e| Fail::BadInput(format!("{path}: {e}")))?
+        .grid)
 }
