@@ -15,11 +15,22 @@ export async function afterLoad(page, act) {
 /** Runs `act` (which changes the map) and resolves once its save has run; resolves to "saved" or "failed". */
 export async function afterSave(page, act) {
   // No save of an earlier change left to run: the next one run is `act`'s.
-  await page.waitForFunction(() => document.body.dataset.save !== 'pending');
+  await untilSaved(page, 'of an earlier change', 0);
   const n = await count(page, 'saves');
   await act();
-  await page.waitForFunction((k) => document.body.dataset.save !== 'pending' && Number(document.body.dataset.saves || 0) > k, n);
+  await untilSaved(page, 'of the change', n + 1);
   return page.evaluate(() => document.body.dataset.save);
+}
+
+/** Waits until no save is pending and `saves` have run; a timeout says where the saver stood. */
+async function untilSaved(page, what, saves) {
+  try {
+    await page.waitForFunction((k) => document.body.dataset.save !== 'pending' && Number(document.body.dataset.saves || 0) >= k, saves);
+  } catch (e) {
+    const at = await page.evaluate(() => ({ ...document.body.dataset })).catch(() => ({}));
+    const errors = page.errors ? `; page errors ${JSON.stringify(page.errors)}` : '';
+    throw new Error(`the save ${what} did not run: body data ${JSON.stringify(at)}${errors} (${e.message.split('\n')[0]})`);
+  }
 }
 
 /** The text of the alert of `kind`, or null when none is shown. */

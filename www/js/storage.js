@@ -56,7 +56,8 @@ export function writeHash(link) {
 /**
  * Saves the world's link (hash and storage) `SAVE_DELAY_MS` after the last change. For
  * tests: body[data-save] is "pending" from a change until its save ran, then "saved" or
- * "failed"; body[data-saves] counts the saves run.
+ * "failed"; body[data-saves] counts the saves run, body[data-persists] the changes asked
+ * to be saved.
  */
 export class Saver {
   #world;
@@ -72,13 +73,22 @@ export class Saver {
 
   persist() {
     clearTimeout(this.#timer);
-    document.body.dataset.save = 'pending';
+    const body = document.body.dataset;
+    body.save = 'pending';
+    body.persists = String(Number(body.persists || 0) + 1);
     this.#timer = setTimeout(() => {
-      const link = this.#world.toLink();
-      writeHash(link);
-      const err = save(link);
-      document.body.dataset.save = err ? 'failed' : 'saved';
-      document.body.dataset.saves = String(Number(document.body.dataset.saves || 0) + 1);
+      let err;
+      try {
+        const link = this.#world.toLink();
+        writeHash(link);
+        err = save(link);
+      } catch (e) {
+        // The link could not be made or put in the address bar: say so, and let the next
+        // change try again (the save is over either way).
+        err = `Could not save the map (${e.message || e}); it is kept in the page.`;
+      }
+      body.save = err ? 'failed' : 'saved';
+      body.saves = String(Number(body.saves || 0) + 1);
       if (!err) {
         this.#warned = false;
         this.#alerts.clear('storage');
