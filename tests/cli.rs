@@ -397,7 +397,21 @@ fn ros_maps_plan_as_the_same_map_in_text() {
             "path", m, "--from", "0,0", "--to", "4,4", "--json",
         ]))
     };
-    assert_eq!(plan(&yaml), plan(&txt));
+    // The same path; the ROS map's JSON adds where each cell is in metres.
+    let mut placed = plan(&yaml);
+    let world = placed
+        .as_object_mut()
+        .unwrap()
+        .remove("world")
+        .expect("a world field");
+    assert_eq!(placed, plan(&txt));
+    assert_eq!(
+        world.as_array().unwrap().len(),
+        placed["path"].as_array().unwrap().len()
+    );
+    // (0,0) is the top-left cell; the path leaves it south-east (down the image).
+    let q = std::f64::consts::FRAC_PI_4;
+    assert_eq!(world[0], serde_json::json!([0.025, 0.225, -q]));
     tmp_file("ros-cut.pgm", "P2\n5 5\n255\n0 254\n");
     let cut = tmp_file("ros-cut.yaml", &yaml_of("ros-cut.pgm"));
     fails(
@@ -1368,4 +1382,218 @@ fn suite_shards_that_do_not_make_one_run_are_refused() {
         2,
         "cannot be used with",
     );
+}
+
+/// The shipped ROS map, `maps/lab.yaml`: a robot of radius 20 cm that turns at most 90 degrees.
+#[test]
+fn a_robot_with_a_radius_and_a_turn_limit_plans_in_metres_on_the_shipped_ros_map() {
+    use jpiaco::formats::ros::{parse_pgm, parse_ros_yaml, ros_map, Unknown};
+    use jpiaco::grid::clearance::Clearance;
+    let lab = map("lab.yaml");
+    let args = |extra: &[&str]| {
+        let mut a = vec![
+            "path",
+            lab.as_str(),
+            "--from",
+            "20,30",
+            "--to",
+            "80,80",
+            "--json",
+        ];
+        a.extend_from_slice(extra);
+        json(&jpiaco(&a))
+    };
+    let point = args(&[]);
+    let robot = args(&["--robot-radius", "0.2", "--max-turn", "90"]);
+    assert_eq!(robot["algo"], "turn-limited");
+    assert_eq!(
+        robot["robot"]["radius_cells"], 4.0,
+        "0.2 m at 0.05 m a cell"
+    );
+    assert_eq!(robot["robot"]["radius_m"], 0.2);
+    assert_eq!(robot["robot"]["max_turn_deg"], 90);
+    assert!(robot["max_turn_deg"].as_u64().unwrap() <= 90);
+    assert!(
+        robot["length"].as_f64().unwrap() > point["length"].as_f64().unwrap(),
+        "the robot keeps off the walls"
+    );
+    // No cell of the path is closed to the robot (the library's closure of the same map).
+    let meta = parse_ros_yaml(&std::fs::read_to_string(&lab).unwrap()).unwrap();
+    let image = parse_pgm(&std::fs::read(map("lab.pgm")).unwrap()).unwrap();
+    let grid = ros_map(meta, &image, Unknown::Blocked).unwrap().grid;
+    let closed = Clearance::new(&grid, 4.0).unwrap();
+    let path = robot["path"].as_array().unwrap();
+    assert_eq!(robot["robot"]["closed_cells"], closed.count());
+    for xy in path {
+        let (x, y) = (
+            xy[0].as_u64().unwrap() as u32,
+            xy[1].as_u64().unwrap() as u32,
+        );
+        assert!(
+            !closed.is_closed(grid.index(x, y)) && grid.free(x as i32, y as i32),
+            "({x},{y})"
+        );
+    }
+    // One pose per cell: the first is (20,30)'s centre, origin (-1.0, -0.5), 100 rows:
+    // (-1.0 + 20.5 * 0.05, -0.5 + (99 - 30 + 0.5) * 0.05).
+    let world = robot["world"].as_array().unwrap();
+    assert_eq!(world.len(), path.len());
+    let first: Vec<f64> = world[0]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert!(
+        (first[0] - 0.025).abs() < 1e-9 && (first[1] - 2.975).abs() < 1e-9,
+        "{first:?}"
+    );
+
+    // A start the robot cannot stand on, a limit not allowed, a radius out of range.
+    fails(&["path", &lab, "--from", "7,30", "--to", "80,80", "--robot-radius", "0.2"], 2, "start (7,30) is free, but a robot of radius 4.00 cells cannot stand on it: the wall at (5,30) is 2.00 cells away");
+    fails(
+        &[
+            "path",
+            &lab,
+            "--from",
+            "20,30",
+            "--to",
+            "80,80",
+            "--max-turn",
+            "60",
+        ],
+        2,
+        "must be 45, 90, 135 or 180",
+    );
+    fails(
+        &[
+            "path",
+            &lab,
+            "--from",
+            "20,30",
+            "--to",
+            "80,80",
+            "--robot-radius",
+            "-1",
+        ],
+        2,
+        "robot radius",
+    );
+    fails(
+        &[
+            "path",
+            &lab,
+            "--from",
+            "20,30",
+            "--to",
+            "80,80",
+            "--max-turn",
+            "90",
+            "--algo",
+            "jpiaco",
+        ],
+        2,
+        "do not take a turn limit yet",
+    );
+    // Too wide for every door: no path, exit 1, naming the robot.
+    fails(
+        &[
+            "path",
+            &lab,
+            "--from",
+            "20,30",
+            "--to",
+            "80,85",
+            "--robot-radius",
+            "0.3",
+        ],
+        1,
+        "robot radius 6.00 cells (0.3 m)",
+    );
+    // The room never seen is unknown: walls by default, free with --unknown free.
+    fails(
+        &["path", &lab, "--from", "20,30", "--to", "130,80"],
+        2,
+        "goal (130,80)",
+    );
+    let seen = json(&jpiaco(&[
+        "path",
+        &lab,
+        "--from",
+        "20,30",
+        "--to",
+        "130,80",
+        "--unknown",
+        "free",
+        "--json",
+    ]));
+    assert_eq!(seen["found"], true);
+}
+
+/// `convert` writes a map in each form, and each reads back as the same map.
+#[test]
+fn convert_writes_a_ros_map_matrix_text_and_movingai_that_read_back_the_same() {
+    let lab = map("lab.yaml");
+    let dir = std::env::temp_dir().join(format!("jpiaco-convert-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = |name: &str| dir.join(name).to_string_lossy().into_owned();
+    let plan = |m: &str| {
+        let v = json(&jpiaco(&[
+            "path", m, "--from", "20,30", "--to", "80,80", "--json",
+        ]));
+        (v["length"].clone(), v["path"].clone())
+    };
+    let want = plan(&lab);
+    for name in ["lab.txt", "lab.map", "lab-again.yaml"] {
+        let o = jpiaco(&["convert", &lab, &out(name)]);
+        assert!(
+            o.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert_eq!(plan(&out(name)), want, "{name}");
+    }
+    // A ROS map written keeps the input's placement; a text map gets the one asked for.
+    let yaml = std::fs::read_to_string(out("lab-again.yaml")).unwrap();
+    assert!(
+        yaml.contains("image: lab-again.pgm") && yaml.contains("origin: [-1.0, -0.5, 0.0]"),
+        "{yaml}"
+    );
+    let o = jpiaco(&[
+        "convert",
+        &out("lab.txt"),
+        &out("placed.yaml"),
+        "--resolution",
+        "0.1",
+        "--origin",
+        "2,-3,0.5",
+    ]);
+    assert!(o.status.success());
+    let yaml = std::fs::read_to_string(out("placed.yaml")).unwrap();
+    assert!(
+        yaml.contains("resolution: 0.1") && yaml.contains("origin: [2.0, -3.0, 0.5]"),
+        "{yaml}"
+    );
+    fails(
+        &["convert", &lab, &out("bad.yaml"), "--resolution", "0"],
+        2,
+        "metres per cell must be above 0",
+    );
+    fails(
+        &["convert", &lab, &out("bad.yaml"), "--origin", "1,2"],
+        2,
+        "X,Y,YAW",
+    );
+    let mud = out("mud.txt");
+    assert!(
+        jpiaco(&["gen", "mud", "--size", "8x8", "--format", "matrix"])
+            .status
+            .success()
+    );
+    std::fs::write(
+        &mud,
+        jpiaco(&["gen", "mud", "--size", "8x8", "--format", "matrix"]).stdout,
+    )
+    .unwrap();
+    fails(&["convert", &mud, &out("mud.yaml")], 2, "terrain costs");
 }

@@ -203,12 +203,43 @@ pub struct RosMap {
 impl RosMap {
     /// Cell `(col, row)`'s centre in metres (the yaw of `origin` not applied).
     pub fn world(&self, col: u32, row: u32) -> [f64; 2] {
-        let r = self.meta.resolution;
-        let h = self.grid.height();
+        self.meta.cell_centre(self.grid.height(), col, row)
+    }
+}
+
+impl RosMapMeta {
+    /// The centre of cell `(col, row)` of a map `rows` high, in metres:
+    /// `origin + (col + 0.5, rows - 1 - row + 0.5) * resolution` (the image's bottom-left
+    /// pixel sits at `origin`; its yaw is not applied).
+    pub fn cell_centre(&self, rows: u32, col: u32, row: u32) -> [f64; 2] {
+        let r = self.resolution;
         [
-            self.meta.origin[0] + (col as f64 + 0.5) * r,
-            self.meta.origin[1] + ((h - 1 - row) as f64 + 0.5) * r,
+            self.origin[0] + (col as f64 + 0.5) * r,
+            self.origin[1] + ((rows - 1 - row) as f64 + 0.5) * r,
         ]
+    }
+
+    /// One `[x, y, yaw]` per cell of `path` on `grid`: the cell's centre in metres and the
+    /// heading, in radians counter-clockwise from the map's x axis, of the step out of it
+    /// (the last cell keeps the heading it was entered by; a path of one cell has yaw 0).
+    pub fn poses(&self, grid: &Grid, path: &[u32]) -> Vec<[f64; 3]> {
+        // A row down the image is a step to -y in the world.
+        let yaw = |a: u32, b: u32| {
+            let ((ax, ay), (bx, by)) = (grid.coords(a), grid.coords(b));
+            (ay as f64 - by as f64).atan2(bx as f64 - ax as f64)
+        };
+        let mut last = 0.0;
+        path.iter()
+            .enumerate()
+            .map(|(k, &c)| {
+                if let Some(&next) = path.get(k + 1) {
+                    last = yaw(c, next);
+                }
+                let (x, y) = grid.coords(c);
+                let [wx, wy] = self.cell_centre(grid.height(), x, y);
+                [wx, wy, last]
+            })
+            .collect()
     }
 }
 
@@ -607,6 +638,25 @@ mod tests {
 
     fn meta(extra: &str) -> RosMapMeta {
         parse_ros_yaml(&format!("{YAML}{extra}")).unwrap()
+    }
+
+    #[test]
+    fn poses_are_cell_centres_in_metres_with_the_heading_out_of_each_cell() {
+        let m = meta("");
+        let g = Grid::new(3, 2).unwrap();
+        // (0,1) the bottom-left cell, east to (1,1), north-east to (2,0).
+        let path = [g.index(0, 1), g.index(1, 1), g.index(2, 0)];
+        let p = m.poses(&g, &path);
+        let q = std::f64::consts::FRAC_PI_4;
+        let close = |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
+        assert!(close(p[0], [-0.975, 2.025, 0.0]), "{:?}", p[0]);
+        assert!(close(p[1], [-0.925, 2.025, q]), "{:?}", p[1]);
+        assert!(
+            close(p[2], [-0.875, 2.075, q]),
+            "the last keeps its heading: {:?}",
+            p[2]
+        );
+        assert_eq!(m.poses(&g, &path[..1])[0][2], 0.0);
     }
 
     #[test]

@@ -1,10 +1,11 @@
 //! The map and what is computed from the map alone.
 //!
-//! Cells and moves, the movement rule, the map as bits, path measures, distance fields,
-//! generated maps, the page's map presets.
+//! Cells and moves, the movement rule, the map as bits, a round robot's clearance, path
+//! measures, distance fields, generated maps, the page's map presets.
 
 mod bits;
 pub mod cells;
+pub mod clearance;
 pub mod field;
 pub mod generate;
 pub mod metrics;

@@ -1,7 +1,7 @@
 //! The exact searches.
 //!
 //! One reusable searcher and open list, A* and Dijkstra, JPS and its variants, landmark
-//! bounds, the fewest-turn optimum, any-angle smoothing.
+//! bounds, the fewest-turn optimum, the optimum under a turn limit, any-angle smoothing.
 
 pub mod astar;
 pub mod exact;
@@ -14,6 +14,7 @@ mod open_list;
 pub mod searcher;
 pub mod smooth;
 mod successors;
+pub mod turn_limited;
 
 pub use exact::Exact;
 pub(crate) use searcher::{prefetch, Corners, Popped, NO_DIR};

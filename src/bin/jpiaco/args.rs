@@ -10,8 +10,11 @@ use clap::builder::PossibleValue;
 use clap::{Parser, Subcommand, ValueEnum};
 use jpiaco::experiment::suite;
 use jpiaco::formats::map::MapFormat;
+use jpiaco::formats::ros::{RosMapMeta, Unknown};
+use jpiaco::grid::clearance::Clearance;
 use jpiaco::grid::generate;
 use jpiaco::grid::{Grid, Rule};
+use jpiaco::search::turn_limited::TurnLimit;
 use jpiaco::search::Exact;
 
 use crate::colony_opts::ColonyArgs;
@@ -32,6 +35,9 @@ use crate::Fail;
 pub(crate) struct Cli {
     #[command(subcommand)]
     pub(crate) command: Cmd,
+    /// What the unknown cells of a ROS map (MAP.yaml) are: walls or free.
+    #[arg(long, global = true, value_name = "blocked|free", default_value = "blocked", value_parser = Unknown::parse)]
+    pub(crate) unknown: Unknown,
 }
 
 /// Every subcommand sets `args_override_self`: a flag given twice takes its last value,
@@ -47,6 +53,10 @@ pub(crate) enum Cmd {
     /// Writes a .scen of connected random start/goal pairs with Dijkstra lengths.
     #[command(args_override_self = true)]
     Queries(QueriesArgs),
+    /// Write a map in another form: a ROS map (OUT.yaml, with OUT.pgm beside it), MovingAI
+    /// (OUT.map) or matrix text (any other name).
+    #[command(args_override_self = true)]
+    Convert(ConvertArgs),
     /// Plans one path with JPS, A*, the classic colony or JPIACO.
     #[command(
         args_override_self = true,
@@ -264,6 +274,33 @@ pub(crate) fn parse_share(s: &str) -> Result<f64, String> {
 }
 
 #[derive(clap::Args)]
+pub(crate) struct ConvertArgs {
+    /// The map to read: MovingAI .map, matrix text or a ROS map's YAML.
+    pub(crate) map: String,
+    /// The file to write; its ending picks the form (.yaml/.yml, .map, anything else matrix).
+    pub(crate) out: String,
+    /// Metres per cell of a ROS map written [default: the input's, or 0.05]
+    #[arg(long, value_name = "M")]
+    pub(crate) resolution: Option<f64>,
+    /// The pose of the image's bottom-left pixel, `x,y,yaw` in metres and radians
+    /// [default: the input's, or 0,0,0]
+    #[arg(long, value_name = "X,Y,YAW", allow_hyphen_values = true, value_parser = parse_pose)]
+    pub(crate) origin: Option<[f64; 3]>,
+}
+
+pub(crate) fn parse_pose(s: &str) -> Result<[f64; 3], String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| "must be X,Y,YAW, three numbers".to_string())?;
+    match v[..] {
+        [x, y, yaw] if v.iter().all(|p| p.is_finite()) => Ok([x, y, yaw]),
+        _ => Err("must be X,Y,YAW, three finite numbers".to_string()),
+    }
+}
+
+#[derive(clap::Args)]
 pub(crate) struct QueriesArgs {
     /// The map: MovingAI .map or matrix text.
     pub(crate) map: String,
@@ -321,7 +358,49 @@ pub(crate) struct PathArgs {
     #[arg(long)]
     pub(crate) smooth: bool,
     #[command(flatten)]
+    pub(crate) robot: RobotArgs,
+    #[command(flatten)]
     pub(crate) colony: ColonyArgs,
+}
+
+/// The robot: its size (which free cells it cannot stand on) and the sharpest turn it makes.
+#[derive(clap::Args)]
+pub(crate) struct RobotArgs {
+    /// The robot's radius: metres on a ROS map (it has a resolution), cells on any other; a
+    /// free cell with a wall cell's centre within it is closed to the robot
+    #[arg(
+        long,
+        value_name = "R",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub(crate) robot_radius: f64,
+    /// The sharpest turn one step may make, in degrees: 45, 90, 135 or 180 (no limit)
+    #[arg(long, value_name = "DEG", default_value_t = 180)]
+    pub(crate) max_turn: u32,
+}
+
+impl RobotArgs {
+    /// The cells closed to the robot on `grid` and its turn limit. The radius is in metres
+    /// on a map a ROS YAML places (divided by its resolution), in cells on any other.
+    pub(crate) fn on(
+        &self,
+        grid: &Grid,
+        ros: Option<&RosMapMeta>,
+    ) -> Result<(Clearance, TurnLimit), Fail> {
+        // Rounded to 1e-9 cell: 0.3 m at 0.05 m a cell is 6 cells, not 5.999999999999999.
+        let cells = ros.map_or(self.robot_radius, |m| {
+            (self.robot_radius / m.resolution * 1e9).round() / 1e9
+        });
+        let clearance = Clearance::new(grid, cells).map_err(|e| match ros {
+            Some(m) => Fail::BadInput(format!(
+                "--robot-radius {} m is {cells} cells at {} m a cell: {e}",
+                self.robot_radius, m.resolution
+            )),
+            None => Fail::from(e),
+        })?;
+        Ok((clearance, TurnLimit::from_degrees(self.max_turn)?))
+    }
 }
 
 /// `path --algo`: an exact search by its name ([`Exact::ALL`]) or one of the colonies.

@@ -15,8 +15,11 @@ mod shard;
 
 use std::process::ExitCode;
 
+use std::sync::OnceLock;
+
 use clap::Parser;
 use jpiaco::formats::map::parse_map;
+use jpiaco::formats::ros::{RosMapMeta, Unknown};
 use jpiaco::grid::Grid;
 
 use args::{Cli, Cmd};
@@ -46,12 +49,17 @@ impl From<jpiaco::Error> for Fail {
     }
 }
 
+/// `--unknown`, a setting of the whole command line, read wherever a ROS map is loaded.
+static UNKNOWN: OnceLock<Unknown> = OnceLock::new();
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    UNKNOWN.set(cli.unknown).expect("set once, here");
     let result = match cli.command {
         Cmd::Scen(a) => plan::cmd_scen(a),
         Cmd::Gen(a) => plan::cmd_gen(a),
         Cmd::Queries(a) => plan::cmd_queries(a),
+        Cmd::Convert(a) => plan::cmd_convert(a),
         Cmd::Path(a) => plan::cmd_path(a),
         Cmd::Compare(a) => experiments::cmd_compare(a),
         Cmd::Suite(a) => experiments::cmd_suite(a),
@@ -82,19 +90,31 @@ fn read_text(path: &str) -> Result<String, Fail> {
 }
 
 /// A map file: MovingAI or matrix text, or a ROS `map_server` YAML (`.yaml`, `.yml`) and the
-/// image it names, relative to the YAML's folder (unknown cells are walls).
+/// image it names, relative to the YAML's folder (unknown cells as `--unknown` says).
 fn load_map(path: &str) -> Result<Grid, Fail> {
+    Ok(load_placed_map(path)?.grid)
+}
+
+/// A map read, and for a ROS map the YAML that places it in the world (in metres).
+struct PlacedMap {
+    grid: Grid,
+    ros: Option<RosMapMeta>,
+}
+
+/// [`load_map`], keeping a ROS map's YAML.
+fn load_placed_map(path: &str) -> Result<PlacedMap, Fail> {
     if path.ends_with(".yaml") || path.ends_with(".yml") {
         return load_ros_map(path);
     }
-    parse_map(&read_text(path)?).map_err(|e| Fail::BadInput(format!("{path}: {e}")))
+    let grid = parse_map(&read_text(path)?).map_err(|e| Fail::BadInput(format!("{path}: {e}")))?;
+    Ok(PlacedMap { grid, ros: None })
 }
 
 /// The largest ROS map image read, in bytes: a 4096x4096 image of 16-bit pixels and its header.
 const MAX_IMAGE_BYTES: u64 = 4096 * 4096 * 2 + 4096;
 
-fn load_ros_map(path: &str) -> Result<Grid, Fail> {
-    use jpiaco::formats::ros::{parse_pgm, parse_ros_yaml, ros_map, Unknown};
+fn load_ros_map(path: &str) -> Result<PlacedMap, Fail> {
+    use jpiaco::formats::ros::{parse_pgm, parse_ros_yaml, ros_map};
     let meta =
         parse_ros_yaml(&read_text(path)?).map_err(|e| Fail::BadInput(format!("{path}: {e}")))?;
     let image = std::path::Path::new(path)
@@ -113,7 +133,10 @@ fn load_ros_map(path: &str) -> Result<Grid, Fail> {
     let bytes =
         std::fs::read(&image).map_err(|e| Fail::BadInput(format!("cannot read {shown}: {e}")))?;
     let image = parse_pgm(&bytes).map_err(|e| Fail::BadInput(format!("{shown}: {e}")))?;
-    Ok(ros_map(meta, &image, Unknown::Blocked)
-        .map_err(|e| Fail::BadInput(format!("{path}: {e}")))?
-        .grid)
+    let unknown = UNKNOWN.get().copied().unwrap_or_default();
+    let map = ros_map(meta, &image, unknown).map_err(|e| Fail::BadInput(format!("{path}: {e}")))?;
+    Ok(PlacedMap {
+        grid: map.grid,
+        ros: Some(map.meta),
+    })
 }

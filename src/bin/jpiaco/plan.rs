@@ -1,4 +1,4 @@
-//! The map commands: `scen`, `path`, `gen` and `queries`.
+//! The map commands: `scen`, `path`, `gen`, `queries` and `convert`.
 //!
 //! `scen` runs a .scen's rows with the exact searches, `path` plans one path with any
 //! planner, `gen` writes a generated map and `queries` a .scen of random pairs.
@@ -8,11 +8,12 @@ use jpiaco::experiment::ScenarioRun;
 use jpiaco::formats::map::{parse_scen, write_map, write_scen, MapFormat};
 use jpiaco::grid::generate;
 use jpiaco::search::jps_plus::JumpTable;
+use jpiaco::search::turn_limited::turn_limited;
 use jpiaco::{Colony, Params, SearchResult, Searcher};
 
-use crate::args::{GenArgs, GenKind, PathAlgo, PathArgs, QueriesArgs, ScenArgs};
+use crate::args::{ConvertArgs, GenArgs, GenKind, PathAlgo, PathArgs, QueriesArgs, ScenArgs};
 use crate::report::{self, json_line, Work};
-use crate::{load_map, read_text, Fail};
+use crate::{load_map, load_placed_map, read_text, Fail};
 
 pub(crate) fn cmd_scen(a: ScenArgs) -> Result<String, Fail> {
     let grid = load_map(&a.map)?;
@@ -42,11 +43,31 @@ pub(crate) fn cmd_scen(a: ScenArgs) -> Result<String, Fail> {
 }
 
 pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
-    let grid = load_map(&a.map)?;
-    let (start, goal) = a.ends.cells(&grid)?;
+    let map = load_placed_map(&a.map)?;
+    let (clearance, limit) = a.robot.on(&map.grid, map.ros.as_ref())?;
+    let (start, goal) = a.ends.cells(&map.grid)?;
+    clearance.check_endpoint(&map.grid, "start", start)?;
+    clearance.check_endpoint(&map.grid, "goal", goal)?;
+    // Every planner runs on the cells the robot's centre may take.
+    let grid = clearance.open_grid(&map.grid);
+    let robot = (clearance.radius() > 0.0 || !limit.is_none()).then(|| report::RobotJson {
+        radius_cells: clearance.radius(),
+        radius_m: map.ros.as_ref().map(|_| a.robot.robot_radius),
+        closed_cells: clearance.count(),
+        max_turn_deg: limit.degrees(),
+    });
     let rule = a.rule.rule;
-    let (found, path, metrics, work) = match a.algo.exact() {
-        Some(exact) => {
+    let (found, path, metrics, work) = match (a.algo.exact(), limit.is_none()) {
+        (Some(_), false) => {
+            let r = turn_limited(&grid, start, goal, rule, limit);
+            let work = Work::Search {
+                expanded: r.expanded,
+                generated: r.generated.len(),
+                jump_points: report::xy(&grid, &r.jump_points),
+            };
+            (r.found, r.path, r.metrics, work)
+        }
+        (Some(exact), true) => {
             let table =
                 (exact.under(&grid, rule).needs_table()).then(|| JumpTable::build(&grid, rule));
             let r: SearchResult = exact.run(
@@ -64,7 +85,13 @@ pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
             };
             (r.found, r.path, r.metrics, work)
         }
-        None => {
+        (None, false) => {
+            return Err(Fail::BadInput(format!(
+                "--max-turn applies to the exact searches; the colonies ({}) do not take a turn limit yet",
+                a.algo.name()
+            )))
+        }
+        (None, true) => {
             let base = if a.algo == PathAlgo::Aco {
                 Params::classic()
             } else {
@@ -88,16 +115,19 @@ pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
             )
         }
     };
-    // The search that ran: a jump point search under `4` or `one` runs as A*.
-    let algo = a
-        .algo
-        .exact()
-        .map_or(a.algo.name(), |e| e.under(&grid, rule).name());
+    // The search that ran: a jump point search under `4` or `one` runs as A*, a turn
+    // limit runs the search over (cell, heading).
+    let algo = match a.algo.exact() {
+        Some(_) if !limit.is_none() => "turn-limited",
+        Some(e) => e.under(&grid, rule).name(),
+        None => a.algo.name(),
+    };
     if !found {
         let why = match a.algo.exact() {
             Some(_) => format!(
-                "{} under rule {rule}",
-                jpiaco::Error::Unreachable { start, goal }
+                "{} under rule {rule}{}",
+                jpiaco::Error::Unreachable { start, goal },
+                report::robot_text(robot.as_ref()),
             ),
             None => {
                 "no ant reached the goal; try more iterations or --dead-end backtrack".to_string()
@@ -110,6 +140,7 @@ pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
                     found: false,
                     algo,
                     rule: rule.name(),
+                    robot,
                     result: None,
                 })
             );
@@ -117,23 +148,31 @@ pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
         return Err(Fail::NoPath(why));
     }
     let smoothed = a.smooth.then(|| {
+        // On the open cells: a shortcut keeps the robot's clearance as the cells do.
         let waypoints = jpiaco::search::smooth::smooth(&grid, &path, rule);
         report::SmoothedJson {
             length: jpiaco::search::smooth::waypoint_length(&grid, &waypoints),
             waypoints: report::xy(&grid, &waypoints),
         }
     });
+    let world = map.ros.as_ref().map(|m| m.poses(&grid, &path));
     Ok(if a.json {
         let mut result = report::FoundPath::new(&grid, &path, &metrics, work);
         result.smoothed = smoothed;
+        result.world = world;
         json_line(&report::PathJson {
             found: true,
             algo,
             rule: rule.name(),
+            robot,
             result: Some(result),
         })
     } else {
         let mut out = report::path_text(algo, rule, &grid, &path, &metrics);
+        if robot.is_some() {
+            let said = report::robot_text(robot.as_ref());
+            out += &format!("robot: {}\n", said.trim_start_matches(", "));
+        }
         if let Some(s) = smoothed {
             let pts: Vec<String> = s
                 .waypoints
@@ -145,6 +184,13 @@ pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
                 s.length,
                 pts.join(" ")
             );
+        }
+        if let Some(poses) = world {
+            let pts: Vec<String> = poses
+                .iter()
+                .map(|[x, y, yaw]| format!("({x:.3},{y:.3},{yaw:.3})"))
+                .collect();
+            out += &format!("world (x m, y m, yaw rad): {}\n", pts.join(" "));
         }
         out
     })
@@ -181,4 +227,69 @@ pub(crate) fn cmd_queries(a: QueriesArgs) -> Result<String, Fail> {
     let rows = random_scenarios(&grid, &a.map, a.n, a.seed, a.rule.rule)
         .map_err(|e| Fail::NoPath(format!("{}: {e}", a.map)))?;
     Ok(write_scen(&rows))
+}
+
+/// The resolution of a ROS map written from a map that has none: 5 cm, the usual SLAM grid.
+const DEFAULT_RESOLUTION_M: f64 = 0.05;
+
+pub(crate) fn cmd_convert(a: ConvertArgs) -> Result<String, Fail> {
+    use jpiaco::formats::ros::{write_pgm, write_ros_yaml};
+    let map = load_placed_map(&a.map)?;
+    let grid = &map.grid;
+    let ros_out = a.out.ends_with(".yaml") || a.out.ends_with(".yml");
+    let format = if a.out.ends_with(".map") {
+        MapFormat::MovingAi
+    } else {
+        MapFormat::Matrix
+    };
+    if !grid.uniform() && (ros_out || format == MapFormat::MovingAi) {
+        return Err(Fail::BadInput(format!(
+            "{}: this map has terrain costs, which a ROS map or a MovingAI .map cannot carry; write matrix text",
+            a.map
+        )));
+    }
+    let write = |path: &str, bytes: &[u8]| {
+        std::fs::write(path, bytes).map_err(|e| Fail::BadInput(format!("cannot write {path}: {e}")))
+    };
+    if !ros_out {
+        write(&a.out, write_map(grid, format).as_bytes())?;
+        return Ok(format!(
+            "wrote {} ({}x{} cells)\n",
+            a.out,
+            grid.width(),
+            grid.height()
+        ));
+    }
+    let resolution = a
+        .resolution
+        .or(map.ros.as_ref().map(|m| m.resolution))
+        .unwrap_or(DEFAULT_RESOLUTION_M);
+    if !(resolution.is_finite() && resolution > 0.0) {
+        return Err(Fail::BadInput(format!(
+            "--resolution {resolution}: metres per cell must be above 0"
+        )));
+    }
+    let origin = a
+        .origin
+        .or(map.ros.as_ref().map(|m| m.origin))
+        .unwrap_or([0.0; 3]);
+    let out = std::path::Path::new(&a.out);
+    let image = out.with_extension("pgm");
+    let image_name = image
+        .file_name()
+        .expect("a file name")
+        .to_string_lossy()
+        .to_string();
+    write(&image.display().to_string(), &write_pgm(grid))?;
+    write(
+        &a.out,
+        write_ros_yaml(&image_name, resolution, origin).as_bytes(),
+    )?;
+    Ok(format!(
+        "wrote {} and {} ({}x{} cells, {resolution} m a cell)\n",
+        a.out,
+        image.display(),
+        grid.width(),
+        grid.height()
+    ))
 }

@@ -116,6 +116,9 @@ pub struct PathJson {
     pub found: bool,
     pub algo: &'static str,
     pub rule: &'static str,
+    /// With `--robot-radius` or `--max-turn`: the robot planned for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub robot: Option<RobotJson>,
     #[serde(flatten)]
     pub result: Option<FoundPath>,
 }
@@ -133,6 +136,33 @@ pub struct FoundPath {
     /// With `--smooth`: the any-angle shortcut of the path.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub smoothed: Option<SmoothedJson>,
+    /// On a ROS map: `[x, y, yaw]` of every cell of `path`, metres and radians
+    /// (`RosMapMeta::poses`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub world: Option<Vec<[f64; 3]>>,
+}
+
+/// `path --robot-radius`, `--max-turn`: the radius in cells (and metres on a ROS map), the
+/// free cells it closed, the turn limit (180: none).
+#[derive(Serialize)]
+pub struct RobotJson {
+    pub radius_cells: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub radius_m: Option<f64>,
+    pub closed_cells: usize,
+    pub max_turn_deg: u32,
+}
+
+/// The robot in words, after a comma (empty for none).
+pub fn robot_text(robot: Option<&RobotJson>) -> String {
+    let Some(r) = robot else {
+        return String::new();
+    };
+    let metres = r.radius_m.map_or(String::new(), |m| format!(" ({m} m)"));
+    format!(
+        ", robot radius {:.2} cells{metres} ({} free cells closed), turns of at most {} deg",
+        r.radius_cells, r.closed_cells, r.max_turn_deg
+    )
 }
 
 /// `path --smooth`: the smoothed path's length and its waypoints (cell centres, as `[x, y]`).
@@ -150,6 +180,7 @@ impl FoundPath {
             cells: path.iter().map(|&c| paper_number(c)).collect(),
             work,
             smoothed: None,
+            world: None,
         }
     }
 }
