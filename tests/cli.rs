@@ -1463,7 +1463,7 @@ fn a_robot_with_a_radius_and_a_turn_limit_plans_in_metres_on_the_shipped_ros_map
             "60",
         ],
         2,
-        "must be 45, 90, 135 or 180",
+        "must be 45, 90, 135 or 180 degrees",
     );
     fails(
         &[
@@ -1479,22 +1479,27 @@ fn a_robot_with_a_radius_and_a_turn_limit_plans_in_metres_on_the_shipped_ros_map
         2,
         "robot radius",
     );
-    fails(
-        &[
-            "path",
-            &lab,
-            "--from",
-            "20,30",
-            "--to",
-            "80,80",
+    // Both colonies keep to the radius and the limit.
+    for algo in ["aco", "jpiaco"] {
+        let v = args(&[
+            "--robot-radius",
+            "0.2",
             "--max-turn",
-            "90",
+            "45",
             "--algo",
-            "jpiaco",
-        ],
-        2,
-        "do not take a turn limit yet",
-    );
+            algo,
+            "--iters",
+            "30",
+        ]);
+        assert!(v["max_turn_deg"].as_u64().unwrap() <= 45, "{algo}");
+        for xy in v["path"].as_array().unwrap() {
+            let (x, y) = (
+                xy[0].as_u64().unwrap() as u32,
+                xy[1].as_u64().unwrap() as u32,
+            );
+            assert!(!closed.is_closed(grid.index(x, y)), "{algo}: ({x},{y})");
+        }
+    }
     // Too wide for every door: no path, exit 1, naming the robot.
     fails(
         &[

@@ -258,3 +258,53 @@ fn both_colonies_keep_to_the_open_cells() {
         }
     }
 }
+
+#[test]
+fn both_colonies_keep_to_the_turn_limit_and_reach_its_optimum() {
+    for seed in 0..6u64 {
+        let grid = jpiaco::grid::generate::random_obstacles(24, 24, 0.2, seed).unwrap();
+        let free: Vec<u32> = (0..grid.len() as u32)
+            .filter(|&i| grid.free_index(i))
+            .collect();
+        let (s, g) = (free[0], *free.last().unwrap());
+        for deg in [45, 90, 135] {
+            let limit = TurnLimit::from_degrees(deg).unwrap();
+            let optimum = turn_limited(&grid, s, g, Rule::Strict, limit);
+            if !optimum.found {
+                continue;
+            }
+            for base in [Params::classic(), Params::default()] {
+                let jpiaco = base.jps_seed;
+                let p = Params {
+                    iterations: 30,
+                    seed,
+                    max_turn: limit,
+                    ..base
+                };
+                let mut colony = Colony::new(grid.clone(), s, g, p).unwrap();
+                assert_eq!(
+                    colony.jps().length,
+                    optimum.length,
+                    "the colony's optimum is the limited one"
+                );
+                colony.step_many(30);
+                let best = colony.best_path();
+                if best.is_empty() {
+                    continue;
+                }
+                assert!(within_limit(&grid, best, limit), "seed {seed}, {deg} deg");
+                assert!(validate_path(&grid, best, s, g, Rule::Strict).is_ok());
+                let length = colony.best_metrics().unwrap().length;
+                assert!(length >= optimum.length - 1e-9);
+                if jpiaco {
+                    // The seed is the limited optimum: JPIACO keeps it.
+                    assert!(
+                        (length - optimum.length).abs() < 1e-9,
+                        "seed {seed}, {deg} deg: {length} vs {}",
+                        optimum.length
+                    );
+                }
+            }
+        }
+    }
+}

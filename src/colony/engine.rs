@@ -20,6 +20,7 @@ use crate::grid::metrics::{validate_path, PathMetrics};
 use crate::grid::{euclid, octile, Grid};
 use crate::rng::Rng;
 use crate::search::fewest_turns::fewest_turn_path;
+use crate::search::turn_limited::{within_limit, TurnLimit};
 use crate::search::{SearchResult, Searcher};
 
 /// What one iteration reports.
@@ -169,13 +170,42 @@ impl AntLog {
     }
 }
 
+/// The path seeding raises when it seeds the fewest-turn optimum (`seedFewestTurns`): the
+/// fewest-turn optimum, or under a turn limit the limited optimum's own path, which is
+/// already the one with the fewest turns among the shortest.
+fn fewest_turn_seed(
+    grid: &Grid,
+    start: u32,
+    goal: u32,
+    p: &Params,
+    optimum: &SearchResult,
+) -> Option<Vec<u32>> {
+    if !(p.jps_seed && p.seed_fewest_turns) {
+        return None;
+    }
+    if p.max_turn.is_none() {
+        fewest_turn_path(grid, start, goal, p.rule)
+    } else {
+        optimum.found.then(|| optimum.path.clone())
+    }
+}
+
+/// For each heading (8: none, at the start) the directions a step may take after it.
+fn turn_masks(limit: TurnLimit) -> [u8; 9] {
+    std::array::from_fn(|a| {
+        (0..8u8)
+            .filter(|&d| limit.allows((a < 8).then_some(a as u8), d))
+            .fold(0, |m, d| m | 1 << d)
+    })
+}
+
 impl Colony {
     /// Validates everything, runs JPS once (for seeding and as the optimal reference)
     /// and lays the initial pheromone. Start and goal are cell indices.
     pub fn new(grid: Grid, start: u32, goal: u32, params: Params) -> Result<Colony, Error> {
         params.validate().map_err(Error::Param)?;
         check_endpoints(&grid, start, goal)?;
-        let jps = Searcher::new().jps(&grid, start, goal, params.rule);
+        let jps = Searcher::new().optimum(&grid, start, goal, params.rule, params.max_turn);
         Colony::with_search(grid, start, goal, params, jps)
     }
 
@@ -206,9 +236,7 @@ impl Colony {
             max_steps_cap: 0,
             max_backtracks: params.max_backtracks.unwrap_or(u32::MAX),
             offsets,
-            seed_path: (params.jps_seed && params.seed_fewest_turns)
-                .then(|| fewest_turn_path(&grid, start, goal, params.rule))
-                .flatten(),
+            seed_path: fewest_turn_seed(&grid, start, goal, &params, &jps),
             seed_cells: Vec::new(),
             tau: vec![0.0; n],
             tau_view: vec![0.0; n],
@@ -337,7 +365,8 @@ impl Colony {
     pub fn edit(&mut self, grid: Grid, start: u32, goal: u32) -> Result<(), Error> {
         self.check_same_size(&grid)?;
         check_endpoints(&grid, start, goal)?;
-        let jps = Searcher::new().jps(&grid, start, goal, self.params.rule);
+        let p = &self.params;
+        let jps = Searcher::new().optimum(&grid, start, goal, p.rule, p.max_turn);
         self.edit_with_search(grid, start, goal, jps)
     }
 
@@ -378,11 +407,8 @@ impl Colony {
         self.goal = goal;
         self.masks = self.grid.move_masks(rule);
         self.mean_moves = mean_moves(&self.grid, &self.masks);
+        self.seed_path = fewest_turn_seed(&self.grid, start, goal, &self.params, &jps);
         self.jps = jps;
-        let p = &self.params;
-        self.seed_path = (p.jps_seed && p.seed_fewest_turns)
-            .then(|| fewest_turn_path(&self.grid, start, goal, rule))
-            .flatten();
         self.set_move_budget();
         self.max_steps = self.initial_max_steps;
         self.build_heuristic();
@@ -547,6 +573,7 @@ impl Colony {
             max_steps,
             max_backtracks: self.max_backtracks,
             backtrack: p.dead_end == DeadEnd::Backtrack,
+            after: turn_masks(p.max_turn),
         };
         macro_rules! field {
             ($turns:expr) => {
@@ -603,7 +630,21 @@ impl Colony {
             // With cell costs a loop's two ends joined by one move can cost more than the
             // loop (a diagonal into dear terrain): loop erasure runs on uniform maps only.
             Some(_) if p.loop_erasure && self.grid.uniform() => {
-                Some(erase_loops(&terrain, ant, path, first))
+                if p.max_turn.is_none() {
+                    Some(erase_loops(&terrain, ant, path, first))
+                } else {
+                    // A joined loop makes a new step, which may turn past the limit: the
+                    // ant keeps its loops then.
+                    let walked = path[first..].to_vec();
+                    let erased = erase_loops(&terrain, ant, path, first);
+                    if within_limit(&self.grid, &path[first..], p.max_turn) {
+                        Some(erased)
+                    } else {
+                        path.truncate(first);
+                        path.extend_from_slice(&walked);
+                        length
+                    }
+                }
             }
             other => other,
         }

@@ -6,6 +6,7 @@ pub use crate::colony::schema::{Group, Kind, Spec, Value};
 pub use crate::error::ParamError;
 use crate::grid::Rule;
 pub use crate::rng::MAX_JS_SEED;
+use crate::search::turn_limited::TurnLimit;
 
 /// What an ant does when it has no allowed neighbour.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -37,6 +38,22 @@ impl DeadEnd {
     pub fn parse(s: &str) -> Result<Self, String> {
         let found = DeadEnd::ALL.into_iter().find(|d| d.name() == s);
         found.ok_or_else(|| format!("must be {}, got {s:?}", one_of(&DeadEnd::NAMES)))
+    }
+}
+
+impl FieldValue for TurnLimit {
+    fn read(v: &Value) -> Result<TurnLimit, String> {
+        let deg = match v {
+            Value::Num(x) => *x,
+            _ => f64::NAN,
+        };
+        TurnLimit::from_degrees(deg as u32)
+            .ok()
+            .filter(|_| deg.fract() == 0.0)
+            .ok_or_else(|| format!("must be 45, 90, 135 or 180 degrees, got {deg}"))
+    }
+    fn value(&self) -> Value {
+        Value::Num(self.degrees() as f64)
     }
 }
 
@@ -234,6 +251,11 @@ parameters! {
     rule: Rule = Rule::Strict;
     "rule", "rule", "movement rule", Colony, Kind::Choice(&Rule::NAMES), 0,
     "movement rule: strict (diagonals only past two free corners), cut (past any corner), 4 (no diagonals) or one (past at most one blocked corner)";
+    /// The sharpest turn one step may make: the exact optimum, the seed and both colonies'
+    /// ants keep to it (a robot that cannot turn on the spot).
+    max_turn: TurnLimit = TurnLimit::NONE;
+    "maxTurn", "max-turn", "turn limit (deg)", Colony, int(45, 180), 0,
+    "the sharpest turn one step may make, in degrees: 45, 90, 135 or 180 (no limit); the exact optimum and both colonies keep to it";
     /// What an ant with no allowed neighbour does (both colonies).
     dead_end: DeadEnd = DeadEnd::default();
     "deadEnd", "dead-end", "dead end", Limits, Kind::Choice(&DeadEnd::NAMES), 0,

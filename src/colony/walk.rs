@@ -26,6 +26,9 @@ pub(super) struct Terrain<'a> {
     pub(super) max_steps: u32,
     pub(super) max_backtracks: u32,
     pub(super) backtrack: bool,
+    /// The directions a step may take after each heading (index 8: the first step), under
+    /// the turn limit (all eight without one).
+    pub(super) after: [u8; 9],
 }
 
 /// An ant's scratch, reused by every ant: visit stamps (a cell is taboo while it holds
@@ -357,7 +360,8 @@ pub(super) fn walk_ant<S: Score, W: Watch>(
             watch.ended(&at!(), Outcome::OutOfMoves);
             return None;
         }
-        let mask = terrain.masks[cur as usize];
+        let heading = ant.dirs.last().map_or(8, |&d| d as usize);
+        let mask = terrain.masks[cur as usize] & terrain.after[heading];
         // Branch-free: a direction the mask forbids points back at `cur`, which is
         // always visited, so one test drops it along with visited cells.
         let mut n = 0usize;

@@ -332,8 +332,13 @@ pub fn compare_with_threads(
     // Validates everything (and finds the optimum) once, before any run.
     let probe = Colony::new(grid.clone(), start, goal, first.params.clone())?;
     let optimal = probe.jps().length;
-    let optimal_turns = fewest_turn_path(grid, start, goal, first.params.rule)
-        .map_or(probe.jps().metrics.turns, |p| path_metrics(grid, &p).turns);
+    // Under a turn limit the optimum's own path has the fewest turns among the shortest.
+    let optimal_turns = if first.params.max_turn.is_none() {
+        fewest_turn_path(grid, start, goal, first.params.rule)
+            .map_or(probe.jps().metrics.turns, |p| path_metrics(grid, &p).turns)
+    } else {
+        probe.jps().metrics.turns
+    };
     drop(probe);
     let jobs: Vec<(usize, Params)> = variants
         .iter()

@@ -1,5 +1,6 @@
 //! The quality suite: both colonies, default parameters, on maps of every kind the page
-//! offers and every size from 20 to 512 cells wide, plus the MovingAI maps in `maps/`.
+//! offers and every size from 20 to 512 cells wide, the same maps for a robot with a radius
+//! or a turn limit ([`ROBOTS`]), plus the MovingAI maps in `maps/`.
 //!
 //! Why a suite: a default tuned on one map (classic20) is how the colonies once came to
 //! fail on every map bigger than a textbook figure. Colony quality is judged here, over
@@ -12,9 +13,11 @@ use crate::experiment::{
     ablation_variants, compare_with_threads, suite_variants, Ablation, CompareRow,
 };
 use crate::formats::map::parse_map;
+use crate::grid::clearance::Clearance;
 use crate::grid::field::distance_field;
 use crate::grid::generate;
 use crate::grid::{Grid, Rule};
+use crate::search::turn_limited::TurnLimit;
 
 /// The map kinds of the page's presets.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -82,6 +85,46 @@ pub struct SuiteMap {
     pub goal: u32,
     /// Walls the generator's map lost to connect start and goal.
     pub carved: u32,
+    /// The turn limit the row's colonies and optimum keep to ([`TurnLimit::NONE`] but on
+    /// the robot rows).
+    pub max_turn: TurnLimit,
+}
+
+/// The robots of the suite's robot rows, each on one kind at every side: a radius in cells
+/// (0: a point; the row's map is the generated map with its closed cells blocked) and a turn
+/// limit in degrees (180: none).
+pub const ROBOTS: [(Kind, f64, u32); 3] = [
+    (Kind::Blocks, 1.5, 180),
+    (Kind::Rooms, 0.0, 90),
+    (Kind::Blocks, 1.0, 90),
+];
+
+/// A robot row's map: the generated map as the robot of `radius` cells sees it (closed
+/// cells blocked), its corners joined again on that map, and the turn limit of `max_turn`
+/// degrees. Named `KIND_SIDE_rR` and/or `_tDEG` (`blocks_100_r1.5`, `rooms_100_t90`).
+pub fn robot(
+    kind: Kind,
+    side: u32,
+    radius: f64,
+    max_turn: u32,
+    seed: u64,
+) -> Result<SuiteMap, crate::Error> {
+    let mut m = generated(kind, side, seed)?;
+    let limit = TurnLimit::from_degrees(max_turn)?;
+    if radius > 0.0 {
+        let mut open = Clearance::new(&m.grid, radius)?.open_grid(&m.grid);
+        let (s, g, carved) = generate::connect_corners(&mut open);
+        m.start = open.index(s.0, s.1);
+        m.goal = open.index(g.0, g.1);
+        m.carved += carved;
+        m.grid = open;
+        m.name += &format!("_r{radius}");
+    }
+    if !limit.is_none() {
+        m.name += &format!("_t{max_turn}");
+    }
+    m.max_turn = limit;
+    Ok(m)
 }
 
 /// A generated map: start and goal on the free cells nearest the top-left and bottom-right
@@ -111,6 +154,7 @@ pub fn generated(kind: Kind, side: u32, seed: u64) -> Result<SuiteMap, crate::Er
         goal: grid.index(g.0, g.1),
         grid,
         carved,
+        max_turn: TurnLimit::NONE,
     })
 }
 
@@ -140,6 +184,7 @@ pub fn fixed(name: &str, text: &str) -> Result<SuiteMap, String> {
         start,
         goal,
         carved: 0,
+        max_turn: TurnLimit::NONE,
     })
 }
 
@@ -162,19 +207,24 @@ pub fn map_names_help() -> String {
     let kinds: Vec<String> = KINDS.iter().map(|k| k.name()).collect();
     let fixed: Vec<&str> = MOVINGAI.iter().map(|(n, _)| *n).collect();
     format!(
-        "names are KIND_SIDE ({}; e.g. blocks_256) and {}",
+        "names are KIND_SIDE ({}; e.g. blocks_256), the robot rows' KIND_SIDE_rRADIUS and _tDEG (e.g. blocks_100_r1.5, rooms_100_t90) and {}",
         kinds.join(", "),
         fixed.join(", ")
     )
 }
 
-/// The suite's maps: every kind at every side in `sides`, then (when `movingai`) the
-/// MovingAI maps.
+/// The suite's maps: every kind at every side in `sides`, then the robot rows' maps at that
+/// side ([`ROBOTS`]), then (when `movingai`) the MovingAI maps.
 pub fn maps(sides: &[u32], movingai: bool) -> Vec<SuiteMap> {
     let mut out = Vec::new();
     for &side in sides {
         for kind in KINDS {
             out.push(generated(kind, side, MAP_SEED).expect("suite sides are valid"));
+        }
+        for (kind, radius, turn) in ROBOTS {
+            out.push(
+                robot(kind, side, radius, turn, MAP_SEED).expect("the suite's robots are valid"),
+            );
         }
     }
     if movingai {
@@ -454,6 +504,15 @@ fn shard_rows<'a>(
         .map(|(i, (m, r))| (i, m, r))
 }
 
+/// A row's turn limit: a robot row's own, else the one of `base` (the command line's).
+fn row_turn_limit(m: &SuiteMap, base: &Params) -> TurnLimit {
+    if m.max_turn.is_none() {
+        base.max_turn
+    } else {
+        m.max_turn
+    }
+}
+
 /// Runs the suite's colonies ([`suite_variants`] of `base`: classic ACO, JPIACO as `base`
 /// has it, the defaults unless a flag changed them, JPIACO without seeding, the paper's
 /// form and the oracle) for seeds `1..=seeds` on every map under every rule; `progress`
@@ -484,6 +543,7 @@ pub fn run_shard(
     for (index, m, rule) in shard_rows(maps, rules, shard) {
         let p = Params {
             rule,
+            max_turn: row_turn_limit(m, base),
             ..base.clone()
         };
         let variants = suite_variants(&p);
@@ -572,6 +632,7 @@ pub fn ablate_shard(
                 name: ABLATION_VARIANT,
                 params: Params {
                     rule,
+                    max_turn: row_turn_limit(m, &a.params),
                     ..a.params.clone()
                 },
             })
@@ -746,6 +807,10 @@ mod tests {
             for rule in [Rule::Strict, Rule::Cut] {
                 let f = distance_field(&m.grid, m.start, rule);
                 assert!(f[m.goal as usize].reached(), "{} {rule}", m.name);
+                let limited = crate::search::turn_limited::turn_limited(
+                    &m.grid, m.start, m.goal, rule, m.max_turn,
+                );
+                assert!(limited.found, "{} {rule} under its turn limit", m.name);
             }
             assert_ne!(m.start, m.goal, "{}", m.name);
         }

@@ -15,7 +15,7 @@ use std::collections::BinaryHeap;
 use crate::error::Error;
 use crate::grid::field::Counts;
 use crate::grid::{turn_units, Grid, Rule};
-use crate::search::SearchResult;
+use crate::search::{SearchResult, Searcher};
 
 /// Headings a cell can be entered by.
 const DIRS: usize = 8;
@@ -230,6 +230,26 @@ impl Search<'_> {
             turns: tj,
             state: s as u32,
         }));
+    }
+}
+
+impl Searcher {
+    /// The exact optimum under `limit`: JPS with no limit (reusing this searcher's
+    /// buffers), the search over (cell, heading) with one. The one rule every planner that
+    /// takes a turn limit (a colony's optimum and seed, a session's exact search) reads.
+    pub fn optimum(
+        &mut self,
+        grid: &Grid,
+        start: u32,
+        goal: u32,
+        rule: Rule,
+        limit: TurnLimit,
+    ) -> SearchResult {
+        if limit.is_none() {
+            self.jps(grid, start, goal, rule)
+        } else {
+            turn_limited(grid, start, goal, rule, limit)
+        }
     }
 }
 

@@ -12,7 +12,9 @@ impl Session {
     pub fn reset(&mut self) -> Result<(), Error> {
         let (s, g) = self.endpoints()?;
         self.drop_run();
-        let jps = self.searcher.jps(&self.grid, s, g, self.params.rule);
+        let jps = self
+            .searcher
+            .optimum(&self.grid, s, g, self.params.rule, self.params.max_turn);
         let mut colonies = Vec::new();
         for v in self.board_variants() {
             colonies.push(Colony::with_search(
@@ -43,7 +45,9 @@ impl Session {
             return Ok(None);
         }
         let (s, g) = self.endpoints()?;
-        let jps = self.searcher.jps(&self.grid, s, g, self.params.rule);
+        let jps = self
+            .searcher
+            .optimum(&self.grid, s, g, self.params.rule, self.params.max_turn);
         if !jps.found {
             return Err(Error::Unreachable { start: s, goal: g });
         }

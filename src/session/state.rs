@@ -453,18 +453,28 @@ impl Session {
         ))
     }
 
-    /// JPS on the current map, start and goal, under the current rule.
+    /// The exact optimum on the current map, start and goal, under the current rule: JPS,
+    /// or under a turn limit the search over (cell, heading).
     pub fn jps(&mut self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
-        Ok(self.searcher.jps(&self.grid, s, g, self.params.rule))
+        Ok(self
+            .searcher
+            .optimum(&self.grid, s, g, self.params.rule, self.params.max_turn))
     }
 
     /// The optimal path on the current map, start and goal, under the current rule, by the
     /// session's exact search (`SESSION_EXACT`: JPS+; its table is built at the first call
     /// after a new map or rule, and kept in step with every painted cell after that).
+    /// Under a turn limit it is the search over (cell, heading) instead.
     pub fn exact(&mut self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
         let rule = self.params.rule;
+        let limit = self.params.max_turn;
+        if !limit.is_none() {
+            return Ok(crate::search::turn_limited::turn_limited(
+                &self.grid, s, g, rule, limit,
+            ));
+        }
         if self.exact_search().needs_table() {
             let fresh = |t: &JumpTable| t.rule() == rule && t.fits(&self.grid);
             if !self.jump_table.as_ref().is_some_and(fresh) {
@@ -481,6 +491,16 @@ impl Session {
         SESSION_EXACT.under(&self.grid, self.params.rule)
     }
 
+    /// The name of the search [`Session::exact`] runs: [`Session::exact_search`]'s, or
+    /// `turn-limited` under a turn limit (the CLI's name for it).
+    pub fn exact_search_name(&self) -> &'static str {
+        if self.params.max_turn.is_none() {
+            self.exact_search().name()
+        } else {
+            "turn-limited"
+        }
+    }
+
     /// A* on the current map, start and goal, under the current rule: the baseline JPS
     /// is measured against.
     pub fn astar(&mut self) -> Result<SearchResult, Error> {
@@ -488,10 +508,18 @@ impl Session {
         Ok(self.searcher.astar(&self.grid, s, g, self.params.rule))
     }
 
-    /// The optimal path with the fewest turns (`fewest_turns`): the T of "optimal length L,
-    /// fewest turns T". Not found when the goal is unreachable.
+    /// The optimal path with the fewest turns (`fewest_turns`; under a turn limit, the
+    /// limited one's): the T of "optimal length L, fewest turns T". Not found when the goal
+    /// is unreachable.
     pub fn fewest_turns(&self) -> Result<SearchResult, Error> {
         let (s, g) = self.endpoints()?;
+        let (rule, limit) = (self.params.rule, self.params.max_turn);
+        if !limit.is_none() {
+            // The limited optimum is already the one with the fewest turns among the shortest.
+            return Ok(crate::search::turn_limited::turn_limited(
+                &self.grid, s, g, rule, limit,
+            ));
+        }
         let path =
             crate::search::fewest_turns::fewest_turn_path(&self.grid, s, g, self.params.rule)
                 .unwrap_or_default();

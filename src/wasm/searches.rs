@@ -28,7 +28,7 @@ impl Planner {
     #[wasm_bindgen(unchecked_return_type = "ExactResult")]
     pub fn exact(&mut self) -> Result<Object, JsValue> {
         let o = search_object(&self.s.exact().map_err(throw)?);
-        set(&o, "algo", self.s.exact_search().name());
+        set(&o, "algo", self.s.exact_search_name());
         Ok(o)
     }
 

@@ -14,7 +14,6 @@ use jpiaco::formats::ros::{RosMapMeta, Unknown};
 use jpiaco::grid::clearance::Clearance;
 use jpiaco::grid::generate;
 use jpiaco::grid::{Grid, Rule};
-use jpiaco::search::turn_limited::TurnLimit;
 use jpiaco::search::Exact;
 
 use crate::colony_opts::ColonyArgs;
@@ -363,7 +362,8 @@ pub(crate) struct PathArgs {
     pub(crate) colony: ColonyArgs,
 }
 
-/// The robot: its size (which free cells it cannot stand on) and the sharpest turn it makes.
+/// The robot's size: which free cells it cannot stand on (its turn limit is a colony
+/// option, `--max-turn`, which the exact searches read too).
 #[derive(clap::Args)]
 pub(crate) struct RobotArgs {
     /// The robot's radius: metres on a ROS map (it has a resolution), cells on any other; a
@@ -375,31 +375,23 @@ pub(crate) struct RobotArgs {
         allow_hyphen_values = true
     )]
     pub(crate) robot_radius: f64,
-    /// The sharpest turn one step may make, in degrees: 45, 90, 135 or 180 (no limit)
-    #[arg(long, value_name = "DEG", default_value_t = 180)]
-    pub(crate) max_turn: u32,
 }
 
 impl RobotArgs {
-    /// The cells closed to the robot on `grid` and its turn limit. The radius is in metres
-    /// on a map a ROS YAML places (divided by its resolution), in cells on any other.
-    pub(crate) fn on(
-        &self,
-        grid: &Grid,
-        ros: Option<&RosMapMeta>,
-    ) -> Result<(Clearance, TurnLimit), Fail> {
+    /// The cells closed to the robot on `grid`. The radius is in metres on a map a ROS
+    /// YAML places (divided by its resolution), in cells on any other.
+    pub(crate) fn on(&self, grid: &Grid, ros: Option<&RosMapMeta>) -> Result<Clearance, Fail> {
         // Rounded to 1e-9 cell: 0.3 m at 0.05 m a cell is 6 cells, not 5.999999999999999.
         let cells = ros.map_or(self.robot_radius, |m| {
             (self.robot_radius / m.resolution * 1e9).round() / 1e9
         });
-        let clearance = Clearance::new(grid, cells).map_err(|e| match ros {
+        Clearance::new(grid, cells).map_err(|e| match ros {
             Some(m) => Fail::BadInput(format!(
                 "--robot-radius {} m is {cells} cells at {} m a cell: {e}",
                 self.robot_radius, m.resolution
             )),
             None => Fail::from(e),
-        })?;
-        Ok((clearance, TurnLimit::from_degrees(self.max_turn)?))
+        })
     }
 }
 

@@ -44,7 +44,15 @@ pub(crate) fn cmd_scen(a: ScenArgs) -> Result<String, Fail> {
 
 pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     let map = load_placed_map(&a.map)?;
-    let (clearance, limit) = a.robot.on(&map.grid, map.ros.as_ref())?;
+    let clearance = a.robot.on(&map.grid, map.ros.as_ref())?;
+    let rule = a.rule.rule;
+    let base = if a.algo == PathAlgo::Aco {
+        Params::classic()
+    } else {
+        Params::default()
+    };
+    let params = a.colony.params(base, rule).map_err(Fail::BadInput)?;
+    let limit = params.max_turn;
     let (start, goal) = a.ends.cells(&map.grid)?;
     clearance.check_endpoint(&map.grid, "start", start)?;
     clearance.check_endpoint(&map.grid, "goal", goal)?;
@@ -56,50 +64,32 @@ pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
         closed_cells: clearance.count(),
         max_turn_deg: limit.degrees(),
     });
-    let rule = a.rule.rule;
-    let (found, path, metrics, work) = match (a.algo.exact(), limit.is_none()) {
-        (Some(_), false) => {
-            let r = turn_limited(&grid, start, goal, rule, limit);
-            let work = Work::Search {
-                expanded: r.expanded,
-                generated: r.generated.len(),
-                jump_points: report::xy(&grid, &r.jump_points),
-            };
-            (r.found, r.path, r.metrics, work)
-        }
-        (Some(exact), true) => {
-            let table =
-                (exact.under(&grid, rule).needs_table()).then(|| JumpTable::build(&grid, rule));
-            let r: SearchResult = exact.run(
-                &mut Searcher::new(),
-                &grid,
-                table.as_ref(),
-                start,
-                goal,
-                rule,
-            );
-            let work = Work::Search {
-                expanded: r.expanded,
-                generated: r.generated.len(),
-                jump_points: report::xy(&grid, &r.jump_points),
-            };
-            (r.found, r.path, r.metrics, work)
-        }
-        (None, false) => {
-            return Err(Fail::BadInput(format!(
-                "--max-turn applies to the exact searches; the colonies ({}) do not take a turn limit yet",
-                a.algo.name()
-            )))
-        }
-        (None, true) => {
-            let base = if a.algo == PathAlgo::Aco {
-                Params::classic()
+    let (found, path, metrics, work) = match a.algo.exact() {
+        Some(exact) => {
+            let r: SearchResult = if limit.is_none() {
+                let table =
+                    (exact.under(&grid, rule).needs_table()).then(|| JumpTable::build(&grid, rule));
+                exact.run(
+                    &mut Searcher::new(),
+                    &grid,
+                    table.as_ref(),
+                    start,
+                    goal,
+                    rule,
+                )
             } else {
-                Params::default()
+                turn_limited(&grid, start, goal, rule, limit)
             };
-            let p = a.colony.params(base, rule).map_err(Fail::BadInput)?;
-            let iterations = p.iterations;
-            let mut colony = Colony::new(grid.clone(), start, goal, p)?;
+            let work = Work::Search {
+                expanded: r.expanded,
+                generated: r.generated.len(),
+                jump_points: report::xy(&grid, &r.jump_points),
+            };
+            (r.found, r.path, r.metrics, work)
+        }
+        None => {
+            let iterations = params.iterations;
+            let mut colony = Colony::new(grid.clone(), start, goal, params)?;
             colony.step_many(iterations);
             let work = Work::Colony {
                 iterations,
