@@ -16,6 +16,7 @@ use crate::colony::{Colony, StepStats};
 use crate::error::Error;
 use crate::formats::link::{self, LinkState};
 use crate::formats::map::{self, MapError, MapFormat};
+use crate::formats::ros::{parse_pgm, parse_ros_yaml, ros_map, RosMapMeta, Unknown};
 use crate::grid::Grid;
 use crate::search::jps_plus::JumpTable;
 use crate::search::Exact;
@@ -90,6 +91,8 @@ pub struct Session {
     /// ([`Session::step_boards_until`]); empty when no round is under way.
     pub(super) round_ms: Vec<f64>,
     pub(super) searcher: Searcher,
+    /// Where a ROS map puts its cells in the world (its YAML), until another map is loaded.
+    placement: Option<RosMapMeta>,
 }
 
 /// The cell index of endpoint `which` at `(x, y)`, or why it cannot be one.
@@ -124,6 +127,7 @@ impl Session {
             jump_table: None,
             edited: false,
             searcher: Searcher::new(),
+            placement: None,
         }
     }
 
@@ -207,7 +211,38 @@ impl Session {
         self.goal = fit(self.goal, &grid);
         self.grid = grid;
         self.jump_table = None;
+        self.placement = None;
         self.drop_run();
+    }
+
+    /// Loads a ROS `map_server` map, its YAML's text and the bytes of the PGM image it
+    /// names, as [`Session::load_grid`] does (unknown cells as `unknown` says), and keeps its
+    /// placement for [`Session::world_poses`]; on error the current map stays. Returns how
+    /// many cells were unknown.
+    pub fn load_ros_map(
+        &mut self,
+        yaml: &str,
+        image: &[u8],
+        unknown: Unknown,
+    ) -> Result<usize, Error> {
+        let meta = parse_ros_yaml(yaml).map_err(|e| MapError::whole(format!("the YAML: {e}")))?;
+        let name = meta.image.clone();
+        let img = parse_pgm(image).map_err(|e| MapError::whole(format!("{name}: {e}")))?;
+        let map = ros_map(meta, &img, unknown)?;
+        self.load_grid(map.grid);
+        self.placement = Some(map.meta);
+        Ok(map.unknown_cells)
+    }
+
+    /// The loaded ROS map's YAML (resolution and origin), or `None` for any other map.
+    pub fn placement(&self) -> Option<&RosMapMeta> {
+        self.placement.as_ref()
+    }
+
+    /// `[x, y, yaw]` of each cell of `path` in metres and radians
+    /// ([`RosMapMeta::poses`]), or `None` when the map has no placement.
+    pub fn world_poses(&self, path: &[u32]) -> Option<Vec<[f64; 3]>> {
+        self.placement.as_ref().map(|m| m.poses(&self.grid, path))
     }
 
     /// Loads a generated map as [`Session::load_grid`] does, then unblocks the fewest walls
@@ -254,6 +289,8 @@ impl Session {
         self.goal = s.goal;
         self.params = s.params;
         self.jump_table = None;
+        // A link carries no placement: the map is in cells again.
+        self.placement = None;
         self.drop_run();
         Ok(())
     }

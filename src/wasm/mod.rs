@@ -6,8 +6,8 @@
 //!
 //! The `Planner` class is declared here; its methods are in one file per concern: the map
 //! and its endpoints (`maps`), parameters and boards (`params`), the run (`run`), exact
-//! searches (`searches`), run reports and lessons (`reports`), the drawing views (`views`)
-//! and the explain panel (`explain`).
+//! searches (`searches`), run reports and lessons (`reports`), ROS maps and poses in metres
+//! (`robot`), the drawing views (`views`) and the explain panel (`explain`).
 
 mod args;
 mod explain;
@@ -15,6 +15,7 @@ mod maps;
 mod objects;
 mod params;
 mod reports;
+mod robot;
 mod run;
 mod searches;
 mod types;

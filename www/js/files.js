@@ -24,6 +24,25 @@ function downloadBlob(blob, name) {
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
 
+/**
+ * A PNG map image as the bytes of a binary PGM (P5, 8 bits), the form Rust reads: each
+ * pixel's grey is the mean of its red, green and blue (map images are grey already).
+ */
+async function pngAsPgm(file) {
+  const bitmap = await createImageBitmap(file);
+  const canvas = document.createElement('canvas');
+  canvas.width = bitmap.width;
+  canvas.height = bitmap.height;
+  const ctx = canvas.getContext('2d');
+  ctx.drawImage(bitmap, 0, 0);
+  const rgba = ctx.getImageData(0, 0, bitmap.width, bitmap.height).data;
+  const header = new TextEncoder().encode(`P5\n${bitmap.width} ${bitmap.height}\n255\n`);
+  const out = new Uint8Array(header.length + bitmap.width * bitmap.height);
+  out.set(header);
+  for (let i = 0, j = header.length; i < rgba.length; i += 4, j++) out[j] = Math.round((rgba[i] + rgba[i + 1] + rgba[i + 2]) / 3);
+  return out;
+}
+
 export const downloadText = (text, name) => downloadBlob(new Blob([text], { type: 'text/plain' }), name);
 
 export class Files {
@@ -71,6 +90,120 @@ export class Files {
       return false;
     } finally {
       countLoad();
+    }
+  }
+
+  /**
+   * The files picked or dropped together: a ROS map (its YAML and the image it names, or
+   * the YAML now and the image next), else the first file as a `.map` or matrix file.
+   */
+  async openFiles(files) {
+    const list = Array.from(files || []);
+    const yaml = list.find((f) => /\.ya?ml$/i.test(f.name));
+    const image = list.find((f) => /\.(pgm|png)$/i.test(f.name));
+    if (yaml || (image && this.pendingRos)) return this.openRos(yaml, image);
+    return this.openFile(list[0]);
+  }
+
+  /**
+   * A ROS map_server map: `yaml` (null: the one opened before, waiting for its image) and
+   * `image` (PGM, or PNG decoded by the browser; null: ask for the one the YAML names).
+   * A bad file is refused, naming what is wrong, and the current map kept.
+   */
+  async openRos(yaml, image) {
+    try {
+      for (const f of [yaml, image]) {
+        if (f && f.size > MAX_FILE_BYTES) {
+          this.alerts.raise('file', `${f.name} is ${(f.size / 1048576).toFixed(1)} MB; the largest map file accepted is 40 MB. The current map is kept.`);
+          return;
+        }
+      }
+      const ros = yaml ? { name: yaml.name, text: await yaml.text() } : this.pendingRos;
+      let wanted;
+      try {
+        wanted = this.world.wasm.Planner.rosImageName(ros.text);
+      } catch (e) {
+        this.pendingRos = null;
+        this.alerts.raise('file', `${ros.name} was not loaded: ${e.message}. The current map is kept.`);
+        return;
+      }
+      if (!image) {
+        this.pendingRos = ros;
+        this.view.setStatus(`${ros.name} names the image ${wanted}: open it next (or both files together).`, 'info');
+        return;
+      }
+      this.pendingRos = null;
+      const unknown = $('ros-unknown-free').checked ? 'free' : 'blocked';
+      try {
+        const pgm = /\.png$/i.test(image.name) ? await pngAsPgm(image) : new Uint8Array(await image.arrayBuffer());
+        const n = this.world.loadRos(ros.text, pgm, unknown);
+        const p = this.world.placement();
+        this.controller.mapChanged();
+        this.alerts.clear('file');
+        this.view.setStatus(`Opened ${ros.name} and ${image.name} (${this.world.width()}x${this.world.height()}, ${p.resolution} m a cell; ${plural(n, 'unknown cell')} ${unknown === 'free' ? 'free' : 'as walls'}).`, 'ok');
+      } catch (e) {
+        this.alerts.raise('file', `${ros.name} with ${image.name} was not loaded: ${e.message}. The current map is kept.`);
+      }
+    } finally {
+      countLoad();
+    }
+  }
+
+  /** The map as a ROS map: jpiaco.yaml and the jpiaco.pgm it names. */
+  downloadRos() {
+    try {
+      const { yaml, pgm } = this.world.toRosMap('jpiaco.pgm');
+      downloadText(yaml, 'jpiaco.yaml');
+      downloadBlob(new Blob([pgm], { type: 'image/x-portable-graymap' }), 'jpiaco.pgm');
+      this.alerts.clear('export');
+    } catch (e) {
+      this.alerts.raise('export', `No ROS map: ${e.message}`);
+    }
+  }
+
+  /** The robot's path (JPIACO's best, else the optimum) in metres, or why there is none. */
+  robotPoses() {
+    if (!this.world.placement()) throw new Error('the path in metres needs a ROS map (its resolution and origin); open one first');
+    const path = this.world.robotPath();
+    if (path.length === 0) throw new Error('there is no path yet');
+    return { path, poses: this.world.worldPoses(path) };
+  }
+
+  /** One row per path cell: `col,row,x,y,yaw` (metres, radians). */
+  exportWorldCsv() {
+    try {
+      const { path, poses } = this.robotPoses();
+      const w = this.world.width();
+      const rows = Array.from(path, (c, k) => `${c % w},${Math.floor(c / w)},${poses[3 * k]},${poses[3 * k + 1]},${poses[3 * k + 2]}`);
+      downloadText(['col,row,x_m,y_m,yaw_rad', ...rows].join('\n') + '\n', 'jpiaco-path.csv');
+      this.alerts.clear('export');
+    } catch (e) {
+      this.alerts.raise('export', `No path in metres: ${e.message}.`);
+    }
+  }
+
+  /** The path shaped as a ROS `nav_msgs/Path` (frame `map`; yaw as a quaternion about z). */
+  exportWorldPath() {
+    try {
+      const { path, poses } = this.robotPoses();
+      const header = { frame_id: 'map', stamp: { sec: 0, nanosec: 0 } };
+      const msg = {
+        header,
+        poses: Array.from(path, (_, k) => {
+          const yaw = poses[3 * k + 2];
+          return {
+            header,
+            pose: {
+              position: { x: poses[3 * k], y: poses[3 * k + 1], z: 0 },
+              orientation: { x: 0, y: 0, z: Math.sin(yaw / 2), w: Math.cos(yaw / 2) },
+            },
+          };
+        }),
+      };
+      downloadBlob(new Blob([JSON.stringify(msg, null, 1)], { type: 'application/json' }), 'jpiaco-path.json');
+      this.alerts.clear('export');
+    } catch (e) {
+      this.alerts.raise('export', `No path in metres: ${e.message}.`);
     }
   }
 

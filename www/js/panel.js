@@ -117,7 +117,7 @@ export function bindPanel({ world, view, controller, files, lesson, variants }) 
   $('preset').addEventListener('change', () => files.loadPreset($('preset').value));
   click('apply-preset', () => files.loadPreset($('preset').value));
   $('file').addEventListener('change', (ev) => {
-    files.openFile(ev.target.files[0]);
+    files.openFiles(ev.target.files);
     ev.target.value = '';
   });
   for (const el of [$('grid'), $('grid-aco'), $('drop')]) {
@@ -126,12 +126,15 @@ export function bindPanel({ world, view, controller, files, lesson, variants }) 
     el.addEventListener('drop', (ev) => {
       ev.preventDefault();
       el.classList.remove('drag-over');
-      files.openFile(ev.dataTransfer.files[0]);
+      files.openFiles(ev.dataTransfer.files);
     });
   }
   click('clear', () => { world.clear(); controller.mapChanged('Walls and terrain cleared.'); });
   click('download-map', () => files.downloadMap());
   click('download-matrix', () => files.downloadMatrix());
+  click('download-ros', () => files.downloadRos());
+  click('export-world-csv', () => files.exportWorldCsv());
+  click('export-world-path', () => files.exportWorldPath());
   click('share', () => files.share());
 
   // ---- exports for a lab report, and reopening a run ----

@@ -396,6 +396,28 @@ export class World {
    */
   loadPreset(name, w, h, density, seed) { return this.replaced(this.planner.loadPreset(name, w, h, density, seed)); }
   loadText(text) { this.replaced(this.planner.loadMapText(text)); this.planner.resetEndpoints(); }
+  /** A ROS map (the YAML's text, the PGM's bytes, "blocked" or "free"); returns the unknown cells. */
+  loadRos(yaml, pgm, unknown) {
+    const n = this.replaced(this.planner.loadRosMap(yaml, pgm, unknown));
+    this.planner.resetEndpoints();
+    return n;
+  }
+  /** A ROS map's resolution and origin, or null (any other map). */
+  placement() { return this.planner.placement(); }
+  /** `x, y, yaw` per cell of `path`, in metres and radians (null without a placement). */
+  worldPoses(path) { return this.planner.worldPoses(path); }
+  /** The map as a ROS map, `{yaml, pgm}`, the YAML naming `image`. */
+  toRosMap(image) { return this.planner.toRosMap(image); }
+  /**
+   * The path the robot exports: the last board's best (JPIACO's) when a run found one,
+   * else the exact optimum's; empty when there is neither.
+   */
+  robotPath() {
+    const last = this.names[this.names.length - 1];
+    const best = this.views && this.views[last] ? this.views[last].bestPath() : new Uint32Array(0);
+    if (best.length > 0) return best;
+    return this.jps && this.jps.found ? this.jps.path : new Uint32Array(0);
+  }
   loadEmpty(w, h) { this.replaced(this.planner.loadEmpty(w, h)); this.planner.resetEndpoints(); }
   loadMaze(w, h, seed) { this.replaced(this.planner.loadMaze(w, h, seed)); this.planner.resetEndpoints(); }
   /**

@@ -1,0 +1,140 @@
+// The page with a ROS map: the shipped maps/lab.yaml and its image opened together (and the
+// YAML first, then the image it names), a turn limit set in the parameter form, both
+// colonies run to the end and keep to it, and the path exported in metres (CSV and a
+// nav_msgs/Path) one row per path cell; a cut image is refused and the map kept.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { serve } from './server.mjs';
+import { launch } from './browser.mjs';
+import { afterLoad, afterSave, alertOf, untilState } from './hooks.mjs';
+import { opener, text } from './page-kit.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, '..', '..');
+const dist = join(root, 'dist');
+const lab = {
+  yaml: { name: 'lab.yaml', mimeType: 'text/yaml', buffer: readFileSync(join(root, 'maps', 'lab.yaml')) },
+  pgm: { name: 'lab.pgm', mimeType: 'image/x-portable-graymap', buffer: readFileSync(join(root, 'maps', 'lab.pgm')) },
+};
+/** The run's length: it finishes by itself. */
+const RUN = 12;
+
+let server;
+const at = {};
+const { fresh } = opener(at);
+
+before(async () => {
+  ({ server, url: at.url } = await serve(dist));
+  at.ctx = await launch();
+});
+
+after(async () => {
+  await at.ctx?.close();
+  server?.close();
+});
+
+const status = (page) => text(page, 'status');
+const openFiles = (page, files) => afterLoad(page, () => page.setInputFiles('[data-testid=file]', files));
+
+/** Downloads what clicking `testid` saves; resolves to its text. */
+async function downloadedText(page, testid) {
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`[data-testid=${testid}]`)]);
+  return readFileSync(await dl.path(), 'utf8');
+}
+
+/** The largest turn of a path of cell indices on a map `w` wide, in units of 45 degrees. */
+function largestTurn(path, w) {
+  const dirs = [];
+  for (let k = 1; k < path.length; k++) {
+    dirs.push(Math.atan2(Math.floor(path[k] / w) - Math.floor(path[k - 1] / w), (path[k] % w) - (path[k - 1] % w)));
+  }
+  let most = 0;
+  for (let k = 1; k < dirs.length; k++) {
+    let d = Math.abs(dirs[k] - dirs[k - 1]);
+    if (d > Math.PI) d = 2 * Math.PI - d;
+    most = Math.max(most, Math.round(d / (Math.PI / 4)));
+  }
+  return most;
+}
+
+test('a ROS map opens with its image, runs both colonies under a turn limit and exports the path in metres', async () => {
+  const page = await fresh();
+  // Both files together.
+  await openFiles(page, [lab.yaml, lab.pgm]);
+  assert.match(await status(page), /^Opened lab\.yaml and lab\.pgm \(160x100, 0\.05 m a cell; \d+ unknown cells as walls\)/);
+  assert.deepEqual(await page.evaluate(() => jpiacoPage.world.placement()), { resolution: 0.05, origin: [-1, -0.5, 0] });
+
+  // A turn limit of 90 degrees through the form: the optimum is the limited one.
+  await afterSave(page, async () => {
+    await page.fill('#param-maxTurn', '90');
+    await page.dispatchEvent('#param-maxTurn', 'change');
+  });
+  assert.equal(await page.evaluate(() => jpiacoPage.world.jps.algo), 'turn-limited');
+  await afterSave(page, async () => {
+    await page.fill('#param-iterations', String(RUN));
+    await page.dispatchEvent('#param-iterations', 'change');
+  });
+  await page.evaluate(() => jpiacoPage.setSpeed(61));
+  await page.click('[data-testid=play]');
+  await untilState(page, 'finished');
+  const bests = await page.evaluate(() => jpiacoPage.world.names.map((n) => Array.from(jpiacoPage.world.views[n].bestPath())));
+  assert.equal(bests.length, 2, 'both boards');
+  for (const best of bests) {
+    assert.ok(best.length > 0, 'each colony found a path');
+    assert.ok(largestTurn(best, 160) <= 2, 'no step turns past 90 degrees');
+  }
+
+  // The exports: one row (one pose) per cell of JPIACO's best path.
+  const path = bests[bests.length - 1];
+  const csv = (await downloadedText(page, 'export-world-csv')).trim().split('\n');
+  assert.equal(csv[0], 'col,row,x_m,y_m,yaw_rad');
+  assert.equal(csv.length - 1, path.length, 'one row per path cell');
+  const [col, row, x, y] = csv[1].split(',').map(Number);
+  assert.deepEqual([col, row], [path[0] % 160, Math.floor(path[0] / 160)]);
+  assert.ok(Math.abs(x - (-1 + (col + 0.5) * 0.05)) < 1e-9 && Math.abs(y - (-0.5 + (99 - row + 0.5) * 0.05)) < 1e-9, csv[1]);
+  const msg = JSON.parse(await downloadedText(page, 'export-world-path'));
+  assert.equal(msg.header.frame_id, 'map');
+  assert.equal(msg.poses.length, path.length);
+  const q = msg.poses[0].pose.orientation;
+  assert.ok(Math.abs(q.z * q.z + q.w * q.w - 1) < 1e-9, 'a unit quaternion');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('a ROS YAML opened alone asks for its image, takes it next, and a cut image keeps the map', async () => {
+  const page = await fresh();
+  // Not a ROS map: the path in metres is refused by name.
+  await page.click('[data-testid=export-world-csv]');
+  assert.match(await alertOf(page, 'export'), /needs a ROS map/);
+  await openFiles(page, [lab.yaml]);
+  assert.match(await status(page), /lab\.yaml names the image lab\.pgm: open it next/);
+  await openFiles(page, [lab.pgm]);
+  assert.match(await status(page), /^Opened lab\.yaml and lab\.pgm \(160x100/);
+
+  // A cut image: refused, naming it, and the lab map stays.
+  const cut = { ...lab.pgm, buffer: lab.pgm.buffer.subarray(0, 400) };
+  await openFiles(page, [lab.yaml, cut]);
+  assert.match(await alertOf(page, 'file'), /lab\.pgm: .*cut short.*The current map is kept/);
+  assert.equal(await page.evaluate(() => jpiacoPage.world.width()), 160);
+
+  // Unknown cells free: the unexplored room opens (fewer walls than before).
+  const walls = () => page.evaluate(() => jpiacoPage.world.cells().reduce((a, b) => a + b, 0));
+  const before = await walls();
+  await page.check('[data-testid=ros-unknown-free]');
+  await openFiles(page, [lab.yaml, lab.pgm]);
+  assert.match(await status(page), /unknown cells free\)/);
+  assert.ok((await walls()) < before);
+
+  // Saved back as a ROS map: the YAML names the image and keeps the placement.
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('[data-testid=download-ros]')]);
+  assert.equal(dl.suggestedFilename(), 'jpiaco.yaml');
+  const yaml = readFileSync(await dl.path(), 'utf8');
+  assert.match(yaml, /image: jpiaco\.pgm/);
+  assert.match(yaml, /resolution: 0\.05/);
+  assert.match(yaml, /origin: \[-1\.0, -0\.5, 0\.0\]/);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
