@@ -1617,3 +1617,89 @@ fn boards_kept_apart_and_merged_are_the_comparison() {
         message(p.keep_board(JsValue::from_str("colony"))).contains("its boards are aco, jpiaco")
     );
 }
+
+/// A ROS map opens from its YAML and image bytes, keeps its placement (dropped by any other
+/// load), gives poses in metres and saves back; bad input throws naming it, the map kept.
+#[wasm_bindgen_test]
+fn a_ros_map_opens_places_its_cells_in_metres_and_saves_back() {
+    use js_sys::{Float64Array, Uint8Array};
+    let yaml = "image: m.pgm\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    // 3x2: a wall, then free; the bottom row free but one unknown cell (205).
+    let pgm = Uint8Array::from(&b"P2\n3 2\n255\n0 254 254\n254 205 254\n"[..]);
+    let mut p = Planner::new(n(5.0), n(5.0)).unwrap();
+    assert_eq!(p.placement(), JsValue::NULL);
+    assert_eq!(
+        Planner::ros_image_name(JsValue::from_str(yaml)).unwrap(),
+        "m.pgm"
+    );
+    let unknown = p
+        .load_ros_map(
+            JsValue::from_str(yaml),
+            pgm.clone().into(),
+            JsValue::from_str("blocked"),
+        )
+        .unwrap();
+    assert_eq!(unknown, 1);
+    assert_eq!(p.width(), 3);
+    let placed: Object = p.placement().unchecked_into();
+    assert_eq!(get(&placed, "resolution"), n(0.5));
+    // The bottom-left cell (0,1) east to (1,1) is blocked (unknown): take (0,1) -> (1,0).
+    let path = Uint32Array::from(&[3u32, 1][..]);
+    let poses: Float64Array = p.world_poses(path.into()).unwrap().unchecked_into();
+    let q = std::f64::consts::FRAC_PI_4;
+    assert_eq!(poses.to_vec(), vec![-0.75, 2.25, q, -0.25, 2.75, q]);
+    let saved: Object = p
+        .to_ros_map(JsValue::from_str("out.pgm"))
+        .unwrap()
+        .unchecked_into();
+    assert!(get(&saved, "yaml")
+        .as_string()
+        .unwrap()
+        .contains("image: out.pgm\n"));
+    assert!(get(&saved, "pgm").is_instance_of::<Uint8Array>());
+
+    // Bad input: named, and the map stays.
+    let cut = Uint8Array::from(&b"P2\n3 2\n255\n0 254\n"[..]);
+    assert!(message(p.load_ros_map(
+        JsValue::from_str(yaml),
+        cut.into(),
+        JsValue::from_str("blocked")
+    ))
+    .contains("m.pgm: "));
+    assert_eq!(
+        kind_field(p.load_ros_map(
+            JsValue::from_str(yaml),
+            n(1.0),
+            JsValue::from_str("blocked")
+        ))
+        .1,
+        "image"
+    );
+    assert_eq!(
+        kind_field(p.load_ros_map(
+            JsValue::from_str(yaml),
+            pgm.into(),
+            JsValue::from_str("maybe")
+        ))
+        .1,
+        "unknown"
+    );
+    assert!(
+        message(Planner::ros_image_name(JsValue::from_str("image: m.pgm\n")))
+            .contains("resolution")
+    );
+    assert_eq!(p.width(), 3, "the map stays");
+    assert_eq!(
+        kind_field(p.world_poses(Uint32Array::from(&[99u32][..]).into())).1,
+        "path"
+    );
+
+    // Another map drops the placement.
+    p.load_map_text(JsValue::from_str("000\n000\n")).unwrap();
+    assert_eq!(p.placement(), JsValue::NULL);
+    assert_eq!(
+        p.world_poses(Uint32Array::from(&[0u32][..]).into())
+            .unwrap(),
+        JsValue::NULL
+    );
+}

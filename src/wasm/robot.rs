@@ -48,7 +48,8 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "string")] yaml: JsValue,
     ) -> Result<String, JsValue> {
         let yaml = str_arg(&yaml, "yaml")?;
-        let meta = crate::formats::ros::parse_ros_yaml(&yaml).map_err(|e| throw(crate::Error::Map(e)))?;
+        let meta =
+            crate::formats::ros::parse_ros_yaml(&yaml).map_err(|e| throw(crate::Error::Map(e)))?;
         Ok(meta.image)
     }
 
