@@ -1477,7 +1477,7 @@ fn a_robot_with_a_radius_and_a_turn_limit_plans_in_metres_on_the_shipped_ros_map
             "-1",
         ],
         2,
-        "robot radius",
+        "--robot-radius: must be a number in [0, 128], got -1",
     );
     // Both colonies keep to the radius and the limit.
     for algo in ["aco", "jpiaco"] {

@@ -308,3 +308,65 @@ fn both_colonies_keep_to_the_turn_limit_and_reach_its_optimum() {
         }
     }
 }
+
+/// The radius as a parameter: a colony closes the cells itself (its optimum is the one on
+/// the inflated grid), and a session's exact search, endpoints and run do the same.
+#[test]
+fn the_radius_parameter_closes_the_same_cells_in_a_colony_and_a_session() {
+    use jpiaco::session::Session;
+    for seed in 0..4u64 {
+        let grid = jpiaco::grid::generate::random_obstacles(30, 30, 0.06, seed).unwrap();
+        let r = 1.5;
+        let c = Clearance::new(&grid, r).unwrap();
+        let open = c.open_grid(&grid);
+        let free: Vec<u32> = (0..open.len() as u32)
+            .filter(|&i| open.free_index(i))
+            .collect();
+        let (s, g) = (free[0], *free.last().unwrap());
+        let truth = dijkstra(&open, s, g, Rule::Strict);
+        if !truth.found {
+            continue;
+        }
+        let p = Params {
+            iterations: 15,
+            seed,
+            robot_radius: r,
+            ..Params::default()
+        };
+        let mut colony = Colony::new(grid.clone(), s, g, p.clone()).unwrap();
+        assert!(
+            (colony.jps().length - truth.length).abs() < 1e-9,
+            "the colony's optimum is the robot's"
+        );
+        colony.step_many(15);
+        assert!(colony.best_path().iter().all(|&i| !c.is_closed(i)));
+
+        let mut session = Session::from_grid(grid.clone(), p);
+        session
+            .set_start(grid.coords(s).0, grid.coords(s).1)
+            .unwrap();
+        session
+            .set_goal(grid.coords(g).0, grid.coords(g).1)
+            .unwrap();
+        assert!((session.exact().unwrap().length - truth.length).abs() < 1e-9);
+        assert!((session.astar().unwrap().length - truth.length).abs() < 1e-9);
+        assert_eq!(
+            session.closed_cells().iter().filter(|&&b| b == 1).count(),
+            c.count()
+        );
+        session.reset().unwrap();
+        session.step_boards().unwrap();
+        for colony in session.colonies() {
+            assert!(colony.best_path().iter().all(|&i| !c.is_closed(i)));
+        }
+        // A closed endpoint is refused by name.
+        if let Some(&closed) = c.closed_cells().first() {
+            let (x, y) = grid.coords(closed);
+            let e = session
+                .set_start(x, y)
+                .and_then(|_| session.exact().map(|_| ()))
+                .unwrap_err();
+            assert!(e.to_string().contains("cannot stand on it"), "{e}");
+        }
+    }
+}

@@ -15,6 +15,7 @@ use crate::colony::walk::{
 };
 use crate::error::Error;
 pub use crate::error::MAX_COLONY_CELLS;
+use crate::grid::clearance::Clearance;
 use crate::grid::field::{distance_field_to, turns_to_goal};
 use crate::grid::metrics::{validate_path, PathMetrics};
 use crate::grid::{euclid, octile, Grid};
@@ -204,14 +205,27 @@ impl Colony {
     /// and lays the initial pheromone. Start and goal are cell indices.
     pub fn new(grid: Grid, start: u32, goal: u32, params: Params) -> Result<Colony, Error> {
         params.validate().map_err(Error::Param)?;
-        check_endpoints(&grid, start, goal)?;
-        let jps = Searcher::new().optimum(&grid, start, goal, params.rule, params.max_turn);
-        Colony::with_search(grid, start, goal, params, jps)
+        let open = robot_grid(grid, start, goal, &params)?;
+        let jps = Searcher::new().optimum(&open, start, goal, params.rule, params.max_turn);
+        Colony::on_open(open, start, goal, params, jps)
     }
 
     /// As [`Colony::new`], with the exact search already run on this map, endpoints and
     /// rule: a session that runs several colonies on one map searches once for all.
     pub fn with_search(
+        grid: Grid,
+        start: u32,
+        goal: u32,
+        params: Params,
+        jps: SearchResult,
+    ) -> Result<Colony, Error> {
+        params.validate().map_err(Error::Param)?;
+        let open = robot_grid(grid, start, goal, &params)?;
+        Colony::on_open(open, start, goal, params, jps)
+    }
+
+    /// [`Colony::with_search`] on the map the robot sees already (`robot_grid`'s).
+    fn on_open(
         grid: Grid,
         start: u32,
         goal: u32,
@@ -364,10 +378,10 @@ impl Colony {
     /// on a wall, an unreachable goal, another size) nothing changes.
     pub fn edit(&mut self, grid: Grid, start: u32, goal: u32) -> Result<(), Error> {
         self.check_same_size(&grid)?;
-        check_endpoints(&grid, start, goal)?;
+        let open = robot_grid(grid, start, goal, &self.params)?;
         let p = &self.params;
-        let jps = Searcher::new().optimum(&grid, start, goal, p.rule, p.max_turn);
-        self.edit_with_search(grid, start, goal, jps)
+        let jps = Searcher::new().optimum(&open, start, goal, p.rule, p.max_turn);
+        self.edit_open(open, start, goal, jps)
     }
 
     fn check_same_size(&self, grid: &Grid) -> Result<(), Error> {
@@ -396,7 +410,18 @@ impl Colony {
         jps: SearchResult,
     ) -> Result<(), Error> {
         self.check_same_size(&grid)?;
-        check_endpoints(&grid, start, goal)?;
+        let open = robot_grid(grid, start, goal, &self.params)?;
+        self.edit_open(open, start, goal, jps)
+    }
+
+    /// [`Colony::edit_with_search`] on the map the robot sees already (`robot_grid`'s).
+    fn edit_open(
+        &mut self,
+        grid: Grid,
+        start: u32,
+        goal: u32,
+        jps: SearchResult,
+    ) -> Result<(), Error> {
         let rule = self.params.rule;
         if !jps.found {
             return Err(Error::Unreachable { start, goal });
@@ -747,6 +772,21 @@ impl Colony {
 }
 
 /// Start and goal must be cells of `grid` and free.
+/// The map a robot of `p.robot_radius` cells moves its centre on: `grid` with its closed
+/// cells blocked (`grid` itself for a point), after checking the endpoints are on the map,
+/// free and not closed (each refusal names the endpoint, and the wall that closes it).
+/// The map a colony keeps and shows is this one; a caller passes the map as painted.
+pub fn robot_grid(grid: Grid, start: u32, goal: u32, p: &Params) -> Result<Grid, Error> {
+    check_endpoints(&grid, start, goal)?;
+    if p.robot_radius == 0.0 {
+        return Ok(grid);
+    }
+    let c = Clearance::new(&grid, p.robot_radius)?;
+    c.check_endpoint(&grid, "start", start)?;
+    c.check_endpoint(&grid, "goal", goal)?;
+    Ok(c.open_grid(&grid))
+}
+
 fn check_endpoints(grid: &Grid, start: u32, goal: u32) -> Result<(), Error> {
     for (what, c) in [("start", start), ("goal", goal)] {
         if c as usize >= grid.len() {

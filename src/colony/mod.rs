@@ -12,7 +12,7 @@ mod schema;
 pub mod variant;
 mod walk;
 
-pub use engine::{Colony, StepStats, MAX_COLONY_CELLS};
+pub use engine::{robot_grid, Colony, StepStats, MAX_COLONY_CELLS};
 pub(crate) use pheromone::IMPROVEMENT_EPS;
 pub use variant::{
     change, comparison, describe, oracle, paper_form, preset, preset_variants, variant_names,

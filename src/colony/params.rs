@@ -4,6 +4,7 @@
 use crate::colony::schema::{auto, int, one_of, real, word, FieldValue};
 pub use crate::colony::schema::{Group, Kind, Spec, Value};
 pub use crate::error::ParamError;
+use crate::grid::clearance::MAX_RADIUS_CELLS;
 use crate::grid::Rule;
 pub use crate::rng::MAX_JS_SEED;
 use crate::search::turn_limited::TurnLimit;
@@ -256,6 +257,12 @@ parameters! {
     max_turn: TurnLimit = TurnLimit::NONE;
     "maxTurn", "max-turn", "turn limit (deg)", Colony, int(45, 180), 0,
     "the sharpest turn one step may make, in degrees: 45, 90, 135 or 180 (no limit); the exact optimum and both colonies keep to it";
+    /// The robot's radius in cells: a free cell with a wall cell's centre within it is
+    /// closed, and every search and both colonies plan on the open cells
+    /// ([`crate::grid::clearance`]).
+    robot_radius: f64 = 0.0;
+    "robotRadius", "robot-radius", "robot radius (cells)", Colony, real(0.0, MAX_RADIUS_CELLS, false, false), 0,
+    "the robot's radius in cells (the CLI takes metres on a ROS map): a free cell with a wall cell's centre within it is closed to the robot; every search and both colonies plan on the open cells";
     /// What an ant with no allowed neighbour does (both colonies).
     dead_end: DeadEnd = DeadEnd::default();
     "deadEnd", "dead-end", "dead end", Limits, Kind::Choice(&DeadEnd::NAMES), 0,

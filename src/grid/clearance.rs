@@ -28,7 +28,8 @@ const FAR: u64 = u64::MAX / 4;
 pub struct Clearance {
     radius: f64,
     width: u32,
-    closed: Vec<bool>,
+    /// 1 for a closed cell, 0 for any other (bytes, so a page can view them).
+    closed: Vec<u8>,
     count: usize,
 }
 
@@ -41,7 +42,7 @@ impl Clearance {
         let mut c = Clearance {
             radius,
             width: w,
-            closed: vec![false; grid.len()],
+            closed: vec![0; grid.len()],
             count: 0,
         };
         if radius > 0.0 {
@@ -59,7 +60,7 @@ impl Clearance {
     /// closed, it is a wall).
     #[inline]
     pub fn is_closed(&self, i: u32) -> bool {
-        self.closed[i as usize]
+        self.closed[i as usize] != 0
     }
 
     /// How many free cells are closed.
@@ -67,10 +68,15 @@ impl Clearance {
         self.count
     }
 
+    /// One byte per cell, 1 where it is closed (a page draws them from a view of this).
+    pub fn closed_bytes(&self) -> &[u8] {
+        &self.closed
+    }
+
     /// The closed cells' indices, in index order.
     pub fn closed_cells(&self) -> Vec<u32> {
         (0..self.closed.len() as u32)
-            .filter(|&i| self.closed[i as usize])
+            .filter(|&i| self.closed[i as usize] != 0)
             .collect()
     }
 
@@ -90,8 +96,8 @@ impl Clearance {
         if self.radius == 0.0 {
             // A wall painted on a closed cell is a wall now, not closed.
             let i = grid.index(x, y);
-            if self.closed[i as usize] {
-                self.closed[i as usize] = false;
+            if self.closed[i as usize] != 0 {
+                self.closed[i as usize] = 0;
                 self.count -= 1;
             }
             return Vec::new();
@@ -103,7 +109,7 @@ impl Clearance {
             (x + reach + 1).min(grid.width()),
             (y + reach + 1).min(grid.height()),
         ];
-        let before: Vec<(u32, bool)> = cells_in(window, self.width)
+        let before: Vec<(u32, u8)> = cells_in(window, self.width)
             .map(|i| (i, self.closed[i as usize]))
             .collect();
         self.refresh(grid, window);
@@ -150,7 +156,7 @@ impl Clearance {
             for x in x0..x1 {
                 let i = grid.index(x, y);
                 let k = (y - read[1]) as usize * rw + (x - read[0]) as usize;
-                let now = grid.free_index(i) && within(d2[k], self.radius);
+                let now = (grid.free_index(i) && within(d2[k], self.radius)) as u8;
                 let was = std::mem::replace(&mut self.closed[i as usize], now);
                 self.count = self.count + now as usize - was as usize;
             }

@@ -10,11 +10,12 @@ impl Session {
     /// A fresh run on the current state: one exact search, then every board's colony
     /// seeded from it, iteration 0.
     pub fn reset(&mut self) -> Result<(), Error> {
-        let (s, g) = self.endpoints()?;
+        let ((s, g), open) = self.planning()?;
+        let open = open.into_owned();
         self.drop_run();
         let jps = self
             .searcher
-            .optimum(&self.grid, s, g, self.params.rule, self.params.max_turn);
+            .optimum(&open, s, g, self.params.rule, self.params.max_turn);
         let mut colonies = Vec::new();
         for v in self.board_variants() {
             colonies.push(Colony::with_search(
@@ -26,6 +27,7 @@ impl Session {
             )?);
         }
         self.colonies = colonies;
+        self.taken = self.grid.clone();
         self.log = Some(RunLog {
             start_link: self.to_link(),
             optimal: jps.length,
@@ -44,14 +46,16 @@ impl Session {
         if self.colonies.is_empty() || !self.edited {
             return Ok(None);
         }
-        let (s, g) = self.endpoints()?;
+        let ((s, g), open) = self.planning()?;
+        let open = open.into_owned();
         let jps = self
             .searcher
-            .optimum(&self.grid, s, g, self.params.rule, self.params.max_turn);
+            .optimum(&open, s, g, self.params.rule, self.params.max_turn);
         if !jps.found {
             return Err(Error::Unreachable { start: s, goal: g });
         }
-        let old = self.colonies[0].grid();
+        // The map as painted that the colonies last took (they keep the robot's own).
+        let old = &self.taken;
         let changed = |now_free: bool| -> Vec<u32> {
             (0..self.grid.len() as u32)
                 .filter(|&i| old.free_index(i) != now_free && self.grid.free_index(i) == now_free)
@@ -75,6 +79,7 @@ impl Session {
         for c in &mut self.colonies {
             c.edit_with_search(self.grid.clone(), s, g, jps.clone())?;
         }
+        self.taken = self.grid.clone();
         // The colonies dropped the ants under way: they walked the old map.
         self.round_ms.clear();
         self.edited = false;

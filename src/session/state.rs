@@ -10,6 +10,8 @@
 //! taking edits) is `session::run`; its change scripts `session::script`; its run reports
 //! `session::replay`.
 
+use std::borrow::Cow;
+
 use crate::colony::params::Params;
 use crate::colony::Variant;
 use crate::colony::{Colony, StepStats};
@@ -17,6 +19,7 @@ use crate::error::Error;
 use crate::formats::link::{self, LinkState};
 use crate::formats::map::{self, MapError, MapFormat};
 use crate::formats::ros::{parse_pgm, parse_ros_yaml, ros_map, RosMapMeta, Unknown};
+use crate::grid::clearance::Clearance;
 use crate::grid::Grid;
 use crate::search::jps_plus::JumpTable;
 use crate::search::Exact;
@@ -93,6 +96,11 @@ pub struct Session {
     pub(super) searcher: Searcher,
     /// Where a ROS map puts its cells in the world (its YAML), until another map is loaded.
     placement: Option<RosMapMeta>,
+    /// The robot's closed cells as bytes, as [`Session::closed_cells`] last computed them.
+    closed: Vec<u8>,
+    /// The map as painted when the colonies last took it (the run's start or last edit):
+    /// what an edit record's changes are counted against.
+    pub(super) taken: Grid,
 }
 
 /// The cell index of endpoint `which` at `(x, y)`, or why it cannot be one.
@@ -128,6 +136,9 @@ impl Session {
             edited: false,
             searcher: Searcher::new(),
             placement: None,
+            closed: Vec::new(),
+            // Set when a run starts.
+            taken: Grid::new(1, 1).expect("a 1x1 map"),
         }
     }
 
@@ -482,31 +493,73 @@ impl Session {
         Ok(())
     }
 
-    /// The start and goal cells, or why one cannot be an endpoint.
+    /// The start and goal cells, or why one cannot be an endpoint (off the map, on a wall,
+    /// or closed to the robot, naming the wall that closes it).
     pub fn endpoints(&self) -> Result<(u32, u32), Error> {
-        Ok((
+        Ok(self.planning()?.0)
+    }
+
+    /// The robot's closed cells on the current map, or `None` for a point robot
+    /// (`robotRadius` 0). Computed afresh (a pass over the map) on each call.
+    pub fn clearance(&self) -> Option<Clearance> {
+        (self.params.robot_radius > 0.0).then(|| {
+            Clearance::new(&self.grid, self.params.robot_radius).expect("a validated radius")
+        })
+    }
+
+    /// One byte per cell, 1 where the robot cannot stand (a free cell closed by its radius),
+    /// recomputed now: what the page tints. All 0 for a point robot.
+    pub fn closed_cells(&mut self) -> &[u8] {
+        match self.clearance() {
+            Some(c) => {
+                self.closed.clear();
+                self.closed.extend_from_slice(c.closed_bytes());
+            }
+            None => {
+                self.closed.clear();
+                self.closed.resize(self.grid.len(), 0);
+            }
+        }
+        &self.closed
+    }
+
+    /// The endpoints and the map the robot's centre plans on: the map with the closed
+    /// cells blocked (the map itself for a point robot), after the endpoint checks.
+    pub(crate) fn planning(&self) -> Result<((u32, u32), Cow<'_, Grid>), Error> {
+        let ends = (
             endpoint(&self.grid, "start", self.start)?,
             endpoint(&self.grid, "goal", self.goal)?,
-        ))
+        );
+        let Some(c) = self.clearance() else {
+            return Ok((ends, Cow::Borrowed(&self.grid)));
+        };
+        c.check_endpoint(&self.grid, "start", ends.0)?;
+        c.check_endpoint(&self.grid, "goal", ends.1)?;
+        Ok((ends, Cow::Owned(c.open_grid(&self.grid))))
     }
 
     /// The exact optimum on the current map, start and goal, under the current rule: JPS,
     /// or under a turn limit the search over (cell, heading).
     pub fn jps(&mut self) -> Result<SearchResult, Error> {
-        let (s, g) = self.endpoints()?;
-        Ok(self
-            .searcher
-            .optimum(&self.grid, s, g, self.params.rule, self.params.max_turn))
+        let ((s, g), open) = self.planning()?;
+        let (rule, limit) = (self.params.rule, self.params.max_turn);
+        let open = open.into_owned_if_robot();
+        let grid = open.as_ref().unwrap_or(&self.grid);
+        Ok(self.searcher.optimum(grid, s, g, rule, limit))
     }
 
     /// The optimal path on the current map, start and goal, under the current rule, by the
     /// session's exact search (`SESSION_EXACT`: JPS+; its table is built at the first call
     /// after a new map or rule, and kept in step with every painted cell after that).
     /// Under a turn limit it is the search over (cell, heading) instead.
+    /// With a robot radius it is JPS on the map the robot sees (no table is kept for it).
     pub fn exact(&mut self) -> Result<SearchResult, Error> {
-        let (s, g) = self.endpoints()?;
+        let ((s, g), open) = self.planning()?;
         let rule = self.params.rule;
         let limit = self.params.max_turn;
+        if let Some(open) = open.into_owned_if_robot() {
+            return Ok(self.searcher.optimum(&open, s, g, rule, limit));
+        }
         if !limit.is_none() {
             return Ok(crate::search::turn_limited::turn_limited(
                 &self.grid, s, g, rule, limit,
@@ -522,8 +575,8 @@ impl Session {
         Ok(SESSION_EXACT.run(&mut self.searcher, &self.grid, table, s, g, rule))
     }
 
-    /// The search [`Session::exact`] runs under the current rule: JPS+ (`SESSION_EXACT`)
-    /// where it is defined, else A* ([`Exact::under`]).
+    /// The search [`Session::exact`] runs under the current rule for a point robot: JPS+
+    /// (`SESSION_EXACT`) where it is defined, else A* ([`Exact::under`]).
     pub fn exact_search(&self) -> Exact {
         SESSION_EXACT.under(&self.grid, self.params.rule)
     }
@@ -531,36 +584,39 @@ impl Session {
     /// The name of the search [`Session::exact`] runs: [`Session::exact_search`]'s, or
     /// `turn-limited` under a turn limit (the CLI's name for it).
     pub fn exact_search_name(&self) -> &'static str {
-        if self.params.max_turn.is_none() {
-            self.exact_search().name()
-        } else {
+        if !self.params.max_turn.is_none() {
             "turn-limited"
+        } else if self.params.robot_radius > 0.0 {
+            Exact::Jps.under(&self.grid, self.params.rule).name()
+        } else {
+            self.exact_search().name()
         }
     }
 
     /// A* on the current map, start and goal, under the current rule: the baseline JPS
     /// is measured against.
     pub fn astar(&mut self) -> Result<SearchResult, Error> {
-        let (s, g) = self.endpoints()?;
-        Ok(self.searcher.astar(&self.grid, s, g, self.params.rule))
+        let ((s, g), open) = self.planning()?;
+        let open = open.into_owned_if_robot();
+        let grid = open.as_ref().unwrap_or(&self.grid);
+        Ok(self.searcher.astar(grid, s, g, self.params.rule))
     }
 
     /// The optimal path with the fewest turns (`fewest_turns`; under a turn limit, the
     /// limited one's): the T of "optimal length L, fewest turns T". Not found when the goal
     /// is unreachable.
     pub fn fewest_turns(&self) -> Result<SearchResult, Error> {
-        let (s, g) = self.endpoints()?;
+        let ((s, g), grid) = self.planning()?;
         let (rule, limit) = (self.params.rule, self.params.max_turn);
         if !limit.is_none() {
             // The limited optimum is already the one with the fewest turns among the shortest.
             return Ok(crate::search::turn_limited::turn_limited(
-                &self.grid, s, g, rule, limit,
+                &grid, s, g, rule, limit,
             ));
         }
         let path =
-            crate::search::fewest_turns::fewest_turn_path(&self.grid, s, g, self.params.rule)
-                .unwrap_or_default();
-        Ok(SearchResult::finish(&self.grid, path, Vec::new(), 0))
+            crate::search::fewest_turns::fewest_turn_path(&grid, s, g, rule).unwrap_or_default();
+        Ok(SearchResult::finish(&grid, path, Vec::new(), 0))
     }
 
     /// One exact query between any two cells (for batch use, e.g. benchmarks), leaving the
@@ -574,12 +630,20 @@ impl Session {
         let s = endpoint(&self.grid, "start", from)?;
         let g = endpoint(&self.grid, "goal", to)?;
         let rule = self.params.rule;
+        // On the map the robot sees: its closed cells blocked.
+        let clearance = self.clearance();
+        if let Some(c) = &clearance {
+            c.check_endpoint(&self.grid, "start", s)?;
+            c.check_endpoint(&self.grid, "goal", g)?;
+        }
+        let open = clearance.map(|c| c.open_grid(&self.grid));
+        let grid = open.as_ref().unwrap_or(&self.grid);
         // The JPS+ table is built per query here (a pass over the whole map): the
         // session keeps none for these queries; a caller that queries one map often holds
         // a `jps_plus::JpsPlus` and updates it per edit instead.
-        let table = (algo.under(&self.grid, rule).needs_table())
-            .then(|| crate::search::jps_plus::JumpTable::build(&self.grid, rule));
-        Ok(algo.run(&mut self.searcher, &self.grid, table.as_ref(), s, g, rule))
+        let table = (algo.under(grid, rule).needs_table())
+            .then(|| crate::search::jps_plus::JumpTable::build(grid, rule));
+        Ok(algo.run(&mut self.searcher, grid, table.as_ref(), s, g, rule))
     }
 }
 
@@ -731,6 +795,21 @@ mod tests {
             p.load_connected(g);
             assert!(p.jps().unwrap().found, "seed {seed}");
             p.reset().unwrap();
+        }
+    }
+}
+
+/// A planning map that is the session's own map (borrowed) or the robot's (owned).
+trait RobotMap {
+    /// The robot's map when there is one (so the borrow of the session ends here).
+    fn into_owned_if_robot(self) -> Option<Grid>;
+}
+
+impl RobotMap for Cow<'_, Grid> {
+    fn into_owned_if_robot(self) -> Option<Grid> {
+        match self {
+            Cow::Borrowed(_) => None,
+            Cow::Owned(g) => Some(g),
         }
     }
 }

@@ -18,6 +18,15 @@ impl Planner {
         unsafe { Uint8Array::view(self.s.grid().cells()) }
     }
 
+    /// One byte per cell, 1 where the robot (`robotRadius`) cannot stand: a free cell with
+    /// a wall cell's centre within the radius. Recomputed by this call; a view into wasm
+    /// memory, valid until the next call that changes the planner.
+    #[wasm_bindgen(js_name = closedCells)]
+    pub fn closed_cells(&mut self) -> Uint8Array {
+        // SAFETY: a view of the session's buffer, read before the next call into wasm.
+        unsafe { Uint8Array::view(self.s.closed_cells()) }
+    }
+
     /// View: each cell's traversal cost (1..=9, row-major), or `null` on a map without costs
     /// (every cell costs 1). A step costs its length times the cost of the cell it enters.
     #[wasm_bindgen(unchecked_return_type = "Uint8Array | null")]

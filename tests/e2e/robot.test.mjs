@@ -1,6 +1,6 @@
 // The page with a ROS map: the shipped maps/lab.yaml and its image opened together (and the
-// YAML first, then the image it names), a turn limit set in the parameter form, both
-// colonies run to the end and keep to it, and the path exported in metres (CSV and a
+// YAML first, then the image it names), a robot radius and a turn limit set in the
+// parameter form, the closed cells tinted, both colonies run to the end and keep to both, and the path exported in metres (CSV and a
 // nav_msgs/Path) one row per path cell; a cut image is refused and the map kept.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { serve } from './server.mjs';
 import { launch } from './browser.mjs';
 import { afterLoad, afterSave, alertOf, untilState } from './hooks.mjs';
-import { opener, text } from './page-kit.mjs';
+import { opener, text, drag } from './page-kit.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, '..', '..');
@@ -67,6 +67,34 @@ test('a ROS map opens with its image, runs both colonies under a turn limit and 
   assert.match(await status(page), /^Opened lab\.yaml and lab\.pgm \(160x100, 0\.05 m a cell; \d+ unknown cells as walls\)/);
   assert.deepEqual(await page.evaluate(() => jpiacoPage.world.placement()), { resolution: 0.05, origin: [-1, -0.5, 0] });
 
+  // A robot of radius 4 cells (20 cm) through the form: the cells within it of a wall are
+  // closed and tinted (light orange) on the board, the walls stay as painted.
+  const walls = () => page.evaluate(() => jpiacoPage.world.cells().reduce((a, b) => a + b, 0));
+  const painted = await walls();
+  await afterSave(page, async () => {
+    await page.fill('#param-robotRadius', '4');
+    await page.dispatchEvent('#param-robotRadius', 'change');
+  });
+  const closed = await page.evaluate(() => Array.from(jpiacoPage.world.views.jpiaco.closedCells()));
+  assert.ok(closed.reduce((a, b) => a + b, 0) > 1000, 'the walls close a band of cells');
+  assert.equal(closed[30 * 160 + 7], 1, '(7,30), 2 cells from the wall at (5,30), is closed');
+  assert.equal(closed[30 * 160 + 20], 0, '(20,30) is open');
+  assert.equal(await walls(), painted, 'the painted walls stay as painted');
+  // S, on the free cell nearest the corner, is now closed: the page says so, by name.
+  assert.deepEqual(await page.evaluate(() => jpiacoPage.world.start()), [6, 6]);
+  assert.match(await alertOf(page, 'error'), /start \(6,6\) is free, but a robot of radius 4\.00 cells cannot stand on it/);
+  // S and G dragged where the robot stands.
+  await afterSave(page, () => drag(page, 'grid', [6, 6], [20, 30], 6));
+  const g = await page.evaluate(() => jpiacoPage.world.goal());
+  await afterSave(page, () => drag(page, 'grid', g, [80, 80], 6));
+  assert.deepEqual(await page.evaluate(() => [jpiacoPage.world.start(), jpiacoPage.world.goal()]), [[20, 30], [80, 80]]);
+  // The board's next frame shows it: the pixel at a closed cell's centre is the tint.
+  await page.waitForFunction(([x, y]) => {
+    const c = document.getElementById('grid');
+    const d = c.getContext('2d').getImageData(Math.floor(((x + 0.5) / 160) * c.width), Math.floor(((y + 0.5) / 100) * c.height), 1, 1).data;
+    return d[0] === 250 && d[1] === 208 && d[2] === 160;
+  }, [7, 45]);
+
   // A turn limit of 90 degrees through the form: the optimum is the limited one.
   await afterSave(page, async () => {
     await page.fill('#param-maxTurn', '90');
@@ -85,6 +113,7 @@ test('a ROS map opens with its image, runs both colonies under a turn limit and 
   for (const best of bests) {
     assert.ok(best.length > 0, 'each colony found a path');
     assert.ok(largestTurn(best, 160) <= 2, 'no step turns past 90 degrees');
+    assert.ok(best.every((c) => closed[c] === 0), 'no path cell is closed to the robot');
   }
 
   // The exports: one row (one pose) per cell of JPIACO's best path.

@@ -7,6 +7,9 @@ const FREE = [255, 255, 255];
 const rgba32 = ([r, g, b]) => ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
 const WALL32 = rgba32(WALL);
 const FREE32 = rgba32(FREE);
+/** A free cell closed to the robot (within its radius of a wall): light orange, never a wall's dark. */
+const CLOSED = [250, 208, 160];
+const CLOSED32 = rgba32(CLOSED);
 /**
  * Ant trails: arrived ants magenta, lost ants grey, as [rgb, alpha] (magenta is on no part
  * of the pheromone scale, which has the greens).
@@ -210,6 +213,8 @@ export class Board {
   draw(planner, layers, jps, smoothed = null) {
     const { w, h } = this;
     const data = this.image.data;
+    // First: computing it may grow wasm memory (a view taken before would be detached).
+    const closed = planner.closedCells ? planner.closedCells() : null;
     const cells = planner.cells();
     const tau = layers.pheromone ? planner.pheromone() : null;
     // The scale runs from the typical free cell (white: the median of a sample, so the
@@ -245,6 +250,8 @@ export class Board {
     } else {
       for (let i = 0; i < cells.length; i++) px[i] = cells[i] ? WALL32 : FREE32;
     }
+    // The cells the robot cannot stand on, over whatever the cell showed: no ant goes there.
+    if (closed) for (let i = 0; i < closed.length; i++) if (closed[i]) px[i] = CLOSED32;
     if (layers.jps) {
       // Seed cells and every generated jump point go into the image too: one pixel each,
       // not one canvas call each (a 512x512 map generates tens of thousands).

@@ -33,6 +33,12 @@ export class BoardView {
   antPaths() { return this.planner.antPaths(this.name); }
   seedCells() { return this.planner.seedCells(this.name); }
   params() { return this.planner.boardParams(this.name); }
+  /**
+   * A copy of the cells the robot cannot stand on (1 each), or null for a point robot.
+   * Computed afresh (a pass over the map), so a draw reads it before any view: the
+   * computation may grow wasm memory, which detaches views taken before it.
+   */
+  closedCells() { return this.planner.params().robotRadius > 0 ? this.planner.closedCells().slice() : null; }
 }
 
 /**

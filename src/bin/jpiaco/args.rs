@@ -10,8 +10,7 @@ use clap::builder::PossibleValue;
 use clap::{Parser, Subcommand, ValueEnum};
 use jpiaco::experiment::suite;
 use jpiaco::formats::map::MapFormat;
-use jpiaco::formats::ros::{RosMapMeta, Unknown};
-use jpiaco::grid::clearance::Clearance;
+use jpiaco::formats::ros::Unknown;
 use jpiaco::grid::generate;
 use jpiaco::grid::{Grid, Rule};
 use jpiaco::search::Exact;
@@ -357,42 +356,7 @@ pub(crate) struct PathArgs {
     #[arg(long)]
     pub(crate) smooth: bool,
     #[command(flatten)]
-    pub(crate) robot: RobotArgs,
-    #[command(flatten)]
     pub(crate) colony: ColonyArgs,
-}
-
-/// The robot's size: which free cells it cannot stand on (its turn limit is a colony
-/// option, `--max-turn`, which the exact searches read too).
-#[derive(clap::Args)]
-pub(crate) struct RobotArgs {
-    /// The robot's radius: metres on a ROS map (it has a resolution), cells on any other; a
-    /// free cell with a wall cell's centre within it is closed to the robot
-    #[arg(
-        long,
-        value_name = "R",
-        default_value_t = 0.0,
-        allow_hyphen_values = true
-    )]
-    pub(crate) robot_radius: f64,
-}
-
-impl RobotArgs {
-    /// The cells closed to the robot on `grid`. The radius is in metres on a map a ROS
-    /// YAML places (divided by its resolution), in cells on any other.
-    pub(crate) fn on(&self, grid: &Grid, ros: Option<&RosMapMeta>) -> Result<Clearance, Fail> {
-        // Rounded to 1e-9 cell: 0.3 m at 0.05 m a cell is 6 cells, not 5.999999999999999.
-        let cells = ros.map_or(self.robot_radius, |m| {
-            (self.robot_radius / m.resolution * 1e9).round() / 1e9
-        });
-        Clearance::new(grid, cells).map_err(|e| match ros {
-            Some(m) => Fail::BadInput(format!(
-                "--robot-radius {} m is {cells} cells at {} m a cell: {e}",
-                self.robot_radius, m.resolution
-            )),
-            None => Fail::from(e),
-        })
-    }
 }
 
 /// `path --algo`: an exact search by its name ([`Exact::ALL`]) or one of the colonies.

@@ -3,7 +3,7 @@
 //! `compare` runs the comparison's rows on one map, `dynamic` a change script on both
 //! colonies, `suite` the quality suite, its ablation, its shards and their merge.
 
-use jpiaco::colony::{preset_variants, Variant, CUSTOM};
+use jpiaco::colony::{preset_variants, robot_grid, Variant, CUSTOM};
 use jpiaco::experiment::dynamic;
 use jpiaco::experiment::suite;
 use jpiaco::experiment::{compare, default_threads, table2_variants};
@@ -14,7 +14,7 @@ use jpiaco::{Params, Searcher};
 use crate::args::{CompareArgs, DynamicArgs, Endpoints, MergeArgs, SuiteArgs, SuiteCmd};
 use crate::colony_opts::ColonyArgs;
 use crate::report::{self, json_line, json_pretty, Timings};
-use crate::{load_map, read_text, shard, Fail};
+use crate::{load_placed_map, read_text, shard, Fail};
 
 /// What `compare` and `dynamic` start from: the map, start and goal cells, and the base
 /// parameters; an unreachable goal is refused before any colony work.
@@ -24,15 +24,22 @@ pub(crate) fn experiment_inputs(
     rule: Rule,
     colony: &ColonyArgs,
 ) -> Result<(Grid, u32, u32, Params), Fail> {
-    let grid = load_map(map)?;
-    let (start, goal) = ends.cells(&grid)?;
-    let base = colony
+    let placed = load_placed_map(map)?;
+    let (start, goal) = ends.cells(&placed.grid)?;
+    let mut base = colony
         .params(Params::default(), rule)
         .map_err(Fail::BadInput)?;
-    if !Searcher::new().jps(&grid, start, goal, rule).found {
+    placed.robot_in_cells(&mut base)?;
+    // The robot's map (its closed cells blocked), with its endpoints checked on it; the
+    // colonies take the map as painted and close the same cells themselves.
+    let open = robot_grid(placed.grid.clone(), start, goal, &base)?;
+    if !Searcher::new()
+        .optimum(&open, start, goal, rule, base.max_turn)
+        .found
+    {
         return Err(Fail::from(jpiaco::Error::Unreachable { start, goal }));
     }
-    Ok((grid, start, goal, base))
+    Ok((placed.grid, start, goal, base))
 }
 
 /// The rows of `compare` on `base`: `--variants` as named, else the Table 2 rows.

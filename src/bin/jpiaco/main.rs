@@ -101,6 +101,27 @@ struct PlacedMap {
     ros: Option<RosMapMeta>,
 }
 
+impl PlacedMap {
+    /// Reads `p.robot_radius` as the command line gives it: metres on a ROS map (divided by
+    /// its resolution, rounded to 1e-9 cell so that 0.3 m at 0.05 m is 6 cells), cells on
+    /// any other. Returns the radius in metres on a ROS map; a radius out of range after
+    /// the division is refused, naming both.
+    fn robot_in_cells(&self, p: &mut jpiaco::Params) -> Result<Option<f64>, Fail> {
+        let Some(m) = &self.ros else {
+            return Ok(None);
+        };
+        let metres = p.robot_radius;
+        p.robot_radius = (metres / m.resolution * 1e9).round() / 1e9;
+        jpiaco::grid::clearance::check_radius(p.robot_radius).map_err(|e| {
+            Fail::BadInput(format!(
+                "--robot-radius {metres} m is {} cells at {} m a cell: {e}",
+                p.robot_radius, m.resolution
+            ))
+        })?;
+        Ok(Some(metres))
+    }
+}
+
 /// [`load_map`], keeping a ROS map's YAML.
 fn load_placed_map(path: &str) -> Result<PlacedMap, Fail> {
     if path.ends_with(".yaml") || path.ends_with(".yml") {

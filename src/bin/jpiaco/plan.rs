@@ -6,6 +6,7 @@
 use jpiaco::experiment::random_scenarios;
 use jpiaco::experiment::ScenarioRun;
 use jpiaco::formats::map::{parse_scen, write_map, write_scen, MapFormat};
+use jpiaco::grid::clearance::Clearance;
 use jpiaco::grid::generate;
 use jpiaco::search::jps_plus::JumpTable;
 use jpiaco::search::turn_limited::turn_limited;
@@ -44,23 +45,25 @@ pub(crate) fn cmd_scen(a: ScenArgs) -> Result<String, Fail> {
 
 pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
     let map = load_placed_map(&a.map)?;
-    let clearance = a.robot.on(&map.grid, map.ros.as_ref())?;
     let rule = a.rule.rule;
     let base = if a.algo == PathAlgo::Aco {
         Params::classic()
     } else {
         Params::default()
     };
-    let params = a.colony.params(base, rule).map_err(Fail::BadInput)?;
+    let mut params = a.colony.params(base, rule).map_err(Fail::BadInput)?;
+    let radius_m = map.robot_in_cells(&mut params)?;
     let limit = params.max_turn;
     let (start, goal) = a.ends.cells(&map.grid)?;
+    // Every planner runs on the cells the robot's centre may take (the colonies close
+    // them themselves, from the same parameter).
+    let clearance = Clearance::new(&map.grid, params.robot_radius)?;
     clearance.check_endpoint(&map.grid, "start", start)?;
     clearance.check_endpoint(&map.grid, "goal", goal)?;
-    // Every planner runs on the cells the robot's centre may take.
     let grid = clearance.open_grid(&map.grid);
     let robot = (clearance.radius() > 0.0 || !limit.is_none()).then(|| report::RobotJson {
         radius_cells: clearance.radius(),
-        radius_m: map.ros.as_ref().map(|_| a.robot.robot_radius),
+        radius_m,
         closed_cells: clearance.count(),
         max_turn_deg: limit.degrees(),
     });
@@ -89,7 +92,7 @@ pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
         }
         None => {
             let iterations = params.iterations;
-            let mut colony = Colony::new(grid.clone(), start, goal, params)?;
+            let mut colony = Colony::new(map.grid.clone(), start, goal, params)?;
             colony.step_many(iterations);
             let work = Work::Colony {
                 iterations,
