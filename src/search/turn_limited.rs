@@ -6,7 +6,7 @@
 //! alone having no heading. The key is the length, then the number of turns, so among the
 //! shortest paths under the limit it returns one with the fewest turns (the fewest-turn
 //! optimum under the limit). Lengths are exact step counts
-//! ([`Counts`](crate::grid::field::Counts)); the heuristic is the free-space distance, which
+//! ([`Counts`]); the heuristic is the free-space distance, which
 //! no limit can shorten (every cost is at least 1), so the search stays exact.
 
 use std::cmp::{Ordering, Reverse};

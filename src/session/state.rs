@@ -647,6 +647,21 @@ impl Session {
     }
 }
 
+/// A planning map that is the session's own map (borrowed) or the robot's (owned).
+trait RobotMap {
+    /// The robot's map when there is one (so the borrow of the session ends here).
+    fn into_owned_if_robot(self) -> Option<Grid>;
+}
+
+impl RobotMap for Cow<'_, Grid> {
+    fn into_owned_if_robot(self) -> Option<Grid> {
+        match self {
+            Cow::Borrowed(_) => None,
+            Cow::Owned(g) => Some(g),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -795,21 +810,6 @@ mod tests {
             p.load_connected(g);
             assert!(p.jps().unwrap().found, "seed {seed}");
             p.reset().unwrap();
-        }
-    }
-}
-
-/// A planning map that is the session's own map (borrowed) or the robot's (owned).
-trait RobotMap {
-    /// The robot's map when there is one (so the borrow of the session ends here).
-    fn into_owned_if_robot(self) -> Option<Grid>;
-}
-
-impl RobotMap for Cow<'_, Grid> {
-    fn into_owned_if_robot(self) -> Option<Grid> {
-        match self {
-            Cow::Borrowed(_) => None,
-            Cow::Owned(g) => Some(g),
         }
     }
 }
