@@ -563,6 +563,7 @@ fn every_function_refuses_bad_arguments() {
                     "pauMax",
                     "pauMin",
                     "detourWeight",
+                    "robotRadius",
                 ];
                 let switches: Vec<String> = Planner::switches()
                     .iter()

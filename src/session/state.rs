@@ -502,9 +502,11 @@ impl Session {
     /// The robot's closed cells on the current map, or `None` for a point robot
     /// (`robotRadius` 0). Computed afresh (a pass over the map) on each call.
     pub fn clearance(&self) -> Option<Clearance> {
-        (self.params.robot_radius > 0.0).then(|| {
-            Clearance::new(&self.grid, self.params.robot_radius).expect("a validated radius")
-        })
+        // The session's parameters are validated when set: a radius out of range never
+        // reaches here, and would count as a point robot rather than panic.
+        (self.params.robot_radius > 0.0)
+            .then(|| Clearance::new(&self.grid, self.params.robot_radius).ok())
+            .flatten()
     }
 
     /// One byte per cell, 1 where the robot cannot stand (a free cell closed by its radius),
