@@ -26,6 +26,9 @@ use crate::error::MapError;
 use crate::grid::{Grid, MAX_SIDE};
 use yaml_rust2::{Yaml, YamlLoader};
 
+/// The resolution of a ROS map saved from a map that has none (the CLI's `convert`, the
+/// page's "Download ROS map"): 5 cm a cell, the usual SLAM grid.
+pub const DEFAULT_RESOLUTION_M: f64 = 0.05;
 /// The largest YAML text read, in bytes (a map's YAML is a few lines).
 pub const MAX_YAML_BYTES: usize = 64 * 1024;
 

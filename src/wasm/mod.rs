@@ -56,6 +56,32 @@ impl Planner {
         Ok(self.s.colonies().get(self.board_of(board)?))
     }
 
+    /// A path argument: a `Uint32Array` of cell indices, each inside the map.
+    fn path_arg(&self, path: &JsValue) -> Result<Vec<u32>, JsValue> {
+        if !path.is_instance_of::<js_sys::Uint32Array>() {
+            return Err(args::bad_arg(
+                "path",
+                format!(
+                    "path must be a Uint32Array of cells, got {}",
+                    args::describe(path)
+                ),
+            ));
+        }
+        let cells = js_sys::Uint32Array::from(path.clone()).to_vec();
+        let grid = self.s.grid();
+        if let Some(&c) = cells.iter().find(|&&c| c as usize >= grid.len()) {
+            return Err(args::bad_arg(
+                "path",
+                format!(
+                    "cell {c} is outside the {}x{} map",
+                    grid.width(),
+                    grid.height()
+                ),
+            ));
+        }
+        Ok(cells)
+    }
+
     /// The cell `(x, y)` of two arguments, each checked to be inside the map.
     fn xy(&self, x: &JsValue, y: &JsValue) -> Result<(u32, u32), JsValue> {
         let g = self.s.grid();

@@ -1,16 +1,12 @@
 //! Robot maps: a ROS `map_server` map opened and saved, and path cells as poses in metres.
 
-use js_sys::{Float64Array, Object, Uint32Array, Uint8Array};
+use js_sys::{Float64Array, Object, Uint8Array};
 use wasm_bindgen::prelude::*;
 
 use super::args::{bad_arg, describe, str_arg, throw};
 use super::objects::set;
 use super::Planner;
-use crate::formats::ros::{write_pgm, write_ros_yaml, Unknown};
-
-/// The resolution of a ROS map saved from a map that has none: 5 cm, the usual SLAM grid
-/// (the CLI's `convert` uses the same).
-const DEFAULT_RESOLUTION_M: f64 = 0.05;
+use crate::formats::ros::{write_pgm, write_ros_yaml, Unknown, DEFAULT_RESOLUTION_M};
 
 #[wasm_bindgen]
 impl Planner {
@@ -82,23 +78,7 @@ impl Planner {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Uint32Array")] path: JsValue,
     ) -> Result<JsValue, JsValue> {
-        if !path.is_instance_of::<Uint32Array>() {
-            return Err(bad_arg(
-                "path",
-                format!(
-                    "path must be a Uint32Array of cell indices, got {}",
-                    describe(&path)
-                ),
-            ));
-        }
-        let cells = Uint32Array::from(path).to_vec();
-        let n = self.s.grid().len() as u32;
-        if let Some(bad) = cells.iter().find(|&&c| c >= n) {
-            return Err(bad_arg(
-                "path",
-                format!("path cell {bad} is outside the map (0..{n})"),
-            ));
-        }
+        let cells = self.path_arg(&path)?;
         Ok(match self.s.world_poses(&cells) {
             Some(poses) => {
                 let flat: Vec<f64> = poses.into_iter().flatten().collect();

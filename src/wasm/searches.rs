@@ -6,7 +6,7 @@
 use js_sys::{Object, Uint32Array};
 use wasm_bindgen::prelude::*;
 
-use super::args::{bad_arg, describe, str_arg, throw};
+use super::args::{bad_arg, str_arg, throw};
 use super::objects::{search_object, set};
 use super::Planner;
 use crate::search::Exact;
@@ -83,27 +83,8 @@ impl Planner {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Uint32Array")] path: JsValue,
     ) -> Result<JsValue, JsValue> {
-        if !path.is_instance_of::<Uint32Array>() {
-            return Err(bad_arg(
-                "path",
-                format!(
-                    "path must be a Uint32Array of cells, got {}",
-                    describe(&path)
-                ),
-            ));
-        }
-        let cells = Uint32Array::from(path).to_vec();
+        let cells = self.path_arg(&path)?;
         let grid = self.s.grid();
-        if let Some(&c) = cells.iter().find(|&&c| c as usize >= grid.len()) {
-            return Err(bad_arg(
-                "path",
-                format!(
-                    "cell {c} is outside the {}x{} map",
-                    grid.width(),
-                    grid.height()
-                ),
-            ));
-        }
         if !grid.uniform() {
             return Ok(JsValue::NULL);
         }

@@ -222,11 +222,8 @@ pub(crate) fn cmd_queries(a: QueriesArgs) -> Result<String, Fail> {
     Ok(write_scen(&rows))
 }
 
-/// The resolution of a ROS map written from a map that has none: 5 cm, the usual SLAM grid.
-const DEFAULT_RESOLUTION_M: f64 = 0.05;
-
 pub(crate) fn cmd_convert(a: ConvertArgs) -> Result<String, Fail> {
-    use jpiaco::formats::ros::{write_pgm, write_ros_yaml};
+    use jpiaco::formats::ros::{write_pgm, write_ros_yaml, DEFAULT_RESOLUTION_M};
     let map = load_placed_map(&a.map)?;
     let grid = &map.grid;
     let ros_out = a.out.ends_with(".yaml") || a.out.ends_with(".yml");
