@@ -4,7 +4,8 @@
 //! Medians of repeated runs: every exact search (JPS, JPS2, JPS+ with its table build, A*)
 //! per query on the MovingAI arena scenarios and on the 512x512 maps of `bench-out/maps`
 //! (made by scripts/bench.sh, if present), with expansions per query; the JPS+ table's
-//! build against its local update after one edit; and one colony
+//! build against its local update after one edit; a robot's closed cells (`RobotMap`),
+//! built against updated after one painted cell; and one colony
 //! iteration (50 ants) on classic20, random maps of 100, 256 and 512 cells a side and the
 //! quality suite's `noise20_256`, and
 //! with 10..200 ants on 100x100. The colony runs are the same runs the Node half times in
@@ -128,6 +129,46 @@ fn jps_plus_update(maps_dir: &Path, quick: bool) -> String {
         out.push(format!(
             "{{\"rule\": \"{rule}\", \"build_ms\": {build_ms}, \"update_us\": {update_us}}}"
         ));
+    }
+    format!("[{}]", out.join(", "))
+}
+
+/// A robot's view of a map (`RobotMap`): its full pass (the closed cells and the open map,
+/// as after a new map or radius) against its update after one painted cell, on random maps
+/// of 256 to 1024 a side; the updates are checked against a full pass at the end.
+fn robot_map_costs(quick: bool) -> String {
+    use jpiaco::grid::clearance::RobotMap;
+    let mut out = Vec::new();
+    let reps = if quick { 3 } else { 7 };
+    for side in [256, 512, 1024] {
+        let mut grid = random_obstacles(side, side, RANDOM_DENSITY, 1).unwrap();
+        for radius in [2.0, 8.0] {
+            let full_ms = median(reps, || {
+                black_box(RobotMap::new(&grid, radius).unwrap());
+            }) * 1e3;
+            let mut robot = RobotMap::new(&grid, radius).unwrap();
+            let mut rng = jpiaco::rng::Rng::new(7);
+            let t0 = Instant::now();
+            for _ in 0..UPDATE_EDITS {
+                let (x, y) = (rng.below(side), rng.below(side));
+                let blocked = grid.free(x as i32, y as i32);
+                grid.set_blocked(x, y, blocked);
+                robot.update(&grid, x, y);
+            }
+            let update_us = t0.elapsed().as_secs_f64() * 1e6 / UPDATE_EDITS as f64;
+            let fresh = RobotMap::new(&grid, radius).unwrap();
+            assert_eq!(
+                robot.clearance(),
+                fresh.clearance(),
+                "updates drifted from a full pass"
+            );
+            println!(
+                "robot map {side}x{side}, radius {radius} cells: full pass {full_ms:.2} ms, update after one painted cell {update_us:.1} us (incl. Grid::set_blocked)"
+            );
+            out.push(format!(
+                "{{\"side\": {side}, \"radius\": {radius}, \"full_ms\": {full_ms}, \"update_us\": {update_us}}}"
+            ));
+        }
     }
     format!("[{}]", out.join(", "))
 }
@@ -277,6 +318,8 @@ fn main() {
     json += &lines.join(",\n");
     json += "\n  ],\n  \"jps_plus_update\": ";
     json += &jps_plus_update(&maps_dir, quick);
+    json += ",\n  \"robot_map\": ";
+    json += &robot_map_costs(quick);
     json += ",\n";
     if exact_only {
         json += "  \"colony\": []\n}\n";

@@ -181,6 +181,53 @@ proptest! {
         }
     }
 
+    /// The session keeps the robot's view in step cell by cell (`RobotMap::update`): after
+    /// every painted wall, freed cell or cost, its closed cells are the brute-force scan's,
+    /// its planning map is the inflated grid with the painted costs, and its optimum is
+    /// Dijkstra's there.
+    #[test]
+    fn a_painted_map_keeps_the_robots_closed_cells_and_optimum(
+        (grid, s, g) in strategies::map(3..=12, 0.2),
+        rule in strategies::rule(),
+        r in prop::sample::select(&RADII[1..]),
+        paints in prop::collection::vec((0u32..144, 0u8..4), 1..12),
+    ) {
+        use jpiaco::session::Session;
+        let mut session = Session::from_grid(grid.clone(), Params { rule, robot_radius: r, ..Params::default() });
+        let (sx, sy) = grid.coords(s);
+        let (gx, gy) = grid.coords(g);
+        session.set_start(sx, sy).unwrap();
+        session.set_goal(gx, gy).unwrap();
+        for (cell, what) in paints {
+            let (x, y) = session.grid().coords(cell % grid.len() as u32);
+            // 0: a wall, 1: free, 2 and 3: that cost on a free cell.
+            match what {
+                0 => { session.set_cell(x, y, true).unwrap(); }
+                1 => { session.set_cell(x, y, false).unwrap(); }
+                c => { session.set_cell_cost(x, y, c).unwrap(); }
+            }
+            let now = session.grid().clone();
+            let blocked = inflated(&now, r);
+            let closed: Vec<u8> = (0..now.len()).map(|i| (now.free_index(i as u32) && blocked[i]) as u8).collect();
+            prop_assert_eq!(session.closed_cells(), &closed[..]);
+            let open = session.planning_grid();
+            for i in 0..now.len() as u32 {
+                prop_assert_eq!(open.free_index(i), !blocked[i as usize], "cell {} open", i);
+                if open.free_index(i) {
+                    prop_assert_eq!(open.cost(i), now.cost(i), "cell {} cost", i);
+                }
+            }
+            if blocked[s as usize] || blocked[g as usize] {
+                prop_assert!(session.exact().is_err(), "a closed endpoint is refused");
+                continue;
+            }
+            let truth = dijkstra(&Clearance::new(&now, r).unwrap().open_grid(&now), s, g, rule);
+            let got = session.exact().unwrap();
+            prop_assert_eq!(got.found, truth.found);
+            prop_assert!((got.length - truth.length).abs() < 1e-9, "{} vs {}", got.length, truth.length);
+        }
+    }
+
     #[test]
     fn the_optimum_under_a_turn_limit_is_dijkstra_over_cell_and_heading(
         (grid, s, g) in strategies::map(2..=12, 0.3),

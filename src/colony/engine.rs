@@ -224,8 +224,9 @@ impl Colony {
         Colony::on_open(open, start, goal, params, jps)
     }
 
-    /// [`Colony::with_search`] on the map the robot sees already (`robot_grid`'s).
-    fn on_open(
+    /// [`Colony::with_search`] on the map the robot sees already (`robot_grid`'s, or a
+    /// session's kept [`crate::grid::clearance::RobotMap`]); its endpoints are checked on it.
+    pub(crate) fn on_open(
         grid: Grid,
         start: u32,
         goal: u32,
@@ -414,8 +415,9 @@ impl Colony {
         self.edit_open(open, start, goal, jps)
     }
 
-    /// [`Colony::edit_with_search`] on the map the robot sees already (`robot_grid`'s).
-    fn edit_open(
+    /// [`Colony::edit_with_search`] on the map the robot sees already (see
+    /// [`Colony::on_open`]).
+    pub(crate) fn edit_open(
         &mut self,
         grid: Grid,
         start: u32,
@@ -771,7 +773,6 @@ impl Colony {
     }
 }
 
-/// Start and goal must be cells of `grid` and free.
 /// The map a robot of `p.robot_radius` cells moves its centre on: `grid` with its closed
 /// cells blocked (`grid` itself for a point), after checking the endpoints are on the map,
 /// free and not closed (each refusal names the endpoint, and the wall that closes it).
@@ -787,6 +788,7 @@ pub fn robot_grid(grid: Grid, start: u32, goal: u32, p: &Params) -> Result<Grid,
     Ok(c.open_grid(&grid))
 }
 
+/// Start and goal must be cells of `grid` and free.
 fn check_endpoints(grid: &Grid, start: u32, goal: u32) -> Result<(), Error> {
     for (what, c) in [("start", start), ("goal", goal)] {
         if c as usize >= grid.len() {

@@ -82,10 +82,21 @@ impl Clearance {
 
     /// `grid` with its closed cells blocked: the map the robot's centre moves on.
     pub fn open_grid(&self, grid: &Grid) -> Grid {
-        let mut open = grid.clone();
-        for i in self.closed_cells() {
-            let (x, y) = grid.coords(i);
-            open.set_blocked(x, y, true);
+        if self.count == 0 {
+            return grid.clone();
+        }
+        // Built whole from its cells: blocking the closed cells one by one refreshes the
+        // bit lines around each, several times the cost of the distance transform.
+        let cells = grid.cells().iter().zip(&self.closed).map(|(&c, &k)| c | k).collect();
+        let mut open =
+            Grid::from_cells(grid.width(), grid.height(), cells).expect("the map's own size");
+        if let Some(costs) = grid.costs() {
+            for (i, &c) in costs.iter().enumerate() {
+                if c > 1 && !self.is_closed(i as u32) && grid.free_index(i as u32) {
+                    let (x, y) = grid.coords(i as u32);
+                    open.set_cost(x, y, c).expect("a free cell takes its cost");
+                }
+            }
         }
         open
     }
@@ -161,6 +172,54 @@ impl Clearance {
                 self.count = self.count + now as usize - was as usize;
             }
         }
+    }
+}
+
+/// A robot's view of a painted map, kept in step with it cell by cell: its closed cells and
+/// the map with them blocked ([`Clearance::open_grid`]), which every search plans on. An
+/// editor keeps one so that painting a cell costs a window of `4r + 1` cells a side, not a
+/// pass over the map and a copy of it per search or frame.
+#[derive(Clone, Debug)]
+pub struct RobotMap {
+    clearance: Clearance,
+    open: Grid,
+}
+
+impl RobotMap {
+    /// The robot of `radius` cells on `grid` (refused as [`Clearance::new`] refuses).
+    pub fn new(grid: &Grid, radius: f64) -> Result<RobotMap, Error> {
+        let clearance = Clearance::new(grid, radius)?;
+        Ok(RobotMap {
+            open: clearance.open_grid(grid),
+            clearance,
+        })
+    }
+
+    /// The closed cells.
+    pub fn clearance(&self) -> &Clearance {
+        &self.clearance
+    }
+
+    /// The map the robot's centre moves on.
+    pub fn open(&self) -> &Grid {
+        &self.open
+    }
+
+    /// After the cell (x, y) of `grid` was blocked or freed, or its cost changed: the closed
+    /// cells around it and the open map follow. Returns the cells whose closedness changed.
+    pub fn update(&mut self, grid: &Grid, x: u32, y: u32) -> Vec<u32> {
+        let changed = self.clearance.update(grid, x, y);
+        for &i in changed.iter().chain([grid.index(x, y)].iter()) {
+            let (cx, cy) = grid.coords(i);
+            let free = grid.free_index(i) && !self.clearance.is_closed(i);
+            self.open.set_blocked(cx, cy, !free);
+            if free {
+                self.open
+                    .set_cost(cx, cy, grid.cost(i))
+                    .expect("a free cell of the map takes its cost");
+            }
+        }
+        changed
     }
 }
 

@@ -10,21 +10,15 @@ impl Session {
     /// A fresh run on the current state: one exact search, then every board's colony
     /// seeded from it, iteration 0.
     pub fn reset(&mut self) -> Result<(), Error> {
-        let ((s, g), open) = self.planning()?;
-        let open = open.into_owned();
+        let (s, g) = self.endpoints()?;
         self.drop_run();
-        let jps = self
-            .searcher
-            .optimum(&open, s, g, self.params.rule, self.params.max_turn);
+        let jps = self.jps()?;
+        // Every board plans on the session's robot map (the boards share the map-related
+        // parameters, radius included): no colony closes the cells again.
         let mut colonies = Vec::new();
         for v in self.board_variants() {
-            colonies.push(Colony::with_search(
-                self.grid.clone(),
-                s,
-                g,
-                v.params,
-                jps.clone(),
-            )?);
+            let open = self.planning_grid().clone();
+            colonies.push(Colony::on_open(open, s, g, v.params, jps.clone())?);
         }
         self.colonies = colonies;
         self.taken = self.grid.clone();
@@ -46,11 +40,8 @@ impl Session {
         if self.colonies.is_empty() || !self.edited {
             return Ok(None);
         }
-        let ((s, g), open) = self.planning()?;
-        let open = open.into_owned();
-        let jps = self
-            .searcher
-            .optimum(&open, s, g, self.params.rule, self.params.max_turn);
+        let (s, g) = self.endpoints()?;
+        let jps = self.jps()?;
         if !jps.found {
             return Err(Error::Unreachable { start: s, goal: g });
         }
@@ -76,8 +67,9 @@ impl Session {
                 .collect(),
             ends: (self.start, self.goal),
         };
+        let open = self.planning_grid().clone();
         for c in &mut self.colonies {
-            c.edit_with_search(self.grid.clone(), s, g, jps.clone())?;
+            c.edit_open(open.clone(), s, g, jps.clone())?;
         }
         self.taken = self.grid.clone();
         // The colonies dropped the ants under way: they walked the old map.

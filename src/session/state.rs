@@ -10,8 +10,6 @@
 //! taking edits) is `session::run`; its change scripts `session::script`; its run reports
 //! `session::replay`.
 
-use std::borrow::Cow;
-
 use crate::colony::params::Params;
 use crate::colony::Variant;
 use crate::colony::{Colony, StepStats};
@@ -19,7 +17,7 @@ use crate::error::Error;
 use crate::formats::link::{self, LinkState};
 use crate::formats::map::{self, MapError, MapFormat};
 use crate::formats::ros::{parse_pgm, parse_ros_yaml, ros_map, RosMapMeta, Unknown};
-use crate::grid::clearance::Clearance;
+use crate::grid::clearance::{Clearance, RobotMap};
 use crate::grid::Grid;
 use crate::search::jps_plus::JumpTable;
 use crate::search::Exact;
@@ -96,8 +94,11 @@ pub struct Session {
     pub(super) searcher: Searcher,
     /// Where a ROS map puts its cells in the world (its YAML), until another map is loaded.
     placement: Option<RosMapMeta>,
-    /// The robot's closed cells as bytes, as [`Session::closed_cells`] last computed them.
-    closed: Vec<u8>,
+    /// The robot's closed cells and the map it plans on, kept in step with every painted
+    /// cell; `None` for a point robot (`robotRadius` 0).
+    robot: Option<RobotMap>,
+    /// All 0, one per cell: [`Session::closed_cells`] of a point robot.
+    none_closed: Vec<u8>,
     /// The map as painted when the colonies last took it (the run's start or last edit):
     /// what an edit record's changes are counted against.
     pub(super) taken: Grid,
@@ -121,7 +122,7 @@ impl Session {
         let start = grid.nearest_free(0, 0).unwrap_or((0, 0));
         let corner = (grid.width() - 1, grid.height() - 1);
         let goal = grid.nearest_free(corner.0, corner.1).unwrap_or(corner);
-        Session {
+        let mut s = Session {
             grid,
             start,
             goal,
@@ -136,10 +137,21 @@ impl Session {
             edited: false,
             searcher: Searcher::new(),
             placement: None,
-            closed: Vec::new(),
+            robot: None,
+            none_closed: Vec::new(),
             // Set when a run starts.
             taken: Grid::new(1, 1).expect("a 1x1 map"),
-        }
+        };
+        s.map_replaced();
+        s
+    }
+
+    /// After the whole map (or the radius) changed: the robot's view is computed afresh.
+    fn map_replaced(&mut self) {
+        // The session's parameters are validated when set: a radius out of range never
+        // reaches here, and would count as a point robot rather than panic.
+        let r = self.params.robot_radius;
+        self.robot = (r > 0.0).then(|| RobotMap::new(&self.grid, r).ok()).flatten();
     }
 
     /// An empty map, as [`Session::new`], running the comparison's two boards.
@@ -223,6 +235,7 @@ impl Session {
         self.grid = grid;
         self.jump_table = None;
         self.placement = None;
+        self.map_replaced();
         self.drop_run();
     }
 
@@ -262,7 +275,9 @@ impl Session {
     /// the map already joined them).
     pub fn load_connected(&mut self, grid: Grid) -> u32 {
         self.load_grid(grid);
-        crate::grid::generate::carve_passage(&mut self.grid, self.start, self.goal)
+        let carved = crate::grid::generate::carve_passage(&mut self.grid, self.start, self.goal);
+        self.map_replaced();
+        carved
     }
 
     /// Parses and loads map text; on error the current map stays.
@@ -300,6 +315,7 @@ impl Session {
         self.goal = s.goal;
         self.params = s.params;
         self.jump_table = None;
+        self.map_replaced();
         // A link carries no placement: the map is in cells again.
         self.placement = None;
         self.drop_run();
@@ -376,6 +392,9 @@ impl Session {
         if let Some(t) = &mut self.jump_table {
             t.update_cell(&self.grid, x, y);
         }
+        if let Some(r) = &mut self.robot {
+            r.update(&self.grid, x, y);
+        }
         self.edited = true;
         Ok(true)
     }
@@ -391,6 +410,9 @@ impl Session {
             return Ok(false);
         }
         self.grid.set_cost(x, y, cost)?;
+        if let Some(r) = &mut self.robot {
+            r.update(&self.grid, x, y);
+        }
         self.edited = true;
         Ok(true)
     }
@@ -458,6 +480,7 @@ impl Session {
     pub fn clear(&mut self) {
         self.grid.clear();
         self.jump_table = None;
+        self.map_replaced();
         self.edited = true;
     }
 
@@ -487,7 +510,11 @@ impl Session {
     pub fn set_params(&mut self, params: Params) -> Result<(), Error> {
         params.validate()?;
         if params != self.params {
+            let radius_changed = params.robot_radius != self.params.robot_radius;
             self.params = params;
+            if radius_changed {
+                self.map_replaced();
+            }
             self.drop_run();
         }
         Ok(())
@@ -496,57 +523,51 @@ impl Session {
     /// The start and goal cells, or why one cannot be an endpoint (off the map, on a wall,
     /// or closed to the robot, naming the wall that closes it).
     pub fn endpoints(&self) -> Result<(u32, u32), Error> {
-        Ok(self.planning()?.0)
+        self.check_ends(self.start, self.goal)
+    }
+
+    /// `from` and `to` as cell indices, checked as endpoints of the robot.
+    fn check_ends(&self, from: (u32, u32), to: (u32, u32)) -> Result<(u32, u32), Error> {
+        let ends = (
+            endpoint(&self.grid, "start", from)?,
+            endpoint(&self.grid, "goal", to)?,
+        );
+        if let Some(r) = &self.robot {
+            r.clearance().check_endpoint(&self.grid, "start", ends.0)?;
+            r.clearance().check_endpoint(&self.grid, "goal", ends.1)?;
+        }
+        Ok(ends)
     }
 
     /// The robot's closed cells on the current map, or `None` for a point robot
-    /// (`robotRadius` 0). Computed afresh (a pass over the map) on each call.
-    pub fn clearance(&self) -> Option<Clearance> {
-        // The session's parameters are validated when set: a radius out of range never
-        // reaches here, and would count as a point robot rather than panic.
-        (self.params.robot_radius > 0.0)
-            .then(|| Clearance::new(&self.grid, self.params.robot_radius).ok())
-            .flatten()
+    /// (`robotRadius` 0). Kept in step with every painted cell.
+    pub fn clearance(&self) -> Option<&Clearance> {
+        self.robot.as_ref().map(RobotMap::clearance)
     }
 
-    /// One byte per cell, 1 where the robot cannot stand (a free cell closed by its radius),
-    /// recomputed now: what the page tints. All 0 for a point robot.
+    /// One byte per cell, 1 where the robot cannot stand (a free cell closed by its radius):
+    /// what the page tints. All 0 for a point robot. Allocates nothing once the map and the
+    /// radius are set (a page may hold a view of it while it reads others).
     pub fn closed_cells(&mut self) -> &[u8] {
-        match self.clearance() {
-            Some(c) => {
-                self.closed.clear();
-                self.closed.extend_from_slice(c.closed_bytes());
-            }
-            None => {
-                self.closed.clear();
-                self.closed.resize(self.grid.len(), 0);
-            }
+        if let Some(r) = &self.robot {
+            return r.clearance().closed_bytes();
         }
-        &self.closed
+        self.none_closed.resize(self.grid.len(), 0);
+        &self.none_closed
     }
 
-    /// The endpoints and the map the robot's centre plans on: the map with the closed
-    /// cells blocked (the map itself for a point robot), after the endpoint checks.
-    pub(crate) fn planning(&self) -> Result<((u32, u32), Cow<'_, Grid>), Error> {
-        let ends = (
-            endpoint(&self.grid, "start", self.start)?,
-            endpoint(&self.grid, "goal", self.goal)?,
-        );
-        let Some(c) = self.clearance() else {
-            return Ok((ends, Cow::Borrowed(&self.grid)));
-        };
-        c.check_endpoint(&self.grid, "start", ends.0)?;
-        c.check_endpoint(&self.grid, "goal", ends.1)?;
-        Ok((ends, Cow::Owned(c.open_grid(&self.grid))))
+    /// The map the robot's centre plans on: the map with the closed cells blocked (the map
+    /// itself for a point robot).
+    pub fn planning_grid(&self) -> &Grid {
+        planning_grid(&self.grid, &self.robot)
     }
 
     /// The exact optimum on the current map, start and goal, under the current rule: JPS,
     /// or under a turn limit the search over (cell, heading).
     pub fn jps(&mut self) -> Result<SearchResult, Error> {
-        let ((s, g), open) = self.planning()?;
+        let (s, g) = self.endpoints()?;
         let (rule, limit) = (self.params.rule, self.params.max_turn);
-        let open = open.into_owned_if_robot();
-        let grid = open.as_ref().unwrap_or(&self.grid);
+        let grid = planning_grid(&self.grid, &self.robot);
         Ok(self.searcher.optimum(grid, s, g, rule, limit))
     }
 
@@ -556,11 +577,11 @@ impl Session {
     /// Under a turn limit it is the search over (cell, heading) instead.
     /// With a robot radius it is JPS on the map the robot sees (no table is kept for it).
     pub fn exact(&mut self) -> Result<SearchResult, Error> {
-        let ((s, g), open) = self.planning()?;
+        let (s, g) = self.endpoints()?;
         let rule = self.params.rule;
         let limit = self.params.max_turn;
-        if let Some(open) = open.into_owned_if_robot() {
-            return Ok(self.searcher.optimum(&open, s, g, rule, limit));
+        if let Some(r) = &self.robot {
+            return Ok(self.searcher.optimum(r.open(), s, g, rule, limit));
         }
         if !limit.is_none() {
             return Ok(crate::search::turn_limited::turn_limited(
@@ -598,9 +619,8 @@ impl Session {
     /// A* on the current map, start and goal, under the current rule: the baseline JPS
     /// is measured against.
     pub fn astar(&mut self) -> Result<SearchResult, Error> {
-        let ((s, g), open) = self.planning()?;
-        let open = open.into_owned_if_robot();
-        let grid = open.as_ref().unwrap_or(&self.grid);
+        let (s, g) = self.endpoints()?;
+        let grid = planning_grid(&self.grid, &self.robot);
         Ok(self.searcher.astar(grid, s, g, self.params.rule))
     }
 
@@ -608,38 +628,31 @@ impl Session {
     /// limited one's): the T of "optimal length L, fewest turns T". Not found when the goal
     /// is unreachable.
     pub fn fewest_turns(&self) -> Result<SearchResult, Error> {
-        let ((s, g), grid) = self.planning()?;
+        let (s, g) = self.endpoints()?;
+        let grid = self.planning_grid();
         let (rule, limit) = (self.params.rule, self.params.max_turn);
         if !limit.is_none() {
             // The limited optimum is already the one with the fewest turns among the shortest.
             return Ok(crate::search::turn_limited::turn_limited(
-                &grid, s, g, rule, limit,
+                grid, s, g, rule, limit,
             ));
         }
         let path =
-            crate::search::fewest_turns::fewest_turn_path(&grid, s, g, rule).unwrap_or_default();
-        Ok(SearchResult::finish(&grid, path, Vec::new(), 0))
+            crate::search::fewest_turns::fewest_turn_path(grid, s, g, rule).unwrap_or_default();
+        Ok(SearchResult::finish(grid, path, Vec::new(), 0))
     }
 
     /// One exact query between any two cells (for batch use, e.g. benchmarks), leaving the
-    /// planner's own start and goal alone.
+    /// planner's own start and goal alone; on the map the robot sees.
     pub fn query(
         &mut self,
         algo: crate::search::Exact,
         from: (u32, u32),
         to: (u32, u32),
     ) -> Result<SearchResult, Error> {
-        let s = endpoint(&self.grid, "start", from)?;
-        let g = endpoint(&self.grid, "goal", to)?;
+        let (s, g) = self.check_ends(from, to)?;
         let rule = self.params.rule;
-        // On the map the robot sees: its closed cells blocked.
-        let clearance = self.clearance();
-        if let Some(c) = &clearance {
-            c.check_endpoint(&self.grid, "start", s)?;
-            c.check_endpoint(&self.grid, "goal", g)?;
-        }
-        let open = clearance.map(|c| c.open_grid(&self.grid));
-        let grid = open.as_ref().unwrap_or(&self.grid);
+        let grid = planning_grid(&self.grid, &self.robot);
         // The JPS+ table is built per query here (a pass over the whole map): the
         // session keeps none for these queries; a caller that queries one map often holds
         // a `jps_plus::JpsPlus` and updates it per edit instead.
@@ -649,19 +662,10 @@ impl Session {
     }
 }
 
-/// A planning map that is the session's own map (borrowed) or the robot's (owned).
-trait RobotMap {
-    /// The robot's map when there is one (so the borrow of the session ends here).
-    fn into_owned_if_robot(self) -> Option<Grid>;
-}
-
-impl RobotMap for Cow<'_, Grid> {
-    fn into_owned_if_robot(self) -> Option<Grid> {
-        match self {
-            Cow::Borrowed(_) => None,
-            Cow::Owned(g) => Some(g),
-        }
-    }
+/// The map a session plans on: the robot's open map, or the painted one for a point robot
+/// (a function of the two fields, so a caller can borrow the searcher beside it).
+fn planning_grid<'a>(grid: &'a Grid, robot: &'a Option<RobotMap>) -> &'a Grid {
+    robot.as_ref().map_or(grid, RobotMap::open)
 }
 
 #[cfg(test)]

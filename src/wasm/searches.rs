@@ -76,7 +76,7 @@ impl Planner {
 
     /// The any-angle smoothed form of `path` (cell indices, e.g. `bestPath()` or a JPS
     /// path) under the current rule: `{length, waypoints}`, waypoints at cell centres
-    /// (`smooth::smooth`); `null` on a map with cell costs, where a straight line's cost
+    /// (`smooth::smooth`) on the cells the robot may take; `null` on a map with cell costs, where a straight line's cost
     /// across terrain is not defined here. Throws on an index outside the map.
     #[wasm_bindgen(js_name = smoothPath, unchecked_return_type = "Smoothed | null")]
     pub fn smooth_path(
@@ -84,7 +84,8 @@ impl Planner {
         #[wasm_bindgen(unchecked_param_type = "Uint32Array")] path: JsValue,
     ) -> Result<JsValue, JsValue> {
         let cells = self.path_arg(&path)?;
-        let grid = self.s.grid();
+        // On the map the robot sees: a shortcut keeps its clearance as the cells do.
+        let grid = self.s.planning_grid();
         if !grid.uniform() {
             return Ok(JsValue::NULL);
         }

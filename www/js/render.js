@@ -213,8 +213,6 @@ export class Board {
   draw(planner, layers, jps, smoothed = null) {
     const { w, h } = this;
     const data = this.image.data;
-    // First: computing it may grow wasm memory (a view taken before would be detached).
-    const closed = planner.closedCells ? planner.closedCells() : null;
     const cells = planner.cells();
     const tau = layers.pheromone ? planner.pheromone() : null;
     // The scale runs from the typical free cell (white: the median of a sample, so the
@@ -251,6 +249,7 @@ export class Board {
       for (let i = 0; i < cells.length; i++) px[i] = cells[i] ? WALL32 : FREE32;
     }
     // The cells the robot cannot stand on, over whatever the cell showed: no ant goes there.
+    const closed = planner.closedCells ? planner.closedCells() : null;
     if (closed) for (let i = 0; i < closed.length; i++) if (closed[i]) px[i] = CLOSED32;
     if (layers.jps) {
       // Seed cells and every generated jump point go into the image too: one pixel each,

@@ -34,11 +34,10 @@ export class BoardView {
   seedCells() { return this.planner.seedCells(this.name); }
   params() { return this.planner.boardParams(this.name); }
   /**
-   * A copy of the cells the robot cannot stand on (1 each), or null for a point robot.
-   * Computed afresh (a pass over the map), so a draw reads it before any view: the
-   * computation may grow wasm memory, which detaches views taken before it.
+   * A view of the cells the robot cannot stand on (1 each), or null for a point robot. The
+   * planner keeps them in step with every painted cell, so reading it allocates nothing.
    */
-  closedCells() { return this.planner.params().robotRadius > 0 ? this.planner.closedCells().slice() : null; }
+  closedCells() { return this.planner.params().robotRadius > 0 ? this.planner.closedCells() : null; }
 }
 
 /**
