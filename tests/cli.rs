@@ -1533,6 +1533,45 @@ fn a_robot_with_a_radius_and_a_turn_limit_plans_in_metres_on_the_shipped_ros_map
         "--json",
     ]));
     assert_eq!(seen["found"], true);
+
+    // A run on the ROS map: its report carries the placement and each best path in
+    // metres, and replays exactly.
+    let out_path = tmp_file("lab-run.json", "");
+    let summary = json(&jpiaco(&[
+        "run",
+        &lab,
+        "--from",
+        "20,30",
+        "--to",
+        "80,80",
+        "--robot-radius",
+        "0.1",
+        "--iters",
+        "4",
+        "--report",
+        &out_path,
+        "--json",
+    ]));
+    assert_eq!(summary["iterations"], 4);
+    let report: Value = serde_json::from_str(&std::fs::read_to_string(&out_path).unwrap()).unwrap();
+    assert_eq!(report["placement"]["resolution"], 0.05);
+    assert_eq!(
+        report["placement"]["origin"],
+        serde_json::json!([-1.0, -0.5, 0.0])
+    );
+    for best in report["best"].as_array().unwrap() {
+        let world = best["world"].as_array().unwrap();
+        assert_eq!(world.len(), best["path"].as_array().unwrap().len());
+        assert!(!world.is_empty());
+    }
+    assert!(report["link"]
+        .as_str()
+        .unwrap()
+        .contains(";o=0.05,-1,-0.5,0;"));
+    assert_eq!(
+        json(&jpiaco(&["replay", &out_path, "--json"]))["reproduced"],
+        true
+    );
 }
 
 /// `convert` writes a map in each form, and each reads back as the same map.

@@ -9,7 +9,8 @@ use jpiaco::formats::map::{
     MAX_TEXT_BYTES,
 };
 use jpiaco::formats::ros::{
-    parse_pgm, parse_ros_yaml, ros_map, write_pgm, write_ros_yaml, Unknown, MAX_YAML_BYTES,
+    parse_pgm, parse_ros_yaml, ros_map, write_pgm, write_ros_yaml, Placement, Unknown,
+    MAX_YAML_BYTES,
 };
 use jpiaco::grid::generate::random_obstacles;
 use jpiaco::grid::Grid;
@@ -155,9 +156,11 @@ proptest! {
         cut in any::<prop::sample::Index>(),
         flip in any::<prop::sample::Index>(),
         seed in 0u64..1000,
+        placed in prop::option::of((1e-4f64..100.0, -1e6f64..1e6, -1e6f64..1e6, -4f64..4.0)),
     ) {
         let goal = (g.width() - 1, g.height() - 1);
-        let state = LinkState { grid: g, start: (0, 0), goal, params: Params { seed, ..Params::default() } };
+        let placement = placed.map(|(r, x, y, yaw)| Placement::new(r, [x, y, yaw]).unwrap());
+        let state = LinkState { grid: g, start: (0, 0), goal, params: Params { seed, ..Params::default() }, placement };
         let link = link::encode(&state);
         prop_assert_eq!(link::decode(&link).unwrap(), state);
         let at = cut.index(link.len());

@@ -417,3 +417,62 @@ fn the_radius_parameter_closes_the_same_cells_in_a_colony_and_a_session() {
         }
     }
 }
+
+/// A run on a ROS map: its report carries the placement and each board's best path in
+/// metres, reads back and replays equal; a share link keeps the placement; a report whose
+/// placement or poses are not its link's is refused by name.
+#[test]
+fn a_run_report_on_a_ros_map_carries_its_placement_and_paths_in_metres() {
+    use jpiaco::formats::ros::Unknown;
+    use jpiaco::session::report::RunReport;
+    use jpiaco::session::Session;
+    let read = |name: &str| std::fs::read(common::map_path(name)).unwrap();
+    let yaml = String::from_utf8(read("lab.yaml")).unwrap();
+    let mut session = Session::comparison(4, 4).unwrap();
+    session
+        .load_ros_map(&yaml, &read("lab.pgm"), Unknown::Blocked)
+        .unwrap();
+    session
+        .set_params(Params {
+            iterations: 6,
+            robot_radius: 2.0,
+            max_turn: TurnLimit::from_degrees(90).unwrap(),
+            ..Params::default()
+        })
+        .unwrap();
+    session.set_start(20, 30).unwrap();
+    session.set_goal(80, 80).unwrap();
+    let placement = *session.placement().unwrap();
+    assert_eq!(
+        (placement.resolution, placement.origin),
+        (0.05, [-1.0, -0.5, 0.0])
+    );
+    session.reset().unwrap();
+    for _ in 0..6 {
+        session.step_boards().unwrap();
+    }
+    let report = session.run_report().unwrap();
+    assert_eq!(report.placement, Some(placement));
+    for (b, c) in report.best.iter().zip(session.colonies()) {
+        let world = b.world.as_ref().expect("a best path in metres");
+        assert_eq!(world.len(), b.path.len());
+        assert!(!world.is_empty(), "{} found a path", b.board);
+        assert_eq!(world, &placement.poses(session.grid(), c.best_path()));
+    }
+    let text = report.to_json();
+    let back = RunReport::parse(&text).unwrap();
+    assert_eq!(back, report);
+    let again = Session::replay_report(&back).unwrap();
+    assert_eq!(again.placement(), Some(&placement), "the link carries it");
+    assert_eq!(report.first_difference(&again.run_report().unwrap()), None);
+
+    // Tampered: the placement, then one pose.
+    let mut json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    json["placement"]["resolution"] = 0.1.into();
+    let e = RunReport::parse(&json.to_string()).unwrap_err();
+    assert!(e.to_string().contains("placement is"), "{e}");
+    let mut json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    json["best"][1]["world"][0][0] = 99.0.into();
+    let e = RunReport::parse(&json.to_string()).unwrap_err();
+    assert!(e.to_string().contains("best[1].world"), "{e}");
+}

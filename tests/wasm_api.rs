@@ -1695,6 +1695,19 @@ fn a_ros_map_opens_places_its_cells_in_metres_and_saves_back() {
         "path"
     );
 
+    // A share link carries the placement: the map keeps its metres when reopened.
+    let link = p.to_link();
+    assert!(link.contains(";o=0.5,-1,2,0;"), "{link}");
+    p.load_map_text(JsValue::from_str("000\n000\n")).unwrap();
+    assert_eq!(
+        p.placement(),
+        JsValue::NULL,
+        "another map drops the placement"
+    );
+    p.load_link(JsValue::from_str(&link)).unwrap();
+    let placed: Object = p.placement().unchecked_into();
+    assert_eq!(get(&placed, "resolution"), n(0.5));
+
     // Another map drops the placement.
     p.load_map_text(JsValue::from_str("000\n000\n")).unwrap();
     assert_eq!(p.placement(), JsValue::NULL);

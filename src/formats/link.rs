@@ -7,10 +7,13 @@
 //! `SUM` (FNV-1a of everything before `;c=`, base 36) makes a link cut short an error
 //! instead of a different map. A map with cell costs adds `;k=COSTS` before `;c=`: runs of
 //! equal cost, each the cost's digit and its length in base 36, joined by `.`; a map
-//! without costs has no `k` part, so its links are what they were.
+//! without costs has no `k` part, so its links are what they were. A map placed in the world
+//! (a ROS map) adds `;o=RES,X,Y,YAW` after that: metres a cell and the origin, each number
+//! written as Rust's shortest form that reads back to the same `f64`.
 
 use crate::colony::params::{Params, Value};
 use crate::formats::map::MapError;
+use crate::formats::ros::Placement;
 use crate::grid::{Grid, MAX_COST, MAX_SIDE};
 
 /// Everything a link carries.
@@ -24,6 +27,8 @@ pub struct LinkState {
     pub goal: (u32, u32),
     /// The colony parameters, validated on decoding.
     pub params: Params,
+    /// Where the cells sit in the world (a ROS map's resolution and origin), if anywhere.
+    pub placement: Option<Placement>,
 }
 
 /// Largest link accepted (a 4096x4096 map as bits is under 3 MB).
@@ -57,6 +62,10 @@ pub fn encode(state: &LinkState) -> String {
     if let Some(costs) = g.costs() {
         body.push_str(";k=");
         body.push_str(&encode_costs(costs));
+    }
+    if let Some(p) = &state.placement {
+        let [x, y, yaw] = p.origin;
+        body.push_str(&format!(";o={},{x},{y},{yaw}", p.resolution));
     }
     let sum = to_base36(checksum(&body) as u64);
     format!("{body};c={sum}")
@@ -194,10 +203,20 @@ pub fn decode(text: &str) -> Result<LinkState, MapError> {
     if parts.first() != Some(&"v1") {
         return Err(err("expected it to begin with \"v1;\""));
     }
-    if parts.len() != 6 && parts.len() != 7 {
+    if !(6..=8).contains(&parts.len()) {
         return Err(err(format!(
-            "expected 6 parts (v1;WxH;s=X,Y;g=X,Y;m=...;p=...) and k=... for cell costs, found {}",
+            "expected 6 parts (v1;WxH;s=X,Y;g=X,Y;m=...;p=...), then k=... for cell costs and o=... for a placement, found {}",
             parts.len()
+        )));
+    }
+    // The optional parts, in their order: k= then o=, each at most once.
+    let mut extra = parts[6..].iter().peekable();
+    let costs = extra.next_if(|p| p.starts_with("k="));
+    let placement = extra.next_if(|p| p.starts_with("o="));
+    if let Some(p) = extra.next() {
+        return Err(err(format!(
+            "expected k=... (cell costs) then o=... (placement) after the parameters, got {:?}",
+            clip(p)
         )));
     }
     let (w, h) = parts[1]
@@ -230,10 +249,8 @@ pub fn decode(text: &str) -> Result<LinkState, MapError> {
     let n = w as usize * h as usize;
     let cells = decode_cells(m, n)?;
     let mut grid = Grid::from_cells(w, h, cells).map_err(|e| err(e.to_string()))?;
-    if let Some(k) = parts.get(6) {
-        let k = k
-            .strip_prefix("k=")
-            .ok_or_else(|| err("expected the cell costs as k=..."))?;
+    if let Some(k) = costs {
+        let k = &k["k=".len()..];
         for (i, c) in decode_costs(k, n)?.into_iter().enumerate() {
             let (x, y) = grid.coords(i as u32);
             grid.set_cost(x, y, c).map_err(|e| err(e.to_string()))?;
@@ -261,12 +278,30 @@ pub fn decode(text: &str) -> Result<LinkState, MapError> {
     let params = Params::link_base()
         .with_fields(fields)
         .map_err(|e| err(e.to_string()))?;
+    let placement = placement
+        .map(|o| decode_placement(&o["o=".len()..]))
+        .transpose()?;
     Ok(LinkState {
         grid,
         start,
         goal,
         params,
+        placement,
     })
+}
+
+/// `RES,X,Y,YAW` as a [`Placement`].
+fn decode_placement(o: &str) -> Result<Placement, MapError> {
+    let v: Vec<f64> = o.split(',').filter_map(|x| x.parse().ok()).collect();
+    match v[..] {
+        [r, x, y, yaw] if o.split(',').count() == 4 => {
+            Placement::new(r, [x, y, yaw]).map_err(|m| err(format!("placement o=: {m}")))
+        }
+        _ => Err(err(format!(
+            "expected the placement as o=RES,X,Y,YAW (four numbers), got {:?}",
+            clip(o)
+        ))),
+    }
 }
 
 fn decode_cells(m: &str, n: usize) -> Result<Vec<u8>, MapError> {
@@ -340,6 +375,7 @@ mod tests {
                 rule: crate::Rule::Cut,
                 ..Params::default()
             },
+            placement: None,
         }
     }
 
@@ -389,6 +425,7 @@ mod tests {
             start: (0, 0),
             goal: (19, 11),
             params: Params::default(),
+            placement: None,
         };
         assert!(!encode(&plain).contains(";k="));
         for (i, c) in [(3u32, 9u8), (4, 9), (50, 2), (200, 5)] {
@@ -408,6 +445,41 @@ mod tests {
             let t = format!("{b};c={}", to_base36(checksum(&b) as u64));
             let e = decode(&t).unwrap_err();
             assert!(e.message.contains("cost"), "{bad}: {}", e.message);
+        }
+    }
+
+    /// A placed map carries its placement in `o=`, every number read back to the same
+    /// `f64`; a link without one has no `o` part; a bad placement is refused naming it.
+    #[test]
+    fn placements_travel_in_links() {
+        let grid = random_obstacles(20, 12, 0.2, 3).unwrap();
+        let plain = state(grid);
+        assert!(!encode(&plain).contains(";o="));
+        let placed = LinkState {
+            placement: Some(Placement::new(0.05, [-1.0, 0.1 + 0.2, 1e-17]).unwrap()),
+            ..plain.clone()
+        };
+        let text = encode(&placed);
+        assert!(
+            text.contains(";o=0.05,-1,0.30000000000000004,0.00000000000000001;"),
+            "{text}"
+        );
+        assert_eq!(decode(&text).unwrap(), placed);
+        let body = text.rsplit_once(";c=").unwrap().0;
+        let (head, _) = body.rsplit_once(";o=").unwrap();
+        for (bad, says) in [
+            ("o=0,0,0,0", "resolution"),
+            ("o=-1,0,0,0", "resolution"),
+            ("o=0.05,0,0", "four numbers"),
+            ("o=0.05,0,0,0,0", "four numbers"),
+            ("o=0.05,x,0,0", "four numbers"),
+            ("o=0.05,inf,0,0", "origin"),
+            ("o=0.05,0,0,0;k=12", "k=... (cell costs) then o="),
+        ] {
+            let b = format!("{head};{bad}");
+            let t = format!("{b};c={}", to_base36(checksum(&b) as u64));
+            let e = decode(&t).unwrap_err();
+            assert!(e.message.contains(says), "{bad}: {}", e.message);
         }
     }
 }

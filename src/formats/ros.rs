@@ -206,11 +206,40 @@ pub struct RosMap {
 impl RosMap {
     /// Cell `(col, row)`'s centre in metres (the yaw of `origin` not applied).
     pub fn world(&self, col: u32, row: u32) -> [f64; 2] {
-        self.meta.cell_centre(self.grid.height(), col, row)
+        self.meta
+            .placement()
+            .cell_centre(self.grid.height(), col, row)
     }
 }
 
-impl RosMapMeta {
+/// Where a map's cells sit in the world: the part of a ROS map's YAML a path in metres needs.
+/// A share link and a run report carry it, so a reopened ROS map keeps its metres.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Placement {
+    /// Metres per cell (positive and finite).
+    pub resolution: f64,
+    /// The bottom-left cell's corner: x and y in metres, yaw in radians (kept, not applied).
+    pub origin: [f64; 3],
+}
+
+impl Placement {
+    /// A placement, refused unless the resolution is a finite number above 0 and the origin
+    /// three finite numbers.
+    pub fn new(resolution: f64, origin: [f64; 3]) -> Result<Placement, String> {
+        if !(resolution.is_finite() && resolution > 0.0) {
+            return Err(format!(
+                "the resolution must be a number of metres per cell above 0, got {resolution}"
+            ));
+        }
+        if !origin.iter().all(|v| v.is_finite()) {
+            return Err(format!(
+                "the origin must be [x, y, yaw], three finite numbers, got {origin:?}"
+            ));
+        }
+        Ok(Placement { resolution, origin })
+    }
+
     /// The centre of cell `(col, row)` of a map `rows` high, in metres:
     /// `origin + (col + 0.5, rows - 1 - row + 0.5) * resolution` (the image's bottom-left
     /// pixel sits at `origin`; its yaw is not applied).
@@ -243,6 +272,16 @@ impl RosMapMeta {
                 [wx, wy, last]
             })
             .collect()
+    }
+}
+
+impl RosMapMeta {
+    /// Its resolution and origin.
+    pub fn placement(&self) -> Placement {
+        Placement {
+            resolution: self.resolution,
+            origin: self.origin,
+        }
     }
 }
 
@@ -649,7 +688,7 @@ mod tests {
         let g = Grid::new(3, 2).unwrap();
         // (0,1) the bottom-left cell, east to (1,1), north-east to (2,0).
         let path = [g.index(0, 1), g.index(1, 1), g.index(2, 0)];
-        let p = m.poses(&g, &path);
+        let p = m.placement().poses(&g, &path);
         let q = std::f64::consts::FRAC_PI_4;
         let close = |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
         assert!(close(p[0], [-0.975, 2.025, 0.0]), "{:?}", p[0]);
@@ -659,7 +698,7 @@ mod tests {
             "the last keeps its heading: {:?}",
             p[2]
         );
-        assert_eq!(m.poses(&g, &path[..1])[0][2], 0.0);
+        assert_eq!(m.placement().poses(&g, &path[..1])[0][2], 0.0);
     }
 
     #[test]

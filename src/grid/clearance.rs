@@ -87,7 +87,12 @@ impl Clearance {
         }
         // Built whole from its cells: blocking the closed cells one by one refreshes the
         // bit lines around each, several times the cost of the distance transform.
-        let cells = grid.cells().iter().zip(&self.closed).map(|(&c, &k)| c | k).collect();
+        let cells = grid
+            .cells()
+            .iter()
+            .zip(&self.closed)
+            .map(|(&c, &k)| c | k)
+            .collect();
         let mut open =
             Grid::from_cells(grid.width(), grid.height(), cells).expect("the map's own size");
         if let Some(costs) = grid.costs() {

@@ -48,6 +48,7 @@ impl Session {
             start: [first.start.0, first.start.1],
             goal: [first.goal.0, first.goal.1],
             params: params_json(&first.params),
+            placement: first.placement,
             boards: self.boards.names().iter().map(|n| n.to_string()).collect(),
             optimal: log.optimal,
             events: self
@@ -80,6 +81,7 @@ impl Session {
                     board: name.to_string(),
                     length: c.best_metrics().map(|m| m.length),
                     path: c.best_path().iter().map(|&i| xy(i)).collect(),
+                    world: first.placement.map(|p| p.poses(g, c.best_path())),
                 })
                 .collect(),
         })

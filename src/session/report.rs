@@ -15,6 +15,7 @@ use crate::colony::params::{Params, Value};
 use crate::colony::StepStats;
 use crate::error::Error;
 use crate::formats::link;
+use crate::formats::ros::Placement;
 use crate::grid::{Grid, MAX_COST};
 
 /// The `format` field of every report.
@@ -98,6 +99,11 @@ pub struct BoardBest {
     pub length: Option<f64>,
     /// Its cells, `[x, y]`, start to goal.
     pub path: Vec<[u32; 2]>,
+    /// On a map placed in the world (`placement`): one `[x, y, yaw]` per cell of `path`, its
+    /// centre in metres and the heading of the step out of it in radians
+    /// ([`Placement::poses`]). Left out of the JSON on a map in cells only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub world: Option<Vec<[f64; 3]>>,
 }
 
 /// A whole run (see the module doc).
@@ -122,6 +128,10 @@ pub struct RunReport {
     pub goal: [u32; 2],
     /// The parameters (the link's, spelled out for people and scripts).
     pub params: serde_json::Map<String, serde_json::Value>,
+    /// Where the map's cells sit in the world, `{resolution, origin}` (the link's, spelled
+    /// out); left out of the JSON on a map in cells only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub placement: Option<Placement>,
     /// The boards, in the order of every per-board list.
     pub boards: Vec<String>,
     /// The optimal length at the run's start.
@@ -292,6 +302,13 @@ impl RunReport {
                 )));
             }
         }
+        if self.placement != s.placement {
+            return Err(bad(format!(
+                "placement is {}, the link's is {}",
+                placement_text(self.placement.as_ref()),
+                placement_text(s.placement.as_ref())
+            )));
+        }
         let want = params_json(&s.params);
         // A report written before a switch existed does not name it; the link then has
         // the switch at its link-base value (off), which is how that run went.
@@ -370,6 +387,19 @@ impl RunReport {
                 )));
             }
             check_cells(g, best.path.iter(), &format!("best[{b}].path"))?;
+            if let Some(world) = &best.world {
+                let Some(place) = &s.placement else {
+                    return Err(bad(format!(
+                        "best[{b}].world: the link's map has no placement in the world"
+                    )));
+                };
+                let path: Vec<u32> = best.path.iter().map(|&[x, y]| g.index(x, y)).collect();
+                if *world != place.poses(g, &path) {
+                    return Err(bad(format!(
+                        "best[{b}].world is not the poses of best[{b}].path on the link's placement"
+                    )));
+                }
+            }
         }
         Ok(())
     }
@@ -418,6 +448,13 @@ impl RunReport {
 }
 
 /// Every cell inside the map.
+/// A placement as the report's JSON has it, or "none".
+fn placement_text(p: Option<&Placement>) -> String {
+    p.map_or("none".into(), |p| {
+        serde_json::to_string(p).expect("a placement is plain numbers")
+    })
+}
+
 fn check_cells<'a>(
     g: &Grid,
     cells: impl Iterator<Item = &'a [u32; 2]>,

@@ -16,7 +16,7 @@ use crate::colony::{Colony, StepStats};
 use crate::error::Error;
 use crate::formats::link::{self, LinkState};
 use crate::formats::map::{self, MapError, MapFormat};
-use crate::formats::ros::{parse_pgm, parse_ros_yaml, ros_map, RosMapMeta, Unknown};
+use crate::formats::ros::{parse_pgm, parse_ros_yaml, ros_map, Placement, Unknown};
 use crate::grid::clearance::{Clearance, RobotMap};
 use crate::grid::Grid;
 use crate::search::jps_plus::JumpTable;
@@ -92,8 +92,9 @@ pub struct Session {
     /// ([`Session::step_boards_until`]); empty when no round is under way.
     pub(super) round_ms: Vec<f64>,
     pub(super) searcher: Searcher,
-    /// Where a ROS map puts its cells in the world (its YAML), until another map is loaded.
-    placement: Option<RosMapMeta>,
+    /// Where a ROS map puts its cells in the world (its YAML's resolution and origin), until
+    /// another map is loaded; a share link carries it.
+    placement: Option<Placement>,
     /// The robot's closed cells and the map it plans on, kept in step with every painted
     /// cell; `None` for a point robot (`robotRadius` 0).
     robot: Option<RobotMap>,
@@ -151,7 +152,9 @@ impl Session {
         // The session's parameters are validated when set: a radius out of range never
         // reaches here, and would count as a point robot rather than panic.
         let r = self.params.robot_radius;
-        self.robot = (r > 0.0).then(|| RobotMap::new(&self.grid, r).ok()).flatten();
+        self.robot = (r > 0.0)
+            .then(|| RobotMap::new(&self.grid, r).ok())
+            .flatten();
     }
 
     /// An empty map, as [`Session::new`], running the comparison's two boards.
@@ -254,17 +257,23 @@ impl Session {
         let img = parse_pgm(image).map_err(|e| MapError::whole(format!("{name}: {e}")))?;
         let map = ros_map(meta, &img, unknown)?;
         self.load_grid(map.grid);
-        self.placement = Some(map.meta);
+        self.placement = Some(map.meta.placement());
         Ok(map.unknown_cells)
     }
 
-    /// The loaded ROS map's YAML (resolution and origin), or `None` for any other map.
-    pub fn placement(&self) -> Option<&RosMapMeta> {
+    /// Where the map's cells sit in the world (a ROS map's resolution and origin, or a link's
+    /// that carried one), or `None` for a map in cells only.
+    pub fn placement(&self) -> Option<&Placement> {
         self.placement.as_ref()
     }
 
+    /// Places the map's cells in the world, or (`None`) takes them out; the map is unchanged.
+    pub fn set_placement(&mut self, placement: Option<Placement>) {
+        self.placement = placement;
+    }
+
     /// `[x, y, yaw]` of each cell of `path` in metres and radians
-    /// ([`RosMapMeta::poses`]), or `None` when the map has no placement.
+    /// ([`Placement::poses`]), or `None` when the map has no placement.
     pub fn world_poses(&self, path: &[u32]) -> Option<Vec<[f64; 3]>> {
         self.placement.as_ref().map(|m| m.poses(&self.grid, path))
     }
@@ -299,6 +308,7 @@ impl Session {
             start: self.start,
             goal: self.goal,
             params: self.params.clone(),
+            placement: self.placement,
         })
     }
 
@@ -316,8 +326,7 @@ impl Session {
         self.params = s.params;
         self.jump_table = None;
         self.map_replaced();
-        // A link carries no placement: the map is in cells again.
-        self.placement = None;
+        self.placement = s.placement;
         self.drop_run();
         Ok(())
     }

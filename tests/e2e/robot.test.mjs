@@ -67,14 +67,18 @@ test('a ROS map opens with its image, runs both colonies under a turn limit and 
   assert.match(await status(page), /^Opened lab\.yaml and lab\.pgm \(160x100, 0\.05 m a cell; \d+ unknown cells as walls\)/);
   assert.deepEqual(await page.evaluate(() => jpiacoPage.world.placement()), { resolution: 0.05, origin: [-1, -0.5, 0] });
 
-  // A robot of radius 4 cells (20 cm) through the form: the cells within it of a wall are
-  // closed and tinted (light orange) on the board, the walls stay as painted.
+  // A robot of radius 20 cm through the form's metres field (shown on a map with a
+  // resolution): 4 cells at 5 cm a cell. The cells within it of a wall are closed and
+  // tinted (light orange) on the board, the walls stay as painted.
   const walls = () => page.evaluate(() => jpiacoPage.world.cells().reduce((a, b) => a + b, 0));
   const painted = await walls();
+  assert.equal(await page.isVisible('#param-robotRadius-m'), true, 'a ROS map shows the radius in metres');
   await afterSave(page, async () => {
-    await page.fill('#param-robotRadius', '4');
-    await page.dispatchEvent('#param-robotRadius', 'change');
+    await page.fill('#param-robotRadius-m', '0.2');
+    await page.dispatchEvent('#param-robotRadius-m', 'change');
   });
+  assert.equal(await page.inputValue('#param-robotRadius'), '4', '0.2 m is 4 cells');
+  assert.equal(await page.evaluate(() => jpiacoPage.world.params().robotRadius), 4);
   const closed = await page.evaluate(() => Array.from(jpiacoPage.world.views.jpiaco.closedCells()));
   assert.ok(closed.reduce((a, b) => a + b, 0) > 1000, 'the walls close a band of cells');
   assert.equal(closed[30 * 160 + 7], 1, '(7,30), 2 cells from the wall at (5,30), is closed');
@@ -129,13 +133,27 @@ test('a ROS map opens with its image, runs both colonies under a turn limit and 
   assert.equal(msg.poses.length, path.length);
   const q = msg.poses[0].pose.orientation;
   assert.ok(Math.abs(q.z * q.z + q.w * q.w - 1) < 1e-9, 'a unit quaternion');
+
+  // The run report carries the placement and JPIACO's best path in metres.
+  const report = JSON.parse(await page.evaluate(() => jpiacoPage.world.runReport()));
+  assert.deepEqual(report.placement, { resolution: 0.05, origin: [-1, -0.5, 0] });
+  const jp = report.best.find((b) => b.board === 'jpiaco');
+  assert.equal(jp.world.length, jp.path.length, 'one pose per cell of the best path');
+  assert.deepEqual(jp.world[0].slice(0, 2).map((v) => Math.round(v * 1e9) / 1e9), [-1 + 20.5 * 0.05, -0.5 + (99 - 30 + 0.5) * 0.05].map((v) => Math.round(v * 1e9) / 1e9));
+
+  // A reload keeps the map in metres (the saved link carries the placement).
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  assert.deepEqual(await page.evaluate(() => jpiacoPage.world.placement()), { resolution: 0.05, origin: [-1, -0.5, 0] });
+  assert.equal(await page.inputValue('#param-robotRadius-m'), '0.2');
   assert.deepEqual(page.errors, []);
   await page.close();
 });
 
 test('a ROS YAML opened alone asks for its image, takes it next, and a cut image keeps the map', async () => {
   const page = await fresh();
-  // Not a ROS map: the path in metres is refused by name.
+  // Not a ROS map: no radius in metres, and the path in metres is refused by name.
+  assert.equal(await page.isVisible('#param-robotRadius-m'), false);
   await page.click('[data-testid=export-world-csv]');
   assert.match(await alertOf(page, 'export'), /needs a ROS map/);
   await openFiles(page, [lab.yaml]);

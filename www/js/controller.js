@@ -191,6 +191,7 @@ export class Controller {
       this.view.alerts.raise('error', e.message);
     }
     this.view.showMapSize();
+    this.view.params.showMetres();
     this.view.showStats();
     this.view.layout();
     this.saver.persist();

@@ -4,6 +4,15 @@
 // field and is not applied. It builds and reads the fields; the page binds their changes
 // (`bind`).
 
+/**
+ * The parameters measured in cells that a map placed in the world (a ROS map, with its
+ * resolution) also shows, and takes, in metres: a second field beside the first.
+ */
+const IN_METRES = ['robotRadius'];
+
+/** Metres a cell as the CLI rounds them (to 1e-9 of a cell: 0.3 / 0.05 is 6, not 5.999…). */
+const toCells = (metres, resolution) => Math.round((metres / resolution) * 1e9) / 1e9;
+
 /** The groups in panel order, with their headings; a group not listed here comes last. */
 const GROUPS = [
   ['colony', 'Colony (both boards)'],
@@ -18,6 +27,7 @@ export class ParamsPanel {
     this.inputs = {};
     this.errors = {};
     this.specs = {};
+    this.metres = {};
     this.build();
   }
 
@@ -81,7 +91,9 @@ export class ParamsPanel {
       error.className = 'field-error';
       error.id = `param-${name}-error`;
       error.setAttribute('aria-live', 'polite');
-      groups[spec.group].append(label, input, error);
+      groups[spec.group].append(label, input);
+      if (IN_METRES.includes(name)) groups[spec.group].append(...this.buildMetres(spec));
+      groups[spec.group].append(error);
       this.inputs[name] = input;
       this.errors[name] = error;
       this.specs[name] = spec;
@@ -89,10 +101,61 @@ export class ParamsPanel {
     this.refresh();
   }
 
+  /** The metres field of `spec` (its label and input), hidden until a map has a placement. */
+  buildMetres(spec) {
+    const label = document.createElement('label');
+    const input = document.createElement('input');
+    input.id = label.htmlFor = `param-${spec.name}-m`;
+    label.textContent = spec.label.replace('(cells)', '(m)');
+    input.type = 'number';
+    input.step = 'any';
+    input.min = '0';
+    input.dataset.metresOf = spec.name;
+    input.title = `${spec.meaning}, in metres on this map (its cells times its resolution)`;
+    label.hidden = input.hidden = true;
+    this.metres[spec.name] = { label, input };
+    return [label, input];
+  }
+
   /** Calls `onApplied(name)` after each field's change the planner took. */
   bind(onApplied) {
     for (const [name, input] of Object.entries(this.inputs)) {
       input.addEventListener('change', () => { if (this.apply(name)) onApplied(name); });
+    }
+    for (const [name, { input }] of Object.entries(this.metres)) {
+      input.addEventListener('change', () => { if (this.applyMetres(name)) onApplied(name); });
+    }
+  }
+
+  /** The metres fields: shown, with the current value, while the map has a placement. */
+  showMetres() {
+    const placed = this.world.placement();
+    const params = this.world.params();
+    for (const [name, { label, input }] of Object.entries(this.metres)) {
+      label.hidden = input.hidden = !placed;
+      input.value = placed ? String(Math.round(params[name] * placed.resolution * 1e9) / 1e9) : '';
+      input.classList.remove('invalid');
+    }
+  }
+
+  /** Sets parameter `name` from its metres field (divided by the map's resolution). */
+  applyMetres(name) {
+    const { input } = this.metres[name];
+    const placed = this.world.placement();
+    const metres = input.value.trim() === '' ? NaN : Number(input.value);
+    try {
+      if (!placed) throw new Error('this map has no resolution (open a ROS map)');
+      if (!Number.isFinite(metres)) throw new Error(`${this.specs[name].label.replace('(cells)', '(m)')} must be a number of metres`);
+      this.world.setParams({ [name]: toCells(metres, placed.resolution) });
+      this.inputs[name].value = String(this.world.params()[name]);
+      this.inputs[name].classList.remove('invalid');
+      this.errors[name].textContent = '';
+      input.classList.remove('invalid');
+      return true;
+    } catch (e) {
+      input.classList.add('invalid');
+      this.errors[name].textContent = `${metres} m: ${e.message} (not applied)`;
+      return false;
     }
   }
 
@@ -105,6 +168,7 @@ export class ParamsPanel {
       input.classList.remove('invalid');
       this.errors[name].textContent = '';
     }
+    this.showMetres();
   }
 
   /** Sets the field's value in the planner; returns whether it was taken. */

@@ -7,6 +7,7 @@ use jpiaco::colony::{preset_variants, robot_grid, Variant, CUSTOM};
 use jpiaco::experiment::dynamic;
 use jpiaco::experiment::suite;
 use jpiaco::experiment::{compare, default_threads, table2_variants};
+use jpiaco::formats::ros::Placement;
 use jpiaco::formats::script::parse_events;
 use jpiaco::grid::{Grid, Rule};
 use jpiaco::{Params, Searcher};
@@ -23,7 +24,7 @@ pub(crate) fn experiment_inputs(
     ends: &Endpoints,
     rule: Rule,
     colony: &ColonyArgs,
-) -> Result<(Grid, u32, u32, Params), Fail> {
+) -> Result<(Grid, u32, u32, Params, Option<Placement>), Fail> {
     let placed = load_placed_map(map)?;
     let (start, goal) = ends.cells(&placed.grid)?;
     let mut base = colony
@@ -39,7 +40,8 @@ pub(crate) fn experiment_inputs(
     {
         return Err(Fail::from(jpiaco::Error::Unreachable { start, goal }));
     }
-    Ok((placed.grid, start, goal, base))
+    let placement = placed.ros.map(|m| m.placement());
+    Ok((placed.grid, start, goal, base, placement))
 }
 
 /// The rows of `compare` on `base`: `--variants` as named, else the Table 2 rows.
@@ -53,7 +55,7 @@ fn compare_rows(names: &[String], base: &Params) -> Result<Vec<Variant>, Fail> {
 
 pub(crate) fn cmd_compare(a: CompareArgs) -> Result<String, Fail> {
     let rule = a.rule.rule;
-    let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, rule, &a.colony)?;
+    let (grid, start, goal, base, _) = experiment_inputs(&a.map, &a.ends, rule, &a.colony)?;
     let variants = compare_rows(&a.variants, &base)?;
     // A flag no row takes (a switch, which the rows set themselves) is refused, not
     // silently dropped: the rows it would change are the custom variant's.
@@ -91,7 +93,7 @@ pub(crate) fn cmd_compare(a: CompareArgs) -> Result<String, Fail> {
 }
 
 pub(crate) fn cmd_dynamic(a: DynamicArgs) -> Result<String, Fail> {
-    let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, a.rule.rule, &a.colony)?;
+    let (grid, start, goal, base, _) = experiment_inputs(&a.map, &a.ends, a.rule.rule, &a.colony)?;
     let events = parse_events(&read_text(&a.events)?)
         .map_err(|e| Fail::BadInput(format!("{}: {e}", a.events)))?;
     let reports = dynamic::replay(

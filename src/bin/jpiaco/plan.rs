@@ -148,7 +148,7 @@ pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
             waypoints: report::xy(&grid, &waypoints),
         }
     });
-    let world = map.ros.as_ref().map(|m| m.poses(&grid, &path));
+    let world = map.ros.as_ref().map(|m| m.placement().poses(&grid, &path));
     Ok(if a.json {
         let mut result = report::FoundPath::new(&grid, &path, &metrics, work);
         result.smoothed = smoothed;

@@ -13,7 +13,8 @@ use crate::report::{self, json_line};
 use crate::{read_text, Fail};
 
 pub(crate) fn cmd_run(a: RunArgs) -> Result<String, Fail> {
-    let (grid, start, goal, base) = experiment_inputs(&a.map, &a.ends, a.rule.rule, &a.colony)?;
+    let (grid, start, goal, base, placement) =
+        experiment_inputs(&a.map, &a.ends, a.rule.rule, &a.colony)?;
     let events = match &a.events {
         Some(path) => {
             parse_events(&read_text(path)?).map_err(|e| Fail::BadInput(format!("{path}: {e}")))?
@@ -21,6 +22,8 @@ pub(crate) fn cmd_run(a: RunArgs) -> Result<String, Fail> {
         None => Vec::new(),
     };
     let mut p = Session::from_grid(grid, base);
+    // On a ROS map the report carries its placement and each best path in metres.
+    p.set_placement(placement);
     p.set_boards(Boards::Comparison);
     let (s, g) = (p.grid().coords(start), p.grid().coords(goal));
     p.set_start(s.0, s.1)?;
