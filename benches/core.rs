@@ -137,16 +137,16 @@ fn jps_plus_update(maps_dir: &Path, quick: bool) -> String {
 /// as after a new map or radius) against its update after one painted cell, on random maps
 /// of 256 to 1024 a side; the updates are checked against a full pass at the end.
 fn robot_map_costs(quick: bool) -> String {
-    use jpiaco::grid::clearance::RobotMap;
+    use jpiaco::grid::clearance::{Inflation, RobotMap};
     let mut out = Vec::new();
     let reps = if quick { 3 } else { 7 };
     for side in [256, 512, 1024] {
         let mut grid = random_obstacles(side, side, RANDOM_DENSITY, 1).unwrap();
         for radius in [2.0, 8.0] {
             let full_ms = median(reps, || {
-                black_box(RobotMap::new(&grid, radius).unwrap());
+                black_box(RobotMap::new(&grid, radius, Inflation::NONE).unwrap());
             }) * 1e3;
-            let mut robot = RobotMap::new(&grid, radius).unwrap();
+            let mut robot = RobotMap::new(&grid, radius, Inflation::NONE).unwrap();
             let mut rng = jpiaco::rng::Rng::new(7);
             let t0 = Instant::now();
             for _ in 0..UPDATE_EDITS {
@@ -156,7 +156,7 @@ fn robot_map_costs(quick: bool) -> String {
                 robot.update(&grid, x, y);
             }
             let update_us = t0.elapsed().as_secs_f64() * 1e6 / UPDATE_EDITS as f64;
-            let fresh = RobotMap::new(&grid, radius).unwrap();
+            let fresh = RobotMap::new(&grid, radius, Inflation::NONE).unwrap();
             assert_eq!(
                 robot.clearance(),
                 fresh.clearance(),

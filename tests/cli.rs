@@ -1449,6 +1449,41 @@ fn a_robot_with_a_radius_and_a_turn_limit_plans_in_metres_on_the_shipped_ros_map
         "{first:?}"
     );
 
+    // nav2's safety margin (0.4 m, its default decay of 10 per metre): the path keeps off
+    // the walls where it can, so fewer of its cells lie within 0.3 m of one.
+    let near_wall = Clearance::new(&grid, 6.0).unwrap();
+    let near = |v: &Value| {
+        v["path"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|xy| {
+                let (x, y) = (
+                    xy[0].as_u64().unwrap() as u32,
+                    xy[1].as_u64().unwrap() as u32,
+                );
+                near_wall.is_closed(grid.index(x, y))
+            })
+            .count()
+    };
+    let plain = args(&["--robot-radius", "0.1"]);
+    let kept = args(&["--robot-radius", "0.1", "--inflation-radius", "0.4"]);
+    assert_eq!(
+        kept["algo"], "astar",
+        "the margin's costs make the map a costed one"
+    );
+    assert_eq!(kept["robot"]["inflation"]["radius_cells"], 8.0);
+    assert_eq!(kept["robot"]["inflation"]["cost_scaling_per_cell"], 0.5);
+    assert!(
+        near(&kept) * 2 < near(&plain),
+        "{} cells near a wall with the margin, {} without",
+        near(&kept),
+        near(&plain)
+    );
+    // Per metre on a ROS map: 20 per metre is 1 per cell at 5 cm.
+    let steep = args(&["--inflation-radius", "0.4", "--cost-scaling", "20"]);
+    assert_eq!(steep["robot"]["inflation"]["cost_scaling_per_cell"], 1.0);
+
     // A start the robot cannot stand on, a limit not allowed, a radius out of range.
     fails(&["path", &lab, "--from", "7,30", "--to", "80,80", "--robot-radius", "0.2"], 2, "start (7,30) is free, but a robot of radius 4.00 cells cannot stand on it: the wall at (5,30) is 2.00 cells away");
     fails(

@@ -10,7 +10,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use jpiaco::grid::clearance::Clearance;
+use jpiaco::grid::clearance::{Clearance, Inflation};
 use jpiaco::grid::metrics::validate_path;
 use jpiaco::grid::{is_diagonal, turn_units, Grid, Rule, DX, DY};
 use jpiaco::search::astar::dijkstra;
@@ -181,6 +181,60 @@ proptest! {
         }
     }
 
+    /// nav2's safety margin: each open cell's cost is the larger of its painted terrain and
+    /// nav2's decay at its distance to the nearest wall centre (by a scan of every pair),
+    /// mapped onto 1..=9; the optimum is Dijkstra's on that map, under every rule.
+    #[test]
+    fn the_optimum_with_a_safety_margin_is_dijkstra_on_the_costed_inflated_grid(
+        (grid, s, g) in strategies::map(2..=12, 0.2),
+        rule in strategies::rule(),
+        r in prop::sample::select(&RADII[..4]),
+        margin in prop::sample::select(&[0.5, 1.0, 2.0, 3.5, 6.0][..]),
+        scaling in prop::sample::select(&[0.1, 0.5, 1.0, 3.0][..]),
+        costs in prop::collection::vec(1u8..=3, 1..8),
+        with_costs in any::<bool>(),
+    ) {
+        let grid = with_terrain(grid, &costs, with_costs);
+        let inflation = Inflation { radius: margin, scaling };
+        let c = Clearance::with_margin(&grid, r, inflation).unwrap();
+        let blocked = inflated(&grid, r);
+        let mut truth_map = Grid::from_cells(grid.width(), grid.height(), blocked.iter().map(|&b| b as u8).collect()).unwrap();
+        for i in 0..grid.len() as u32 {
+            if blocked[i as usize] {
+                continue;
+            }
+            let (x, y) = grid.coords(i);
+            let d = (0..grid.len() as u32)
+                .filter(|&j| !grid.free_index(j))
+                .map(|j| {
+                    let (wx, wy) = grid.coords(j);
+                    ((wx as f64 - x as f64).powi(2) + (wy as f64 - y as f64).powi(2)).sqrt()
+                })
+                .fold(f64::INFINITY, f64::min);
+            let nav2 = if d <= margin + 1e-9 { (252.0 * (-scaling * (d - r).max(0.0)).exp()).floor() } else { 0.0 };
+            let want = grid.cost(i).max(1 + (8.0 * nav2 / 252.0).round() as u8);
+            prop_assert_eq!(c.open_cost(&grid, i), want, "cell ({},{}) at {} from a wall", x, y, d);
+            if want > 1 {
+                truth_map.set_cost(x, y, want).unwrap();
+            }
+        }
+        let open = c.open_grid(&grid);
+        for i in 0..grid.len() as u32 {
+            prop_assert_eq!(open.free_index(i), truth_map.free_index(i));
+            prop_assert_eq!(open.cost(i), truth_map.cost(i));
+        }
+        if blocked[s as usize] || blocked[g as usize] {
+            return Ok(());
+        }
+        let truth = dijkstra(&truth_map, s, g, rule);
+        for exact in Exact::ALL {
+            let table = exact.under(&open, rule).needs_table().then(|| JumpTable::build(&open, rule));
+            let got = exact.run(&mut Searcher::new(), &open, table.as_ref(), s, g, rule);
+            prop_assert_eq!(got.found, truth.found, "{}", exact.name());
+            prop_assert!((got.length - truth.length).abs() < 1e-9, "{} {} vs {}", exact.name(), got.length, truth.length);
+        }
+    }
+
     /// The session keeps the robot's view in step cell by cell (`RobotMap::update`): after
     /// every painted wall, freed cell or cost, its closed cells are the brute-force scan's,
     /// its planning map is the inflated grid with the painted costs, and its optimum is
@@ -189,11 +243,16 @@ proptest! {
     fn a_painted_map_keeps_the_robots_closed_cells_and_optimum(
         (grid, s, g) in strategies::map(3..=12, 0.2),
         rule in strategies::rule(),
-        r in prop::sample::select(&RADII[1..]),
+        r in prop::sample::select(&RADII[..]),
+        margin in prop::sample::select(&[0.0, 0.0, 1.5, 3.0][..]),
         paints in prop::collection::vec((0u32..144, 0u8..4), 1..12),
     ) {
         use jpiaco::session::Session;
-        let mut session = Session::from_grid(grid.clone(), Params { rule, robot_radius: r, ..Params::default() });
+        let p = Params { rule, robot_radius: r, inflation_radius: margin, ..Params::default() };
+        if !p.robot() {
+            return Ok(());
+        }
+        let mut session = Session::from_grid(grid.clone(), p.clone());
         let (sx, sy) = grid.coords(s);
         let (gx, gy) = grid.coords(g);
         session.set_start(sx, sy).unwrap();
@@ -210,18 +269,19 @@ proptest! {
             let blocked = inflated(&now, r);
             let closed: Vec<u8> = (0..now.len()).map(|i| (now.free_index(i as u32) && blocked[i]) as u8).collect();
             prop_assert_eq!(session.closed_cells(), &closed[..]);
+            let fresh = Clearance::with_margin(&now, r, p.inflation()).unwrap().open_grid(&now);
             let open = session.planning_grid();
             for i in 0..now.len() as u32 {
                 prop_assert_eq!(open.free_index(i), !blocked[i as usize], "cell {} open", i);
                 if open.free_index(i) {
-                    prop_assert_eq!(open.cost(i), now.cost(i), "cell {} cost", i);
+                    prop_assert_eq!(open.cost(i), fresh.cost(i), "cell {} cost", i);
                 }
             }
             if blocked[s as usize] || blocked[g as usize] {
                 prop_assert!(session.exact().is_err(), "a closed endpoint is refused");
                 continue;
             }
-            let truth = dijkstra(&Clearance::new(&now, r).unwrap().open_grid(&now), s, g, rule);
+            let truth = dijkstra(&fresh, s, g, rule);
             let got = session.exact().unwrap();
             prop_assert_eq!(got.found, truth.found);
             prop_assert!((got.length - truth.length).abs() < 1e-9, "{} vs {}", got.length, truth.length);

@@ -564,6 +564,8 @@ fn every_function_refuses_bad_arguments() {
                     "pauMin",
                     "detourWeight",
                     "robotRadius",
+                    "inflationRadius",
+                    "costScaling",
                 ];
                 let switches: Vec<String> = Planner::switches()
                     .iter()

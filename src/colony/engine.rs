@@ -774,15 +774,16 @@ impl Colony {
 }
 
 /// The map a robot of `p.robot_radius` cells moves its centre on: `grid` with its closed
-/// cells blocked (`grid` itself for a point), after checking the endpoints are on the map,
+/// cells blocked and its safety margin (`p.inflation()`) on the costs (`grid` itself for a
+/// point with no margin), after checking the endpoints are on the map,
 /// free and not closed (each refusal names the endpoint, and the wall that closes it).
 /// The map a colony keeps and shows is this one; a caller passes the map as painted.
 pub fn robot_grid(grid: Grid, start: u32, goal: u32, p: &Params) -> Result<Grid, Error> {
     check_endpoints(&grid, start, goal)?;
-    if p.robot_radius == 0.0 {
+    if !p.robot() {
         return Ok(grid);
     }
-    let c = Clearance::new(&grid, p.robot_radius)?;
+    let c = Clearance::with_margin(&grid, p.robot_radius, p.inflation())?;
     c.check_endpoint(&grid, "start", start)?;
     c.check_endpoint(&grid, "goal", goal)?;
     Ok(c.open_grid(&grid))

@@ -4,7 +4,7 @@
 use crate::colony::schema::{auto, int, one_of, real, word, FieldValue};
 pub use crate::colony::schema::{Group, Kind, Spec, Value};
 pub use crate::error::ParamError;
-use crate::grid::clearance::MAX_RADIUS_CELLS;
+use crate::grid::clearance::{Inflation, MAX_COST_SCALING, MAX_RADIUS_CELLS};
 use crate::grid::Rule;
 pub use crate::rng::MAX_JS_SEED;
 use crate::search::turn_limited::TurnLimit;
@@ -263,6 +263,16 @@ parameters! {
     robot_radius: f64 = 0.0;
     "robotRadius", "robot-radius", "robot radius (cells)", Colony, real(0.0, MAX_RADIUS_CELLS, false, false), 0,
     "the robot's radius in cells (the CLI takes metres on a ROS map): a free cell with a wall cell's centre within it is closed to the robot; every search and both colonies plan on the open cells";
+    /// nav2's `inflation_radius`, in cells: free cells this near a wall cost more, by
+    /// nav2's exponential decay, so paths keep off walls where they can
+    /// ([`crate::grid::clearance::Inflation`]); 0 for no margin.
+    inflation_radius: f64 = 0.0;
+    "inflationRadius", "inflation-radius", "inflation radius (cells)", Colony, real(0.0, MAX_RADIUS_CELLS, false, false), 0,
+    "nav2's inflation_radius in cells (the CLI takes metres on a ROS map): free cells within it of a wall cost more, decaying with the distance, so paths keep off walls where they can; 0 for none";
+    /// nav2's `cost_scaling_factor`, per cell: how fast the margin's cost decays.
+    cost_scaling: f64 = DEFAULT_COST_SCALING;
+    "costScaling", "cost-scaling", "cost scaling (per cell)", Colony, real(0.0, MAX_COST_SCALING, true, false), 0,
+    "nav2's cost_scaling_factor per cell (the CLI takes it per metre on a ROS map; nav2's default 10 per metre at 5 cm a cell is 0.5): how fast the inflation cost decays away from a wall";
     /// What an ant with no allowed neighbour does (both colonies).
     dead_end: DeadEnd = DeadEnd::default();
     "deadEnd", "dead-end", "dead end", Limits, Kind::Choice(&DeadEnd::NAMES), 0,
@@ -486,6 +496,20 @@ impl Params {
         Ok(())
     }
 
+    /// The safety margin these parameters ask for.
+    pub fn inflation(&self) -> Inflation {
+        Inflation {
+            radius: self.inflation_radius,
+            scaling: self.cost_scaling,
+        }
+    }
+
+    /// Whether the map a colony plans on differs from the painted one: a robot with a
+    /// radius or a safety margin.
+    pub fn robot(&self) -> bool {
+        self.robot_radius > 0.0 || self.inflation_radius > 0.0
+    }
+
     /// `Pau(k)` for iteration `k` (1-based): linear from `pau_max` at 1 to `pau_min` at `K`,
     /// then held at `pau_min`.
     pub fn pau(&self, k: u32) -> f64 {
@@ -502,6 +526,9 @@ impl Params {
 /// to the paper's jump-point seeding: it brings the colony's mean best length closer to the
 /// optimum (docs/colony-quality.md, Table 2 on classic20).
 pub const DEFAULT_SEED_MODE: SeedMode = SeedMode::Path;
+/// Default `costScaling`: nav2's default `cost_scaling_factor` (10 per metre) at the usual
+/// 5 cm a cell.
+pub const DEFAULT_COST_SCALING: f64 = 0.5;
 /// Default `gau`: seed cells start with ten times the base pheromone (tuned, see above).
 pub const DEFAULT_GAU: f64 = 10.0;
 /// Default `turn_weight`, the cost of the step's own turn beside the detour heuristic's

@@ -9,12 +9,15 @@
 //! around each wall grows with the radius squared. It is hand-written because the crates
 //! that offer one are either unmaintained single-purpose crates or whole image libraries.
 
-use super::Grid;
+use super::{Grid, MAX_COST};
 use crate::error::Error;
 
 /// The largest radius accepted, in cells: the window an edit recomputes is `4r + 1` cells a
 /// side, 513 at this bound.
 pub const MAX_RADIUS_CELLS: f64 = 128.0;
+
+/// The largest cost scaling accepted, per cell: past it the margin is all gone one cell out.
+pub const MAX_COST_SCALING: f64 = 100.0;
 
 /// Slack on the radius, in cells: a radius given in metres is divided by the resolution
 /// (0.3 / 0.05 is 5.999999999999999 in floating point), and a wall exactly `r` away closes.
@@ -23,32 +26,111 @@ const RADIUS_SLACK: f64 = 1e-9;
 /// "No wall in range": larger than any squared distance on a map of [`super::MAX_SIDE`] a side.
 const FAR: u64 = u64::MAX / 4;
 
+/// nav2's cost just outside the robot's inscribed radius (`INSCRIBED_INFLATED_OBSTACLE - 1`),
+/// the top of its decay.
+const NAV2_DECAY_TOP: f64 = 252.0;
+
+/// A safety margin as nav2's inflation layer defines it, in cells: a free cell `d` cells
+/// from the nearest wall centre, with `r < d <= radius` for a robot of radius `r`, gets
+/// nav2's cost `252 * exp(-scaling * (d - r))` (rounded down, as nav2 does), mapped linearly
+/// onto the terrain costs (252 is [`MAX_COST`], 0 is 1, rounded to the nearest); farther
+/// cells keep their own. A cell's cost is then the larger of its painted terrain and this,
+/// as nav2's master costmap takes the larger of its layers. So paths keep off walls where
+/// they can.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inflation {
+    /// `inflation_radius`, in cells (0: no margin).
+    pub radius: f64,
+    /// `cost_scaling_factor`, per cell (nav2's per metre times the resolution).
+    pub scaling: f64,
+}
+
+impl Inflation {
+    /// No margin.
+    pub const NONE: Inflation = Inflation {
+        radius: 0.0,
+        scaling: 1.0,
+    };
+
+    /// The terrain cost of a free cell `d2` squared cells from the nearest wall centre, for
+    /// a robot of `robot` cells (1 where the margin does not reach).
+    pub fn cost(&self, robot: f64, d2: u64) -> u8 {
+        if !within(d2, self.radius) {
+            return 1;
+        }
+        let d = (d2 as f64).sqrt();
+        let nav2 = (NAV2_DECAY_TOP * libm::exp(-self.scaling * (d - robot).max(0.0))).floor();
+        1 + ((MAX_COST - 1) as f64 * nav2 / NAV2_DECAY_TOP).round() as u8
+    }
+}
+
 /// Which free cells a robot of a given radius cannot stand on, kept in step with edits.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Clearance {
     radius: f64,
+    inflation: Inflation,
     width: u32,
     /// 1 for a closed cell, 0 for any other (bytes, so a page can view them).
     closed: Vec<u8>,
     count: usize,
+    /// Each cell's margin cost ([`Inflation::cost`]); empty without a margin.
+    margin: Vec<u8>,
 }
 
 impl Clearance {
     /// The closed cells of `grid` for a robot of `radius` cells (0 closes none). A radius
     /// that is negative, not a number or over [`MAX_RADIUS_CELLS`] is refused.
     pub fn new(grid: &Grid, radius: f64) -> Result<Clearance, Error> {
+        Clearance::with_margin(grid, radius, Inflation::NONE)
+    }
+
+    /// As [`Clearance::new`], with the safety margin `inflation` (its radius refused as the
+    /// robot's is, its scaling by [`check_scaling`]).
+    pub fn with_margin(grid: &Grid, radius: f64, inflation: Inflation) -> Result<Clearance, Error> {
         check_radius(radius)?;
+        check_radius(inflation.radius)?;
+        check_scaling(inflation.scaling)?;
         let (w, h) = (grid.width(), grid.height());
         let mut c = Clearance {
             radius,
+            inflation,
             width: w,
             closed: vec![0; grid.len()],
             count: 0,
+            margin: if inflation.radius > 0.0 {
+                vec![1; grid.len()]
+            } else {
+                Vec::new()
+            },
         };
-        if radius > 0.0 {
+        if radius > 0.0 || !c.margin.is_empty() {
             c.refresh(grid, [0, 0, w, h]);
         }
         Ok(c)
+    }
+
+    /// How far, in whole cells, a wall changes what this computes.
+    fn reach(&self) -> u32 {
+        self.radius.max(self.inflation.radius).floor() as u32
+    }
+
+    /// The margin cost of cell `i` (1 without a margin, on a wall and where it does not
+    /// reach).
+    #[inline]
+    pub fn margin_cost(&self, i: u32) -> u8 {
+        self.margin.get(i as usize).copied().unwrap_or(1)
+    }
+
+    /// The safety margin.
+    pub fn inflation(&self) -> Inflation {
+        self.inflation
+    }
+
+    /// The cost of free cell `i` on the open map: the larger of its painted terrain and its
+    /// margin.
+    #[inline]
+    pub fn open_cost(&self, grid: &Grid, i: u32) -> u8 {
+        grid.cost(i).max(self.margin_cost(i))
     }
 
     /// The radius, in cells.
@@ -82,7 +164,7 @@ impl Clearance {
 
     /// `grid` with its closed cells blocked: the map the robot's centre moves on.
     pub fn open_grid(&self, grid: &Grid) -> Grid {
-        if self.count == 0 {
+        if self.count == 0 && self.margin.is_empty() {
             return grid.clone();
         }
         // Built whole from its cells: blocking the closed cells one by one refreshes the
@@ -95,10 +177,11 @@ impl Clearance {
             .collect();
         let mut open =
             Grid::from_cells(grid.width(), grid.height(), cells).expect("the map's own size");
-        if let Some(costs) = grid.costs() {
-            for (i, &c) in costs.iter().enumerate() {
-                if c > 1 && !self.is_closed(i as u32) && grid.free_index(i as u32) {
-                    let (x, y) = grid.coords(i as u32);
+        if !grid.uniform() || !self.margin.is_empty() {
+            for i in 0..grid.len() as u32 {
+                let c = self.open_cost(grid, i);
+                if c > 1 && open.free_index(i) {
+                    let (x, y) = grid.coords(i);
                     open.set_cost(x, y, c).expect("a free cell takes its cost");
                 }
             }
@@ -107,9 +190,10 @@ impl Clearance {
     }
 
     /// After the cell (x, y) of `grid` was blocked or freed: recomputes the cells it can
-    /// close or open (those within the radius) and returns the ones that changed.
+    /// close or open, or whose margin it changes (those within the radius or the margin's
+    /// radius), and returns the ones that changed.
     pub fn update(&mut self, grid: &Grid, x: u32, y: u32) -> Vec<u32> {
-        if self.radius == 0.0 {
+        if self.radius == 0.0 && self.margin.is_empty() {
             // A wall painted on a closed cell is a wall now, not closed.
             let i = grid.index(x, y);
             if self.closed[i as usize] != 0 {
@@ -118,21 +202,21 @@ impl Clearance {
             }
             return Vec::new();
         }
-        let reach = self.radius.floor() as u32;
+        let reach = self.reach();
         let window = [
             x.saturating_sub(reach),
             y.saturating_sub(reach),
             (x + reach + 1).min(grid.width()),
             (y + reach + 1).min(grid.height()),
         ];
-        let before: Vec<(u32, u8)> = cells_in(window, self.width)
-            .map(|i| (i, self.closed[i as usize]))
+        let before: Vec<(u32, u8, u8)> = cells_in(window, self.width)
+            .map(|i| (i, self.closed[i as usize], self.margin_cost(i)))
             .collect();
         self.refresh(grid, window);
         before
             .into_iter()
-            .filter(|&(i, was)| self.closed[i as usize] != was)
-            .map(|(i, _)| i)
+            .filter(|&(i, was, cost)| self.closed[i as usize] != was || self.margin_cost(i) != cost)
+            .map(|(i, _, _)| i)
             .collect()
     }
 
@@ -158,7 +242,7 @@ impl Clearance {
     /// Recomputes `closed` over the cells of `window` (`[x0, y0, x1, y1)`), reading walls
     /// up to the radius beyond it.
     fn refresh(&mut self, grid: &Grid, window: [u32; 4]) {
-        let reach = self.radius.floor() as u32;
+        let reach = self.reach();
         let [x0, y0, x1, y1] = window;
         let read = [
             x0.saturating_sub(reach),
@@ -172,9 +256,17 @@ impl Clearance {
             for x in x0..x1 {
                 let i = grid.index(x, y);
                 let k = (y - read[1]) as usize * rw + (x - read[0]) as usize;
-                let now = (grid.free_index(i) && within(d2[k], self.radius)) as u8;
+                let free = grid.free_index(i);
+                let now = (free && self.radius > 0.0 && within(d2[k], self.radius)) as u8;
                 let was = std::mem::replace(&mut self.closed[i as usize], now);
                 self.count = self.count + now as usize - was as usize;
+                if let Some(m) = self.margin.get_mut(i as usize) {
+                    *m = if free && now == 0 {
+                        self.inflation.cost(self.radius, d2[k])
+                    } else {
+                        1
+                    };
+                }
             }
         }
     }
@@ -191,9 +283,10 @@ pub struct RobotMap {
 }
 
 impl RobotMap {
-    /// The robot of `radius` cells on `grid` (refused as [`Clearance::new`] refuses).
-    pub fn new(grid: &Grid, radius: f64) -> Result<RobotMap, Error> {
-        let clearance = Clearance::new(grid, radius)?;
+    /// The robot of `radius` cells with the safety margin `inflation` on `grid` (refused
+    /// as [`Clearance::with_margin`] refuses).
+    pub fn new(grid: &Grid, radius: f64, inflation: Inflation) -> Result<RobotMap, Error> {
+        let clearance = Clearance::with_margin(grid, radius, inflation)?;
         Ok(RobotMap {
             open: clearance.open_grid(grid),
             clearance,
@@ -211,7 +304,8 @@ impl RobotMap {
     }
 
     /// After the cell (x, y) of `grid` was blocked or freed, or its cost changed: the closed
-    /// cells around it and the open map follow. Returns the cells whose closedness changed.
+    /// cells around it, their margin and the open map follow. Returns the cells whose
+    /// closedness or margin changed.
     pub fn update(&mut self, grid: &Grid, x: u32, y: u32) -> Vec<u32> {
         let changed = self.clearance.update(grid, x, y);
         for &i in changed.iter().chain([grid.index(x, y)].iter()) {
@@ -220,11 +314,23 @@ impl RobotMap {
             self.open.set_blocked(cx, cy, !free);
             if free {
                 self.open
-                    .set_cost(cx, cy, grid.cost(i))
+                    .set_cost(cx, cy, self.clearance.open_cost(grid, i))
                     .expect("a free cell of the map takes its cost");
             }
         }
         changed
+    }
+}
+
+/// Refuses a cost scaling that is not a number in `(0, MAX_COST_SCALING]`.
+pub fn check_scaling(scaling: f64) -> Result<(), Error> {
+    if scaling.is_finite() && scaling > 0.0 && scaling <= MAX_COST_SCALING {
+        Ok(())
+    } else {
+        Err(Error::argument(
+            "cost-scaling",
+            format!("cost scaling {scaling} per cell is out of range: it must be in (0, {MAX_COST_SCALING}]"),
+        ))
     }
 }
 

@@ -96,7 +96,7 @@ pub struct Session {
     /// another map is loaded; a share link carries it.
     placement: Option<Placement>,
     /// The robot's closed cells and the map it plans on, kept in step with every painted
-    /// cell; `None` for a point robot (`robotRadius` 0).
+    /// cell; `None` for a point robot with no safety margin.
     robot: Option<RobotMap>,
     /// All 0, one per cell: [`Session::closed_cells`] of a point robot.
     none_closed: Vec<u8>,
@@ -147,13 +147,14 @@ impl Session {
         s
     }
 
-    /// After the whole map (or the radius) changed: the robot's view is computed afresh.
+    /// After the whole map (or the radius or margin) changed: the robot's view is computed afresh.
     fn map_replaced(&mut self) {
         // The session's parameters are validated when set: a radius out of range never
         // reaches here, and would count as a point robot rather than panic.
-        let r = self.params.robot_radius;
-        self.robot = (r > 0.0)
-            .then(|| RobotMap::new(&self.grid, r).ok())
+        let p = &self.params;
+        self.robot = p
+            .robot()
+            .then(|| RobotMap::new(&self.grid, p.robot_radius, p.inflation()).ok())
             .flatten();
     }
 
@@ -519,7 +520,8 @@ impl Session {
     pub fn set_params(&mut self, params: Params) -> Result<(), Error> {
         params.validate()?;
         if params != self.params {
-            let radius_changed = params.robot_radius != self.params.robot_radius;
+            let radius_changed = (params.robot_radius, params.inflation())
+                != (self.params.robot_radius, self.params.inflation());
             self.params = params;
             if radius_changed {
                 self.map_replaced();
@@ -618,8 +620,10 @@ impl Session {
     pub fn exact_search_name(&self) -> &'static str {
         if !self.params.max_turn.is_none() {
             "turn-limited"
-        } else if self.params.robot_radius > 0.0 {
-            Exact::Jps.under(&self.grid, self.params.rule).name()
+        } else if self.params.robot() {
+            Exact::Jps
+                .under(self.planning_grid(), self.params.rule)
+                .name()
         } else {
             self.exact_search().name()
         }

@@ -19,8 +19,8 @@ impl Planner {
     }
 
     /// One byte per cell, 1 where the robot (`robotRadius`) cannot stand: a free cell with
-    /// a wall cell's centre within the radius. Recomputed by this call; a view into wasm
-    /// memory, valid until the next call that changes the planner.
+    /// a wall cell's centre within the radius. Kept in step with every painted cell; a view
+    /// into wasm memory, valid until the next call that changes the planner.
     #[wasm_bindgen(js_name = closedCells)]
     pub fn closed_cells(&mut self) -> Uint8Array {
         // SAFETY: a view of the session's buffer, read before the next call into wasm.
@@ -33,6 +33,18 @@ impl Planner {
     pub fn costs(&self) -> JsValue {
         match self.s.grid().costs() {
             // SAFETY: as `cells()`.
+            Some(c) => unsafe { Uint8Array::view(c) }.into(),
+            None => JsValue::NULL,
+        }
+    }
+
+    /// View: each cell's traversal cost on the map the robot plans on: the painted terrain,
+    /// raised near the walls by nav2's margin (`inflationRadius`, `costScaling`), 1 on a
+    /// wall or a closed cell; `null` where every cell costs 1 there. What the boards draw.
+    #[wasm_bindgen(js_name = planningCosts, unchecked_return_type = "Uint8Array | null")]
+    pub fn planning_costs(&self) -> JsValue {
+        match self.s.planning_grid().costs() {
+            // SAFETY: as `cells()` (the session keeps this map in step with the painted one).
             Some(c) => unsafe { Uint8Array::view(c) }.into(),
             None => JsValue::NULL,
         }

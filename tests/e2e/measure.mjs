@@ -8,7 +8,9 @@
 // longest time a key press (Space) took to show its answer, and, for the main run, the rate
 // of the same pair of colonies run natively by the CLI (`jpiaco run`, one after the other,
 // on the same map, parameters and iterations) and the page's ratio to it. Where the page
-// runs the colonies (workers, or `?workers=0` with WORKERS=0) is in the table.
+// runs the colonies (workers, or `?workers=0` with WORKERS=0) is in the table. With
+// ROBOT_RADIUS=R (cells) both the page and the native pair plan for a robot of that radius
+// (its closed cells tinted on every frame).
 import { readdirSync, statSync, readFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { dirname, join } from 'node:path';
@@ -32,6 +34,8 @@ const MAPS = (args.length ? args : ['100', '256']).map((a) => ({
 }));
 /** The page's address query: `?workers=0` steps the colonies on the page's thread. */
 const QUERY = process.env.WORKERS === '0' ? '?workers=0' : '';
+/** `robotRadius` of every run, in cells (ROBOT_RADIUS; 0, a point, by default). */
+const ROBOT_RADIUS = Number(process.env.ROBOT_RADIUS || 0);
 /** The CLI that runs the native pair (built by `cargo build --release` when missing). */
 const BIN = process.env.JPIACO_BIN || join(root, 'target', 'release', 'jpiaco');
 /** Native runs per length, the fastest kept (a shared machine's noise). */
@@ -62,7 +66,7 @@ function nativeSeconds(file, from, to, iters) {
   let best = Infinity;
   for (let k = 0; k < NATIVE_RUNS; k++) {
     const t0 = process.hrtime.bigint();
-    execFileSync(BIN, ['run', file, '--from', from.join(','), '--to', to.join(','), '--iters', String(RUN_ITERATIONS), '--stop-after', String(iters), '--report', join(dirname(file), 'run.json'), '--json'], { encoding: 'utf8' });
+    execFileSync(BIN, ['run', file, '--from', from.join(','), '--to', to.join(','), '--iters', String(RUN_ITERATIONS), '--stop-after', String(iters), '--robot-radius', String(ROBOT_RADIUS), '--report', join(dirname(file), 'run.json'), '--json'], { encoding: 'utf8' });
     best = Math.min(best, Number(process.hrtime.bigint() - t0) / 1e9);
   }
   return best;
@@ -120,6 +124,32 @@ for (const { maze, blocks, terrain, variants, side } of MAPS) {
   await page.evaluate(() => jpiacoPage.setSpeed(61));
   await page.fill('#param-iterations', String(RUN_ITERATIONS));
   await page.dispatchEvent('#param-iterations', 'change');
+  if (ROBOT_RADIUS > 0) {
+    await page.fill('#param-robotRadius', String(ROBOT_RADIUS));
+    await page.dispatchEvent('#param-robotRadius', 'change');
+    // Start and goal on the open cells nearest their corners (the robot may not stand where a point did).
+    await page.evaluate(() => {
+      const w = jpiacoPage.world;
+      const closed = w.planner.closedCells();
+      const cells = w.cells();
+      const W = w.width();
+      const open = (i) => !cells[i] && !closed[i];
+      const nearest = (x0, y0) => {
+        for (let r = 0; r < W; r++) {
+          for (let y = Math.max(0, y0 - r); y <= Math.min(w.height() - 1, y0 + r); y++) {
+            for (let x = Math.max(0, x0 - r); x <= Math.min(W - 1, x0 + r); x++) if (open(y * W + x)) return [x, y];
+          }
+        }
+        throw new Error('no open cell');
+      };
+      const [s, g] = [nearest(0, 0), nearest(W - 1, w.height() - 1)];
+      w.setStart(...s);
+      w.setGoal(...g);
+    });
+    // A field's change tells the page the state changed (a fresh exact search and run).
+    await page.dispatchEvent('#param-robotRadius', 'change');
+    if (await page.evaluate(() => jpiacoPage.world.optimal()) == null) throw new Error(`a robot of radius ${ROBOT_RADIUS} cells has no path on this map`);
+  }
   // The main run, or (`variantsSIDE`) the four switch presets side by side.
   await page.click(variants ? '[data-testid=variants-run]' : '[data-testid=play]');
   await page.evaluate((variants) => {
@@ -199,7 +229,8 @@ for (const { maze, blocks, terrain, variants, side } of MAPS) {
     : blocks ? `${side}x${side} block obstacles (20%, seed ${seed})`
     : terrain ? `${side}x${side} terrain: ${terrain === 'mud' ? 'mud patches' : 'river with fords'} (seed ${seed})`
     : `${side}x${side} random (${DENSITY * 100}% walls, seed ${seed})`;
-  const map = variants ? `${ground}, four variants side by side` : ground;
+  const robot = ROBOT_RADIUS > 0 ? `, robot radius ${ROBOT_RADIUS} cells` : '';
+  const map = variants ? `${ground}, four variants side by side${robot}` : `${ground}${robot}`;
   const colonies = await page.evaluate(() => document.body.dataset.colonies);
   // Each board's own time per iteration (the last 20, `world.msPerIteration`): in its worker, or its share of a step.
   const msPerBoard = variants ? null : await page.evaluate(() => Object.fromEntries(jpiacoPage.world.names.map((n) => [n, jpiacoPage.world.msPerIteration(n)])));

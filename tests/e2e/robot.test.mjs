@@ -141,6 +141,20 @@ test('a ROS map opens with its image, runs both colonies under a turn limit and 
   assert.equal(jp.world.length, jp.path.length, 'one pose per cell of the best path');
   assert.deepEqual(jp.world[0].slice(0, 2).map((v) => Math.round(v * 1e9) / 1e9), [-1 + 20.5 * 0.05, -0.5 + (99 - 30 + 0.5) * 0.05].map((v) => Math.round(v * 1e9) / 1e9));
 
+  // nav2's safety margin, 0.4 m through its metres field: the cells near the walls cost
+  // more on the robot's map (the boards draw that map's costs).
+  await afterSave(page, async () => {
+    await page.fill('#param-inflationRadius-m', '0.4');
+    await page.dispatchEvent('#param-inflationRadius-m', 'change');
+  });
+  assert.equal(await page.evaluate(() => jpiacoPage.world.params().inflationRadius), 8);
+  assert.equal(await page.evaluate(() => jpiacoPage.world.jps.found), true);
+  const margin = await page.evaluate(() => Array.from(jpiacoPage.world.views.jpiaco.costs()));
+  // nav2's decay at most 5 cells out, 1 past the robot: 1 + round(8 * floor(252 e^-0.5) / 252) = 6.
+  assert.ok(Math.max(...margin) >= 6, 'the open cells nearest a wall cost the most');
+  assert.ok(margin.every((c, i) => c === 1 || closed[i] === 0), 'a closed cell has no cost of its own');
+  assert.equal(await page.evaluate(() => jpiacoPage.world.cells().reduce((a, b) => a + b, 0)), painted, 'the painted map is as painted');
+
   // A reload keeps the map in metres (the saved link carries the placement).
   await page.reload();
   await page.waitForSelector('body[data-ready=true]');

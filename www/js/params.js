@@ -8,7 +8,7 @@
  * The parameters measured in cells that a map placed in the world (a ROS map, with its
  * resolution) also shows, and takes, in metres: a second field beside the first.
  */
-const IN_METRES = ['robotRadius'];
+const IN_METRES = ['robotRadius', 'inflationRadius'];
 
 /** Metres a cell as the CLI rounds them (to 1e-9 of a cell: 0.3 / 0.05 is 6, not 5.999…). */
 const toCells = (metres, resolution) => Math.round((metres / resolution) * 1e9) / 1e9;

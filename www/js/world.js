@@ -25,7 +25,8 @@ export class BoardView {
     this.name = name;
   }
   cells() { return this.planner.cells(); }
-  costs() { return this.planner.costs(); }
+  /** The costs the board draws: the robot's (the painted terrain, with nav2's margin when set). */
+  costs() { return this.planner.planningCosts(); }
   start() { return this.planner.start(); }
   goal() { return this.planner.goal(); }
   pheromone() { return this.planner.pheromone(this.name); }

@@ -30,7 +30,7 @@ pub(crate) fn experiment_inputs(
     let mut base = colony
         .params(Params::default(), rule)
         .map_err(Fail::BadInput)?;
-    placed.robot_in_cells(&mut base)?;
+    placed.robot_in_cells(&mut base, colony)?;
     // The robot's map (its closed cells blocked), with its endpoints checked on it; the
     // colonies take the map as painted and close the same cells themselves.
     let open = robot_grid(placed.grid.clone(), start, goal, &base)?;

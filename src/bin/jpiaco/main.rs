@@ -102,25 +102,54 @@ struct PlacedMap {
 }
 
 impl PlacedMap {
-    /// Reads `p.robot_radius` as the command line gives it: metres on a ROS map (divided by
-    /// its resolution, rounded to 1e-9 cell so that 0.3 m at 0.05 m is 6 cells), cells on
-    /// any other. Returns the radius in metres on a ROS map; a radius out of range after
-    /// the division is refused, naming both.
-    fn robot_in_cells(&self, p: &mut jpiaco::Params) -> Result<Option<f64>, Fail> {
+    /// Reads the robot's lengths as the command line gives them: on a ROS map
+    /// `--robot-radius` and `--inflation-radius` in metres (divided by its resolution,
+    /// rounded to 1e-9 cell so that 0.3 m at 0.05 m is 6 cells) and `--cost-scaling` per
+    /// metre (times the resolution; nav2's default, 10 per metre, when not given); cells on
+    /// any other. Returns the radius in metres on a ROS map; a value out of range after the
+    /// conversion is refused, naming both.
+    fn robot_in_cells(
+        &self,
+        p: &mut jpiaco::Params,
+        given: &colony_opts::ColonyArgs,
+    ) -> Result<Option<f64>, Fail> {
+        use jpiaco::grid::clearance::{check_radius, check_scaling};
         let Some(m) = &self.ros else {
             return Ok(None);
         };
-        let metres = p.robot_radius;
-        p.robot_radius = (metres / m.resolution * 1e9).round() / 1e9;
-        jpiaco::grid::clearance::check_radius(p.robot_radius).map_err(|e| {
+        let r = m.resolution;
+        let cells = |metres: f64| (metres / r * 1e9).round() / 1e9;
+        let refused = |flag: &str, metres: f64, cells: f64, e: jpiaco::Error| {
             Fail::BadInput(format!(
-                "--robot-radius {metres} m is {} cells at {} m a cell: {e}",
-                p.robot_radius, m.resolution
+                "--{flag} {metres} m is {cells} cells at {r} m a cell: {e}"
+            ))
+        };
+        let metres = p.robot_radius;
+        p.robot_radius = cells(metres);
+        check_radius(p.robot_radius)
+            .map_err(|e| refused("robot-radius", metres, p.robot_radius, e))?;
+        let margin = p.inflation_radius;
+        p.inflation_radius = cells(margin);
+        check_radius(p.inflation_radius)
+            .map_err(|e| refused("inflation-radius", margin, p.inflation_radius, e))?;
+        let per_metre = if given.given().any(|f| f == "costScaling") {
+            p.cost_scaling
+        } else {
+            NAV2_COST_SCALING_PER_M
+        };
+        p.cost_scaling = per_metre * r;
+        check_scaling(p.cost_scaling).map_err(|e| {
+            Fail::BadInput(format!(
+                "--cost-scaling {per_metre} per metre is {} per cell at {r} m a cell: {e}",
+                p.cost_scaling
             ))
         })?;
         Ok(Some(metres))
     }
 }
+
+/// nav2's default `cost_scaling_factor`, per metre: `--cost-scaling` on a ROS map when not given.
+const NAV2_COST_SCALING_PER_M: f64 = 10.0;
 
 /// [`load_map`], keeping a ROS map's YAML.
 fn load_placed_map(path: &str) -> Result<PlacedMap, Fail> {

@@ -52,20 +52,24 @@ pub(crate) fn cmd_path(a: PathArgs) -> Result<String, Fail> {
         Params::default()
     };
     let mut params = a.colony.params(base, rule).map_err(Fail::BadInput)?;
-    let radius_m = map.robot_in_cells(&mut params)?;
+    let radius_m = map.robot_in_cells(&mut params, &a.colony)?;
     let limit = params.max_turn;
     let (start, goal) = a.ends.cells(&map.grid)?;
     // Every planner runs on the cells the robot's centre may take (the colonies close
     // them themselves, from the same parameter).
-    let clearance = Clearance::new(&map.grid, params.robot_radius)?;
+    let clearance = Clearance::with_margin(&map.grid, params.robot_radius, params.inflation())?;
     clearance.check_endpoint(&map.grid, "start", start)?;
     clearance.check_endpoint(&map.grid, "goal", goal)?;
     let grid = clearance.open_grid(&map.grid);
-    let robot = (clearance.radius() > 0.0 || !limit.is_none()).then(|| report::RobotJson {
+    let robot = (params.robot() || !limit.is_none()).then(|| report::RobotJson {
         radius_cells: clearance.radius(),
         radius_m,
         closed_cells: clearance.count(),
         max_turn_deg: limit.degrees(),
+        inflation: (params.inflation_radius > 0.0).then_some(report::InflationJson {
+            radius_cells: params.inflation_radius,
+            cost_scaling_per_cell: params.cost_scaling,
+        }),
     });
     let (found, path, metrics, work) = match a.algo.exact() {
         Some(exact) => {

@@ -151,6 +151,16 @@ pub struct RobotJson {
     pub radius_m: Option<f64>,
     pub closed_cells: usize,
     pub max_turn_deg: u32,
+    /// With `--inflation-radius`: nav2's safety margin, in cells.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inflation: Option<InflationJson>,
+}
+
+/// nav2's inflation layer as planned with, in cells.
+#[derive(Serialize)]
+pub struct InflationJson {
+    pub radius_cells: f64,
+    pub cost_scaling_per_cell: f64,
 }
 
 /// The robot in words, after a comma (empty for none).
@@ -159,8 +169,14 @@ pub fn robot_text(robot: Option<&RobotJson>) -> String {
         return String::new();
     };
     let metres = r.radius_m.map_or(String::new(), |m| format!(" ({m} m)"));
+    let margin = r.inflation.as_ref().map_or(String::new(), |m| {
+        format!(
+            ", inflation radius {:.2} cells (cost scaling {} per cell)",
+            m.radius_cells, m.cost_scaling_per_cell
+        )
+    });
     format!(
-        ", robot radius {:.2} cells{metres} ({} free cells closed), turns of at most {} deg",
+        ", robot radius {:.2} cells{metres} ({} free cells closed){margin}, turns of at most {} deg",
         r.radius_cells, r.closed_cells, r.max_turn_deg
     )
 }
