@@ -3,7 +3,9 @@
 //! A free cell is *closed* to a robot of radius `r` (in cells) when the centre of some wall
 //! cell lies within `r` of the cell's centre; the map's edge is not a wall. Every search and
 //! colony plans on [`Clearance::open_grid`], the map with its closed cells blocked, so a path
-//! keeps the robot's body off every wall. The distances come from an exact squared
+//! keeps the robot's body off every wall; an optional safety margin ([`Inflation`], nav2's
+//! inflation layer) raises the cost of the cells near a wall, so a path keeps off them where
+//! it can. The distances come from an exact squared
 //! Euclidean distance transform (Felzenszwalb and Huttenlocher's lower envelope of
 //! parabolas, in integers): linear in the cells whatever the radius, where stamping a disk
 //! around each wall grows with the radius squared. It is hand-written because the crates
@@ -64,7 +66,8 @@ impl Inflation {
     }
 }
 
-/// Which free cells a robot of a given radius cannot stand on, kept in step with edits.
+/// Which free cells a robot of a given radius cannot stand on, and (with an [`Inflation`])
+/// what the others cost near the walls, kept in step with edits.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Clearance {
     radius: f64,
@@ -239,8 +242,8 @@ impl Clearance {
         ))
     }
 
-    /// Recomputes `closed` over the cells of `window` (`[x0, y0, x1, y1)`), reading walls
-    /// up to the radius beyond it.
+    /// Recomputes `closed` and `margin` over the cells of `window` (`[x0, y0, x1, y1)`),
+    /// reading walls up to the larger radius beyond it.
     fn refresh(&mut self, grid: &Grid, window: [u32; 4]) {
         let reach = self.reach();
         let [x0, y0, x1, y1] = window;
@@ -273,9 +276,10 @@ impl Clearance {
 }
 
 /// A robot's view of a painted map, kept in step with it cell by cell: its closed cells and
-/// the map with them blocked ([`Clearance::open_grid`]), which every search plans on. An
-/// editor keeps one so that painting a cell costs a window of `4r + 1` cells a side, not a
-/// pass over the map and a copy of it per search or frame.
+/// the map with them blocked and the margin on its costs ([`Clearance::open_grid`]), which
+/// every search plans on. An editor keeps one so that painting a cell costs a window of
+/// `4r + 1` cells a side (`r` the larger of the radius and the margin's), not a pass over the
+/// map and a copy of it per search or frame.
 #[derive(Clone, Debug)]
 pub struct RobotMap {
     clearance: Clearance,
