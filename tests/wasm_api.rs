@@ -1719,3 +1719,46 @@ fn a_ros_map_opens_places_its_cells_in_metres_and_saves_back() {
         JsValue::NULL
     );
 }
+
+/// The any-angle smoothing keeps the robot's clearance: with a radius, its lines of sight
+/// cross open cells only, so it goes round the closed ring of a lone wall, where a point
+/// robot's shortcut grazes the wall.
+#[wasm_bindgen_test]
+fn smoothing_keeps_the_robots_clearance() {
+    // 9x7, one wall at the centre (4,3): a robot of radius 1.5 cannot stand on the 3x3 block
+    // around it, so from (0,3) to (8,3) it passes row 1 or 5.
+    let mut p = Planner::from_map_text(JsValue::from_str(
+        "000000000\n000000000\n000000000\n000010000\n000000000\n000000000\n000000000\n",
+    ))
+    .unwrap();
+    p.set_start(n(0.0), n(3.0)).unwrap();
+    p.set_goal(n(8.0), n(3.0)).unwrap();
+    let smoothed = |p: &mut Planner| -> (f64, Vec<u32>) {
+        let jps: Object = p.jps().unwrap();
+        let s: Object = p.smooth_path(get(&jps, "path")).unwrap().unchecked_into();
+        let w: Uint32Array = get(&s, "waypoints").unchecked_into();
+        (get(&s, "length").as_f64().unwrap(), w.to_vec())
+    };
+    let (point, _) = smoothed(&mut p);
+    p.set_params(obj(&[("robotRadius", n(1.5))])).unwrap();
+    let (robot, waypoints) = smoothed(&mut p);
+    let closed = p.closed_cells().to_vec();
+    // Every point of every segment (sampled off the cell edges) lies in an open cell; on the
+    // map as painted, the shortcut (0,3)-(6,1) would cross the closed (3,2).
+    for pair in waypoints.windows(2) {
+        let ((ax, ay), (bx, by)) = ((pair[0] % 9, pair[0] / 9), (pair[1] % 9, pair[1] / 9));
+        for k in 0..997 {
+            let t = (k as f64 + 0.5) / 997.0;
+            let x = (ax as f64 + t * (bx as f64 - ax as f64) + 0.5).floor() as usize;
+            let y = (ay as f64 + t * (by as f64 - ay as f64) + 0.5).floor() as usize;
+            assert_eq!(closed[y * 9 + x], 0, "({x},{y}) on {pair:?} is closed");
+        }
+    }
+    // Round the ring: it crosses column 4 above row 2 (y <= 1.5 against the start's 3), so
+    // at least 2 * sqrt(4^2 + 1.5^2) = 8.54; the point's shortcut grazes the wall itself.
+    assert!(
+        robot >= 2.0 * (16.0f64 + 2.25).sqrt() - 1e-9,
+        "robot {robot}"
+    );
+    assert!(point < robot - 0.25, "point {point}, robot {robot}");
+}
