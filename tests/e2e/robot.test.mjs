@@ -148,6 +148,14 @@ test('a ROS map opens with its image, runs both colonies under a turn limit and 
     await page.dispatchEvent('#param-inflationRadius-m', 'change');
   });
   assert.equal(await page.evaluate(() => jpiacoPage.world.params().inflationRadius), 8);
+  // Its decay per metre, as nav2 gives it: the default 0.5 a cell is nav2's 10 per metre here.
+  assert.equal(await page.inputValue('#param-costScaling-m'), '10');
+  await afterSave(page, async () => {
+    await page.fill('#param-costScaling-m', '20');
+    await page.dispatchEvent('#param-costScaling-m', 'change');
+  });
+  assert.equal(await page.evaluate(() => jpiacoPage.world.params().costScaling), 1);
+  assert.equal(await page.inputValue('#param-costScaling'), '1');
   assert.equal(await page.evaluate(() => jpiacoPage.world.jps.found), true);
   const margin = await page.evaluate(() => Array.from(jpiacoPage.world.views.jpiaco.costs()));
   // nav2's decay at most 5 cells out, 1 past the robot: 1 + round(8 * floor(252 e^-0.5) / 252) = 6.

@@ -4,14 +4,19 @@
 // field and is not applied. It builds and reads the fields; the page binds their changes
 // (`bind`).
 
+/** To 1e-9, as the CLI rounds a length in metres to cells (0.3 / 0.05 is 6, not 5.999…). */
+const round9 = (v) => Math.round(v * 1e9) / 1e9;
+const LENGTH = { cells: '(cells)', metres: '(m)', toCells: (v, r) => round9(v / r), fromCells: (v, r) => round9(v * r) };
 /**
- * The parameters measured in cells that a map placed in the world (a ROS map, with its
- * resolution) also shows, and takes, in metres: a second field beside the first.
+ * The parameters in cell units that a map placed in the world (a ROS map, with its
+ * resolution `r`) also shows, and takes, in metres, as the CLI reads them on a ROS map: a
+ * second field beside the first, with its unit in place of the cells' in the label.
  */
-const IN_METRES = ['robotRadius', 'inflationRadius'];
-
-/** Metres a cell as the CLI rounds them (to 1e-9 of a cell: 0.3 / 0.05 is 6, not 5.999…). */
-const toCells = (metres, resolution) => Math.round((metres / resolution) * 1e9) / 1e9;
+const IN_METRES = {
+  robotRadius: LENGTH,
+  inflationRadius: LENGTH,
+  costScaling: { cells: '(per cell)', metres: '(per m)', toCells: (v, r) => v * r, fromCells: (v, r) => round9(v / r) },
+};
 
 /** The groups in panel order, with their headings; a group not listed here comes last. */
 const GROUPS = [
@@ -92,7 +97,7 @@ export class ParamsPanel {
       error.id = `param-${name}-error`;
       error.setAttribute('aria-live', 'polite');
       groups[spec.group].append(label, input);
-      if (IN_METRES.includes(name)) groups[spec.group].append(...this.buildMetres(spec));
+      if (IN_METRES[name]) groups[spec.group].append(...this.buildMetres(spec));
       groups[spec.group].append(error);
       this.inputs[name] = input;
       this.errors[name] = error;
@@ -106,12 +111,12 @@ export class ParamsPanel {
     const label = document.createElement('label');
     const input = document.createElement('input');
     input.id = label.htmlFor = `param-${spec.name}-m`;
-    label.textContent = spec.label.replace('(cells)', '(m)');
+    label.textContent = spec.label.replace(IN_METRES[spec.name].cells, IN_METRES[spec.name].metres);
     input.type = 'number';
     input.step = 'any';
     input.min = '0';
     input.dataset.metresOf = spec.name;
-    input.title = `${spec.meaning}, in metres on this map (its cells times its resolution)`;
+    input.title = `${spec.meaning}; here in metres, by this map's resolution`;
     label.hidden = input.hidden = true;
     this.metres[spec.name] = { label, input };
     return [label, input];
@@ -133,20 +138,20 @@ export class ParamsPanel {
     const params = this.world.params();
     for (const [name, { label, input }] of Object.entries(this.metres)) {
       label.hidden = input.hidden = !placed;
-      input.value = placed ? String(Math.round(params[name] * placed.resolution * 1e9) / 1e9) : '';
+      input.value = placed ? String(IN_METRES[name].fromCells(params[name], placed.resolution)) : '';
       input.classList.remove('invalid');
     }
   }
 
-  /** Sets parameter `name` from its metres field (divided by the map's resolution). */
+  /** Sets parameter `name` from its metres field (converted by the map's resolution). */
   applyMetres(name) {
     const { input } = this.metres[name];
     const placed = this.world.placement();
     const metres = input.value.trim() === '' ? NaN : Number(input.value);
     try {
       if (!placed) throw new Error('this map has no resolution (open a ROS map)');
-      if (!Number.isFinite(metres)) throw new Error(`${this.specs[name].label.replace('(cells)', '(m)')} must be a number of metres`);
-      this.world.setParams({ [name]: toCells(metres, placed.resolution) });
+      if (!Number.isFinite(metres)) throw new Error('it must be a number');
+      this.world.setParams({ [name]: IN_METRES[name].toCells(metres, placed.resolution) });
       this.inputs[name].value = String(this.world.params()[name]);
       this.inputs[name].classList.remove('invalid');
       this.errors[name].textContent = '';
@@ -154,7 +159,7 @@ export class ParamsPanel {
       return true;
     } catch (e) {
       input.classList.add('invalid');
-      this.errors[name].textContent = `${metres} m: ${e.message} (not applied)`;
+      this.errors[name].textContent = `${input.value} ${IN_METRES[name].metres}: ${e.message} (not applied)`;
       return false;
     }
   }
