@@ -706,8 +706,11 @@ test('the lesson: each step sets its map, switches and text, runs, and adds its 
   assert.match(alert, /^bad\.json was not opened: step 1 \(.*\): params\.rho: must be/, alert);
   assert.equal(await page.evaluate(() => document.body.dataset.lessonStep), String(steps.length));
 
-  // "Copy lesson link" names the lesson and the step; the link opens that step.
+  // "Copy lesson link" names the lesson and the step; the link opens that step. A save still
+  // waiting runs first (Saver.flush), so it does not put the state's link over the lesson's.
   await page.click('[data-testid=lesson-link]');
+  // Past the saver's delay: the address bar still holds the lesson's link.
+  await page.waitForTimeout(400);
   assert.equal(await page.evaluate(() => location.hash), `#lesson=paper&step=${steps.length}`);
   const linked = await open('#lesson=paper&step=3');
   await linked.waitForFunction(() => document.body.dataset.lessonStep === '3');

@@ -159,6 +159,8 @@ export class Lesson {
     const what = this.source.name
       ? `lesson=${this.source.name}`
       : `lessondata=${btoa(unescape(encodeURIComponent(this.source.text)))}`;
+    // A save still waiting would put the state's link over the lesson's a moment later.
+    this.controller.saver.flush();
     if (await storage.shareHash(`${what}&step=${this.index + 1}`)) this.view.setStatus('Lesson link copied to the clipboard.', 'ok');
     else this.view.setStatus('The lesson link is in the address bar (the clipboard is not available here).', 'ok');
   }

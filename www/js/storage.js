@@ -76,28 +76,43 @@ export class Saver {
     const body = document.body.dataset;
     body.save = 'pending';
     body.persists = String(Number(body.persists || 0) + 1);
-    this.#timer = setTimeout(() => {
-      let err;
-      try {
-        const link = this.#world.toLink();
-        writeHash(link);
-        err = save(link);
-      } catch (e) {
-        // The link could not be made or put in the address bar: say so, and let the next
-        // change try again (the save is over either way).
-        err = `Could not save the map (${e.message || e}); it is kept in the page.`;
-      }
-      body.save = err ? 'failed' : 'saved';
-      body.saves = String(Number(body.saves || 0) + 1);
-      if (!err) {
-        this.#warned = false;
-        this.#alerts.clear('storage');
-      } else {
-        // Once until storage works again (a dismissed warning stays dismissed): the map is
-        // still in the page and in the link.
-        this.warn(err);
-      }
-    }, SAVE_DELAY_MS);
+    this.#timer = setTimeout(() => this.#save(), SAVE_DELAY_MS);
+  }
+
+  /**
+   * Runs a save still waiting for its delay now (none waiting: nothing happens), so a link
+   * put in the address bar after it (a lesson link) is not replaced by it a moment later.
+   */
+  flush() {
+    if (this.#timer === null) return;
+    clearTimeout(this.#timer);
+    this.#save();
+  }
+
+  /** The save: the link in the address bar and in storage, or the warning why not. */
+  #save() {
+    this.#timer = null;
+    const body = document.body.dataset;
+    let err;
+    try {
+      const link = this.#world.toLink();
+      writeHash(link);
+      err = save(link);
+    } catch (e) {
+      // The link could not be made or put in the address bar: say so, and let the next
+      // change try again (the save is over either way).
+      err = `Could not save the map (${e.message || e}); it is kept in the page.`;
+    }
+    body.save = err ? 'failed' : 'saved';
+    body.saves = String(Number(body.saves || 0) + 1);
+    if (!err) {
+      this.#warned = false;
+      this.#alerts.clear('storage');
+    } else {
+      // Once until storage works again (a dismissed warning stays dismissed): the map is
+      // still in the page and in the link.
+      this.warn(err);
+    }
   }
 
   /** Raises the storage alert, unless it was raised since storage last worked. */
